@@ -1,0 +1,33 @@
+//! One module per command.
+
+pub mod config;
+pub mod evaluate;
+pub mod response;
+pub mod sensitivity;
+
+use hiirs_config::Config;
+
+use crate::cli::{Cli, Command, GlobalArgs};
+use crate::CliError;
+
+/// Runs the parsed command.
+pub fn dispatch(cli: &Cli) -> Result<(), CliError> {
+    match &cli.command {
+        Command::Config => config::run(),
+        Command::Evaluate(args) => evaluate::run(&cli.global, args),
+        Command::Response(args) => response::run(&cli.global, args),
+        Command::Sensitivity(args) => sensitivity::run(&cli.global, args),
+    }
+}
+
+/// The configuration of a run: the file, if any, then each `--set` in order.
+pub fn load_config(global: &GlobalArgs) -> Result<Config, CliError> {
+    let mut config = match &global.config {
+        Some(path) => Config::load(path)?,
+        None => Config::default(),
+    };
+    for assignment in &global.overrides {
+        config.apply_override(assignment)?;
+    }
+    Ok(config)
+}

@@ -1,0 +1,211 @@
+//! End-to-end tests of the `hiirs` binary: outputs, exit codes and error messages.
+
+use std::path::Path;
+use std::process::{Command, Output};
+
+fn hiirs(args: &[&str]) -> Output {
+    Command::new(env!("CARGO_BIN_EXE_hiirs"))
+        .args(args)
+        .output()
+        .expect("binary runs")
+}
+
+fn stderr(o: &Output) -> String {
+    String::from_utf8_lossy(&o.stderr).into_owned()
+}
+
+/// Bad input: exit code 2 and a single line naming what is wrong.
+fn assert_input_error(args: &[&str], needle: &str) {
+    let o = hiirs(args);
+    let err = stderr(&o);
+    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
+    assert_eq!(
+        err.trim_end().lines().count(),
+        1,
+        "{args:?}: not one line: {err}"
+    );
+}
+
+#[test]
+fn evaluate_json_has_the_documented_keys() {
+    let o = hiirs(&["evaluate", "--suspension", "all", "--json"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let arr = v.as_array().unwrap();
+    assert_eq!(arr.len(), 3);
+    for (obj, name) in arr.iter().zip(["ts", "arb", "hiirs"]) {
+        assert_eq!(obj["suspension"], name);
+        for key in [
+            "ride_comfort",
+            "road_holding",
+            "harvested_power",
+            "harvested_power_separate",
+            "bounce_acceleration",
+            "roll_acceleration",
+        ] {
+            assert!(obj[key].as_f64().unwrap().is_finite(), "{name}.{key}");
+        }
+        assert_eq!(obj["parameters"]["hiirs.cylinder_bore"], 0.05);
+    }
+    assert_eq!(arr[0]["harvested_power"], 0.0);
+    assert!(arr[2]["harvested_power"].as_f64().unwrap() > 0.0);
+    let one = hiirs(&[
+        "evaluate",
+        "--suspension",
+        "ts",
+        "--json",
+        "--set",
+        "traditional.damping=2438",
+    ]);
+    let v: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
+    assert!(v.is_object());
+    assert!((v["ride_comfort"].as_f64().unwrap() - 1.0023).abs() < 1e-3);
+}
+
+#[test]
+fn bad_input_is_a_one_line_error_with_exit_code_2() {
+    assert_input_error(
+        &["evaluate", "--set", "vehicle.sprung_mass=0"],
+        "vehicle.sprung_mass",
+    );
+    assert_input_error(
+        &["evaluate", "--set", "hiirs.cylinder_bor=0.04"],
+        "did you mean 'hiirs.cylinder_bore'",
+    );
+    assert_input_error(
+        &["evaluate", "--set", "hiirs.rod_diameter_ratio=1.2"],
+        "hiirs.rod_diameter_ratio",
+    );
+    assert_input_error(&["evaluate", "--set", "road.f_min=0"], "road.f_min");
+    assert_input_error(&["evaluate", "--set", "road.f_min=100"], "road.f_max");
+    assert_input_error(
+        &["evaluate", "--set", "hiirs.bulk_modulus=NaN"],
+        "hiirs.bulk_modulus",
+    );
+    assert_input_error(
+        &["evaluate", "--set", "traditional.damping=lots"],
+        "expected a number",
+    );
+    assert_input_error(
+        &["evaluate", "--config", "/nonexistent/hiirs.toml"],
+        "/nonexistent/hiirs.toml",
+    );
+    assert_input_error(&["evaluate", "--suspension", "bogus"], "bogus");
+    let dir = tempfile::tempdir().unwrap();
+    let bad = dir.path().join("bad.toml");
+    std::fs::write(&bad, "[hiirs\ncylinder_bore = 0.04\n").unwrap();
+    assert_input_error(&["evaluate", "--config", bad.to_str().unwrap()], "bad.toml");
+    std::fs::write(&bad, "[vehicle]\nsprung_mass = -5\n").unwrap();
+    assert_input_error(
+        &["evaluate", "--config", bad.to_str().unwrap()],
+        "vehicle.sprung_mass",
+    );
+}
+
+#[test]
+fn default_config_round_trips_through_a_file() {
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("default.toml");
+    let printed = hiirs(&["config"]);
+    assert!(printed.status.success());
+    std::fs::write(&path, &printed.stdout).unwrap();
+    let a = hiirs(&["evaluate", "--json", "--config", path.to_str().unwrap()]);
+    let b = hiirs(&["evaluate", "--json"]);
+    assert!(a.status.success(), "{}", stderr(&a));
+    assert_eq!(a.stdout, b.stdout);
+}
+
+#[test]
+fn batch_reports_bad_rows_and_writes_the_others() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = dir.path().join("designs.csv");
+    let out = dir.path().join("results.csv");
+    std::fs::write(
+        &input,
+        "hiirs.external_resistance,hiirs.cylinder_bore,hiirs.motor_displacement\n\
+         10,0.05,2e-5\n\
+         203,0.036,7.3e-5\n\
+         5,-0.04,2e-5\n\
+         162,0.043,abc\n\
+         4.52,0.039,1e-4\n",
+    )
+    .unwrap();
+    let o = hiirs(&[
+        "evaluate",
+        "--suspension",
+        "hiirs",
+        "--batch",
+        input.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert_eq!(o.status.code(), Some(2));
+    let err = stderr(&o);
+    assert!(
+        err.contains("line 4") && err.contains("hiirs.cylinder_bore"),
+        "{err}"
+    );
+    assert!(
+        err.contains("line 5") && err.contains("hiirs.motor_displacement"),
+        "{err}"
+    );
+    let mut reader = csv::Reader::from_path(&out).unwrap();
+    let header = reader.headers().unwrap().clone();
+    assert!(header.iter().any(|h| h == "ride_comfort") && header.iter().any(|h| h == "error"));
+    let rows: Vec<csv::StringRecord> = reader.records().map(|r| r.unwrap()).collect();
+    assert_eq!(rows.len(), 5);
+    let j1 = header.iter().position(|h| h == "ride_comfort").unwrap();
+    let single = hiirs(&["evaluate", "--suspension", "hiirs", "--json"]);
+    let v: serde_json::Value = serde_json::from_slice(&single.stdout).unwrap();
+    let first: f64 = rows[0][j1].parse().unwrap();
+    assert_eq!(first, v["ride_comfort"].as_f64().unwrap());
+    assert!(rows[2][j1].is_empty() && rows[3][j1].is_empty());
+    assert!(!rows[4][j1].is_empty());
+    // An unknown column fails the whole file at once, with a suggestion.
+    std::fs::write(&input, "hiirs.bore\n0.04\n").unwrap();
+    assert_input_error(
+        &["evaluate", "--batch", input.to_str().unwrap()],
+        "hiirs.bore",
+    );
+    assert_input_error(
+        &["evaluate", "--batch", "/nonexistent/designs.csv"],
+        "/nonexistent/designs.csv",
+    );
+}
+
+fn svg_has_drawing(path: &Path) -> bool {
+    let text = std::fs::read_to_string(path).unwrap();
+    text.contains("<svg") && (text.contains("<polyline") || text.contains("<path"))
+}
+
+#[test]
+fn response_writes_csv_and_svg_for_every_suspension() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = hiirs(&[
+        "response",
+        "--suspension",
+        "all",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--points",
+        "200",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    for name in ["ts", "arb", "hiirs"] {
+        let psd = dir.path().join(format!("psd_{name}.csv"));
+        let mut r = csv::Reader::from_path(&psd).unwrap();
+        assert_eq!(r.records().count(), 200);
+        assert!(dir.path().join(format!("frf_{name}.csv")).exists());
+    }
+    for svg in [
+        "bounce_acceleration_psd.svg",
+        "roll_acceleration_psd.svg",
+        "tire_load_psd.svg",
+        "left_wheel_right_road.svg",
+        "motor_flow_psd.svg",
+    ] {
+        assert!(svg_has_drawing(&dir.path().join(svg)), "{svg}");
+    }
+}

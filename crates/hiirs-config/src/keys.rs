@@ -1,0 +1,454 @@
+//! The registry of configuration keys: name, unit, meaning, and how to read and write it.
+//! The table is the single source of truth for parsing, `--set`, `hiirs config` and the
+//! `parameters` of every output.
+
+use crate::config::Config;
+
+/// One numeric configuration key.
+#[derive(Debug, Clone, Copy)]
+pub struct KeySpec {
+    /// Dotted key, e.g. `hiirs.cylinder_bore`.
+    pub key: &'static str,
+    /// Unit (SI, except `road.speed` in km/h).
+    pub unit: &'static str,
+    /// One-line meaning, with the paper's symbol.
+    pub meaning: &'static str,
+    /// Reads the value from a config.
+    pub get: fn(&Config) -> f64,
+    /// Writes the value into a config (no validation: `Config::validate` does that).
+    pub set: fn(&mut Config, f64),
+    /// Per-side override keys are optional and printed commented out.
+    pub side_override: bool,
+}
+
+macro_rules! key {
+    ($key:literal, $unit:literal, $meaning:literal, $($path:ident).+) => {
+        KeySpec {
+            key: $key,
+            unit: $unit,
+            meaning: $meaning,
+            get: |c| c.$($path).+,
+            set: |c, v| c.$($path).+ = v,
+            side_override: false,
+        }
+    };
+}
+
+macro_rules! side_keys {
+    ($field:ident, $unit:literal, $meaning:literal) => {
+        [
+            KeySpec {
+                key: concat!("vehicle.", stringify!($field)),
+                unit: $unit,
+                meaning: concat!($meaning, " (both sides)"),
+                get: |c| c.vehicle.left.$field,
+                set: |c, v| {
+                    c.vehicle.left.$field = v;
+                    c.vehicle.right.$field = v;
+                },
+                side_override: false,
+            },
+            KeySpec {
+                key: concat!("vehicle.left.", stringify!($field)),
+                unit: $unit,
+                meaning: concat!($meaning, ", left side only"),
+                get: |c| c.vehicle.left.$field,
+                set: |c, v| c.vehicle.left.$field = v,
+                side_override: true,
+            },
+            KeySpec {
+                key: concat!("vehicle.right.", stringify!($field)),
+                unit: $unit,
+                meaning: concat!($meaning, ", right side only"),
+                get: |c| c.vehicle.right.$field,
+                set: |c, v| c.vehicle.right.$field = v,
+                side_override: true,
+            },
+        ]
+    };
+}
+
+/// The string-valued key choosing an ISO 8608 road class.
+pub const ROAD_CLASS_KEY: &str = "road.class";
+
+static KEYS: std::sync::OnceLock<Vec<KeySpec>> = std::sync::OnceLock::new();
+
+/// Every numeric key, in the order `hiirs config` prints them. (`road.class` is the one
+/// text key, an alternative to `road.roughness`.)
+pub fn keys() -> &'static [KeySpec] {
+    KEYS.get_or_init(|| {
+        let mut k = vec![
+            key!(
+                "vehicle.sprung_mass",
+                "kg",
+                "sprung mass M (Table 1)",
+                vehicle.sprung_mass
+            ),
+            key!(
+                "vehicle.roll_inertia",
+                "kg·m²",
+                "sprung-mass moment of inertia I about the roll axis (Table 1)",
+                vehicle.roll_inertia
+            ),
+        ];
+        k.extend(side_keys!(
+            unsprung_mass,
+            "kg",
+            "unsprung mass m_j (Table 1)"
+        ));
+        k.extend(side_keys!(
+            spring_stiffness,
+            "N/m",
+            "suspension spring stiffness k_sj (Table 1)"
+        ));
+        k.extend(side_keys!(
+            tire_stiffness,
+            "N/m",
+            "tire stiffness k_tj (Table 1)"
+        ));
+        k.extend(side_keys!(
+            tire_damping,
+            "N·s/m",
+            "tire damping c_tj (Table 1)"
+        ));
+        k.extend(side_keys!(
+            strut_distance,
+            "m",
+            "distance b_j from the centre of gravity to the strut (Table 1)"
+        ));
+        k.extend([
+            key!(
+                "road.roughness",
+                "m³·m^(-2w)",
+                "roughness c of S_q(n) = c n^(-2w) (Eq. 15); class C is 2.56e-6; or set road.class",
+                road.roughness
+            ),
+            key!(
+                "road.waviness",
+                "–",
+                "waviness exponent w of Eq. 15 (1 to 1.25)",
+                road.waviness
+            ),
+            key!("road.speed", "km/h", "vehicle speed u", road.speed_kmh),
+            key!(
+                "road.track_width",
+                "m",
+                "wheel track L between the two road tracks (Eq. 16)",
+                road.track_width
+            ),
+            key!(
+                "road.f_min",
+                "Hz",
+                "lower limit of the frequency band of every index",
+                band.f_min
+            ),
+            key!(
+                "road.f_max",
+                "Hz",
+                "upper limit of the frequency band of every index",
+                band.f_max
+            ),
+            key!(
+                "traditional.damping",
+                "N·s/m",
+                "damper coefficient C_e of TS and ARB (Table 1)",
+                traditional.damping
+            ),
+            key!(
+                "anti_roll_bar.stiffness",
+                "N·m/rad",
+                "anti-roll bar stiffness k_a (Eq. 14)",
+                anti_roll_bar.stiffness
+            ),
+            key!(
+                "anti_roll_bar.mount_distance",
+                "m",
+                "distance l_a between the bar's mounting points (Eq. 14; assumed, MODEL.md §1)",
+                anti_roll_bar.mount_distance
+            ),
+            key!(
+                "hiirs.cylinder_bore",
+                "m",
+                "cylinder inner diameter D_c (Table 3)",
+                hiirs.cylinder_bore
+            ),
+            key!(
+                "hiirs.rod_diameter_ratio",
+                "–",
+                "rod diameter over bore φ (assumed, MODEL.md §6)",
+                hiirs.rod_diameter_ratio
+            ),
+            key!(
+                "hiirs.chamber_length",
+                "m",
+                "length of each cylinder chamber as a line element (assumed)",
+                hiirs.chamber_length
+            ),
+            key!(
+                "hiirs.pipe_diameter",
+                "m",
+                "pipe inner diameter D_p (Table 3)",
+                hiirs.pipe_diameter
+            ),
+            key!(
+                "hiirs.pipe_length",
+                "m",
+                "length of each of the two pipes of a chain (assumed)",
+                hiirs.pipe_length
+            ),
+            key!(
+                "hiirs.fluid_density",
+                "kg/m³",
+                "fluid density ρ (assumed)",
+                hiirs.fluid_density
+            ),
+            key!(
+                "hiirs.bulk_modulus",
+                "Pa",
+                "effective bulk modulus β, fluid with hoses (assumed)",
+                hiirs.bulk_modulus
+            ),
+            key!(
+                "hiirs.kinematic_viscosity",
+                "m²/s",
+                "kinematic viscosity ν (assumed)",
+                hiirs.kinematic_viscosity
+            ),
+            key!(
+                "hiirs.check_valve_resistance",
+                "Pa·s/m³",
+                "linearised check-valve resistance R_v1 (assumed)",
+                hiirs.check_valve_resistance
+            ),
+            key!(
+                "hiirs.accumulator_valve_resistance",
+                "Pa·s/m³",
+                "accumulator damper-valve resistance R_v2 (assumed)",
+                hiirs.accumulator_valve_resistance
+            ),
+            key!(
+                "hiirs.polytropic_index",
+                "–",
+                "polytropic index γ of the accumulator gas (assumed)",
+                hiirs.polytropic_index
+            ),
+            key!(
+                "hiirs.system_pressure",
+                "Pa",
+                "initial (static) system pressure P (Table 3)",
+                hiirs.system_pressure
+            ),
+            key!(
+                "hiirs.hp_precharge_pressure",
+                "Pa",
+                "pre-charge pressure P_ph of the high-pressure accumulator (Table 3)",
+                hiirs.hp_precharge_pressure
+            ),
+            key!(
+                "hiirs.hp_precharge_volume",
+                "m³",
+                "pre-charge gas volume V_ph of the high-pressure accumulator (Table 3)",
+                hiirs.hp_precharge_volume
+            ),
+            key!(
+                "hiirs.lp_precharge_pressure",
+                "Pa",
+                "pre-charge pressure P_pl of the low-pressure accumulator (Table 3)",
+                hiirs.lp_precharge_pressure
+            ),
+            key!(
+                "hiirs.lp_precharge_volume",
+                "m³",
+                "pre-charge gas volume V_pl of the low-pressure accumulator (Table 3)",
+                hiirs.lp_precharge_volume
+            ),
+            key!(
+                "hiirs.motor_displacement",
+                "m³/rev",
+                "hydraulic motor displacement q_m (Table 3)",
+                hiirs.motor_displacement
+            ),
+            key!(
+                "hiirs.volumetric_efficiency",
+                "–",
+                "motor volumetric efficiency η_v (assumed)",
+                hiirs.volumetric_efficiency
+            ),
+            key!(
+                "hiirs.mechanical_efficiency",
+                "–",
+                "motor mechanical efficiency η_m (assumed)",
+                hiirs.mechanical_efficiency
+            ),
+            key!(
+                "hiirs.rotor_inertia",
+                "kg·m²",
+                "rotor inertia J_m of motor and generator (assumed)",
+                hiirs.rotor_inertia
+            ),
+            key!(
+                "hiirs.emf_constant",
+                "V·s/rad",
+                "generator EMF constant k_e (assumed)",
+                hiirs.emf_constant
+            ),
+            key!(
+                "hiirs.torque_constant",
+                "N·m/A",
+                "generator torque constant k_t (assumed)",
+                hiirs.torque_constant
+            ),
+            key!(
+                "hiirs.internal_resistance",
+                "Ω",
+                "generator internal resistance R_in (given: 0.28)",
+                hiirs.internal_resistance
+            ),
+            key!(
+                "hiirs.external_resistance",
+                "Ω",
+                "external circuit resistance R (Table 3)",
+                hiirs.external_resistance
+            ),
+            key!(
+                "integration.tolerance",
+                "–",
+                "relative tolerance of the adaptive frequency integration",
+                tolerance
+            ),
+        ]);
+        k
+    })
+}
+
+/// The spec of a numeric key.
+pub fn key_spec(key: &str) -> Option<&'static KeySpec> {
+    keys().iter().find(|k| k.key == key)
+}
+
+/// The valid key nearest to a misspelt one, if it is close enough to be a likely typo
+/// (edit distance on the whole key, or on its last segment).
+pub fn suggest(key: &str) -> Option<&'static str> {
+    let all = keys()
+        .iter()
+        .map(|k| k.key)
+        .chain(std::iter::once(ROAD_CLASS_KEY));
+    let last = key.rsplit('.').next().unwrap_or(key);
+    let mut best: Option<(usize, &'static str)> = None;
+    for candidate in all {
+        let whole = edit_distance(key, candidate);
+        let tail = edit_distance(last, candidate.rsplit('.').next().unwrap_or(candidate));
+        let d = whole.min(tail + 1);
+        if best.is_none_or(|(b, _)| d < b) {
+            best = Some((d, candidate));
+        }
+    }
+    best.filter(|&(d, c)| d <= 3.max(c.len() / 4))
+        .map(|(_, c)| c)
+}
+
+/// Levenshtein distance.
+fn edit_distance(a: &str, b: &str) -> usize {
+    let b: Vec<char> = b.chars().collect();
+    let mut row: Vec<usize> = (0..=b.len()).collect();
+    for (i, ca) in a.chars().enumerate() {
+        let mut prev = row[0];
+        row[0] = i + 1;
+        for j in 0..b.len() {
+            let cur = row[j + 1];
+            row[j + 1] = (prev + usize::from(ca != b[j]))
+                .min(row[j] + 1)
+                .min(cur + 1);
+            prev = cur;
+        }
+    }
+    row[b.len()]
+}
+
+/// The complete default configuration as TOML, every key with its unit and meaning.
+pub fn default_toml() -> String {
+    let config = Config::default();
+    let mut out = String::from(
+        "# hiirs configuration. Every key is optional; these are the defaults (MODEL.md).\n\
+         # Override any key on the command line with --set key=value.\n",
+    );
+    let mut tables: Vec<&str> = Vec::new();
+    for spec in keys() {
+        let table = spec.key.rsplit_once('.').expect("dotted key").0;
+        if !tables.contains(&table) {
+            tables.push(table);
+        }
+    }
+    // Shared tables first, per-side override tables (printed commented out) after them.
+    tables.sort_by_key(|t| t.starts_with("vehicle.") && t.matches('.').count() == 1);
+    for table in tables {
+        let members = keys()
+            .iter()
+            .filter(|s| s.key.rsplit_once('.').expect("dotted key").0 == table);
+        let mut first = true;
+        for spec in members {
+            let name = spec.key.rsplit_once('.').expect("dotted key").1;
+            if first {
+                if spec.side_override {
+                    out.push_str(&format!("\n# [{table}]  (optional per-side overrides)\n"));
+                } else {
+                    out.push_str(&format!("\n[{table}]\n"));
+                }
+                first = false;
+            }
+            let value = format_value((spec.get)(&config));
+            let comment = if spec.side_override { "# " } else { "" };
+            out.push_str(&format!(
+                "{comment}{name} = {value}  # {} — {}\n",
+                spec.unit, spec.meaning
+            ));
+            if spec.key == "road.roughness" {
+                out.push_str(
+                    "# class = \"C\"  # – — ISO 8608 class A..H, an alternative to roughness (c = G_d(n0) n0^(2w))\n",
+                );
+            }
+        }
+    }
+    out
+}
+
+/// A value as TOML prints it: always with a decimal point or exponent, shortest round-trip.
+pub(crate) fn format_value(v: f64) -> String {
+    let text = format!("{v:?}");
+    if text.contains('.') || text.contains('e') || text.contains("inf") || text.contains("NaN") {
+        text
+    } else {
+        format!("{text}.0")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn keys_are_unique_and_round_trip() {
+        let mut names: Vec<_> = keys().iter().map(|k| k.key).collect();
+        names.sort();
+        let n = names.len();
+        names.dedup();
+        assert_eq!(n, names.len());
+        let mut c = Config::default();
+        for (i, spec) in keys().iter().enumerate() {
+            (spec.set)(&mut c, 1.0 + i as f64);
+            assert_eq!((spec.get)(&c), 1.0 + i as f64, "{}", spec.key);
+        }
+    }
+
+    #[test]
+    fn typos_get_the_nearest_key() {
+        assert_eq!(suggest("hiirs.cylinder_bor"), Some("hiirs.cylinder_bore"));
+        assert_eq!(suggest("vehicle.sprungmass"), Some("vehicle.sprung_mass"));
+        assert_eq!(
+            suggest("hiirs.external_resistence"),
+            Some("hiirs.external_resistance")
+        );
+        assert_eq!(suggest("road.clas"), Some("road.class"));
+        assert_eq!(suggest("completely.unrelated.thing"), None);
+    }
+}

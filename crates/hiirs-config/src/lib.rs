@@ -1,0 +1,22 @@
+//! The hiirs configuration: one flat set of dotted keys (`vehicle.*`, `road.*`,
+//! `traditional.*`, `anti_roll_bar.*`, `hiirs.*`, `integration.*`), every one optional and
+//! defaulting to MODEL.md's value, read from TOML and overridden by `key=value` strings.
+//!
+//! Every failure is a [`ConfigError`] whose message is one line naming the key, row or file
+//! and what was expected.
+//!
+//! ```
+//! use hiirs_config::Config;
+//! let mut config = Config::from_toml_str("[hiirs]\ncylinder_bore = 0.04\n", "example.toml").unwrap();
+//! config.apply_override("road.class=D").unwrap();
+//! assert_eq!(config.get("hiirs.cylinder_bore").unwrap(), 0.04);
+//! assert!(config.apply_override("hiirs.cylinder_bor=0.04").unwrap_err().to_string().contains("hiirs.cylinder_bore"));
+//! ```
+
+mod config;
+mod error;
+mod keys;
+
+pub use config::{Config, ParamValue};
+pub use error::ConfigError;
+pub use keys::{default_toml, key_spec, keys, suggest, KeySpec};

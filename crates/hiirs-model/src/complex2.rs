@@ -1,0 +1,189 @@
+//! Tiny fixed-size complex linear algebra: 2×2 transfer matrices of the hydraulic chain and
+//! the small dense solves of the half-car. Hand-rolled because the sizes are fixed and the
+//! hot loop runs a few hundred times per design evaluation.
+
+use crate::C64;
+
+/// A 2×2 complex matrix `[[a, b], [c, d]]`, acting on the state `[P; Q]` of a hydraulic node.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mat2 {
+    /// Row 1, column 1.
+    pub a: C64,
+    /// Row 1, column 2.
+    pub b: C64,
+    /// Row 2, column 1.
+    pub c: C64,
+    /// Row 2, column 2.
+    pub d: C64,
+}
+
+impl Mat2 {
+    /// The identity.
+    pub const IDENTITY: Mat2 = Mat2 {
+        a: C64::new(1.0, 0.0),
+        b: C64::new(0.0, 0.0),
+        c: C64::new(0.0, 0.0),
+        d: C64::new(1.0, 0.0),
+    };
+
+    /// Builds a matrix from its four entries, row by row.
+    pub fn new(a: C64, b: C64, c: C64, d: C64) -> Self {
+        Mat2 { a, b, c, d }
+    }
+
+    /// Matrix product `self · rhs`.
+    #[inline]
+    pub fn mul(&self, rhs: &Mat2) -> Mat2 {
+        Mat2 {
+            a: self.a * rhs.a + self.b * rhs.c,
+            b: self.a * rhs.b + self.b * rhs.d,
+            c: self.c * rhs.a + self.d * rhs.c,
+            d: self.c * rhs.b + self.d * rhs.d,
+        }
+    }
+
+    /// Determinant.
+    pub fn det(&self) -> C64 {
+        self.a * self.d - self.b * self.c
+    }
+}
+
+/// Solves the complex 2×2 system `[[a, b], [c, d]] x = r` by Cramer's rule. `None` when the
+/// determinant vanishes relative to the entries.
+#[inline]
+pub fn solve2(m: &[[C64; 2]; 2], r: [C64; 2]) -> Option<[C64; 2]> {
+    let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
+    let scale = m[0][0].norm() * m[1][1].norm() + m[0][1].norm() * m[1][0].norm();
+    let regular = det.norm() > 1e-300 + 1e-14 * scale;
+    if !regular {
+        return None;
+    }
+    let inv = 1.0 / det;
+    Some([
+        (r[0] * m[1][1] - m[0][1] * r[1]) * inv,
+        (m[0][0] * r[1] - m[1][0] * r[0]) * inv,
+    ])
+}
+
+/// Solves the complex `N×N` system `A X = B` with `K` right-hand sides by Gaussian
+/// elimination with partial pivoting, in place. `None` for a (numerically) singular `A`.
+pub fn solve_dense<const N: usize, const K: usize>(
+    mut a: [[C64; N]; N],
+    mut b: [[C64; K]; N],
+) -> Option<[[C64; K]; N]> {
+    let scale = a
+        .iter()
+        .flat_map(|row| row.iter())
+        .fold(0.0f64, |m, z| m.max(z.norm()));
+    for col in 0..N {
+        let pivot = (col..N)
+            .max_by(|&i, &j| a[i][col].norm().total_cmp(&a[j][col].norm()))
+            .unwrap_or(col);
+        let regular = a[pivot][col].norm() > 1e-14 * scale;
+        if !regular {
+            return None;
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        let inv = 1.0 / a[col][col];
+        for row in col + 1..N {
+            let factor = a[row][col] * inv;
+            if factor == C64::new(0.0, 0.0) {
+                continue;
+            }
+            for k in col..N {
+                let v = a[col][k];
+                a[row][k] -= factor * v;
+            }
+            for k in 0..K {
+                let v = b[col][k];
+                b[row][k] -= factor * v;
+            }
+        }
+    }
+    let mut x = [[C64::new(0.0, 0.0); K]; N];
+    for row in (0..N).rev() {
+        for k in 0..K {
+            let mut acc = b[row][k];
+            for j in row + 1..N {
+                acc -= a[row][j] * x[j][k];
+            }
+            x[row][k] = acc / a[row][row];
+        }
+    }
+    Some(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn c(re: f64, im: f64) -> C64 {
+        C64::new(re, im)
+    }
+
+    #[test]
+    fn dense_solve_recovers_a_known_solution() {
+        let a = [
+            [c(4.0, 1.0), c(1.0, 0.0), c(0.0, 2.0)],
+            [c(1.0, -1.0), c(3.0, 0.5), c(1.0, 0.0)],
+            [c(0.0, 0.0), c(2.0, 1.0), c(5.0, -1.0)],
+        ];
+        let x_true = [[c(1.0, 2.0)], [c(-0.5, 0.0)], [c(0.25, -1.0)]];
+        let mut b = [[c(0.0, 0.0)]; 3];
+        for i in 0..3 {
+            for j in 0..3 {
+                b[i][0] += a[i][j] * x_true[j][0];
+            }
+        }
+        let x = solve_dense(a, b).unwrap();
+        for i in 0..3 {
+            assert!((x[i][0] - x_true[i][0]).norm() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn singular_systems_are_refused() {
+        let a = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
+        assert!(solve2(&a, [c(1.0, 0.0), c(0.0, 0.0)]).is_none());
+        assert!(solve_dense(a, [[c(1.0, 0.0)], [c(0.0, 0.0)]]).is_none());
+    }
+
+    #[test]
+    fn cramer_matches_elimination() {
+        let a = [[c(2.0, 1.0), c(-1.0, 0.3)], [c(0.5, 0.0), c(3.0, -2.0)]];
+        let r = [c(1.0, 1.0), c(-2.0, 0.5)];
+        let x1 = solve2(&a, r).unwrap();
+        let x2 = solve_dense(a, [[r[0]], [r[1]]]).unwrap();
+        assert!((x1[0] - x2[0][0]).norm() < 1e-14 && (x1[1] - x2[1][0]).norm() < 1e-14);
+    }
+}
+
+/// Principal square root by the algebraic formula (no polar form: one `hypot` and one real
+/// `sqrt`), several times faster than the trigonometric route of `Complex::sqrt`.
+#[inline]
+pub fn sqrt(z: C64) -> C64 {
+    if z.re == 0.0 && z.im == 0.0 {
+        return z;
+    }
+    let t = ((z.re.abs() + z.re.hypot(z.im)) * 0.5).sqrt();
+    if z.re >= 0.0 {
+        C64::new(t, z.im / (2.0 * t))
+    } else {
+        C64::new(z.im.abs() / (2.0 * t), t.copysign(z.im))
+    }
+}
+
+#[cfg(test)]
+mod sqrt_tests {
+    use super::*;
+
+    #[test]
+    fn algebraic_sqrt_matches_the_polar_one() {
+        for (re, im) in [(1.0, 0.0), (1.0, -3.0), (-2.0, 0.5), (-2.0, -0.5), (1e-9, 1e3), (-4.0, 0.0), (0.0, -1.0)] {
+            let z = C64::new(re, im);
+            let (a, b) = (sqrt(z), z.sqrt());
+            assert!((a - b).norm() <= 1e-14 * b.norm(), "{z}: {a} vs {b}");
+        }
+    }
+}

@@ -1,0 +1,411 @@
+//! The four-degree-of-freedom roll-plane half-car (Eqs. 6–14, MODEL.md §1).
+//!
+//! DOFs `y = [y_wl, y_wr, y_b, θ]`. The body point above the left strut is `y_b − b_l θ`,
+//! above the right one `y_b + b_r θ`, so the strut compressions are `g_j · y` with
+//! `g_l = [1, 0, −1, b_l]`, `g_r = [0, 1, −1, −b_r]`. Stiffness and damping are assembled
+//! from that geometry (`Σ k g gᵀ`), not copied from the printed matrices (MODEL.md §1: the
+//! printed `K[2,2]` has a typo). A strut of mechanical impedance `z(s)` adds `s z g gᵀ` to
+//! the dynamic stiffness `B(s) = s²M + sC̃(s) + K` of Eq. 8.
+
+use std::f64::consts::PI;
+
+use crate::complex2::{solve2, solve_dense};
+use crate::hydraulic::HydraulicChain;
+use crate::params::{SideParams, Suspension, VehicleParams};
+use crate::{ModelError, C64};
+
+/// Which linear-algebra path solves the equations of motion.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum SolverPath {
+    /// Exact split of a left/right-symmetric car into a bounce and a roll 2×2 sub-problem
+    /// driven by the in-phase and anti-phase road inputs.
+    Symmetric,
+    /// The general 4×4 solve, for any car.
+    General,
+}
+
+/// Response of the half-car at one angular frequency to unit road inputs on each track.
+/// Index `[..][j]` is the response to `ξ_j = 1` (j = 0 left, 1 right) with the other zero.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct FrequencyResponse {
+    /// Angular frequency, rad/s.
+    pub omega: f64,
+    /// `H_y = B⁻¹ F̄` (Eq. 10): displacement of `[y_wl, y_wr, y_b, θ]` per unit road input.
+    pub displacement: [[C64; 2]; 4],
+    /// `H_Ft = F̄ (H_y − I)` (Eq. 23): dynamic load of the left and right tire, N/m.
+    pub tire_load: [[C64; 2]; 2],
+    /// Compression velocity of the left and right strut, (m/s)/m.
+    pub strut_velocity: [[C64; 2]; 2],
+    /// Mechanical impedance of the left and right strut, N·s/m (the damper `C_e` for TS/ARB).
+    pub strut_impedance: [C64; 2],
+    /// Motor inlet flow of the left and right HIIRS chain, (m³/s)/m; zero for TS and ARB.
+    pub motor_flow: [[C64; 2]; 2],
+}
+
+/// A half-car with one suspension, ready to be evaluated at any frequency.
+#[derive(Debug, Clone)]
+pub struct HalfCar {
+    vehicle: VehicleParams,
+    suspension: Suspension,
+    chain: Option<HydraulicChain>,
+    path: SolverPath,
+    mass: [[f64; 4]; 4],
+    stiffness: [[f64; 4]; 4],
+    tire_damping: [[f64; 4]; 4],
+    geometry: [[f64; 4]; 2],
+    /// Reduced matrices of the symmetric split: `[bounce, roll]`.
+    reduced: [Reduced; 2],
+}
+
+/// `Pᵀ X P` of the symmetric split for one sub-problem.
+#[derive(Debug, Clone, Copy, Default)]
+struct Reduced {
+    mass: [[f64; 2]; 2],
+    stiffness: [[f64; 2]; 2],
+    tire_damping: [[f64; 2]; 2],
+    /// `Pᵀ (g_l g_lᵀ + g_r g_rᵀ) P`: multiplies the common strut impedance.
+    strut: [[f64; 2]; 2],
+}
+
+fn outer_add(m: &mut [[f64; 4]; 4], g: &[f64; 4], k: f64) {
+    for i in 0..4 {
+        for j in 0..4 {
+            m[i][j] += k * g[i] * g[j];
+        }
+    }
+}
+
+fn project(m: &[[f64; 4]; 4], p: &[[f64; 4]; 2]) -> [[f64; 2]; 2] {
+    let mut out = [[0.0; 2]; 2];
+    for (a, pa) in p.iter().enumerate() {
+        for (b, pb) in p.iter().enumerate() {
+            let mut acc = 0.0;
+            for i in 0..4 {
+                for j in 0..4 {
+                    acc += pa[i] * m[i][j] * pb[j];
+                }
+            }
+            out[a][b] = acc;
+        }
+    }
+    out
+}
+
+impl HalfCar {
+    /// Builds the car, validating every parameter. A symmetric car takes the split path.
+    pub fn new(vehicle: VehicleParams, suspension: Suspension) -> Result<Self, ModelError> {
+        let path = if vehicle.is_symmetric() {
+            SolverPath::Symmetric
+        } else {
+            SolverPath::General
+        };
+        Self::with_path(vehicle, suspension, path)
+    }
+
+    /// Builds the car with a chosen solver path. `Symmetric` is refused for an asymmetric car.
+    pub fn with_path(
+        vehicle: VehicleParams,
+        suspension: Suspension,
+        path: SolverPath,
+    ) -> Result<Self, ModelError> {
+        vehicle.validate()?;
+        suspension.validate()?;
+        if path == SolverPath::Symmetric && !vehicle.is_symmetric() {
+            return Err(ModelError::InvalidParameter {
+                name: "vehicle",
+                value: f64::NAN,
+                expected: "a left/right symmetric car for the symmetric solver path",
+            });
+        }
+        let (l, r): (&SideParams, &SideParams) = (&vehicle.left, &vehicle.right);
+        let g_l = [1.0, 0.0, -1.0, l.strut_distance];
+        let g_r = [0.0, 1.0, -1.0, -r.strut_distance];
+        let mut mass = [[0.0; 4]; 4];
+        mass[0][0] = l.unsprung_mass;
+        mass[1][1] = r.unsprung_mass;
+        mass[2][2] = vehicle.sprung_mass;
+        mass[3][3] = vehicle.roll_inertia;
+        let mut stiffness = [[0.0; 4]; 4];
+        stiffness[0][0] = l.tire_stiffness;
+        stiffness[1][1] = r.tire_stiffness;
+        outer_add(&mut stiffness, &g_l, l.spring_stiffness);
+        outer_add(&mut stiffness, &g_r, r.spring_stiffness);
+        if let Suspension::AntiRollBar(_, bar) = &suspension {
+            // Eq. 14 as printed (MODEL.md §1): K_a = k_a g_a g_aᵀ, g_a = [1/l_a, −1/l_a, 0, −1].
+            let g_a = [
+                1.0 / bar.mount_distance,
+                -1.0 / bar.mount_distance,
+                0.0,
+                -1.0,
+            ];
+            outer_add(&mut stiffness, &g_a, bar.stiffness);
+        }
+        let mut tire_damping = [[0.0; 4]; 4];
+        tire_damping[0][0] = l.tire_damping;
+        tire_damping[1][1] = r.tire_damping;
+        let chain = match &suspension {
+            Suspension::Hiirs(h) => Some(HydraulicChain::new(h)?),
+            _ => None,
+        };
+        let mut reduced = [Reduced::default(); 2];
+        let bounce = [[1.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]];
+        let roll = [[1.0, -1.0, 0.0, 0.0], [0.0, 0.0, 0.0, 1.0]];
+        let mut struts = [[0.0; 4]; 4];
+        outer_add(&mut struts, &g_l, 1.0);
+        outer_add(&mut struts, &g_r, 1.0);
+        for (k, p) in [bounce, roll].iter().enumerate() {
+            reduced[k] = Reduced {
+                mass: project(&mass, p),
+                stiffness: project(&stiffness, p),
+                tire_damping: project(&tire_damping, p),
+                strut: project(&struts, p),
+            };
+        }
+        Ok(HalfCar {
+            vehicle,
+            suspension,
+            chain,
+            path,
+            mass,
+            stiffness,
+            tire_damping,
+            geometry: [g_l, g_r],
+            reduced,
+        })
+    }
+
+    /// The vehicle parameters.
+    pub fn vehicle(&self) -> &VehicleParams {
+        &self.vehicle
+    }
+
+    /// The suspension and its parameters.
+    pub fn suspension(&self) -> &Suspension {
+        &self.suspension
+    }
+
+    /// The solver path in use.
+    pub fn path(&self) -> SolverPath {
+        self.path
+    }
+
+    /// The HIIRS hydraulic chain, if this car has one.
+    pub fn chain(&self) -> Option<&HydraulicChain> {
+        self.chain.as_ref()
+    }
+
+    /// Strut impedance and motor flow per unit velocity at `ω` (identical on both sides).
+    fn strut(&self, omega: f64) -> Result<(C64, C64), ModelError> {
+        match (&self.suspension, &self.chain) {
+            (Suspension::Hiirs(_), Some(chain)) => {
+                let s = chain.strut(omega)?;
+                Ok((s.impedance, s.motor_flow))
+            }
+            (Suspension::Traditional(t), _) | (Suspension::AntiRollBar(t, _), _) => {
+                Ok((C64::new(t.damping, 0.0), C64::new(0.0, 0.0)))
+            }
+            (Suspension::Hiirs(_), None) => unreachable!("a HIIRS car always has its chain"),
+        }
+    }
+
+    /// The full response at angular frequency `omega` (rad/s, > 0).
+    pub fn frequency_response(&self, omega: f64) -> Result<FrequencyResponse, ModelError> {
+        let frequency_hz = omega / (2.0 * PI);
+        let (z, q) = self.strut(omega)?;
+        let s = C64::new(0.0, omega);
+        let tire = [
+            C64::new(
+                self.vehicle.left.tire_stiffness,
+                omega * self.vehicle.left.tire_damping,
+            ),
+            C64::new(
+                self.vehicle.right.tire_stiffness,
+                omega * self.vehicle.right.tire_damping,
+            ),
+        ];
+        let displacement = match self.path {
+            SolverPath::Symmetric => self.solve_symmetric(s, z, tire[0], frequency_hz)?,
+            SolverPath::General => self.solve_general(s, z, tire, frequency_hz)?,
+        };
+        let mut tire_load = [[C64::new(0.0, 0.0); 2]; 2];
+        let mut strut_velocity = [[C64::new(0.0, 0.0); 2]; 2];
+        let mut motor_flow = [[C64::new(0.0, 0.0); 2]; 2];
+        for side in 0..2 {
+            for input in 0..2 {
+                let delta = if side == input { 1.0 } else { 0.0 };
+                tire_load[side][input] = tire[side] * (displacement[side][input] - delta);
+                let g = &self.geometry[side];
+                let mut compression = C64::new(0.0, 0.0);
+                for dof in 0..4 {
+                    compression += g[dof] * displacement[dof][input];
+                }
+                strut_velocity[side][input] = s * compression;
+                motor_flow[side][input] = q * strut_velocity[side][input];
+            }
+        }
+        let finite = displacement
+            .iter()
+            .flatten()
+            .all(|z| z.re.is_finite() && z.im.is_finite());
+        if !finite {
+            return Err(ModelError::NonFinite {
+                what: "displacement response",
+                frequency_hz,
+            });
+        }
+        Ok(FrequencyResponse {
+            omega,
+            displacement,
+            tire_load,
+            strut_velocity,
+            strut_impedance: [z, z],
+            motor_flow,
+        })
+    }
+
+    fn solve_symmetric(
+        &self,
+        s: C64,
+        z: C64,
+        tire: C64,
+        frequency_hz: f64,
+    ) -> Result<[[C64; 2]; 4], ModelError> {
+        let s2 = s * s;
+        let mut modal = [[C64::new(0.0, 0.0); 2]; 2];
+        for (k, red) in self.reduced.iter().enumerate() {
+            let mut b = [[C64::new(0.0, 0.0); 2]; 2];
+            for i in 0..2 {
+                for j in 0..2 {
+                    b[i][j] = s2 * red.mass[i][j]
+                        + s * (red.tire_damping[i][j] + z * red.strut[i][j])
+                        + red.stiffness[i][j];
+                }
+            }
+            // Pᵀ F̄ ξ for ξ = (1, ±1): twice the tire force on the wheel coordinate.
+            let rhs = [2.0 * tire, C64::new(0.0, 0.0)];
+            modal[k] = solve2(&b, rhs).ok_or(ModelError::Singular { frequency_hz })?;
+        }
+        let [w, yb] = modal[0];
+        let [a, th] = modal[1];
+        // Y_s = [w, w, y_b, 0], Y_a = [a, −a, 0, θ]; left input = (Y_s + Y_a)/2, right = (Y_s − Y_a)/2.
+        let half = 0.5;
+        Ok([
+            [(w + a) * half, (w - a) * half],
+            [(w - a) * half, (w + a) * half],
+            [yb * half, yb * half],
+            [th * half, -th * half],
+        ])
+    }
+
+    fn solve_general(
+        &self,
+        s: C64,
+        z: C64,
+        tire: [C64; 2],
+        frequency_hz: f64,
+    ) -> Result<[[C64; 2]; 4], ModelError> {
+        let s2 = s * s;
+        let mut b = [[C64::new(0.0, 0.0); 4]; 4];
+        for i in 0..4 {
+            for j in 0..4 {
+                let struts = self.geometry[0][i] * self.geometry[0][j]
+                    + self.geometry[1][i] * self.geometry[1][j];
+                b[i][j] = s2 * self.mass[i][j]
+                    + s * (self.tire_damping[i][j] + z * struts)
+                    + self.stiffness[i][j];
+            }
+        }
+        let mut rhs = [[C64::new(0.0, 0.0); 2]; 4];
+        rhs[0][0] = tire[0];
+        rhs[1][1] = tire[1];
+        solve_dense(b, rhs).ok_or(ModelError::Singular { frequency_hz })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::{AntiRollBarParams, HiirsParams, TraditionalParams};
+
+    fn suspensions() -> Vec<Suspension> {
+        vec![
+            Suspension::Traditional(TraditionalParams::default()),
+            Suspension::AntiRollBar(TraditionalParams::default(), AntiRollBarParams::default()),
+            Suspension::Hiirs(HiirsParams::default()),
+        ]
+    }
+
+    #[test]
+    fn symmetric_split_equals_general_solve() {
+        for susp in suspensions() {
+            let v = VehicleParams::default();
+            let split = HalfCar::with_path(v, susp, SolverPath::Symmetric).unwrap();
+            let general = HalfCar::with_path(v, susp, SolverPath::General).unwrap();
+            for f in [0.5, 1.2, 3.6, 11.0, 17.0, 45.0, 80.0] {
+                let w = 2.0 * PI * f;
+                let a = split.frequency_response(w).unwrap();
+                let b = general.frequency_response(w).unwrap();
+                for i in 0..4 {
+                    for j in 0..2 {
+                        let (x, y) = (a.displacement[i][j], b.displacement[i][j]);
+                        assert!(
+                            (x - y).norm() <= 1e-10 * (1.0 + y.norm()),
+                            "{susp:?} {f} {i}{j}"
+                        );
+                    }
+                }
+            }
+        }
+    }
+
+    /// A rigid lift of the whole car (wheels, body together) compresses no strut; at zero
+    /// frequency the car follows a uniform road lift exactly: `H → [1,1,1,0]` per unit
+    /// in-phase input, and a rigid roll does the same for the anti-phase input for TS.
+    #[test]
+    fn static_limit_follows_the_road() {
+        let car = HalfCar::new(
+            VehicleParams::default(),
+            Suspension::Traditional(TraditionalParams::default()),
+        )
+        .unwrap();
+        let r = car.frequency_response(1e-4).unwrap();
+        let b = 0.825;
+        // ξ_l = 1: wheels (1, 0) by the tires' static deflection ≈ rigid roll about the right wheel.
+        let bounce = r.displacement[2][0] + r.displacement[2][1];
+        assert!((bounce - 1.0).norm() < 1e-6);
+        let roll = r.displacement[3][0] - r.displacement[3][1];
+        // Rigid roll: θ = (ξ_r − ξ_l)/(b_l + b_r) per unit anti-phase (1, −1) input: −2/(2b).
+        assert!((roll + 1.0 / b).norm() < 1e-6, "{roll}");
+    }
+
+    #[test]
+    fn asymmetric_car_takes_the_general_path() {
+        let mut v = VehicleParams::default();
+        v.right.strut_distance = 0.9;
+        let car = HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).unwrap();
+        assert_eq!(car.path(), SolverPath::General);
+        assert!(HalfCar::with_path(
+            v,
+            Suspension::Traditional(TraditionalParams::default()),
+            SolverPath::Symmetric
+        )
+        .is_err());
+    }
+
+    #[test]
+    fn bad_parameters_are_errors() {
+        let mut v = VehicleParams::default();
+        v.sprung_mass = 0.0;
+        assert!(HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).is_err());
+        let h = HiirsParams {
+            rod_diameter_ratio: 1.0,
+            ..HiirsParams::default()
+        };
+        assert!(HalfCar::new(VehicleParams::default(), Suspension::Hiirs(h)).is_err());
+        let h = HiirsParams {
+            bulk_modulus: f64::NAN,
+            ..HiirsParams::default()
+        };
+        assert!(HalfCar::new(VehicleParams::default(), Suspension::Hiirs(h)).is_err());
+    }
+}

@@ -1,0 +1,335 @@
+//! The HIIRS hydraulic chain by the impedance (transfer-matrix) method: Table 2 of the
+//! paper, pinned down by MODEL.md §4.
+//!
+//! Each side is a two-port chain from chamber 1 (piston side) to chamber 2 (rod side),
+//! `[P12; Q12] = T11,12 · T10,11 · … · T1,2 · [P1; Q1]`. The boundary conditions
+//! `Q1 = A1 v`, `Q12 = A2 v` (v the strut compression velocity) close it, so that the
+//! strut is a one-port: force `F = z(s) v` with the frequency-dependent mechanical
+//! impedance `z` (N·s/m), and the motor inlet flow is `Q_M = q(s) v`.
+
+use std::f64::consts::PI;
+
+use crate::complex2::Mat2;
+use crate::{HiirsParams, ModelError, C64};
+
+/// The strut seen from the car at one frequency.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct StrutResponse {
+    /// Mechanical impedance `z = F / v`, N·s/m: force on the body per unit compression
+    /// velocity. Its real part is the effective damping, its imaginary part over `ω` a
+    /// (negative) stiffness-like term from the accumulators and fluid compliance.
+    pub impedance: C64,
+    /// Motor inlet flow per unit compression velocity, m² (state after `T4,5`, MODEL.md §5).
+    pub motor_flow: C64,
+    /// Chamber-1 pressure per unit compression velocity, Pa·s/m.
+    pub piston_pressure: C64,
+    /// Chamber-2 pressure per unit compression velocity, Pa·s/m.
+    pub annulus_pressure: C64,
+}
+
+/// Precomputed constants of one side's chain (both sides are identical, MODEL.md §4), so
+/// that evaluating it at a frequency is only the frequency-dependent arithmetic.
+#[derive(Debug, Clone)]
+pub struct HydraulicChain {
+    piston_area: f64,
+    annulus_area: f64,
+    piston_line: LineElement,
+    pipe: LineElement,
+    annulus_line: LineElement,
+    check_valve_resistance: f64,
+    hp_accumulator: Accumulator,
+    lp_accumulator: Accumulator,
+    motor_resistance: f64,
+    motor_inertance: f64,
+    volumetric_efficiency: f64,
+}
+
+/// A fluid line (pipe or chamber) with the linear-friction model of MODEL.md §4:
+/// `Γ = (s l / c0) sqrt(1 + 8ν/(r² s))`, `Z_C = (ρ c0 / A) sqrt(1 + 8ν/(r² s))`.
+#[derive(Debug, Clone, Copy)]
+struct LineElement {
+    /// `l / c0`, s.
+    delay: f64,
+    /// `ρ c0 / A`, Pa·s/m³.
+    surge_impedance: f64,
+    /// `8ν / r²`, 1/s.
+    friction_rate: f64,
+}
+
+impl LineElement {
+    fn new(area: f64, length: f64, p: &HiirsParams) -> Self {
+        let wave_speed = (p.bulk_modulus / p.fluid_density).sqrt();
+        let radius_sq = area / PI;
+        LineElement {
+            delay: length / wave_speed,
+            surge_impedance: p.fluid_density * wave_speed / area,
+            friction_rate: 8.0 * p.kinematic_viscosity / radius_sq,
+        }
+    }
+
+    /// The line's transfer matrix `[[cosh Γ, −Z_C sinh Γ], [−sinh Γ / Z_C, cosh Γ]]`.
+    #[inline]
+    fn transfer(&self, s: C64) -> Mat2 {
+        if self.delay == 0.0 {
+            return Mat2::IDENTITY;
+        }
+        let root = crate::complex2::sqrt(1.0 + self.friction_rate / s);
+        let gamma = s * self.delay * root;
+        let zc = root * self.surge_impedance;
+        let (sh, ch) = sinh_cosh(gamma);
+        Mat2::new(ch, -zc * sh, -sh * (1.0 / zc), ch)
+    }
+}
+
+/// `(sinh z, cosh z)` sharing the real hyperbolic and trigonometric evaluations.
+#[inline]
+fn sinh_cosh(z: C64) -> (C64, C64) {
+    let (sx, cx) = (z.re.sinh(), z.re.cosh());
+    let (sy, cy) = z.im.sin_cos();
+    (C64::new(sx * cy, cx * sy), C64::new(cx * cy, sx * sy))
+}
+
+/// A gas accumulator behind its damper valve, a shunt admittance `1/(Z_gas + R_v2)` with
+/// `Z_gas = γ P̄² / (s P_p V_p)` (MODEL.md §4).
+#[derive(Debug, Clone, Copy)]
+struct Accumulator {
+    /// Gas compliance `P_p V_p / (γ P̄²)`, m³/Pa.
+    compliance: f64,
+    /// Valve resistance `R_v2`, Pa·s/m³.
+    valve_resistance: f64,
+}
+
+impl Accumulator {
+    /// Shunt admittance `Y = sC / (1 + s C R_v2)`.
+    #[inline]
+    fn admittance(&self, s: C64) -> C64 {
+        let sc = s * self.compliance;
+        sc / (1.0 + sc * self.valve_resistance)
+    }
+}
+
+impl HydraulicChain {
+    /// Builds the chain from validated parameters.
+    pub fn new(p: &HiirsParams) -> Result<Self, ModelError> {
+        p.validate()?;
+        let piston_area = p.piston_area();
+        let annulus_area = p.annulus_area();
+        let pipe_area = p.pipe_area();
+        let two_pi_sq = 4.0 * PI * PI;
+        let q_sq = p.motor_displacement * p.motor_displacement;
+        let gain = p.volumetric_efficiency / (q_sq * p.mechanical_efficiency);
+        // Z_M of Table 2 with the square of q_m (MODEL.md §4; the printed formula drops it).
+        let motor_resistance = two_pi_sq * p.emf_constant * p.torque_constant * gain
+            / (p.external_resistance + p.internal_resistance);
+        let motor_inertance = two_pi_sq * p.rotor_inertia * gain;
+        let pbar_sq = p.system_pressure * p.system_pressure;
+        Ok(HydraulicChain {
+            piston_area,
+            annulus_area,
+            piston_line: LineElement::new(piston_area, p.chamber_length, p),
+            pipe: LineElement::new(pipe_area, p.pipe_length, p),
+            annulus_line: LineElement::new(annulus_area, p.chamber_length, p),
+            check_valve_resistance: p.check_valve_resistance,
+            hp_accumulator: Accumulator {
+                compliance: p.hp_precharge_pressure * p.hp_precharge_volume
+                    / (p.polytropic_index * pbar_sq),
+                valve_resistance: p.accumulator_valve_resistance,
+            },
+            lp_accumulator: Accumulator {
+                compliance: p.lp_precharge_pressure * p.lp_precharge_volume
+                    / (p.polytropic_index * pbar_sq),
+                valve_resistance: p.accumulator_valve_resistance,
+            },
+            motor_resistance,
+            motor_inertance,
+            volumetric_efficiency: p.volumetric_efficiency,
+        })
+    }
+
+    /// Piston-side area `A1`, m².
+    pub fn piston_area(&self) -> f64 {
+        self.piston_area
+    }
+
+    /// Motor–generator impedance `Z_M(s)` of `T6,7`, Pa·s/m³.
+    pub fn motor_impedance(&self, s: C64) -> C64 {
+        self.motor_resistance + s * self.motor_inertance
+    }
+
+    /// The two parts of the chain at `s`: up to the motor inlet (`T4,5 ⋯ T1,2`) and the
+    /// whole chain (`T11,12 ⋯ T1,2`). The lumped elements are triangular, so they are applied
+    /// by their few non-trivial entries rather than by full products.
+    #[inline]
+    fn halves(&self, s: C64) -> (Mat2, Mat2) {
+        let rv = self.check_valve_resistance;
+        let pipe = self.pipe.transfer(s);
+        // T1,2, then T2,3.
+        let mut x = pipe.mul(&self.piston_line.transfer(s));
+        // T3,4: P −= R_v1 Q.
+        x = Mat2::new(x.a - rv * x.c, x.b - rv * x.d, x.c, x.d);
+        // T4,5: Q −= Y_h P.
+        let y = self.hp_accumulator.admittance(s);
+        x = Mat2::new(x.a, x.b, x.c - y * x.a, x.d - y * x.b);
+        let to_motor = x;
+        // T6,7: P −= Z_M Q, Q *= η_v.
+        let zm = self.motor_impedance(s);
+        let eta = self.volumetric_efficiency;
+        x = Mat2::new(x.a - zm * x.c, x.b - zm * x.d, x.c * eta, x.d * eta);
+        // T8,9: Q −= Y_l P.
+        let y = self.lp_accumulator.admittance(s);
+        x = Mat2::new(x.a, x.b, x.c - y * x.a, x.d - y * x.b);
+        // T9,10.
+        x = Mat2::new(x.a - rv * x.c, x.b - rv * x.d, x.c, x.d);
+        // T10,11 and T11,12.
+        let whole = self.annulus_line.transfer(s).mul(&pipe.mul(&x));
+        (to_motor, whole)
+    }
+
+    /// The chain as the product of Table 2's element matrices, one by one (the reference
+    /// for the fused evaluation of [`HydraulicChain::strut`]).
+    pub fn transfer_by_elements(&self, s: C64) -> Mat2 {
+        let one = C64::new(1.0, 0.0);
+        let zero = C64::new(0.0, 0.0);
+        let valve = Mat2::new(one, C64::new(-self.check_valve_resistance, 0.0), zero, one);
+        let shunt = |y: C64| Mat2::new(one, zero, -y, one);
+        let motor = Mat2::new(
+            one,
+            -self.motor_impedance(s),
+            zero,
+            C64::new(self.volumetric_efficiency, 0.0),
+        );
+        let pipe = self.pipe.transfer(s);
+        let elements = [
+            self.piston_line.transfer(s),
+            pipe,
+            valve,
+            shunt(self.hp_accumulator.admittance(s)),
+            Mat2::IDENTITY,
+            motor,
+            Mat2::IDENTITY,
+            shunt(self.lp_accumulator.admittance(s)),
+            valve,
+            pipe,
+            self.annulus_line.transfer(s),
+        ];
+        elements
+            .iter()
+            .fold(Mat2::IDENTITY, |acc, element| element.mul(&acc))
+    }
+
+    /// The whole chain's transfer matrix `T = T11,12 ⋯ T1,2` (Eq. 5) at `s`.
+    pub fn transfer(&self, s: C64) -> Mat2 {
+        self.halves(s).1
+    }
+
+    /// Closes the chain with `Q1 = A1 v`, `Q12 = A2 v` and returns the strut's impedance and
+    /// motor flow per unit compression velocity at `s = jω` (MODEL.md §4, boundary).
+    pub fn strut(&self, omega: f64) -> Result<StrutResponse, ModelError> {
+        let s = C64::new(0.0, omega);
+        let (to_motor, t) = self.halves(s);
+        let (a1, a2) = (self.piston_area, self.annulus_area);
+        // P1 = (Q12 − T22 Q1) / T21, P12 = T11 P1 + T12 Q1, per unit v.
+        let p1 = (a2 - t.d * a1) / t.c;
+        let p12 = t.a * p1 + t.b * a1;
+        let impedance = a1 * p1 - a2 * p12;
+        let motor_flow = to_motor.c * p1 + to_motor.d * a1;
+        let frequency_hz = omega / (2.0 * PI);
+        if !(impedance.re.is_finite() && impedance.im.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: "strut impedance",
+                frequency_hz,
+            });
+        }
+        if !(motor_flow.re.is_finite() && motor_flow.im.is_finite()) {
+            return Err(ModelError::NonFinite {
+                what: "motor flow",
+                frequency_hz,
+            });
+        }
+        Ok(StrutResponse {
+            impedance,
+            motor_flow,
+            piston_pressure: p1,
+            annulus_pressure: p12,
+        })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// MODEL.md §4 check (a): the strut is passive (Re z > 0) over the band, at the defaults
+    /// and at the corners of the paper's Table 3 ranges.
+    #[test]
+    fn strut_is_passive_over_the_band() {
+        let mut cases = vec![HiirsParams::default()];
+        for bore in [0.01, 0.07] {
+            for q in [5e-6, 1e-4] {
+                for r in [0.5, 300.0] {
+                    for pressure in [1e5, 3e6] {
+                        cases.push(HiirsParams {
+                            cylinder_bore: bore,
+                            motor_displacement: q,
+                            external_resistance: r,
+                            system_pressure: pressure,
+                            ..HiirsParams::default()
+                        });
+                    }
+                }
+            }
+        }
+        for p in cases {
+            let chain = HydraulicChain::new(&p).unwrap();
+            let mut f = 0.5;
+            while f <= 80.0 {
+                let z = chain.strut(2.0 * PI * f).unwrap().impedance;
+                assert!(z.re > 0.0, "Re z = {} at {f} Hz for {p:?}", z.re);
+                f *= 1.02;
+            }
+        }
+    }
+
+    /// Every element is reciprocal but the motor (`det T6,7 = η_v`), so the chain's
+    /// determinant is η_v: a check on the element matrices and their order.
+    #[test]
+    fn chain_determinant_is_the_volumetric_efficiency() {
+        let p = HiirsParams::default();
+        let chain = HydraulicChain::new(&p).unwrap();
+        for f in [0.5, 3.0, 17.0, 79.0] {
+            let det = chain.transfer(C64::new(0.0, 2.0 * PI * f)).det();
+            assert!((det - p.volumetric_efficiency).norm() < 1e-8, "{det}");
+        }
+    }
+
+    #[test]
+    fn fused_chain_equals_the_product_of_table_2_elements() {
+        let chain = HydraulicChain::new(&HiirsParams::default()).unwrap();
+        for f in [0.5, 4.0, 33.0, 80.0] {
+            let s = C64::new(0.0, 2.0 * PI * f);
+            let (a, b) = (chain.transfer(s), chain.transfer_by_elements(s));
+            for (x, y) in [(a.a, b.a), (a.b, b.b), (a.c, b.c), (a.d, b.d)] {
+                assert!((x - y).norm() <= 1e-12 * (1.0 + y.norm()), "{x} vs {y}");
+            }
+        }
+    }
+
+    /// A lossless short line of length l is a pure inertance/compliance pair:
+    /// `T ≈ [[1, −s ρ l / A], [−s A l / β, 1]]` at low frequency.
+    #[test]
+    fn short_line_matches_lumped_inertance_and_compliance() {
+        let p = HiirsParams {
+            kinematic_viscosity: 1e-30,
+            ..HiirsParams::default()
+        };
+        let area = 3e-4;
+        let length = 0.05;
+        let line = LineElement::new(area, length, &p);
+        let s = C64::new(0.0, 2.0 * PI * 5.0);
+        let t = line.transfer(s);
+        let inertance = p.fluid_density * length / area;
+        let compliance = area * length / p.bulk_modulus;
+        assert!((t.b + s * inertance).norm() / (s * inertance).norm() < 1e-4);
+        assert!((t.c + s * compliance).norm() / (s * compliance).norm() < 1e-4);
+    }
+}

@@ -1,0 +1,14 @@
+//! NSGA-II on ZDT1 (30 variables): prints the final front as CSV (objectives, then
+//! variables) on stdout and IGD / hypervolume on stderr.
+//!
+//! `cargo run -p hiirs-optim --release --example zdt1 -- [generations] [seed] [population]`
+
+mod common;
+
+use hiirs_optim::test_problems::Zdt1;
+
+fn main() {
+    let problem = Zdt1::new(30);
+    let front = problem.pareto_front(10_001);
+    common::run("ZDT1", &problem, front, vec![1.1, 1.1], 300);
+}

@@ -1,0 +1,14 @@
+//! NSGA-II on ZDT2 (30 variables): prints the final front as CSV (objectives, then
+//! variables) on stdout and IGD / hypervolume on stderr.
+//!
+//! `cargo run -p hiirs-optim --release --example zdt2 -- [generations] [seed] [population]`
+
+mod common;
+
+use hiirs_optim::test_problems::Zdt2;
+
+fn main() {
+    let problem = Zdt2::new(30);
+    let front = problem.pareto_front(10_001);
+    common::run("ZDT2", &problem, front, vec![1.1, 1.1], 300);
+}

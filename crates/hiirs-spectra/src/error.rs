@@ -1,0 +1,36 @@
+//! Errors of the road, spectra and indices.
+
+use hiirs_model::ModelError;
+use thiserror::Error;
+
+/// A road, band or evaluation could not be set up or did not succeed.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SpectraError {
+    /// A road or band parameter is outside its range.
+    #[error("parameter {name} = {value} is invalid: expected {expected}")]
+    InvalidParameter {
+        /// Config key.
+        name: &'static str,
+        /// Value given.
+        value: f64,
+        /// What a valid value is.
+        expected: &'static str,
+    },
+    /// The model failed at some frequency.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The adaptive quadrature did not reach its tolerance within its budget.
+    #[error("the frequency integration did not converge to {tolerance:e} within {evaluations} evaluations")]
+    NotConverged {
+        /// Requested relative tolerance.
+        tolerance: f64,
+        /// Evaluations spent.
+        evaluations: usize,
+    },
+    /// An index came out non-finite.
+    #[error("the index {what} is not finite")]
+    NonFinite {
+        /// Which index.
+        what: &'static str,
+    },
+}

@@ -1,0 +1,226 @@
+//! The performance indices of a half-car on the random road (Eqs. 18–27, MODEL.md §3, §5),
+//! integrated by the adaptive quadrature of [`crate::quadrature`].
+
+use std::f64::consts::PI;
+
+use hiirs_model::{FrequencyResponse, HalfCar, Suspension, C64};
+use serde::{Deserialize, Serialize};
+
+use crate::quadrature::LogGrid;
+use crate::road::{Band, CoherenceTable, RoadParams, RoadSpectrum};
+use crate::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, BREAKPOINTS, ROLL_FACTOR};
+use crate::SpectraError;
+
+/// The indices of one design on one road.
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct Indices {
+    /// `J1`, ISO 2631 weighted ride comfort (Eq. 21), m/s².
+    pub ride_comfort: f64,
+    /// `J2`, RMS dynamic load of the left tire (Eq. 24), N.
+    pub road_holding: f64,
+    /// RMS dynamic load of the right tire, N (equal to `road_holding` for a symmetric car).
+    pub road_holding_right: f64,
+    /// `J3`, mean harvested electrical power with the shared motor fed by the rectified flows
+    /// `|Q_l| + |Q_r|` (MODEL.md §5), W; 0 for TS and ARB.
+    pub harvested_power: f64,
+    /// Harvested power if each side had its own motor, `k_P (σ_l² + σ_r²)`, W.
+    pub harvested_power_separate: f64,
+    /// Weighted RMS bounce acceleration `sqrt(∫ w_k² G_b df)`, m/s² (the tables' "bounce RMS").
+    pub bounce_acceleration: f64,
+    /// Weighted RMS roll acceleration `sqrt(∫ w_e² G_r df)`, rad/s² (the tables' "roll RMS").
+    pub roll_acceleration: f64,
+    /// Unweighted RMS bounce acceleration, m/s².
+    pub bounce_acceleration_unweighted: f64,
+    /// Unweighted RMS roll acceleration, rad/s².
+    pub roll_acceleration_unweighted: f64,
+    /// RMS motor inlet flow of the left and right chains, m³/s (0 for TS and ARB).
+    pub motor_flow_rms: [f64; 2],
+    /// Correlation coefficient of the two motor inlet flows.
+    pub motor_flow_correlation: f64,
+    /// Mean mechanical power dissipated in the two struts, `Σ ∫ Re z G_v df`, W.
+    pub strut_dissipated_power: f64,
+    /// Model evaluations the quadrature spent.
+    pub evaluations: usize,
+}
+
+/// Number of integrated spectral densities.
+const COMPONENTS: usize = 10;
+/// Component `i`'s tolerance also scales with component `SCALE_OF[i]` (the motor-flow
+/// cross-spectrum may cancel to zero; it is judged against the left flow's variance).
+const SCALE_OF: [usize; COMPONENTS] = [0, 1, 2, 3, 4, 5, 6, 7, 6, 9];
+
+/// Default relative tolerance of the frequency integration (each integral's estimated error
+/// is below this fraction of it; MODEL.md §3 asks 1e-4 on the indices).
+pub const DEFAULT_TOLERANCE: f64 = 1e-4;
+
+/// Evaluates designs on one road and band. Built once, shared by threads (it is `Sync`):
+/// the road PSD at the quadrature's initial nodes is precomputed.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    road: RoadSpectrum,
+    band: Band,
+    tolerance: f64,
+    max_evaluations: usize,
+    grid: LogGrid,
+    cached_road: Vec<(f64, f64)>,
+    coherence: CoherenceTable,
+}
+
+impl Evaluator {
+    /// An evaluator with a relative tolerance (e.g. [`DEFAULT_TOLERANCE`]).
+    pub fn new(road: RoadParams, band: Band, tolerance: f64) -> Result<Self, SpectraError> {
+        band.validate()?;
+        if !(tolerance.is_finite() && tolerance > 0.0 && tolerance < 1.0) {
+            return Err(SpectraError::InvalidParameter {
+                name: "integration.tolerance",
+                value: tolerance,
+                expected: "a relative tolerance in (0, 1)",
+            });
+        }
+        let road = RoadSpectrum::new(road)?;
+        let grid = LogGrid::new(band.f_min, band.f_max, &BREAKPOINTS, 0.75);
+        let coherence = CoherenceTable::new(&road, band.f_min, band.f_max);
+        let cached_road = grid.initial_nodes().iter().map(|&f| road.psd(f)).collect();
+        Ok(Evaluator {
+            road,
+            band,
+            tolerance,
+            max_evaluations: 200_000,
+            grid,
+            cached_road,
+            coherence,
+        })
+    }
+
+    /// The road spectrum.
+    pub fn road(&self) -> &RoadSpectrum {
+        &self.road
+    }
+
+    /// The integration band.
+    pub fn band(&self) -> &Band {
+        &self.band
+    }
+
+    /// The relative tolerance.
+    pub fn tolerance(&self) -> f64 {
+        self.tolerance
+    }
+
+    /// The indices of `car` on this road.
+    pub fn evaluate(&self, car: &HalfCar) -> Result<Indices, SpectraError> {
+        let result = self.grid.integrate(
+            self.tolerance,
+            self.max_evaluations,
+            &SCALE_OF,
+            |f, cached| {
+                let (sd, sx) = match cached {
+                    Some(k) => self.cached_road[k],
+                    None => {
+                        let sd = self.road.auto_psd(f);
+                        (sd, sd * self.coherence.coherence(f))
+                    }
+                };
+                let r = car.frequency_response(2.0 * PI * f)?;
+                Ok::<_, SpectraError>(densities(&r, f, sd, sx))
+            },
+        )?;
+        if !result.converged {
+            return Err(SpectraError::NotConverged {
+                tolerance: self.tolerance,
+                evaluations: result.evaluations,
+            });
+        }
+        let v = result.values;
+        let power_gain = match car.suspension() {
+            Suspension::Hiirs(h) => h.power_gain(),
+            _ => 0.0,
+        };
+        let (var_l, var_r) = (v[6].max(0.0), v[7].max(0.0));
+        let (sigma_l, sigma_r) = (var_l.sqrt(), var_r.sqrt());
+        let correlation = if sigma_l > 0.0 && sigma_r > 0.0 {
+            (v[8] / (sigma_l * sigma_r)).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        let indices = Indices {
+            ride_comfort: (BOUNCE_FACTOR.powi(2) * v[0] + ROLL_FACTOR.powi(2) * v[1]).sqrt(),
+            road_holding: v[4].sqrt(),
+            road_holding_right: v[5].sqrt(),
+            harvested_power: power_gain * rectified_mean_square(sigma_l, sigma_r, correlation),
+            harvested_power_separate: power_gain * (var_l + var_r),
+            bounce_acceleration: v[0].sqrt(),
+            roll_acceleration: v[1].sqrt(),
+            bounce_acceleration_unweighted: v[2].sqrt(),
+            roll_acceleration_unweighted: v[3].sqrt(),
+            motor_flow_rms: [sigma_l, sigma_r],
+            motor_flow_correlation: correlation,
+            strut_dissipated_power: v[9],
+            evaluations: result.evaluations,
+        };
+        check_finite(&indices)?;
+        Ok(indices)
+    }
+}
+
+/// `E[(|X| + |Y|)²]` for zero-mean jointly Gaussian `X, Y`:
+/// `σx² + σy² + 2E|X||Y|`, `E|X||Y| = (2σxσy/π)(sqrt(1 − ρ²) + ρ asin ρ)` (MODEL.md §5).
+pub fn rectified_mean_square(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
+    let rho = rho.clamp(-1.0, 1.0);
+    let abs_product = 2.0 * sigma_x * sigma_y / PI * ((1.0 - rho * rho).sqrt() + rho * rho.asin());
+    sigma_x * sigma_x + sigma_y * sigma_y + 2.0 * abs_product
+}
+
+fn check_finite(i: &Indices) -> Result<(), SpectraError> {
+    let named = [
+        ("ride_comfort", i.ride_comfort),
+        ("road_holding", i.road_holding),
+        ("road_holding_right", i.road_holding_right),
+        ("harvested_power", i.harvested_power),
+        ("harvested_power_separate", i.harvested_power_separate),
+        ("strut_dissipated_power", i.strut_dissipated_power),
+    ];
+    for (what, value) in named {
+        if !value.is_finite() {
+            return Err(SpectraError::NonFinite { what });
+        }
+    }
+    Ok(())
+}
+
+/// PSD `hᴴ S h` of an output with responses `h = (h_l, h_r)` to the two tracks (Eq. 18).
+#[inline]
+pub fn output_psd(h: [C64; 2], sd: f64, sx: f64) -> f64 {
+    sd * (h[0].norm_sqr() + h[1].norm_sqr()) + 2.0 * sx * (h[0].conj() * h[1]).re
+}
+
+/// Real part of the cross-PSD `aᴴ S b` of two outputs.
+#[inline]
+pub fn cross_psd_re(a: [C64; 2], b: [C64; 2], sd: f64, sx: f64) -> f64 {
+    (sd * (a[0].conj() * b[0] + a[1].conj() * b[1])
+        + sx * (a[0].conj() * b[1] + a[1].conj() * b[0]))
+        .re
+}
+
+/// The integrated spectral densities at `f`.
+fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {
+    let w2 = r.omega * r.omega;
+    let bounce = output_psd(r.displacement[2], sd, sx) * w2 * w2;
+    let roll = output_psd(r.displacement[3], sd, sx) * w2 * w2;
+    let wk = bounce_weighting(f);
+    let we = roll_weighting(f);
+    let dissipated = r.strut_impedance[0].re * output_psd(r.strut_velocity[0], sd, sx)
+        + r.strut_impedance[1].re * output_psd(r.strut_velocity[1], sd, sx);
+    [
+        wk * wk * bounce,
+        we * we * roll,
+        bounce,
+        roll,
+        output_psd(r.tire_load[0], sd, sx),
+        output_psd(r.tire_load[1], sd, sx),
+        output_psd(r.motor_flow[0], sd, sx),
+        output_psd(r.motor_flow[1], sd, sx),
+        cross_psd_re(r.motor_flow[0], r.motor_flow[1], sd, sx),
+        dissipated,
+    ]
+}
