@@ -53,8 +53,10 @@ impl Mat2 {
 #[inline]
 pub fn solve2(m: &[[C64; 2]; 2], r: [C64; 2]) -> Option<[C64; 2]> {
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
-    let scale = m[0][0].norm() * m[1][1].norm() + m[0][1].norm() * m[1][0].norm();
-    let regular = det.norm() > 1e-300 + 1e-14 * scale;
+    // L1 magnitudes: as good as the modulus for a singularity test, and no `hypot`.
+    let l1 = |z: C64| z.re.abs() + z.im.abs();
+    let scale = l1(m[0][0]) * l1(m[1][1]) + l1(m[0][1]) * l1(m[1][0]);
+    let regular = l1(det) > 1e-300 + 1e-14 * scale;
     if !regular {
         return None;
     }
@@ -180,7 +182,15 @@ mod sqrt_tests {
 
     #[test]
     fn algebraic_sqrt_matches_the_polar_one() {
-        for (re, im) in [(1.0, 0.0), (1.0, -3.0), (-2.0, 0.5), (-2.0, -0.5), (1e-9, 1e3), (-4.0, 0.0), (0.0, -1.0)] {
+        for (re, im) in [
+            (1.0, 0.0),
+            (1.0, -3.0),
+            (-2.0, 0.5),
+            (-2.0, -0.5),
+            (1e-9, 1e3),
+            (-4.0, 0.0),
+            (0.0, -1.0),
+        ] {
             let z = C64::new(re, im);
             let (a, b) = (sqrt(z), z.sqrt());
             assert!((a - b).norm() <= 1e-14 * b.norm(), "{z}: {a} vs {b}");

@@ -230,17 +230,17 @@ impl HalfCar {
         let mut tire_load = [[C64::new(0.0, 0.0); 2]; 2];
         let mut strut_velocity = [[C64::new(0.0, 0.0); 2]; 2];
         let mut motor_flow = [[C64::new(0.0, 0.0); 2]; 2];
-        for side in 0..2 {
-            for input in 0..2 {
-                let delta = if side == input { 1.0 } else { 0.0 };
-                tire_load[side][input] = tire[side] * (displacement[side][input] - delta);
-                let g = &self.geometry[side];
-                let mut compression = C64::new(0.0, 0.0);
-                for dof in 0..4 {
-                    compression += g[dof] * displacement[dof][input];
-                }
-                strut_velocity[side][input] = s * compression;
-                motor_flow[side][input] = q * strut_velocity[side][input];
+        let (b_l, b_r) = (self.geometry[0][3], -self.geometry[1][3]);
+        for input in 0..2 {
+            let h = |dof: usize| displacement[dof][input];
+            tire_load[0][input] = tire[0] * (h(0) - if input == 0 { 1.0 } else { 0.0 });
+            tire_load[1][input] = tire[1] * (h(1) - if input == 1 { 1.0 } else { 0.0 });
+            // Compression g·y: g_l = [1, 0, −1, b_l], g_r = [0, 1, −1, −b_r].
+            strut_velocity[0][input] = s * (h(0) - h(2) + b_l * h(3));
+            strut_velocity[1][input] = s * (h(1) - h(2) - b_r * h(3));
+            if q != C64::new(0.0, 0.0) {
+                motor_flow[0][input] = q * strut_velocity[0][input];
+                motor_flow[1][input] = q * strut_velocity[1][input];
             }
         }
         let finite = displacement

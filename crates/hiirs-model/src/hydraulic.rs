@@ -81,10 +81,13 @@ impl LineElement {
     }
 }
 
-/// `(sinh z, cosh z)` sharing the real hyperbolic and trigonometric evaluations.
+/// `(sinh z, cosh z)` sharing one `expm1` and one `sin_cos` (accurate for small `z` too).
 #[inline]
 fn sinh_cosh(z: C64) -> (C64, C64) {
-    let (sx, cx) = (z.re.sinh(), z.re.cosh());
+    let em = z.re.exp_m1();
+    let e = em + 1.0;
+    let sx = em * (em + 2.0) / (2.0 * e);
+    let cx = 0.5 * (e + 1.0 / e);
     let (sy, cy) = z.im.sin_cos();
     (C64::new(sx * cy, cx * sy), C64::new(cx * cy, sx * sy))
 }

@@ -78,7 +78,9 @@ impl Evaluator {
             });
         }
         let road = RoadSpectrum::new(road)?;
-        let grid = LogGrid::new(band.f_min, band.f_max, &BREAKPOINTS, 0.75);
+        // Panels at most 1.2 wide in ln f (≈ 3.3× in f): the smooth parts of the integrands are
+        // then resolved by the initial grid, and adaptivity goes to the resonances.
+        let grid = LogGrid::new(band.f_min, band.f_max, &BREAKPOINTS, 1.2);
         let coherence = CoherenceTable::new(&road, band.f_min, band.f_max);
         let cached_road = grid.initial_nodes().iter().map(|&f| road.psd(f)).collect();
         Ok(Evaluator {
