@@ -43,6 +43,17 @@ pub enum Command {
     Response(ResponseArgs),
     /// Morris screening or Sobol' indices of J1, J2, J3 over config keys (Table 4, Fig. 4).
     Sensitivity(crate::commands::sensitivity::SensitivityArgs),
+    /// Single-objective GA optimisation of TS, ARB or HIIRS parameters (Tables 5–7).
+    Optimize(crate::commands::optimize::OptimizeArgs),
+    /// NSGA-II Pareto front of the HIIRS over J1, J2 (min) and J3 (max) (Table 8, Figs. 9–11).
+    Pareto(crate::commands::pareto::ParetoArgs),
+    /// Nonlinear time-domain simulation (check valves, accumulators, shared motor) on a
+    /// random road or a deterministic input; `--compare` against the linear indices.
+    Simulate(crate::commands::simulate::SimulateArgs),
+    /// Run the paper's whole study and write a self-contained HTML/Markdown report.
+    Reproduce(crate::commands::reproduce::ReproduceArgs),
+    /// Fit the model's unmeasured parameters to measured indices; flag what the targets cannot determine.
+    Calibrate(crate::commands::calibrate::CalibrateArgs),
 }
 
 /// Which suspensions a command treats.

@@ -34,6 +34,8 @@ pub struct Config {
     pub hiirs: HiirsParams,
     /// Relative tolerance of the frequency integration.
     pub tolerance: f64,
+    /// The nonlinear time-domain model and its integration (`[simulation]`).
+    pub simulation: hiirs_sim::NonlinearParams,
 }
 
 impl Default for Config {
@@ -47,6 +49,7 @@ impl Default for Config {
             anti_roll_bar: AntiRollBarParams::default(),
             hiirs: HiirsParams::default(),
             tolerance: DEFAULT_TOLERANCE,
+            simulation: hiirs_sim::NonlinearParams::default(),
         }
     }
 }
@@ -234,6 +237,19 @@ impl Config {
                 key: "integration.tolerance".into(),
                 value: self.tolerance.to_string(),
                 expected: "a relative tolerance in (1e-14, 1e-2]".into(),
+                origin: origin.into(),
+            });
+        }
+        if let Err(hiirs_sim::SimError::InvalidParameter {
+            name,
+            value,
+            expected,
+        }) = self.simulation.validate()
+        {
+            return Err(ConfigError::InvalidValue {
+                key: name.into(),
+                value: value.to_string(),
+                expected: expected.into(),
                 origin: origin.into(),
             });
         }

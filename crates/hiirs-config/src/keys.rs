@@ -316,6 +316,60 @@ pub fn keys() -> &'static [KeySpec] {
                 "relative tolerance of the adaptive frequency integration",
                 tolerance
             ),
+            key!(
+                "simulation.cracking_pressure",
+                "Pa",
+                "check-valve cracking pressure p_c of the nonlinear model (assumed)",
+                simulation.cracking_pressure
+            ),
+            key!(
+                "simulation.valve_transition",
+                "Pa",
+                "width ε of the check valves' quadratic opening above cracking",
+                simulation.valve_transition
+            ),
+            key!(
+                "simulation.manifold_volume",
+                "m³",
+                "fluid volume of each shared HP/LP manifold of the nonlinear model (assumed)",
+                simulation.manifold_volume
+            ),
+            key!(
+                "simulation.relative_tolerance",
+                "–",
+                "relative tolerance of the adaptive TR-BDF2 time integration",
+                simulation.relative_tolerance
+            ),
+            key!(
+                "simulation.output_rate",
+                "Hz",
+                "sample rate of the recorded time histories (also the largest step)",
+                simulation.output_rate
+            ),
+            key!(
+                "simulation.road_rate",
+                "Hz",
+                "sample rate of the synthesised road profile",
+                simulation.road_rate
+            ),
+            key!(
+                "simulation.warmup",
+                "s",
+                "warm-up simulated before the analysed random-road record",
+                simulation.warmup
+            ),
+            key!(
+                "simulation.duration",
+                "s",
+                "length of the analysed random-road record (its period)",
+                simulation.duration
+            ),
+            key!(
+                "simulation.shared_motor",
+                "–",
+                "1: one motor shared by both rectifiers (HIIRS); 0: one motor per side as the linear model",
+                simulation.shared_motor
+            ),
         ]);
         k
     })

@@ -5,7 +5,11 @@ use hiirs_config::{keys, Config};
 use proptest::prelude::*;
 
 fn key_strategy() -> impl Strategy<Value = String> {
-    let known: Vec<String> = keys().iter().map(|k| k.key.to_string()).chain(["road.class".to_string()]).collect();
+    let known: Vec<String> = keys()
+        .iter()
+        .map(|k| k.key.to_string())
+        .chain(["road.class".to_string()])
+        .collect();
     prop_oneof![
         proptest::sample::select(known),
         "[a-z_.]{0,30}",

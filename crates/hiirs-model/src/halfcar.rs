@@ -394,8 +394,10 @@ mod tests {
 
     #[test]
     fn bad_parameters_are_errors() {
-        let mut v = VehicleParams::default();
-        v.sprung_mass = 0.0;
+        let v = VehicleParams {
+            sprung_mass: 0.0,
+            ..VehicleParams::default()
+        };
         assert!(HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).is_err());
         let h = HiirsParams {
             rod_diameter_ratio: 1.0,

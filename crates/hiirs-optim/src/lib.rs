@@ -17,6 +17,8 @@
 //!   and elitism.
 //! * [`Nsga2`]: NSGA-II exactly as Deb, Pratap, Agarwal & Meyarivan (2002) define it.
 //! * [`minimize_scalar`]: Brent's (1973) bounded scalar minimiser.
+//! * [`levenberg_marquardt`]: box-bounded nonlinear least squares (Levenberg 1944,
+//!   Marquardt 1963) with a finite-difference Jacobian.
 //!
 //! All objectives are **minimised**; a caller with an objective to maximise returns its
 //! negation. Inequality constraints are `g(x) <= 0` when feasible.
@@ -82,6 +84,7 @@ pub mod dominance;
 mod error;
 pub mod executor;
 pub mod indicators;
+pub mod least_squares;
 pub mod observer;
 pub mod operators;
 mod population;
@@ -97,6 +100,9 @@ pub use algorithms::{
 };
 pub use error::OptimError;
 pub use executor::{Checkpoint, Executor, RunResult};
+pub use least_squares::{
+    levenberg_marquardt, Convergence, LeastSquaresResult, LeastSquaresSettings,
+};
 pub use observer::{GenerationSummary, HistoryRecorder, Observer};
 pub use population::{evaluate_designs, Individual};
 pub use problem::{Bounds, Evaluation, Problem, ProblemSignature};

@@ -1,14 +1,34 @@
-pub fn add(left: u64, right: u64) -> u64 {
-    left + right
-}
+//! The nonlinear time-domain half-car of the HIIRS project (`docs/nonlinear.md`): the same
+//! mechanics as the linear model (MODEL.md §1) with the HIIRS as a lumped hydraulic network
+//! — chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
+//! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
+//! and one shared motor–generator — driven by a synthesised two-track road (MODEL.md §2) or
+//! deterministic inputs, integrated by an adaptive L-stable TR-BDF2 scheme with an energy
+//! balance, and the indices of MODEL.md §3 computed from the simulated records.
+//!
+//! ```
+//! use hiirs_model::{Suspension, TraditionalParams, VehicleParams};
+//! use hiirs_sim::{simulate, InputSpec, Scenario};
+//! let mut s = Scenario::new(VehicleParams::default(),
+//!     Suspension::Traditional(TraditionalParams::default()), InputSpec::Road);
+//! s.duration = 4.0;
+//! s.nonlinear.warmup = 1.0;
+//! let r = simulate(&s, None).unwrap();
+//! assert!(r.indices.ride_comfort > 0.3 && r.energy.relative_residual.abs() < 0.01);
+//! ```
 
-#[cfg(test)]
-mod tests {
-    use super::*;
+pub mod compare;
+pub mod error;
+pub mod integrate;
+pub mod model;
+pub mod params;
+pub mod simulate;
 
-    #[test]
-    fn it_works() {
-        let result = add(2, 2);
-        assert_eq!(result, 4);
-    }
-}
+pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
+pub use error::SimError;
+pub use model::{Excitation, System};
+pub use params::NonlinearParams;
+pub use simulate::{
+    indices_of, rig_impedance, simulate, EnergyBalance, InputSpec, Record, Scenario, SimIndices,
+    SimResult, Weighting,
+};

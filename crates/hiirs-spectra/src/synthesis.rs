@@ -363,7 +363,7 @@ pub fn welch(x: &[f64], y: &[f64], fs: f64, segment: usize) -> WelchEstimate {
     }
     let scale = 1.0 / (fs * norm * count as f64);
     for k in 0..bins {
-        let factor = if k == 0 || (segment % 2 == 0 && k == bins - 1) {
+        let factor = if k == 0 || (segment & 1 == 0 && k == bins - 1) {
             scale
         } else {
             2.0 * scale
@@ -391,7 +391,7 @@ pub fn periodogram(x: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
     let scale = 1.0 / (fs * n as f64);
     let psd = (0..bins)
         .map(|k| {
-            let factor = if k == 0 || (n % 2 == 0 && k == bins - 1) {
+            let factor = if k == 0 || (n & 1 == 0 && k == bins - 1) {
                 1.0
             } else {
                 2.0
@@ -592,7 +592,14 @@ mod tests {
             seed: 0,
         };
         let segment = 1024; // 0.25 Hz bins
-        let bands = [(1.0, 2.0), (2.0, 4.0), (4.0, 8.0), (8.0, 16.0), (16.0, 32.0), (32.0, 64.0)];
+        let bands = [
+            (1.0, 2.0),
+            (2.0, 4.0),
+            (4.0, 8.0),
+            (8.0, 16.0),
+            (16.0, 32.0),
+            (32.0, 64.0),
+        ];
         let mut ratio = vec![0.0; bands.len()];
         let mut coh = vec![0.0; bands.len()];
         let mut target_coh = vec![0.0; bands.len()];
@@ -617,7 +624,12 @@ mod tests {
             }
         }
         for b in 0..bands.len() {
-            assert!((ratio[b] - 1.0).abs() < 0.10, "band {:?}: PSD ratio {}", bands[b], ratio[b]);
+            assert!(
+                (ratio[b] - 1.0).abs() < 0.10,
+                "band {:?}: PSD ratio {}",
+                bands[b],
+                ratio[b]
+            );
             assert!(
                 (coh[b] - target_coh[b]).abs() < 0.05,
                 "band {:?}: coherency {} vs {}",
@@ -667,10 +679,19 @@ mod tests {
         assert!(synthesize(&road, &good).is_ok());
         for bad in [
             SynthesisOptions { dt: 0.0, ..good },
-            SynthesisOptions { dt: f64::NAN, ..good },
-            SynthesisOptions { duration: 0.0, ..good },
+            SynthesisOptions {
+                dt: f64::NAN,
+                ..good
+            },
+            SynthesisOptions {
+                duration: 0.0,
+                ..good
+            },
             SynthesisOptions { dt: 0.01, ..good },
-            SynthesisOptions { taper_start: Some(0.6), ..good },
+            SynthesisOptions {
+                taper_start: Some(0.6),
+                ..good
+            },
         ] {
             assert!(synthesize(&road, &bad).is_err(), "{bad:?}");
         }

@@ -1,9 +1,14 @@
 //! One module per command.
 
+pub mod calibrate;
 pub mod config;
 pub mod evaluate;
+pub mod optimize;
+pub mod pareto;
+pub mod reproduce;
 pub mod response;
 pub mod sensitivity;
+pub mod simulate;
 
 use hiirs_config::Config;
 
@@ -17,6 +22,11 @@ pub fn dispatch(cli: &Cli) -> Result<(), CliError> {
         Command::Evaluate(args) => evaluate::run(&cli.global, args),
         Command::Response(args) => response::run(&cli.global, args),
         Command::Sensitivity(args) => sensitivity::run(&cli.global, args),
+        Command::Optimize(args) => optimize::run(&cli.global, args),
+        Command::Pareto(args) => pareto::run(&cli.global, args),
+        Command::Simulate(args) => simulate::run(&cli.global, args),
+        Command::Reproduce(args) => reproduce::run(&cli.global, args),
+        Command::Calibrate(args) => calibrate::run(&cli.global, args),
     }
 }
 

@@ -419,7 +419,7 @@ impl SensitivitySettings {
                         self.trajectories
                     ));
                 }
-                if self.levels < 2 || self.levels % 2 != 0 {
+                if self.levels < 2 || self.levels % 2 == 1 {
                     return input(format!(
                         "--levels {}: must be an even number of at least 2 (4 is customary)",
                         self.levels
@@ -461,6 +461,26 @@ impl SensitivitySettings {
             }
         }
         self.space().map(|_| ())
+    }
+
+    /// Checks the settings ([`SensitivitySettings::check`]), the base config, and that each
+    /// bound is a valid value of its key on the base design (one-line [`CliError::Input`]).
+    pub fn check_base(&self, config: &Config) -> Result<(), CliError> {
+        self.check()?;
+        config.validate()?;
+        for p in &self.parameters {
+            for value in [p.lower, p.upper] {
+                let mut probe = config.clone();
+                probe.set_value(&p.name, value)?;
+                probe.validate().map_err(|e| {
+                    CliError::Input(format!(
+                        "range of {} [{}, {}] is not valid: {e}",
+                        p.name, p.lower, p.upper
+                    ))
+                })?;
+            }
+        }
+        Ok(())
     }
 
     /// The parameter space.
@@ -663,22 +683,8 @@ pub fn screen(
     settings: &SensitivitySettings,
     progress: Option<&(dyn Fn(usize) + Sync)>,
 ) -> Result<SensitivityReport, CliError> {
-    settings.check()?;
-    config.validate()?;
+    settings.check_base(config)?;
     let keys = settings.keys();
-    // Each bound must be a valid value of its key on the base design.
-    for p in &settings.parameters {
-        for value in [p.lower, p.upper] {
-            let mut probe = config.clone();
-            probe.set_value(&p.name, value)?;
-            probe.validate().map_err(|e| {
-                CliError::Input(format!(
-                    "range of {} [{}, {}] is not valid: {e}",
-                    p.name, p.lower, p.upper
-                ))
-            })?;
-        }
-    }
     let space = settings.space()?;
     let kind = settings.suspension;
     let objectives = Objective::of(kind);
@@ -776,6 +782,7 @@ fn evaluation_error(
 pub fn run(global: &GlobalArgs, args: &SensitivityArgs) -> Result<(), CliError> {
     let config = load_config(global)?;
     let settings = SensitivitySettings::from_args(args)?;
+    settings.check_base(&config)?;
     if let Some(dir) = &args.out {
         create_dir(dir)?;
     }

@@ -1,0 +1,73 @@
+//! Renders a [`Document`] as Markdown with the same tables as the HTML page; figures are
+//! linked SVG files (`figures/<id>.svg`) with their captions.
+
+use super::doc::{Block, Document, Table};
+
+fn cell(text: &str) -> String {
+    text.replace('|', "\\|").replace('\n', " ")
+}
+
+fn table(t: &Table) -> String {
+    let mut out = format!("**{}** <a id=\"{}\"></a>\n\n", cell(&t.caption), t.id);
+    out.push_str(&format!(
+        "| {} |\n",
+        t.header
+            .iter()
+            .map(|h| cell(h))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    ));
+    out.push_str(&format!(
+        "|{}|\n",
+        t.header
+            .iter()
+            .enumerate()
+            .map(|(k, _)| if k == 0 { " :-- " } else { " --: " })
+            .collect::<Vec<_>>()
+            .join("|")
+    ));
+    for row in &t.rows {
+        let cells: Vec<String> = row
+            .iter()
+            .map(|c| {
+                if c.flagged {
+                    format!("**{}**", cell(&c.text))
+                } else {
+                    cell(&c.text)
+                }
+            })
+            .collect();
+        out.push_str(&format!("| {} |\n", cells.join(" | ")));
+    }
+    out.push('\n');
+    out
+}
+
+/// The Markdown text.
+pub fn render(document: &Document) -> String {
+    let mut out = format!("# {}\n\n", document.title);
+    for p in &document.intro {
+        out.push_str(&format!("{p}\n\n"));
+    }
+    for s in &document.sections {
+        out.push_str(&format!("## {}\n\n", s.title));
+        for block in &s.blocks {
+            match block {
+                Block::Paragraph(p) => out.push_str(&format!("{p}\n\n")),
+                Block::List(items) => {
+                    for i in items {
+                        out.push_str(&format!("- {i}\n"));
+                    }
+                    out.push('\n');
+                }
+                Block::Table(t) => out.push_str(&table(t)),
+                Block::Figure(f) => out.push_str(&format!(
+                    "![{id}](figures/{id}.svg)\n\n*{caption}*\n\n",
+                    id = f.id,
+                    caption = f.caption.replace('*', "\\*")
+                )),
+            }
+        }
+    }
+    out
+}

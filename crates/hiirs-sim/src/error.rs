@@ -1,0 +1,40 @@
+//! Errors of the time-domain simulation.
+
+use hiirs_model::ModelError;
+use hiirs_spectra::SpectraError;
+use thiserror::Error;
+
+/// A simulation could not be set up or did not finish.
+#[derive(Debug, Error, Clone, PartialEq)]
+pub enum SimError {
+    /// A parameter is outside its range.
+    #[error("parameter {name} = {value} is invalid: expected {expected}")]
+    InvalidParameter {
+        /// Config key or option name.
+        name: &'static str,
+        /// Value given.
+        value: f64,
+        /// What a valid value is.
+        expected: &'static str,
+    },
+    /// The mechanical or hydraulic parameters are invalid.
+    #[error(transparent)]
+    Model(#[from] ModelError),
+    /// The road or band is invalid, or the linear evaluation failed.
+    #[error(transparent)]
+    Spectra(#[from] SpectraError),
+    /// The integrator could not take a step of at least the minimum size.
+    #[error("the integrator failed at t = {time} s: step size fell below {step:e} s")]
+    StepTooSmall {
+        /// Simulated time, s.
+        time: f64,
+        /// Step size, s.
+        step: f64,
+    },
+    /// The state became non-finite.
+    #[error("the state became non-finite at t = {time} s")]
+    NonFinite {
+        /// Simulated time, s.
+        time: f64,
+    },
+}

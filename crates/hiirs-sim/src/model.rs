@@ -1,0 +1,589 @@
+//! The nonlinear time-domain half-car (MODEL.md §1 mechanics; the HIIRS hydraulics of §4
+//! and §6 as a lumped network instead of the linear impedance chain).
+//!
+//! States (all relative to static equilibrium):
+//! * `0..4` displacements `y = [y_wl, y_wr, y_b, θ]`, `4..8` their velocities;
+//! * HIIRS only, per side `j` (offset `8 + 6j`): gauge pressures of chamber 1 and chamber 2
+//!   (`π = p − P`), of the rectifier nodes at the far end of the two pipes, and the two pipe
+//!   flows (out of the chambers);
+//! * `20, 21` gauge pressures of the shared high- and low-pressure manifolds, `22, 23` the
+//!   gas volumes of the HP and LP accumulators (both sides' accumulators lumped on the shared
+//!   manifold: gas volume `2V_p` at pre-charge, valve resistance `R_v2/2`), `24` the rotor
+//!   speed `ω` of the single motor–generator. With `simulation.shared_motor = 0` (the
+//!   linear model's topology, for comparison) each side has its own circuit of these five
+//!   states (`20..25` left, `25..30` right) with one accumulator of each kind.
+//!
+//! Each strut has two chambers, each connected by a lumped pipe (inertance `ρl/A_p`,
+//! Poiseuille resistance `8ρνl/(πr⁴)`, half its volume at each end) to a rectifier bridge of
+//! four check valves: node 1 → HP, LP → node 1, node 2 → HP, LP → node 2. Valve flow is
+//! zero below the cracking pressure and has the small-signal resistance `R_v1` above it. The
+//! motor takes `Q_M = q_m ω/(2π η_v)` from HP and returns it to LP (the leakage
+//! `(1 − η_v) Q_M` is internal); its shaft torque is `η_m q_m Δp/(2π)`; the generator gives
+//! the current `I = k_e ω/(R + R_in)` and the torque `k_t I`. The accumulators follow
+//! `p V^γ = P_p V_p^γ` behind their valve resistances.
+//!
+//! Compliance of a node of volume `V` (chambers: changing with stroke) is written in its
+//! energy-consistent form `π̇ = (β/V)(ΣQ − V̇) − π V̇/(2V)`, whose stored energy is exactly
+//! `V π²/(2β)`; it differs from `(β/V)(ΣQ − V̇)` by `π/(2β)` relative (< 0.5 %).
+
+// Dense numerical kernels: explicit index loops read like the equations.
+#![allow(clippy::needless_range_loop)]
+
+use std::f64::consts::PI;
+
+use hiirs_model::{HiirsParams, Suspension, SuspensionKind, VehicleParams};
+use hiirs_spectra::synthesis::RoadInput;
+
+use crate::integrate::Ode;
+use crate::{NonlinearParams, SimError};
+
+/// Number of mechanical states.
+pub const MECHANICAL_STATES: usize = 8;
+/// Number of states of the HIIRS model with the shared motor (30 with one motor per side).
+pub const HIIRS_STATES: usize = 25;
+/// Offsets within a motor circuit's five states.
+const HP: usize = 0;
+const LP: usize = 1;
+const GAS_HP: usize = 2;
+const GAS_LP: usize = 3;
+const OMEGA: usize = 4;
+
+/// First state of motor circuit `c` (one circuit when the motor is shared, else one per side).
+fn circuit_offset(c: usize) -> usize {
+    MECHANICAL_STATES + 12 + 5 * c
+}
+
+fn side_offset(side: usize) -> usize {
+    MECHANICAL_STATES + 6 * side
+}
+
+/// What moves the model.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Excitation {
+    /// The car on a road.
+    Road(RoadInput),
+    /// The hydraulic network alone, with the strut compressions prescribed:
+    /// `x_j = s_j a sin(2π f t)` (the mechanical states stay at zero).
+    Rig {
+        /// Frequency, Hz.
+        frequency: f64,
+        /// Amplitude, m.
+        amplitude: f64,
+        /// Factors `s_j` of the two struts.
+        sides: [f64; 2],
+    },
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Accumulator {
+    precharge_pressure: f64,
+    precharge_volume: f64,
+    valve_resistance: f64,
+    equilibrium_volume: f64,
+}
+
+#[derive(Debug, Clone, Copy)]
+struct Hydraulics {
+    a1: f64,
+    a2: f64,
+    v1: f64,
+    v2: f64,
+    node_volume: f64,
+    manifold_volume: f64,
+    beta: f64,
+    pipe_inertance: f64,
+    pipe_resistance: f64,
+    valve_resistance: f64,
+    cracking: f64,
+    transition: f64,
+    system_pressure: f64,
+    gamma: f64,
+    hp: Accumulator,
+    lp: Accumulator,
+    displacement: f64,
+    eta_v: f64,
+    eta_m: f64,
+    inertia: f64,
+    ke: f64,
+    kt: f64,
+    load: f64,
+    internal: f64,
+    circuits: usize,
+}
+
+impl Hydraulics {
+    fn new(h: &HiirsParams, nl: &NonlinearParams) -> Result<Self, SimError> {
+        h.validate()?;
+        nl.validate()?;
+        let require = |name: &'static str, v: f64| {
+            if v > 0.0 {
+                Ok(())
+            } else {
+                Err(SimError::InvalidParameter {
+                    name,
+                    value: v,
+                    expected: "a value > 0 for the nonlinear model",
+                })
+            }
+        };
+        require("hiirs.chamber_length", h.chamber_length)?;
+        require("hiirs.pipe_length", h.pipe_length)?;
+        require("hiirs.rotor_inertia", h.rotor_inertia)?;
+        require("hiirs.check_valve_resistance", h.check_valve_resistance)?;
+        require(
+            "hiirs.accumulator_valve_resistance",
+            h.accumulator_valve_resistance,
+        )?;
+        require("hiirs.hp_precharge_volume", h.hp_precharge_volume)?;
+        require("hiirs.lp_precharge_volume", h.lp_precharge_volume)?;
+        let a1 = h.piston_area();
+        let a2 = h.annulus_area();
+        let ap = h.pipe_area();
+        let r = h.pipe_diameter / 2.0;
+        let pipe_volume = ap * h.pipe_length;
+        let gamma = h.polytropic_index;
+        let p = h.system_pressure;
+        let circuits = if nl.shared_motor >= 0.5 { 1 } else { 2 };
+        // A shared circuit carries both sides' accumulators in parallel.
+        let m = (3 - circuits) as f64;
+        let acc = |pp: f64, vp: f64| Accumulator {
+            precharge_pressure: pp,
+            precharge_volume: m * vp,
+            valve_resistance: h.accumulator_valve_resistance / m,
+            equilibrium_volume: m * vp * (pp / p).powf(1.0 / gamma),
+        };
+        Ok(Hydraulics {
+            a1,
+            a2,
+            v1: a1 * h.chamber_length + pipe_volume / 2.0,
+            v2: a2 * h.chamber_length + pipe_volume / 2.0,
+            node_volume: pipe_volume / 2.0,
+            manifold_volume: nl.manifold_volume,
+            beta: h.bulk_modulus,
+            pipe_inertance: h.fluid_density * h.pipe_length / ap,
+            pipe_resistance: 8.0 * h.fluid_density * h.kinematic_viscosity * h.pipe_length
+                / (PI * r.powi(4)),
+            valve_resistance: h.check_valve_resistance,
+            cracking: nl.cracking_pressure,
+            transition: nl.valve_transition,
+            system_pressure: p,
+            gamma,
+            hp: acc(h.hp_precharge_pressure, h.hp_precharge_volume),
+            lp: acc(h.lp_precharge_pressure, h.lp_precharge_volume),
+            displacement: h.motor_displacement,
+            eta_v: h.volumetric_efficiency,
+            eta_m: h.mechanical_efficiency,
+            inertia: h.rotor_inertia,
+            ke: h.emf_constant,
+            kt: h.torque_constant,
+            load: h.external_resistance,
+            internal: h.internal_resistance,
+            circuits,
+        })
+    }
+
+    fn gas_pressure(&self, acc: &Accumulator, volume: f64) -> f64 {
+        acc.precharge_pressure * (acc.precharge_volume / volume.max(1e-12)).powf(self.gamma)
+    }
+
+    /// Gas energy relative to the system pressure, `pV/(γ−1) + P V` (up to a constant).
+    fn gas_energy(&self, acc: &Accumulator, volume: f64) -> f64 {
+        let pg = self.gas_pressure(acc, volume);
+        let e = |p: f64, v: f64| p * v / (self.gamma - 1.0) + self.system_pressure * v;
+        e(pg, volume) - e(self.system_pressure, acc.equilibrium_volume)
+    }
+
+    /// Check-valve flow for a pressure difference `dp` across it (upstream − downstream).
+    fn valve(&self, dp: f64) -> f64 {
+        let x = dp - self.cracking;
+        if x <= 0.0 {
+            0.0
+        } else if x < self.transition {
+            x * x / (2.0 * self.transition * self.valve_resistance)
+        } else {
+            (x - 0.5 * self.transition) / self.valve_resistance
+        }
+    }
+}
+
+/// Everything the model computes at one instant besides the derivatives.
+#[derive(Debug, Clone, Copy, Default, PartialEq)]
+pub struct Aux {
+    /// Road elevation under the left and right tire, m.
+    pub road: [f64; 2],
+    /// Road velocity, m/s.
+    pub road_velocity: [f64; 2],
+    /// Dynamic tire load `k_t(y_w − ξ) + c_t(ẏ_w − ξ̇)` (Eq. 22), N.
+    pub tire_load: [f64; 2],
+    /// Strut compression `g·y` (or the prescribed one on the rig), m.
+    pub compression: [f64; 2],
+    /// Strut compression velocity, m/s.
+    pub compression_velocity: [f64; 2],
+    /// Strut force resisting compression (damper force, or `A1π1 − A2π2`), N.
+    pub strut_force: [f64; 2],
+    /// Accelerations `ÿ`.
+    pub acceleration: [f64; 4],
+    /// Chamber gauge pressures `[left π1, left π2, right π1, right π2]`, Pa.
+    pub chamber_pressure: [f64; 4],
+    /// HP and LP manifold gauge pressures, Pa.
+    pub manifold_pressure: [f64; 2],
+    /// Motor inlet flow, m³/s.
+    pub motor_flow: f64,
+    /// Rotor speed, rad/s.
+    pub motor_speed: f64,
+    /// Generator current, A.
+    pub current: f64,
+    /// Power delivered to the external load `I² R`, W (the harvested power).
+    pub harvested_power: f64,
+    /// Power put in by the road (or by the rig's pistons), W.
+    pub input_power: f64,
+    /// Power dissipated everywhere else, W.
+    pub dissipated_power: f64,
+    /// Energy stored (kinetic, springs, tires, fluid, gas), J, relative to equilibrium.
+    pub stored_energy: f64,
+}
+
+/// The nonlinear half-car with one suspension and one excitation.
+#[derive(Debug, Clone)]
+pub struct System {
+    kind: SuspensionKind,
+    mass: [f64; 4],
+    stiffness: [[f64; 4]; 4],
+    damper: f64,
+    tire_k: [f64; 2],
+    tire_c: [f64; 2],
+    geometry: [[f64; 4]; 2],
+    hyd: Option<Hydraulics>,
+    excitation: Excitation,
+}
+
+fn outer_add(m: &mut [[f64; 4]; 4], g: &[f64; 4], k: f64) {
+    for i in 0..4 {
+        for j in 0..4 {
+            m[i][j] += k * g[i] * g[j];
+        }
+    }
+}
+
+impl System {
+    /// Builds the model of `vehicle` with `suspension` (MODEL.md §1), driven by `excitation`.
+    pub fn new(
+        vehicle: &VehicleParams,
+        suspension: &Suspension,
+        nonlinear: &NonlinearParams,
+        excitation: Excitation,
+    ) -> Result<Self, SimError> {
+        vehicle.validate()?;
+        suspension.validate()?;
+        nonlinear.validate()?;
+        let (l, r) = (&vehicle.left, &vehicle.right);
+        let geometry = [
+            [1.0, 0.0, -1.0, l.strut_distance],
+            [0.0, 1.0, -1.0, -r.strut_distance],
+        ];
+        let mut stiffness = [[0.0; 4]; 4];
+        outer_add(&mut stiffness, &geometry[0], l.spring_stiffness);
+        outer_add(&mut stiffness, &geometry[1], r.spring_stiffness);
+        let mut damper = 0.0;
+        let mut hyd = None;
+        match suspension {
+            Suspension::Traditional(t) => damper = t.damping,
+            Suspension::AntiRollBar(t, bar) => {
+                damper = t.damping;
+                let g_a = [
+                    1.0 / bar.mount_distance,
+                    -1.0 / bar.mount_distance,
+                    0.0,
+                    -1.0,
+                ];
+                outer_add(&mut stiffness, &g_a, bar.stiffness);
+            }
+            Suspension::Hiirs(h) => hyd = Some(Hydraulics::new(h, nonlinear)?),
+        }
+        if let Excitation::Rig {
+            frequency,
+            amplitude,
+            sides,
+        } = &excitation
+        {
+            if hyd.is_none() {
+                return Err(SimError::InvalidParameter {
+                    name: "excitation",
+                    value: f64::NAN,
+                    expected: "the rig excitation for the HIIRS only",
+                });
+            }
+            for v in [*frequency, *amplitude, sides[0], sides[1]] {
+                if !v.is_finite() {
+                    return Err(SimError::InvalidParameter {
+                        name: "rig",
+                        value: v,
+                        expected: "finite rig parameters",
+                    });
+                }
+            }
+        }
+        Ok(System {
+            kind: suspension.kind(),
+            mass: [
+                l.unsprung_mass,
+                r.unsprung_mass,
+                vehicle.sprung_mass,
+                vehicle.roll_inertia,
+            ],
+            stiffness,
+            damper,
+            tire_k: [l.tire_stiffness, r.tire_stiffness],
+            tire_c: [l.tire_damping, r.tire_damping],
+            geometry,
+            hyd,
+            excitation,
+        })
+    }
+
+    /// Which suspension.
+    pub fn kind(&self) -> SuspensionKind {
+        self.kind
+    }
+
+    /// The excitation.
+    pub fn excitation(&self) -> &Excitation {
+        &self.excitation
+    }
+
+    /// The static equilibrium state: everything at rest, chambers and manifolds at the system
+    /// pressure `P` (gauge 0), accumulator gas at `V_p (P_p/P)^{1/γ}`.
+    pub fn equilibrium(&self) -> Vec<f64> {
+        let mut y = vec![0.0; self.dim()];
+        if let Some(h) = &self.hyd {
+            for c in 0..h.circuits {
+                y[circuit_offset(c) + GAS_HP] = h.hp.equilibrium_volume;
+                y[circuit_offset(c) + GAS_LP] = h.lp.equilibrium_volume;
+            }
+        }
+        y
+    }
+
+    /// Typical magnitudes of each state, for the integrator's absolute tolerances.
+    pub fn scales(&self) -> Vec<f64> {
+        let mut s = vec![1e-3, 1e-3, 1e-3, 1e-3, 1e-2, 1e-2, 1e-2, 1e-2];
+        if let Some(h) = &self.hyd {
+            for _ in 0..2 {
+                s.extend_from_slice(&[1e5, 1e5, 1e5, 1e5, 1e-4, 1e-4]);
+            }
+            for _ in 0..h.circuits {
+                s.extend_from_slice(&[1e5, 1e5, h.hp.equilibrium_volume * 1e-2]);
+                s.push(h.lp.equilibrium_volume * 1e-2);
+                s.push(10.0);
+            }
+        }
+        s
+    }
+
+    /// System pressure `P` (HIIRS), Pa.
+    pub fn system_pressure(&self) -> Option<f64> {
+        self.hyd.map(|h| h.system_pressure)
+    }
+
+    /// Derivatives and, when `aux` is given, every derived quantity of the state.
+    pub fn eval(&self, t: f64, y: &[f64], dy: &mut [f64], aux: Option<&mut Aux>) {
+        let want = aux.is_some();
+        let mut a = Aux::default();
+        let (x, v) = (&y[0..4], &y[4..8]);
+        let rig = matches!(self.excitation, Excitation::Rig { .. });
+        let (road, road_v) = match &self.excitation {
+            Excitation::Road(input) => input.sample(t),
+            Excitation::Rig { .. } => ([0.0; 2], [0.0; 2]),
+        };
+        // Strut kinematics.
+        let mut comp = [0.0; 2];
+        let mut comp_v = [0.0; 2];
+        match &self.excitation {
+            Excitation::Rig {
+                frequency,
+                amplitude,
+                sides,
+            } => {
+                let w = 2.0 * PI * frequency;
+                let (s, c) = (w * t).sin_cos();
+                for j in 0..2 {
+                    comp[j] = sides[j] * amplitude * s;
+                    comp_v[j] = sides[j] * amplitude * w * c;
+                }
+            }
+            Excitation::Road(_) => {
+                for j in 0..2 {
+                    let g = &self.geometry[j];
+                    comp[j] = (0..4).map(|i| g[i] * x[i]).sum();
+                    comp_v[j] = (0..4).map(|i| g[i] * v[i]).sum();
+                }
+            }
+        }
+        let mut strut = [0.0; 2];
+        let mut input = 0.0;
+        let mut dissipated = 0.0;
+        let mut stored = 0.0;
+        if let Some(h) = &self.hyd {
+            let mut into_hp = [0.0; 2];
+            let mut out_of_lp = [0.0; 2];
+            for j in 0..2 {
+                let c = if h.circuits == 1 { 0 } else { j };
+                let pm = [y[circuit_offset(c) + HP], y[circuit_offset(c) + LP]];
+                let o = side_offset(j);
+                let (p1, p2, n1, n2, q1, q2) =
+                    (y[o], y[o + 1], y[o + 2], y[o + 3], y[o + 4], y[o + 5]);
+                // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
+                let vol1 = h.v1 - h.a1 * comp[j];
+                let vol2 = h.v2 + h.a2 * comp[j];
+                let dv1 = -h.a1 * comp_v[j];
+                let dv2 = h.a2 * comp_v[j];
+                dy[o] = h.beta / vol1 * (-q1 - dv1) - p1 * dv1 / (2.0 * vol1);
+                dy[o + 1] = h.beta / vol2 * (-q2 - dv2) - p2 * dv2 / (2.0 * vol2);
+                let f1h = h.valve(n1 - pm[0]);
+                let fl1 = h.valve(pm[1] - n1);
+                let f2h = h.valve(n2 - pm[0]);
+                let fl2 = h.valve(pm[1] - n2);
+                dy[o + 2] = h.beta / h.node_volume * (q1 - f1h + fl1);
+                dy[o + 3] = h.beta / h.node_volume * (q2 - f2h + fl2);
+                dy[o + 4] = (p1 - n1 - h.pipe_resistance * q1) / h.pipe_inertance;
+                dy[o + 5] = (p2 - n2 - h.pipe_resistance * q2) / h.pipe_inertance;
+                into_hp[c] += f1h + f2h;
+                out_of_lp[c] += fl1 + fl2;
+                strut[j] = h.a1 * p1 - h.a2 * p2;
+                if want {
+                    a.chamber_pressure[2 * j] = p1;
+                    a.chamber_pressure[2 * j + 1] = p2;
+                    dissipated += h.pipe_resistance * (q1 * q1 + q2 * q2)
+                        + f1h * (n1 - pm[0])
+                        + fl1 * (pm[1] - n1)
+                        + f2h * (n2 - pm[0])
+                        + fl2 * (pm[1] - n2);
+                    stored += vol1 * p1 * p1 / (2.0 * h.beta)
+                        + vol2 * p2 * p2 / (2.0 * h.beta)
+                        + h.node_volume * (n1 * n1 + n2 * n2) / (2.0 * h.beta)
+                        + 0.5 * h.pipe_inertance * (q1 * q1 + q2 * q2);
+                }
+            }
+            for c in 0..h.circuits {
+                let k = circuit_offset(c);
+                let pm = [y[k + HP], y[k + LP]];
+                let omega = y[k + OMEGA];
+                let motor_flow = h.displacement * omega / (2.0 * PI * h.eta_v);
+                let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
+                let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
+                let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
+                let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
+                dy[k + HP] = h.beta / h.manifold_volume * (into_hp[c] - motor_flow - q_ah);
+                dy[k + LP] = h.beta / h.manifold_volume * (motor_flow - out_of_lp[c] - q_al);
+                dy[k + GAS_HP] = -q_ah;
+                dy[k + GAS_LP] = -q_al;
+                let dp = pm[0] - pm[1];
+                let current = h.ke * omega / (h.load + h.internal);
+                let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
+                dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
+                if want {
+                    let harvested = current * current * h.load;
+                    if c == 0 {
+                        a.manifold_pressure = pm;
+                        a.motor_flow = motor_flow;
+                        a.motor_speed = omega;
+                        a.current = current;
+                    }
+                    a.harvested_power += harvested;
+                    dissipated += q_ah * (pm[0] + h.system_pressure - pg_h)
+                        + q_al * (pm[1] + h.system_pressure - pg_l)
+                        + (dp * motor_flow - shaft * omega)
+                        + (h.kt * current * omega - harvested);
+                    stored += h.manifold_volume * (pm[0] * pm[0] + pm[1] * pm[1]) / (2.0 * h.beta)
+                        + h.gas_energy(&h.hp, y[k + GAS_HP])
+                        + h.gas_energy(&h.lp, y[k + GAS_LP])
+                        + 0.5 * h.inertia * omega * omega;
+                }
+            }
+        } else {
+            for j in 0..2 {
+                strut[j] = self.damper * comp_v[j];
+            }
+            if want {
+                dissipated += self.damper * (comp_v[0] * comp_v[0] + comp_v[1] * comp_v[1]);
+            }
+        }
+        // Mechanics.
+        let mut tire = [0.0; 2];
+        for j in 0..2 {
+            tire[j] = self.tire_k[j] * (x[j] - road[j]) + self.tire_c[j] * (v[j] - road_v[j]);
+        }
+        if rig {
+            for i in 0..8 {
+                dy[i] = 0.0;
+            }
+            input = strut[0] * comp_v[0] + strut[1] * comp_v[1];
+        } else {
+            for i in 0..4 {
+                let mut f = 0.0;
+                for k in 0..4 {
+                    f -= self.stiffness[i][k] * x[k];
+                }
+                for (j, g) in self.geometry.iter().enumerate() {
+                    f -= g[i] * strut[j];
+                }
+                if i < 2 {
+                    f -= tire[i];
+                }
+                dy[i] = v[i];
+                dy[4 + i] = f / self.mass[i];
+            }
+            if want {
+                for j in 0..2 {
+                    // The road pushes the tire up with force −tire (tire load is compressive
+                    // when positive deflection y_w − ξ < 0).
+                    input += -tire[j] * road_v[j];
+                    let slip = v[j] - road_v[j];
+                    dissipated += self.tire_c[j] * slip * slip;
+                    stored += 0.5 * self.tire_k[j] * (x[j] - road[j]).powi(2);
+                }
+                for i in 0..4 {
+                    stored += 0.5 * self.mass[i] * v[i] * v[i];
+                    for k in 0..4 {
+                        stored += 0.5 * x[i] * self.stiffness[i][k] * x[k];
+                    }
+                }
+            }
+        }
+        if let Some(out) = aux {
+            a.road = road;
+            a.road_velocity = road_v;
+            a.tire_load = tire;
+            a.compression = comp;
+            a.compression_velocity = comp_v;
+            a.strut_force = strut;
+            a.acceleration = [dy[4], dy[5], dy[6], dy[7]];
+            a.input_power = input;
+            a.dissipated_power = dissipated;
+            a.stored_energy = stored;
+            *out = a;
+        }
+    }
+
+    /// The derived quantities at `(t, y)`.
+    pub fn aux(&self, t: f64, y: &[f64]) -> Aux {
+        let mut dy = vec![0.0; self.dim()];
+        let mut a = Aux::default();
+        self.eval(t, y, &mut dy, Some(&mut a));
+        a
+    }
+}
+
+impl Ode for System {
+    fn dim(&self) -> usize {
+        if let Some(h) = &self.hyd {
+            circuit_offset(h.circuits)
+        } else {
+            MECHANICAL_STATES
+        }
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        self.eval(t, y, dy, None);
+    }
+}
