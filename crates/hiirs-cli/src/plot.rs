@@ -1,10 +1,17 @@
-//! SVG charts (plotters): line charts of spectra, scatter plots of fronts, bar charts of
-//! sensitivity shares. Every chart is rendered to a string, then written atomically.
+//! SVG charts (plotters), the one chart module of the commands and the report: line and
+//! point charts ([`Chart`], e.g. spectra), grouped bars with optional lines on a secondary
+//! axis ([`BarChart`], e.g. sensitivity shares, power), 2-D and 3-D scatters of fronts with
+//! highlighted points ([`scatter2d`], [`scatter3d`]). Every chart is rendered to a string,
+//! then written atomically.
 
+use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
 use crate::CliError;
+
+/// Where a chart's legend goes ([`BarChart::legend`]).
+pub use plotters::chart::SeriesLabelPosition;
 
 /// One named curve or point set.
 #[derive(Debug, Clone)]
@@ -70,6 +77,13 @@ fn plot_error<E: std::fmt::Display>(e: E) -> CliError {
 }
 
 fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
+    padded_range(values, log, 0.05)
+}
+
+/// The span of `values` (NaN ignored; with an infinite value, or none, a default range),
+/// widened on a linear axis by `pad` of its width on either side (a single value by ±5 % of
+/// its magnitude, at least ±0.05), on a log axis by 5 % at the top.
+fn padded_range(values: impl Iterator<Item = f64>, log: bool, pad: f64) -> (f64, f64) {
     let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
     for v in values {
         lo = lo.min(v);
@@ -88,7 +102,7 @@ fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
             let pad = lo.abs().max(1.0) * 0.05;
             return (lo - pad, hi + pad);
         }
-        let pad = (hi - lo) * 0.05;
+        let pad = (hi - lo) * pad;
         (lo - pad, hi + pad)
     }
 }
@@ -155,21 +169,17 @@ impl Chart {
                 s.points.retain(|p| p.1 >= y0);
             }
         }
-        let mut svg = String::new();
-        {
-            let root = SVGBackend::with_string(&mut svg, (820, 520)).into_drawing_area();
-            root.fill(&WHITE).map_err(plot_error)?;
+        render_svg((820, 520), |root| {
             match (self.log_x, self.log_y) {
-                (false, false) => self.draw(&root, (x0..x1, y0..y1), &series)?,
-                (true, false) => self.draw(&root, ((x0..x1).log_scale(), y0..y1), &series)?,
-                (false, true) => self.draw(&root, (x0..x1, (y0..y1).log_scale()), &series)?,
+                (false, false) => self.draw(root, (x0..x1, y0..y1), &series)?,
+                (true, false) => self.draw(root, ((x0..x1).log_scale(), y0..y1), &series)?,
+                (false, true) => self.draw(root, (x0..x1, (y0..y1).log_scale()), &series)?,
                 (true, true) => {
-                    self.draw(&root, ((x0..x1).log_scale(), (y0..y1).log_scale()), &series)?
+                    self.draw(root, ((x0..x1).log_scale(), (y0..y1).log_scale()), &series)?
                 }
             }
-            root.present().map_err(plot_error)?;
-        }
-        Ok(svg)
+            Ok(())
+        })
     }
 
     fn draw<X, Y>(
@@ -218,14 +228,7 @@ impl Chart {
             });
         }
         if series.iter().any(|s| !s.name.is_empty()) {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.4))
-                .label_font(("sans-serif", 14))
-                .position(SeriesLabelPosition::UpperRight)
-                .draw()
-                .map_err(plot_error)?;
+            draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;
         }
         Ok(())
     }
@@ -244,7 +247,241 @@ pub fn format_tick(v: f64) -> String {
     }
 }
 
-/// A bar chart of values per category with a cumulative line on a second axis (Fig. 4).
+/// Renders `draw` on a white SVG canvas of `size` pixels and returns the document.
+fn render_svg(
+    size: (u32, u32),
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), CliError>,
+) -> Result<String, CliError> {
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_error)?;
+        draw(&root)?;
+        root.present().map_err(plot_error)?;
+    }
+    Ok(svg)
+}
+
+/// Draws the legend of the series labelled so far, on a translucent white box, in
+/// `font_size` (14 for the 2-D charts, 12 for the denser 3-D scatter).
+fn draw_legend<'a, 'b: 'a, CT: CoordTranslate>(
+    chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
+    position: SeriesLabelPosition,
+    font_size: u32,
+) -> Result<(), CliError> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.4))
+        .label_font(("sans-serif", font_size))
+        .position(position)
+        .draw()
+        .map_err(plot_error)
+}
+
+/// A bar chart over categories: per category a group of side-by-side bars, one per bar
+/// series, each series in its own [`PALETTE`] colour; optionally lines with markers (one
+/// point per category, at the group's centre) on a secondary y axis from 0 to 1.05, e.g.
+/// cumulative shares ([`cumulative_shares`]). Non-finite values are left out; the y axis
+/// starts at 0, or lower when a value is negative.
+#[derive(Debug, Clone)]
+pub struct BarChart {
+    /// Title.
+    pub title: String,
+    /// One label per group of bars, left to right.
+    pub categories: Vec<String>,
+    /// Y-axis label with unit.
+    pub y_label: String,
+    /// Bar series: legend text and one value per category.
+    pub bars: Vec<(String, Vec<f64>)>,
+    /// Lines on the secondary axis: legend text and one value per category. Their colours
+    /// follow those of the bars.
+    pub lines: Vec<(String, Vec<f64>)>,
+    /// Secondary y-axis label (drawn only with lines).
+    pub secondary_label: String,
+    /// Where the legend goes.
+    pub legend: SeriesLabelPosition,
+}
+
+impl BarChart {
+    /// An empty bar chart with the legend at the upper right.
+    pub fn new(title: &str, categories: &[String], y_label: &str) -> Self {
+        BarChart {
+            title: title.into(),
+            categories: categories.to_vec(),
+            y_label: y_label.into(),
+            bars: Vec::new(),
+            lines: Vec::new(),
+            secondary_label: String::new(),
+            legend: SeriesLabelPosition::UpperRight,
+        }
+    }
+
+    /// Adds a bar series.
+    pub fn bars(mut self, name: impl Into<String>, values: &[f64]) -> Self {
+        self.bars.push((name.into(), values.to_vec()));
+        self
+    }
+
+    /// Adds a line with markers on the secondary axis labelled `axis_label`.
+    pub fn line(mut self, name: impl Into<String>, values: &[f64], axis_label: &str) -> Self {
+        self.lines.push((name.into(), values.to_vec()));
+        self.secondary_label = axis_label.into();
+        self
+    }
+
+    /// Moves the legend.
+    pub fn legend(mut self, position: SeriesLabelPosition) -> Self {
+        self.legend = position;
+        self
+    }
+
+    /// Renders to an SVG document.
+    pub fn to_svg(&self) -> Result<String, CliError> {
+        let n = self.categories.len().max(1) as f64;
+        let finite = || {
+            self.bars
+                .iter()
+                .flat_map(|(_, v)| v.iter().copied())
+                .filter(|v| v.is_finite())
+        };
+        let top = finite().fold(0.0f64, f64::max).max(1e-12) * 1.15;
+        let bottom = finite().fold(0.0f64, f64::min);
+        render_svg((820, 520), |root| {
+            let mut builder = ChartBuilder::on(root);
+            builder
+                .caption(&self.title, ("sans-serif", 22))
+                .margin(14)
+                .x_label_area_size(48)
+                .y_label_area_size(78);
+            if self.lines.is_empty() {
+                let mut chart = builder
+                    .build_cartesian_2d(0f64..n, bottom..top)
+                    .map_err(plot_error)?;
+                self.draw_bars(&mut chart)?;
+                draw_legend(&mut chart, self.legend.clone(), 14)?;
+            } else {
+                let mut chart = builder
+                    .right_y_label_area_size(60)
+                    .build_cartesian_2d(0f64..n, bottom..top)
+                    .map_err(plot_error)?
+                    .set_secondary_coord(0f64..n, 0f64..1.05f64);
+                self.draw_bars(&mut chart)?;
+                chart
+                    .configure_secondary_axes()
+                    .y_desc(&self.secondary_label)
+                    .label_style(("sans-serif", 14))
+                    .draw()
+                    .map_err(plot_error)?;
+                for (j, (name, values)) in self.lines.iter().enumerate() {
+                    let color = PALETTE[(self.bars.len() + j) % PALETTE.len()];
+                    let points = || {
+                        values
+                            .iter()
+                            .enumerate()
+                            .filter(|(_, v)| v.is_finite())
+                            .map(|(k, &v)| (k as f64 + 0.5, v))
+                    };
+                    chart
+                        .draw_secondary_series(LineSeries::new(points(), color.stroke_width(2)))
+                        .map_err(plot_error)?
+                        .label(name.clone())
+                        .legend(move |(x, y)| {
+                            PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
+                        });
+                    chart
+                        .draw_secondary_series(points().map(|p| Circle::new(p, 3, color.filled())))
+                        .map_err(plot_error)?;
+                }
+                draw_legend(&mut chart, self.legend.clone(), 14)?;
+            }
+            Ok(())
+        })
+    }
+
+    /// The axes, the category labels under the groups' centres, and the bars.
+    fn draw_bars(
+        &self,
+        chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    ) -> Result<(), CliError> {
+        let n = self.categories.len().max(1);
+        chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .x_labels(2 * n + 1)
+            .x_label_formatter(&|x| {
+                let k = x.floor() as usize;
+                if (x - x.floor() - 0.5).abs() < 0.01 {
+                    self.categories.get(k).cloned().unwrap_or_default()
+                } else {
+                    String::new()
+                }
+            })
+            .y_label_formatter(&|v| format_tick(*v))
+            .y_desc(&self.y_label)
+            .label_style(("sans-serif", 14))
+            .draw()
+            .map_err(plot_error)?;
+        let width = 0.8 / self.bars.len().max(1) as f64;
+        for (s, (name, values)) in self.bars.iter().enumerate() {
+            let color = PALETTE[s % PALETTE.len()];
+            chart
+                .draw_series(
+                    values
+                        .iter()
+                        .enumerate()
+                        .filter(|(_, v)| v.is_finite())
+                        .map(|(k, &v)| {
+                            let x0 = k as f64 + 0.1 + s as f64 * width;
+                            Rectangle::new([(x0, 0.0), (x0 + width * 0.9, v)], color.filled())
+                        }),
+                )
+                .map_err(plot_error)?
+                .label(name.clone())
+                .legend(move |(x, y)| {
+                    Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled())
+                });
+        }
+        Ok(())
+    }
+}
+
+/// Grouped bars (Figs. 5 and 11d): one group per category, one bar per series, legend at
+/// the upper right. See [`BarChart`].
+pub fn grouped_bars(
+    title: &str,
+    categories: &[String],
+    series: &[(String, Vec<f64>)],
+    y_label: &str,
+) -> Result<String, CliError> {
+    series
+        .iter()
+        .fold(
+            BarChart::new(title, categories, y_label),
+            |chart, (name, v)| chart.bars(name.as_str(), v),
+        )
+        .to_svg()
+}
+
+/// The running sums of `values` divided by the sum of their finite values: the cumulative
+/// shares of values in the order given.
+pub fn cumulative_shares(values: &[f64]) -> Vec<f64> {
+    let total: f64 = values
+        .iter()
+        .filter(|x| x.is_finite())
+        .sum::<f64>()
+        .max(1e-300);
+    values
+        .iter()
+        .scan(0.0, |acc, x| {
+            *acc += x / total;
+            Some(*acc)
+        })
+        .collect()
+}
+
+/// A bar chart of shares per category with their cumulative share as a line on a second
+/// axis (Morris, Fig. 4). See [`BarChart`].
 pub fn bar_with_cumulative(
     title: &str,
     categories: &[String],
@@ -252,85 +489,94 @@ pub fn bar_with_cumulative(
     cumulative: &[f64],
     y_label: &str,
 ) -> Result<String, CliError> {
-    let n = categories.len().max(1);
-    let top = values.iter().copied().fold(0.0f64, f64::max).max(1e-12) * 1.1;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (820, 520)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_error)?;
-        let mut chart = ChartBuilder::on(&root)
+    BarChart::new(title, categories, y_label)
+        .bars("share μ*/Σμ*", values)
+        .line("cumulative", cumulative, "cumulative share")
+        .legend(SeriesLabelPosition::MiddleRight)
+        .to_svg()
+}
+
+/// A 2-D scatter of points `(x, y)` (a projection of the Pareto front, Fig. 10), highlighted
+/// points drawn larger with their labels next to them; the legend goes into the corner with
+/// the fewest points. Non-finite points are left out.
+pub fn scatter2d(
+    title: &str,
+    x_label: &str,
+    y_label: &str,
+    points: &[(f64, f64)],
+    highlighted: &[(String, (f64, f64))],
+) -> Result<String, CliError> {
+    let all = || {
+        points
+            .iter()
+            .chain(highlighted.iter().map(|h| &h.1))
+            .filter(|p| p.0.is_finite() && p.1.is_finite())
+    };
+    let (x0, x1) = padded_range(all().map(|p| p.0), false, 0.06);
+    let (y0, y1) = padded_range(all().map(|p| p.1), false, 0.06);
+    let corner = |right: bool, top: bool| {
+        all()
+            .filter(|p| {
+                let (u, v) = ((p.0 - x0) / (x1 - x0), (p.1 - y0) / (y1 - y0));
+                (if right { u > 0.7 } else { u < 0.3 }) && (if top { v > 0.72 } else { v < 0.28 })
+            })
+            .count()
+    };
+    let position = [
+        (SeriesLabelPosition::UpperRight, corner(true, true)),
+        (SeriesLabelPosition::LowerRight, corner(true, false)),
+        (SeriesLabelPosition::UpperLeft, corner(false, true)),
+        (SeriesLabelPosition::LowerLeft, corner(false, false)),
+    ]
+    .into_iter()
+    .min_by_key(|(_, n)| *n)
+    .map(|(p, _)| p)
+    .unwrap_or(SeriesLabelPosition::UpperRight);
+    render_svg((820, 520), |root| {
+        let mut chart = ChartBuilder::on(root)
             .caption(title, ("sans-serif", 22))
             .margin(14)
             .x_label_area_size(48)
-            .y_label_area_size(70)
-            .right_y_label_area_size(60)
-            .build_cartesian_2d(0f64..n as f64, 0f64..top)
-            .map_err(plot_error)?
-            .set_secondary_coord(0f64..n as f64, 0f64..1.05f64);
-        let names = categories.to_vec();
+            .y_label_area_size(78)
+            .build_cartesian_2d(x0..x1, y0..y1)
+            .map_err(plot_error)?;
         chart
             .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(n + 1)
-            .x_label_formatter(&|x| {
-                let k = x.floor() as usize;
-                if (x - x.floor() - 0.5).abs() < 0.26 || x.fract() == 0.0 {
-                    names.get(k).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
+            .x_desc(x_label)
             .y_desc(y_label)
+            .x_label_formatter(&|v| format_tick(*v))
+            .y_label_formatter(&|v| format_tick(*v))
             .label_style(("sans-serif", 14))
             .draw()
             .map_err(plot_error)?;
         chart
-            .configure_secondary_axes()
-            .y_desc("cumulative share")
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(plot_error)?;
-        chart
-            .draw_series(values.iter().enumerate().map(|(k, &v)| {
-                Rectangle::new(
-                    [(k as f64 + 0.15, 0.0), (k as f64 + 0.85, v)],
-                    PALETTE[0].filled(),
-                )
-            }))
-            .map_err(plot_error)?
-            .label("share μ*/Σμ*")
-            .legend(|(x, y)| Rectangle::new([(x, y - 5), (x + 14, y + 5)], PALETTE[0].filled()));
-        chart
-            .draw_secondary_series(LineSeries::new(
-                cumulative
+            .draw_series(
+                points
                     .iter()
-                    .enumerate()
-                    .map(|(k, &c)| (k as f64 + 0.5, c)),
-                PALETTE[1].stroke_width(2),
-            ))
-            .map_err(plot_error)?
-            .label("cumulative")
-            .legend(|(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], PALETTE[1].stroke_width(3))
-            });
-        chart
-            .draw_secondary_series(
-                cumulative
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &c)| Circle::new((k as f64 + 0.5, c), 4, PALETTE[1].filled())),
+                    .filter(|p| p.0.is_finite() && p.1.is_finite())
+                    .map(|&p| Circle::new(p, 3, PALETTE[0].filled())),
             )
-            .map_err(plot_error)?;
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .position(SeriesLabelPosition::MiddleRight)
-            .draw()
-            .map_err(plot_error)?;
-        root.present().map_err(plot_error)?;
-    }
-    Ok(svg)
+            .map_err(plot_error)?
+            .label("front")
+            .legend(|(x, y)| Circle::new((x + 8, y), 3, PALETTE[0].filled()));
+        for (k, (name, p)) in highlighted.iter().enumerate() {
+            let color = PALETTE[(k + 1) % PALETTE.len()];
+            chart
+                .draw_series(std::iter::once(Circle::new(*p, 7, color.filled())))
+                .map_err(plot_error)?
+                .label(name.clone())
+                .legend(move |(x, y)| Circle::new((x + 8, y), 6, color.filled()));
+            chart
+                .draw_series(std::iter::once(Text::new(
+                    name.clone(),
+                    *p,
+                    ("sans-serif", 15).into_font(),
+                )))
+                .map_err(plot_error)?;
+        }
+        draw_legend(&mut chart, position, 14)?;
+        Ok(())
+    })
 }
 
 /// A 3-D scatter of points `(x, y, z)` (the Pareto front of Fig. 9), highlighted points
@@ -351,11 +597,8 @@ pub fn scatter3d(
         );
         lo..hi
     };
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (820, 640)).into_drawing_area();
-        root.fill(&WHITE).map_err(plot_error)?;
-        let mut chart = ChartBuilder::on(&root)
+    render_svg((820, 640), |root| {
+        let mut chart = ChartBuilder::on(root)
             .caption(title, ("sans-serif", 22))
             .margin(20)
             .build_cartesian_3d(axis(0), axis(2), axis(1))
@@ -398,16 +641,9 @@ pub fn scatter3d(
                 .label(name.clone())
                 .legend(move |(x, y)| Circle::new((x + 8, y), 5, color.filled()));
         }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(plot_error)?;
-        root.present().map_err(plot_error)?;
-    }
-    Ok(svg)
+        draw_legend(&mut chart, SeriesLabelPosition::UpperLeft, 12)?;
+        Ok(())
+    })
 }
 
 #[cfg(test)]
@@ -442,5 +678,42 @@ mod tests {
         )
         .unwrap();
         assert!(s3.contains("<circle"));
+        let s2 = scatter2d(
+            "p",
+            "a",
+            "b",
+            &[(1.0, 2.0), (2.0, 1.0), (f64::NAN, 1.0)],
+            &[("X1".into(), (1.0, 2.0))],
+        )
+        .unwrap();
+        assert!(s2.contains("<circle") && s2.contains("X1"));
+    }
+
+    #[test]
+    fn bar_charts_draw_bars_lines_and_negative_values() {
+        let cats: Vec<String> = ["a", "b", "c"].map(String::from).to_vec();
+        let svg = grouped_bars(
+            "g",
+            &cats,
+            &[
+                ("one".into(), vec![1.0, f64::NAN, 3.0]),
+                ("two".into(), vec![-0.5, 2.0, 1.0]),
+            ],
+            "v",
+        )
+        .unwrap();
+        // Five finite bars and two legend swatches.
+        assert!(svg.matches("<rect").count() >= 7);
+        assert!(svg.contains("one") && svg.contains("two"));
+        let shares = [0.5, 0.3, 0.2];
+        let c = cumulative_shares(&shares);
+        assert!((c[2] - 1.0).abs() < 1e-12 && (c[0] - 0.5).abs() < 1e-12);
+        let svg = BarChart::new("s", &cats, "share")
+            .bars("ours", &shares)
+            .line("cumulative", &c, "cumulative share")
+            .legend(SeriesLabelPosition::MiddleRight)
+            .to_svg()
+            .unwrap();
+        assert!(svg.contains("polyline") && svg.contains("cumulative share"));
     }
 }

@@ -83,7 +83,7 @@ impl Config {
             reason: one_line(&e.to_string()),
         })?;
         let mut flat = Vec::new();
-        flatten("", &table, &mut flat);
+        flatten_toml("", &table, &mut flat);
         let prefix = format!("{origin}: ");
         let mut config = Config::default();
         let has = |k: &str| flat.iter().any(|(key, _)| key == k);
@@ -349,8 +349,9 @@ impl Config {
     }
 }
 
-/// Flattens nested TOML tables into dotted keys.
-fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
+/// Flattens nested TOML tables into dotted keys (`prefix.` before each, when not empty),
+/// appended to `out` in table order.
+pub fn flatten_toml(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
     for (k, v) in table {
         let key = if prefix.is_empty() {
             k.clone()
@@ -358,7 +359,7 @@ fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value
             format!("{prefix}.{k}")
         };
         match v {
-            toml::Value::Table(t) => flatten(&key, t, out),
+            toml::Value::Table(t) => flatten_toml(&key, t, out),
             other => out.push((key, other.clone())),
         }
     }

@@ -397,8 +397,23 @@ pub fn suggest(key: &str) -> Option<&'static str> {
             best = Some((d, candidate));
         }
     }
-    best.filter(|&(d, c)| d <= 3.max(c.len() / 4))
+    best.filter(|&(d, c)| is_close(d, c)).map(|(_, c)| c)
+}
+
+/// The candidate nearest to `word` by edit distance (ties: the first in alphabetical
+/// order), if it is close enough to be a likely typo — the rule of [`suggest`].
+pub fn nearest<'a>(word: &str, candidates: &[&'a str]) -> Option<&'a str> {
+    candidates
+        .iter()
+        .map(|c| (edit_distance(word, c), *c))
+        .min()
+        .filter(|&(d, c)| is_close(d, c))
         .map(|(_, c)| c)
+}
+
+/// Whether `d` edits make a likely typo of `candidate`.
+fn is_close(d: usize, candidate: &str) -> bool {
+    d <= 3.max(candidate.len() / 4)
 }
 
 /// Levenshtein distance.

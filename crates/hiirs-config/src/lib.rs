@@ -17,6 +17,6 @@ mod config;
 mod error;
 mod keys;
 
-pub use config::{Config, ParamValue};
+pub use config::{flatten_toml, Config, ParamValue};
 pub use error::ConfigError;
-pub use keys::{default_toml, key_spec, keys, suggest, KeySpec};
+pub use keys::{default_toml, key_spec, keys, nearest, suggest, KeySpec};

@@ -16,7 +16,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
-use hiirs_config::{key_spec, Config, ParamValue};
+use hiirs_config::{flatten_toml, key_spec, nearest, Config, ParamValue};
 use hiirs_model::SuspensionKind;
 use hiirs_optim::least_squares::symmetric_eigen;
 use hiirs_optim::{
@@ -31,6 +31,7 @@ use crate::cli::GlobalArgs;
 use crate::output::{atomic_write, create_dir, progress_bar, text_table, CliError};
 
 use super::load_config;
+use super::variables::{check_range, KeyRule};
 
 /// Default seed of the global stage.
 pub const DEFAULT_SEED: u64 = 2023;
@@ -310,7 +311,7 @@ impl Targets {
                     .as_table()
                     .ok_or_else(|| at("design must be a table".into()))?;
                 let mut flat = Vec::new();
-                flatten("", d, &mut flat);
+                flatten_toml("", d, &mut flat);
                 let mut probe = Config::default();
                 for (key, value) in flat {
                     let text = match &value {
@@ -430,44 +431,9 @@ fn parse_index(name: &str) -> Result<TargetIndex, String> {
 
 /// ` (did you mean 'x'?)` for a close candidate, else empty.
 fn hint(word: &str, candidates: &[&str]) -> String {
-    candidates
-        .iter()
-        .map(|c| (edit_distance(word, c), *c))
-        .min()
-        .filter(|&(d, c)| d <= 3.max(c.len() / 4))
-        .map(|(_, c)| format!(" (did you mean '{c}'?)"))
+    nearest(word, candidates)
+        .map(|c| format!(" (did you mean '{c}'?)"))
         .unwrap_or_default()
-}
-
-fn edit_distance(a: &str, b: &str) -> usize {
-    let b: Vec<char> = b.chars().collect();
-    let mut row: Vec<usize> = (0..=b.len()).collect();
-    for (i, ca) in a.chars().enumerate() {
-        let mut prev = row[0];
-        row[0] = i + 1;
-        for j in 0..b.len() {
-            let cur = row[j + 1];
-            row[j + 1] = (prev + usize::from(ca != b[j]))
-                .min(row[j] + 1)
-                .min(cur + 1);
-            prev = cur;
-        }
-    }
-    row[b.len()]
-}
-
-fn flatten(prefix: &str, table: &toml::Table, out: &mut Vec<(String, toml::Value)>) {
-    for (k, v) in table {
-        let key = if prefix.is_empty() {
-            k.clone()
-        } else {
-            format!("{prefix}.{k}")
-        };
-        match v {
-            toml::Value::Table(t) => flatten(&key, t, out),
-            other => out.push((key, other.clone())),
-        }
-    }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -491,12 +457,8 @@ impl FitParameter {
     /// A parameter on `[lower, upper]`; log scale when `lower > 0` and `upper/lower ≥ 10`.
     /// Errors on an unknown key or an empty or non-finite range.
     pub fn new(key: &str, lower: f64, upper: f64) -> Result<FitParameter, CliError> {
-        Config::default().get(key)?;
-        if !(lower.is_finite() && upper.is_finite() && lower < upper) {
-            return Err(CliError::Input(format!(
-                "bounds of {key}: [{lower}, {upper}] must be finite with lower < upper"
-            )));
-        }
+        KeyRule::PARAMETERS.check_key(key)?;
+        check_range(key, lower, upper)?;
         Ok(FitParameter {
             key: key.to_string(),
             lower,
@@ -564,21 +526,22 @@ pub fn parameters_from_args(
         .iter()
         .flat_map(|&k| default_parameters(k))
         .collect();
+    let rule = KeyRule::PARAMETERS;
     let mut params: Vec<FitParameter> = if keys.is_empty() {
         defaults
     } else {
+        // Empty entries of the list are skipped.
+        let given: Vec<String> = keys
+            .iter()
+            .map(|k| k.trim().to_string())
+            .filter(|k| !k.is_empty())
+            .collect();
+        if given.is_empty() {
+            return Err(CliError::Input("--parameters is empty".into()));
+        }
         let mut out: Vec<FitParameter> = Vec::new();
-        for key in keys.iter().map(|k| k.trim()).filter(|k| !k.is_empty()) {
-            if key == "road.class" {
-                return Err(CliError::Input(
-                    "--parameters road.class: a class is not a number; fit road.roughness".into(),
-                ));
-            }
-            base.get(key)
-                .map_err(|e| CliError::Input(format!("--parameters: {e}")))?;
-            if out.iter().any(|p| p.key == key) {
-                return Err(CliError::Input(format!("--parameters names {key} twice")));
-            }
+        for key in rule.parse_key_list(&given, Vec::new)? {
+            let key = key.as_str();
             match all_defaults.iter().find(|p| p.key == key) {
                 Some(p) => out.push(p.clone()),
                 None => {
@@ -592,33 +555,18 @@ pub fn parameters_from_args(
                 }
             }
         }
-        if out.is_empty() {
-            return Err(CliError::Input("--parameters is empty".into()));
-        }
         out
     };
     let mut explicit = vec![false; params.len()];
     for b in bounds {
-        let (key, range) = b.split_once('=').ok_or_else(|| {
-            CliError::Input(format!(
-                "--bounds {b}: expected KEY=LO:HI, e.g. hiirs.pipe_length=1:8"
-            ))
-        })?;
-        let key = key.trim();
-        let (lo, hi) = range
-            .split_once(':')
-            .and_then(|(l, h)| Some((l.trim().parse::<f64>().ok()?, h.trim().parse::<f64>().ok()?)))
-            .ok_or_else(|| {
-                CliError::Input(format!("--bounds {b}: expected KEY=LO:HI with numbers"))
-            })?;
+        // The order of the bounds is checked by `FitParameter::new`.
+        let (key, lo, hi) = rule.split_bounds(b)?;
         let Some(k) = params.iter().position(|p| p.key == key) else {
-            base.get(key)
-                .map_err(|e| CliError::Input(format!("--bounds: {e}")))?;
             return Err(CliError::Input(format!(
                 "--bounds {key}: the key is not fitted (add it to --parameters)"
             )));
         };
-        params[k] = FitParameter::new(key, lo, hi)?;
+        params[k] = FitParameter::new(&key, lo, hi)?;
         explicit[k] = true;
     }
     // Every range must give a valid config at both ends.

@@ -1,4 +1,4 @@
-//! One module per command.
+//! One module per command, and [`variables`], the design-variable parsing they share.
 
 pub mod calibrate;
 pub mod config;
@@ -9,6 +9,7 @@ pub mod reproduce;
 pub mod response;
 pub mod sensitivity;
 pub mod simulate;
+pub mod variables;
 
 use hiirs_config::Config;
 

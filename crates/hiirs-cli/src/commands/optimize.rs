@@ -17,7 +17,7 @@
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
-use hiirs_config::{key_spec, suggest, Config, ConfigError};
+use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_optim::{
     Bounds, Checkpoint, Evaluation, Executor, GaSettings, GenerationSummary, GeneticAlgorithm,
@@ -28,8 +28,10 @@ use serde_json::{json, Map, Value};
 
 use crate::cli::GlobalArgs;
 use crate::output::{indices_only_json, progress_bar, text_table, CliError};
+use crate::paper;
 
 use super::load_config;
+use super::variables::{check_log_range, check_range, KeyRule};
 
 /// Default seed of every run.
 pub const DEFAULT_SEED: u64 = 2023;
@@ -192,18 +194,10 @@ impl Variable {
     }
 
     fn check(&self) -> Result<(), CliError> {
-        check_key(&self.key)?;
-        if !(self.lower.is_finite() && self.upper.is_finite()) || self.lower >= self.upper {
-            return Err(CliError::Input(format!(
-                "{}: the lower bound {} must be finite and less than the upper bound {}",
-                self.key, self.lower, self.upper
-            )));
-        }
-        if self.log && self.lower <= 0.0 {
-            return Err(CliError::Input(format!(
-                "{}: a log-space search needs a positive lower bound (got {})",
-                self.key, self.lower
-            )));
+        KeyRule::VARIABLES.check_key(&self.key)?;
+        check_range(&self.key, self.lower, self.upper)?;
+        if self.log {
+            check_log_range(&self.key, self.lower, "a log-space search")?;
         }
         Ok(())
     }
@@ -223,74 +217,28 @@ pub fn symbol(key: &str) -> &str {
 
 /// The paper's design variables and ranges of a suspension (Tables 5 and 6): TS `C_e` ∈
 /// [1000, 10000]; ARB `C_e` and `k_a` ∈ [1e4, 5e4]; HIIRS `R` ∈ [0.5, 300], `D_c` ∈
-/// [0.01, 0.07], `q_m` ∈ [5e-6, 1e-4]. All linear.
+/// [0.01, 0.07], `q_m` ∈ [5e-6, 1e-4] ([`paper::DAMPING_RANGE`],
+/// [`paper::ARB_STIFFNESS_RANGE`], [`paper::HIIRS_RANGES`]). All linear.
 pub fn default_variables(kind: SuspensionKind) -> Vec<Variable> {
+    let linear = |key: &str, (lower, upper): (f64, f64)| Variable::linear(key, lower, upper);
     match kind {
-        SuspensionKind::Ts => vec![Variable::linear("traditional.damping", 1000.0, 10000.0)],
+        SuspensionKind::Ts => vec![linear(TS_DAMPING, paper::DAMPING_RANGE)],
         SuspensionKind::Arb => vec![
-            Variable::linear("traditional.damping", 1000.0, 10000.0),
-            Variable::linear("anti_roll_bar.stiffness", 1e4, 5e4),
+            linear(TS_DAMPING, paper::DAMPING_RANGE),
+            linear(ARB_STIFFNESS, paper::ARB_STIFFNESS_RANGE),
         ],
-        SuspensionKind::Hiirs => vec![
-            Variable::linear("hiirs.external_resistance", 0.5, 300.0),
-            Variable::linear("hiirs.cylinder_bore", 0.01, 0.07),
-            Variable::linear("hiirs.motor_displacement", 5e-6, 1e-4),
-        ],
+        SuspensionKind::Hiirs => paper::HIIRS_KEYS
+            .iter()
+            .zip(paper::HIIRS_RANGES)
+            .map(|(key, range)| linear(key, range))
+            .collect(),
     }
 }
 
-/// A numeric, known config key (else the config's suggestion).
-fn check_key(key: &str) -> Result<(), CliError> {
-    if key.is_empty() {
-        return Err(CliError::Input("--variables: empty key".into()));
-    }
-    if key == "road.class" {
-        return Err(CliError::Input(
-            "--variables: road.class is a text key; vary road.roughness instead".into(),
-        ));
-    }
-    if key_spec(key).is_none() {
-        return Err(ConfigError::UnknownKey {
-            key: key.into(),
-            suggestion: suggest(key).map(String::from),
-            origin: "--variables: ".into(),
-        }
-        .into());
-    }
-    if key.starts_with("road.") || key.starts_with("band.") || key.starts_with("integration.") {
-        return Err(CliError::Input(format!(
-            "--variables: {key} changes the road or the band, not the design; set it with --set"
-        )));
-    }
-    Ok(())
-}
-
-/// Parses `KEY=LO:HI`.
-pub fn parse_bounds(text: &str) -> Result<(String, f64, f64), CliError> {
-    let bad = |why: &str| {
-        CliError::Input(format!(
-            "--bounds {text}: {why} (expected KEY=LO:HI, e.g. hiirs.cylinder_bore=0.02:0.06)"
-        ))
-    };
-    let (key, range) = text.split_once('=').ok_or_else(|| bad("no '='"))?;
-    let key = key.trim();
-    check_key(key)?;
-    let (lo, hi) = range.split_once(':').ok_or_else(|| bad("no ':'"))?;
-    let number = |s: &str| {
-        s.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| bad(&format!("'{}' is not a finite number", s.trim())))
-    };
-    let (lower, upper) = (number(lo)?, number(hi)?);
-    if lower >= upper {
-        return Err(CliError::Input(format!(
-            "--bounds {text}: the lower bound {lower} must be less than the upper bound {upper}"
-        )));
-    }
-    Ok((key.to_string(), lower, upper))
-}
+/// Config key of the TS and ARB damping coefficient `C_e`.
+const TS_DAMPING: &str = "traditional.damping";
+/// Config key of the anti-roll bar stiffness `k_a`.
+const ARB_STIFFNESS: &str = "anti_roll_bar.stiffness";
 
 /// The variables of a command line: `--variables` (default: the paper's for the suspension),
 /// each on its `--bounds` range or its default range, then `--log-space`.
@@ -301,22 +249,13 @@ pub fn variables_from_args(
     log_space: bool,
 ) -> Result<Vec<Variable>, CliError> {
     let defaults = default_variables(kind);
-    let keys: Vec<String> = if variables.is_empty() {
+    let rule = KeyRule::VARIABLES;
+    let keys = rule.parse_key_list(variables, || {
         defaults.iter().map(|v| v.key.clone()).collect()
-    } else {
-        variables.iter().map(|k| k.trim().to_string()).collect()
-    };
-    for (i, key) in keys.iter().enumerate() {
-        check_key(key)?;
-        if keys[..i].contains(key) {
-            return Err(CliError::Input(format!(
-                "--variables: {key} is given twice"
-            )));
-        }
-    }
+    })?;
     let mut ranges: Vec<(String, f64, f64)> = Vec::new();
     for text in bounds {
-        let (key, lo, hi) = parse_bounds(text)?;
+        let (key, lo, hi) = rule.parse_bounds(text)?;
         if !keys.contains(&key) {
             return Err(CliError::Input(format!(
                 "--bounds {text}: {key} is not among the design variables (add it to --variables)"
@@ -828,37 +767,69 @@ impl PaperCase {
     }
 }
 
-const HIIRS_INITIAL_DESIGN: &[(&str, f64)] = &[
-    ("hiirs.external_resistance", 10.0),
-    ("hiirs.cylinder_bore", 0.05),
-    ("hiirs.motor_displacement", 2e-5),
-];
-const HIIRS_INITIAL: &[(&str, f64)] = &[
-    ("ride_comfort", 1.6628),
-    ("road_holding", 2369.1),
-    ("bounce_acceleration", 1.5155),
-    ("roll_acceleration", 0.5762),
-];
-const TS_INITIAL_DESIGN: &[(&str, f64)] = &[("traditional.damping", 3800.0)];
-const TS_INITIAL: &[(&str, f64)] = &[
-    ("ride_comfort", 1.6866),
-    ("road_holding", 3150.9),
-    ("bounce_acceleration", 1.6205),
-    ("roll_acceleration", 0.5880),
-];
-const ARB_INITIAL_DESIGN: &[(&str, f64)] = &[
-    ("traditional.damping", 3800.0),
-    ("anti_roll_bar.stiffness", 3.5e4),
-];
-const ARB_INITIAL: &[(&str, f64)] = &[
-    ("ride_comfort", 1.6515),
-    ("road_holding", 3110.5),
-    ("bounce_acceleration", 1.6205),
-    ("roll_acceleration", 0.5060),
-];
-
 /// Named values.
 type Pairs = &'static [(&'static str, f64)];
+
+/// R, D_c, q_m of a HIIRS design of the paper, with their config keys.
+const fn hiirs_design(p: [f64; 3]) -> [(&'static str, f64); 3] {
+    let k = paper::HIIRS_KEYS;
+    [(k[0], p[0]), (k[1], p[1]), (k[2], p[2])]
+}
+
+/// `C_e` and `k_a` of an ARB design of the paper (stored `[k_a, C_e]`), in variable order.
+const fn arb_design(p: [f64; 2]) -> [(&'static str, f64); 2] {
+    [(TS_DAMPING, p[1]), (ARB_STIFFNESS, p[0])]
+}
+
+/// J1, J2, bounce and roll of a Table 5 row (`j` 0: initial, 1: optimised) with J2.
+const fn ride_values(r: paper::RideRow, j: usize, j2: f64) -> [(&'static str, f64); 4] {
+    [
+        ("ride_comfort", r.j1[j]),
+        ("road_holding", j2),
+        ("bounce_acceleration", r.bounce[j]),
+        ("roll_acceleration", r.roll[j]),
+    ]
+}
+
+/// J1, bounce and roll of an optimised Table 5 row.
+const fn optimised_ride(r: paper::RideRow) -> [(&'static str, f64); 3] {
+    [
+        ("ride_comfort", r.j1[1]),
+        ("bounce_acceleration", r.bounce[1]),
+        ("roll_acceleration", r.roll[1]),
+    ]
+}
+
+const HIIRS_INITIAL_DESIGN: Pairs = &hiirs_design(paper::INITIAL_HIIRS_PARAMS);
+const HIIRS_INITIAL: Pairs = &ride_values(paper::T5_HIIRS, 0, paper::T6_HIIRS_J2[0]);
+const TS_INITIAL_DESIGN: Pairs = &[(TS_DAMPING, paper::INITIAL_DAMPING)];
+const TS_INITIAL: Pairs = &ride_values(paper::T5_TS, 0, paper::T6_TS_J2[0]);
+const ARB_INITIAL_DESIGN: Pairs =
+    &arb_design([paper::INITIAL_ARB_STIFFNESS, paper::INITIAL_DAMPING]);
+const ARB_INITIAL: Pairs = &ride_values(paper::T5_ARB, 0, paper::T6_ARB_J2[0]);
+
+// Tables 5 and 7: optimised for ride comfort.
+const HIIRS_RIDE_DESIGN: Pairs = &hiirs_design(paper::T5_HIIRS_PARAMS);
+const HIIRS_RIDE: Pairs = &ride_values(paper::T5_HIIRS, 1, paper::T7_J2[0]);
+const TS_RIDE_DESIGN: Pairs = &[(TS_DAMPING, paper::T5_TS_DAMPING)];
+const TS_RIDE: Pairs = &optimised_ride(paper::T5_TS);
+const ARB_RIDE_DESIGN: Pairs = &arb_design(paper::T5_ARB_PARAMS);
+const ARB_RIDE: Pairs = &optimised_ride(paper::T5_ARB);
+
+// Tables 6 and 7: optimised for road holding.
+const HIIRS_ROAD_DESIGN: Pairs = &hiirs_design(paper::T6_HIIRS_PARAMS);
+const HIIRS_ROAD: Pairs = &[
+    ("road_holding", paper::T6_HIIRS_J2[1]),
+    ("ride_comfort", paper::T7_J1[1]),
+];
+const TS_ROAD_DESIGN: Pairs = &[(TS_DAMPING, paper::T6_TS_DAMPING)];
+const TS_ROAD: Pairs = &[("road_holding", paper::T6_TS_J2[1])];
+const ARB_ROAD_DESIGN: Pairs = &arb_design(paper::T6_ARB_PARAMS);
+const ARB_ROAD: Pairs = &[("road_holding", paper::T6_ARB_J2[1])];
+
+// §5.1.1: optimised for roll.
+const HIIRS_ROLL: Pairs = &[("roll_acceleration", paper::ROLL_OPTIMUM[0])];
+const ARB_ROLL: Pairs = &[("roll_acceleration", paper::ROLL_OPTIMUM[1])];
 
 /// The paper's values for a suspension and objective, where it reports that case.
 pub fn paper_case(kind: SuspensionKind, objective: Objective) -> Option<PaperCase> {
@@ -870,65 +841,18 @@ pub fn paper_case(kind: SuspensionKind, objective: Objective) -> Option<PaperCas
         Arb => (ARB_INITIAL_DESIGN, ARB_INITIAL),
     };
     let (source, design, best): (&str, Pairs, Pairs) = match (kind, objective) {
-        (Hiirs, RideComfort) => (
-            "Tables 5 and 7",
-            &[
-                ("hiirs.external_resistance", 203.0),
-                ("hiirs.cylinder_bore", 0.036),
-                ("hiirs.motor_displacement", 7.3e-5),
-            ],
-            &[
-                ("ride_comfort", 0.7938),
-                ("road_holding", 2935.3),
-                ("bounce_acceleration", 0.7338),
-                ("roll_acceleration", 0.4807),
-            ],
-        ),
-        (Ts, RideComfort) => (
-            "Table 5",
-            &[("traditional.damping", 2438.0)],
-            &[
-                ("ride_comfort", 1.0254),
-                ("bounce_acceleration", 0.9567),
-                ("roll_acceleration", 0.5855),
-            ],
-        ),
-        (Arb, RideComfort) => (
-            "Table 5",
-            &[
-                ("traditional.damping", 2282.3),
-                ("anti_roll_bar.stiffness", 47441.0),
-            ],
-            &[
-                ("ride_comfort", 0.9781),
-                ("bounce_acceleration", 0.9541),
-                ("roll_acceleration", 0.3416),
-            ],
-        ),
-        (Hiirs, RoadHolding) => (
-            "Tables 6 and 7",
-            &[
-                ("hiirs.external_resistance", 162.0),
-                ("hiirs.cylinder_bore", 0.043),
-                ("hiirs.motor_displacement", 9.2e-6),
-            ],
-            &[("road_holding", 2172.2), ("ride_comfort", 1.2236)],
-        ),
-        (Ts, RoadHolding) => (
-            "Table 6",
-            &[("traditional.damping", 8541.0)],
-            &[("road_holding", 2696.9)],
-        ),
+        (Hiirs, RideComfort) => ("Tables 5 and 7", HIIRS_RIDE_DESIGN, HIIRS_RIDE),
+        (Ts, RideComfort) => ("Table 5", TS_RIDE_DESIGN, TS_RIDE),
+        (Arb, RideComfort) => ("Table 5", ARB_RIDE_DESIGN, ARB_RIDE),
+        (Hiirs, RoadHolding) => ("Tables 6 and 7", HIIRS_ROAD_DESIGN, HIIRS_ROAD),
+        (Ts, RoadHolding) => ("Table 6", TS_ROAD_DESIGN, TS_ROAD),
         (Arb, RoadHolding) => (
             "Table 6 (its k_a 7.5898e4 lies outside its own range)",
-            &[
-                ("traditional.damping", 9309.3),
-                ("anti_roll_bar.stiffness", 7.5898e4),
-            ],
-            &[("road_holding", 2646.1)],
+            ARB_ROAD_DESIGN,
+            ARB_ROAD,
         ),
-        (Hiirs, RollAcceleration) => ("§5.1.1", &[], &[("roll_acceleration", 0.168)]),
-        (Arb, RollAcceleration) => ("§5.1.1", &[], &[("roll_acceleration", 0.1705)]),
+        (Hiirs, RollAcceleration) => ("§5.1.1", &[], HIIRS_ROLL),
+        (Arb, RollAcceleration) => ("§5.1.1", &[], ARB_ROLL),
         _ => return None,
     };
     Some(PaperCase {

@@ -18,12 +18,12 @@ use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_optim::indicators::hypervolume;
 use hiirs_optim::{minimize_scalar, Executor, Nsga2, Nsga2Settings, Observer, Termination};
-use plotters::prelude::*;
 use serde_json::{json, Value};
 
 use crate::cli::GlobalArgs;
 use crate::output::{atomic_write, create_dir, index_values, text_table, CliError, INDEX_COLUMNS};
-use crate::plot::{scatter3d, Chart, Series, PALETTE};
+use crate::paper;
+use crate::plot::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
 
 use super::load_config;
 use super::optimize::{
@@ -173,39 +173,28 @@ impl ParetoReport {
     }
 }
 
-/// The paper's Table 8: R, D_c, q_m, bounce, roll, J1, J2, J3 of X1, X2, X3.
+/// The paper's Table 8 ([`paper::TABLE8`]) as named values: R, D_c, q_m, bounce, roll, J1,
+/// J2, J3 of X1, X2, X3.
 pub const PAPER_TABLE8: [[(&str, f64); 8]; 3] = [
-    [
-        ("hiirs.external_resistance", 4.5208),
-        ("hiirs.cylinder_bore", 0.039),
-        ("hiirs.motor_displacement", 1e-4),
-        ("bounce_acceleration", 0.7757),
-        ("roll_acceleration", 0.4699),
-        ("ride_comfort", 0.8294),
-        ("road_holding", 2600.0),
-        ("harvested_power", 83.73),
-    ],
-    [
-        ("hiirs.external_resistance", 3.86),
-        ("hiirs.cylinder_bore", 0.0412),
-        ("hiirs.motor_displacement", 1e-4),
-        ("bounce_acceleration", 0.9050),
-        ("roll_acceleration", 0.4769),
-        ("ride_comfort", 0.95),
-        ("road_holding", 2353.7),
-        ("harvested_power", 175.8),
-    ],
-    [
-        ("hiirs.external_resistance", 5.1703),
-        ("hiirs.cylinder_bore", 0.0388),
-        ("hiirs.motor_displacement", 2.73e-5),
-        ("bounce_acceleration", 0.9050),
-        ("roll_acceleration", 0.4769),
-        ("ride_comfort", 0.9494),
-        ("road_holding", 2393.6),
-        ("harvested_power", 255.1),
-    ],
+    table8_column(paper::TABLE8[0]),
+    table8_column(paper::TABLE8[1]),
+    table8_column(paper::TABLE8[2]),
 ];
+
+/// One solution of Table 8 as (config key or index, value) pairs.
+const fn table8_column(p: paper::ParetoPoint) -> [(&'static str, f64); 8] {
+    let k = paper::HIIRS_KEYS;
+    [
+        (k[0], p.params[0]),
+        (k[1], p.params[1]),
+        (k[2], p.params[2]),
+        ("bounce_acceleration", p.bounce),
+        ("roll_acceleration", p.roll),
+        ("ride_comfort", p.j1),
+        ("road_holding", p.j2),
+        ("harvested_power", p.j3),
+    ]
+}
 
 /// The J1- and J2-optimal `traditional.damping` of the TS on `[1000, 10000]` by Brent's
 /// method, with their indices.
@@ -230,8 +219,8 @@ pub fn ts_optima(config: &Config) -> Result<[DesignPoint; 2], CliError> {
                     }
                 }
             },
-            1000.0,
-            10000.0,
+            paper::DAMPING_RANGE.0,
+            paper::DAMPING_RANGE.1,
             1e-3,
         );
         if let Some(e) = failure {
@@ -567,85 +556,6 @@ fn csv_text(rows: &[Vec<String>]) -> Result<Vec<u8>, CliError> {
     w.into_inner().map_err(|e| fail(&e))
 }
 
-fn chart_error<E: std::fmt::Display>(e: E) -> CliError {
-    CliError::Failure(format!("cannot draw chart: {e}"))
-}
-
-/// Side-by-side bars per category, one colour per series (Fig. 11d).
-pub fn grouped_bars(
-    title: &str,
-    categories: &[String],
-    series: &[(String, Vec<f64>)],
-    y_label: &str,
-) -> Result<String, CliError> {
-    let n = categories.len().max(1);
-    let top = series
-        .iter()
-        .flat_map(|s| s.1.iter().copied())
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::max)
-        .max(1e-12)
-        * 1.15;
-    let width = 0.8 / series.len().max(1) as f64;
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (820, 520)).into_drawing_area();
-        root.fill(&WHITE).map_err(chart_error)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
-            .margin(14)
-            .x_label_area_size(48)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0f64..n as f64, 0f64..top)
-            .map_err(chart_error)?;
-        let names = categories.to_vec();
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(2 * n + 1)
-            .x_label_formatter(&|x| {
-                let k = x.floor() as usize;
-                if (x - x.floor() - 0.5).abs() < 0.01 {
-                    names.get(k).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
-            .y_desc(y_label)
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(chart_error)?;
-        for (j, (name, values)) in series.iter().enumerate() {
-            let color = PALETTE[j % PALETTE.len()];
-            let offset = 0.1 + j as f64 * width;
-            chart
-                .draw_series(values.iter().enumerate().map(|(k, &v)| {
-                    Rectangle::new(
-                        [
-                            (k as f64 + offset, 0.0),
-                            (k as f64 + offset + width * 0.9, v),
-                        ],
-                        color.filled(),
-                    )
-                }))
-                .map_err(chart_error)?
-                .label(name.clone())
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled())
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .position(SeriesLabelPosition::UpperLeft)
-            .draw()
-            .map_err(chart_error)?;
-        root.present().map_err(chart_error)?;
-    }
-    Ok(svg)
-}
-
 /// Writes the results into `dir` and returns the file names:
 /// * `front.csv` (one row per front design: variables, indices, seed) and `front.json`
 ///   ([`report_json`]);
@@ -805,15 +715,16 @@ pub fn write_outputs(
     write("power.csv", &csv_text(&rows)?)?;
     write(
         "power.svg",
-        grouped_bars(
+        // The power rises from X1 to X3: the legend goes to the left.
+        BarChart::new(
             "Harvested power of X1, X2, X3 (Fig. 11d)",
             &["X1".into(), "X2".into(), "X3".into()],
-            &[
-                ("this model".into(), ours),
-                ("paper (Table 8)".into(), theirs),
-            ],
             "J3, W",
-        )?
+        )
+        .bars("this model", &ours)
+        .bars("paper (Table 8)", &theirs)
+        .legend(SeriesLabelPosition::UpperLeft)
+        .to_svg()?
         .as_bytes(),
     )?;
 

@@ -9,21 +9,22 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
 use clap::{Args, ValueEnum};
-use hiirs_config::{key_spec, suggest, Config, ConfigError};
+use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_sensitivity::{
     evaluate, morris, sobol, BootstrapOptions, EvaluationError, Parameter, ParameterSpace, Scale,
     SensitivityError,
 };
 use hiirs_spectra::Indices;
-use plotters::prelude::*;
 use serde_json::{json, Map, Value};
 
 use crate::cli::GlobalArgs;
 use crate::output::{atomic_write, create_dir, progress_bar, text_table, CliError};
-use crate::plot::{bar_with_cumulative, PALETTE};
+use crate::paper;
+use crate::plot::{bar_with_cumulative, BarChart};
 
 use super::load_config;
+use super::variables::{check_log_range, check_range, KeyRule};
 
 /// Default number of Morris trajectories `r`.
 pub const DEFAULT_TRAJECTORIES: usize = 100;
@@ -49,72 +50,31 @@ pub struct PaperParameter {
     pub paper_share: [f64; 3],
 }
 
-/// The nine parameters of Table 3, in Table 3 order (the default `--parameters`).
-pub const PAPER_PARAMETERS: [PaperParameter; 9] = [
-    PaperParameter {
-        key: "hiirs.hp_precharge_pressure",
-        symbol: "P_ph",
-        lower: 1e5,
-        upper: 3e6,
-        paper_share: [0.0206, 0.0165, 0.0146],
-    },
-    PaperParameter {
-        key: "hiirs.hp_precharge_volume",
-        symbol: "V_ph",
-        lower: 1e-4,
-        upper: 1e-3,
-        paper_share: [0.014, 0.0107, 0.0116],
-    },
-    PaperParameter {
-        key: "hiirs.lp_precharge_pressure",
-        symbol: "P_pl",
-        lower: 1e5,
-        upper: 3e6,
-        paper_share: [0.014, 0.0126, 0.0179],
-    },
-    PaperParameter {
-        key: "hiirs.lp_precharge_volume",
-        symbol: "V_pl",
-        lower: 1e-4,
-        upper: 1e-3,
-        paper_share: [0.016, 0.0115, 0.0156],
-    },
-    PaperParameter {
-        key: "hiirs.external_resistance",
-        symbol: "R",
-        lower: 0.5,
-        upper: 300.0,
-        paper_share: [0.0444, 0.0293, 0.6325],
-    },
-    PaperParameter {
-        key: "hiirs.cylinder_bore",
-        symbol: "D_c",
-        lower: 0.01,
-        upper: 0.07,
-        paper_share: [0.7907, 0.8462, 0.1466],
-    },
-    PaperParameter {
-        key: "hiirs.motor_displacement",
-        symbol: "q_m",
-        lower: 5e-6,
-        upper: 1e-4,
-        paper_share: [0.0544, 0.0343, 0.1405],
-    },
-    PaperParameter {
-        key: "hiirs.pipe_diameter",
-        symbol: "D_p",
-        lower: 0.01,
-        upper: 0.03,
-        paper_share: [0.0335, 0.0263, 0.0054],
-    },
-    PaperParameter {
-        key: "hiirs.system_pressure",
-        symbol: "P",
-        lower: 1e5,
-        upper: 3e6,
-        paper_share: [0.0124, 0.0124, 0.0153],
-    },
-];
+/// The nine parameters of Table 3, in Table 3 order (the default `--parameters`): the
+/// ranges of [`paper::TABLE3`] with the symbols and shares of [`paper::TABLE4`].
+pub const PAPER_PARAMETERS: [PaperParameter; 9] = {
+    let mut out = [PaperParameter {
+        key: "",
+        symbol: "",
+        lower: 0.0,
+        upper: 0.0,
+        paper_share: [0.0; 3],
+    }; 9];
+    let mut i = 0;
+    while i < out.len() {
+        let (key, lower, upper) = paper::TABLE3[i];
+        let (_, symbol, paper_share) = paper::table4_row(key);
+        out[i] = PaperParameter {
+            key,
+            symbol,
+            lower,
+            upper,
+            paper_share,
+        };
+        i += 1;
+    }
+    out
+};
 
 /// The Table 3 entry of a config key, if it has one.
 pub fn paper_parameter(key: &str) -> Option<&'static PaperParameter> {
@@ -348,23 +308,13 @@ impl SensitivitySettings {
                 }
             }
         }
-        let keys: Vec<String> = if args.parameters.is_empty() {
+        let rule = KeyRule::PARAMETERS;
+        let keys = rule.parse_key_list(&args.parameters, || {
             PAPER_PARAMETERS.iter().map(|p| p.key.to_string()).collect()
-        } else {
-            args.parameters
-                .iter()
-                .map(|k| k.trim().to_string())
-                .collect()
-        };
-        for (i, key) in keys.iter().enumerate() {
-            check_key(key)?;
-            if keys[..i].contains(key) {
-                return input(format!("--parameters: {key} is given twice"));
-            }
-        }
+        })?;
         let mut ranges: BTreeMap<String, (f64, f64)> = BTreeMap::new();
         for text in &args.bounds {
-            let (key, lower, upper) = parse_bounds(text)?;
+            let (key, lower, upper) = rule.parse_bounds(text)?;
             if !keys.contains(&key) {
                 return input(format!(
                     "--bounds {text}: {key} is not among the varied parameters (add it to --parameters)"
@@ -446,18 +396,10 @@ impl SensitivitySettings {
             }
         }
         for p in &self.parameters {
-            check_key(&p.name)?;
-            if !(p.lower.is_finite() && p.upper.is_finite()) || p.lower >= p.upper {
-                return input(format!(
-                    "{}: the lower bound {} must be finite and less than the upper bound {}",
-                    p.name, p.lower, p.upper
-                ));
-            }
-            if p.scale == Scale::Log && p.lower <= 0.0 {
-                return input(format!(
-                    "{}: --scale log needs a positive lower bound (got {})",
-                    p.name, p.lower
-                ));
+            KeyRule::PARAMETERS.check_key(&p.name)?;
+            check_range(&p.name, p.lower, p.upper)?;
+            if p.scale == Scale::Log {
+                check_log_range(&p.name, p.lower, "--scale log")?;
             }
         }
         self.space().map(|_| ())
@@ -513,54 +455,6 @@ impl SensitivitySettings {
                     .any(|p| p.name == pp.key && p.lower == pp.lower && p.upper == pp.upper)
             })
     }
-}
-
-/// A key accepted by `--parameters`: numeric and known (else the config's suggestion).
-fn check_key(key: &str) -> Result<(), CliError> {
-    if key.is_empty() {
-        return Err(CliError::Input("--parameters: empty key".into()));
-    }
-    if key == "road.class" {
-        return Err(CliError::Input(
-            "--parameters: road.class is a text key; vary road.roughness instead".into(),
-        ));
-    }
-    if key_spec(key).is_none() {
-        return Err(ConfigError::UnknownKey {
-            key: key.into(),
-            suggestion: suggest(key).map(String::from),
-            origin: "--parameters: ".into(),
-        }
-        .into());
-    }
-    Ok(())
-}
-
-/// Parses `KEY=LO:HI`.
-fn parse_bounds(text: &str) -> Result<(String, f64, f64), CliError> {
-    let bad = |why: &str| {
-        CliError::Input(format!(
-            "--bounds {text}: {why} (expected KEY=LO:HI, e.g. hiirs.cylinder_bore=0.02:0.06)"
-        ))
-    };
-    let (key, range) = text.split_once('=').ok_or_else(|| bad("no '='"))?;
-    let key = key.trim();
-    check_key(key)?;
-    let (lo, hi) = range.split_once(':').ok_or_else(|| bad("no ':'"))?;
-    let number = |s: &str| {
-        s.trim()
-            .parse::<f64>()
-            .ok()
-            .filter(|v| v.is_finite())
-            .ok_or_else(|| bad(&format!("'{}' is not a finite number", s.trim())))
-    };
-    let (lower, upper) = (number(lo)?, number(hi)?);
-    if lower >= upper {
-        return Err(CliError::Input(format!(
-            "--bounds {text}: the lower bound {lower} must be less than the upper bound {upper}"
-        )));
-    }
-    Ok((key.to_string(), lower, upper))
 }
 
 /// The design and analysis of a run.
@@ -1204,7 +1098,8 @@ pub fn write_outputs(report: &SensitivityReport, dir: &Path) -> Result<Vec<PathB
                 let idx = &analysis.outputs[o];
                 let mut order: Vec<usize> = (0..idx.names.len()).collect();
                 order.sort_by(|&a, &b| idx.total_order[b].total_cmp(&idx.total_order[a]));
-                sobol_bars(
+                let values = |v: &[f64]| order.iter().map(|&i| v[i]).collect::<Vec<_>>();
+                BarChart::new(
                     &format!(
                         "Sobol' indices of {} {} (N = {}, seed {})",
                         objective.symbol(),
@@ -1216,105 +1111,14 @@ pub fn write_outputs(report: &SensitivityReport, dir: &Path) -> Result<Vec<PathB
                         .iter()
                         .map(|&i| short_name(&idx.names[i]))
                         .collect::<Vec<_>>(),
-                    &order
-                        .iter()
-                        .map(|&i| idx.total_order[i])
-                        .collect::<Vec<_>>(),
-                    &order
-                        .iter()
-                        .map(|&i| idx.first_order[i])
-                        .collect::<Vec<_>>(),
-                )?
+                    "Sobol' index",
+                )
+                .bars("ST (total order)", &values(&idx.total_order))
+                .bars("S1 (first order)", &values(&idx.first_order))
+                .to_svg()?
             }
         };
         write(format!("{method}_{}.svg", objective.key()), svg.as_bytes())?;
     }
     Ok(written)
-}
-
-fn chart_error<E: std::fmt::Display>(e: E) -> CliError {
-    CliError::Failure(format!("cannot draw chart: {e}"))
-}
-
-/// Side-by-side bars of total-order (ST) and first-order (S1) indices per parameter.
-pub fn sobol_bars(
-    title: &str,
-    categories: &[String],
-    total: &[f64],
-    first: &[f64],
-) -> Result<String, CliError> {
-    let n = categories.len().max(1);
-    let top = total
-        .iter()
-        .chain(first)
-        .copied()
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::max)
-        .max(1e-12)
-        * 1.1;
-    let bottom = first
-        .iter()
-        .chain(total)
-        .copied()
-        .filter(|v| v.is_finite())
-        .fold(0.0f64, f64::min);
-    let mut svg = String::new();
-    {
-        let root = SVGBackend::with_string(&mut svg, (820, 520)).into_drawing_area();
-        root.fill(&WHITE).map_err(chart_error)?;
-        let mut chart = ChartBuilder::on(&root)
-            .caption(title, ("sans-serif", 22))
-            .margin(14)
-            .x_label_area_size(48)
-            .y_label_area_size(70)
-            .build_cartesian_2d(0f64..n as f64, bottom..top)
-            .map_err(chart_error)?;
-        let names = categories.to_vec();
-        chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .x_labels(n + 1)
-            .x_label_formatter(&|x| {
-                let k = x.floor() as usize;
-                if (x - x.floor() - 0.5).abs() < 0.26 || x.fract() == 0.0 {
-                    names.get(k).cloned().unwrap_or_default()
-                } else {
-                    String::new()
-                }
-            })
-            .y_desc("Sobol' index")
-            .label_style(("sans-serif", 14))
-            .draw()
-            .map_err(chart_error)?;
-        for (series, (values, name, offset)) in [
-            (total, "ST (total order)", 0.12),
-            (first, "S1 (first order)", 0.5),
-        ]
-        .into_iter()
-        .enumerate()
-        {
-            let color = PALETTE[series];
-            chart
-                .draw_series(values.iter().enumerate().map(|(k, &v)| {
-                    Rectangle::new(
-                        [(k as f64 + offset, 0.0), (k as f64 + offset + 0.38, v)],
-                        color.filled(),
-                    )
-                }))
-                .map_err(chart_error)?
-                .label(name)
-                .legend(move |(x, y)| {
-                    Rectangle::new([(x, y - 5), (x + 14, y + 5)], color.filled())
-                });
-        }
-        chart
-            .configure_series_labels()
-            .background_style(WHITE.mix(0.85))
-            .border_style(BLACK.mix(0.4))
-            .position(SeriesLabelPosition::UpperRight)
-            .draw()
-            .map_err(chart_error)?;
-        root.present().map_err(chart_error)?;
-    }
-    Ok(svg)
 }

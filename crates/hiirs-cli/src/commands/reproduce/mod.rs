@@ -9,11 +9,10 @@
 //! into a [`doc::Document`] with every comparison and caption computed from the results; the
 //! renderers ([`html`], [`markdown`]) only format. The paper's numbers live in [`paper`].
 
-pub mod charts;
 pub mod doc;
 pub mod html;
 pub mod markdown;
-pub mod paper;
+pub use crate::paper;
 pub mod search;
 mod sections;
 

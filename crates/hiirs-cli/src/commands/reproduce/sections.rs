@@ -7,9 +7,12 @@ use hiirs_model::SuspensionKind;
 use hiirs_spectra::{Indices, ResponseSpectra};
 
 use super::doc::{num, paper_num, Block, Cell, Document, Figure, Section, Table};
-use super::{charts, paper, search, Design, Results, ARB_KEYS, TS_KEY};
+use super::{paper, search, Design, Results, ARB_KEYS, TS_KEY};
 use crate::commands::sensitivity::short_name;
-use crate::plot::{scatter3d, Chart, Series};
+use crate::plot::{
+    cumulative_shares, grouped_bars, scatter2d, scatter3d, BarChart, Chart, Series,
+    SeriesLabelPosition,
+};
 use crate::CliError;
 
 type Named = (String, ResponseSpectra);
@@ -176,9 +179,14 @@ pub fn document(r: &Results) -> Result<Document, CliError> {
 }
 
 fn initial_section(r: &Results) -> Section {
+    let [p_r, p_dc, p_qm] = paper::INITIAL_HIIRS_PARAMS;
     let mut t = Table::new(
         "initial-designs",
-        "Initial designs (Table 5 and Table 6 \"Initial\" columns): TS and ARB at c_e = 3800 N·s/m, k_a = 3.5e4 N·m/rad; HIIRS at R = 10 Ω, D_c = 0.05 m, q_m = 2e-5 m³/rev",
+        format!(
+            "Initial designs (Table 5 and Table 6 \"Initial\" columns): TS and ARB at c_e = {} N·s/m, k_a = {:e} N·m/rad; HIIRS at R = {p_r} Ω, D_c = {p_dc} m, q_m = {p_qm:e} m³/rev",
+            paper::INITIAL_DAMPING,
+            paper::INITIAL_ARB_STIFFNESS,
+        ),
         &["suspension", "quantity", "ours", "paper", "difference"],
     );
     for d in &r.initial {
@@ -302,7 +310,9 @@ fn sensitivity_section(r: &Results) -> Result<Section, CliError> {
                 .map(|(.., shares)| shares[objective.paper_row()])
                 .unwrap_or(f64::NAN)
         };
-        let svg = charts::shares_with_cumulative(
+        let our_shares: Vec<f64> = sorted.iter().map(|row| row.share).collect();
+        let paper_shares: Vec<f64> = sorted.iter().map(|row| paper_of(&row.key)).collect();
+        let svg = BarChart::new(
             &format!(
                 "Morris shares of {} {} (r = {}, seed {})",
                 objective.symbol(),
@@ -314,12 +324,22 @@ fn sensitivity_section(r: &Results) -> Result<Section, CliError> {
                 .iter()
                 .map(|row| short_name(&row.key))
                 .collect::<Vec<_>>(),
-            &sorted.iter().map(|row| row.share).collect::<Vec<_>>(),
-            &sorted
-                .iter()
-                .map(|row| paper_of(&row.key))
-                .collect::<Vec<_>>(),
-        )?;
+            "sensitivity μ*/Σμ*",
+        )
+        .bars("share (ours)", &our_shares)
+        .bars("share (paper)", &paper_shares)
+        .line(
+            "cumulative (ours)",
+            &cumulative_shares(&our_shares),
+            "cumulative share",
+        )
+        .line(
+            "cumulative (paper)",
+            &cumulative_shares(&paper_shares),
+            "cumulative share",
+        )
+        .legend(SeriesLabelPosition::MiddleRight)
+        .to_svg()?;
         let (top, cumulative) = our_top3(r, o);
         let paper_top: &[&str] = if objective.paper_row() == 2 {
             &paper::TOP3_J3
@@ -493,7 +513,7 @@ fn ride_section(r: &Results) -> Result<Section, CliError> {
         SuspensionKind::Arb => paper::T5_ARB,
         SuspensionKind::Hiirs => paper::T5_HIIRS,
     };
-    let fig5a = charts::grouped_bars(
+    let fig5a = grouped_bars(
         "J1 before and after ride-comfort optimisation",
         &kinds
             .iter()
@@ -534,8 +554,13 @@ fn ride_section(r: &Results) -> Result<Section, CliError> {
                 .total_cmp(&opt(**b).indices.ride_comfort)
         })
         .expect("three");
+    let (p_hiirs, p_ts, p_arb) = (
+        paper::T5_HIIRS.j1[1],
+        paper::T5_TS.j1[1],
+        paper::T5_ARB.j1[1],
+    );
     let fig5a_caption = format!(
-        "Fig. 5a. The paper's Fig. 5a compares the performances before and after optimisation: J1 falls for all three suspensions and the optimised HIIRS is lowest (0.7938 against 1.0254 for TS and 0.9781 for ARB). Ours: J1 falls from {} to {} (TS), {} to {} (ARB), {} to {} (HIIRS); it {} for all three; the lowest optimised J1 is the {} — {} with the paper.",
+        "Fig. 5a. The paper's Fig. 5a compares the performances before and after optimisation: J1 falls for all three suspensions and the optimised HIIRS is lowest ({p_hiirs} against {p_ts} for TS and {p_arb} for ARB). Ours: J1 falls from {} to {} (TS), {} to {} (ARB), {} to {} (HIIRS); it {} for all three; the lowest optimised J1 is the {} — {} with the paper.",
         num(initial_of(r, SuspensionKind::Ts).indices.ride_comfort), num(o.ts.indices.ride_comfort),
         num(initial_of(r, SuspensionKind::Arb).indices.ride_comfort), num(o.arb.indices.ride_comfort),
         num(initial_of(r, SuspensionKind::Hiirs).indices.ride_comfort), num(o.hiirs.indices.ride_comfort),
@@ -563,7 +588,7 @@ fn ride_section(r: &Results) -> Result<Section, CliError> {
         paper::T5_ARB_PARAMS[1] / paper::INITIAL_DAMPING,
     ];
     let names = ["R", "D_c", "q_m", "c_e TS", "k_a ARB", "c_e ARB"];
-    let fig5b = charts::grouped_bars(
+    let fig5b = grouped_bars(
         "Optimised parameters relative to their initial values",
         &names.iter().map(|n| n.to_string()).collect::<Vec<_>>(),
         &[
@@ -913,7 +938,12 @@ fn road_section(r: &Results) -> Result<Section, CliError> {
         id: "road".into(),
         title: "Road holding optimisation (Tables 6–7, Figs. 7–8)".into(),
         blocks: vec![
-            para("Each suspension's J2 minimised over its Table 6 variables, as for J1. The paper's ARB optimum k_a = 7.5898e4 lies outside its own range; ours is kept within [1e4, 5e4], so a large difference in that row is expected."),
+            para(format!(
+                "Each suspension's J2 minimised over its Table 6 variables, as for J1. The paper's ARB optimum k_a = {:e} lies outside its own range; ours is kept within [{:e}, {:e}], so a large difference in that row is expected.",
+                paper::T6_ARB_PARAMS[0],
+                paper::ARB_STIFFNESS_RANGE.0,
+                paper::ARB_STIFFNESS_RANGE.1,
+            )),
             Block::Table(t),
             Block::Table(t7),
             Block::Table(claims),
@@ -1083,8 +1113,9 @@ fn pareto_section(r: &Results) -> Result<Section, CliError> {
         .zip(&paper_spans)
         .map(|(o, p)| o.0 <= p.1 && p.0 <= o.1)
         .collect();
+    let [(p_j1_lo, p_j1_hi), (p_j2_lo, p_j2_hi), (p_j3_lo, p_j3_hi)] = paper_spans;
     let fig9_caption = format!(
-        "Fig. 9. The paper's Fig. 9 shows the NSGA-II front in (J1, J2, J3) with X1, X2, X3 marked (X1–X3 span J1 0.8294–0.95, J2 2353.7–2600 N, J3 83.73–255.1 W). Ours: {} front designs from {} evaluations; J1 {}–{} m/s², J2 {}–{} N, J3 {}–{} W; X1 = ({}, {}, {}), X2 = ({}, {}, {}), X3 = ({}, {}, {}). Our front's ranges overlap the paper's in J1: {}, J2: {}, J3: {} — {} with the paper.",
+        "Fig. 9. The paper's Fig. 9 shows the NSGA-II front in (J1, J2, J3) with X1, X2, X3 marked (X1–X3 span J1 {p_j1_lo}–{p_j1_hi}, J2 {p_j2_lo}–{p_j2_hi} N, J3 {p_j3_lo}–{p_j3_hi} W). Ours: {} front designs from {} evaluations; J1 {}–{} m/s², J2 {}–{} N, J3 {}–{} W; X1 = ({}, {}, {}), X2 = ({}, {}, {}), X3 = ({}, {}, {}). Our front's ranges overlap the paper's in J1: {}, J2: {}, J3: {} — {} with the paper.",
         points.len(),
         f.evaluated,
         num(spans[0].0),
@@ -1127,7 +1158,7 @@ fn pareto_section(r: &Results) -> Result<Section, CliError> {
         .into_iter()
         .zip([(0usize, 1usize), (0, 2), (1, 2)])
     {
-        let svg = charts::scatter2d(
+        let svg = scatter2d(
             &format!("Front projection: {} vs {}", symbols[b], symbols[a]),
             labels[a],
             labels[b],
@@ -1245,7 +1276,7 @@ fn pareto_section(r: &Results) -> Result<Section, CliError> {
         yes(extra_all),
     );
     let powers: Vec<f64> = (0..3).map(|k| f.pick(k).1.harvested_power).collect();
-    let fig11d = charts::grouped_bars(
+    let fig11d = grouped_bars(
         "Harvested power J3 of X1, X2, X3",
         &["X1".to_string(), "X2".to_string(), "X3".to_string()],
         &[
@@ -1255,8 +1286,9 @@ fn pareto_section(r: &Results) -> Result<Section, CliError> {
         "J3, W",
     )?;
     let increasing = powers[0] < powers[1] && powers[1] < powers[2];
+    let [x1, x2, x3] = paper::TABLE8.map(|p| p.j3);
     let fig11d_caption = format!(
-        "Fig. 11d. The paper's Fig. 11d: the harvested power rises from X1 (83.73 W) to X2 (175.8 W) to X3 (255.1 W). Ours: {} W, {} W, {} W — the order {} with the paper.",
+        "Fig. 11d. The paper's Fig. 11d: the harvested power rises from X1 ({x1} W) to X2 ({x2} W) to X3 ({x3} W). Ours: {} W, {} W, {} W — the order {} with the paper.",
         num(powers[0]), num(powers[1]), num(powers[2]),
         yes(increasing),
     );

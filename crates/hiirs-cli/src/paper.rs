@@ -1,5 +1,8 @@
 //! The paper's reported numbers (Guo et al., Electronics 2023, 12, 891), in one place:
-//! Tables 4–8 and the claims of the text. Every comparison in the report reads from here.
+//! Tables 3–8 and the claims of the text, each value as printed. Every command and every
+//! comparison in the report reads from here: the sensitivity defaults and Table 4
+//! (`sensitivity`), the design ranges and Tables 5–7 (`optimize`), Table 8 (`pareto`) and
+//! the `reproduce` report.
 
 /// Config keys of the three optimised HIIRS parameters, in the paper's order (R, D_c, q_m).
 pub const HIIRS_KEYS: [&str; 3] = [
@@ -16,6 +19,49 @@ pub const DAMPING_RANGE: (f64, f64) = (1000.0, 10_000.0);
 
 /// Table 5 / 6 range of the anti-roll bar stiffness `k_a`, N·m/rad.
 pub const ARB_STIFFNESS_RANGE: (f64, f64) = (1e4, 5e4);
+
+/// Table 3: the nine screened parameters (config key) and their variation ranges (lower,
+/// upper, SI units), in the table's order.
+pub const TABLE3: [(&str, f64, f64); 9] = [
+    ("hiirs.hp_precharge_pressure", 1e5, 3e6),
+    ("hiirs.hp_precharge_volume", 1e-4, 1e-3),
+    ("hiirs.lp_precharge_pressure", 1e5, 3e6),
+    ("hiirs.lp_precharge_volume", 1e-4, 1e-3),
+    ("hiirs.external_resistance", 0.5, 300.0),
+    ("hiirs.cylinder_bore", 0.01, 0.07),
+    ("hiirs.motor_displacement", 5e-6, 1e-4),
+    ("hiirs.pipe_diameter", 0.01, 0.03),
+    ("hiirs.system_pressure", 1e5, 3e6),
+];
+
+/// The Table 4 row (config key, symbol, shares for J1, J2, J3) of a key; a compile-time
+/// error when used in a constant with a key Table 4 does not list.
+pub const fn table4_row(key: &str) -> (&'static str, &'static str, [f64; 3]) {
+    let mut i = 0;
+    while i < TABLE4.len() {
+        if same_str(TABLE4[i].0, key) {
+            return TABLE4[i];
+        }
+        i += 1;
+    }
+    panic!("not a Table 4 parameter")
+}
+
+/// String equality usable in constants.
+const fn same_str(a: &str, b: &str) -> bool {
+    let (a, b) = (a.as_bytes(), b.as_bytes());
+    if a.len() != b.len() {
+        return false;
+    }
+    let mut i = 0;
+    while i < a.len() {
+        if a[i] != b[i] {
+            return false;
+        }
+        i += 1;
+    }
+    true
+}
 
 /// Table 4: parameter (config key, symbol) and its sensitivity share for J1, J2, J3, in the
 /// table's column order.
