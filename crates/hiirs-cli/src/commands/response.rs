@@ -7,6 +7,7 @@ use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_spectra::spectra::{log_grid, DOF_NAMES, INPUT_NAMES};
 use hiirs_spectra::{response_spectra, ResponseSpectra};
+use rayon::prelude::*;
 
 use crate::cli::{GlobalArgs, ResponseArgs};
 use crate::output::{atomic_write, create_dir, CliError};
@@ -34,13 +35,14 @@ pub fn run(global: &GlobalArgs, args: &ResponseArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// The spectra of several named designs (name, config, suspension) on their config's road.
+/// The spectra of several named designs (name, config, suspension) on their config's road,
+/// in parallel, in the order given.
 pub fn compute(
     designs: &[(String, Config, SuspensionKind)],
     points: usize,
 ) -> Result<Vec<(String, ResponseSpectra)>, CliError> {
     designs
-        .iter()
+        .par_iter()
         .map(|(name, config, kind)| {
             let car = config.half_car(*kind)?;
             let evaluator = config.evaluator()?;

@@ -22,9 +22,7 @@ use std::time::Instant;
 use clap::Args;
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
-use hiirs_spectra::spectra::log_grid;
-use hiirs_spectra::{response_spectra, Evaluator, Indices, ResponseSpectra};
-use rayon::prelude::*;
+use hiirs_spectra::{Evaluator, Indices, ResponseSpectra};
 use serde_json::{json, Value};
 
 use crate::cli::GlobalArgs;
@@ -367,24 +365,6 @@ fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, CliError> {
     })
 }
 
-fn spectra_of(
-    designs: &[(String, Config, SuspensionKind)],
-    points: usize,
-) -> Result<Vec<(String, ResponseSpectra)>, CliError> {
-    designs
-        .par_iter()
-        .map(|(name, config, kind)| {
-            let car = config.half_car(*kind)?;
-            let evaluator = config.evaluator()?;
-            let grid = log_grid(config.band.f_min, config.band.f_max, points);
-            Ok((
-                name.clone(),
-                response_spectra(&car, evaluator.road(), &grid)?,
-            ))
-        })
-        .collect()
-}
-
 fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, CliError> {
     let mut c = base.clone();
     for (k, v) in paper::HIIRS_KEYS.iter().zip(params) {
@@ -482,7 +462,7 @@ pub fn compute(
 
     step("spectra");
     let named = |d: &Design, name: &str| (name.to_string(), d.config.clone(), d.kind);
-    let initial_spectra = spectra_of(
+    let initial_spectra = super::response::compute(
         &initial
             .iter()
             .map(|d| named(d, d.kind.label()))
@@ -496,8 +476,8 @@ pub fn compute(
             named(&o.hiirs, "optimised HIIRS"),
         ]
     };
-    let ride_spectra = spectra_of(&trio(&ride), budget.spectra_points)?;
-    let road_spectra = spectra_of(&trio(&road), budget.spectra_points)?;
+    let ride_spectra = super::response::compute(&trio(&ride), budget.spectra_points)?;
+    let road_spectra = super::response::compute(&trio(&road), budget.spectra_points)?;
     let mut front_designs = vec![named(&ride.ts, "optimised TS")];
     for k in 0..3 {
         front_designs.push((
@@ -506,7 +486,7 @@ pub fn compute(
             SuspensionKind::Hiirs,
         ));
     }
-    let front_spectra = spectra_of(&front_designs, budget.spectra_points)?;
+    let front_spectra = super::response::compute(&front_designs, budget.spectra_points)?;
 
     Ok(Results {
         seed,
