@@ -86,8 +86,8 @@ pub struct SimulateArgs {
     /// Analysed duration, s (default: simulation.duration for the road, 5 s otherwise).
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
-    /// Seed of the road synthesis (the first seed with --compare).
-    #[arg(long, default_value_t = 0)]
+    /// Seed of the road synthesis (the first seed with --compare); 2023 like every command.
+    #[arg(long, default_value_t = 2023)]
     pub seed: u64,
     /// Output directory for time histories (CSV), summary (JSON) and plots (SVG).
     #[arg(long, value_name = "DIR")]
