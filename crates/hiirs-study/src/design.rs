@@ -1,0 +1,213 @@
+//! The one "apply a design and evaluate it": a base [`Config`], values for some of its keys,
+//! validated, evaluated on the road of the base config — or on the design's own road when a
+//! varied key changes the road, the band or the integration.
+
+use std::collections::BTreeMap;
+
+use hiirs_config::Config;
+use hiirs_model::SuspensionKind;
+use hiirs_spectra::{Evaluator, Indices};
+use rayon::prelude::*;
+use serde::{Deserialize, Serialize};
+
+use crate::progress::Progress;
+use crate::StudyError;
+
+/// A design: config keys with their values, in variable order.
+pub type Design = Vec<(String, f64)>;
+
+/// `key=value, key=value` of a design.
+pub fn design_text(design: &[(String, f64)]) -> String {
+    design
+        .iter()
+        .map(|(k, v)| format!("{k}={v}"))
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Whether a key changes the road, the band or the integration (so that a design varying it
+/// needs its own evaluator).
+pub fn changes_road(key: &str) -> bool {
+    key.starts_with("road.") || key.starts_with("integration.") || key.starts_with("band.")
+}
+
+/// Evaluates designs that vary some keys of a base config. Built once, shared by threads:
+/// the evaluator of the base road is built once unless a varied key changes the road.
+#[derive(Debug, Clone)]
+pub struct DesignEvaluator {
+    base: Config,
+    shared: Evaluator,
+    own_road: bool,
+}
+
+impl DesignEvaluator {
+    /// An evaluator of designs varying `keys` of `base` (which must validate).
+    pub fn new(base: &Config, keys: &[String]) -> Result<Self, StudyError> {
+        base.validate()?;
+        Ok(Self {
+            shared: base.evaluator()?,
+            own_road: keys.iter().any(|k| changes_road(k)),
+            base: base.clone(),
+        })
+    }
+
+    /// The base config.
+    pub fn base(&self) -> &Config {
+        &self.base
+    }
+
+    /// The evaluator of the base road.
+    pub fn evaluator(&self) -> &Evaluator {
+        &self.shared
+    }
+
+    /// The base config with numeric values applied, validated.
+    pub fn config_of(&self, design: &[(String, f64)]) -> Result<Config, StudyError> {
+        let mut config = self.base.clone();
+        for (k, v) in design {
+            config.set_value(k, *v)?;
+        }
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The base config with values given as text (e.g. `road.class = C`), validated.
+    pub fn config_of_text(&self, keys: &[String], values: &[String]) -> Result<Config, StudyError> {
+        let mut config = self.base.clone();
+        for (key, value) in keys.iter().zip(values) {
+            config.set(key, value)?;
+        }
+        config.validate()?;
+        Ok(config)
+    }
+
+    /// The indices of a suspension of a config made by [`Self::config_of`].
+    pub fn evaluate(&self, config: &Config, kind: SuspensionKind) -> Result<Indices, StudyError> {
+        let car = config.half_car(kind)?;
+        if self.own_road {
+            Ok(config.evaluator()?.evaluate(&car)?)
+        } else {
+            Ok(self.shared.evaluate(&car)?)
+        }
+    }
+
+    /// The indices of a design of one suspension; errors name the design.
+    pub fn evaluate_design(
+        &self,
+        kind: SuspensionKind,
+        design: &[(String, f64)],
+    ) -> Result<Indices, StudyError> {
+        self.config_of(design)
+            .and_then(|c| self.evaluate(&c, kind))
+            .map_err(|e| e.context(&format!("{} design {}", kind.label(), design_text(design))))
+    }
+}
+
+/// Evaluates one suspension of a config on its own road.
+pub fn evaluate(config: &Config, kind: SuspensionKind) -> Result<Indices, StudyError> {
+    config.validate()?;
+    let car = config.half_car(kind)?;
+    Ok(config.evaluator()?.evaluate(&car)?)
+}
+
+/// An evaluated design.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DesignPoint {
+    /// Config keys and values.
+    #[serde(with = "design_map")]
+    pub design: Design,
+    /// All indices.
+    #[serde(with = "crate::indices_json")]
+    pub indices: Indices,
+}
+
+/// A design as a JSON object keyed by config keys (in key order).
+pub mod design_map {
+    use super::*;
+    use serde::{Deserializer, Serializer};
+
+    /// Serialises a design as a map.
+    pub fn serialize<S: Serializer>(design: &[(String, f64)], s: S) -> Result<S::Ok, S::Error> {
+        let map: BTreeMap<&str, f64> = design.iter().map(|(k, v)| (k.as_str(), *v)).collect();
+        map.serialize(s)
+    }
+
+    /// Reads a design from a map.
+    pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Design, D::Error> {
+        let map = BTreeMap::<String, f64>::deserialize(d)?;
+        Ok(map.into_iter().collect())
+    }
+}
+
+/// One evaluated row of a batch: per suspension, its indices.
+pub type BatchRow = Result<Vec<(SuspensionKind, Indices)>, StudyError>;
+
+/// Evaluates a batch of designs given as text values of `keys` (one row per design), each
+/// for every suspension of `kinds`, on all cores; results in row order. `progress` advances
+/// once per row. A row with the wrong number of values, a bad value or a failed evaluation
+/// is an error of that row only.
+pub fn evaluate_batch(
+    base: &Config,
+    keys: &[String],
+    rows: &[Vec<String>],
+    kinds: &[SuspensionKind],
+    progress: &dyn Progress,
+) -> Result<Vec<BatchRow>, StudyError> {
+    check_columns(base, keys)?;
+    let evaluator = DesignEvaluator::new(base, keys)?;
+    progress.stage("evaluating designs", rows.len() as u64);
+    Ok(rows
+        .par_iter()
+        .map(|values| {
+            let result = batch_row(&evaluator, keys, values, kinds);
+            progress.advance(1);
+            result
+        })
+        .collect())
+}
+
+fn batch_row(
+    evaluator: &DesignEvaluator,
+    keys: &[String],
+    values: &[String],
+    kinds: &[SuspensionKind],
+) -> BatchRow {
+    if values.len() != keys.len() {
+        return Err(StudyError::Input(format!(
+            "expected {} fields, found {}",
+            keys.len(),
+            values.len()
+        )));
+    }
+    let config = evaluator.config_of_text(keys, values)?;
+    kinds
+        .iter()
+        .map(|&kind| Ok((kind, evaluator.evaluate(&config, kind)?)))
+        .collect()
+}
+
+/// Checks the columns of a batch: known keys, each at most once (the whole batch would fail
+/// the same way otherwise).
+pub fn check_columns(base: &Config, keys: &[String]) -> Result<(), StudyError> {
+    let mut probe = base.clone();
+    for (i, key) in keys.iter().enumerate() {
+        if keys[..i].contains(key) {
+            return Err(StudyError::Input(format!("column '{key}' is given twice")));
+        }
+        if let Err(e) = probe.set(key, &probe_value(base, key)) {
+            return Err(StudyError::Input(format!("column '{key}': {e}")));
+        }
+    }
+    Ok(())
+}
+
+/// A valid value for a column's key, used to check the header before reading rows.
+fn probe_value(base: &Config, key: &str) -> String {
+    if key == "road.class" {
+        "C".into()
+    } else {
+        base.get(key)
+            .map(|v| v.to_string())
+            .unwrap_or_else(|_| "0".into())
+    }
+}

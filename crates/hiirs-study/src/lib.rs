@@ -1,0 +1,56 @@
+//! The HIIRS study as a library: everything a study of Guo et al. (Electronics 2023, 12, 891)
+//! does, as functions on plain data — designs and their evaluation, the design problem of the
+//! GA and NSGA-II, optimisation, the three-objective front, sensitivity, responses, the
+//! nonlinear comparison, calibration, the paper's numbers, and the reproduction of the whole
+//! study with its claims as data. No printing, no files but checkpoints: front ends (the
+//! `hiirs` command, the Python package, the explorer) render what it returns.
+//!
+//! ```
+//! use hiirs_study::{design, Index, Suspension};
+//! let config = hiirs_config::Config::default();
+//! let indices = design::evaluate(&config, Suspension::Hiirs).unwrap();
+//! assert!(Index::RideComfort.value(&indices) > 0.5);
+//! ```
+#![warn(missing_docs)]
+
+pub mod design;
+pub mod error;
+pub mod index;
+pub mod optimize;
+pub mod problem;
+pub mod indices_json;
+pub mod paper;
+pub mod progress;
+pub mod variable;
+
+pub use design::{Design, DesignEvaluator, DesignPoint};
+pub use error::StudyError;
+pub use hiirs_model::SuspensionKind as Suspension;
+pub use index::Index;
+pub use progress::{Progress, ProgressEvent, Silent};
+pub use variable::{DesignVariable, KeyRule};
+
+/// The seed of every random draw unless one is given.
+pub const DEFAULT_SEED: u64 = 2023;
+
+/// Parses a suspension name (`ts`, `arb`, `hiirs`) or `all`.
+pub fn parse_suspensions(text: &str) -> Result<Vec<Suspension>, StudyError> {
+    let t = text.trim().to_ascii_lowercase();
+    if t == "all" {
+        return Ok(Suspension::ALL.to_vec());
+    }
+    parse_suspension(&t).map(|k| vec![k])
+}
+
+/// Parses a suspension name (`ts`, `arb`, `hiirs`).
+pub fn parse_suspension(text: &str) -> Result<Suspension, StudyError> {
+    let t = text.trim().to_ascii_lowercase();
+    Suspension::ALL
+        .into_iter()
+        .find(|k| k.name() == t)
+        .ok_or_else(|| {
+            StudyError::Input(format!(
+                "unknown suspension '{text}' (expected ts, arb or hiirs)"
+            ))
+        })
+}

@@ -1,0 +1,214 @@
+//! The design problem of the GA and NSGA-II: config keys as design variables, named indices
+//! as objectives, on a base config, as a [`hiirs_optim::Problem`].
+
+use std::path::Path;
+
+use hiirs_config::Config;
+use hiirs_model::SuspensionKind;
+use hiirs_optim::{Bounds, Checkpoint, Evaluation, Individual, Problem};
+use hiirs_spectra::{Evaluator, Indices};
+use serde_json::Value;
+
+use crate::design::{design_text, Design, DesignEvaluator};
+use crate::variable::{DesignVariable, KeyRule};
+use crate::{Index, StudyError};
+
+/// Config keys as design variables and named indices as objectives, as a
+/// [`hiirs_optim::Problem`]. The evaluator (road, band, tolerance of the base config) is built
+/// once and shared by every evaluation.
+#[derive(Debug, Clone)]
+pub struct DesignProblem {
+    kind: SuspensionKind,
+    evaluator: DesignEvaluator,
+    variables: Vec<DesignVariable>,
+    objectives: Vec<Index>,
+}
+
+impl DesignProblem {
+    /// Binds `variables` and `objectives` of a suspension on a base config. Errors (input) on
+    /// an unknown key, bad bounds, no variables or objectives, or a base config that does
+    /// not validate.
+    pub fn new(
+        base: &Config,
+        kind: SuspensionKind,
+        variables: Vec<DesignVariable>,
+        objectives: Vec<Index>,
+    ) -> Result<Self, StudyError> {
+        if variables.is_empty() {
+            return Err(StudyError::Input("no design variables".into()));
+        }
+        if objectives.is_empty() {
+            return Err(StudyError::Input("no objectives".into()));
+        }
+        for v in &variables {
+            v.check(KeyRule::VARIABLES)?;
+        }
+        if kind != SuspensionKind::Hiirs && objectives.contains(&Index::HarvestedPower) {
+            return Err(StudyError::Input(format!(
+                "harvested_power is 0 for {}; optimise it with --suspension hiirs",
+                kind.label()
+            )));
+        }
+        let evaluator = DesignEvaluator::new(base, &[])?;
+        Ok(Self {
+            kind,
+            evaluator,
+            variables,
+            objectives,
+        })
+    }
+
+    /// The design variables.
+    pub fn variables(&self) -> &[DesignVariable] {
+        &self.variables
+    }
+
+    /// The objectives.
+    pub fn objectives(&self) -> &[Index] {
+        &self.objectives
+    }
+
+    /// The suspension.
+    pub fn kind(&self) -> SuspensionKind {
+        self.kind
+    }
+
+    /// The shared evaluator.
+    pub fn evaluator(&self) -> &Evaluator {
+        self.evaluator.evaluator()
+    }
+
+    /// The base config.
+    pub fn base(&self) -> &Config {
+        self.evaluator.base()
+    }
+
+    /// The design of a search-space point.
+    pub fn design(&self, x: &[f64]) -> Design {
+        self.variables
+            .iter()
+            .zip(x)
+            .map(|(v, &s)| (v.key.clone(), v.value(s)))
+            .collect()
+    }
+
+    /// The base config's values of the variables (the "initial" design).
+    pub fn initial_design(&self) -> Design {
+        self.variables
+            .iter()
+            .map(|v| (v.key.clone(), self.base().get(&v.key).expect("checked key")))
+            .collect()
+    }
+
+    /// The base config with a design applied, validated; errors name the design.
+    pub fn config_of(&self, design: &Design) -> Result<Config, StudyError> {
+        self.evaluator
+            .config_of(design)
+            .map_err(|e| self.design_error(design, e))
+    }
+
+    /// All indices of a design; errors name the design.
+    pub fn indices(&self, design: &Design) -> Result<Indices, StudyError> {
+        let config = self.config_of(design)?;
+        self.evaluator
+            .evaluate(&config, self.kind)
+            .map_err(|e| self.design_error(design, e))
+    }
+
+    fn design_error(&self, design: &Design, e: StudyError) -> StudyError {
+        StudyError::Numerical(format!(
+            "{} design {}: {e}",
+            self.kind.label(),
+            design_text(design)
+        ))
+    }
+}
+
+impl Problem for DesignProblem {
+    type Error = StudyError;
+
+    fn bounds(&self) -> Bounds {
+        let (lower, upper): (Vec<f64>, Vec<f64>) =
+            self.variables.iter().map(|v| v.search_bounds()).unzip();
+        Bounds::new(lower, upper).expect("bounds checked at construction")
+    }
+
+    fn num_objectives(&self) -> usize {
+        self.objectives.len()
+    }
+
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, StudyError> {
+        let indices = self.indices(&self.design(x))?;
+        Ok(Evaluation::unconstrained(
+            self.objectives
+                .iter()
+                .map(|o| o.minimised(&indices))
+                .collect(),
+        ))
+    }
+}
+
+/// Checks a checkpoint before resuming: it exists and parses, and its first stored
+/// individual evaluates to the same objectives on `problem` (the executor checks sizes,
+/// bounds and algorithm settings; this catches another objective, suspension or base
+/// config with the same shape).
+pub fn check_resume<P: Problem>(problem: &P, path: &Path) -> Result<(), StudyError> {
+    if !path.exists() {
+        return Err(StudyError::Input(format!(
+            "--resume {}: no such file",
+            path.display()
+        )));
+    }
+    let checkpoint: Checkpoint<Value> = Checkpoint::load(path)?;
+    let population: Vec<Individual> = checkpoint
+        .state
+        .get("population")
+        .cloned()
+        .and_then(|p| serde_json::from_value(p).ok())
+        .ok_or_else(|| {
+            StudyError::Input(format!(
+                "--resume {}: the checkpoint holds no population",
+                path.display()
+            ))
+        })?;
+    let Some(first) = population.first() else {
+        return Err(StudyError::Input(format!(
+            "--resume {}: the checkpoint's population is empty",
+            path.display()
+        )));
+    };
+    let bounds = problem.bounds();
+    if first.x.len() != bounds.len() || first.objectives.len() != problem.num_objectives() {
+        return Err(StudyError::Input(format!(
+            "--resume {}: the checkpoint is for a problem with {} variables and {} objectives, \
+             this run has {} and {}",
+            path.display(),
+            first.x.len(),
+            first.objectives.len(),
+            bounds.len(),
+            problem.num_objectives()
+        )));
+    }
+    let now = problem.evaluate(&first.x).map_err(|e| {
+        StudyError::Input(format!(
+            "--resume {}: a stored design no longer evaluates: {e}",
+            path.display()
+        ))
+    })?;
+    let same = now
+        .objectives
+        .iter()
+        .zip(&first.objectives)
+        .all(|(a, b)| a.to_bits() == b.to_bits());
+    if !same {
+        return Err(StudyError::Input(format!(
+            "--resume {}: the checkpoint was made with another objective, suspension or config \
+             (a stored design evaluates to {:?}, the checkpoint says {:?})",
+            path.display(),
+            now.objectives,
+            first.objectives
+        )));
+    }
+    Ok(())
+}
+

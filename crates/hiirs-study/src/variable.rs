@@ -1,0 +1,270 @@
+//! The one design-variable type, and the parsing of key lists and `KEY=LO:HI` ranges that
+//! every front end shares. Every bad value is a one-line [`StudyError::Input`].
+//!
+//! **Log space, one rule.** A variable whose range is positive and spans more than a decade
+//! (`lower > 0`, `upper / lower > 10`) may be searched in `ln x`
+//! ([`DesignVariable::spans_decades`]). The calibration and the report's polish always do;
+//! the GA does when asked (`--log-space`).
+
+use hiirs_config::{key_spec, suggest, Config, ConfigError};
+use serde::{Deserialize, Serialize};
+
+use crate::StudyError;
+
+/// How a command lists its design variables: the flag named in the errors, and whether the
+/// keys of the road, the band and the integration are refused (they are set with `--set`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct KeyRule {
+    /// The flag that lists the keys, e.g. `--parameters`.
+    pub flag: &'static str,
+    /// Refuse `road.*`, `band.*` and `integration.*` keys.
+    pub design_only: bool,
+}
+
+impl KeyRule {
+    /// `--parameters` of `sensitivity` and `calibrate`: any numeric config key.
+    pub const PARAMETERS: KeyRule = KeyRule {
+        flag: "--parameters",
+        design_only: false,
+    };
+    /// `--variables` of `optimize` and `pareto`: a numeric key of the design.
+    pub const VARIABLES: KeyRule = KeyRule {
+        flag: "--variables",
+        design_only: true,
+    };
+
+    /// A numeric, known config key (else the config's suggestion).
+    pub fn check_key(self, key: &str) -> Result<(), StudyError> {
+        let flag = self.flag;
+        if key.is_empty() {
+            return Err(StudyError::Input(format!("{flag}: empty key")));
+        }
+        if key == "road.class" {
+            return Err(StudyError::Input(format!(
+                "{flag}: road.class is a text key; vary road.roughness instead"
+            )));
+        }
+        if key_spec(key).is_none() {
+            return Err(ConfigError::UnknownKey {
+                key: key.into(),
+                suggestion: suggest(key).map(String::from),
+                origin: format!("{flag}: "),
+            }
+            .into());
+        }
+        if self.design_only
+            && (key.starts_with("road.")
+                || key.starts_with("band.")
+                || key.starts_with("integration."))
+        {
+            return Err(StudyError::Input(format!(
+                "{flag}: {key} changes the road or the band, not the design; set it with --set"
+            )));
+        }
+        Ok(())
+    }
+
+    /// The keys of the flag (`given`, trimmed), or `defaults()` when none is given; each
+    /// checked by [`KeyRule::check_key`] and given at most once.
+    pub fn parse_key_list(
+        self,
+        given: &[String],
+        defaults: impl FnOnce() -> Vec<String>,
+    ) -> Result<Vec<String>, StudyError> {
+        let keys: Vec<String> = if given.is_empty() {
+            defaults()
+        } else {
+            given.iter().map(|k| k.trim().to_string()).collect()
+        };
+        for (i, key) in keys.iter().enumerate() {
+            self.check_key(key)?;
+            if keys[..i].contains(key) {
+                return Err(StudyError::Input(format!(
+                    "{}: {key} is given twice",
+                    self.flag
+                )));
+            }
+        }
+        Ok(keys)
+    }
+
+    /// Parses `KEY=LO:HI` with the key checked and both bounds finite numbers, in any
+    /// order ([`check_range`] or [`KeyRule::parse_bounds`] checks it).
+    pub fn split_bounds(self, text: &str) -> Result<(String, f64, f64), StudyError> {
+        let bad = |why: &str| {
+            StudyError::Input(format!(
+                "--bounds {text}: {why} (expected KEY=LO:HI, e.g. hiirs.cylinder_bore=0.02:0.06)"
+            ))
+        };
+        let (key, range) = text.split_once('=').ok_or_else(|| bad("no '='"))?;
+        let key = key.trim();
+        self.check_key(key)?;
+        let (lo, hi) = range.split_once(':').ok_or_else(|| bad("no ':'"))?;
+        let number = |s: &str| {
+            s.trim()
+                .parse::<f64>()
+                .ok()
+                .filter(|v| v.is_finite())
+                .ok_or_else(|| bad(&format!("'{}' is not a finite number", s.trim())))
+        };
+        Ok((key.to_string(), number(lo)?, number(hi)?))
+    }
+
+    /// Parses `KEY=LO:HI` ([`KeyRule::split_bounds`]) with `LO < HI`.
+    pub fn parse_bounds(self, text: &str) -> Result<(String, f64, f64), StudyError> {
+        let (key, lower, upper) = self.split_bounds(text)?;
+        if lower >= upper {
+            return Err(StudyError::Input(format!(
+                "--bounds {text}: the lower bound {lower} must be less than the upper bound {upper}"
+            )));
+        }
+        Ok((key, lower, upper))
+    }
+}
+
+/// Checks the range of a variable: finite bounds with `lower < upper`.
+pub fn check_range(key: &str, lower: f64, upper: f64) -> Result<(), StudyError> {
+    if !(lower.is_finite() && upper.is_finite() && lower < upper) {
+        return Err(StudyError::Input(format!(
+            "bounds of {key}: [{lower}, {upper}] must be finite with lower < upper"
+        )));
+    }
+    Ok(())
+}
+
+/// Checks that a variable searched in log space (`what`, e.g. `--scale log`) has a positive
+/// lower bound.
+pub fn check_log_range(key: &str, lower: f64, what: &str) -> Result<(), StudyError> {
+    if lower <= 0.0 {
+        return Err(StudyError::Input(format!(
+            "{key}: {what} needs a positive lower bound (got {lower})"
+        )));
+    }
+    Ok(())
+}
+
+/// One design variable: a numeric config key searched on `[lower, upper]`, linearly or in
+/// `ln x`.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct DesignVariable {
+    /// Config key, e.g. `hiirs.cylinder_bore`.
+    pub key: String,
+    /// Lower bound (the key's unit).
+    pub lower: f64,
+    /// Upper bound.
+    pub upper: f64,
+    /// Searched in `ln x` (needs `lower > 0`).
+    #[serde(alias = "log_scale")]
+    pub log: bool,
+}
+
+impl DesignVariable {
+    /// A variable searched linearly.
+    pub fn linear(key: impl Into<String>, lower: f64, upper: f64) -> Self {
+        Self {
+            key: key.into(),
+            lower,
+            upper,
+            log: false,
+        }
+    }
+
+    /// A variable searched in `ln x` exactly when its range [spans decades](Self::spans_decades).
+    pub fn scaled(key: impl Into<String>, lower: f64, upper: f64) -> Self {
+        let mut v = Self::linear(key, lower, upper);
+        v.log = v.spans_decades();
+        v
+    }
+
+    /// Whether the range is positive and spans more than a decade (`upper / lower > 10`): the
+    /// one rule for searching in `ln x`.
+    pub fn spans_decades(&self) -> bool {
+        self.lower > 0.0 && self.upper / self.lower > 10.0
+    }
+
+    /// The search-space bounds (`ln` of the bounds in log space).
+    pub fn search_bounds(&self) -> (f64, f64) {
+        if self.log {
+            (self.lower.ln(), self.upper.ln())
+        } else {
+            (self.lower, self.upper)
+        }
+    }
+
+    /// The search coordinate of a value (`ln x` in log space).
+    pub fn to_search(&self, value: f64) -> f64 {
+        if self.log {
+            value.ln()
+        } else {
+            value
+        }
+    }
+
+    /// The config value of a search coordinate, clamped to the bounds.
+    pub fn value(&self, s: f64) -> f64 {
+        let v = if self.log { s.exp() } else { s };
+        v.clamp(self.lower, self.upper)
+    }
+
+    /// The value at the unit coordinate `u ∈ [0, 1]` (clamped) of the search space.
+    pub fn value_at_unit(&self, u: f64) -> f64 {
+        let (lo, hi) = self.search_bounds();
+        self.value(lo + u.clamp(0.0, 1.0) * (hi - lo))
+    }
+
+    /// The unit coordinate of a value (inverse of [`Self::value_at_unit`]).
+    pub fn unit_of(&self, value: f64) -> f64 {
+        let (lo, hi) = self.search_bounds();
+        ((self.to_search(value) - lo) / (hi - lo)).clamp(0.0, 1.0)
+    }
+
+    /// The paper's symbol of the key, or the key itself.
+    pub fn symbol(&self) -> &str {
+        symbol(&self.key)
+    }
+
+    /// Checks the key (numeric, known, of the design under `rule`) and the range.
+    pub fn check(&self, rule: KeyRule) -> Result<(), StudyError> {
+        rule.check_key(&self.key)?;
+        check_range(&self.key, self.lower, self.upper)?;
+        if self.log {
+            check_log_range(&self.key, self.lower, "a log-space search")?;
+        }
+        Ok(())
+    }
+
+    /// Checks that the base config stays valid at both ends of the range.
+    pub fn check_ends(&self, base: &Config, advice: &str) -> Result<(), StudyError> {
+        for end in [self.lower, self.upper] {
+            let mut probe = base.clone();
+            probe.set_value(&self.key, end)?;
+            if let Err(e) = probe.validate() {
+                return Err(StudyError::Input(format!(
+                    "range [{}, {}] of {} is not valid at {end}: {e}; {advice} {}=LO:HI",
+                    self.lower, self.upper, self.key, self.key
+                )));
+            }
+        }
+        Ok(())
+    }
+}
+
+/// Whether two variable lists have the same keys and bounds (in log space or not).
+pub fn same_ranges(a: &[DesignVariable], b: &[DesignVariable]) -> bool {
+    a.len() == b.len()
+        && a.iter()
+            .zip(b)
+            .all(|(x, y)| x.key == y.key && x.lower == y.lower && x.upper == y.upper)
+}
+
+/// The paper's symbol of a config key, or the key itself.
+pub fn symbol(key: &str) -> &str {
+    match key {
+        "hiirs.external_resistance" => "R",
+        "hiirs.cylinder_bore" => "D_c",
+        "hiirs.motor_displacement" => "q_m",
+        "traditional.damping" => "C_e",
+        "anti_roll_bar.stiffness" => "k_a",
+        other => other,
+    }
+}
