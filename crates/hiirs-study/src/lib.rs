@@ -15,9 +15,14 @@
 
 pub mod design;
 pub mod error;
+pub mod front;
 pub mod index;
 pub mod optimize;
 pub mod problem;
+pub mod response;
+pub mod sensitivity;
+pub mod simulate;
+pub mod stats;
 pub mod indices_json;
 pub mod paper;
 pub mod progress;
