@@ -1,9 +1,16 @@
-//! Command-line definitions (clap).
+//! Command-line definitions (clap): every option of every command, parsed into the study's
+//! own types (one suspension, one index, one input kind) by the parsers at the end.
 
 use std::path::PathBuf;
 
-use clap::{Args, Parser, Subcommand, ValueEnum};
-use hiirs_model::SuspensionKind;
+use clap::builder::{PossibleValuesParser, TypedValueParser};
+use clap::{Args, Parser, Subcommand};
+use hiirs_sensitivity::Scale;
+use hiirs_sim::Weighting;
+use hiirs_spectra::synthesis::Tracks;
+use hiirs_study::sensitivity::{Method, DEFAULT_LEVELS, DEFAULT_SAMPLES, DEFAULT_TRAJECTORIES};
+use hiirs_study::simulate::InputKind;
+use hiirs_study::{front, optimize, Index, Suspension, DEFAULT_SEED};
 
 /// Design hydraulically interconnected regenerative suspensions: evaluate, analyse and
 /// optimise a roll-plane half-car with TS, ARB or HIIRS on a two-track random road.
@@ -35,60 +42,36 @@ pub struct GlobalArgs {
 /// The commands.
 #[derive(Debug, Subcommand)]
 pub enum Command {
-    /// Print the complete default configuration, each key with its unit and meaning.
+    /// Print the effective configuration (the defaults, the file and every --set), each key
+    /// with its unit and meaning.
     Config,
     /// Evaluate the indices J1, J2, J3 of one design, or of a batch of designs from CSV.
     Evaluate(EvaluateArgs),
     /// Write the PSDs and frequency responses of designs as CSV and SVG plots.
     Response(ResponseArgs),
     /// Morris screening or Sobol' indices of J1, J2, J3 over config keys (Table 4, Fig. 4).
-    Sensitivity(crate::commands::sensitivity::SensitivityArgs),
+    Sensitivity(SensitivityArgs),
     /// Single-objective GA optimisation of TS, ARB or HIIRS parameters (Tables 5–7).
-    Optimize(crate::commands::optimize::OptimizeArgs),
+    Optimize(OptimizeArgs),
     /// NSGA-II Pareto front of the HIIRS over J1, J2 (min) and J3 (max) (Table 8, Figs. 9–11).
-    Pareto(crate::commands::pareto::ParetoArgs),
+    Pareto(ParetoArgs),
     /// Nonlinear time-domain simulation (check valves, accumulators, shared motor) on a
     /// random road or a deterministic input; `--compare` against the linear indices.
-    Simulate(crate::commands::simulate::SimulateArgs),
+    Simulate(SimulateArgs),
     /// Run the paper's whole study and write a self-contained HTML/Markdown report.
-    Reproduce(crate::commands::reproduce::ReproduceArgs),
+    Reproduce(ReproduceArgs),
     /// Fit the model's unmeasured parameters to measured indices; flag what the targets cannot determine.
-    Calibrate(crate::commands::calibrate::CalibrateArgs),
-}
-
-/// Which suspensions a command treats.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SuspensionChoice {
-    /// Traditional spring–damper suspension.
-    Ts,
-    /// Traditional suspension with an anti-roll bar.
-    Arb,
-    /// Hydraulic integrated interconnected regenerative suspension.
-    Hiirs,
-    /// All three.
-    All,
-}
-
-impl SuspensionChoice {
-    /// The kinds chosen.
-    pub fn kinds(self) -> Vec<SuspensionKind> {
-        match self {
-            SuspensionChoice::Ts => vec![SuspensionKind::Ts],
-            SuspensionChoice::Arb => vec![SuspensionKind::Arb],
-            SuspensionChoice::Hiirs => vec![SuspensionKind::Hiirs],
-            SuspensionChoice::All => SuspensionKind::ALL.to_vec(),
-        }
-    }
+    Calibrate(CalibrateArgs),
 }
 
 /// `hiirs evaluate`.
 #[derive(Debug, Args)]
 pub struct EvaluateArgs {
-    /// Suspension(s) to evaluate.
-    #[arg(long, value_enum, default_value = "all")]
-    pub suspension: SuspensionChoice,
+    /// Suspension(s) to evaluate: ts, arb, hiirs or all.
+    #[arg(long, default_value = "all", value_parser = suspensions())]
+    pub suspension: Suspensions,
     /// Print JSON: one object per suspension (an array for `all`).
-    #[arg(long)]
+    #[arg(long, conflicts_with = "batch")]
     pub json: bool,
     /// CSV of designs, one per row; the header names config keys.
     #[arg(long, value_name = "CSV")]
@@ -101,13 +84,252 @@ pub struct EvaluateArgs {
 /// `hiirs response`.
 #[derive(Debug, Args)]
 pub struct ResponseArgs {
-    /// Suspension(s) to plot, overlaid.
-    #[arg(long, value_enum, default_value = "all")]
-    pub suspension: SuspensionChoice,
+    /// Suspension(s) to plot, overlaid: ts, arb, hiirs or all.
+    #[arg(long, default_value = "all", value_parser = suspensions())]
+    pub suspension: Suspensions,
     /// Output directory (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
     /// Number of log-spaced frequencies over the band.
     #[arg(long, default_value_t = 600, value_parser = clap::value_parser!(u32).range(2..=100_000))]
     pub points: u32,
+}
+
+/// `hiirs sensitivity`.
+#[derive(Debug, Args)]
+pub struct SensitivityArgs {
+    /// Sensitivity method: morris or sobol.
+    #[arg(long, default_value = "morris", value_parser = choice::<Method>(&["morris", "sobol"]))]
+    pub method: Method,
+    /// Config keys to vary, comma-separated [default: the nine keys of the paper's Table 3].
+    #[arg(long, value_delimiter = ',', value_name = "KEY,KEY,...")]
+    pub parameters: Vec<String>,
+    /// Range of a key, `KEY=LO:HI` (repeatable); required for keys outside Table 3,
+    /// overrides the Table 3 range otherwise.
+    #[arg(long = "bounds", value_name = "KEY=LO:HI")]
+    pub bounds: Vec<String>,
+    /// Morris: number of trajectories r.
+    #[arg(long, value_name = "N", help = format!("Morris: number of trajectories r [default: {DEFAULT_TRAJECTORIES}]"))]
+    pub trajectories: Option<usize>,
+    /// Sobol: base sample count N.
+    #[arg(long, value_name = "N", help = format!("Sobol: base sample count N (N·(k+2) evaluations; a power of two is best) [default: {DEFAULT_SAMPLES}]"))]
+    pub samples: Option<usize>,
+    /// Morris: number of grid levels p (even).
+    #[arg(long, value_name = "P", help = format!("Morris: number of grid levels p (even) [default: {DEFAULT_LEVELS}]"))]
+    pub levels: Option<usize>,
+    /// Morris: draw M trajectories and keep the r most spread (Campolongo et al. 2007).
+    #[arg(long, value_name = "M")]
+    pub pool: Option<usize>,
+    /// Seed of the sampling and of the bootstrap confidence intervals.
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+    /// Mapping of the unit interval onto the ranges: uniform (as in the paper) or log
+    /// (uniform in ln x; bounds must be positive).
+    #[arg(long, default_value = "uniform", value_parser = PossibleValuesParser::new(["uniform", "log"]).map(|s| if s == "log" { Scale::Log } else { Scale::Uniform }))]
+    pub scale: Scale,
+    /// Suspension whose indices are analysed: hiirs, ts or arb (J3 is 0 and skipped for TS
+    /// and ARB).
+    #[arg(long, default_value = "hiirs", value_parser = suspension())]
+    pub suspension: Suspension,
+    /// Directory for CSV, JSON and SVG results (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the results as JSON instead of tables.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The design variables and the run control shared by `optimize` and `pareto`.
+#[derive(Debug, Args)]
+pub struct SearchArgs {
+    /// Design variables, comma-separated config keys [default: the paper's: TS
+    /// traditional.damping; ARB traditional.damping, anti_roll_bar.stiffness; HIIRS
+    /// hiirs.external_resistance, hiirs.cylinder_bore, hiirs.motor_displacement].
+    #[arg(long, value_delimiter = ',', value_name = "KEY,KEY,...")]
+    pub variables: Vec<String>,
+    /// Range of a variable, `KEY=LO:HI` (repeatable) [default: the paper's ranges; required
+    /// for other keys].
+    #[arg(long = "bounds", value_name = "KEY=LO:HI")]
+    pub bounds: Vec<String>,
+    /// Search variables whose positive range spans more than a decade in ln x (off, as in
+    /// the paper).
+    #[arg(long)]
+    pub log_space: bool,
+    /// Seed of the search (printed and written in outputs).
+    #[arg(long, default_value_t = DEFAULT_SEED, value_name = "S")]
+    pub seed: u64,
+    /// Continue the run checkpointed in FILE (its seed is used; checkpoints go on to FILE
+    /// unless --checkpoint is given).
+    #[arg(long, value_name = "FILE")]
+    pub resume: Option<PathBuf>,
+    /// Save a checkpoint to FILE after every generation (atomically).
+    #[arg(long, value_name = "FILE")]
+    pub checkpoint: Option<PathBuf>,
+    /// Print the result as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// `hiirs optimize`.
+#[derive(Debug, Args)]
+pub struct OptimizeArgs {
+    /// Suspension whose parameters are optimised: ts, arb or hiirs.
+    #[arg(long, value_parser = suspension())]
+    pub suspension: Suspension,
+    /// Index to optimise (minimised; harvested_power is maximised).
+    #[arg(long, value_parser = index())]
+    pub objective: Index,
+    /// GA population size (≥ 4). The defaults (40 × 60 = 2440 evaluations, ≈ 0.2–0.5 s for
+    /// HIIRS on one core) converge robustly on the paper's cases.
+    #[arg(long, default_value_t = optimize::DEFAULT_POPULATION, value_name = "N")]
+    pub population: usize,
+    /// Generations after the initial population (≥ 1); with --resume, the total to reach.
+    #[arg(long, default_value_t = optimize::DEFAULT_GENERATIONS, value_name = "G")]
+    pub generations: usize,
+    /// Variables, bounds, seed, checkpoints and output.
+    #[command(flatten)]
+    pub search: SearchArgs,
+}
+
+/// `hiirs pareto`.
+#[derive(Debug, Args)]
+pub struct ParetoArgs {
+    /// NSGA-II population size (≥ 4). The defaults (100 × 100 = 10 100 evaluations) take
+    /// about 1–2 s on two cores.
+    #[arg(long, default_value_t = front::DEFAULT_POPULATION, value_name = "N")]
+    pub population: usize,
+    /// Generations after the initial population (≥ 1); with --resume, the total to reach.
+    #[arg(long, default_value_t = front::DEFAULT_GENERATIONS, value_name = "G")]
+    pub generations: usize,
+    /// Directory for the front, Table 8, the figures and the hypervolume (created if needed).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Variables (HIIRS keys), bounds, seed, checkpoints and output.
+    #[command(flatten)]
+    pub search: SearchArgs,
+}
+
+/// `hiirs simulate`.
+#[derive(Debug, Args)]
+pub struct SimulateArgs {
+    /// Suspension to simulate: ts, arb or hiirs.
+    #[arg(long, default_value = "hiirs", value_parser = suspension())]
+    pub suspension: Suspension,
+    /// Input: road (seeded random two-track road), sine, step or bump.
+    #[arg(long, default_value = "road", value_parser = choice::<InputKind>(&["road", "sine", "step", "bump"]))]
+    pub input: InputKind,
+    /// Analysed duration, s (default: simulation.duration for the road, 5 s otherwise).
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Seed of the road synthesis (the first seed with --compare).
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+    /// Output directory for time histories (CSV), summary (JSON) and plots (SVG).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
+    /// Frequency of the sine input, Hz.
+    #[arg(long, default_value_t = 3.0)]
+    pub frequency: f64,
+    /// Amplitude of the sine input, m.
+    #[arg(long, default_value_t = 0.007)]
+    pub amplitude: f64,
+    /// Height of the step or bump, m (default 0.02 step, 0.05 bump).
+    #[arg(long)]
+    pub height: Option<f64>,
+    /// Length of the bump along the road, m.
+    #[arg(long, default_value_t = 0.5)]
+    pub length: f64,
+    /// Tracks excited by a deterministic input: in-phase, anti-phase or left (default
+    /// in-phase; left for the bump).
+    #[arg(long, value_parser = PossibleValuesParser::new(["in-phase", "anti-phase", "left"]).map(|s| hiirs_study::simulate::parse_tracks(&s).expect("a possible value")))]
+    pub tracks: Option<Tracks>,
+    /// Acceleration weighting of J1: paper (the piecewise w_k, w_e of the linear indices)
+    /// or iso (the exact ISO 2631-1 W_k, W_e filters).
+    #[arg(long, default_value = "paper", value_parser = PossibleValuesParser::new(["paper", "iso"]).map(|s| hiirs_study::simulate::parse_weighting(&s).expect("a possible value")))]
+    pub weighting: Weighting,
+    /// Compare the linear frequency-domain and the nonlinear time-domain indices of TS and
+    /// HIIRS over several seeds.
+    #[arg(long)]
+    pub compare: bool,
+    /// Number of seeds for --compare.
+    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(2..=1000))]
+    pub seeds: u32,
+}
+
+/// `hiirs reproduce`.
+#[derive(Debug, Args)]
+pub struct ReproduceArgs {
+    /// Output directory (created if needed): index.html, report.md, CSV and JSON.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
+    /// A reduced budget (a few seconds): coarser grids, fewer Morris trajectories.
+    #[arg(long)]
+    pub quick: bool,
+    /// Seed of every random draw (Morris trajectories and bootstrap).
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+}
+
+/// `hiirs calibrate`.
+#[derive(Debug, Args)]
+pub struct CalibrateArgs {
+    /// Targets file (TOML): `[[case]]` tables with a `design` and `measured` indices
+    /// (docs/calibration.md).
+    #[arg(long, value_name = "FILE")]
+    pub targets: PathBuf,
+    /// Config keys to fit, comma-separated (default: the identifiable MODEL.md §6
+    /// assumptions for the suspension).
+    #[arg(long, value_delimiter = ',', value_name = "KEY,...")]
+    pub parameters: Vec<String>,
+    /// Search range of a fitted key, e.g. `--bounds hiirs.pipe_length=1:8` (repeatable).
+    #[arg(long = "bounds", value_name = "KEY=LO:HI")]
+    pub bounds: Vec<String>,
+    /// Suspension whose model is fitted: hiirs, ts or arb.
+    #[arg(long, default_value = "hiirs", value_parser = suspension())]
+    pub suspension: Suspension,
+    /// Seed of the global (GA) stage.
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+    /// GA generations of the global stage (0: refine from the config's values only).
+    #[arg(long, default_value_t = 30)]
+    pub generations: usize,
+    /// Directory for `calibrated.toml` (loadable with --config) and `calibration.json`.
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the report as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// One of `names`, parsed by the type's own `FromStr` (help lists the names).
+fn choice<T>(names: &'static [&'static str]) -> impl TypedValueParser<Value = T>
+where
+    T: std::str::FromStr<Err = String> + Clone + Send + Sync + 'static,
+{
+    PossibleValuesParser::new(names).map(|s| s.parse::<T>().expect("a possible value"))
+}
+
+/// A suspension name: ts, arb or hiirs.
+fn suspension() -> impl TypedValueParser<Value = Suspension> {
+    PossibleValuesParser::new(["ts", "arb", "hiirs"])
+        .map(|s| hiirs_study::parse_suspension(&s).expect("a possible value"))
+}
+
+/// Suspensions chosen by `ts`, `arb`, `hiirs` or `all`.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Suspensions(pub Vec<Suspension>);
+
+/// ts, arb, hiirs or all.
+fn suspensions() -> impl TypedValueParser<Value = Suspensions> {
+    PossibleValuesParser::new(["ts", "arb", "hiirs", "all"])
+        .map(|s| Suspensions(hiirs_study::parse_suspensions(&s).expect("a possible value")))
+}
+
+/// An index name.
+fn index() -> impl TypedValueParser<Value = Index> {
+    PossibleValuesParser::new(Index::ALL.map(Index::key))
+        .map(|s| s.parse::<Index>().expect("a possible value"))
 }

@@ -436,9 +436,14 @@ fn edit_distance(a: &str, b: &str) -> usize {
 
 /// The complete default configuration as TOML, every key with its unit and meaning.
 pub fn default_toml() -> String {
-    let config = Config::default();
+    config_toml(&Config::default())
+}
+
+/// A configuration as commented TOML (every key with its unit and meaning), loadable with
+/// `--config`.
+pub fn config_toml(config: &Config) -> String {
     let mut out = String::from(
-        "# hiirs configuration. Every key is optional; these are the defaults (MODEL.md).\n\
+        "# hiirs configuration. Every key is optional; the defaults are MODEL.md's.\n\
          # Override any key on the command line with --set key=value.\n",
     );
     let mut tables: Vec<&str> = Vec::new();
@@ -465,7 +470,7 @@ pub fn default_toml() -> String {
                 }
                 first = false;
             }
-            let value = format_value((spec.get)(&config));
+            let value = format_value((spec.get)(config));
             let comment = if spec.side_override { "# " } else { "" };
             out.push_str(&format!(
                 "{comment}{name} = {value}  # {} — {}\n",

@@ -19,4 +19,4 @@ mod keys;
 
 pub use config::{flatten_toml, Config, ParamValue};
 pub use error::ConfigError;
-pub use keys::{default_toml, key_spec, keys, nearest, suggest, KeySpec};
+pub use keys::{config_toml, default_toml, key_spec, keys, nearest, suggest, KeySpec};

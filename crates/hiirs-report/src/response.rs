@@ -1,59 +1,12 @@
-//! `hiirs response`: PSDs and frequency responses as CSV and SVG (the paper's Figs. 6, 7, 8
-//! and 11a–c), one design or several overlaid.
+//! Response spectra as CSV and SVG (the paper's Figs. 6, 7, 8 and 11a–c), one design or
+//! several overlaid.
 
-use std::path::Path;
+use hiirs_spectra::spectra::{DOF_NAMES, INPUT_NAMES};
+use hiirs_spectra::ResponseSpectra;
+use hiirs_study::StudyError;
 
-use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
-use hiirs_spectra::spectra::{log_grid, DOF_NAMES, INPUT_NAMES};
-use hiirs_spectra::{response_spectra, ResponseSpectra};
-use rayon::prelude::*;
-
-use crate::cli::{GlobalArgs, ResponseArgs};
-use crate::output::{atomic_write, create_dir, CliError};
-use crate::plot::{Chart, Series};
-
-use super::load_config;
-
-/// Runs the command.
-pub fn run(global: &GlobalArgs, args: &ResponseArgs) -> Result<(), CliError> {
-    let config = load_config(global)?;
-    create_dir(&args.out)?;
-    let designs: Vec<(String, Config, SuspensionKind)> = args
-        .suspension
-        .kinds()
-        .into_iter()
-        .map(|k| (k.label().to_string(), config.clone(), k))
-        .collect();
-    let spectra = compute(&designs, args.points as usize)?;
-    let written = write_all(&args.out, &spectra)?;
-    if !global.quiet {
-        for file in written {
-            eprintln!("wrote {}", args.out.join(file).display());
-        }
-    }
-    Ok(())
-}
-
-/// The spectra of several named designs (name, config, suspension) on their config's road,
-/// in parallel, in the order given.
-pub fn compute(
-    designs: &[(String, Config, SuspensionKind)],
-    points: usize,
-) -> Result<Vec<(String, ResponseSpectra)>, CliError> {
-    designs
-        .par_iter()
-        .map(|(name, config, kind)| {
-            let car = config.half_car(*kind)?;
-            let evaluator = config.evaluator()?;
-            let grid = log_grid(config.band.f_min, config.band.f_max, points);
-            Ok((
-                name.clone(),
-                response_spectra(&car, evaluator.road(), &grid)?,
-            ))
-        })
-        .collect()
-}
+use crate::chart::{Chart, Series};
+use crate::output::OutputDir;
 
 /// File-name-safe form of a design name.
 pub fn slug(name: &str) -> String {
@@ -68,29 +21,23 @@ pub fn slug(name: &str) -> String {
         .collect()
 }
 
-/// Writes per-design CSVs and the overlaid SVG plots into `dir`; returns the file names.
+/// Writes per-design CSVs (`psd_*.csv`, `frf_*.csv`) and the overlaid SVG plots.
 pub fn write_all(
-    dir: &Path,
+    out: &mut OutputDir,
     spectra: &[(String, ResponseSpectra)],
-) -> Result<Vec<String>, CliError> {
-    let mut files = Vec::new();
+) -> Result<(), StudyError> {
     for (name, s) in spectra {
-        let psd = format!("psd_{}.csv", slug(name));
-        atomic_write(&dir.join(&psd), psd_csv(s)?.as_bytes())?;
-        files.push(psd);
-        let frf = format!("frf_{}.csv", slug(name));
-        atomic_write(&dir.join(&frf), frf_csv(s)?.as_bytes())?;
-        files.push(frf);
+        out.write(&format!("psd_{}.csv", slug(name)), psd_csv(s)?.as_bytes())?;
+        out.write(&format!("frf_{}.csv", slug(name)), frf_csv(s)?.as_bytes())?;
     }
     for (file, svg) in charts(spectra)? {
-        atomic_write(&dir.join(&file), svg.as_bytes())?;
-        files.push(file);
+        out.write(&file, svg.as_bytes())?;
     }
-    Ok(files)
+    Ok(())
 }
 
 /// The SVG charts, by file name.
-pub fn charts(spectra: &[(String, ResponseSpectra)]) -> Result<Vec<(String, String)>, CliError> {
+pub fn charts(spectra: &[(String, ResponseSpectra)]) -> Result<Vec<(String, String)>, StudyError> {
     let overlay = |title: &str, y_label: &str, pick: &dyn Fn(&ResponseSpectra) -> &Vec<f64>| {
         spectra.iter().fold(
             Chart::lines(title, "frequency, Hz", y_label).log(true, true),
@@ -152,12 +99,12 @@ pub fn charts(spectra: &[(String, ResponseSpectra)]) -> Result<Vec<(String, Stri
     Ok(out)
 }
 
-fn csv_failure(e: impl std::fmt::Display) -> CliError {
-    CliError::Failure(format!("cannot write CSV: {e}"))
+fn csv_failure(e: impl std::fmt::Display) -> StudyError {
+    StudyError::Numerical(format!("cannot write CSV: {e}"))
 }
 
 /// The PSD table of one design.
-pub fn psd_csv(s: &ResponseSpectra) -> Result<String, CliError> {
+pub fn psd_csv(s: &ResponseSpectra) -> Result<String, StudyError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     w.write_record([
         "frequency_hz",
@@ -190,7 +137,7 @@ pub fn psd_csv(s: &ResponseSpectra) -> Result<String, CliError> {
 }
 
 /// The `|H|` table of one design: each DOF to each road input.
-pub fn frf_csv(s: &ResponseSpectra) -> Result<String, CliError> {
+pub fn frf_csv(s: &ResponseSpectra) -> Result<String, StudyError> {
     let mut w = csv::Writer::from_writer(Vec::new());
     let mut header = vec!["frequency_hz".to_string()];
     for dof in DOF_NAMES {

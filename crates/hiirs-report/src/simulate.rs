@@ -1,254 +1,16 @@
-//! `hiirs simulate`: the nonlinear time-domain model (`docs/nonlinear.md`) on a seeded
-//! random road (MODEL.md §2) or a deterministic input, with time histories, indices and
-//! plots; `--compare` puts the linear frequency-domain indices beside the time-domain ones
-//! over several seeds with 95 % confidence intervals.
+//! The rendering of a nonlinear simulation and of the linear-vs-nonlinear comparison.
 
-use std::path::Path;
-
-use clap::{Args, ValueEnum};
-use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
-use hiirs_sim::{
-    compare, CompareOptions, Comparison, InputSpec, Scenario, SimError, SimResult, Weighting,
-};
-use hiirs_spectra::synthesis::Tracks;
-use serde_json::json;
+use hiirs_sim::{Comparison, SimResult};
+use hiirs_study::simulate::SimulationSummary;
+use hiirs_study::StudyError;
 
-use crate::cli::GlobalArgs;
-use crate::output::{atomic_write, create_dir, progress_bar, text_table, CliError};
-use crate::plot::{Chart, Series};
+use crate::chart::{Chart, Series};
+use crate::output::OutputDir;
+use crate::table::text_table;
 
-use super::load_config;
-
-/// Which suspension to simulate.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum SimSuspension {
-    /// Traditional spring–damper suspension.
-    Ts,
-    /// Traditional suspension with an anti-roll bar.
-    Arb,
-    /// Hydraulic integrated interconnected regenerative suspension.
-    Hiirs,
-}
-
-impl SimSuspension {
-    fn kind(self) -> SuspensionKind {
-        match self {
-            SimSuspension::Ts => SuspensionKind::Ts,
-            SimSuspension::Arb => SuspensionKind::Arb,
-            SimSuspension::Hiirs => SuspensionKind::Hiirs,
-        }
-    }
-}
-
-/// The input.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum InputChoice {
-    /// Seeded random two-track road of the config's class and speed.
-    Road,
-    /// Harmonic input (`--frequency`, `--amplitude`, `--tracks`).
-    Sine,
-    /// Smoothed step (`--height`, `--tracks`).
-    Step,
-    /// Half-cosine bump (`--height`, `--length`, `--tracks`; default left side only).
-    Bump,
-}
-
-/// Which tracks a deterministic input excites.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum TracksChoice {
-    /// Both, in phase.
-    InPhase,
-    /// Both, in anti-phase.
-    AntiPhase,
-    /// Left only.
-    Left,
-}
-
-/// Acceleration weighting of J1.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum WeightingChoice {
-    /// The paper's piecewise w_k, w_e (as the linear indices).
-    Paper,
-    /// The exact ISO 2631-1 W_k, W_e filters.
-    Iso,
-}
-
-/// `hiirs simulate`.
-#[derive(Debug, Args)]
-pub struct SimulateArgs {
-    /// Suspension to simulate.
-    #[arg(long, value_enum, default_value = "hiirs")]
-    pub suspension: SimSuspension,
-    /// Input.
-    #[arg(long, value_enum, default_value = "road")]
-    pub input: InputChoice,
-    /// Analysed duration, s (default: simulation.duration for the road, 5 s otherwise).
-    #[arg(long, value_name = "S")]
-    pub duration: Option<f64>,
-    /// Seed of the road synthesis (the first seed with --compare); 2023 like every command.
-    #[arg(long, default_value_t = 2023)]
-    pub seed: u64,
-    /// Output directory for time histories (CSV), summary (JSON) and plots (SVG).
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<std::path::PathBuf>,
-    /// Print JSON instead of a table.
-    #[arg(long)]
-    pub json: bool,
-    /// Frequency of the sine input, Hz.
-    #[arg(long, default_value_t = 3.0)]
-    pub frequency: f64,
-    /// Amplitude of the sine input, m.
-    #[arg(long, default_value_t = 0.007)]
-    pub amplitude: f64,
-    /// Height of the step or bump, m (default 0.02 step, 0.05 bump).
-    #[arg(long)]
-    pub height: Option<f64>,
-    /// Length of the bump along the road, m.
-    #[arg(long, default_value_t = 0.5)]
-    pub length: f64,
-    /// Tracks excited by a deterministic input (default in-phase; left for the bump).
-    #[arg(long, value_enum)]
-    pub tracks: Option<TracksChoice>,
-    /// Acceleration weighting of J1.
-    #[arg(long, value_enum, default_value = "paper")]
-    pub weighting: WeightingChoice,
-    /// Compare the linear frequency-domain and the nonlinear time-domain indices of TS and
-    /// HIIRS over several seeds.
-    #[arg(long)]
-    pub compare: bool,
-    /// Number of seeds for --compare.
-    #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(2..=1000))]
-    pub seeds: u32,
-}
-
-/// A simulation error as a CLI error: bad parameters are user input (exit 2).
-pub fn sim_error(e: SimError) -> CliError {
-    match e {
-        SimError::InvalidParameter { .. }
-        | SimError::Spectra(hiirs_spectra::SpectraError::InvalidParameter { .. })
-        | SimError::Model(hiirs_model::ModelError::InvalidParameter { .. }) => {
-            CliError::Input(e.to_string())
-        }
-        other => CliError::Failure(other.to_string()),
-    }
-}
-
-fn check_finite(name: &str, v: f64, positive: bool) -> Result<(), CliError> {
-    if !v.is_finite() || (positive && v <= 0.0) {
-        let what = if positive {
-            "a finite value > 0"
-        } else {
-            "a finite value"
-        };
-        return Err(CliError::Input(format!("--{name} {v}: expected {what}")));
-    }
-    Ok(())
-}
-
-/// The scenario of the arguments on a config.
-pub fn scenario(config: &Config, args: &SimulateArgs) -> Result<Scenario, CliError> {
-    let tracks = |default: Tracks| match args.tracks {
-        None => default,
-        Some(TracksChoice::InPhase) => Tracks::InPhase,
-        Some(TracksChoice::AntiPhase) => Tracks::AntiPhase,
-        Some(TracksChoice::Left) => Tracks::Left,
-    };
-    check_finite("frequency", args.frequency, true)?;
-    check_finite("amplitude", args.amplitude, false)?;
-    check_finite("length", args.length, true)?;
-    if let Some(h) = args.height {
-        check_finite("height", h, false)?;
-    }
-    let input = match args.input {
-        InputChoice::Road => InputSpec::Road,
-        InputChoice::Sine => InputSpec::Sine {
-            frequency: args.frequency,
-            amplitude: args.amplitude,
-            tracks: tracks(Tracks::InPhase),
-        },
-        InputChoice::Step => InputSpec::Step {
-            height: args.height.unwrap_or(0.02),
-            tracks: tracks(Tracks::InPhase),
-        },
-        InputChoice::Bump => InputSpec::Bump {
-            height: args.height.unwrap_or(0.05),
-            length: args.length,
-            tracks: tracks(Tracks::Left),
-        },
-    };
-    let duration = match (args.duration, args.input) {
-        (Some(d), _) => d,
-        (None, InputChoice::Road) => config.simulation.duration,
-        (None, _) => 5.0,
-    };
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(CliError::Input(format!(
-            "--duration {duration}: expected a finite duration > 0 s"
-        )));
-    }
-    Ok(Scenario {
-        vehicle: config.vehicle,
-        suspension: config.suspension(args.suspension.kind()),
-        road: config.road,
-        band: config.band,
-        nonlinear: config.simulation,
-        input,
-        seed: args.seed,
-        duration,
-        weighting: match args.weighting {
-            WeightingChoice::Paper => Weighting::Paper,
-            WeightingChoice::Iso => Weighting::Iso,
-        },
-    })
-}
-
-/// Runs the command.
-pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Result<(), CliError> {
-    let config = load_config(global)?;
-    if args.compare {
-        return run_compare(&config, global, args);
-    }
-    let scenario = scenario(&config, args)?;
-    if let Some(dir) = &args.out {
-        create_dir(dir)?;
-    }
-    let bar = progress_bar(1000, "simulating", global.quiet);
-    let report = |fraction: f64| bar.set_position((fraction * 1000.0) as u64);
-    let result = hiirs_sim::simulate(&scenario, Some(&report)).map_err(sim_error)?;
-    bar.finish_and_clear();
-    let summary = summary_json(&result, &scenario, &config);
-    if let Some(dir) = &args.out {
-        write_outputs(dir, &result, &summary)?;
-    }
-    if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&summary).expect("serialisable")
-        );
-    } else {
-        print!("{}", summary_text(&result));
-    }
-    Ok(())
-}
-
-fn summary_json(r: &SimResult, s: &Scenario, config: &Config) -> serde_json::Value {
-    json!({
-        "suspension": r.suspension.name(),
-        "seed": r.seed,
-        "input": s.input,
-        "weighting": s.weighting,
-        "duration": r.duration,
-        "warmup": r.warmup,
-        "dt": r.dt,
-        "indices": r.indices,
-        "energy": r.energy,
-        "stats": r.stats,
-        "parameters": config.values(),
-    })
-}
-
-fn summary_text(r: &SimResult) -> String {
+/// The readable summary of one simulation.
+pub fn summary_text(r: &SimResult) -> String {
     let i = &r.indices;
     let mut rows = vec![
         vec![
@@ -324,7 +86,12 @@ fn summary_text(r: &SimResult) -> String {
     out
 }
 
-fn write_outputs(dir: &Path, r: &SimResult, summary: &serde_json::Value) -> Result<(), CliError> {
+/// Writes `timeseries.csv`, `summary.json` and the plots of one simulation.
+pub fn write_outputs(
+    out: &mut OutputDir,
+    r: &SimResult,
+    summary: &SimulationSummary,
+) -> Result<(), StudyError> {
     let rec = &r.record;
     let hiirs = !rec.motor_speed.is_empty();
     let mut header: Vec<&str> = vec![
@@ -386,13 +153,8 @@ fn write_outputs(dir: &Path, r: &SimResult, summary: &serde_json::Value) -> Resu
         text.push_str(&cells.join(","));
         text.push('\n');
     }
-    atomic_write(&dir.join("timeseries.csv"), text.as_bytes())?;
-    atomic_write(
-        &dir.join("summary.json"),
-        serde_json::to_string_pretty(summary)
-            .expect("serialisable")
-            .as_bytes(),
-    )?;
+    out.write("timeseries.csv", text.as_bytes())?;
+    out.write("summary.json", crate::json_text(summary)?.as_bytes())?;
     // Plots, decimated to at most ~4000 points per curve.
     let step = (rec.time.len() / 4000).max(1);
     let pick = |x: &[f64]| x.iter().step_by(step).copied().collect::<Vec<_>>();
@@ -424,7 +186,7 @@ fn write_outputs(dir: &Path, r: &SimResult, summary: &serde_json::Value) -> Resu
         ),
     ];
     for (name, chart) in charts {
-        atomic_write(&dir.join(name), chart.to_svg()?.as_bytes())?;
+        out.write(name, chart.to_svg()?.as_bytes())?;
     }
     if hiirs {
         let mpa = |x: &[f64]| pick(x).iter().map(|p| p / 1e6).collect::<Vec<_>>();
@@ -449,7 +211,7 @@ fn write_outputs(dir: &Path, r: &SimResult, summary: &serde_json::Value) -> Resu
                 &t,
                 &mpa(&rec.manifold_pressure[1]),
             ));
-        atomic_write(&dir.join("pressures.svg"), pressures.to_svg()?.as_bytes())?;
+        out.write("pressures.svg", pressures.to_svg()?.as_bytes())?;
         let motor = Chart::lines(&title("motor"), "time, s", "speed, rad/s; power, W")
             .with(Series::new("motor speed", &t, &pick(&rec.motor_speed)))
             .with(Series::new(
@@ -457,40 +219,9 @@ fn write_outputs(dir: &Path, r: &SimResult, summary: &serde_json::Value) -> Resu
                 &t,
                 &pick(&rec.harvested_power),
             ));
-        atomic_write(&dir.join("motor.svg"), motor.to_svg()?.as_bytes())?;
+        out.write("motor.svg", motor.to_svg()?.as_bytes())?;
     }
     Ok(())
-}
-
-/// The linear-vs-nonlinear comparison of TS and HIIRS for a config (for `reproduce` too).
-pub fn compare_config(
-    config: &Config,
-    seeds: usize,
-    first_seed: u64,
-    duration: f64,
-    progress: Option<&(dyn Fn(usize) + Sync)>,
-) -> Result<Comparison, CliError> {
-    if !(duration.is_finite() && duration > 0.0) {
-        return Err(CliError::Input(format!(
-            "--duration {duration}: expected a finite duration > 0 s"
-        )));
-    }
-    compare(
-        &config.vehicle,
-        &config.suspension(SuspensionKind::Ts),
-        &config.suspension(SuspensionKind::Hiirs),
-        &config.road,
-        &config.band,
-        &config.simulation,
-        &CompareOptions {
-            seeds,
-            first_seed,
-            duration,
-            tolerance: config.tolerance,
-        },
-        progress,
-    )
-    .map_err(sim_error)
 }
 
 /// A readable table of a comparison.
@@ -564,37 +295,3 @@ pub fn comparison_table(c: &Comparison) -> String {
     out
 }
 
-fn run_compare(config: &Config, global: &GlobalArgs, args: &SimulateArgs) -> Result<(), CliError> {
-    let duration = args.duration.unwrap_or(config.simulation.duration);
-    let seeds = args.seeds as usize;
-    let bar = progress_bar(2 * seeds as u64, "simulating seeds", global.quiet);
-    let report = |n: usize| bar.inc(n as u64);
-    let c = compare_config(config, seeds, args.seed, duration, Some(&report))?;
-    bar.finish_and_clear();
-    let value = json!({
-        "ts": c.ts,
-        "hiirs": c.hiirs,
-        "seeds": c.seeds,
-        "duration": c.duration,
-        "confidence": c.confidence,
-        "parameters": config.values(),
-    });
-    if let Some(dir) = &args.out {
-        create_dir(dir)?;
-        atomic_write(
-            &dir.join("compare.json"),
-            serde_json::to_string_pretty(&value)
-                .expect("serialisable")
-                .as_bytes(),
-        )?;
-    }
-    if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&value).expect("serialisable")
-        );
-    } else {
-        print!("{}", comparison_table(&c));
-    }
-    Ok(())
-}

@@ -328,3 +328,91 @@ pub fn is_paper_case(settings: &ParetoSettings) -> bool {
         &default_variables(SuspensionKind::Hiirs),
     )
 }
+
+/// The spectra of X1, X2, X3 and of the J1-optimal TS (the paper's Fig. 11a–c) over
+/// `points` frequencies.
+pub fn extreme_spectra(
+    config: &Config,
+    report: &ParetoReport,
+    points: usize,
+) -> Result<Vec<(String, hiirs_spectra::ResponseSpectra)>, StudyError> {
+    let designs = crate::design::DesignEvaluator::new(config, &[])?;
+    let mut named = Vec::new();
+    for k in 0..3 {
+        let c = designs.config_of(&report.extreme(k).design)?;
+        named.push((format!("X{}", k + 1), c, SuspensionKind::Hiirs));
+    }
+    let c = designs.config_of(&report.ts_optima[0].design)?;
+    named.push(("optimised TS".to_string(), c, SuspensionKind::Ts));
+    crate::response::compute(&named, points)
+}
+
+/// The JSON of a front (`hiirs pareto --json`, `front.json`): `seed`, `evaluations`,
+/// `generations`, `population`, `variables`, `front` (`[{"design", "indices"}…]` by
+/// ascending J1), `extremes` (`ride_comfort`, `road_holding`, `harvested_power`: X1, X2,
+/// X3), `hypervolume` (normalised), `hypervolume_bounds` (`objectives`, `best`, `worst`),
+/// `hypervolume_history`, `correlations` (`[{a, b, spearman, conflict}]`, the convention of
+/// [`Correlation`]) and `ts_optima` (`ride_comfort`, `road_holding`).
+impl Serialize for ParetoReport {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        #[derive(Serialize)]
+        struct Extremes<'a> {
+            ride_comfort: &'a DesignPoint,
+            road_holding: &'a DesignPoint,
+            harvested_power: &'a DesignPoint,
+        }
+        #[derive(Serialize)]
+        struct Bounds {
+            objectives: [Index; 3],
+            best: [f64; 3],
+            worst: [f64; 3],
+        }
+        #[derive(Serialize)]
+        struct TsOptima<'a> {
+            ride_comfort: &'a DesignPoint,
+            road_holding: &'a DesignPoint,
+        }
+        #[derive(Serialize)]
+        struct Json<'a> {
+            seed: u64,
+            evaluations: usize,
+            generations: usize,
+            population: usize,
+            variables: &'a [DesignVariable],
+            front: &'a [DesignPoint],
+            extremes: Extremes<'a>,
+            hypervolume: f64,
+            hypervolume_bounds: Bounds,
+            hypervolume_history: &'a [HypervolumePoint],
+            correlations: &'a [Correlation; 3],
+            ts_optima: TsOptima<'a>,
+        }
+        let st = &self.settings;
+        Json {
+            seed: st.seed,
+            evaluations: self.evaluations,
+            generations: self.generations,
+            population: st.population,
+            variables: &st.variables,
+            front: &self.front,
+            extremes: Extremes {
+                ride_comfort: self.extreme(0),
+                road_holding: self.extreme(1),
+                harvested_power: self.extreme(2),
+            },
+            hypervolume: self.hypervolume,
+            hypervolume_bounds: Bounds {
+                objectives: OBJECTIVES,
+                best: HYPERVOLUME_BOUNDS.best,
+                worst: HYPERVOLUME_BOUNDS.worst,
+            },
+            hypervolume_history: &self.hypervolume_history,
+            correlations: &self.correlations,
+            ts_optima: TsOptima {
+                ride_comfort: &self.ts_optima[0],
+                road_holding: &self.ts_optima[1],
+            },
+        }
+        .serialize(s)
+    }
+}

@@ -19,6 +19,7 @@ pub mod front;
 pub mod index;
 pub mod optimize;
 pub mod problem;
+pub mod reproduce;
 pub mod response;
 pub mod sensitivity;
 pub mod simulate;

@@ -50,7 +50,7 @@ const ARB_STIFFNESS: &str = "anti_roll_bar.stiffness";
 
 /// The variables of a command line: `--variables` (default: the paper's for the suspension),
 /// each on its `--bounds` range or its default range, then `--log-space`.
-pub fn variables_from_args(
+pub fn variables_from_lists(
     kind: SuspensionKind,
     variables: &[String],
     bounds: &[String],

@@ -214,6 +214,16 @@ pub const PARETO_IMPROVEMENT: [f64; 2] = [7.35, 11.25];
 pub const CONFLICTS: [(&str, &str, bool); 3] =
     [("J1", "J2", true), ("J1", "J3", true), ("J2", "J3", false)];
 
+/// Whether the paper finds the two indices in conflict on its front (§5.2), if it says.
+pub fn conflict(a: crate::Index, b: crate::Index) -> Option<bool> {
+    CONFLICTS
+        .iter()
+        .find(|(x, y, _)| {
+            (*x == a.symbol() && *y == b.symbol()) || (*x == b.symbol() && *y == a.symbol())
+        })
+        .map(|&(_, _, c)| c)
+}
+
 /// Fig. 11b: first roll-acceleration peak of the optimised HIIRS and of the TS, Hz.
 pub const ROLL_PEAK_HZ: [f64; 2] = [3.1, 2.6];
 /// Fig. 7: the extra tire-load peak of the optimised HIIRS, Hz (Fig. 11c: 3.2–3.6 Hz).

@@ -214,3 +214,80 @@ pub fn compare_config(
     )?)
 }
 
+
+/// The summary of one simulation (`hiirs simulate --json`, `summary.json`).
+#[derive(Debug, Clone, Serialize)]
+pub struct SimulationSummary<'a> {
+    /// Suspension simulated.
+    pub suspension: SuspensionKind,
+    /// Seed of the road.
+    pub seed: u64,
+    /// The input.
+    pub input: &'a InputSpec,
+    /// Acceleration weighting of J1.
+    pub weighting: Weighting,
+    /// Analysed duration, s.
+    pub duration: f64,
+    /// Warm-up before the analysed record, s.
+    pub warmup: f64,
+    /// Output step, s.
+    pub dt: f64,
+    /// The indices of the record.
+    pub indices: &'a hiirs_sim::SimIndices,
+    /// The energy balance.
+    pub energy: &'a hiirs_sim::EnergyBalance,
+    /// Integrator statistics.
+    pub stats: serde_json::Value,
+    /// Every config value of the run.
+    pub parameters: std::collections::BTreeMap<String, hiirs_config::ParamValue>,
+}
+
+impl<'a> SimulationSummary<'a> {
+    /// The summary of a result of `scenario` on `config`.
+    pub fn new(r: &'a SimResult, s: &'a Scenario, config: &Config) -> Self {
+        Self {
+            suspension: r.suspension,
+            seed: r.seed,
+            input: &s.input,
+            weighting: s.weighting,
+            duration: r.duration,
+            warmup: r.warmup,
+            dt: r.dt,
+            indices: &r.indices,
+            energy: &r.energy,
+            stats: serde_json::to_value(r.stats).unwrap_or_default(),
+            parameters: config.values(),
+        }
+    }
+}
+
+/// A comparison with the config it ran on (`hiirs simulate --compare --json`).
+#[derive(Debug, Clone, Serialize)]
+pub struct ComparisonSummary<'a> {
+    /// TS: linear, nonlinear mean, intervals.
+    pub ts: &'a hiirs_sim::KindComparison,
+    /// HIIRS.
+    pub hiirs: &'a hiirs_sim::KindComparison,
+    /// Seeds used.
+    pub seeds: &'a [u64],
+    /// Record length per seed, s.
+    pub duration: f64,
+    /// Confidence level of the intervals.
+    pub confidence: f64,
+    /// Every config value of the run.
+    pub parameters: std::collections::BTreeMap<String, hiirs_config::ParamValue>,
+}
+
+impl<'a> ComparisonSummary<'a> {
+    /// The summary of a comparison on `config`.
+    pub fn new(c: &'a Comparison, config: &Config) -> Self {
+        Self {
+            ts: &c.ts,
+            hiirs: &c.hiirs,
+            seeds: &c.seeds,
+            duration: c.duration,
+            confidence: c.confidence,
+            parameters: config.values(),
+        }
+    }
+}

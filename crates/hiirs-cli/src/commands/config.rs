@@ -1,9 +1,10 @@
-//! `hiirs config`: the complete default configuration.
+//! `hiirs config`: the effective configuration (defaults, file, `--set`), read and validated.
 
-use crate::CliError;
+use crate::cli::GlobalArgs;
+use crate::stdout::{print, Outcome};
 
-/// Prints the default TOML.
-pub fn run() -> Result<(), CliError> {
-    print!("{}", hiirs_config::default_toml());
-    Ok(())
+/// Prints the configuration as commented TOML.
+pub fn run(global: &GlobalArgs) -> Outcome {
+    let config = super::load_config(global)?;
+    print(&hiirs_config::config_toml(&config))
 }

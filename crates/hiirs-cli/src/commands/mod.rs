@@ -1,4 +1,4 @@
-//! One module per command, and [`variables`], the design-variable parsing they share.
+//! One module per command; none imports another.
 
 pub mod calibrate;
 pub mod config;
@@ -9,30 +9,32 @@ pub mod reproduce;
 pub mod response;
 pub mod sensitivity;
 pub mod simulate;
-pub mod variables;
 
 use hiirs_config::Config;
+use hiirs_report::output::OutputDir;
+use hiirs_study::StudyError;
 
 use crate::cli::{Cli, Command, GlobalArgs};
-use crate::CliError;
+use crate::stdout::{note, Outcome};
 
 /// Runs the parsed command.
-pub fn dispatch(cli: &Cli) -> Result<(), CliError> {
+pub fn dispatch(cli: &Cli) -> Outcome {
+    let g = &cli.global;
     match &cli.command {
-        Command::Config => config::run(),
-        Command::Evaluate(args) => evaluate::run(&cli.global, args),
-        Command::Response(args) => response::run(&cli.global, args),
-        Command::Sensitivity(args) => sensitivity::run(&cli.global, args),
-        Command::Optimize(args) => optimize::run(&cli.global, args),
-        Command::Pareto(args) => pareto::run(&cli.global, args),
-        Command::Simulate(args) => simulate::run(&cli.global, args),
-        Command::Reproduce(args) => reproduce::run(&cli.global, args),
-        Command::Calibrate(args) => calibrate::run(&cli.global, args),
+        Command::Config => config::run(g),
+        Command::Evaluate(args) => evaluate::run(g, args),
+        Command::Response(args) => response::run(g, args),
+        Command::Sensitivity(args) => sensitivity::run(g, args),
+        Command::Optimize(args) => optimize::run(g, args),
+        Command::Pareto(args) => pareto::run(g, args),
+        Command::Simulate(args) => simulate::run(g, args),
+        Command::Reproduce(args) => reproduce::run(g, args),
+        Command::Calibrate(args) => calibrate::run(g, args),
     }
 }
 
-/// The configuration of a run: the file, if any, then each `--set` in order.
-pub fn load_config(global: &GlobalArgs) -> Result<Config, CliError> {
+/// The configuration of a run: the file, if any, then each `--set` in order, validated.
+pub fn load_config(global: &GlobalArgs) -> Result<Config, StudyError> {
     let mut config = match &global.config {
         Some(path) => Config::load(path)?,
         None => Config::default(),
@@ -40,5 +42,15 @@ pub fn load_config(global: &GlobalArgs) -> Result<Config, CliError> {
     for assignment in &global.overrides {
         config.apply_override(assignment)?;
     }
+    config.validate()?;
     Ok(config)
+}
+
+/// Names the files an output folder received, unless `--quiet`.
+pub fn list_written(out: &OutputDir, quiet: bool) {
+    if !quiet {
+        for name in out.written() {
+            note(&format!("wrote {}", out.path().join(name).display()));
+        }
+    }
 }

@@ -1,212 +1,24 @@
 //! `hiirs response`: PSDs and frequency responses as CSV and SVG (the paper's Figs. 6, 7, 8
-//! and 11a–c), one design or several overlaid.
+//! and 11a–c), the chosen suspensions overlaid.
 
-use std::path::Path;
-
-use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
-use hiirs_spectra::spectra::{log_grid, DOF_NAMES, INPUT_NAMES};
-use hiirs_spectra::{response_spectra, ResponseSpectra};
-use rayon::prelude::*;
+use hiirs_report::output::OutputDir;
+use hiirs_study::response;
 
 use crate::cli::{GlobalArgs, ResponseArgs};
-use crate::output::{atomic_write, create_dir, CliError};
-use crate::plot::{Chart, Series};
-
-use super::load_config;
+use crate::stdout::Outcome;
 
 /// Runs the command.
-pub fn run(global: &GlobalArgs, args: &ResponseArgs) -> Result<(), CliError> {
-    let config = load_config(global)?;
-    create_dir(&args.out)?;
-    let designs: Vec<(String, Config, SuspensionKind)> = args
+pub fn run(global: &GlobalArgs, args: &ResponseArgs) -> Outcome {
+    let config = super::load_config(global)?;
+    let mut out = OutputDir::create(&args.out)?;
+    let designs: Vec<response::NamedDesign> = args
         .suspension
-        .kinds()
-        .into_iter()
-        .map(|k| (k.label().to_string(), config.clone(), k))
-        .collect();
-    let spectra = compute(&designs, args.points as usize)?;
-    let written = write_all(&args.out, &spectra)?;
-    if !global.quiet {
-        for file in written {
-            eprintln!("wrote {}", args.out.join(file).display());
-        }
-    }
-    Ok(())
-}
-
-/// The spectra of several named designs (name, config, suspension) on their config's road,
-/// in parallel, in the order given.
-pub fn compute(
-    designs: &[(String, Config, SuspensionKind)],
-    points: usize,
-) -> Result<Vec<(String, ResponseSpectra)>, CliError> {
-    designs
-        .par_iter()
-        .map(|(name, config, kind)| {
-            let car = config.half_car(*kind)?;
-            let evaluator = config.evaluator()?;
-            let grid = log_grid(config.band.f_min, config.band.f_max, points);
-            Ok((
-                name.clone(),
-                response_spectra(&car, evaluator.road(), &grid)?,
-            ))
-        })
-        .collect()
-}
-
-/// File-name-safe form of a design name.
-pub fn slug(name: &str) -> String {
-    name.chars()
-        .map(|c| {
-            if c.is_ascii_alphanumeric() {
-                c.to_ascii_lowercase()
-            } else {
-                '_'
-            }
-        })
-        .collect()
-}
-
-/// Writes per-design CSVs and the overlaid SVG plots into `dir`; returns the file names.
-pub fn write_all(
-    dir: &Path,
-    spectra: &[(String, ResponseSpectra)],
-) -> Result<Vec<String>, CliError> {
-    let mut files = Vec::new();
-    for (name, s) in spectra {
-        let psd = format!("psd_{}.csv", slug(name));
-        atomic_write(&dir.join(&psd), psd_csv(s)?.as_bytes())?;
-        files.push(psd);
-        let frf = format!("frf_{}.csv", slug(name));
-        atomic_write(&dir.join(&frf), frf_csv(s)?.as_bytes())?;
-        files.push(frf);
-    }
-    for (file, svg) in charts(spectra)? {
-        atomic_write(&dir.join(&file), svg.as_bytes())?;
-        files.push(file);
-    }
-    Ok(files)
-}
-
-/// The SVG charts, by file name.
-pub fn charts(spectra: &[(String, ResponseSpectra)]) -> Result<Vec<(String, String)>, CliError> {
-    let overlay = |title: &str, y_label: &str, pick: &dyn Fn(&ResponseSpectra) -> &Vec<f64>| {
-        spectra.iter().fold(
-            Chart::lines(title, "frequency, Hz", y_label).log(true, true),
-            |chart, (name, s)| chart.with(Series::new(name.clone(), &s.frequency, pick(s))),
-        )
-    };
-    let mut out = vec![
-        (
-            "bounce_acceleration_psd.svg".to_string(),
-            overlay(
-                "Body bounce acceleration PSD (Figs. 6a, 11a)",
-                "PSD, (m/s²)²/Hz",
-                &|s| &s.bounce_acceleration,
-            )
-            .to_svg()?,
-        ),
-        (
-            "roll_acceleration_psd.svg".to_string(),
-            overlay(
-                "Body roll acceleration PSD (Figs. 6b, 11b)",
-                "PSD, (rad/s²)²/Hz",
-                &|s| &s.roll_acceleration,
-            )
-            .to_svg()?,
-        ),
-        (
-            "tire_load_psd.svg".to_string(),
-            overlay(
-                "Left tire dynamic load PSD (Figs. 7, 11c)",
-                "PSD, N²/Hz",
-                &|s| &s.tire_load_left,
-            )
-            .to_svg()?,
-        ),
-        (
-            "left_wheel_right_road.svg".to_string(),
-            overlay(
-                "Left wheel displacement per right road input (Fig. 8)",
-                "|H|, m/m",
-                &|s| &s.magnitude[0][1],
-            )
-            .to_svg()?,
-        ),
-    ];
-    if spectra
+        .0
         .iter()
-        .any(|(_, s)| s.motor_flow_left.iter().any(|&v| v > 0.0))
-    {
-        out.push((
-            "motor_flow_psd.svg".to_string(),
-            overlay(
-                "Motor inlet flow PSD, left chain",
-                "PSD, (m³/s)²/Hz",
-                &|s| &s.motor_flow_left,
-            )
-            .to_svg()?,
-        ));
-    }
-    Ok(out)
-}
-
-fn csv_failure(e: impl std::fmt::Display) -> CliError {
-    CliError::Failure(format!("cannot write CSV: {e}"))
-}
-
-/// The PSD table of one design.
-pub fn psd_csv(s: &ResponseSpectra) -> Result<String, CliError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record([
-        "frequency_hz",
-        "bounce_acceleration",
-        "bounce_acceleration_weighted",
-        "roll_acceleration",
-        "roll_acceleration_weighted",
-        "tire_load_left",
-        "tire_load_right",
-        "motor_flow_left",
-        "motor_flow_right",
-    ])
-    .map_err(csv_failure)?;
-    for k in 0..s.frequency.len() {
-        let row = [
-            s.frequency[k],
-            s.bounce_acceleration[k],
-            s.bounce_acceleration_weighted[k],
-            s.roll_acceleration[k],
-            s.roll_acceleration_weighted[k],
-            s.tire_load_left[k],
-            s.tire_load_right[k],
-            s.motor_flow_left[k],
-            s.motor_flow_right[k],
-        ];
-        w.write_record(row.iter().map(|v| v.to_string()))
-            .map_err(csv_failure)?;
-    }
-    String::from_utf8(w.into_inner().map_err(csv_failure)?).map_err(csv_failure)
-}
-
-/// The `|H|` table of one design: each DOF to each road input.
-pub fn frf_csv(s: &ResponseSpectra) -> Result<String, CliError> {
-    let mut w = csv::Writer::from_writer(Vec::new());
-    let mut header = vec!["frequency_hz".to_string()];
-    for dof in DOF_NAMES {
-        for input in INPUT_NAMES {
-            header.push(format!("{dof}/{input}"));
-        }
-    }
-    w.write_record(&header).map_err(csv_failure)?;
-    for k in 0..s.frequency.len() {
-        let mut row = vec![s.frequency[k].to_string()];
-        for dof in 0..4 {
-            for input in 0..2 {
-                row.push(s.magnitude[dof][input][k].to_string());
-            }
-        }
-        w.write_record(&row).map_err(csv_failure)?;
-    }
-    String::from_utf8(w.into_inner().map_err(csv_failure)?).map_err(csv_failure)
+        .map(|&k| (k.label().to_string(), config.clone(), k))
+        .collect();
+    let spectra = response::compute(&designs, args.points as usize)?;
+    hiirs_report::response::write_all(&mut out, &spectra)?;
+    super::list_written(&out, global.quiet);
+    Ok(())
 }

@@ -1,60 +1,29 @@
-//! `hiirs reproduce`: runs the paper's whole study — initial designs, Morris screening
-//! (Table 4, Fig. 4), single-objective optima of TS, ARB and HIIRS for ride comfort and
-//! road holding (Tables 5–7, Figs. 5–8), the roll-acceleration optima (§5.1.1), the
-//! three-objective front (Table 8, Figs. 9–11) — and writes a self-contained report:
-//! `index.html` (inline SVG and CSS), `report.md` with the same tables, and every CSV and
-//! JSON behind them.
-//!
-//! The computation ([`compute`]) returns plain data ([`Results`]); [`build_document`] turns it
-//! into a [`doc::Document`] with every comparison and caption computed from the results; the
-//! renderers ([`html`], [`markdown`]) only format. The paper's numbers live in [`paper`].
+//! The paper's whole study — initial designs, Morris screening (Table 4, Fig. 4), single-
+//! objective optima of TS, ARB and HIIRS for ride comfort and road holding (Tables 5–7,
+//! Figs. 5–8), the roll-acceleration optima (§5.1.1), the three-objective front (Table 8,
+//! Figs. 9–11) and the linear-vs-nonlinear comparison — as plain data ([`Results`]), with the
+//! paper's claims checked against it as data ([`claims`]). Rendering is `hiirs-report`'s.
 
-pub mod doc;
-pub mod html;
-pub mod markdown;
-pub use crate::paper;
+pub mod claims;
 pub mod search;
-mod sections;
 
-use std::path::{Path, PathBuf};
-use std::time::Instant;
-
-use clap::Args;
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
-use hiirs_spectra::{Evaluator, Indices, ResponseSpectra};
-use serde_json::{json, Value};
-
-use crate::cli::GlobalArgs;
-use crate::output::{atomic_write, create_dir, indices_only_json, progress_bar, CliError};
-
-use super::evaluate::evaluate;
-use super::load_config;
-use super::optimize::{self, Objective};
-use super::sensitivity::{self, SensitivityReport, SensitivitySettings};
-use super::{pareto, simulate};
 use hiirs_sim::Comparison;
+use hiirs_spectra::{Indices, ResponseSpectra};
+use serde::Serialize;
+
+use crate::design::DesignEvaluator;
+use crate::front::{self, ParetoSettings};
+use crate::optimize::{self, OptimizeSettings};
+use crate::paper;
+use crate::progress::{Progress, Silent};
+use crate::sensitivity::{self, SensitivityReport, SensitivitySettings};
+use crate::{response, simulate, Index, StudyError};
 use search::Var;
 
-/// The default seed of every random draw.
-pub const DEFAULT_SEED: u64 = 2023;
-
-/// `hiirs reproduce`.
-#[derive(Debug, Args)]
-pub struct ReproduceArgs {
-    /// Output directory (created if needed): index.html, report.md, CSV and JSON.
-    #[arg(long, value_name = "DIR")]
-    pub out: PathBuf,
-    /// A reduced budget (a few seconds): coarser grids, fewer Morris trajectories.
-    #[arg(long)]
-    pub quick: bool,
-    /// Seed of every random draw (Morris trajectories and bootstrap).
-    #[arg(long, default_value_t = DEFAULT_SEED)]
-    pub seed: u64,
-}
-
 /// The computational budget of a run.
-#[derive(Debug, Clone, PartialEq, serde::Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Budget {
     /// Morris trajectories `r`.
     pub morris_trajectories: usize,
@@ -87,8 +56,8 @@ impl Budget {
             generations: optimize::DEFAULT_GENERATIONS,
             polish_step: 0.05,
             tolerance: 1e-4,
-            nsga_population: pareto::DEFAULT_POPULATION,
-            nsga_generations: pareto::DEFAULT_GENERATIONS,
+            nsga_population: front::DEFAULT_POPULATION,
+            nsga_generations: front::DEFAULT_GENERATIONS,
             sim_seeds: 4,
             sim_duration: 30.0,
             spectra_points: 800,
@@ -226,42 +195,37 @@ pub const ARB_KEYS: [&str; 2] = ["anti_roll_bar.stiffness", "traditional.damping
 /// Key of the TS search (c_e).
 pub const TS_KEY: &str = "traditional.damping";
 
-/// The config and indices of `base` with `keys` set to `x`.
+/// The config and indices of the base with `keys` set to `x`.
 fn design_at(
-    base: &Config,
-    evaluator: &Evaluator,
+    designs: &DesignEvaluator,
     kind: SuspensionKind,
     keys: &[String],
     x: &[f64],
-) -> Result<(Config, Indices), CliError> {
-    let mut config = base.clone();
-    for (key, &value) in keys.iter().zip(x) {
-        config.set_value(key, value)?;
-    }
-    config.validate()?;
-    let indices = evaluate(&config, evaluator, kind)?;
+) -> Result<(Config, Indices), StudyError> {
+    let design: Vec<(String, f64)> = keys.iter().cloned().zip(x.iter().copied()).collect();
+    let config = designs.config_of(&design)?;
+    let indices = designs.evaluate(&config, kind)?;
     Ok((config, indices))
 }
 
 /// Minimises `objective` of `kind` over its paper's design variables (Tables 5 and 6): the
 /// GA of [`optimize::optimize`] (seeded), then a compass-search polish of its best design.
 fn optimise(
-    base: &Config,
-    evaluator: &Evaluator,
+    designs: &DesignEvaluator,
     kind: SuspensionKind,
-    objective: optimize::Objective,
+    objective: Index,
     label: &str,
     budget: &Budget,
     seed: u64,
-) -> Result<Design, CliError> {
-    let mut settings = optimize::OptimizeSettings::paper(kind, objective);
+) -> Result<Design, StudyError> {
+    let mut settings = OptimizeSettings::paper(kind, objective);
     for v in &mut settings.variables {
         v.log = v.spans_decades();
     }
     settings.population = budget.population;
     settings.generations = budget.generations;
     settings.seed = seed;
-    let ga = optimize::optimize(base, &settings, None)?;
+    let ga = optimize::optimize(designs.base(), &settings, &Silent)?;
     let keys: Vec<String> = ga.best.design.iter().map(|(k, _)| k.clone()).collect();
     let x0: Vec<f64> = ga.best.design.iter().map(|(_, v)| *v).collect();
     let vars: Vec<Var> = settings
@@ -272,7 +236,7 @@ fn optimise(
     let polished = search::polish(
         &vars,
         |x| {
-            design_at(base, evaluator, kind, &keys, x)
+            design_at(designs, kind, &keys, x)
                 .map(|(_, i)| objective.minimised(&i))
                 .unwrap_or(f64::INFINITY)
         },
@@ -285,7 +249,7 @@ fn optimise(
     } else {
         x0
     };
-    let (config, indices) = design_at(base, evaluator, kind, &keys, &x)?;
+    let (config, indices) = design_at(designs, kind, &keys, &x)?;
     Ok(Design {
         label: label.into(),
         kind,
@@ -298,17 +262,15 @@ fn optimise(
 }
 
 fn optima(
-    base: &Config,
-    evaluator: &Evaluator,
-    objective: optimize::Objective,
+    designs: &DesignEvaluator,
+    objective: Index,
     what: &str,
     budget: &Budget,
     seed: u64,
-) -> Result<Optima, CliError> {
+) -> Result<Optima, StudyError> {
     let one = |kind: SuspensionKind| {
         optimise(
-            base,
-            evaluator,
+            designs,
             kind,
             objective,
             &format!("{} ({what})", kind.label()),
@@ -324,18 +286,18 @@ fn optima(
 }
 
 /// The NSGA-II front of [`pareto::pareto`] (seeded; R searched in log space).
-fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, CliError> {
-    let mut settings = pareto::ParetoSettings {
+fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, StudyError> {
+    let mut settings = ParetoSettings {
         population: budget.nsga_population,
         generations: budget.nsga_generations,
         seed,
-        ..pareto::ParetoSettings::default()
+        ..ParetoSettings::default()
     };
     for v in &mut settings.variables {
         v.log = v.spans_decades();
     }
-    let report = pareto::pareto(base, &settings, None)?;
-    let value = |d: &optimize::DesignPoint, key: &str| {
+    let report = front::pareto(base, &settings, &Silent)?;
+    let value = |d: &crate::design::DesignPoint, key: &str| {
         d.design
             .iter()
             .find(|(k, _)| k == key)
@@ -343,7 +305,7 @@ fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, CliError> {
             .unwrap_or(f64::NAN)
     };
     if report.front.is_empty() {
-        return Err(CliError::Failure("NSGA-II returned an empty front".into()));
+        return Err(StudyError::Numerical("NSGA-II returned an empty front".into()));
     }
     Ok(Front {
         params: report
@@ -365,7 +327,7 @@ fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, CliError> {
     })
 }
 
-fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, CliError> {
+fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, StudyError> {
     let mut c = base.clone();
     for (k, v) in paper::HIIRS_KEYS.iter().zip(params) {
         c.set_value(k, v)?;
@@ -373,18 +335,35 @@ fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, CliError> {
     Ok(c)
 }
 
-/// Runs the whole study. `step` is called before each stage with its description.
+/// The stages of [`compute`], in order (one progress step each).
+pub const STAGES: [&str; 8] = [
+    "initial designs",
+    "Morris screening",
+    "ride comfort optima",
+    "road holding optima",
+    "roll acceleration optima",
+    "three-objective front",
+    "linear vs nonlinear",
+    "spectra",
+];
+
+/// Runs the whole study; `progress` advances once per stage of [`STAGES`].
 pub fn compute(
     config: &Config,
     budget: &Budget,
     seed: u64,
     quick: bool,
-    step: &dyn Fn(&str),
-) -> Result<Results, CliError> {
-    config.validate()?;
-    let evaluator = config.evaluator()?;
-
-    step("initial designs");
+    progress: &dyn Progress,
+) -> Result<Results, StudyError> {
+    let designs = DesignEvaluator::new(config, &[])?;
+    progress.stage("reproducing the study", STAGES.len() as u64);
+    let step = |k: usize| {
+        if k > 0 {
+            progress.advance(1);
+        }
+        progress.status(STAGES[k]);
+    };
+    step(0);
     let initial = SuspensionKind::ALL
         .iter()
         .map(|&kind| {
@@ -394,100 +373,37 @@ pub fn compute(
                 keys: Vec::new(),
                 values: Vec::new(),
                 config: config.clone(),
-                indices: evaluate(config, &evaluator, kind)?,
+                indices: designs.evaluate(config, kind)?,
                 evaluations: 1,
             })
         })
-        .collect::<Result<Vec<_>, CliError>>()?;
-
-    step("Morris screening");
+        .collect::<Result<Vec<_>, StudyError>>()?;
+    step(1);
     let settings = SensitivitySettings {
         trajectories: budget.morris_trajectories,
         seed,
         ..SensitivitySettings::default()
     };
-    let sensitivity = sensitivity::screen(config, &settings, None)?;
-
-    step("ride comfort optima");
-    let ride = optima(
-        config,
-        &evaluator,
-        Objective::RideComfort,
-        "J1",
-        budget,
-        seed,
-    )?;
-    step("road holding optima");
-    let road = optima(
-        config,
-        &evaluator,
-        Objective::RoadHolding,
-        "J2",
-        budget,
-        seed,
-    )?;
-    step("roll acceleration optima");
+    let sensitivity = sensitivity::screen(config, &settings, &Silent)?;
+    step(2);
+    let ride = optima(&designs, Index::RideComfort, "J1", budget, seed)?;
+    step(3);
+    let road = optima(&designs, Index::RoadHolding, "J2", budget, seed)?;
+    step(4);
     let roll = [
-        optimise(
-            config,
-            &evaluator,
-            SuspensionKind::Hiirs,
-            Objective::RollAcceleration,
-            "HIIRS (roll)",
-            budget,
-            seed,
-        )?,
-        optimise(
-            config,
-            &evaluator,
-            SuspensionKind::Arb,
-            Objective::RollAcceleration,
-            "ARB (roll)",
-            budget,
-            seed,
-        )?,
+        optimise(&designs, SuspensionKind::Hiirs, Index::RollAcceleration, "HIIRS (roll)", budget, seed)?,
+        optimise(&designs, SuspensionKind::Arb, Index::RollAcceleration, "ARB (roll)", budget, seed)?,
     ];
-    step("three-objective front");
+    step(5);
     let front = front(config, budget, seed)?;
-
-    step("linear vs nonlinear");
-    let nonlinear = if budget.sim_seeds >= 2 {
-        Some(
-            simulate::compare_config(config, budget.sim_seeds, seed, budget.sim_duration, None)
-                .map_err(|e| e.to_string()),
-        )
-    } else {
-        None
-    };
-
-    step("spectra");
-    let named = |d: &Design, name: &str| (name.to_string(), d.config.clone(), d.kind);
-    let initial_spectra = super::response::compute(
-        &initial
-            .iter()
-            .map(|d| named(d, d.kind.label()))
-            .collect::<Vec<_>>(),
-        budget.spectra_points,
-    )?;
-    let trio = |o: &Optima| {
-        vec![
-            named(&o.ts, "optimised TS"),
-            named(&o.arb, "optimised ARB"),
-            named(&o.hiirs, "optimised HIIRS"),
-        ]
-    };
-    let ride_spectra = super::response::compute(&trio(&ride), budget.spectra_points)?;
-    let road_spectra = super::response::compute(&trio(&road), budget.spectra_points)?;
-    let mut front_designs = vec![named(&ride.ts, "optimised TS")];
-    for k in 0..3 {
-        front_designs.push((
-            format!("X{}", k + 1),
-            hiirs_config(config, front.pick(k).0)?,
-            SuspensionKind::Hiirs,
-        ));
-    }
-    let front_spectra = super::response::compute(&front_designs, budget.spectra_points)?;
-
+    step(6);
+    let nonlinear = (budget.sim_seeds >= 2).then(|| {
+        simulate::compare_config(config, budget.sim_seeds, seed, budget.sim_duration, &Silent)
+            .map_err(|e| e.to_string())
+    });
+    step(7);
+    let spectra = spectra(config, budget, &initial, &ride, &road, &front)?;
+    progress.advance(1);
     Ok(Results {
         seed,
         quick,
@@ -500,264 +416,151 @@ pub fn compute(
         roll,
         front,
         nonlinear,
-        spectra: Spectra {
-            initial: initial_spectra,
-            ride: ride_spectra,
-            road: road_spectra,
-            front: front_spectra,
-        },
+        spectra,
     })
 }
 
-/// The report document of a run.
-pub fn build_document(results: &Results) -> Result<doc::Document, CliError> {
-    sections::document(results)
+/// The spectra of the figures: the initial designs, the optima and the front's extremes.
+fn spectra(
+    config: &Config,
+    budget: &Budget,
+    initial: &[Design],
+    ride: &Optima,
+    road: &Optima,
+    front: &Front,
+) -> Result<Spectra, StudyError> {
+    let named = |d: &Design, name: &str| (name.to_string(), d.config.clone(), d.kind);
+    let points = budget.spectra_points;
+    let initial_spectra = response::compute(
+        &initial
+            .iter()
+            .map(|d| named(d, d.kind.label()))
+            .collect::<Vec<_>>(),
+        points,
+    )?;
+    let trio = |o: &Optima| {
+        vec![
+            named(&o.ts, "optimised TS"),
+            named(&o.arb, "optimised ARB"),
+            named(&o.hiirs, "optimised HIIRS"),
+        ]
+    };
+    let mut front_designs = vec![named(&ride.ts, "optimised TS")];
+    for k in 0..3 {
+        front_designs.push((
+            format!("X{}", k + 1),
+            hiirs_config(config, front.pick(k).0)?,
+            SuspensionKind::Hiirs,
+        ));
+    }
+    Ok(Spectra {
+        initial: initial_spectra,
+        ride: response::compute(&trio(ride), points)?,
+        road: response::compute(&trio(road), points)?,
+        front: response::compute(&front_designs, points)?,
+    })
 }
 
-fn design_json(d: &Design) -> Value {
-    json!({
-        "label": d.label,
-        "suspension": d.kind.name(),
-        "optimised": d.keys.iter().zip(&d.values).map(|(k, v)| (k.clone(), json!(v))).collect::<serde_json::Map<_, _>>(),
-        "indices": indices_only_json(&d.indices),
-        "evaluations": d.evaluations,
-    })
+/// A design as `results.json` writes it: `label`, `suspension`, the `optimised` keys with
+/// their values, the `indices` and the `evaluations` spent.
+impl Serialize for Design {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        #[derive(Serialize)]
+        struct Json<'a> {
+            label: &'a str,
+            suspension: SuspensionKind,
+            optimised: std::collections::BTreeMap<&'a str, f64>,
+            #[serde(with = "crate::indices_json")]
+            indices: Indices,
+            evaluations: usize,
+        }
+        Json {
+            label: &self.label,
+            suspension: self.kind,
+            optimised: self
+                .keys
+                .iter()
+                .map(String::as_str)
+                .zip(self.values.iter().copied())
+                .collect(),
+            indices: self.indices,
+            evaluations: self.evaluations,
+        }
+        .serialize(s)
+    }
 }
 
 /// The machine-readable summary of a run (`results.json`); deterministic for a seed.
-pub fn results_json(r: &Results) -> Value {
-    let optima = |o: &Optima| {
-        json!([
-            design_json(&o.ts),
-            design_json(&o.arb),
-            design_json(&o.hiirs)
-        ])
-    };
-    let f = &r.front;
-    json!({
-        "seed": r.seed,
-        "quick": r.quick,
-        "budget": r.budget,
-        "optimiser": "GA (commands::optimize) + compass-search polish (single objective); NSGA-II (commands::pareto) for the front",
-        "parameters": r.config.values(),
-        "initial": r.initial.iter().map(design_json).collect::<Vec<_>>(),
-        "sensitivity": sensitivity::report_json(&r.sensitivity),
-        "ride_comfort_optima": optima(&r.ride),
-        "road_holding_optima": optima(&r.road),
-        "roll_optima": [design_json(&r.roll[0]), design_json(&r.roll[1])],
-        "nonlinear": match &r.nonlinear {
-            Some(Ok(c)) => json!({"ts": c.ts, "hiirs": c.hiirs, "seeds": c.seeds, "duration": c.duration, "confidence": c.confidence}),
-            Some(Err(e)) => json!({"error": e}),
-            None => Value::Null,
-        },
-        "front": {
-            "evaluated": f.evaluated,
-            "generations": f.generations,
-            "hypervolume": f.hypervolume,
-            "size": f.params.len(),
-            "picks": (0..3).map(|k| {
+impl Serialize for Results {
+    fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
+        use serde_json::json;
+        let f = &self.front;
+        let picks: Vec<serde_json::Value> = (0..3)
+            .map(|k| {
                 let (p, i) = f.pick(k);
-                json!({"name": format!("X{}", k + 1), "parameters": {
-                    paper::HIIRS_KEYS[0]: p[0], paper::HIIRS_KEYS[1]: p[1], paper::HIIRS_KEYS[2]: p[2],
-                }, "indices": indices_only_json(&i)})
-            }).collect::<Vec<_>>(),
-        },
-    })
+                let parameters: std::collections::BTreeMap<&str, f64> =
+                    paper::HIIRS_KEYS.iter().copied().zip(p).collect();
+                json!({
+                    "name": format!("X{}", k + 1),
+                    "parameters": parameters,
+                    "indices": crate::indices_json::to_value(&i),
+                })
+            })
+            .collect();
+        let nonlinear = match &self.nonlinear {
+            Some(Ok(c)) => json!({
+                "ts": c.ts, "hiirs": c.hiirs, "seeds": c.seeds,
+                "duration": c.duration, "confidence": c.confidence,
+            }),
+            Some(Err(e)) => json!({ "error": e }),
+            None => serde_json::Value::Null,
+        };
+        #[derive(Serialize)]
+        struct FrontJson {
+            evaluated: usize,
+            generations: usize,
+            hypervolume: f64,
+            size: usize,
+            picks: Vec<serde_json::Value>,
+        }
+        #[derive(Serialize)]
+        struct Json<'a> {
+            seed: u64,
+            quick: bool,
+            budget: &'a Budget,
+            optimiser: &'static str,
+            parameters: std::collections::BTreeMap<String, hiirs_config::ParamValue>,
+            initial: &'a [Design],
+            sensitivity: &'a SensitivityReport,
+            ride_comfort_optima: [&'a Design; 3],
+            road_holding_optima: [&'a Design; 3],
+            roll_optima: &'a [Design; 2],
+            nonlinear: serde_json::Value,
+            front: FrontJson,
+        }
+        Json {
+            seed: self.seed,
+            quick: self.quick,
+            budget: &self.budget,
+            optimiser: OPTIMISER,
+            parameters: self.config.values(),
+            initial: &self.initial,
+            sensitivity: &self.sensitivity,
+            ride_comfort_optima: [&self.ride.ts, &self.ride.arb, &self.ride.hiirs],
+            road_holding_optima: [&self.road.ts, &self.road.arb, &self.road.hiirs],
+            roll_optima: &self.roll,
+            nonlinear,
+            front: FrontJson {
+                evaluated: f.evaluated,
+                generations: f.generations,
+                hypervolume: f.hypervolume,
+                size: f.params.len(),
+                picks,
+            },
+        }
+        .serialize(s)
+    }
 }
 
-fn csv_text(header: &[&str], rows: &[Vec<String>]) -> Result<String, CliError> {
-    let fail = |e: csv::Error| CliError::Failure(format!("cannot format CSV: {e}"));
-    let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record(header).map_err(fail)?;
-    for row in rows {
-        w.write_record(row).map_err(fail)?;
-    }
-    let bytes = w
-        .into_inner()
-        .map_err(|e| CliError::Failure(format!("cannot format CSV: {e}")))?;
-    String::from_utf8(bytes).map_err(|e| CliError::Failure(e.to_string()))
-}
-
-/// Writes the report into `dir`; returns the files written (relative to `dir`).
-pub fn write_report(
-    dir: &Path,
-    results: &Results,
-    document: &doc::Document,
-) -> Result<Vec<String>, CliError> {
-    create_dir(dir)?;
-    let mut files = Vec::new();
-    let mut write = |name: String, bytes: &[u8]| -> Result<(), CliError> {
-        atomic_write(&dir.join(&name), bytes)?;
-        files.push(name);
-        Ok(())
-    };
-    // Tables and figures of the document.
-    for section in &document.sections {
-        for block in &section.blocks {
-            match block {
-                doc::Block::Table(t) => {
-                    write(format!("tables/{}.csv", t.id), t.to_csv().as_bytes())?
-                }
-                doc::Block::Figure(f) => write(format!("figures/{}.svg", f.id), f.svg.as_bytes())?,
-                _ => {}
-            }
-        }
-    }
-    // Sensitivity raw data.
-    sensitivity::write_outputs(&results.sensitivity, &dir.join("sensitivity"))?;
-    // All designs.
-    let mut rows = Vec::new();
-    let mut designs: Vec<&Design> = results.initial.iter().collect();
-    for o in [&results.ride, &results.road] {
-        designs.extend([&o.ts, &o.arb, &o.hiirs]);
-    }
-    designs.extend(results.roll.iter());
-    let keys = [
-        TS_KEY,
-        ARB_KEYS[0],
-        paper::HIIRS_KEYS[0],
-        paper::HIIRS_KEYS[1],
-        paper::HIIRS_KEYS[2],
-    ];
-    for d in &designs {
-        let mut row = vec![d.label.clone(), d.kind.name().to_string()];
-        row.extend(keys.iter().map(|k| d.value(k).to_string()));
-        row.extend(
-            crate::output::index_values(&d.indices)
-                .iter()
-                .map(|v| v.to_string()),
-        );
-        row.push(d.evaluations.to_string());
-        row.push(results.seed.to_string());
-        rows.push(row);
-    }
-    let mut header = vec!["design", "suspension"];
-    header.extend(keys);
-    header.extend(crate::output::INDEX_COLUMNS);
-    header.extend(["evaluations", "seed"]);
-    write("designs.csv".into(), csv_text(&header, &rows)?.as_bytes())?;
-    // The front.
-    let rows: Vec<Vec<String>> = results
-        .front
-        .params
-        .iter()
-        .zip(&results.front.indices)
-        .enumerate()
-        .map(|(n, (p, i))| {
-            let mut row = vec![n.to_string()];
-            row.extend(p.iter().map(|v| v.to_string()));
-            row.extend(crate::output::index_values(i).iter().map(|v| v.to_string()));
-            row.push(
-                results
-                    .front
-                    .picks
-                    .iter()
-                    .position(|&k| k == n)
-                    .map(|k| format!("X{}", k + 1))
-                    .unwrap_or_default(),
-            );
-            row
-        })
-        .collect();
-    let mut header = vec!["point"];
-    header.extend(paper::HIIRS_KEYS);
-    header.extend(crate::output::INDEX_COLUMNS);
-    header.push("pick");
-    write(
-        "pareto_front.csv".into(),
-        csv_text(&header, &rows)?.as_bytes(),
-    )?;
-    // Spectra.
-    let s = &results.spectra;
-    for (group, list) in [
-        ("initial", &s.initial),
-        ("ride", &s.ride),
-        ("road", &s.road),
-        ("front", &s.front),
-    ] {
-        for (name, spectra) in list.iter() {
-            let slug = super::response::slug(name);
-            write(
-                format!("spectra/{group}_{slug}_psd.csv"),
-                super::response::psd_csv(spectra)?.as_bytes(),
-            )?;
-            write(
-                format!("spectra/{group}_{slug}_frf.csv"),
-                super::response::frf_csv(spectra)?.as_bytes(),
-            )?;
-        }
-    }
-    write(
-        "results.json".into(),
-        serde_json::to_string_pretty(&results_json(results))
-            .expect("serialisable")
-            .as_bytes(),
-    )?;
-    write("report.md".into(), markdown::render(document).as_bytes())?;
-    write("index.html".into(), html::render(document).as_bytes())?;
-    Ok(files)
-}
-
-/// Runs the command.
-pub fn run(global: &GlobalArgs, args: &ReproduceArgs) -> Result<(), CliError> {
-    let started = Instant::now();
-    let config = load_config(global)?;
-    create_dir(&args.out)?;
-    let budget = if args.quick {
-        Budget::quick()
-    } else {
-        Budget::full()
-    };
-    if !global.quiet {
-        eprintln!(
-            "reproducing Guo et al. 2023 into {} ({} budget, seed {})",
-            args.out.display(),
-            if args.quick { "quick" } else { "full" },
-            args.seed
-        );
-    }
-    const STAGES: u64 = 10;
-    let bar = progress_bar(STAGES, "starting", global.quiet);
-    let step = |what: &str| {
-        if bar.position() > 0 || bar.message() != "starting" {
-            bar.inc(1);
-        }
-        bar.set_message(what.to_string());
-    };
-    let results = compute(&config, &budget, args.seed, args.quick, &step);
-    let results = match results {
-        Ok(r) => r,
-        Err(e) => {
-            bar.finish_and_clear();
-            return Err(e);
-        }
-    };
-    step("report");
-    let document = build_document(&results)?;
-    step("writing files");
-    let files = write_report(&args.out, &results, &document)?;
-    let seconds = started.elapsed().as_secs_f64();
-    let run = json!({
-        "seed": args.seed,
-        "quick": args.quick,
-        "wall_seconds": seconds,
-        "files": files,
-        "threads": rayon::current_num_threads(),
-    });
-    atomic_write(
-        &args.out.join("run.json"),
-        serde_json::to_string_pretty(&run)
-            .expect("serialisable")
-            .as_bytes(),
-    )?;
-    bar.finish_and_clear();
-    if !global.quiet {
-        eprintln!(
-            "wrote {} ({} files, {seconds:.1} s, seed {})",
-            args.out.join("index.html").display(),
-            files.len() + 1,
-            args.seed
-        );
-    }
-    Ok(())
-}
+/// How the study's optima are found, as `results.json` states it.
+pub const OPTIMISER: &str = "genetic algorithm and a compass-search polish (single objective); NSGA-II (the front)";

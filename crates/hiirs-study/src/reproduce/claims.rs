@@ -1,0 +1,267 @@
+//! The paper's claims, checked against a run as data: each [`Claim`] says what the paper
+//! states, the evidence of this run (numbers and words; the report formats the numbers) and
+//! whether they agree. The report renders them; it decides nothing.
+
+use hiirs_model::SuspensionKind;
+use serde::{Deserialize, Serialize};
+
+use super::{Results, ARB_KEYS, TS_KEY};
+use crate::stats::Correlation;
+use crate::{paper, Index};
+
+/// One piece of evidence: words, or a number that the report formats.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Part {
+    /// Words, as they are.
+    Text(String),
+    /// A value in the report's number format.
+    Number(f64),
+    /// A share (0.25 = 25 %), with one decimal.
+    Percent(f64),
+    /// A signed coefficient such as a correlation, with three decimals (`n/a` when absent).
+    Signed(Option<f64>),
+}
+
+/// A claim of the paper checked on a run.
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Claim {
+    /// Stable identifier, e.g. `hiirs-best-ride-comfort`.
+    pub id: String,
+    /// What the paper states.
+    pub statement: String,
+    /// What this run found.
+    pub ours: Vec<Part>,
+    /// The paper's own value, where the claim is a number.
+    pub paper: Option<f64>,
+    /// Whether the run confirms the statement.
+    pub agrees: bool,
+}
+
+fn text(s: impl Into<String>) -> Part {
+    Part::Text(s.into())
+}
+
+/// The paper's conclusions (sections 4–6) checked on a run, in the order of the report's
+/// scorecard.
+pub fn conclusions(r: &Results) -> Vec<Claim> {
+    let mut claims = sensitivity_claims(r);
+    claims.extend(optimum_claims(r));
+    claims.extend(front_claims(r));
+    claims
+}
+
+fn claim(id: &str, statement: &str, ours: Vec<Part>, agrees: bool) -> Claim {
+    Claim {
+        id: id.into(),
+        statement: statement.into(),
+        ours,
+        paper: None,
+        agrees,
+    }
+}
+
+/// Our three most influential parameters (symbols) and their cumulative share for the
+/// paper objective `o` of the run's screening.
+pub fn top3(r: &Results, o: usize) -> (Vec<String>, f64) {
+    let mut rows = r.sensitivity.morris_rows(o).unwrap_or_default();
+    rows.sort_by_key(|row| row.rank);
+    let top: Vec<String> = rows
+        .iter()
+        .take(3)
+        .map(|row| crate::sensitivity::short_name(&row.key))
+        .collect();
+    let cumulative = rows
+        .get(2)
+        .map(|row| row.cumulative_share)
+        .unwrap_or(f64::NAN);
+    (top, cumulative)
+}
+
+fn joined<T>(items: &[T], each: impl Fn(&str, &T) -> Vec<Part>) -> Vec<Part> {
+    let mut out = Vec::new();
+    for (k, (item, s)) in items.iter().zip(["J1", "J2", "J3"]).enumerate() {
+        if k > 0 {
+            out.push(text("; "));
+        }
+        out.extend(each(s, item));
+    }
+    out
+}
+
+fn sensitivity_claims(r: &Results) -> Vec<Claim> {
+    let tops: Vec<(Vec<String>, f64)> = (0..r.sensitivity.objectives.len())
+        .map(|o| top3(r, o))
+        .collect();
+    let key3 = ["D_c", "q_m", "R"];
+    let all_key = tops
+        .iter()
+        .all(|(t, _)| key3.iter().all(|k| t.iter().any(|x| x == k)));
+    let first = |o: usize| {
+        tops.get(o)
+            .and_then(|(t, _)| t.first().cloned())
+            .unwrap_or_default()
+    };
+    vec![
+        claim(
+            "top-three-parameters",
+            "The three most sensitive parameters of J1, J2 and J3 are D_c, q_m and R.",
+            joined(&tops, |s, (t, _)| vec![text(format!("{s}: {}", t.join(", ")))]),
+            all_key,
+        ),
+        claim(
+            "top-three-share",
+            "Together they account for more than 90 % of every objective's sensitivity.",
+            joined(&tops, |s, (_, c)| vec![text(format!("{s}: ")), Part::Percent(*c)]),
+            tops.iter().all(|(_, c)| *c > paper::TOP3_CUMULATIVE),
+        ),
+        claim(
+            "most-significant-parameter",
+            "D_c is the most significant parameter for J1 and J2, R for J3.",
+            vec![text(format!(
+                "most significant: J1 {}, J2 {}, J3 {}",
+                first(0),
+                first(1),
+                first(2)
+            ))],
+            first(0) == "D_c" && first(1) == "D_c" && first(2) == "R",
+        ),
+    ]
+}
+
+/// `name1 v1, name2 v2, name3 v3 unit` as evidence parts.
+fn values(prefix: &str, items: &[(&str, f64)], unit: &str) -> Vec<Part> {
+    let mut out = vec![text(prefix)];
+    for (k, (name, v)) in items.iter().enumerate() {
+        let sep = if k == 0 { "" } else { ", " };
+        out.push(text(format!("{sep}{name} ")));
+        out.push(Part::Number(*v));
+        if !unit.is_empty() && unit != "rad/s²" {
+            out.push(text(format!(" {unit}")));
+        }
+    }
+    if unit == "rad/s²" {
+        out.push(text(format!(" {unit}")));
+    }
+    out
+}
+
+fn optimum_claims(r: &Results) -> Vec<Claim> {
+    let (ride, road) = (&r.ride, &r.road);
+    let j1 = |d: &super::Design| d.indices.ride_comfort;
+    let j2 = |d: &super::Design| d.indices.road_holding;
+    let roll = |d: &super::Design| d.indices.roll_acceleration;
+    let c_ride = [ride.ts.value(TS_KEY), ride.arb.value(ARB_KEYS[1])];
+    let c_road = [road.ts.value(TS_KEY), road.arb.value(ARB_KEYS[1])];
+    let c0 = r
+        .initial
+        .iter()
+        .find(|d| d.kind == SuspensionKind::Ts)
+        .map(|d| d.value(TS_KEY))
+        .unwrap_or(f64::NAN);
+    vec![
+        claim(
+            "hiirs-best-ride-comfort",
+            "The optimised HIIRS has better ride comfort than the optimised TS and ARB.",
+            values(
+                "J1: ",
+                &[("HIIRS", j1(&ride.hiirs)), ("TS", j1(&ride.ts)), ("ARB", j1(&ride.arb))],
+                "",
+            ),
+            j1(&ride.hiirs) < j1(&ride.ts).min(j1(&ride.arb)),
+        ),
+        claim(
+            "hiirs-best-road-holding",
+            "The optimised HIIRS has better road holding than the optimised TS and ARB.",
+            values(
+                "J2: ",
+                &[("HIIRS", j2(&road.hiirs)), ("TS", j2(&road.ts)), ("ARB", j2(&road.arb))],
+                "N",
+            ),
+            j2(&road.hiirs) < j2(&road.ts).min(j2(&road.arb)),
+        ),
+        claim(
+            "hiirs-roll-below-arb",
+            "Optimised for roll, the HIIRS has a lower roll acceleration than the ARB.",
+            values(
+                "roll RMS: ",
+                &[("HIIRS", roll(&r.roll[0])), ("ARB", roll(&r.roll[1]))],
+                "rad/s²",
+            ),
+            roll(&r.roll[0]) < roll(&r.roll[1]),
+        ),
+        claim(
+            "damping-trade-off",
+            "Smaller damping improves the ride comfort of TS and ARB, larger damping their road holding.",
+            vec![
+                text("c_e from "),
+                Part::Number(c0),
+                text(" N·s/m: J1 optima TS "),
+                Part::Number(c_ride[0]),
+                text(", ARB "),
+                Part::Number(c_ride[1]),
+                text("; J2 optima TS "),
+                Part::Number(c_road[0]),
+                text(", ARB "),
+                Part::Number(c_road[1]),
+            ],
+            c_ride.iter().all(|&c| c < c0) && c_road.iter().all(|&c| c > c0),
+        ),
+    ]
+}
+
+fn front_claims(r: &Results) -> Vec<Claim> {
+    let mut claims = Vec::new();
+    for c in Correlation::paper_pairs(&r.front.indices) {
+        let Some(paper_conflict) = paper::conflict(c.a, c.b) else {
+            continue;
+        };
+        let (a, b) = (c.a.symbol(), c.b.symbol());
+        let verb = if paper_conflict {
+            "conflict"
+        } else {
+            "do not conflict"
+        };
+        claims.push(claim(
+            &format!("{}-{}-conflict", a.to_lowercase(), b.to_lowercase()),
+            &format!("{a} and {b} {verb} on the front."),
+            vec![text(format!("Spearman ρ({a}, {b}) = ")), Part::Signed(c.spearman)],
+            c.conflict == Some(paper_conflict),
+        ));
+    }
+    let ts_j1 = r.ride.ts.indices.ride_comfort;
+    let ts_j2 = r.road.ts.indices.road_holding;
+    let better = r
+        .front
+        .indices
+        .iter()
+        .filter(|i| i.ride_comfort < ts_j1 && i.road_holding < ts_j2 && i.harvested_power > 0.0)
+        .count();
+    claims.push(claim(
+        "front-beats-ts",
+        "The front has HIIRS designs better than the optimised TS in both ride comfort and road holding that also harvest energy.",
+        vec![
+            text(format!("{better} of {} front designs have J1 < ", r.front.indices.len())),
+            Part::Number(ts_j1),
+            text(" and J2 < "),
+            Part::Number(ts_j2),
+            text(" N"),
+        ],
+        better > 0,
+    ));
+    let p: Vec<f64> = (0..3).map(|k| Index::HarvestedPower.value(&r.front.pick(k).1)).collect();
+    claims.push(claim(
+        "power-rises-x1-x3",
+        "The harvested power rises from X1 to X2 to X3.",
+        vec![
+            Part::Number(p[0]),
+            text(" W, "),
+            Part::Number(p[1]),
+            text(" W, "),
+            Part::Number(p[2]),
+            text(" W"),
+        ],
+        p[0] < p[1] && p[1] < p[2],
+    ));
+    claims
+}
