@@ -8,7 +8,7 @@ use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
 use plotters::prelude::*;
 
-use crate::CliError;
+use hiirs_study::StudyError;
 
 /// Where a chart's legend goes ([`BarChart::legend`]).
 pub use plotters::chart::SeriesLabelPosition;
@@ -72,8 +72,8 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(23, 190, 207),
 ];
 
-fn plot_error<E: std::fmt::Display>(e: E) -> CliError {
-    CliError::Failure(format!("cannot draw chart: {e}"))
+fn plot_error<E: std::fmt::Display>(e: E) -> StudyError {
+    StudyError::Numerical(format!("cannot draw chart: {e}"))
 }
 
 fn range(values: impl Iterator<Item = f64>, log: bool) -> (f64, f64) {
@@ -143,7 +143,7 @@ impl Chart {
     /// Renders to an SVG document. Points that cannot be drawn (non-finite, or ≤ 0 on a log
     /// axis) are skipped; log axes whose data span more than 14 decades are clipped to the
     /// top 14 so a near-zero tail does not flatten the curves.
-    pub fn to_svg(&self) -> Result<String, CliError> {
+    pub fn to_svg(&self) -> Result<String, StudyError> {
         let ok = |&(x, y): &(f64, f64)| {
             x.is_finite() && y.is_finite() && (!self.log_x || x > 0.0) && (!self.log_y || y > 0.0)
         };
@@ -187,7 +187,7 @@ impl Chart {
         root: &DrawingArea<SVGBackend, Shift>,
         (x, y): (X, Y),
         series: &[Series],
-    ) -> Result<(), CliError>
+    ) -> Result<(), StudyError>
     where
         X: plotters::coord::ranged1d::AsRangedCoord<Value = f64>,
         Y: plotters::coord::ranged1d::AsRangedCoord<Value = f64>,
@@ -234,24 +234,15 @@ impl Chart {
     }
 }
 
-/// Compact tick labels: plain for moderate magnitudes, exponent form otherwise.
-pub fn format_tick(v: f64) -> String {
-    let a = v.abs();
-    if a == 0.0 {
-        "0".into()
-    } else if (1e-2..1e5).contains(&a) {
-        let s = format!("{v:.3}");
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        format!("{v:.1e}")
-    }
-}
+/// Compact tick labels: plain for moderate magnitudes, exponent form otherwise
+/// ([`crate::format::tick`]).
+pub use crate::format::tick as format_tick;
 
 /// Renders `draw` on a white SVG canvas of `size` pixels and returns the document.
 fn render_svg(
     size: (u32, u32),
-    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), CliError>,
-) -> Result<String, CliError> {
+    draw: impl FnOnce(&DrawingArea<SVGBackend, Shift>) -> Result<(), StudyError>,
+) -> Result<String, StudyError> {
     let mut svg = String::new();
     {
         let root = SVGBackend::with_string(&mut svg, size).into_drawing_area();
@@ -268,7 +259,7 @@ fn draw_legend<'a, 'b: 'a, CT: CoordTranslate>(
     chart: &mut ChartContext<'a, SVGBackend<'b>, CT>,
     position: SeriesLabelPosition,
     font_size: u32,
-) -> Result<(), CliError> {
+) -> Result<(), StudyError> {
     chart
         .configure_series_labels()
         .background_style(WHITE.mix(0.85))
@@ -337,7 +328,7 @@ impl BarChart {
     }
 
     /// Renders to an SVG document.
-    pub fn to_svg(&self) -> Result<String, CliError> {
+    pub fn to_svg(&self) -> Result<String, StudyError> {
         let n = self.categories.len().max(1) as f64;
         let finite = || {
             self.bars
@@ -403,7 +394,7 @@ impl BarChart {
     fn draw_bars(
         &self,
         chart: &mut ChartContext<'_, SVGBackend<'_>, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
-    ) -> Result<(), CliError> {
+    ) -> Result<(), StudyError> {
         let n = self.categories.len().max(1);
         chart
             .configure_mesh()
@@ -453,7 +444,7 @@ pub fn grouped_bars(
     categories: &[String],
     series: &[(String, Vec<f64>)],
     y_label: &str,
-) -> Result<String, CliError> {
+) -> Result<String, StudyError> {
     series
         .iter()
         .fold(
@@ -488,7 +479,7 @@ pub fn bar_with_cumulative(
     values: &[f64],
     cumulative: &[f64],
     y_label: &str,
-) -> Result<String, CliError> {
+) -> Result<String, StudyError> {
     BarChart::new(title, categories, y_label)
         .bars("share μ*/Σμ*", values)
         .line("cumulative", cumulative, "cumulative share")
@@ -505,7 +496,7 @@ pub fn scatter2d(
     y_label: &str,
     points: &[(f64, f64)],
     highlighted: &[(String, (f64, f64))],
-) -> Result<String, CliError> {
+) -> Result<String, StudyError> {
     let all = || {
         points
             .iter()
@@ -586,7 +577,7 @@ pub fn scatter3d(
     labels: [&str; 3],
     points: &[[f64; 3]],
     highlighted: &[(String, [f64; 3])],
-) -> Result<String, CliError> {
+) -> Result<String, StudyError> {
     let axis = |k: usize| {
         let (lo, hi) = range(
             points
@@ -646,47 +637,171 @@ pub fn scatter3d(
     })
 }
 
+/// What an SVG chart draws in one series colour (a [`PALETTE`] entry): the data, as
+/// opposed to axes, grid, ticks and labels, which are black or grey.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct DataMarks {
+    /// Points on lines of three points or more (a legend swatch is a two-point line and
+    /// does not count; neither does a data line of two points).
+    pub line_points: usize,
+    /// Circles: point markers, including the legend marker of each scatter series.
+    pub markers: usize,
+    /// Rectangles: bars, including one legend swatch per bar series.
+    pub bars: usize,
+}
+
+impl DataMarks {
+    /// All marks.
+    pub fn total(&self) -> usize {
+        self.line_points + self.markers + self.bars
+    }
+}
+
+/// The marks of an SVG chart per series colour, in [`PALETTE`] order: what tells a chart
+/// that draws its data from one with axes and legend only.
+pub fn data_marks(svg: &str) -> [DataMarks; PALETTE.len()] {
+    let hex: Vec<String> = PALETTE
+        .iter()
+        .map(|c| format!("#{:02X}{:02X}{:02X}", c.0, c.1, c.2))
+        .collect();
+    let mut marks = [DataMarks::default(); PALETTE.len()];
+    for element in svg.split('<').skip(1) {
+        let (tag, colour_attribute) = if element.starts_with("polyline ") {
+            ("polyline", "stroke")
+        } else if element.starts_with("circle ") {
+            ("circle", "fill")
+        } else if element.starts_with("rect ") {
+            ("rect", "fill")
+        } else {
+            continue;
+        };
+        let Some(k) =
+            attribute(element, colour_attribute).and_then(|c| hex.iter().position(|h| h == c))
+        else {
+            continue;
+        };
+        match tag {
+            "polyline" => {
+                let n = attribute(element, "points").map_or(0, |p| p.split_whitespace().count());
+                if n >= 3 {
+                    marks[k].line_points += n;
+                }
+            }
+            "circle" => marks[k].markers += 1,
+            _ => marks[k].bars += 1,
+        }
+    }
+    marks
+}
+
+/// The value of `name="…"` in an element's text.
+fn attribute<'a>(element: &'a str, name: &str) -> Option<&'a str> {
+    let start = element.find(&format!(" {name}=\""))? + name.len() + 3;
+    let len = element[start..].find('"')?;
+    Some(&element[start..start + len])
+}
+
+/// Checks that each of the first `series` colours of a chart draws at least `min_marks`
+/// marks ([`data_marks`]); the error names the first that does not.
+pub fn check_draws_data(svg: &str, series: usize, min_marks: usize) -> Result<(), String> {
+    let marks = data_marks(svg);
+    for (k, m) in marks.iter().enumerate().take(series) {
+        if m.total() < min_marks {
+            return Err(format!(
+                "series {} draws {} marks ({m:?}), expected at least {min_marks}",
+                k + 1,
+                m.total()
+            ));
+        }
+    }
+    Ok(())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    #[test]
-    fn charts_render_their_series() {
+    /// The contents of the SVG's text elements.
+    fn texts(svg: &str) -> Vec<&str> {
+        svg.split("<text")
+            .skip(1)
+            .filter_map(|t| Some(t[t.find('>')? + 1..t.find("</text>")?].trim()))
+            .collect()
+    }
+
+    fn curve() -> (Vec<f64>, Vec<f64>) {
         let x: Vec<f64> = (1..50).map(|k| k as f64 * 0.5).collect();
         let y: Vec<f64> = x.iter().map(|v| 1.0 / (1.0 + v * v)).collect();
+        (x, y)
+    }
+
+    #[test]
+    fn line_charts_draw_every_drawable_point() {
+        let (x, y) = curve();
         let svg = Chart::lines("t", "f, Hz", "PSD")
             .log(true, true)
             .with(Series::new("a", &x, &y))
             .with(Series::new("b", &x, &[0.0; 49]))
             .to_svg()
             .unwrap();
-        assert!(svg.contains("<svg") && svg.contains("polyline"));
-        let bars = bar_with_cumulative(
-            "s",
-            &["a".into(), "b".into()],
-            &[0.7, 0.3],
-            &[0.7, 1.0],
-            "share",
-        )
-        .unwrap();
-        assert!(bars.contains("<rect"));
-        let s3 = scatter3d(
-            "p",
-            ["a", "b", "c"],
-            &[[1.0, 2.0, 3.0], [2.0, 1.0, 0.5]],
-            &[("X1".into(), [1.0, 2.0, 3.0])],
-        )
-        .unwrap();
-        assert!(s3.contains("<circle"));
-        let s2 = scatter2d(
-            "p",
-            "a",
-            "b",
-            &[(1.0, 2.0), (2.0, 1.0), (f64::NAN, 1.0)],
-            &[("X1".into(), (1.0, 2.0))],
-        )
-        .unwrap();
-        assert!(s2.contains("<circle") && s2.contains("X1"));
+        let marks = data_marks(&svg);
+        assert_eq!(marks[0].line_points, 49);
+        // Zeros cannot be drawn on a log axis: the second series has its legend only,
+        // which the check tells from data.
+        assert_eq!(marks[1].line_points, 0);
+        assert!(
+            texts(&svg).contains(&"b"),
+            "the legend names the empty series"
+        );
+        assert!(check_draws_data(&svg, 1, 40).is_ok());
+        let e = check_draws_data(&svg, 2, 1).unwrap_err();
+        assert!(e.starts_with("series 2 draws 0"), "{e}");
+        let points = Chart::lines("t", "x", "y")
+            .points()
+            .with(Series::new("a", &x, &y))
+            .to_svg()
+            .unwrap();
+        // 49 markers; the legend's swatch is a short line.
+        assert_eq!(data_marks(&points)[0].markers, 49);
+    }
+
+    #[test]
+    fn a_chart_with_axes_and_no_data_fails_the_check() {
+        let svg = Chart::lines("t", "x", "y")
+            .with(Series::new("a", &[], &[]))
+            .with(Series::new("b", &[1.0, 2.0], &[f64::NAN, f64::INFINITY]))
+            .to_svg()
+            .unwrap();
+        assert!(svg.contains("<svg") && svg.contains("<text"));
+        assert_eq!(data_marks(&svg)[0].total() + data_marks(&svg)[1].total(), 0);
+        assert!(check_draws_data(&svg, 1, 1).is_err());
+        let bars =
+            grouped_bars("g", &["a".into()], &[("one".into(), vec![f64::NAN])], "v").unwrap();
+        // The legend swatch only.
+        assert_eq!(data_marks(&bars)[0].bars, 1);
+        assert!(check_draws_data(&bars, 1, 2).is_err());
+    }
+
+    #[test]
+    fn scatters_draw_the_front_and_the_highlighted_points() {
+        let front: Vec<[f64; 3]> = (0..30)
+            .map(|k| {
+                let t = k as f64 / 29.0;
+                [t, 1.0 - t, t * t]
+            })
+            .collect();
+        let s3 = scatter3d("p", ["a", "b", "c"], &front, &[("X1".into(), front[0])]).unwrap();
+        let m = data_marks(&s3);
+        assert_eq!(m[0].markers, 31, "30 front points and the legend's");
+        assert_eq!(m[1].markers, 2, "X1 and its legend marker");
+        let flat: Vec<(f64, f64)> = front.iter().map(|p| (p[0], p[1])).collect();
+        let mut with_nan = flat.clone();
+        with_nan.push((f64::NAN, 1.0));
+        let s2 = scatter2d("p", "a", "b", &with_nan, &[("X1".into(), flat[0])]).unwrap();
+        let m = data_marks(&s2);
+        assert_eq!(m[0].markers, 31, "the NaN point is left out");
+        assert_eq!(m[1].markers, 2);
+        assert!(s2.contains("X1"));
     }
 
     #[test]
@@ -702,18 +817,18 @@ mod tests {
             "v",
         )
         .unwrap();
-        // Five finite bars and two legend swatches.
-        assert!(svg.matches("<rect").count() >= 7);
+        let m = data_marks(&svg);
+        // Finite bars and one legend swatch each.
+        assert_eq!((m[0].bars, m[1].bars), (3, 4));
         assert!(svg.contains("one") && svg.contains("two"));
         let shares = [0.5, 0.3, 0.2];
         let c = cumulative_shares(&shares);
         assert!((c[2] - 1.0).abs() < 1e-12 && (c[0] - 0.5).abs() < 1e-12);
-        let svg = BarChart::new("s", &cats, "share")
-            .bars("ours", &shares)
-            .line("cumulative", &c, "cumulative share")
-            .legend(SeriesLabelPosition::MiddleRight)
-            .to_svg()
-            .unwrap();
-        assert!(svg.contains("polyline") && svg.contains("cumulative share"));
+        let svg = bar_with_cumulative("s", &cats, &shares, &c, "share").unwrap();
+        let m = data_marks(&svg);
+        assert_eq!(m[0].bars, 4);
+        assert_eq!(m[1].line_points, 3);
+        assert_eq!(m[1].markers, 3);
+        assert!(svg.contains("cumulative share"));
     }
 }

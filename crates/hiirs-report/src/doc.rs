@@ -1,5 +1,9 @@
 //! The report as plain data (sections of paragraphs, tables and figures), rendered to HTML by
-//! [`super::html`] and to Markdown by [`super::markdown`], so both carry the same tables.
+//! [`crate::html`] and to Markdown by [`crate::markdown`], so both carry the same tables.
+
+use hiirs_study::StudyError;
+
+use crate::format::{number, paper_number, percent};
 
 /// Relative differences above this are marked in every comparison table.
 pub const LARGE_DIFFERENCE: f64 = 0.10;
@@ -103,23 +107,24 @@ impl Table {
         self.rows.push(cells);
     }
 
-    /// The table as CSV text (plain cell texts).
-    pub fn to_csv(&self) -> String {
-        let mut w = csv::Writer::from_writer(Vec::new());
-        let _ = w.write_record(&self.header);
-        for row in &self.rows {
-            let _ = w.write_record(row.iter().map(|c| c.text.as_str()));
-        }
-        String::from_utf8(w.into_inner().unwrap_or_default()).unwrap_or_default()
+    /// The table as CSV text (plain cell texts); an error when a row's length differs
+    /// from the header's.
+    pub fn to_csv(&self) -> Result<String, StudyError> {
+        crate::csv_out::csv_text(
+            &self.header,
+            self.rows
+                .iter()
+                .map(|row| row.iter().map(|c| c.text.as_str())),
+        )
     }
 }
 
 /// Ours, the paper's and the difference as three cells.
 pub fn comparison_cells(ours: f64, paper: Option<f64>) -> Vec<Cell> {
-    let mut cells = vec![Cell::new(num(ours))];
+    let mut cells = vec![Cell::new(number(ours))];
     match paper {
         Some(p) => {
-            cells.push(Cell::new(paper_num(p)));
+            cells.push(Cell::new(paper_number(p)));
             match relative_difference(ours, p) {
                 Some(d) if d.abs() > LARGE_DIFFERENCE => {
                     cells.push(Cell::flagged(format!("{} ⚠", percent(d))))
@@ -152,95 +157,9 @@ pub struct Figure {
     pub svg: String,
 }
 
-/// A number with four significant digits, in exponent form outside `[1e-3, 1e5)`;
-/// never `NaN` or `inf` in text ("n/a" instead).
-pub fn num(v: f64) -> String {
-    if !v.is_finite() {
-        return "n/a".into();
-    }
-    let a = v.abs();
-    if a == 0.0 {
-        return "0".into();
-    }
-    // Trailing zeros are dropped only when the shorter text is the exact value
-    // (7.300e-5 → 7.3e-5, 0.05000 → 0.05, but 1.0004 stays 1.000).
-    let exact = |short: String, full: String| {
-        if short.parse::<f64>().ok() == Some(v) {
-            short
-        } else {
-            full
-        }
-    };
-    if !(1e-3..1e5).contains(&a) {
-        let s = format!("{v:.3e}");
-        if let Some((mantissa, exp)) = s.split_once('e') {
-            let m = mantissa.trim_end_matches('0').trim_end_matches('.');
-            return exact(format!("{m}e{exp}"), s.clone());
-        }
-        return s;
-    }
-    let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-    let s = format!("{v:.digits$}");
-    if s.contains('.') {
-        exact(
-            s.trim_end_matches('0').trim_end_matches('.').to_string(),
-            s.clone(),
-        )
-    } else {
-        s
-    }
-}
-
-/// A paper value exactly as printed (shortest round-trip form, exponent form below 1e-3).
-pub fn paper_num(v: f64) -> String {
-    if !v.is_finite() {
-        return "n/a".into();
-    }
-    let a = v.abs();
-    if a != 0.0 && !(1e-3..1e7).contains(&a) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
-
-/// A signed percentage with one decimal, from a fraction.
-pub fn percent(fraction: f64) -> String {
-    if !fraction.is_finite() {
-        return "n/a".into();
-    }
-    format!("{:+.1} %", 100.0 * fraction)
-}
-
-/// A percentage with two decimals, from a value already in percent.
-pub fn pct(value: f64) -> String {
-    if !value.is_finite() {
-        return "n/a".into();
-    }
-    format!("{value:.2} %")
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    #[test]
-    fn numbers_keep_four_significant_digits() {
-        assert_eq!(num(1.0254), "1.025");
-        assert_eq!(num(2696.9), "2697");
-        assert_eq!(num(0.7938), "0.7938");
-        assert_eq!(num(7.3e-5), "7.3e-5");
-        assert_eq!(num(47441.0), "47441");
-        assert_eq!(num(f64::NAN), "n/a");
-        assert_eq!(num(0.0), "0");
-        assert_eq!(num(1.0004), "1.000");
-        assert_eq!(num(0.05), "0.05");
-        assert_eq!(num(255.1), "255.1");
-        assert_eq!(paper_num(1.0254), "1.0254");
-        assert_eq!(paper_num(2696.9), "2696.9");
-        assert_eq!(paper_num(7.3e-5), "7.3e-5");
-        assert_eq!(paper_num(47441.0), "47441");
-    }
 
     #[test]
     fn large_differences_are_flagged() {

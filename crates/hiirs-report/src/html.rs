@@ -1,7 +1,7 @@
 //! Renders a [`Document`] as one self-contained HTML page: inline CSS and SVG, no script,
 //! no external reference.
 
-use super::doc::{Block, Cell, Document, Table};
+use crate::doc::{Block, Cell, Document, Table};
 
 /// Escapes text for HTML content and attribute values.
 pub fn escape(text: &str) -> String {

@@ -1,7 +1,7 @@
 //! Renders a [`Document`] as Markdown with the same tables as the HTML page; figures are
 //! linked SVG files (`figures/<id>.svg`) with their captions.
 
-use super::doc::{Block, Document, Table};
+use crate::doc::{Block, Document, Table};
 
 fn cell(text: &str) -> String {
     text.replace('|', "\\|").replace('\n', " ")

@@ -1,190 +1,326 @@
-//! Errors, atomic file output, progress bars and the serialised form of results.
+//! Files written atomically, and an output folder that lists what it wrote.
+//!
+//! A file is written to a temporary file in the target's folder, flushed and synced, then
+//! renamed over the target, so a reader (a browser, a script, a second run) never sees a
+//! half-written file, and a failed write leaves the old file (or nothing) and no temporary
+//! file behind. Only regular files are ever replaced:
+//!
+//! - a path that exists and is not a regular file (a folder, a fifo, a device, a socket) is
+//!   refused with an input error naming it, before anything is written;
+//! - a symbolic link is followed when it points to a regular file: the file it points to is
+//!   replaced (the link stays); a link to anything else, or to nothing, is refused.
+//!
+//! A folder that cannot be created, or a path that is not a folder where one is needed, is
+//! an input error ([`StudyError::Input`]); a failure while writing is [`StudyError::Io`].
 
-use std::io::{IsTerminal, Write};
-use std::path::Path;
+use std::io::Write;
+use std::path::{Component, Path, PathBuf};
+use std::sync::atomic::{AtomicU64, Ordering};
 
-use hiirs_config::{Config, ConfigError};
-use hiirs_model::SuspensionKind;
-use hiirs_spectra::{Indices, SpectraError};
-use indicatif::{ProgressBar, ProgressStyle};
-use serde_json::{json, Value};
+use hiirs_study::StudyError;
 
-/// A command's failure. Renders as one line.
-#[derive(Debug)]
-pub enum CliError {
-    /// Bad user input: exit code 2.
-    Input(String),
-    /// A numerical or I/O failure: exit code 1.
-    Failure(String),
-}
-
-impl CliError {
-    /// The process exit code.
-    pub fn exit_code(&self) -> i32 {
-        match self {
-            CliError::Input(_) => 2,
-            CliError::Failure(_) => 1,
-        }
+/// Writes `bytes` to `path` atomically (see the [module](self) for what may be replaced),
+/// creating its folder if needed.
+pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), StudyError> {
+    let target = writable_target(path)?;
+    if let Some(dir) = target.parent().filter(|p| !p.as_os_str().is_empty()) {
+        create_folder(dir)?;
     }
+    write_via_temporary(&target, bytes)
+        .map_err(|e| StudyError::Io(format!("cannot write {}: {e}", path.display())))
 }
 
-impl std::fmt::Display for CliError {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        match self {
-            CliError::Input(m) | CliError::Failure(m) => f.write_str(m),
-        }
-    }
-}
-
-impl std::error::Error for CliError {}
-
-impl From<ConfigError> for CliError {
-    fn from(e: ConfigError) -> Self {
-        CliError::Input(e.to_string())
-    }
-}
-
-impl From<SpectraError> for CliError {
-    fn from(e: SpectraError) -> Self {
-        match e {
-            SpectraError::InvalidParameter { .. } => CliError::Input(e.to_string()),
-            other => CliError::Failure(other.to_string()),
-        }
-    }
-}
-
-/// Writes `bytes` to `path` atomically: a temporary file in the same directory, flushed and
-/// synced, then renamed over the target, so a reader never sees a half-written file.
-pub fn atomic_write(path: &Path, bytes: &[u8]) -> Result<(), CliError> {
-    let fail = |what: &str, e: std::io::Error| {
-        CliError::Failure(format!("cannot {what} {}: {e}", path.display()))
+/// The file to replace for `path`: `path` itself when it does not exist or is a regular
+/// file, the file a symbolic link points to when that is a regular file; else an input
+/// error naming `path`.
+fn writable_target(path: &Path) -> Result<PathBuf, StudyError> {
+    let refuse = |what: &str| {
+        StudyError::Input(format!(
+            "cannot write {}: {what}, not a regular file",
+            path.display()
+        ))
     };
-    let dir = path.parent().filter(|p| !p.as_os_str().is_empty());
-    if let Some(dir) = dir {
-        std::fs::create_dir_all(dir).map_err(|e| fail("create the directory of", e))?;
+    let meta = match std::fs::symlink_metadata(path) {
+        Ok(m) => m,
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => return Ok(path.to_path_buf()),
+        Err(e) => {
+            return Err(StudyError::Input(format!(
+                "cannot write {}: {e}",
+                path.display()
+            )))
+        }
+    };
+    if meta.file_type().is_symlink() {
+        return match std::fs::metadata(path) {
+            Ok(m) if m.is_file() => std::fs::canonicalize(path)
+                .map_err(|e| StudyError::Input(format!("cannot write {}: {e}", path.display()))),
+            Ok(m) => Err(refuse(&format!("a link to {}", kind(&m.file_type())))),
+            Err(_) => Err(refuse("a link to nothing")),
+        };
     }
-    let name = path
+    if meta.is_file() {
+        Ok(path.to_path_buf())
+    } else {
+        Err(refuse(kind(&meta.file_type())))
+    }
+}
+
+/// What a non-regular file is, in words.
+fn kind(t: &std::fs::FileType) -> &'static str {
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::FileTypeExt;
+        if t.is_fifo() {
+            return "a fifo";
+        }
+        if t.is_block_device() || t.is_char_device() {
+            return "a device";
+        }
+        if t.is_socket() {
+            return "a socket";
+        }
+    }
+    if t.is_dir() {
+        "a folder"
+    } else if t.is_file() {
+        "a file"
+    } else {
+        "a special file"
+    }
+}
+
+/// Creates `dir` and its parents, as an input error naming it when impossible.
+fn create_folder(dir: &Path) -> Result<(), StudyError> {
+    std::fs::create_dir_all(dir)
+        .map_err(|e| StudyError::Input(format!("cannot create the folder {}: {e}", dir.display())))
+}
+
+/// Writes a new temporary file beside `target` and renames it over `target`; the temporary
+/// file is removed when any step fails.
+fn write_via_temporary(target: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    // Unique per process and call: two threads writing the same file do not share one.
+    static COUNTER: AtomicU64 = AtomicU64::new(0);
+    let name = target
         .file_name()
         .map(|n| n.to_string_lossy().into_owned())
         .unwrap_or_else(|| "output".into());
-    let tmp = path.with_file_name(format!(".{name}.{}.tmp", std::process::id()));
-    let result = (|| {
-        let mut file = std::fs::File::create(&tmp)?;
-        file.write_all(bytes)?;
-        file.sync_all()?;
-        std::fs::rename(&tmp, path)
-    })();
-    if let Err(e) = result {
+    let tmp = target.with_file_name(format!(
+        ".{name}.{}.{}.tmp",
+        std::process::id(),
+        COUNTER.fetch_add(1, Ordering::Relaxed)
+    ));
+    // `create_new`: never write into something that already has the temporary's name.
+    let mut file = std::fs::OpenOptions::new()
+        .write(true)
+        .create_new(true)
+        .open(&tmp)?;
+    let result = file
+        .write_all(bytes)
+        .and_then(|()| file.sync_all())
+        .and_then(|()| {
+            drop(file);
+            std::fs::rename(&tmp, target)
+        });
+    if result.is_err() {
         let _ = std::fs::remove_file(&tmp);
-        return Err(fail("write", e));
     }
-    Ok(())
+    result
 }
 
-/// Creates an output directory, as a user-facing error when that is impossible.
-pub fn create_dir(dir: &Path) -> Result<(), CliError> {
-    std::fs::create_dir_all(dir).map_err(|e| {
-        CliError::Input(format!(
-            "cannot create output directory {}: {e}",
-            dir.display()
-        ))
-    })
+/// An output folder: created on [`OutputDir::create`], then files written into it
+/// atomically by their names relative to it (`report.md`, `figures/fig4.svg`), each name
+/// listed once, in the order first written.
+#[derive(Debug)]
+pub struct OutputDir {
+    root: PathBuf,
+    written: Vec<String>,
 }
 
-/// A progress bar on standard error, hidden when `quiet` or when standard error is not a
-/// terminal (piped, CI).
-pub fn progress_bar(len: u64, message: &str, quiet: bool) -> ProgressBar {
-    if quiet || !std::io::stderr().is_terminal() {
-        return ProgressBar::hidden();
-    }
-    let bar = ProgressBar::new(len);
-    bar.set_style(
-        ProgressStyle::with_template("{msg:28} [{bar:40}] {pos}/{len} {elapsed_precise} eta {eta}")
-            .expect("valid template")
-            .progress_chars("=> "),
-    );
-    bar.set_message(message.to_string());
-    bar
-}
-
-/// The JSON object of one evaluated design (`hiirs evaluate --json`).
-pub fn indices_json(kind: SuspensionKind, indices: &Indices, config: &Config) -> Value {
-    let mut v = indices_only_json(indices);
-    let obj = v.as_object_mut().expect("object");
-    obj.insert("suspension".into(), json!(kind.name()));
-    obj.insert("parameters".into(), json!(config.values()));
-    v
-}
-
-/// The indices alone, as a JSON object with the documented names.
-pub fn indices_only_json(i: &Indices) -> Value {
-    json!({
-        "ride_comfort": i.ride_comfort,
-        "road_holding": i.road_holding,
-        "road_holding_right": i.road_holding_right,
-        "harvested_power": i.harvested_power,
-        "harvested_power_separate": i.harvested_power_separate,
-        "bounce_acceleration": i.bounce_acceleration,
-        "roll_acceleration": i.roll_acceleration,
-        "bounce_acceleration_unweighted": i.bounce_acceleration_unweighted,
-        "roll_acceleration_unweighted": i.roll_acceleration_unweighted,
-        "motor_flow_rms": i.motor_flow_rms,
-        "motor_flow_correlation": i.motor_flow_correlation,
-        "strut_dissipated_power": i.strut_dissipated_power,
-    })
-}
-
-/// Names of the index columns in CSV outputs, in order, with [`index_values`].
-pub const INDEX_COLUMNS: [&str; 6] = [
-    "ride_comfort",
-    "road_holding",
-    "harvested_power",
-    "harvested_power_separate",
-    "bounce_acceleration",
-    "roll_acceleration",
-];
-
-/// The values of [`INDEX_COLUMNS`].
-pub fn index_values(i: &Indices) -> [f64; 6] {
-    [
-        i.ride_comfort,
-        i.road_holding,
-        i.harvested_power,
-        i.harvested_power_separate,
-        i.bounce_acceleration,
-        i.roll_acceleration,
-    ]
-}
-
-/// A plain-text table with right-aligned columns.
-pub fn text_table(header: &[&str], rows: &[Vec<String>]) -> String {
-    let n = header.len();
-    let mut width: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
-    for row in rows {
-        for (k, cell) in row.iter().enumerate().take(n) {
-            width[k] = width[k].max(cell.chars().count());
+impl OutputDir {
+    /// Creates the folder `root` (and its parents); an input error naming it when it cannot
+    /// be created or exists as something other than a folder (a link to a folder is used).
+    pub fn create(root: impl Into<PathBuf>) -> Result<Self, StudyError> {
+        let root = root.into();
+        if root.exists() && !root.is_dir() {
+            return Err(StudyError::Input(format!(
+                "cannot use {} as the output folder: it is not a folder",
+                root.display()
+            )));
         }
+        create_folder(&root)?;
+        Ok(OutputDir {
+            root,
+            written: Vec::new(),
+        })
     }
-    let line = |cells: Vec<&str>| {
-        cells
-            .iter()
-            .enumerate()
-            .map(|(k, c)| {
-                let pad = width[k] - c.chars().count();
-                if k == 0 {
-                    format!("{c}{}", " ".repeat(pad))
-                } else {
-                    format!("{}{c}", " ".repeat(pad))
-                }
-            })
-            .collect::<Vec<_>>()
-            .join("  ")
-    };
-    let mut out = line(header.to_vec());
-    out.push('\n');
-    for row in rows {
-        out.push_str(&line(row.iter().map(String::as_str).collect()));
-        out.push('\n');
+
+    /// The folder.
+    pub fn path(&self) -> &Path {
+        &self.root
     }
-    out
+
+    /// Writes `bytes` to the file `name` (relative, `/`-separated, without `..`) in the
+    /// folder, creating sub-folders; returns its full path.
+    pub fn write(&mut self, name: &str, bytes: &[u8]) -> Result<PathBuf, StudyError> {
+        let relative = Path::new(name);
+        let plain = relative
+            .components()
+            .all(|c| matches!(c, Component::Normal(_)));
+        if name.is_empty() || !plain {
+            return Err(StudyError::Input(format!(
+                "cannot write '{name}' in {}: expected a name inside the folder",
+                self.root.display()
+            )));
+        }
+        let path = self.root.join(relative);
+        atomic_write(&path, bytes)?;
+        if !self.written.iter().any(|w| w == name) {
+            self.written.push(name.to_string());
+        }
+        Ok(path)
+    }
+
+    /// The names written so far, relative to the folder, in the order first written.
+    pub fn written(&self) -> &[String] {
+        &self.written
+    }
+
+    /// The names written, relative to the folder, in the order first written.
+    pub fn into_written(self) -> Vec<String> {
+        self.written
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The names in `dir`, sorted (hidden temporary files included).
+    fn entries(dir: &Path) -> Vec<String> {
+        let mut names: Vec<String> = std::fs::read_dir(dir)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    }
+
+    #[test]
+    fn writes_replace_files_and_leave_no_temporary() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("a/b/out.txt");
+        atomic_write(&path, b"one").unwrap();
+        atomic_write(&path, b"two").unwrap();
+        assert_eq!(std::fs::read(&path).unwrap(), b"two");
+        assert_eq!(entries(&dir.path().join("a/b")), ["out.txt"]);
+    }
+
+    #[test]
+    fn a_folder_in_place_of_a_file_is_refused_by_name() {
+        let dir = tempfile::tempdir().unwrap();
+        let path = dir.path().join("report.md");
+        std::fs::create_dir(&path).unwrap();
+        let e = atomic_write(&path, b"x").unwrap_err();
+        assert!(e.is_input(), "{e:?}");
+        assert!(e.to_string().contains("report.md"), "{e}");
+        assert!(e.to_string().contains("a folder"), "{e}");
+        assert_eq!(entries(dir.path()), ["report.md"]);
+        assert!(path.is_dir());
+    }
+
+    #[test]
+    fn a_fifo_is_refused_and_left_alone() {
+        let dir = tempfile::tempdir().unwrap();
+        let fifo = dir.path().join("out.csv");
+        let made = std::process::Command::new("mkfifo").arg(&fifo).status();
+        if !made.map(|s| s.success()).unwrap_or(false) {
+            eprintln!("mkfifo unavailable: skipped");
+            return;
+        }
+        let e = atomic_write(&fifo, b"x").unwrap_err();
+        assert!(e.is_input(), "{e:?}");
+        assert!(
+            e.to_string().contains("out.csv") && e.to_string().contains("fifo"),
+            "{e}"
+        );
+        assert_eq!(entries(dir.path()), ["out.csv"]);
+        use std::os::unix::fs::FileTypeExt;
+        assert!(std::fs::symlink_metadata(&fifo)
+            .unwrap()
+            .file_type()
+            .is_fifo());
+        // A link to the fifo is refused too.
+        let link = dir.path().join("link.csv");
+        std::os::unix::fs::symlink(&fifo, &link).unwrap();
+        let e = atomic_write(&link, b"x").unwrap_err();
+        assert!(e.is_input() && e.to_string().contains("link.csv"), "{e}");
+    }
+
+    #[test]
+    fn a_link_to_a_file_replaces_the_file_and_stays_a_link() {
+        let dir = tempfile::tempdir().unwrap();
+        let real = dir.path().join("real.txt");
+        let link = dir.path().join("link.txt");
+        std::fs::write(&real, b"old").unwrap();
+        std::os::unix::fs::symlink(&real, &link).unwrap();
+        atomic_write(&link, b"new").unwrap();
+        assert_eq!(std::fs::read(&real).unwrap(), b"new");
+        assert!(std::fs::symlink_metadata(&link)
+            .unwrap()
+            .file_type()
+            .is_symlink());
+        assert_eq!(entries(dir.path()), ["link.txt", "real.txt"]);
+        let dangling = dir.path().join("dangling.txt");
+        std::os::unix::fs::symlink(dir.path().join("nowhere"), &dangling).unwrap();
+        let e = atomic_write(&dangling, b"x").unwrap_err();
+        assert!(
+            e.is_input() && e.to_string().contains("dangling.txt"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn a_failed_rename_removes_its_temporary_file() {
+        // Past the checks (a race, or a folder created meanwhile): the rename onto a
+        // non-empty folder fails and the temporary file must go.
+        let dir = tempfile::tempdir().unwrap();
+        let target = dir.path().join("busy");
+        std::fs::create_dir(&target).unwrap();
+        std::fs::write(target.join("inside"), b"x").unwrap();
+        assert!(write_via_temporary(&target, b"data").is_err());
+        assert_eq!(entries(dir.path()), ["busy"]);
+    }
+
+    #[test]
+    fn a_file_in_place_of_a_folder_is_an_input_error() {
+        let dir = tempfile::tempdir().unwrap();
+        let file = dir.path().join("taken");
+        std::fs::write(&file, b"x").unwrap();
+        let e = OutputDir::create(&file).unwrap_err();
+        assert!(e.is_input() && e.to_string().contains("taken"), "{e}");
+        let e = atomic_write(&file.join("child.txt"), b"x").unwrap_err();
+        assert!(e.is_input() && e.to_string().contains("taken"), "{e}");
+    }
+
+    #[test]
+    fn the_output_folder_lists_what_it_wrote_in_order() {
+        let dir = tempfile::tempdir().unwrap();
+        let mut out = OutputDir::create(dir.path().join("report")).unwrap();
+        out.write("report.md", b"# r").unwrap();
+        out.write("figures/fig4.svg", b"<svg/>").unwrap();
+        out.write("report.md", b"# r2").unwrap();
+        assert_eq!(out.written(), ["report.md", "figures/fig4.svg"]);
+        assert_eq!(
+            std::fs::read(out.path().join("report.md")).unwrap(),
+            b"# r2"
+        );
+        for bad in ["", "../escape.txt", "/etc/x", "a/../../b"] {
+            let e = out.write(bad, b"x").unwrap_err();
+            assert!(e.is_input(), "{bad}: {e}");
+        }
+        std::fs::create_dir(out.path().join("index.html")).unwrap();
+        assert!(out.write("index.html", b"x").unwrap_err().is_input());
+        assert_eq!(out.into_written(), ["report.md", "figures/fig4.svg"]);
+        assert!(!dir.path().join("escape.txt").exists());
+    }
 }

@@ -1,0 +1,493 @@
+//! The one number formatter of every human-readable output (reports, tables, charts, the
+//! commands' text). Each function is the former formatter of one output, kept byte-identical
+//! for the numbers those outputs print, with two rules added for all of them:
+//!
+//! - a non-finite value is written [`NOT_AVAILABLE`] ("n/a"), never `NaN` or `inf`;
+//! - no number is written with more than [`MAX_DIGITS`] significant digits: a fixed-decimal
+//!   form that would need more (a frequency of 1e300 Hz with two decimals has 303 digits)
+//!   falls back to exponent form, and shortest round-trip forms are rounded to
+//!   [`MAX_DIGITS`] digits first.
+//!
+//! Data files (CSV, JSON, TOML) keep every digit and do not use this module: see
+//! [`crate::csv_out`].
+//!
+//! | former function | here |
+//! |---|---|
+//! | report `doc::num` | [`number`] (= [`significant`]`(v, 4)`) |
+//! | report `doc::paper_num` | [`paper_number`] |
+//! | report `doc::percent`, calibrate `percent` | [`percent`] |
+//! | report `doc::pct` | [`percent_value`] |
+//! | report `sections::hz` | [`frequency_hz`] |
+//! | optimize `fmt_value` | [`significant_padded`]`(v, 4, 1e-2)` |
+//! | calibrate `num` | [`significant_padded`]`(v, 4, 1e-3)` |
+//! | optimize `fmt_bound` | [`bound`] |
+//! | chart `format_tick` | [`tick`] |
+//! | `format!("{:.4}", v)`, `{:.1}`, `{:.0}` … | [`fixed`]`(v, 4)` … |
+//! | `format!("{:+.3}", v)` … | [`signed`]`(v, 3)` … |
+//! | `format!("{:.4e}", v)` … | [`scientific`]`(v, 4)` … |
+
+/// The text of a value that cannot be shown: NaN or infinite.
+pub const NOT_AVAILABLE: &str = "n/a";
+
+/// The most significant digits any formatter here writes.
+pub const MAX_DIGITS: usize = 12;
+
+/// A number with four significant digits, in exponent form outside `[1e-3, 1e5)` (the
+/// report's numbers; see [`significant`]).
+pub fn number(v: f64) -> String {
+    significant(v, 4)
+}
+
+/// A number with `digits` significant digits (1 to `MAX_DIGITS − 1`: rounding up to the next
+/// power of ten, 0.99996 → 1.0000, writes one more), in exponent form outside
+/// `[1e-3, 1e5)`. Trailing zeros are dropped only when the shorter text is the exact value
+/// (7.300e-5 → 7.3e-5, 0.05000 → 0.05, but 1.0004 stays 1.000), so a written zero is a
+/// significant one.
+pub fn significant(v: f64, digits: usize) -> String {
+    let digits = digits.clamp(1, MAX_DIGITS - 1);
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    let a = v.abs();
+    if a == 0.0 {
+        return "0".into();
+    }
+    let exact = |short: String, full: String| {
+        if short.parse::<f64>().ok() == Some(v) {
+            short
+        } else {
+            full
+        }
+    };
+    if !(1e-3..1e5).contains(&a) {
+        let s = format!("{v:.prec$e}", prec = digits - 1);
+        if let Some((mantissa, exp)) = s.split_once('e') {
+            let m = mantissa.trim_end_matches('0').trim_end_matches('.');
+            return exact(format!("{m}e{exp}"), s.clone());
+        }
+        return s;
+    }
+    let decimals = plain_decimals(a, digits);
+    let s = format!("{v:.decimals$}");
+    if s.contains('.') {
+        exact(
+            s.trim_end_matches('0').trim_end_matches('.').to_string(),
+            s.clone(),
+        )
+    } else {
+        s
+    }
+}
+
+/// A number with `digits` significant digits (1 to `MAX_DIGITS − 1`, as [`significant`]) and its trailing zeros
+/// kept (1.0 → "1.000"), plain in `[plain_from, 1e5)`, in exponent form outside; 0 is "0".
+/// The command tables use it: `significant_padded(v, 4, 1e-2)` for designs and indices of
+/// `hiirs optimize`, `significant_padded(v, 4, 1e-3)` for `hiirs calibrate`.
+pub fn significant_padded(v: f64, digits: usize, plain_from: f64) -> String {
+    let digits = digits.clamp(1, MAX_DIGITS - 1);
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    if v == 0.0 {
+        return "0".into();
+    }
+    let a = v.abs();
+    if (plain_from..1e5).contains(&a) {
+        let decimals = plain_decimals(a, digits);
+        format!("{v:.decimals$}")
+    } else {
+        format!("{v:.prec$e}", prec = digits - 1)
+    }
+}
+
+/// Decimals that give `digits` significant digits to a magnitude `a` in `[1e-3, 1e5)`.
+fn plain_decimals(a: f64, digits: usize) -> usize {
+    (digits as i32 - 1 - a.log10().floor() as i32).max(0) as usize
+}
+
+/// A paper's value exactly as printed: the shortest text that reads back as the same number
+/// (0.7338, 2696.9, 47441), in exponent form outside `[1e-3, 1e7)` (7.3e-5).
+pub fn paper_number(v: f64) -> String {
+    shortest(v, 1e7)
+}
+
+/// A bound of a design variable in its shortest form (0.5, 300, 5e-6), in exponent form
+/// outside `[1e-3, 1e6)`.
+pub fn bound(v: f64) -> String {
+    shortest(v, 1e6)
+}
+
+/// The shortest round-trip text of `v` rounded to [`MAX_DIGITS`] digits (a number typed with
+/// fewer digits is unchanged), in exponent form outside `[1e-3, plain_below)`.
+fn shortest(v: f64, plain_below: f64) -> String {
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    let v = format!("{v:.prec$e}", prec = MAX_DIGITS - 1)
+        .parse::<f64>()
+        .unwrap_or(v);
+    let a = v.abs();
+    if a != 0.0 && !(1e-3..plain_below).contains(&a) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
+/// `v` with `decimals` decimals (`format!("{v:.4}")` for `fixed(v, 4)`); in exponent form
+/// with four significant digits when that would need more than [`MAX_DIGITS`] digits.
+pub fn fixed(v: f64, decimals: usize) -> String {
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    let decimals = decimals.min(MAX_DIGITS - 1);
+    bounded(format!("{v:.decimals$}"), || format!("{v:.3e}"))
+}
+
+/// `v` with its sign always written and `decimals` decimals (`format!("{v:+.3}")` for
+/// `signed(v, 3)`: correlations, loadings); like [`fixed`] otherwise.
+pub fn signed(v: f64, decimals: usize) -> String {
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    let decimals = decimals.min(MAX_DIGITS - 1);
+    bounded(format!("{v:+.decimals$}"), || format!("{v:+.3e}"))
+}
+
+/// `v` in exponent form with `decimals` decimals in the mantissa (`format!("{v:.4e}")` for
+/// `scientific(v, 4)`), at most `MAX_DIGITS − 1` decimals.
+pub fn scientific(v: f64, decimals: usize) -> String {
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    let decimals = decimals.min(MAX_DIGITS - 1);
+    format!("{v:.decimals$e}")
+}
+
+/// `text` when it has at most [`MAX_DIGITS`] significant digits, else `fallback()`.
+fn bounded(text: String, fallback: impl FnOnce() -> String) -> String {
+    if significant_digits(&text) <= MAX_DIGITS {
+        text
+    } else {
+        fallback()
+    }
+}
+
+/// The significant digits of a written number: its digits from the first non-zero one, up
+/// to an exponent.
+pub fn significant_digits(text: &str) -> usize {
+    let mantissa = text.split(['e', 'E']).next().unwrap_or("");
+    mantissa
+        .chars()
+        .filter(char::is_ascii_digit)
+        .skip_while(|&c| c == '0')
+        .count()
+}
+
+/// A signed percentage with one decimal, from a fraction: 0.0735 → "+7.3 %".
+pub fn percent(fraction: f64) -> String {
+    if !fraction.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    format!("{} %", signed(100.0 * fraction, 1))
+}
+
+/// A percentage with two decimals, from a value already in percent: 7.35 → "7.35 %".
+pub fn percent_value(value: f64) -> String {
+    if !value.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    format!("{} %", fixed(value, 2))
+}
+
+/// A frequency with two decimals and its unit: 3.6 → "3.60 Hz".
+pub fn frequency_hz(f: f64) -> String {
+    if !f.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    format!("{} Hz", fixed(f, 2))
+}
+
+/// A compact axis tick label: three decimals at most, trailing zeros dropped, in
+/// `[1e-2, 1e5)`; exponent form with one decimal otherwise (2.5e-3).
+pub fn tick(v: f64) -> String {
+    if !v.is_finite() {
+        return NOT_AVAILABLE.into();
+    }
+    let a = v.abs();
+    if a == 0.0 {
+        "0".into()
+    } else if (1e-2..1e5).contains(&a) {
+        let s = format!("{v:.3}");
+        s.trim_end_matches('0').trim_end_matches('.').to_string()
+    } else {
+        format!("{v:.1e}")
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The former `doc::num`, kept here verbatim as the reference the new one must match.
+    fn old_num(v: f64) -> String {
+        if !v.is_finite() {
+            return "n/a".into();
+        }
+        let a = v.abs();
+        if a == 0.0 {
+            return "0".into();
+        }
+        let exact = |short: String, full: String| {
+            if short.parse::<f64>().ok() == Some(v) {
+                short
+            } else {
+                full
+            }
+        };
+        if !(1e-3..1e5).contains(&a) {
+            let s = format!("{v:.3e}");
+            if let Some((mantissa, exp)) = s.split_once('e') {
+                let m = mantissa.trim_end_matches('0').trim_end_matches('.');
+                return exact(format!("{m}e{exp}"), s.clone());
+            }
+            return s;
+        }
+        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+        let s = format!("{v:.digits$}");
+        if s.contains('.') {
+            exact(
+                s.trim_end_matches('0').trim_end_matches('.').to_string(),
+                s.clone(),
+            )
+        } else {
+            s
+        }
+    }
+
+    /// The former `optimize::fmt_value`.
+    fn old_fmt_value(v: f64) -> String {
+        if v == 0.0 {
+            return "0".into();
+        }
+        let a = v.abs();
+        if (1e-2..1e5).contains(&a) {
+            let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+            format!("{v:.decimals$}")
+        } else {
+            format!("{v:.3e}")
+        }
+    }
+
+    /// The former `calibrate::num`.
+    fn old_calibrate_num(v: f64) -> String {
+        let a = v.abs();
+        if v == 0.0 {
+            "0".into()
+        } else if !(1e-3..1e5).contains(&a) {
+            format!("{v:.3e}")
+        } else {
+            let digits = (3 - a.log10().floor() as i32).max(0) as usize;
+            format!("{v:.digits$}")
+        }
+    }
+
+    /// The former `doc::paper_num` (and, with 1e6, `optimize::fmt_bound`).
+    fn old_shortest(v: f64, below: f64) -> String {
+        if !v.is_finite() {
+            return "n/a".into();
+        }
+        let a = v.abs();
+        if a != 0.0 && !(1e-3..below).contains(&a) {
+            format!("{v:e}")
+        } else {
+            format!("{v}")
+        }
+    }
+
+    /// The former `chart::format_tick`.
+    fn old_tick(v: f64) -> String {
+        let a = v.abs();
+        if a == 0.0 {
+            "0".into()
+        } else if (1e-2..1e5).contains(&a) {
+            let s = format!("{v:.3}");
+            s.trim_end_matches('0').trim_end_matches('.').to_string()
+        } else {
+            format!("{v:.1e}")
+        }
+    }
+
+    /// Finite values across every magnitude a report prints, with signs, powers of ten and
+    /// their neighbours (where `log10` rounding decides the decimals), values that round up
+    /// to the next decade, and the paper's numbers.
+    fn samples() -> Vec<f64> {
+        let mut v = vec![
+            0.0,
+            -0.0,
+            1.0254,
+            2696.9,
+            0.7938,
+            7.3e-5,
+            47441.0,
+            1.0004,
+            0.05,
+            255.1,
+            0.7338,
+            0.9567,
+            0.9541,
+            3.6,
+            -0.0735,
+            -0.1125,
+            99999.5,
+            9.99951,
+            0.00099999,
+            1e-3,
+            1e-2,
+            1e5,
+            1e6,
+            1e7,
+            5e-6,
+            300.0,
+            0.5,
+            1.0 / 3.0,
+            2.0 / 3.0,
+            123456.789,
+            0.1 + 0.2,
+            f64::MIN_POSITIVE,
+            5e-324,
+            1e300,
+            f64::MAX,
+        ];
+        for e in -8..=9 {
+            for m in [1.0, 1.5, 2.345678, 9.9996, 9.99949] {
+                let x = m * 10f64.powi(e);
+                v.extend([x, -x, x * (1.0 + f64::EPSILON), x * (1.0 - f64::EPSILON)]);
+            }
+        }
+        v
+    }
+
+    #[test]
+    fn number_matches_the_former_report_formatter() {
+        for v in samples() {
+            assert_eq!(number(v), old_num(v), "{v:e}");
+        }
+        assert_eq!(number(1.0254), "1.025");
+        assert_eq!(number(2696.9), "2697");
+        assert_eq!(number(7.3e-5), "7.3e-5");
+        assert_eq!(number(47441.0), "47441");
+        assert_eq!(number(1.0004), "1.000");
+        assert_eq!(number(0.05), "0.05");
+        assert_eq!(number(0.0), "0");
+        assert_eq!(number(f64::NAN), "n/a");
+    }
+
+    #[test]
+    fn padded_numbers_match_the_former_command_formatters() {
+        for v in samples() {
+            assert_eq!(significant_padded(v, 4, 1e-2), old_fmt_value(v), "{v:e}");
+            assert_eq!(
+                significant_padded(v, 4, 1e-3),
+                old_calibrate_num(v),
+                "{v:e}"
+            );
+        }
+        assert_eq!(significant_padded(1.0, 4, 1e-2), "1.000");
+        assert_eq!(significant_padded(0.005, 4, 1e-2), "5.000e-3");
+        assert_eq!(significant_padded(0.005, 4, 1e-3), "0.005000");
+        assert_eq!(significant_padded(f64::INFINITY, 4, 1e-3), "n/a");
+    }
+
+    #[test]
+    fn shortest_forms_match_the_former_paper_and_bound_formatters() {
+        // Values typed with at most MAX_DIGITS digits, as a paper's table or a user's bound.
+        let typed = [
+            0.0, 1.0254, 2696.9, 7.3e-5, 47441.0, 0.7338, -7.35, 3.6, 5e-6, 300.0, 0.5, 1e6, 2.5e6,
+            1.2e7, 123456.789, 0.000999, 1e-3, -11.25,
+        ];
+        for v in typed {
+            assert_eq!(paper_number(v), old_shortest(v, 1e7), "{v:e}");
+            assert_eq!(bound(v), old_shortest(v, 1e6), "{v:e}");
+        }
+        assert_eq!(paper_number(7.3e-5), "7.3e-5");
+        assert_eq!(paper_number(2.5e6), "2500000");
+        assert_eq!(bound(2.5e6), "2.5e6");
+        assert_eq!(bound(5e-6), "5e-6");
+        // Computed values are rounded to MAX_DIGITS digits instead of 17.
+        assert_eq!(paper_number(0.1 + 0.2), "0.3");
+        assert_eq!(paper_number(1.0 / 3.0), "0.333333333333");
+    }
+
+    #[test]
+    fn fixed_decimal_forms_match_format_for_everyday_numbers() {
+        for v in samples().into_iter().filter(|v| v.abs() < 1e7) {
+            assert_eq!(fixed(v, 4), format!("{v:.4}"), "{v:e}");
+            assert_eq!(fixed(v, 0), format!("{v:.0}"), "{v:e}");
+            assert_eq!(signed(v, 3), format!("{v:+.3}"), "{v:e}");
+            assert_eq!(scientific(v, 4), format!("{v:.4e}"), "{v:e}");
+            assert_eq!(frequency_hz(v), format!("{v:.2} Hz"), "{v:e}");
+            assert_eq!(percent_value(v), format!("{v:.2} %"), "{v:e}");
+            assert_eq!(
+                percent(v / 1e3),
+                format!("{:+.1} %", 100.0 * (v / 1e3)),
+                "{v:e}"
+            );
+        }
+        for v in samples() {
+            assert_eq!(tick(v), old_tick(v), "{v:e}");
+        }
+        assert_eq!(percent(-0.0735), "-7.3 %");
+        assert_eq!(percent(0.1), "+10.0 %");
+        assert_eq!(percent_value(7.35), "7.35 %");
+        assert_eq!(frequency_hz(3.6), "3.60 Hz");
+        assert_eq!(signed(0.5, 2), "+0.50");
+        assert_eq!(tick(2.5e-3), "2.5e-3");
+        assert_eq!(tick(12.5), "12.5");
+    }
+
+    #[test]
+    fn no_formatter_writes_more_than_max_digits_or_nan() {
+        let mut values = samples();
+        values.extend([1e300, -1e300, f64::MAX, 1e15 + 0.3, 123456789012345.0]);
+        type Named = (&'static str, fn(f64) -> String);
+        let formatters: [Named; 12] = [
+            ("number", number),
+            ("significant 40", |v| significant(v, 40)),
+            ("padded", |v| significant_padded(v, 40, 1e-3)),
+            ("paper_number", paper_number),
+            ("bound", bound),
+            ("fixed 4", |v| fixed(v, 4)),
+            ("fixed 30", |v| fixed(v, 30)),
+            ("signed 3", |v| signed(v, 3)),
+            ("scientific 30", |v| scientific(v, 30)),
+            ("percent", percent),
+            ("percent_value", percent_value),
+            ("frequency_hz", frequency_hz),
+        ];
+        for (name, f) in formatters {
+            for &v in &values {
+                let text = f(v);
+                assert!(
+                    significant_digits(&text) <= MAX_DIGITS,
+                    "{name}({v:e}) = {text}"
+                );
+                assert!(!text.contains("NaN") && !text.contains("inf"), "{name}");
+            }
+            for v in [f64::NAN, f64::INFINITY, f64::NEG_INFINITY] {
+                assert_eq!(f(v), NOT_AVAILABLE, "{name}({v})");
+            }
+        }
+        assert_eq!(frequency_hz(1e300), "1.000e300 Hz");
+        assert_eq!(tick(f64::NAN), NOT_AVAILABLE);
+    }
+
+    #[test]
+    fn significant_digits_counts_from_the_first_non_zero_digit() {
+        assert_eq!(significant_digits("0.0050"), 2);
+        assert_eq!(significant_digits("-1.000e-3"), 4);
+        assert_eq!(significant_digits("+7.3 %"), 2);
+        assert_eq!(significant_digits("47441"), 5);
+        assert_eq!(significant_digits("0"), 0);
+    }
+}

@@ -1,0 +1,34 @@
+//! Rendering of HIIRS studies (Guo et al., Electronics 2023, 12, 891): the report as a
+//! document model ([`doc`]) written as one self-contained HTML page ([`html`]) and as
+//! Markdown ([`markdown`]); SVG charts ([`chart`]); plain-text tables ([`table`]); CSV text
+//! ([`csv_out`]); the one number formatter of every readable output ([`format`]); and an
+//! output folder that writes atomically and lists what it wrote ([`output`]). It renders
+//! what `hiirs-study` returns and decides nothing.
+//!
+//! ```
+//! use hiirs_report::doc::{Block, Document, Section, Table};
+//! use hiirs_report::{format, markdown};
+//!
+//! let mut table = Table::new("t4", "Table 4. Ride comfort", &["index", "ours", "paper", "difference"]);
+//! table.compare(&["J1 (m/s²)"], 0.8075, Some(0.7338));
+//! let document = Document {
+//!     title: "HIIRS study".into(),
+//!     intro: vec![],
+//!     sections: vec![Section { id: "j1".into(), title: "J1".into(), blocks: vec![Block::Table(table)] }],
+//! };
+//! let md = markdown::render(&document);
+//! assert!(md.contains("| J1 (m/s²) | 0.8075 | 0.7338 | **+10.0 % ⚠** |"));
+//! assert_eq!(format::frequency_hz(3.6), "3.60 Hz");
+//! ```
+#![warn(missing_docs)]
+
+pub mod chart;
+pub mod csv_out;
+pub mod doc;
+pub mod format;
+pub mod html;
+pub mod markdown;
+pub mod output;
+pub mod table;
+
+pub use output::{atomic_write, OutputDir};
