@@ -4,11 +4,13 @@
 use hiirs_spectra::ResponseSpectra;
 use hiirs_study::design::DesignPoint;
 use hiirs_study::front::{is_paper_case, ParetoReport, PAPER_TABLE8};
-use hiirs_study::{paper, Index, StudyError};
+use hiirs_study::{paper, StudyError};
+
+use crate::optimize::fmt_value;
 
 use crate::chart::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
-use crate::csv_out::csv_text;
-use crate::format::significant as fmt_value;
+use crate::csv_out::csv_rows;
+
 use crate::output::OutputDir;
 use crate::response;
 use crate::indices::{index_values, INDEX_COLUMNS};
@@ -166,11 +168,11 @@ pub fn write_outputs(
         row.push(seed.clone());
         rows.push(row);
     }
-    write("front.csv", &csv_text(&rows)?)?;
+    write("front.csv", csv_rows(&rows)?.as_bytes())?;
     write("front.json", crate::json_text(report)?.as_bytes())?;
     let (header, mut rows) = table8_rows(report);
     rows.insert(0, header);
-    write("extremes.csv", &csv_text(&rows)?)?;
+    write("extremes.csv", csv_rows(&rows)?.as_bytes())?;
 
     // Figs. 9 and 10.
     let labels = ["J1 ride comfort, m/s²", "J2 road holding, N", "J3 power, W"];
@@ -243,7 +245,7 @@ pub fn write_outputs(
             seed.clone(),
         ]);
     }
-    write("power.csv", &csv_text(&rows)?)?;
+    write("power.csv", csv_rows(&rows)?.as_bytes())?;
     write(
         "power.svg",
         // The power rises from X1 to X3: the legend goes to the left.
@@ -271,7 +273,7 @@ pub fn write_outputs(
             seed.clone(),
         ]);
     }
-    write("hypervolume.csv", &csv_text(&rows)?)?;
+    write("hypervolume.csv", csv_rows(&rows)?.as_bytes())?;
     let g: Vec<f64> = report
         .hypervolume_history
         .iter()

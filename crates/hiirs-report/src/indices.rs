@@ -114,5 +114,5 @@ pub fn batch_csv(
             }
         }
     }
-    Ok(crate::csv_out::csv_text(&out)?.into_bytes())
+    Ok(crate::csv_out::csv_rows(&out)?.into_bytes())
 }

@@ -26,9 +26,24 @@ pub mod chart;
 pub mod csv_out;
 pub mod doc;
 pub mod format;
+pub mod front;
 pub mod html;
+pub mod indices;
 pub mod markdown;
+pub mod optimize;
 pub mod output;
+pub mod reproduce;
+pub mod response;
+pub mod sensitivity;
+pub mod simulate;
 pub mod table;
 
 pub use output::{atomic_write, OutputDir};
+
+/// Pretty JSON of a result, keys in sorted order (every JSON output and file of hiirs).
+pub fn json_text<T: serde::Serialize>(value: &T) -> Result<String, hiirs_study::StudyError> {
+    let value = serde_json::to_value(value)
+        .map_err(|e| hiirs_study::StudyError::Numerical(format!("cannot serialise: {e}")))?;
+    serde_json::to_string_pretty(&value)
+        .map_err(|e| hiirs_study::StudyError::Numerical(format!("cannot serialise: {e}")))
+}

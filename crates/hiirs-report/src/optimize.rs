@@ -5,7 +5,12 @@ use hiirs_model::SuspensionKind;
 use hiirs_study::optimize::OptimizeReport;
 use hiirs_study::Index;
 
-use crate::format::{fmt_bound, fmt_value};
+use crate::format::{bound as fmt_bound, significant_padded};
+
+/// A value of a design or an index in the commands' tables: four significant digits.
+pub fn fmt_value(v: f64) -> String {
+    significant_padded(v, 4, 1e-2)
+}
 use crate::table::text_table;
 
 /// The readable report of `hiirs optimize`: the initial and the optimised design with their

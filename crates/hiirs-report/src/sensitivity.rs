@@ -7,7 +7,7 @@ use hiirs_study::sensitivity::{
 use hiirs_study::StudyError;
 
 use crate::chart::{bar_with_cumulative, BarChart};
-use crate::csv_out::csv_text;
+use crate::csv_out::csv_rows;
 use crate::output::OutputDir;
 use crate::table::text_table;
 
@@ -113,7 +113,7 @@ pub fn render_table(report: &SensitivityReport) -> String {
     out
 }
 
-/// Writes the results into `dir` and returns the paths written:
+/// Writes the results into the folder, each name after `prefix` (e.g. `sensitivity/`):
 /// * `samples.csv`: every design point and its objectives (with the trajectory or base row),
 ///   for re-analysis; `design.json`: the design itself (`hiirs_sensitivity` sample, serde);
 /// * `<method>.csv` (one row per objective and parameter) and `<method>.json`
@@ -122,12 +122,16 @@ pub fn render_table(report: &SensitivityReport) -> String {
 ///   ST and S1 bars.
 ///
 /// Every file carries the seed.
-pub fn write_outputs(out: &mut OutputDir, report: &SensitivityReport) -> Result<(), StudyError> {
+pub fn write_outputs(
+    out: &mut OutputDir,
+    prefix: &str,
+    report: &SensitivityReport,
+) -> Result<(), StudyError> {
     let s = &report.settings;
     let method = s.method.name();
     let seed = s.seed.to_string();
     let keys = s.keys();
-    let mut write = |name: String, bytes: &[u8]| out.write(&name, bytes);
+    let mut write = |name: String, bytes: &[u8]| out.write(&format!("{prefix}{name}"), bytes);
 
     // Raw design points and outputs.
     let (group_name, group_len) = match &report.analysis {
@@ -146,7 +150,7 @@ pub fn write_outputs(out: &mut OutputDir, report: &SensitivityReport) -> Result<
         row.extend(output.iter().map(|v| v.to_string()));
         rows.push(row);
     }
-    write("samples.csv".into(), &csv_text(&rows)?)?;
+    write("samples.csv".into(), csv_rows(&rows)?.as_bytes())?;
     let design = design_json(report)?;
     write("design.json".into(), crate::json_text(&design)?.as_bytes())?;
 
@@ -229,7 +233,7 @@ pub fn write_outputs(out: &mut OutputDir, report: &SensitivityReport) -> Result<
             }
         }
     }
-    write(format!("{method}.csv"), &csv_text(&rows)?)?;
+    write(format!("{method}.csv"), csv_rows(&rows)?.as_bytes())?;
     write(format!("{method}.json"), crate::json_text(report)?.as_bytes())?;
 
     // Charts.

@@ -29,7 +29,7 @@ pub fn run(global: &GlobalArgs, args: &SensitivityArgs) -> Outcome {
         print(&hiirs_report::sensitivity::render_table(&report))?;
     }
     if let Some(out) = &mut out {
-        hiirs_report::sensitivity::write_outputs(out, &report)?;
+        hiirs_report::sensitivity::write_outputs(out, "", &report)?;
         super::list_written(out, global.quiet);
     }
     Ok(())

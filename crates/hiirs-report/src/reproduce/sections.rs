@@ -6,14 +6,19 @@ use hiirs_config::ParamValue;
 use hiirs_model::SuspensionKind;
 use hiirs_spectra::{Indices, ResponseSpectra};
 
-use super::doc::{num, paper_num, Block, Cell, Document, Figure, Section, Table};
-use super::{paper, search, Design, Results, ARB_KEYS, TS_KEY};
-use crate::commands::sensitivity::short_name;
-use crate::plot::{
+use hiirs_study::paper;
+use hiirs_study::reproduce::claims::{self, Claim, Part};
+use hiirs_study::reproduce::{Design, Results, ARB_KEYS, TS_KEY};
+use hiirs_study::sensitivity::short_name;
+use hiirs_study::stats::Correlation;
+use hiirs_study::{Index, StudyError};
+
+use crate::chart::{
     cumulative_shares, grouped_bars, scatter2d, scatter3d, BarChart, Chart, Series,
     SeriesLabelPosition,
 };
-use crate::CliError;
+use crate::doc::{Block, Cell, Document, Figure, Section, Table};
+use crate::format::{frequency_hz as hz, number as num, paper_number as paper_num};
 
 type Named = (String, ResponseSpectra);
 
@@ -60,10 +65,6 @@ fn figure(id: &str, caption: String, svg: String) -> Block {
         caption,
         svg,
     })
-}
-
-fn hz(f: f64) -> String {
-    format!("{f:.2} Hz")
 }
 
 fn yes(agree: bool) -> &'static str {
@@ -129,7 +130,7 @@ fn overlay(
     spectra: &[Named],
     pick: fn(&ResponseSpectra) -> &Vec<f64>,
     log_y: bool,
-) -> Result<String, CliError> {
+) -> Result<String, StudyError> {
     spectra
         .iter()
         .fold(
@@ -152,7 +153,7 @@ fn improvement(ours: f64, reference: f64) -> f64 {
 }
 
 /// The whole document.
-pub fn document(r: &Results) -> Result<Document, CliError> {
+pub fn document(r: &Results) -> Result<Document, StudyError> {
     let mut sections = vec![
         initial_section(r),
         sensitivity_section(r)?,
@@ -230,7 +231,7 @@ fn initial_section(r: &Results) -> Section {
         id: "initial".into(),
         title: "Initial designs".into(),
         blocks: vec![
-            para("The three suspensions at the config's values (evaluated with `commands::evaluate::evaluate`). MODEL.md §7: Table 5's \"Initial\" column is inconsistent with its optimised columns (TS at 3800 N·s/m gives J1 ≈ 1.06, the paper prints 1.6866), so large differences in the J1 rows are expected."),
+            para("The three suspensions at the config's values. MODEL.md §7: Table 5's \"Initial\" column is inconsistent with its optimised columns (TS at 3800 N·s/m gives J1 ≈ 1.06, the paper prints 1.6866), so large differences in the J1 rows are expected."),
             Block::Table(t),
         ],
     }
@@ -246,23 +247,7 @@ fn paper_rank(o: usize) -> Vec<usize> {
     rank
 }
 
-/// Our top-three symbols and their cumulative share for objective `o`.
-fn our_top3(r: &Results, o: usize) -> (Vec<String>, f64) {
-    let mut rows = r.sensitivity.morris_rows(o).unwrap_or_default();
-    rows.sort_by_key(|row| row.rank);
-    let top: Vec<String> = rows
-        .iter()
-        .take(3)
-        .map(|row| short_name(&row.key))
-        .collect();
-    let cumulative = rows
-        .get(2)
-        .map(|row| row.cumulative_share)
-        .unwrap_or(f64::NAN);
-    (top, cumulative)
-}
-
-fn sensitivity_section(r: &Results) -> Result<Section, CliError> {
+fn sensitivity_section(r: &Results) -> Result<Section, StudyError> {
     let s = &r.sensitivity.settings;
     let mut t = Table::new(
         "table-4",
@@ -287,15 +272,16 @@ fn sensitivity_section(r: &Results) -> Result<Section, CliError> {
     let mut figures = Vec::new();
     for (o, objective) in r.sensitivity.objectives.iter().enumerate() {
         let rows = r.sensitivity.morris_rows(o).unwrap_or_default();
-        let prank = paper_rank(objective.paper_row());
+        let paper_row = objective.paper_row().unwrap_or(o);
+        let prank = paper_rank(paper_row);
         for (p, (key, symbol, shares)) in paper::TABLE4.iter().enumerate() {
             let Some(row) = rows.iter().find(|row| row.key == *key) else {
                 continue;
             };
             let mut cells = vec![Cell::new(objective.symbol()), Cell::new(*symbol)];
-            cells.extend(super::doc::comparison_cells(
+            cells.extend(crate::doc::comparison_cells(
                 row.share,
-                Some(shares[objective.paper_row()]),
+                Some(shares[paper_row]),
             ));
             cells.push(Cell::new(row.rank.to_string()));
             cells.push(Cell::new(prank[p].to_string()));
@@ -307,7 +293,7 @@ fn sensitivity_section(r: &Results) -> Result<Section, CliError> {
             paper::TABLE4
                 .iter()
                 .find(|(k, ..)| *k == key)
-                .map(|(.., shares)| shares[objective.paper_row()])
+                .map(|(.., shares)| shares[paper_row])
                 .unwrap_or(f64::NAN)
         };
         let our_shares: Vec<f64> = sorted.iter().map(|row| row.share).collect();
@@ -340,8 +326,8 @@ fn sensitivity_section(r: &Results) -> Result<Section, CliError> {
         )
         .legend(SeriesLabelPosition::MiddleRight)
         .to_svg()?;
-        let (top, cumulative) = our_top3(r, o);
-        let paper_top: &[&str] = if objective.paper_row() == 2 {
+        let (top, cumulative) = claims::top3(r, o);
+        let paper_top: &[&str] = if paper_row == 2 {
             &paper::TOP3_J3
         } else {
             &paper::TOP3_J1_J2
@@ -382,7 +368,7 @@ fn range_text(lo: f64, hi: f64) -> String {
 /// Rows of the optimised parameters (Tables 5 and 6).
 fn parameter_rows(
     t: &mut Table,
-    o: &super::Optima,
+    o: &hiirs_study::reproduce::Optima,
     hiirs: [f64; 3],
     ts: f64,
     arb: [f64; 2],
@@ -439,7 +425,7 @@ fn initial_of(r: &Results, kind: SuspensionKind) -> &Design {
         .expect("initial design")
 }
 
-fn ride_section(r: &Results) -> Result<Section, CliError> {
+fn ride_section(r: &Results) -> Result<Section, StudyError> {
     let o = &r.ride;
     let mut t = Table::new(
         "table-5",
@@ -733,7 +719,7 @@ fn ride_section(r: &Results) -> Result<Section, CliError> {
     })
 }
 
-fn road_section(r: &Results) -> Result<Section, CliError> {
+fn road_section(r: &Results) -> Result<Section, StudyError> {
     let o = &r.road;
     let mut t = Table::new(
         "table-6",
@@ -953,23 +939,14 @@ fn road_section(r: &Results) -> Result<Section, CliError> {
     })
 }
 
-/// Spearman's ρ between two objectives on the front, and whether they conflict: two
-/// minimised objectives conflict when ρ < 0; with J3 (maximised) the sign flips.
+/// Spearman's ρ between two of J1, J2, J3 (0, 1, 2) on the front, as reported, and whether
+/// they conflict (the convention of [`Correlation`]).
 pub fn conflict(front: &[Indices], a: usize, b: usize) -> (Option<f64>, Option<bool>) {
-    let value = |i: &Indices, k: usize| match k {
-        0 => i.ride_comfort,
-        1 => i.road_holding,
-        _ => -i.harvested_power,
-    };
-    let xa: Vec<f64> = front.iter().map(|i| value(i, a)).collect();
-    let xb: Vec<f64> = front.iter().map(|i| value(i, b)).collect();
-    let rho = search::spearman(&xa, &xb);
-    // Report ρ between the objectives as printed (J3 as power, not its negation).
-    let sign = if (a == 2) != (b == 2) { -1.0 } else { 1.0 };
-    (rho.map(|v| sign * v), rho.map(|v| v < 0.0))
+    let c = Correlation::along(front, Index::PAPER[a], Index::PAPER[b]);
+    (c.spearman, c.conflict)
 }
 
-fn pareto_section(r: &Results) -> Result<Section, CliError> {
+fn pareto_section(r: &Results) -> Result<Section, StudyError> {
     let f = &r.front;
     let mut t = Table::new(
         "table-8",
@@ -1332,10 +1309,10 @@ fn nonlinear_section(r: &Results) -> Section {
                         Cell::new(names[j]),
                         Cell::new(num(lin[j])),
                         Cell::new(format!("{} ± {}", num(nl[j]), num(ci[j]))),
-                        if gap[j].abs() > super::doc::LARGE_DIFFERENCE {
-                            Cell::flagged(format!("{} ⚠", super::doc::percent(gap[j])))
+                        if gap[j].abs() > crate::doc::LARGE_DIFFERENCE {
+                            Cell::flagged(format!("{} ⚠", crate::format::percent(gap[j])))
                         } else {
-                            Cell::new(super::doc::percent(gap[j]))
+                            Cell::new(crate::format::percent(gap[j]))
                         },
                         Cell::new(if k.linear_within_ci[j] { "yes" } else { "no" }),
                     ]);
@@ -1343,8 +1320,8 @@ fn nonlinear_section(r: &Results) -> Section {
             }
             let large: Vec<String> = gaps
                 .iter()
-                .filter(|g| g.2.abs() > super::doc::LARGE_DIFFERENCE)
-                .map(|g| format!("{} {} ({})", g.0, g.1, super::doc::percent(g.2)))
+                .filter(|g| g.2.abs() > crate::doc::LARGE_DIFFERENCE)
+                .map(|g| format!("{} {} ({})", g.0, g.1, crate::format::percent(g.2)))
                 .collect();
             vec![
                 para(format!(
@@ -1353,8 +1330,8 @@ fn nonlinear_section(r: &Results) -> Section {
                     num(c.duration),
                     c.seeds.first().copied().unwrap_or(0),
                     c.seeds.last().copied().unwrap_or(0),
-                    super::doc::percent(c.ts.worst_energy_residual),
-                    super::doc::percent(c.hiirs.worst_energy_residual),
+                    crate::format::percent(c.ts.worst_energy_residual),
+                    crate::format::percent(c.hiirs.worst_energy_residual),
                 )),
                 Block::Table(t),
                 para(if large.is_empty() {
@@ -1372,170 +1349,44 @@ fn nonlinear_section(r: &Results) -> Section {
     }
 }
 
+/// The evidence of a claim as text, its numbers in the report's format.
+pub fn evidence(parts: &[Part]) -> String {
+    parts
+        .iter()
+        .map(|p| match p {
+            Part::Text(t) => t.clone(),
+            Part::Number(v) => num(*v),
+            Part::Percent(v) => format!("{:.1} %", 100.0 * v),
+            Part::Signed(v) => v.map(|v| format!("{v:+.3}")).unwrap_or_else(|| "n/a".into()),
+        })
+        .collect()
+}
+
 fn conclusions_section(r: &Results) -> Section {
     let mut t = Table::new(
         "conclusions",
         "The paper's conclusions, checked against this run",
         &["conclusion of the paper", "ours", "verdict"],
     );
+    let all: Vec<Claim> = claims::conclusions(r);
     let mut confirmed = Vec::new();
     let mut refuted = Vec::new();
-    let mut add = |claim: &str, evidence: String, ok: bool| {
+    for c in &all {
         t.rows.push(vec![
-            Cell::new(claim),
-            Cell::new(evidence),
-            if ok {
+            Cell::new(c.statement.clone()),
+            Cell::new(evidence(&c.ours)),
+            if c.agrees {
                 Cell::new("confirmed")
             } else {
                 Cell::flagged("not confirmed")
             },
         ]);
-        if ok {
-            confirmed.push(claim.to_string());
+        if c.agrees {
+            confirmed.push(c.statement.clone());
         } else {
-            refuted.push(claim.to_string());
+            refuted.push(c.statement.clone());
         }
-    };
-    // Sensitivity.
-    let tops: Vec<(Vec<String>, f64)> = (0..r.sensitivity.objectives.len())
-        .map(|o| our_top3(r, o))
-        .collect();
-    let key3 = ["D_c", "q_m", "R"];
-    let all_key = tops
-        .iter()
-        .all(|(t, _)| key3.iter().all(|k| t.iter().any(|x| x == k)));
-    add(
-        "The three most sensitive parameters of J1, J2 and J3 are D_c, q_m and R.",
-        tops.iter()
-            .zip(["J1", "J2", "J3"])
-            .map(|((t, _), s)| format!("{s}: {}", t.join(", ")))
-            .collect::<Vec<_>>()
-            .join("; "),
-        all_key,
-    );
-    add(
-        "Together they account for more than 90 % of every objective's sensitivity.",
-        tops.iter()
-            .zip(["J1", "J2", "J3"])
-            .map(|((_, c), s)| format!("{s}: {:.1} %", 100.0 * c))
-            .collect::<Vec<_>>()
-            .join("; "),
-        tops.iter().all(|(_, c)| *c > paper::TOP3_CUMULATIVE),
-    );
-    let first = |o: usize| {
-        tops.get(o)
-            .and_then(|(t, _)| t.first().cloned())
-            .unwrap_or_default()
-    };
-    add(
-        "D_c is the most significant parameter for J1 and J2, R for J3.",
-        format!(
-            "most significant: J1 {}, J2 {}, J3 {}",
-            first(0),
-            first(1),
-            first(2)
-        ),
-        first(0) == "D_c" && first(1) == "D_c" && first(2) == "R",
-    );
-    // Single objective.
-    let (ride, road) = (&r.ride, &r.road);
-    add(
-        "The optimised HIIRS has better ride comfort than the optimised TS and ARB.",
-        format!(
-            "J1: HIIRS {}, TS {}, ARB {}",
-            num(ride.hiirs.indices.ride_comfort),
-            num(ride.ts.indices.ride_comfort),
-            num(ride.arb.indices.ride_comfort)
-        ),
-        ride.hiirs.indices.ride_comfort
-            < ride
-                .ts
-                .indices
-                .ride_comfort
-                .min(ride.arb.indices.ride_comfort),
-    );
-    add(
-        "The optimised HIIRS has better road holding than the optimised TS and ARB.",
-        format!(
-            "J2: HIIRS {} N, TS {} N, ARB {} N",
-            num(road.hiirs.indices.road_holding),
-            num(road.ts.indices.road_holding),
-            num(road.arb.indices.road_holding)
-        ),
-        road.hiirs.indices.road_holding
-            < road
-                .ts
-                .indices
-                .road_holding
-                .min(road.arb.indices.road_holding),
-    );
-    add(
-        "Optimised for roll, the HIIRS has a lower roll acceleration than the ARB.",
-        format!(
-            "roll RMS: HIIRS {}, ARB {} rad/s²",
-            num(r.roll[0].indices.roll_acceleration),
-            num(r.roll[1].indices.roll_acceleration)
-        ),
-        r.roll[0].indices.roll_acceleration < r.roll[1].indices.roll_acceleration,
-    );
-    let c_ride = [ride.ts.value(TS_KEY), ride.arb.value(ARB_KEYS[1])];
-    let c_road = [road.ts.value(TS_KEY), road.arb.value(ARB_KEYS[1])];
-    let c0 = initial_of(r, SuspensionKind::Ts).value(TS_KEY);
-    add(
-        "Smaller damping improves the ride comfort of TS and ARB, larger damping their road holding.",
-        format!(
-            "c_e from {} N·s/m: J1 optima TS {}, ARB {}; J2 optima TS {}, ARB {}",
-            num(c0), num(c_ride[0]), num(c_ride[1]), num(c_road[0]), num(c_road[1])
-        ),
-        c_ride.iter().all(|&c| c < c0) && c_road.iter().all(|&c| c > c0),
-    );
-    // Front.
-    for (a, b, paper_conflict) in paper::CONFLICTS {
-        let ia = ["J1", "J2", "J3"]
-            .iter()
-            .position(|s| *s == a)
-            .expect("symbol");
-        let ib = ["J1", "J2", "J3"]
-            .iter()
-            .position(|s| *s == b)
-            .expect("symbol");
-        let (rho, ours) = conflict(&r.front.indices, ia, ib);
-        add(
-            &format!(
-                "{a} and {b} {} on the front.",
-                if paper_conflict {
-                    "conflict"
-                } else {
-                    "do not conflict"
-                }
-            ),
-            format!(
-                "Spearman ρ({a}, {b}) = {}",
-                rho.map(|v| format!("{v:+.3}"))
-                    .unwrap_or_else(|| "n/a".into())
-            ),
-            ours == Some(paper_conflict),
-        );
     }
-    let ts_j1 = ride.ts.indices.ride_comfort;
-    let ts_j2 = road.ts.indices.road_holding;
-    let better = r
-        .front
-        .indices
-        .iter()
-        .filter(|i| i.ride_comfort < ts_j1 && i.road_holding < ts_j2 && i.harvested_power > 0.0)
-        .count();
-    add(
-        "The front has HIIRS designs better than the optimised TS in both ride comfort and road holding that also harvest energy.",
-        format!("{better} of {} front designs have J1 < {} and J2 < {} N", r.front.indices.len(), num(ts_j1), num(ts_j2)),
-        better > 0,
-    );
-    let p: Vec<f64> = (0..3).map(|k| r.front.pick(k).1.harvested_power).collect();
-    add(
-        "The harvested power rises from X1 to X2 to X3.",
-        format!("{} W, {} W, {} W", num(p[0]), num(p[1]), num(p[2])),
-        p[0] < p[1] && p[1] < p[2],
-    );
     let blocks = vec![
         para("Each conclusion of the paper (sections 4–6) tested on this run's results."),
         Block::Table(t),
@@ -1687,7 +1538,7 @@ fn files_section() -> Section {
 
 #[cfg(test)]
 mod tests {
-    use super::super::doc::{pct, relative_difference};
+    use super::crate::doc::{pct, relative_difference};
     use super::*;
 
     #[test]
