@@ -1,40 +1,34 @@
-//! `hiirs calibrate`: fit the model's unmeasured parameters (MODEL.md §6) to measured or
-//! published indices by least squares on log errors, and show how well the targets determine
-//! each parameter.
+//! Calibration: fit the model's unmeasured parameters (MODEL.md §6) to measured or published
+//! indices by least squares on log errors, and tell how well the targets determine each
+//! parameter.
 //!
 //! The fit minimises `½ Σ r²` with `r = √w · ln(model / measured) / σ` over every measured
 //! index of every case (`σ` a relative uncertainty, 5 % unless given; `w` a weight, 1 unless
-//! given).
-//! Parameters whose range spans at least a decade are searched in log space. A global stage
-//! (the [`GeneticAlgorithm`] of `hiirs-optim` on the sum of squares) is followed by
+//! given). Parameters are [`DesignVariable`]s; those whose range spans more than a decade
+//! are searched in log space (the one rule, [`DesignVariable::spans_decades`]). A global
+//! stage (the [`GeneticAlgorithm`] of `hiirs-optim` on the sum of squares) is followed by
 //! Levenberg–Marquardt refinement ([`levenberg_marquardt`]) from the GA's best point and from
 //! the configuration's own values; the better of the two is reported.
 //!
-//! The file format is documented in `docs/calibration.md`.
+//! The targets format is documented in `docs/calibration.md`.
 
 use std::collections::BTreeMap;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-use clap::{Args, ValueEnum};
 use hiirs_config::{flatten_toml, key_spec, nearest, Config, ParamValue};
 use hiirs_model::SuspensionKind;
 use hiirs_optim::least_squares::symmetric_eigen;
 use hiirs_optim::{
-    levenberg_marquardt, Bounds, Evaluation, Executor, GaSettings, GenerationSummary,
-    GeneticAlgorithm, Individual, LeastSquaresResult, LeastSquaresSettings, Problem, Termination,
+    levenberg_marquardt, Bounds, Evaluation, Executor, GaSettings, GeneticAlgorithm,
+    LeastSquaresResult, LeastSquaresSettings, Problem, Termination,
 };
-use hiirs_spectra::{Evaluator, Indices};
-use indicatif::ProgressBar;
-use serde::Serialize;
+use hiirs_spectra::Indices;
+use serde::{Deserialize, Serialize};
 
-use crate::cli::GlobalArgs;
-use crate::output::{atomic_write, create_dir, progress_bar, text_table, CliError};
-
-use super::load_config;
-use super::variables::{check_range, KeyRule};
-
-/// Default seed of the global stage.
-pub const DEFAULT_SEED: u64 = 2023;
+use crate::design::DesignEvaluator;
+use crate::progress::{GenerationProgress, Progress};
+use crate::variable::{DesignVariable, KeyRule};
+use crate::{Index, StudyError};
 
 /// Relative uncertainty `σ` of a measured value when the targets file gives none (5 %).
 pub const DEFAULT_UNCERTAINTY: f64 = 0.05;
@@ -48,122 +42,28 @@ const WEAK_LOADING_SQUARED: f64 = 0.25;
 /// Relative standard errors above this are flagged (100 %).
 pub const MAX_RELATIVE_STANDARD_ERROR: f64 = 1.0;
 
-/// `hiirs calibrate`.
-#[derive(Debug, Args)]
-pub struct CalibrateArgs {
-    /// Targets file (TOML): `[[case]]` tables with a `design` and `measured` indices
-    /// (docs/calibration.md).
-    #[arg(long, value_name = "FILE")]
-    pub targets: PathBuf,
-    /// Config keys to fit, comma-separated (default: the identifiable MODEL.md §6
-    /// assumptions for the suspension).
-    #[arg(long, value_delimiter = ',', value_name = "KEY,...")]
-    pub parameters: Vec<String>,
-    /// Search range of a fitted key, e.g. `--bounds hiirs.pipe_length=1:8` (repeatable).
-    #[arg(long = "bounds", value_name = "KEY=LO:HI")]
-    pub bounds: Vec<String>,
-    /// Suspension whose model is fitted.
-    #[arg(long, value_enum, default_value = "hiirs")]
-    pub suspension: CalibrationSuspension,
-    /// Seed of the global (GA) stage.
-    #[arg(long, default_value_t = DEFAULT_SEED)]
-    pub seed: u64,
-    /// GA generations of the global stage (0: refine from the config's values only).
-    #[arg(long, default_value_t = 30)]
-    pub generations: usize,
-    /// Directory for `calibrated.toml` (loadable with --config) and `calibration.json`.
-    #[arg(long, value_name = "DIR")]
-    pub out: Option<PathBuf>,
-    /// Print the report as JSON.
-    #[arg(long)]
-    pub json: bool,
-}
+/// Default GA generations of the global stage.
+pub const DEFAULT_GENERATIONS: usize = 30;
 
-/// The suspension a calibration fits.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum CalibrationSuspension {
-    /// Hydraulic integrated interconnected regenerative suspension.
-    Hiirs,
-    /// Traditional spring–damper suspension.
-    Ts,
-    /// Traditional suspension with an anti-roll bar.
-    Arb,
-}
-
-impl CalibrationSuspension {
-    /// The model kind.
-    pub fn kind(self) -> SuspensionKind {
-        match self {
-            CalibrationSuspension::Hiirs => SuspensionKind::Hiirs,
-            CalibrationSuspension::Ts => SuspensionKind::Ts,
-            CalibrationSuspension::Arb => SuspensionKind::Arb,
-        }
-    }
-}
+/// The order of the indices in a case's measurements (and so in the residual table): the
+/// order calibration outputs have always used, which lists bounce before roll.
+pub const MEASUREMENT_ORDER: [Index; 5] = [
+    Index::RideComfort,
+    Index::RoadHolding,
+    Index::HarvestedPower,
+    Index::BounceAcceleration,
+    Index::RollAcceleration,
+];
 
 // ---------------------------------------------------------------------------------------
 // Targets
 // ---------------------------------------------------------------------------------------
 
-/// An index that can be measured.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize)]
-#[serde(rename_all = "snake_case")]
-pub enum TargetIndex {
-    /// `J1`, weighted RMS acceleration, m/s².
-    RideComfort,
-    /// `J2`, RMS dynamic tire load, N.
-    RoadHolding,
-    /// `J3`, harvested power, W.
-    HarvestedPower,
-    /// Weighted RMS bounce acceleration, m/s².
-    BounceAcceleration,
-    /// Weighted RMS roll acceleration, rad/s².
-    RollAcceleration,
-}
-
-impl TargetIndex {
-    /// Every index, in the order of reports.
-    pub const ALL: [TargetIndex; 5] = [
-        TargetIndex::RideComfort,
-        TargetIndex::RoadHolding,
-        TargetIndex::HarvestedPower,
-        TargetIndex::BounceAcceleration,
-        TargetIndex::RollAcceleration,
-    ];
-
-    /// The name used in targets files and outputs.
-    pub fn name(self) -> &'static str {
-        match self {
-            TargetIndex::RideComfort => "ride_comfort",
-            TargetIndex::RoadHolding => "road_holding",
-            TargetIndex::HarvestedPower => "harvested_power",
-            TargetIndex::BounceAcceleration => "bounce_acceleration",
-            TargetIndex::RollAcceleration => "roll_acceleration",
-        }
-    }
-
-    /// Parses a name.
-    pub fn parse(name: &str) -> Option<TargetIndex> {
-        TargetIndex::ALL.into_iter().find(|i| i.name() == name)
-    }
-
-    /// The value of this index.
-    pub fn of(self, i: &Indices) -> f64 {
-        match self {
-            TargetIndex::RideComfort => i.ride_comfort,
-            TargetIndex::RoadHolding => i.road_holding,
-            TargetIndex::HarvestedPower => i.harvested_power,
-            TargetIndex::BounceAcceleration => i.bounce_acceleration,
-            TargetIndex::RollAcceleration => i.roll_acceleration,
-        }
-    }
-}
-
 /// One measured index of a case.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Measurement {
     /// The index.
-    pub index: TargetIndex,
+    pub index: Index,
     /// The measured (or published) value, positive.
     pub value: f64,
     /// Relative uncertainty `σ` (the residual is divided by it; [`DEFAULT_UNCERTAINTY`] when
@@ -181,18 +81,18 @@ impl Measurement {
 }
 
 /// One case: a design (config overrides) and what was measured on it.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct TargetCase {
     /// Unique name.
     pub name: String,
     /// Config overrides `(key, value as text)`, applied on top of the base config.
     pub design: Vec<(String, String)>,
-    /// Measured indices.
+    /// Measured indices, in [`MEASUREMENT_ORDER`] when parsed.
     pub measured: Vec<Measurement>,
 }
 
 /// A validated targets file.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct Targets {
     /// Where it came from (the path), for messages.
     pub origin: String,
@@ -202,195 +102,60 @@ pub struct Targets {
     pub cases: Vec<TargetCase>,
 }
 
+/// The top-level keys of a targets file.
+const TOP_KEYS: [&str; 3] = ["case", "defaults", "description"];
+/// The keys of a `[[case]]`.
+const CASE_KEYS: [&str; 5] = ["name", "design", "measured", "uncertainty", "weight"];
+
 impl Targets {
-    /// Reads and validates a targets file; errors are one line naming the file.
-    pub fn load(path: &Path) -> Result<Targets, CliError> {
+    /// Reads and validates a targets file; errors are one line naming the file (a file that
+    /// cannot be read is an input error: the user named it).
+    pub fn load(path: &Path) -> Result<Targets, StudyError> {
         let text = std::fs::read_to_string(path)
-            .map_err(|e| CliError::Input(format!("cannot read {}: {e}", path.display())))?;
+            .map_err(|e| StudyError::Input(format!("cannot read {}: {e}", path.display())))?;
         Targets::from_toml_str(&text, &path.display().to_string())
     }
 
     /// Parses and validates targets from TOML text (`origin` names it in errors).
-    pub fn from_toml_str(text: &str, origin: &str) -> Result<Targets, CliError> {
-        let bad = |m: String| CliError::Input(format!("{origin}: {m}"));
-        let table: toml::Table = toml::from_str(text).map_err(|e| {
-            bad(format!(
-                "malformed TOML: {}",
-                e.to_string()
-                    .lines()
-                    .map(str::trim)
-                    .filter(
-                        |l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' ')
-                    )
-                    .collect::<Vec<_>>()
-                    .join("; ")
-            ))
-        })?;
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Targets, StudyError> {
+        Self::parse(text, origin).map_err(|m| StudyError::Input(format!("{origin}: {m}")))
+    }
+
+    fn parse(text: &str, origin: &str) -> Result<Targets, String> {
+        let table: toml::Table =
+            toml::from_str(text).map_err(|e| format!("malformed TOML: {}", one_line(&e)))?;
         for key in table.keys() {
-            if !["case", "defaults", "description"].contains(&key.as_str()) {
-                return Err(bad(format!(
+            if !TOP_KEYS.contains(&key.as_str()) {
+                return Err(format!(
                     "unknown top-level key '{key}'{} (expected [[case]], [defaults] or description)",
-                    hint(key, &["case", "defaults", "description"])
-                )));
+                    hint(key, &TOP_KEYS)
+                ));
             }
         }
         let description = match table.get("description") {
             None => None,
             Some(toml::Value::String(s)) => Some(s.clone()),
-            Some(other) => return Err(bad(format!("description = {other}: expected a string"))),
+            Some(other) => return Err(format!("description = {other}: expected a string")),
         };
-        let (mut default_sigma, mut default_weight) = (DEFAULT_UNCERTAINTY, 1.0);
-        if let Some(defaults) = table.get("defaults") {
-            let t = defaults
-                .as_table()
-                .ok_or_else(|| bad("defaults must be a table".into()))?;
-            for (k, v) in t {
-                match k.as_str() {
-                    "uncertainty" => {
-                        default_sigma = positive_number(v, "defaults.uncertainty").map_err(bad)?
-                    }
-                    "weight" => {
-                        default_weight = positive_number(v, "defaults.weight").map_err(bad)?
-                    }
-                    other => {
-                        return Err(bad(format!(
-                            "unknown key 'defaults.{other}'{} (expected uncertainty or weight)",
-                            hint(other, &["uncertainty", "weight"])
-                        )))
-                    }
-                }
-            }
-        }
+        let defaults = parse_defaults(table.get("defaults"))?;
         let cases = match table.get("case") {
-            None => return Err(bad("no cases: add at least one [[case]]".into())),
-            Some(toml::Value::Array(a)) => a,
-            Some(_) => {
-                return Err(bad(
-                    "'case' must be an array of tables: write [[case]]".into()
-                ))
+            None => return Err("no cases: add at least one [[case]]".into()),
+            Some(toml::Value::Array(a)) if a.is_empty() => {
+                return Err("no cases: add at least one [[case]]".into())
             }
+            Some(toml::Value::Array(a)) => a,
+            Some(_) => return Err("'case' must be an array of tables: write [[case]]".into()),
         };
-        if cases.is_empty() {
-            return Err(bad("no cases: add at least one [[case]]".into()));
-        }
         let mut out: Vec<TargetCase> = Vec::new();
         for (k, case) in cases.iter().enumerate() {
-            let t = case
-                .as_table()
-                .ok_or_else(|| bad(format!("case {}: expected a table", k + 1)))?;
-            let name = match t.get("name") {
-                Some(toml::Value::String(s)) if !s.trim().is_empty() => s.trim().to_string(),
-                Some(_) => {
-                    return Err(bad(format!(
-                        "case {}: name must be a non-empty string",
-                        k + 1
-                    )))
-                }
-                None => return Err(bad(format!("case {}: missing name", k + 1))),
-            };
-            if out.iter().any(|c| c.name == name) {
-                return Err(bad(format!(
-                    "case '{name}' appears twice: names must be unique"
-                )));
+            let case = parse_case(k, case, defaults)?;
+            if out.iter().any(|c| c.name == case.name) {
+                return Err(format!(
+                    "case '{}' appears twice: names must be unique",
+                    case.name
+                ));
             }
-            let at = |m: String| bad(format!("case '{name}': {m}"));
-            const CASE_KEYS: [&str; 5] = ["name", "design", "measured", "uncertainty", "weight"];
-            for key in t.keys() {
-                if !CASE_KEYS.contains(&key.as_str()) {
-                    return Err(at(format!(
-                        "unknown key '{key}'{} (expected {})",
-                        hint(key, &CASE_KEYS),
-                        CASE_KEYS.join(", ")
-                    )));
-                }
-            }
-            // Design: nested or dotted keys, flattened.
-            let mut design = Vec::new();
-            if let Some(d) = t.get("design") {
-                let d = d
-                    .as_table()
-                    .ok_or_else(|| at("design must be a table".into()))?;
-                let mut flat = Vec::new();
-                flatten_toml("", d, &mut flat);
-                let mut probe = Config::default();
-                for (key, value) in flat {
-                    let text = match &value {
-                        toml::Value::Integer(i) => format!("{i}"),
-                        toml::Value::Float(x) => format!("{x:?}"),
-                        toml::Value::String(s) if key == "road.class" => s.clone(),
-                        other => {
-                            return Err(at(format!("design {key} = {other}: expected a number")))
-                        }
-                    };
-                    probe
-                        .set(&key, &text)
-                        .map_err(|e| at(format!("design: {e}")))?;
-                    design.push((key, text));
-                }
-                if design.iter().any(|(k, _)| k == "road.class")
-                    && design.iter().any(|(k, _)| k == "road.roughness")
-                {
-                    return Err(at(
-                        "design: road.class and road.roughness are alternatives: give one".into(),
-                    ));
-                }
-            }
-            // Measured indices.
-            let measured_table = match t.get("measured") {
-                Some(toml::Value::Table(m)) => m,
-                Some(_) => return Err(at("measured must be a table of index = value".into())),
-                None => return Err(at("missing measured table".into())),
-            };
-            if measured_table.is_empty() {
-                return Err(at("measured is empty: give at least one index".into()));
-            }
-            let mut measured = Vec::new();
-            for (key, value) in measured_table {
-                let index = parse_index(key).map_err(|m| at(format!("measured: {m}")))?;
-                let v = positive_number(value, &format!("measured.{key}")).map_err(at)?;
-                measured.push(Measurement {
-                    index,
-                    value: v,
-                    uncertainty: default_sigma,
-                    weight: default_weight,
-                });
-            }
-            // Per-index (table) or per-case (number) uncertainty and weight.
-            for field in ["uncertainty", "weight"] {
-                let Some(value) = t.get(field) else { continue };
-                let assign = |m: &mut Measurement, v: f64| {
-                    if field == "uncertainty" {
-                        m.uncertainty = v;
-                    } else {
-                        m.weight = v;
-                    }
-                };
-                match value {
-                    toml::Value::Table(per) => {
-                        for (key, v) in per {
-                            let index =
-                                parse_index(key).map_err(|m| at(format!("{field}: {m}")))?;
-                            let v = positive_number(v, &format!("{field}.{key}")).map_err(at)?;
-                            let m = measured.iter_mut().find(|m| m.index == index).ok_or_else(
-                                || at(format!("{field}.{key}: the case does not measure {key}")),
-                            )?;
-                            assign(m, v);
-                        }
-                    }
-                    other => {
-                        let v = positive_number(other, field).map_err(at)?;
-                        for m in measured.iter_mut() {
-                            assign(m, v);
-                        }
-                    }
-                }
-            }
-            measured.sort_by_key(|m| TargetIndex::ALL.iter().position(|i| *i == m.index));
-            out.push(TargetCase {
-                name,
-                design,
-                measured,
-            });
+            out.push(case);
         }
         Ok(Targets {
             origin: origin.to_string(),
@@ -403,6 +168,160 @@ impl Targets {
     pub fn num_measurements(&self) -> usize {
         self.cases.iter().map(|c| c.measured.len()).sum()
     }
+}
+
+/// A TOML parse error on one line: its message lines without the caret drawing.
+fn one_line(e: &toml::de::Error) -> String {
+    e.to_string()
+        .lines()
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))
+        .collect::<Vec<_>>()
+        .join("; ")
+}
+
+/// `[defaults]`: the uncertainty and weight of every value not given its own.
+fn parse_defaults(defaults: Option<&toml::Value>) -> Result<(f64, f64), String> {
+    let (mut sigma, mut weight) = (DEFAULT_UNCERTAINTY, 1.0);
+    let Some(defaults) = defaults else {
+        return Ok((sigma, weight));
+    };
+    let t = defaults.as_table().ok_or("defaults must be a table")?;
+    for (k, v) in t {
+        match k.as_str() {
+            "uncertainty" => sigma = positive_number(v, "defaults.uncertainty")?,
+            "weight" => weight = positive_number(v, "defaults.weight")?,
+            other => {
+                return Err(format!(
+                    "unknown key 'defaults.{other}'{} (expected uncertainty or weight)",
+                    hint(other, &["uncertainty", "weight"])
+                ))
+            }
+        }
+    }
+    Ok((sigma, weight))
+}
+
+/// The `k`-th `[[case]]` (0-based), with `defaults` = (uncertainty, weight).
+fn parse_case(k: usize, case: &toml::Value, defaults: (f64, f64)) -> Result<TargetCase, String> {
+    let t = case
+        .as_table()
+        .ok_or_else(|| format!("case {}: expected a table", k + 1))?;
+    let name = match t.get("name") {
+        Some(toml::Value::String(s)) if !s.trim().is_empty() => s.trim().to_string(),
+        Some(_) => return Err(format!("case {}: name must be a non-empty string", k + 1)),
+        None => return Err(format!("case {}: missing name", k + 1)),
+    };
+    let at = |m: String| format!("case '{name}': {m}");
+    for key in t.keys() {
+        if !CASE_KEYS.contains(&key.as_str()) {
+            return Err(at(format!(
+                "unknown key '{key}'{} (expected {})",
+                hint(key, &CASE_KEYS),
+                CASE_KEYS.join(", ")
+            )));
+        }
+    }
+    let design = match t.get("design") {
+        Some(d) => parse_design(d).map_err(at)?,
+        None => Vec::new(),
+    };
+    let mut measured = parse_measured(t.get("measured"), defaults).map_err(at)?;
+    for field in ["uncertainty", "weight"] {
+        if let Some(value) = t.get(field) {
+            assign_per_index(&mut measured, field, value).map_err(at)?;
+        }
+    }
+    measured.sort_by_key(|m| MEASUREMENT_ORDER.iter().position(|i| *i == m.index));
+    Ok(TargetCase {
+        name,
+        design,
+        measured,
+    })
+}
+
+/// A case's design: nested or dotted keys, flattened, each checked on the default config.
+fn parse_design(d: &toml::Value) -> Result<Vec<(String, String)>, String> {
+    let d = d.as_table().ok_or("design must be a table")?;
+    let mut flat = Vec::new();
+    flatten_toml("", d, &mut flat);
+    let mut probe = Config::default();
+    let mut design = Vec::new();
+    for (key, value) in flat {
+        let text = match &value {
+            toml::Value::Integer(i) => format!("{i}"),
+            toml::Value::Float(x) => format!("{x:?}"),
+            toml::Value::String(s) if key == "road.class" => s.clone(),
+            other => return Err(format!("design {key} = {other}: expected a number")),
+        };
+        probe.set(&key, &text).map_err(|e| format!("design: {e}"))?;
+        design.push((key, text));
+    }
+    let has = |k: &str| design.iter().any(|(key, _)| key == k);
+    if has("road.class") && has("road.roughness") {
+        return Err("design: road.class and road.roughness are alternatives: give one".into());
+    }
+    Ok(design)
+}
+
+/// A case's `measured` table of `index = value`, with the default uncertainty and weight.
+fn parse_measured(
+    measured: Option<&toml::Value>,
+    (sigma, weight): (f64, f64),
+) -> Result<Vec<Measurement>, String> {
+    let table = match measured {
+        Some(toml::Value::Table(m)) => m,
+        Some(_) => return Err("measured must be a table of index = value".into()),
+        None => return Err("missing measured table".into()),
+    };
+    if table.is_empty() {
+        return Err("measured is empty: give at least one index".into());
+    }
+    table
+        .iter()
+        .map(|(key, value)| {
+            Ok(Measurement {
+                index: parse_index(key).map_err(|m| format!("measured: {m}"))?,
+                value: positive_number(value, &format!("measured.{key}"))?,
+                uncertainty: sigma,
+                weight,
+            })
+        })
+        .collect()
+}
+
+/// A case's `uncertainty` or `weight` (`field`): one number for every value, or a table per
+/// index.
+fn assign_per_index(
+    measured: &mut [Measurement],
+    field: &str,
+    value: &toml::Value,
+) -> Result<(), String> {
+    let assign = |m: &mut Measurement, v: f64| {
+        if field == "uncertainty" {
+            m.uncertainty = v;
+        } else {
+            m.weight = v;
+        }
+    };
+    match value {
+        toml::Value::Table(per) => {
+            for (key, v) in per {
+                let index = parse_index(key).map_err(|m| format!("{field}: {m}"))?;
+                let v = positive_number(v, &format!("{field}.{key}"))?;
+                let m = measured
+                    .iter_mut()
+                    .find(|m| m.index == index)
+                    .ok_or_else(|| format!("{field}.{key}: the case does not measure {key}"))?;
+                assign(m, v);
+            }
+        }
+        other => {
+            let v = positive_number(other, field)?;
+            measured.iter_mut().for_each(|m| assign(m, v));
+        }
+    }
+    Ok(())
 }
 
 fn positive_number(v: &toml::Value, what: &str) -> Result<f64, String> {
@@ -418,15 +337,19 @@ fn positive_number(v: &toml::Value, what: &str) -> Result<f64, String> {
     }
 }
 
-fn parse_index(name: &str) -> Result<TargetIndex, String> {
-    TargetIndex::parse(name).ok_or_else(|| {
-        let names: Vec<&str> = TargetIndex::ALL.iter().map(|i| i.name()).collect();
-        format!(
-            "unknown index '{name}'{} (valid: {})",
-            hint(name, &names),
-            names.join(", ")
-        )
-    })
+/// An index by its key (targets files name indices by key only).
+fn parse_index(name: &str) -> Result<Index, String> {
+    MEASUREMENT_ORDER
+        .into_iter()
+        .find(|i| i.key() == name)
+        .ok_or_else(|| {
+            let names: Vec<&str> = MEASUREMENT_ORDER.iter().map(|i| i.key()).collect();
+            format!(
+                "unknown index '{name}'{} (valid: {})",
+                hint(name, &names),
+                names.join(", ")
+            )
+        })
 }
 
 /// ` (did you mean 'x'?)` for a close candidate, else empty.
@@ -440,58 +363,15 @@ fn hint(word: &str, candidates: &[&str]) -> String {
 // Parameters and settings
 // ---------------------------------------------------------------------------------------
 
-/// A fitted config key and its search range.
-#[derive(Debug, Clone, PartialEq, Serialize)]
-pub struct FitParameter {
-    /// The config key.
-    pub key: String,
-    /// Lower bound.
-    pub lower: f64,
-    /// Upper bound.
-    pub upper: f64,
-    /// Searched as `ln(value)` (the range is positive and spans at least a decade).
-    pub log_scale: bool,
-}
-
-impl FitParameter {
-    /// A parameter on `[lower, upper]`; log scale when `lower > 0` and `upper/lower ≥ 10`.
-    /// Errors on an unknown key or an empty or non-finite range.
-    pub fn new(key: &str, lower: f64, upper: f64) -> Result<FitParameter, CliError> {
-        KeyRule::PARAMETERS.check_key(key)?;
-        check_range(key, lower, upper)?;
-        Ok(FitParameter {
-            key: key.to_string(),
-            lower,
-            upper,
-            log_scale: lower > 0.0 && upper / lower >= 10.0,
-        })
-    }
-
-    fn to_search(&self, value: f64) -> f64 {
-        if self.log_scale {
-            value.ln()
-        } else {
-            value
-        }
-    }
-
-    fn value_at(&self, u: f64) -> f64 {
-        if self.log_scale {
-            u.exp().clamp(self.lower, self.upper)
-        } else {
-            u
-        }
-    }
-}
-
 /// The default fitted parameters of a suspension with their bounds (docs/calibration.md).
 ///
 /// HIIRS: the §6 assumptions that act on the indices strongly enough to be fitted —
 /// `check_valve_resistance` and `accumulator_valve_resistance` on `[1e8, 1e11]` Pa·s/m³,
 /// `pipe_length` on `[0.5, 10]` m, `bulk_modulus` on `[5e7, 1.5e9]` Pa and
 /// `rod_diameter_ratio` on `[0.2, 0.7]`. TS: `traditional.damping` on `[500, 20000]`
-/// N·s/m; ARB: that and `anti_roll_bar.stiffness` on `[1e3, 2e5]` N·m/rad.
-pub fn default_parameters(kind: SuspensionKind) -> Vec<FitParameter> {
+/// N·s/m; ARB: that and `anti_roll_bar.stiffness` on `[1e3, 2e5]` N·m/rad. Every range but
+/// the rod ratio's spans more than a decade and is searched in log space.
+pub fn default_parameters(kind: SuspensionKind) -> Vec<DesignVariable> {
     let list: &[(&str, f64, f64)] = match kind {
         SuspensionKind::Hiirs => &[
             ("hiirs.check_valve_resistance", 1e8, 1e11),
@@ -507,96 +387,90 @@ pub fn default_parameters(kind: SuspensionKind) -> Vec<FitParameter> {
         ],
     };
     list.iter()
-        .map(|&(k, lo, hi)| FitParameter::new(k, lo, hi).expect("valid default parameter"))
+        .map(|&(k, lo, hi)| DesignVariable::scaled(k, lo, hi))
         .collect()
 }
 
-/// Builds the fitted parameters from `--parameters` and `--bounds` strings: the defaults
-/// of `kind` when `keys` is empty; a key without `--bounds` and without a default range
-/// gets `[v/10, 10 v]` around its value `v` in `base` (which must be positive, and the
-/// config valid at both ends).
+/// The fitted parameters of a command line: `keys` (`--parameters`; the defaults of `kind`
+/// when empty), each on its `bounds` (`--bounds KEY=LO:HI`) range, else its default range of
+/// any suspension, else `[v/10, 10 v]` around its value `v` in `base` (which must be
+/// positive). Every range must give a valid `base` at both ends.
 pub fn parameters_from_args(
     base: &Config,
     kind: SuspensionKind,
     keys: &[String],
     bounds: &[String],
-) -> Result<Vec<FitParameter>, CliError> {
-    let defaults = default_parameters(kind);
-    let all_defaults: Vec<FitParameter> = SuspensionKind::ALL
-        .iter()
-        .flat_map(|&k| default_parameters(k))
-        .collect();
-    let rule = KeyRule::PARAMETERS;
-    let mut params: Vec<FitParameter> = if keys.is_empty() {
-        defaults
+) -> Result<Vec<DesignVariable>, StudyError> {
+    let mut params = if keys.is_empty() {
+        default_parameters(kind)
     } else {
-        // Empty entries of the list are skipped.
-        let given: Vec<String> = keys
-            .iter()
-            .map(|k| k.trim().to_string())
-            .filter(|k| !k.is_empty())
-            .collect();
-        if given.is_empty() {
-            return Err(CliError::Input("--parameters is empty".into()));
-        }
-        let mut out: Vec<FitParameter> = Vec::new();
-        for key in rule.parse_key_list(&given, Vec::new)? {
-            let key = key.as_str();
-            match all_defaults.iter().find(|p| p.key == key) {
-                Some(p) => out.push(p.clone()),
-                None => {
-                    let v = base.get(key)?;
-                    if v.is_nan() || v <= 0.0 {
-                        return Err(CliError::Input(format!(
-                            "{key} = {v} has no default range: give --bounds {key}=LO:HI"
-                        )));
-                    }
-                    out.push(FitParameter::new(key, v / 10.0, v * 10.0)?);
-                }
-            }
-        }
-        out
+        listed_parameters(base, keys)?
     };
+    let rule = KeyRule::PARAMETERS;
     let mut explicit = vec![false; params.len()];
     for b in bounds {
-        // The order of the bounds is checked by `FitParameter::new`.
         let (key, lo, hi) = rule.split_bounds(b)?;
         let Some(k) = params.iter().position(|p| p.key == key) else {
-            return Err(CliError::Input(format!(
+            return Err(StudyError::Input(format!(
                 "--bounds {key}: the key is not fitted (add it to --parameters)"
             )));
         };
-        params[k] = FitParameter::new(&key, lo, hi)?;
+        params[k] = DesignVariable::scaled(key, lo, hi);
+        params[k].check(rule)?;
         explicit[k] = true;
     }
-    // Every range must give a valid config at both ends.
     for (p, explicit) in params.iter().zip(explicit) {
-        for end in [p.lower, p.upper] {
-            let mut probe = base.clone();
-            probe.set_value(&p.key, end)?;
-            if let Err(e) = probe.validate() {
-                let advice = if explicit {
-                    "narrow --bounds"
-                } else {
-                    "give --bounds"
-                };
-                return Err(CliError::Input(format!(
-                    "range [{}, {}] of {} is not valid at {end}: {e}; {advice} {}=LO:HI",
-                    p.lower, p.upper, p.key, p.key
-                )));
-            }
-        }
+        let advice = if explicit {
+            "narrow --bounds"
+        } else {
+            "give --bounds"
+        };
+        p.check_ends(base, advice)?;
     }
     Ok(params)
 }
 
+/// The parameters of a `--parameters` list (empty entries skipped) on their default ranges.
+fn listed_parameters(base: &Config, keys: &[String]) -> Result<Vec<DesignVariable>, StudyError> {
+    let given: Vec<String> = keys
+        .iter()
+        .map(|k| k.trim().to_string())
+        .filter(|k| !k.is_empty())
+        .collect();
+    if given.is_empty() {
+        return Err(StudyError::Input("--parameters is empty".into()));
+    }
+    let all_defaults: Vec<DesignVariable> = SuspensionKind::ALL
+        .iter()
+        .flat_map(|&k| default_parameters(k))
+        .collect();
+    let rule = KeyRule::PARAMETERS;
+    let mut out = Vec::new();
+    for key in rule.parse_key_list(&given, Vec::new)? {
+        if let Some(p) = all_defaults.iter().find(|p| p.key == key) {
+            out.push(p.clone());
+            continue;
+        }
+        let v = base.get(&key)?;
+        if v.is_nan() || v <= 0.0 {
+            return Err(StudyError::Input(format!(
+                "{key} = {v} has no default range: give --bounds {key}=LO:HI"
+            )));
+        }
+        let p = DesignVariable::scaled(key, v / 10.0, v * 10.0);
+        p.check(rule)?;
+        out.push(p);
+    }
+    Ok(out)
+}
+
 /// Settings of [`calibrate`].
-#[derive(Debug, Clone, PartialEq)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CalibrationSettings {
     /// The suspension model fitted.
     pub suspension: SuspensionKind,
     /// The fitted parameters.
-    pub parameters: Vec<FitParameter>,
+    pub parameters: Vec<DesignVariable>,
     /// Seed of the global stage.
     pub seed: u64,
     /// GA population size of the global stage.
@@ -608,18 +482,17 @@ pub struct CalibrationSettings {
 }
 
 impl CalibrationSettings {
-    /// The defaults for a suspension: its [`default_parameters`], seed 2023, a GA of
-    /// `max(20, 8 n)` individuals over 30 generations, and LM with central differences
-    /// (step 1e-5 in the search coordinates) to a gradient cosine of 1e-8.
+    /// The defaults for a suspension: its [`default_parameters`], seed
+    /// [`crate::DEFAULT_SEED`], a GA of `max(20, 8 n)` individuals over 30 generations, and
+    /// LM with central differences (step 1e-5 in the search coordinates) to a gradient cosine
+    /// of 1e-8.
     pub fn new(suspension: SuspensionKind) -> CalibrationSettings {
-        let parameters = default_parameters(suspension);
-        let population = (8 * parameters.len()).max(20);
         CalibrationSettings {
             suspension,
-            parameters,
-            seed: DEFAULT_SEED,
-            population,
-            generations: 30,
+            parameters: Vec::new(),
+            seed: crate::DEFAULT_SEED,
+            population: 0,
+            generations: DEFAULT_GENERATIONS,
             least_squares: LeastSquaresSettings {
                 max_iterations: 100,
                 gradient_tolerance: 1e-8,
@@ -630,6 +503,15 @@ impl CalibrationSettings {
                 ..LeastSquaresSettings::default()
             },
         }
+        .with_parameters(default_parameters(suspension))
+    }
+
+    /// These settings fitting `parameters`, with the population sized for them
+    /// (`max(20, 8 n)`).
+    pub fn with_parameters(mut self, parameters: Vec<DesignVariable>) -> CalibrationSettings {
+        self.population = (8 * parameters.len()).max(20);
+        self.parameters = parameters;
+        self
     }
 }
 
@@ -637,72 +519,60 @@ impl CalibrationSettings {
 // The model of a fit
 // ---------------------------------------------------------------------------------------
 
+/// A case ready to evaluate: its config (base + design) in an evaluator varying the fitted
+/// keys (its own road per evaluation when a fitted key changes the road).
 struct PreparedCase {
     name: String,
-    config: Config,
-    evaluator: Evaluator,
+    evaluator: DesignEvaluator,
     measured: Vec<Measurement>,
 }
 
 struct FitModel<'a> {
     cases: Vec<PreparedCase>,
-    params: &'a [FitParameter],
+    params: &'a [DesignVariable],
     kind: SuspensionKind,
-    rebuild_evaluator: bool,
 }
 
 impl FitModel<'_> {
+    /// The config values of a search point.
     fn values(&self, u: &[f64]) -> Vec<f64> {
         self.params
             .iter()
             .zip(u)
-            .map(|(p, &u)| p.value_at(u))
+            .map(|(p, &u)| p.value(u))
             .collect()
     }
 
-    fn case_config(&self, case: &PreparedCase, values: &[f64]) -> Result<Config, CliError> {
-        let mut config = case.config.clone();
-        for (p, &v) in self.params.iter().zip(values) {
-            config.set_value(&p.key, v)?;
-        }
-        config
-            .validate()
-            .map_err(|e| CliError::Failure(format!("case '{}': {e}", case.name)))?;
-        Ok(config)
-    }
-
-    /// The indices of every case at search point `u`.
-    fn indices(&self, u: &[f64]) -> Result<Vec<Indices>, CliError> {
-        let values = self.values(u);
+    /// The indices of every case at search point `u`. Inside validated ranges, a failure is
+    /// numerical, and named by its case.
+    fn indices(&self, u: &[f64]) -> Result<Vec<Indices>, StudyError> {
+        let design: Vec<(String, f64)> = self
+            .params
+            .iter()
+            .map(|p| p.key.clone())
+            .zip(self.values(u))
+            .collect();
         self.cases
             .iter()
             .map(|case| {
-                let config = self.case_config(case, &values)?;
-                let car = config.half_car(self.kind)?;
-                let own;
-                let evaluator = if self.rebuild_evaluator {
-                    own = config.evaluator()?;
-                    &own
-                } else {
-                    &case.evaluator
-                };
-                evaluator
-                    .evaluate(&car)
-                    .map_err(|e| CliError::Failure(format!("case '{}': {e}", case.name)))
+                case.evaluator
+                    .config_of(&design)
+                    .and_then(|config| case.evaluator.evaluate(&config, self.kind))
+                    .map_err(|e| StudyError::Numerical(format!("case '{}': {e}", case.name)))
             })
             .collect()
     }
 
-    fn residuals_of(&self, indices: &[Indices]) -> Result<Vec<f64>, CliError> {
+    fn residuals_of(&self, indices: &[Indices]) -> Result<Vec<f64>, StudyError> {
         let mut r = Vec::new();
         for (case, i) in self.cases.iter().zip(indices) {
             for m in &case.measured {
-                let model = m.index.of(i);
+                let model = m.index.value(i);
                 if !(model > 0.0 && model.is_finite()) {
-                    return Err(CliError::Failure(format!(
+                    return Err(StudyError::Numerical(format!(
                         "case '{}': model {} = {model} is not positive, so its log error is undefined",
                         case.name,
-                        m.index.name()
+                        m.index.key()
                     )));
                 }
                 r.push((model / m.value).ln() * m.scale());
@@ -711,18 +581,19 @@ impl FitModel<'_> {
         Ok(r)
     }
 
-    fn residuals(&self, u: &[f64]) -> Result<Vec<f64>, CliError> {
+    fn residuals(&self, u: &[f64]) -> Result<Vec<f64>, StudyError> {
         self.residuals_of(&self.indices(u)?)
     }
 }
 
+/// The sum of squares as a single-objective problem for the global stage.
 struct SumOfSquares<'a, 'b> {
     model: &'b FitModel<'a>,
     bounds: Bounds,
 }
 
 impl Problem for SumOfSquares<'_, '_> {
-    type Error = CliError;
+    type Error = StudyError;
 
     fn bounds(&self) -> Bounds {
         self.bounds.clone()
@@ -732,22 +603,25 @@ impl Problem for SumOfSquares<'_, '_> {
         1
     }
 
-    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, CliError> {
+    fn evaluate(&self, x: &[f64]) -> Result<Evaluation, StudyError> {
         // A design where the model fails is worse than any other, not fatal to the search.
         let cost = match self.model.residuals(x) {
-            Ok(r) => 0.5 * r.iter().map(|v| v * v).sum::<f64>(),
-            Err(_) => 1e300,
+            Ok(r) => half_sum_squares(&r),
+            Err(_) => FAILED_COST,
         };
         Ok(Evaluation::unconstrained(vec![cost]))
     }
 }
+
+/// The cost of a point where the model fails in the global stage.
+const FAILED_COST: f64 = 1e300;
 
 // ---------------------------------------------------------------------------------------
 // The report
 // ---------------------------------------------------------------------------------------
 
 /// One fitted parameter in a [`CalibrationReport`].
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct FittedParameter {
     /// The config key.
     pub key: String,
@@ -761,8 +635,8 @@ pub struct FittedParameter {
     pub lower: f64,
     /// Upper bound.
     pub upper: f64,
-    /// Searched in log space.
-    pub log_scale: bool,
+    /// Searched in log space (the [`DesignVariable`] field).
+    pub log: bool,
     /// Approximate standard error (first order, in the key's unit); `None` when the
     /// parameter lies in a direction the targets do not determine at all.
     pub standard_error: Option<f64>,
@@ -783,12 +657,12 @@ impl FittedParameter {
 }
 
 /// One measured value against the model.
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CaseResidual {
     /// The case.
     pub case: String,
     /// The index.
-    pub index: TargetIndex,
+    pub index: Index,
     /// Measured value.
     pub measured: f64,
     /// Model at the start (base config values).
@@ -804,7 +678,7 @@ pub struct CaseResidual {
 }
 
 /// A right singular vector of the Jacobian (in search coordinates).
-#[derive(Debug, Clone, PartialEq, Serialize)]
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct SingularDirection {
     /// Singular value.
     pub value: f64,
@@ -814,12 +688,12 @@ pub struct SingularDirection {
     pub loadings: Vec<f64>,
 }
 
-/// Everything `hiirs calibrate` reports.
-#[derive(Debug, Clone, Serialize)]
+/// Everything a calibration reports (`hiirs calibrate --json` prints it).
+#[derive(Debug, Clone, Serialize, Deserialize)]
 pub struct CalibrationReport {
     /// The targets file.
     pub targets: String,
-    /// The suspension fitted.
+    /// The suspension fitted (`hiirs`, `ts` or `arb`).
     pub suspension: String,
     /// Seed of the global stage.
     pub seed: u64,
@@ -863,7 +737,7 @@ pub struct CalibrationReport {
     pub evaluations: usize,
     /// The fitted configuration, TOML loadable with `--config`.
     pub config_toml: String,
-    /// The fitted configuration.
+    /// The fitted configuration (not serialised: `config_toml` holds it).
     #[serde(skip)]
     pub config: Config,
 }
@@ -871,10 +745,7 @@ pub struct CalibrationReport {
 impl CalibrationReport {
     /// The fitted value of a key.
     pub fn value(&self, key: &str) -> Option<f64> {
-        self.parameters
-            .iter()
-            .find(|p| p.key == key)
-            .map(|p| p.value)
+        self.parameter(key).map(|p| p.value)
     }
 
     /// The fitted parameter of a key.
@@ -890,70 +761,27 @@ impl CalibrationReport {
 /// Fits `settings.parameters` of `base` to `targets` (see the [module docs](self)).
 ///
 /// Each case's config is `base` with the case's design applied; a fitted key may not be set
-/// by a design. `progress` advances once per GA generation (pass
-/// [`ProgressBar::hidden`] for none). Errors: bad input (a design invalid on `base`, an
+/// by a design. `progress` gets a stage of one step per GA generation, then one of a step
+/// per refinement. Errors: bad input (a bad parameter range, a design invalid on `base`, an
 /// index that is zero for the suspension, a fitted key set by a design) as
-/// [`CliError::Input`]; a model failure during the fit as [`CliError::Failure`].
+/// [`StudyError::Input`]; a model failure during the fit as [`StudyError::Numerical`].
 pub fn calibrate(
     base: &Config,
     targets: &Targets,
     settings: &CalibrationSettings,
-    progress: &ProgressBar,
-) -> Result<CalibrationReport, CliError> {
-    let kind = settings.suspension;
+    progress: &dyn Progress,
+) -> Result<CalibrationReport, StudyError> {
     let params = &settings.parameters;
-    if params.is_empty() {
-        return Err(CliError::Input("no parameters to fit".into()));
-    }
-    let origin = &targets.origin;
-    let rebuild_evaluator = params
-        .iter()
-        .any(|p| p.key.starts_with("road.") || p.key.starts_with("integration."));
-    let mut cases = Vec::new();
-    for case in &targets.cases {
-        let at = |m: String| CliError::Input(format!("{origin}: case '{}': {m}", case.name));
-        let mut config = base.clone();
-        for (key, value) in &case.design {
-            if params.iter().any(|p| &p.key == key) {
-                return Err(at(format!(
-                    "design sets {key}, which is being fitted: remove one of them"
-                )));
-            }
-            if key == "road.roughness" {
-                config.road_class = None;
-            }
-            config.set(key, value).map_err(|e| at(e.to_string()))?;
-        }
-        config.validate().map_err(|e| at(e.to_string()))?;
-        if kind != SuspensionKind::Hiirs
-            && case
-                .measured
-                .iter()
-                .any(|m| m.index == TargetIndex::HarvestedPower)
-        {
-            return Err(at(format!(
-                "measures harvested_power, which is zero for {}",
-                kind.label()
-            )));
-        }
-        let evaluator = config.evaluator().map_err(|e| at(e.to_string()))?;
-        cases.push(PreparedCase {
-            name: case.name.clone(),
-            config,
-            evaluator,
-            measured: case.measured.clone(),
-        });
-    }
+    check_parameters(params)?;
     let model = FitModel {
-        cases,
+        cases: prepare_cases(base, targets, settings)?,
         params,
-        kind,
-        rebuild_evaluator,
+        kind: settings.suspension,
     };
-    let lower: Vec<f64> = params.iter().map(|p| p.to_search(p.lower)).collect();
-    let upper: Vec<f64> = params.iter().map(|p| p.to_search(p.upper)).collect();
-    let bounds = Bounds::new(lower.clone(), upper.clone())
-        .map_err(|e| CliError::Input(format!("bounds: {e}")))?;
+    let lower: Vec<f64> = params.iter().map(|p| p.search_bounds().0).collect();
+    let upper: Vec<f64> = params.iter().map(|p| p.search_bounds().1).collect();
+    let bounds =
+        Bounds::new(lower, upper).map_err(|e| StudyError::Input(format!("bounds: {e}")))?;
     let start_values: Vec<f64> = params
         .iter()
         .map(|p| base.get(&p.key).map(|v| v.clamp(p.lower, p.upper)))
@@ -964,67 +792,227 @@ pub fn calibrate(
         .map(|(p, &v)| p.to_search(v))
         .collect();
     let start_indices = model.indices(&start_u)?;
-    let start_residuals = model.residuals_of(&start_indices)?;
-    let start_cost = half_sum_squares(&start_residuals);
-    let mut evaluations = 1usize;
+    let start_cost = half_sum_squares(&model.residuals_of(&start_indices)?);
 
-    // Global stage.
-    let mut starts: Vec<(&'static str, Vec<f64>)> = Vec::new();
-    let mut global_cost = None;
-    if settings.generations > 0 {
-        let problem = SumOfSquares {
-            model: &model,
-            bounds: bounds.clone(),
-        };
-        let ga = GeneticAlgorithm::new(GaSettings {
-            population_size: settings.population.max(4),
-            ..GaSettings::default()
-        })
-        .map_err(|e| CliError::Input(format!("global stage: {e}")))?;
-        let mut observe = |_: &GenerationSummary, _: &[Individual]| progress.inc(1);
-        let run = Executor::new(&problem, ga, settings.seed)
-            .termination(Termination::MaxGenerations(settings.generations))
-            .observer(&mut observe)
-            .run()
-            .map_err(|e| CliError::Failure(format!("global stage: {e}")))?;
-        evaluations += run.evaluations;
-        if let Some(best) = run.best.first() {
-            if best.objectives[0] < 1e300 {
-                global_cost = Some(best.objectives[0]);
-                starts.push(("global", best.x.clone()));
-            }
+    let global = global_stage(&model, &bounds, settings, progress)?;
+    let mut evaluations = 1 + global.as_ref().map_or(0, |g| g.evaluations);
+    let mut starts = Vec::new();
+    if let Some(g) = &global {
+        if let Some(x) = &g.best {
+            starts.push(("global", x.clone()));
         }
     }
-    starts.push(("config", start_u.clone()));
+    starts.push(("config", start_u));
+    let (refined_from, fit, refine_evaluations) =
+        refine(&model, &bounds, starts, settings, progress)?;
+    evaluations += refine_evaluations + 1;
+    let fitted_values = model.values(&fit.x);
+    let fitted_indices = model.indices(&fit.x)?;
 
-    // Refinement from each start; keep the best.
-    progress.set_message("refining (Levenberg–Marquardt)");
+    let residuals = residual_table(&model, &start_indices, &fitted_indices, &fit.residuals);
+    let m = fit.residuals.len();
+    let n = params.len();
+    let id = identifiability(&fit.jacobian, fit.cost, m, n);
+    let parameters = fitted_parameters(params, &start_values, &fitted_values, &fit, &id);
+    let mut config = base.clone();
+    for (p, &v) in params.iter().zip(&fitted_values) {
+        config.set_value(&p.key, v)?;
+    }
+    config.validate()?;
+    let mut report = CalibrationReport {
+        targets: targets.origin.clone(),
+        suspension: settings.suspension.name().to_string(),
+        seed: settings.seed,
+        cases: targets.cases.len(),
+        measurements: m,
+        parameters,
+        rms_log_error_start: rms_log_error(&residuals, |r| r.model_start),
+        rms_log_error: rms_log_error(&residuals, |r| r.model),
+        residuals,
+        start_cost,
+        global_cost: global.and_then(|g| g.best_cost),
+        cost: fit.cost,
+        degrees_of_freedom: m as i64 - n as i64,
+        residual_variance: id.residual_variance,
+        singular_directions: id.directions,
+        correlation: id.correlation,
+        refined_from: refined_from.to_string(),
+        convergence: fit.reason.describe().to_string(),
+        converged: fit.reason.converged(),
+        iterations: fit.iterations,
+        evaluations,
+        config_toml: String::new(),
+        config,
+    };
+    report.config_toml = config_toml(&report.config, &config_header(&report, settings));
+    Ok(report)
+}
+
+/// Checks the fitted parameters: at least one, each a known numeric key with a valid range,
+/// each once.
+fn check_parameters(params: &[DesignVariable]) -> Result<(), StudyError> {
+    if params.is_empty() {
+        return Err(StudyError::Input("no parameters to fit".into()));
+    }
+    for (i, p) in params.iter().enumerate() {
+        p.check(KeyRule::PARAMETERS)?;
+        if params[..i].iter().any(|q| q.key == p.key) {
+            return Err(StudyError::Input(format!("{} is fitted twice", p.key)));
+        }
+    }
+    Ok(())
+}
+
+/// Every case's config (base + design), validated, in an evaluator varying the fitted keys.
+fn prepare_cases(
+    base: &Config,
+    targets: &Targets,
+    settings: &CalibrationSettings,
+) -> Result<Vec<PreparedCase>, StudyError> {
+    let kind = settings.suspension;
+    let keys: Vec<String> = settings.parameters.iter().map(|p| p.key.clone()).collect();
+    let origin = &targets.origin;
+    targets
+        .cases
+        .iter()
+        .map(|case| {
+            let at = |m: String| StudyError::Input(format!("{origin}: case '{}': {m}", case.name));
+            let mut config = base.clone();
+            for (key, value) in &case.design {
+                if keys.contains(key) {
+                    return Err(at(format!(
+                        "design sets {key}, which is being fitted: remove one of them"
+                    )));
+                }
+                if key == "road.roughness" {
+                    // The design's roughness replaces the base config's road class.
+                    config.road_class = None;
+                }
+                config.set(key, value).map_err(|e| at(e.to_string()))?;
+            }
+            let evaluator = DesignEvaluator::new(&config, &keys).map_err(|e| at(e.to_string()))?;
+            if kind != SuspensionKind::Hiirs
+                && case
+                    .measured
+                    .iter()
+                    .any(|m| m.index == Index::HarvestedPower)
+            {
+                return Err(at(format!(
+                    "measures harvested_power, which is zero for {}",
+                    kind.label()
+                )));
+            }
+            Ok(PreparedCase {
+                name: case.name.clone(),
+                evaluator,
+                measured: case.measured.clone(),
+            })
+        })
+        .collect()
+}
+
+/// What the global stage found.
+struct GlobalStage {
+    /// The best point (search coordinates), when the model worked anywhere.
+    best: Option<Vec<f64>>,
+    /// Its cost.
+    best_cost: Option<f64>,
+    /// Model evaluations.
+    evaluations: usize,
+}
+
+/// The GA on the sum of squares (`None` when `settings.generations` is 0).
+fn global_stage(
+    model: &FitModel<'_>,
+    bounds: &Bounds,
+    settings: &CalibrationSettings,
+    progress: &dyn Progress,
+) -> Result<Option<GlobalStage>, StudyError> {
+    if settings.generations == 0 {
+        return Ok(None);
+    }
+    let problem = SumOfSquares {
+        model,
+        bounds: bounds.clone(),
+    };
+    let ga = GeneticAlgorithm::new(GaSettings {
+        population_size: settings.population.max(4),
+        ..GaSettings::default()
+    })
+    .map_err(|e| StudyError::Input(format!("global stage: {e}")))?;
+    let mut observer = GenerationProgress::new(
+        progress,
+        "calibrating (global GA)",
+        settings.generations,
+        |s| {
+            let best = s.best_objectives.as_ref().and_then(|b| b.first());
+            format!(
+                "gen {} · best cost {}",
+                s.generation,
+                best.map(|v| format!("{v:.4e}"))
+                    .unwrap_or_else(|| "—".into())
+            )
+        },
+    );
+    let run = Executor::new(&problem, ga, settings.seed)
+        .termination(Termination::MaxGenerations(settings.generations))
+        .observer(&mut observer)
+        .run()
+        .map_err(|e| StudyError::Numerical(format!("global stage: {e}")))?;
+    let best = run.best.first().filter(|b| b.objectives[0] < FAILED_COST);
+    Ok(Some(GlobalStage {
+        best: best.map(|b| b.x.clone()),
+        best_cost: best.map(|b| b.objectives[0]),
+        evaluations: run.evaluations,
+    }))
+}
+
+/// Levenberg–Marquardt from each start; the best fit, its start's label and the evaluations
+/// of all refinements.
+fn refine(
+    model: &FitModel<'_>,
+    bounds: &Bounds,
+    starts: Vec<(&'static str, Vec<f64>)>,
+    settings: &CalibrationSettings,
+    progress: &dyn Progress,
+) -> Result<(&'static str, LeastSquaresResult, usize), StudyError> {
+    progress.stage("refining (Levenberg–Marquardt)", starts.len() as u64);
     let mut best: Option<(&'static str, LeastSquaresResult)> = None;
+    let mut evaluations = 0;
     for (label, x0) in starts {
         let fit = levenberg_marquardt(
             |u: &[f64]| model.residuals(u),
             &x0,
-            Some(&bounds),
+            Some(bounds),
             &settings.least_squares,
         )
-        .map_err(|e| CliError::Failure(format!("refinement: {e}")))?;
+        .map_err(|e| StudyError::Numerical(format!("refinement: {e}")))?;
+        progress.advance(1);
         evaluations += fit.evaluations;
         if best.as_ref().is_none_or(|(_, b)| fit.cost < b.cost) {
             best = Some((label, fit));
         }
     }
-    let (refined_from, fit) = best.expect("at least one start");
-    let fitted_values = model.values(&fit.x);
-    let fitted_indices = model.indices(&fit.x)?;
-    evaluations += 1;
+    let (label, fit) = best.expect("the config's start is always refined");
+    Ok((label, fit, evaluations))
+}
 
-    // Residual table.
-    let mut residuals = Vec::new();
-    let mut k = 0;
-    for ((case, start), end) in model.cases.iter().zip(&start_indices).zip(&fitted_indices) {
-        for m in &case.measured {
-            let (s, e) = (m.index.of(start), m.index.of(end));
-            residuals.push(CaseResidual {
+/// Every measured value against the model at the start and at the fit.
+fn residual_table(
+    model: &FitModel<'_>,
+    start: &[Indices],
+    fitted: &[Indices],
+    weighted: &[f64],
+) -> Vec<CaseResidual> {
+    let rows = model
+        .cases
+        .iter()
+        .zip(start.iter().zip(fitted))
+        .flat_map(|(case, (s, e))| case.measured.iter().map(move |m| (case, m, s, e)));
+    rows.zip(weighted)
+        .map(|((case, m, start, end), &residual)| {
+            let (s, e) = (m.index.value(start), m.index.value(end));
+            CaseResidual {
                 case: case.name.clone(),
                 index: m.index,
                 measured: m.value,
@@ -1032,140 +1020,130 @@ pub fn calibrate(
                 model: e,
                 relative_error: e / m.value - 1.0,
                 relative_error_start: s / m.value - 1.0,
-                residual: fit.residuals[k],
-            });
-            k += 1;
-        }
-    }
-    let rms = |f: &dyn Fn(&CaseResidual) -> f64| {
-        (residuals.iter().map(|r| f(r).powi(2)).sum::<f64>() / residuals.len() as f64).sqrt()
-    };
-    let rms_log_error_start = rms(&|r| (r.model_start / r.measured).ln());
-    let rms_log_error = rms(&|r| (r.model / r.measured).ln());
+                residual,
+            }
+        })
+        .collect()
+}
 
-    // Identifiability.
-    let n = params.len();
-    let m = fit.residuals.len();
-    let identifiability = identifiability(&fit.jacobian, fit.cost, m, n);
-    let mut parameters = Vec::new();
-    for (j, p) in params.iter().enumerate() {
-        let value = fitted_values[j];
-        let se_u = identifiability.standard_errors[j];
-        let (standard_error, relative) = match se_u {
-            Some(se) if p.log_scale => (Some(se * value.abs()), Some(se)),
-            Some(se) => (
-                Some(se),
-                Some(if value != 0.0 {
-                    se / value.abs()
-                } else {
-                    f64::INFINITY
-                }),
-            ),
-            None => (None, None),
-        };
-        let mut flags = Vec::new();
-        if fit.at_bound[j] {
-            flags.push("at a bound of its range".to_string());
-        }
-        if identifiability.weak[j] {
-            flags.push(format!(
-                "in a near-zero singular direction (below {WEAK_DIRECTION} of the largest)"
-            ));
-        }
-        if relative.is_none_or(|r| r > MAX_RELATIVE_STANDARD_ERROR) {
-            flags.push("relative standard error above 100 %".to_string());
-        }
-        flags.dedup();
-        parameters.push(FittedParameter {
-            key: p.key.clone(),
-            unit: key_spec(&p.key).map(|s| s.unit).unwrap_or("").to_string(),
-            start: start_values[j],
-            value,
-            lower: p.lower,
-            upper: p.upper,
-            log_scale: p.log_scale,
-            standard_error,
-            relative_standard_error: relative,
-            at_bound: fit.at_bound[j],
-            flags,
-        });
-    }
+/// RMS of `ln(model/measured)` with the model value `model` of each row.
+fn rms_log_error(rows: &[CaseResidual], model: impl Fn(&CaseResidual) -> f64) -> f64 {
+    let sum: f64 = rows
+        .iter()
+        .map(|r| (model(r) / r.measured).ln().powi(2))
+        .sum();
+    (sum / rows.len() as f64).sqrt()
+}
 
-    let mut config = base.clone();
-    for (p, &v) in params.iter().zip(&fitted_values) {
-        config.set_value(&p.key, v)?;
-    }
-    config.validate()?;
-    let header = format!(
+/// The fitted parameters with their standard errors and flags.
+fn fitted_parameters(
+    params: &[DesignVariable],
+    start_values: &[f64],
+    fitted_values: &[f64],
+    fit: &LeastSquaresResult,
+    id: &Identifiability,
+) -> Vec<FittedParameter> {
+    params
+        .iter()
+        .enumerate()
+        .map(|(j, p)| {
+            let value = fitted_values[j];
+            // In log space the search coordinate's standard error is already relative.
+            let (standard_error, relative) = match id.standard_errors[j] {
+                Some(se) if p.log => (Some(se * value.abs()), Some(se)),
+                Some(se) if value != 0.0 => (Some(se), Some(se / value.abs())),
+                Some(se) => (Some(se), Some(f64::INFINITY)),
+                None => (None, None),
+            };
+            let mut flags = Vec::new();
+            if fit.at_bound[j] {
+                flags.push("at a bound of its range".to_string());
+            }
+            if id.weak[j] {
+                flags.push(format!(
+                    "in a near-zero singular direction (below {WEAK_DIRECTION} of the largest)"
+                ));
+            }
+            if relative.is_none_or(|r| r > MAX_RELATIVE_STANDARD_ERROR) {
+                flags.push("relative standard error above 100 %".to_string());
+            }
+            FittedParameter {
+                key: p.key.clone(),
+                unit: key_spec(&p.key).map(|s| s.unit).unwrap_or("").to_string(),
+                start: start_values[j],
+                value,
+                lower: p.lower,
+                upper: p.upper,
+                log: p.log,
+                standard_error,
+                relative_standard_error: relative,
+                at_bound: fit.at_bound[j],
+                flags,
+            }
+        })
+        .collect()
+}
+
+/// The comment header of the fitted config: what was fitted to what, and how well.
+fn config_header(r: &CalibrationReport, settings: &CalibrationSettings) -> String {
+    let fitted: Vec<String> = r
+        .parameters
+        .iter()
+        .map(|p| {
+            let note = if p.identifiable() {
+                ""
+            } else {
+                " (not determined)"
+            };
+            format!("{} = {}{note}", p.key, toml_number(p.value))
+        })
+        .collect();
+    format!(
         "hiirs calibrate: {} fitted to {} ({} cases, {} values), seed {}\n\
          fitted: {}\n\
          RMS log error {:.4} -> {:.4}",
-        kind.label(),
-        targets.origin,
-        targets.cases.len(),
-        m,
+        settings.suspension.label(),
+        r.targets,
+        r.cases,
+        r.measurements,
         settings.seed,
-        parameters
-            .iter()
-            .map(|p| format!(
-                "{} = {}{}",
-                p.key,
-                toml_number(p.value),
-                if p.identifiable() {
-                    ""
-                } else {
-                    " (not determined)"
-                }
-            ))
-            .collect::<Vec<_>>()
-            .join(", "),
-        rms_log_error_start,
-        rms_log_error
-    );
-    let config_toml = config_toml(&config, &header);
-    Ok(CalibrationReport {
-        targets: targets.origin.clone(),
-        suspension: kind.name().to_string(),
-        seed: settings.seed,
-        cases: targets.cases.len(),
-        measurements: m,
-        parameters,
-        residuals,
-        start_cost,
-        global_cost,
-        cost: fit.cost,
-        rms_log_error_start,
-        rms_log_error,
-        degrees_of_freedom: m as i64 - n as i64,
-        residual_variance: identifiability.residual_variance,
-        singular_directions: identifiability.directions,
-        correlation: identifiability.correlation,
-        refined_from: refined_from.to_string(),
-        convergence: fit.reason.describe().to_string(),
-        converged: fit.reason.converged(),
-        iterations: fit.iterations,
-        evaluations,
-        config_toml,
-        config,
-    })
+        fitted.join(", "),
+        r.rms_log_error_start,
+        r.rms_log_error
+    )
 }
 
 fn half_sum_squares(r: &[f64]) -> f64 {
     0.5 * r.iter().map(|v| v * v).sum::<f64>()
 }
 
-struct Identifiability {
-    standard_errors: Vec<Option<f64>>,
-    weak: Vec<bool>,
-    residual_variance: Option<f64>,
-    directions: Vec<SingularDirection>,
-    correlation: Vec<Vec<Option<f64>>>,
+// ---------------------------------------------------------------------------------------
+// Identifiability
+// ---------------------------------------------------------------------------------------
+
+/// How well the targets determine the parameters, from the Jacobian at the fit (search
+/// coordinates).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Identifiability {
+    /// Standard error of each search coordinate (`None`: undetermined).
+    pub standard_errors: Vec<Option<f64>>,
+    /// Whether each parameter loads on a near-zero singular direction
+    /// (below [`WEAK_DIRECTION`] of the largest).
+    pub weak: Vec<bool>,
+    /// `2·cost / (m − n)` (`None` when `m ≤ n`).
+    pub residual_variance: Option<f64>,
+    /// The right singular vectors, largest singular value first.
+    pub directions: Vec<SingularDirection>,
+    /// Correlations of the estimates (`None` where undefined).
+    pub correlation: Vec<Vec<Option<f64>>>,
 }
 
 /// Standard errors from `max(s², 1) (JᵀJ)⁺` (the residual variance, floored at the stated
-/// uncertainties), singular directions and correlations, in search coordinates. Directions with singular value below `1e-7` of the largest are treated as
-/// undetermined (excluded from the pseudo-inverse; their parameters get no standard error).
-fn identifiability(jacobian: &[Vec<f64>], cost: f64, m: usize, n: usize) -> Identifiability {
+/// uncertainties), singular directions and correlations, for a `m × n` Jacobian of the
+/// weighted residuals at a fit of cost `cost`. Directions with singular value below `1e-7`
+/// of the largest are treated as undetermined (excluded from the pseudo-inverse; their
+/// parameters get no standard error).
+pub fn identifiability(jacobian: &[Vec<f64>], cost: f64, m: usize, n: usize) -> Identifiability {
     let mut jtj = vec![vec![0.0; n]; n];
     for row in jacobian {
         for a in 0..n {
@@ -1188,16 +1166,12 @@ fn identifiability(jacobian: &[Vec<f64>], cost: f64, m: usize, n: usize) -> Iden
         let rel = relative(singular[k]);
         if rel < WEAK_DIRECTION {
             for j in 0..n {
-                if v[j] * v[j] >= WEAK_LOADING_SQUARED {
-                    weak[j] = true;
-                }
+                weak[j] |= v[j] * v[j] >= WEAK_LOADING_SQUARED;
             }
         }
         if rel <= 1e-7 || eigen[k] <= 0.0 {
             for j in 0..n {
-                if v[j] * v[j] >= 1e-6 {
-                    undetermined[j] = true;
-                }
+                undetermined[j] |= v[j] * v[j] >= 1e-6;
             }
             continue;
         }
@@ -1207,35 +1181,17 @@ fn identifiability(jacobian: &[Vec<f64>], cost: f64, m: usize, n: usize) -> Iden
             }
         }
     }
-    let standard_errors: Vec<Option<f64>> = (0..n)
+    let standard_errors = (0..n)
         .map(|j| (!undetermined[j]).then(|| covariance[j][j].max(0.0).sqrt()))
         .collect();
-    let correlation = (0..n)
-        .map(|a| {
-            (0..n)
-                .map(|b| {
-                    let d = (covariance[a][a] * covariance[b][b]).sqrt();
-                    (!undetermined[a] && !undetermined[b] && d > 0.0)
-                        .then(|| (covariance[a][b] / d).clamp(-1.0, 1.0))
-                })
-                .collect()
-        })
-        .collect();
+    let correlation = correlation(&covariance, &undetermined);
     let directions = singular
         .iter()
         .zip(&vectors)
-        .map(|(&value, v)| {
-            // Sign convention: the largest loading positive.
-            let big = v
-                .iter()
-                .cloned()
-                .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
-            let sign = if big < 0.0 { -1.0 } else { 1.0 };
-            SingularDirection {
-                value,
-                relative: relative(value),
-                loadings: v.iter().map(|x| x * sign).collect(),
-            }
+        .map(|(&value, v)| SingularDirection {
+            value,
+            relative: relative(value),
+            loadings: largest_positive(v),
         })
         .collect();
     Identifiability {
@@ -1247,6 +1203,36 @@ fn identifiability(jacobian: &[Vec<f64>], cost: f64, m: usize, n: usize) -> Iden
     }
 }
 
+/// The correlation matrix of a covariance, undefined where a parameter is undetermined.
+fn correlation(covariance: &[Vec<f64>], undetermined: &[bool]) -> Vec<Vec<Option<f64>>> {
+    let n = covariance.len();
+    (0..n)
+        .map(|a| {
+            (0..n)
+                .map(|b| {
+                    let d = (covariance[a][a] * covariance[b][b]).sqrt();
+                    (!undetermined[a] && !undetermined[b] && d > 0.0)
+                        .then(|| (covariance[a][b] / d).clamp(-1.0, 1.0))
+                })
+                .collect()
+        })
+        .collect()
+}
+
+/// A singular vector with the sign convention of the reports: its largest loading positive.
+fn largest_positive(v: &[f64]) -> Vec<f64> {
+    let big = v
+        .iter()
+        .copied()
+        .fold(0.0f64, |a, b| if b.abs() > a.abs() { b } else { a });
+    let sign = if big < 0.0 { -1.0 } else { 1.0 };
+    v.iter().map(|x| x * sign).collect()
+}
+
+// ---------------------------------------------------------------------------------------
+// The fitted config as TOML
+// ---------------------------------------------------------------------------------------
+
 /// A config as TOML tables (loadable with `--config`), after a `#` comment header.
 pub fn config_toml(config: &Config, header: &str) -> String {
     let values = config.values();
@@ -1256,7 +1242,7 @@ pub fn config_toml(config: &Config, header: &str) -> String {
         if has_class && key == "road.roughness" {
             continue;
         }
-        let (table, name) = key.rsplit_once('.').expect("dotted key");
+        let (table, name) = key.rsplit_once('.').expect("config keys are dotted");
         let text = match value {
             ParamValue::Number(x) => toml_number(*x),
             ParamValue::Text(s) => format!("{s:?}"),
@@ -1277,232 +1263,11 @@ pub fn config_toml(config: &Config, header: &str) -> String {
 }
 
 /// A float as TOML writes it (shortest round-trip, always a float).
-fn toml_number(v: f64) -> String {
+pub fn toml_number(v: f64) -> String {
     let t = format!("{v:?}");
     if t.contains('.') || t.contains('e') || t.contains("inf") || t.contains("NaN") {
         t
     } else {
         format!("{t}.0")
     }
-}
-
-// ---------------------------------------------------------------------------------------
-// The command
-// ---------------------------------------------------------------------------------------
-
-/// Runs the command.
-pub fn run(global: &GlobalArgs, args: &CalibrateArgs) -> Result<(), CliError> {
-    let base = load_config(global)?;
-    let targets = Targets::load(&args.targets)?;
-    let kind = args.suspension.kind();
-    let mut settings = CalibrationSettings::new(kind);
-    settings.parameters = parameters_from_args(&base, kind, &args.parameters, &args.bounds)?;
-    settings.population = (8 * settings.parameters.len()).max(20);
-    settings.seed = args.seed;
-    settings.generations = args.generations;
-    if let Some(out) = &args.out {
-        create_dir(out)?;
-    }
-    let bar = progress_bar(
-        args.generations as u64,
-        "calibrating (global GA)",
-        global.quiet,
-    );
-    let report = calibrate(&base, &targets, &settings, &bar);
-    bar.finish_and_clear();
-    let report = report?;
-    let mut written = Vec::new();
-    if let Some(out) = &args.out {
-        let config_path = out.join("calibrated.toml");
-        atomic_write(&config_path, report.config_toml.as_bytes())?;
-        let json_path = out.join("calibration.json");
-        let json = serde_json::to_string_pretty(&report).expect("serialisable");
-        atomic_write(&json_path, format!("{json}\n").as_bytes())?;
-        written.push(config_path);
-        written.push(json_path);
-    }
-    if args.json {
-        println!(
-            "{}",
-            serde_json::to_string_pretty(&report).expect("serialisable")
-        );
-    } else {
-        print!("{}", render(&report));
-        for path in &written {
-            println!("wrote {}", path.display());
-        }
-    }
-    Ok(())
-}
-
-/// A number with four significant digits, scientific outside `[1e-3, 1e5)`.
-fn num(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 {
-        "0".into()
-    } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.3e}")
-    } else {
-        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-        format!("{v:.digits$}")
-    }
-}
-
-fn percent(v: f64) -> String {
-    format!("{:+.1} %", 100.0 * v)
-}
-
-/// The readable report of `hiirs calibrate`.
-pub fn render(r: &CalibrationReport) -> String {
-    let mut out = String::new();
-    out.push_str(&format!(
-        "Calibration of the {} model to {}: {} case(s), {} measured values, {} parameter(s), seed {}\n",
-        r.suspension.to_uppercase(),
-        r.targets,
-        r.cases,
-        r.measurements,
-        r.parameters.len(),
-        r.seed
-    ));
-    out.push_str(&format!(
-        "cost {} -> {}{} (refined from the {} start: {} after {} iterations; {} evaluations)\n",
-        num(r.start_cost),
-        num(r.cost),
-        r.global_cost
-            .map(|g| format!(" (global stage {})", num(g)))
-            .unwrap_or_default(),
-        r.refined_from,
-        r.convergence,
-        r.iterations,
-        r.evaluations
-    ));
-    out.push_str(&format!(
-        "RMS relative (log) error {:.2} % -> {:.2} %\n\n",
-        100.0 * r.rms_log_error_start,
-        100.0 * r.rms_log_error
-    ));
-    let header = [
-        "parameter",
-        "unit",
-        "start",
-        "fitted",
-        "lower",
-        "upper",
-        "scale",
-        "rel. SE",
-        "status",
-    ];
-    let rows: Vec<Vec<String>> = r
-        .parameters
-        .iter()
-        .map(|p| {
-            vec![
-                p.key.clone(),
-                p.unit.clone(),
-                num(p.start),
-                num(p.value),
-                num(p.lower),
-                num(p.upper),
-                if p.log_scale { "log" } else { "linear" }.into(),
-                p.relative_standard_error
-                    .map(|s| format!("{:.1} %", 100.0 * s))
-                    .unwrap_or_else(|| "undetermined".into()),
-                if p.identifiable() {
-                    "ok".into()
-                } else {
-                    "FLAGGED".into()
-                },
-            ]
-        })
-        .collect();
-    out.push_str(&text_table(&header, &rows));
-    for p in r.parameters.iter().filter(|p| !p.identifiable()) {
-        out.push_str(&format!(
-            "  FLAGGED {}: {} — the targets do not determine it; treat the value as an assumption\n",
-            p.key,
-            p.flags.join("; ")
-        ));
-    }
-    out.push('\n');
-    let header = [
-        "case",
-        "index",
-        "measured",
-        "model (start)",
-        "error (start)",
-        "model (fit)",
-        "error (fit)",
-    ];
-    let rows: Vec<Vec<String>> = r
-        .residuals
-        .iter()
-        .map(|c| {
-            vec![
-                c.case.clone(),
-                c.index.name().into(),
-                num(c.measured),
-                num(c.model_start),
-                percent(c.relative_error_start),
-                num(c.model),
-                percent(c.relative_error),
-            ]
-        })
-        .collect();
-    out.push_str(&text_table(&header, &rows));
-    out.push('\n');
-    out.push_str(&format!(
-        "Identifiability (Jacobian in search coordinates; residual variance s² {}, {} degrees of \
-         freedom; standard errors from max(s², 1)·(JᵀJ)⁻¹)\n",
-        r.residual_variance
-            .map(num)
-            .unwrap_or_else(|| "n/a (m ≤ n)".into()),
-        r.degrees_of_freedom
-    ));
-    let mut header: Vec<String> = vec!["singular value".into(), "relative".into()];
-    header.extend(r.parameters.iter().map(|p| short(&p.key)));
-    let rows: Vec<Vec<String>> = r
-        .singular_directions
-        .iter()
-        .map(|d| {
-            let mut row = vec![
-                num(d.value),
-                format!(
-                    "{:.2e}{}",
-                    d.relative,
-                    if d.relative < WEAK_DIRECTION {
-                        " WEAK"
-                    } else {
-                        ""
-                    }
-                ),
-            ];
-            row.extend(d.loadings.iter().map(|l| format!("{l:+.2}")));
-            row
-        })
-        .collect();
-    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
-    out.push_str(&text_table(&header_refs, &rows));
-    out.push('\n');
-    let mut header: Vec<String> = vec!["correlation".into()];
-    header.extend(r.parameters.iter().map(|p| short(&p.key)));
-    let rows: Vec<Vec<String>> = r
-        .parameters
-        .iter()
-        .zip(&r.correlation)
-        .map(|(p, row)| {
-            let mut cells = vec![short(&p.key)];
-            cells.extend(row.iter().map(|c| match c {
-                Some(v) => format!("{v:+.2}"),
-                None => "–".into(),
-            }));
-            cells
-        })
-        .collect();
-    let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
-    out.push_str(&text_table(&header_refs, &rows));
-    out
-}
-
-fn short(key: &str) -> String {
-    key.rsplit('.').next().unwrap_or(key).to_string()
 }

@@ -35,7 +35,11 @@ impl Index {
     ];
 
     /// The paper's three objectives J1, J2, J3.
-    pub const PAPER: [Index; 3] = [Index::RideComfort, Index::RoadHolding, Index::HarvestedPower];
+    pub const PAPER: [Index; 3] = [
+        Index::RideComfort,
+        Index::RoadHolding,
+        Index::HarvestedPower,
+    ];
 
     /// The indices a suspension has: J1, J2, and J3 for the HIIRS only (0 for TS and ARB).
     pub fn of(kind: SuspensionKind) -> Vec<Index> {

@@ -13,13 +13,14 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod calibrate;
 pub mod design;
 pub mod error;
 pub mod index;
-pub mod optimize;
-pub mod problem;
 pub mod indices_json;
+pub mod optimize;
 pub mod paper;
+pub mod problem;
 pub mod progress;
 pub mod variable;
 

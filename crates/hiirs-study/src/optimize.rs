@@ -232,7 +232,8 @@ pub fn optimize(
             "gen {} · {} evals · best {}",
             s.generation,
             s.evaluations,
-            best.map(|v| format!("{v:.4}")).unwrap_or_else(|| "—".into())
+            best.map(|v| format!("{v:.4}"))
+                .unwrap_or_else(|| "—".into())
         )
     });
     executor = executor.observer(&mut observer);
@@ -396,7 +397,6 @@ pub fn paper_case(kind: SuspensionKind, objective: Index) -> Option<PaperCase> {
         best,
     })
 }
-
 
 /// The JSON of an optimisation: `suspension`, `objective`, `seed`, `evaluations`,
 /// `generations`, `population`, `variables` (key, lower, upper, log), `initial` and `best`

@@ -211,4 +211,3 @@ pub fn check_resume<P: Problem>(problem: &P, path: &Path) -> Result<(), StudyErr
     }
     Ok(())
 }
-
