@@ -322,6 +322,7 @@ mod tests {
     fn numbers_keep_four_significant_digits() {
         assert_eq!(num(0.0), "0");
         assert_eq!(num(2935.3), "2935");
+        assert_eq!(num(12345.6), "12346");
         assert_eq!(num(0.7338), "0.7338");
         assert_eq!(num(1.1e9), "1.100e9");
         assert_eq!(num(-2.5e-4), "-2.500e-4");
