@@ -327,3 +327,106 @@ fn a_fitted_key_set_by_a_design_is_refused() {
     .unwrap_err();
     assert!(e.to_string().contains("zero for TS"), "{e}");
 }
+
+/// A fitted key of the road changes the road each evaluation is made on: the speed that
+/// produced the targets is recovered (on a road shared by every evaluation the indices would
+/// not depend on it at all).
+#[test]
+fn a_fitted_road_key_is_evaluated_on_its_own_road() {
+    let mut truth = Config::default();
+    truth.set_value("road.speed", 54.0).unwrap();
+    let indices = truth
+        .evaluator()
+        .unwrap()
+        .evaluate(&truth.half_car(SuspensionKind::Hiirs).unwrap())
+        .unwrap();
+    let measured = [Index::RideComfort, Index::RoadHolding]
+        .into_iter()
+        .map(|index| Measurement {
+            index,
+            value: index.value(&indices),
+            uncertainty: 0.05,
+            weight: 1.0,
+        })
+        .collect();
+    let targets = Targets {
+        origin: "synthetic".into(),
+        description: None,
+        cases: vec![TargetCase {
+            name: "fast".into(),
+            design: Vec::new(),
+            measured,
+        }],
+    };
+    let mut settings = CalibrationSettings::new(SuspensionKind::Hiirs)
+        .with_parameters(vec![DesignVariable::scaled("road.speed", 20.0, 120.0)]);
+    settings.generations = 0;
+    let report = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    let speed = report.value("road.speed").unwrap();
+    assert!((speed / 54.0 - 1.0).abs() < 1e-3, "speed {speed}");
+    assert!(report.cost < 1e-8, "cost {}", report.cost);
+}
+
+/// One log-space rule: a range is searched in `ln x` exactly when it is positive and spans
+/// more than a decade (a ratio of exactly 10 stays linear).
+#[test]
+fn log_space_only_beyond_a_decade() {
+    let base = Config::default();
+    let kind = SuspensionKind::Hiirs;
+    let keys = vec!["hiirs.pipe_length".to_string()];
+    let log_of = |bounds: &str| {
+        parameters_from_args(&base, kind, &keys, &[bounds.to_string()]).unwrap()[0].log
+    };
+    assert!(!log_of("hiirs.pipe_length=1:10"));
+    assert!(log_of("hiirs.pipe_length=1:10.5"));
+    for kind in SuspensionKind::ALL {
+        for p in default_parameters(kind) {
+            assert_ne!(p.upper / p.lower, 10.0, "{}", p.key);
+            assert_eq!(p.log, p.key != "hiirs.rod_diameter_ratio", "{}", p.key);
+        }
+    }
+}
+
+/// The report is the JSON of `hiirs calibrate --json`: its fields, a fitted parameter's `log`,
+/// indices by key; and it reads back.
+#[test]
+fn report_json_has_the_command_shape_and_reads_back() {
+    let targets = synthetic_targets(&TRUTH, 0.0, 0.02);
+    let report = calibrate(&Config::default(), &targets, &synthetic_settings(0), &Silent).unwrap();
+    let v = serde_json::to_value(&report).unwrap();
+    let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
+    for key in [
+        "targets",
+        "suspension",
+        "seed",
+        "cases",
+        "measurements",
+        "parameters",
+        "residuals",
+        "start_cost",
+        "global_cost",
+        "cost",
+        "rms_log_error_start",
+        "rms_log_error",
+        "degrees_of_freedom",
+        "residual_variance",
+        "singular_directions",
+        "correlation",
+        "refined_from",
+        "convergence",
+        "converged",
+        "iterations",
+        "evaluations",
+        "config_toml",
+    ] {
+        assert!(keys.contains(&key), "{key} missing from {keys:?}");
+    }
+    assert_eq!(keys.len(), 22, "{keys:?}");
+    assert_eq!(v["suspension"], "hiirs");
+    assert_eq!(v["parameters"][0]["log"], true);
+    assert!(v["parameters"][0].get("log_scale").is_none());
+    assert_eq!(v["residuals"][3]["index"], "roll_acceleration");
+    let back: hiirs_study::calibrate::CalibrationReport = serde_json::from_value(v).unwrap();
+    assert_eq!(back.parameters, report.parameters);
+    assert_eq!(back.residuals, report.residuals);
+}
