@@ -365,6 +365,17 @@ mod tests {
                 v.extend([x, -x, x * (1.0 + f64::EPSILON), x * (1.0 - f64::EPSILON)]);
             }
         }
+        // And 20 000 pseudo-random values, log-uniform over 1e-9 … 1e9 with both signs
+        // (a fixed xorshift sequence, so a failure repeats).
+        let mut state = 0x9E37_79B9_7F4A_7C15u64;
+        for _ in 0..20_000 {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            let u = (state >> 11) as f64 / (1u64 << 53) as f64;
+            let x = 10f64.powf(18.0 * u - 9.0);
+            v.push(if state & 1 == 0 { x } else { -x });
+        }
         v
     }
 

@@ -142,3 +142,55 @@ pub fn render(document: &Document) -> String {
     out.push_str("</body>\n</html>\n");
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::doc::{Figure, Section};
+
+    fn document() -> Document {
+        let mut t = Table::new(
+            "t1",
+            "Table 1. <J1> & J2",
+            &["index", "ours", "paper", "diff"],
+        );
+        t.compare(&["J1"], 1.2, Some(1.0));
+        t.compare(&["J2"], 1.0, None);
+        Document {
+            title: "A \"study\"".into(),
+            intro: vec!["x < y".into()],
+            sections: vec![Section {
+                id: "s1".into(),
+                title: "One".into(),
+                blocks: vec![
+                    Block::Table(t),
+                    Block::Figure(Figure {
+                        id: "fig1".into(),
+                        caption: "Fig. 1".into(),
+                        svg: "<?xml version=\"1.0\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\"><rect/></svg>".into(),
+                    }),
+                ],
+            }],
+        }
+    }
+
+    #[test]
+    fn the_page_escapes_text_and_holds_no_url() {
+        let page = render(&document());
+        assert!(page.contains("<title>A &quot;study&quot;</title>"));
+        assert!(page.contains("<p>x &lt; y</p>"));
+        assert!(page.contains("<caption>Table 1. &lt;J1&gt; &amp; J2</caption>"));
+        assert!(!page.contains("http") && !page.contains("<?xml"), "{page}");
+        assert!(page.contains("<figure id=\"fig1\">\n<svg><rect/></svg>"));
+        assert!(page.contains("<a href=\"#s1\">One</a>"));
+    }
+
+    #[test]
+    fn numbers_align_right_and_large_differences_are_marked() {
+        let page = render(&document());
+        assert!(page.contains("<td>J1</td><td class=\"num\">1.2</td><td class=\"num\">1</td><td class=\"num flag\">+20.0 % ⚠</td>"), "{page}");
+        assert!(page.contains("<td>J2</td><td class=\"num\">1</td><td class=\"num\">–</td>"));
+        assert!(numeric("1.25 ± 0.02") && numeric("n/a") && numeric("-7.3 %"));
+        assert!(!numeric("J1") && !numeric("1.2 m"));
+    }
+}

@@ -71,3 +71,40 @@ pub fn render(document: &Document) -> String {
     }
     out
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::doc::{Figure, Section};
+
+    #[test]
+    fn tables_figures_and_lists_render_as_markdown() {
+        let mut t = Table::new("t1", "Table 1. a|b", &["index", "ours", "paper", "diff"]);
+        t.compare(&["J1"], 1.2, Some(1.0));
+        let document = Document {
+            title: "Study".into(),
+            intro: vec!["Intro.".into()],
+            sections: vec![Section {
+                id: "s1".into(),
+                title: "One".into(),
+                blocks: vec![
+                    Block::List(vec!["a".into(), "b".into()]),
+                    Block::Table(t),
+                    Block::Figure(Figure {
+                        id: "fig1".into(),
+                        caption: "Fig. 1 *ours*".into(),
+                        svg: String::new(),
+                    }),
+                ],
+            }],
+        };
+        assert_eq!(
+            render(&document),
+            "# Study\n\nIntro.\n\n## One\n\n- a\n- b\n\n\
+             **Table 1. a\\|b** <a id=\"t1\"></a>\n\n\
+             | index | ours | paper | diff |\n| :-- | --: | --: | --: |\n\
+             | J1 | 1.2 | 1 | **+20.0 % ⚠** |\n\n\
+             ![fig1](figures/fig1.svg)\n\n*Fig. 1 \\*ours\\**\n\n"
+        );
+    }
+}
