@@ -1,7 +1,7 @@
 //! Rendering of HIIRS studies (Guo et al., Electronics 2023, 12, 891): the report as a
 //! document model ([`doc`]) written as one self-contained HTML page ([`html`]) and as
 //! Markdown ([`markdown`]); SVG charts ([`chart`]); plain-text tables ([`table`]); CSV text
-//! ([`csv_out`]); the one number formatter of every readable output ([`format`]); and an
+//! ([`csv_out`]); the one number formatter of every readable output ([`format`](mod@format)); and an
 //! output folder that writes atomically and lists what it wrote ([`output`]). It renders
 //! what `hiirs-study` returns and decides nothing.
 //!
