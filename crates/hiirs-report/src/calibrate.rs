@@ -23,8 +23,22 @@ fn percent(v: f64) -> String {
     format!("{:+.1} %", 100.0 * v)
 }
 
-/// The readable report of `hiirs calibrate`.
+/// The readable report of a calibration: the fit, the parameters, the residuals and the
+/// identifiability of the parameters.
 pub fn render(r: &CalibrationReport) -> String {
+    let mut out = summary(r);
+    out.push_str(&parameter_table(r));
+    out.push('\n');
+    out.push_str(&residual_table(r));
+    out.push('\n');
+    out.push_str(&singular_table(r));
+    out.push('\n');
+    out.push_str(&correlation_table(r));
+    out
+}
+
+/// What was fitted to what, and how far the cost fell.
+fn summary(r: &CalibrationReport) -> String {
     let mut out = String::new();
     out.push_str(&format!(
         "Calibration of the {} model to {}: {} case(s), {} measured values, {} parameter(s), seed {}\n",
@@ -52,6 +66,12 @@ pub fn render(r: &CalibrationReport) -> String {
         100.0 * r.rms_log_error_start,
         100.0 * r.rms_log_error
     ));
+    out
+}
+
+/// The fitted parameters with their status, and why the flagged ones are flagged.
+fn parameter_table(r: &CalibrationReport) -> String {
+    let mut out = String::new();
     let header = [
         "parameter",
         "unit",
@@ -94,7 +114,12 @@ pub fn render(r: &CalibrationReport) -> String {
             p.flags.join("; ")
         ));
     }
-    out.push('\n');
+    out
+}
+
+/// Every measured value against the model at the start and at the fit.
+fn residual_table(r: &CalibrationReport) -> String {
+    let mut out = String::new();
     let header = [
         "case",
         "index",
@@ -120,7 +145,12 @@ pub fn render(r: &CalibrationReport) -> String {
         })
         .collect();
     out.push_str(&text_table(&header, &rows));
-    out.push('\n');
+    out
+}
+
+/// The singular directions of the Jacobian, the weak ones marked.
+fn singular_table(r: &CalibrationReport) -> String {
+    let mut out = String::new();
     out.push_str(&format!(
         "Identifiability (Jacobian in search coordinates; residual variance s² {}, {} degrees of \
          freedom; standard errors from max(s², 1)·(JᵀJ)⁻¹)\n",
@@ -153,7 +183,12 @@ pub fn render(r: &CalibrationReport) -> String {
         .collect();
     let header_refs: Vec<&str> = header.iter().map(String::as_str).collect();
     out.push_str(&text_table(&header_refs, &rows));
-    out.push('\n');
+    out
+}
+
+/// The correlations of the estimates.
+fn correlation_table(r: &CalibrationReport) -> String {
+    let mut out = String::new();
     let mut header: Vec<String> = vec!["correlation".into()];
     header.extend(r.parameters.iter().map(|p| short(&p.key)));
     let rows: Vec<Vec<String>> = r

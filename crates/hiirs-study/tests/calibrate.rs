@@ -392,7 +392,13 @@ fn log_space_only_beyond_a_decade() {
 #[test]
 fn report_json_has_the_command_shape_and_reads_back() {
     let targets = synthetic_targets(&TRUTH, 0.0, 0.02);
-    let report = calibrate(&Config::default(), &targets, &synthetic_settings(0), &Silent).unwrap();
+    let report = calibrate(
+        &Config::default(),
+        &targets,
+        &synthetic_settings(0),
+        &Silent,
+    )
+    .unwrap();
     let v = serde_json::to_value(&report).unwrap();
     let keys: Vec<&str> = v.as_object().unwrap().keys().map(String::as_str).collect();
     for key in [
