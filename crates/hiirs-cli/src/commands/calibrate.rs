@@ -84,8 +84,14 @@ pub fn run(global: &GlobalArgs, args: &CalibrateArgs) -> Result<(), CliError> {
     if let Some(out) = &args.out {
         create_dir(out)?;
     }
-    let bar = progress_bar(args.generations as u64, "calibrating (global GA)", global.quiet);
-    let report = calibrate(&base, &targets, &settings, &|e: ProgressEvent<'_>| show(&bar, e));
+    let bar = progress_bar(
+        args.generations as u64,
+        "calibrating (global GA)",
+        global.quiet,
+    );
+    let report = calibrate(&base, &targets, &settings, &|e: ProgressEvent<'_>| {
+        show(&bar, e)
+    });
     bar.finish_and_clear();
     let report = report.map_err(cli_error)?;
     let json = serde_json::to_string_pretty(&report).expect("a report serialises");
