@@ -20,7 +20,6 @@ use crate::paper;
 use crate::progress::{Progress, Silent};
 use crate::sensitivity::{self, SensitivityReport, SensitivitySettings};
 use crate::{response, simulate, Index, StudyError};
-use search::Var;
 
 /// The computational budget of a run.
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
@@ -228,10 +227,10 @@ fn optimise(
     let ga = optimize::optimize(designs.base(), &settings, &Silent)?;
     let keys: Vec<String> = ga.best.design.iter().map(|(k, _)| k.clone()).collect();
     let x0: Vec<f64> = ga.best.design.iter().map(|(_, v)| *v).collect();
-    let vars: Vec<Var> = settings
+    let vars: Vec<crate::DesignVariable> = settings
         .variables
         .iter()
-        .map(|v| Var::new(&v.key, v.lower, v.upper))
+        .map(|v| crate::DesignVariable::scaled(v.key.clone(), v.lower, v.upper))
         .collect();
     let polished = search::polish(
         &vars,
