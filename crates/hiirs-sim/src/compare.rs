@@ -94,7 +94,10 @@ pub struct Comparison {
     pub confidence: f64,
 }
 
-/// Two-sided 97.5 % quantile of Student's t with `df` degrees of freedom.
+/// Two-sided 97.5 % quantile of Student's t with `df` degrees of freedom: the published
+/// 3-decimal table up to 30, above it the Cornish–Fisher expansion in `1/df` about the normal
+/// quantile (Abramowitz & Stegun 26.7.5, three terms: error about 1e-6 for df > 30; the
+/// former `1.96 + 2.37/df` was 0.002 low at df = 40).
 pub fn student_t975(df: usize) -> f64 {
     const T: [f64; 30] = [
         12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,
@@ -104,7 +107,14 @@ pub fn student_t975(df: usize) -> f64 {
     match df {
         0 => f64::INFINITY,
         1..=30 => T[df - 1],
-        _ => 1.959964 + 2.37 / df as f64,
+        _ => {
+            let z = 1.959_963_984_540_054_f64;
+            let nu = df as f64;
+            let g1 = (z.powi(3) + z) / 4.0;
+            let g2 = (5.0 * z.powi(5) + 16.0 * z.powi(3) + 3.0 * z) / 96.0;
+            let g3 = (3.0 * z.powi(7) + 19.0 * z.powi(5) + 17.0 * z.powi(3) - 15.0 * z) / 384.0;
+            z + g1 / nu + g2 / (nu * nu) + g3 / (nu * nu * nu)
+        }
     }
 }
 
