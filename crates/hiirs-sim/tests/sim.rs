@@ -45,11 +45,40 @@ fn energy_balance_closes_within_one_percent() {
         let r = simulate(&s, None).unwrap();
         let e = r.energy;
         println!("{:?} {:?}: {e:?}", r.suspension, input);
+        // Harvested energy stays below the work the struts take from the car (MODEL.md §4
+        // check (c), here for the nonlinear model), both from the recorded histories.
+        let (strut, harvested) = strut_work_and_harvested_energy(&r.record);
+        println!("strut work {strut:.3} J, harvested {harvested:.3} J");
+        assert!(strut > 0.0);
+        if k == 0 {
+            assert_eq!(harvested, 0.0);
+        } else {
+            assert!(
+                harvested > 0.0 && harvested < strut,
+                "harvested {harvested} J, strut work {strut} J"
+            );
+        }
         assert!(e.input > 0.0);
         assert!(e.relative_residual.abs() < 1e-3, "{e:?}");
-        // Harvested power stays below what the struts take from the car.
-        assert!(e.harvested <= e.dissipated + e.harvested);
     }
+}
+
+/// Work done on the two struts, `Σ_j ∫ F_j dx_j` (trapezoid in the compression, so no
+/// differentiated velocity is needed), and the harvested energy `∫ I²R dt` of a record.
+fn strut_work_and_harvested_energy(rec: &hiirs_sim::Record) -> (f64, f64) {
+    let mut work = 0.0;
+    for j in 0..2 {
+        let (f, x) = (&rec.strut_force[j], &rec.compression[j]);
+        for k in 1..x.len() {
+            work += 0.5 * (f[k] + f[k - 1]) * (x[k] - x[k - 1]);
+        }
+    }
+    let p = &rec.harvested_power;
+    let t = &rec.time;
+    let harvested = (1..p.len())
+        .map(|k| 0.5 * (p[k] + p[k - 1]) * (t[k] - t[k - 1]))
+        .sum();
+    (work, harvested)
 }
 
 /// At rest on a flat road the HIIRS stays in its static equilibrium: every pressure at P,
@@ -116,38 +145,69 @@ fn ts_nonlinear_agrees_with_linear_within_confidence() {
     assert!(c.worst_energy_residual < 0.01);
 }
 
-/// With the valves' cracking pressure removed, a small harmonic stroke (2 mm) of one strut
-/// gives a first-harmonic impedance whose real part (the effective damping) is within 35 %
-/// of the linear model's strut impedance (MODEL.md §4) over 1–8 Hz; measured: +25 % at
-/// 1 Hz, +20 % at 3 Hz, +8 % at 8 Hz. The gap is not an integration error (it is the same at
-/// rtol 1e-5 and 1e-7 once the manifolds' mean pressures have settled, which takes ~10 s):
-/// behind the rectifier the accumulators only smooth the rectified flow, so the motor's mean
-/// pressure drop reaches the strut as a force switching with the sign of the velocity
-/// (Coulomb-like), whereas in the linear chain the accumulator shunts bypass part of the
-/// fundamental flow around the motor. See `docs/nonlinear.md`.
+/// Rig: one strut stroked harmonically (2 mm), valves' cracking pressure removed; the
+/// first-harmonic impedance's real part (effective damping) against the linear strut impedance
+/// of MODEL.md §4 at 1, 3 and 8 Hz.
+fn damping_ratios(h: &HiirsParams, nl: &NonlinearParams) -> Vec<f64> {
+    let chain = HydraulicChain::new(h).unwrap();
+    [1.0f64, 3.0, 8.0]
+        .iter()
+        .map(|&f| {
+            // The manifolds' mean pressures settle in ~10 s.
+            let settle = (12.0 * f).ceil() as usize;
+            let (z, e) = rig_impedance(h, nl, f, 0.002, [1.0, 0.0], settle, 4).unwrap();
+            let lin = chain
+                .strut(2.0 * std::f64::consts::PI * f)
+                .unwrap()
+                .impedance;
+            println!(
+                "{f} Hz: nonlinear z = {:.0} {:+.0}i, linear z = {:.0} {:+.0}i, energy residual {:.2e}",
+                z[0][0], z[0][1], lin.re, lin.im, e.relative_residual
+            );
+            assert!(z[0][0] > 0.0);
+            assert!(e.relative_residual.abs() < 0.01);
+            z[0][0] / lin.re
+        })
+        .collect()
+}
+
+/// The mechanism behind the gap between the nonlinear strut's damping and the linear one
+/// (`docs/nonlinear.md`): behind the rectifier the accumulators and manifolds only smooth the
+/// rectified flow, so the motor's mean pressure drop reaches the strut as a force switching
+/// with the sign of the velocity, whereas in the linear chain the accumulator shunts bypass
+/// part of the fundamental flow around the motor. Without that storage (gas volumes cut to
+/// 1e-7 m³ and 4.1e-8 m³, manifolds to 1e-6 m³) the rectifier is transparent — the motor's
+/// pressure drop is a linear operator on |Q|, and the sign switch undoes the rectification —
+/// so the two models must agree: within 5 % (measured +1.7 %, −2.5 %, −1.0 % at 1, 3, 8 Hz; the
+/// rest is the nonlinear model's lumped pipes and chambers against the linear model's
+/// distributed lines: the valve transition and the rotor inertia move it by < 0.7 %). With
+/// the default storage the nonlinear damping is clearly higher (measured +25 %, +20 %, +8 %):
+/// asserted > 5 % at 1 and 3 Hz, and larger with storage than without at every frequency.
 #[test]
-fn hiirs_small_amplitude_impedance_is_close_to_the_linear_one() {
-    let h = HiirsParams::default();
+fn hiirs_damping_gap_to_the_linear_model_is_the_storage_behind_the_rectifier() {
     let nl = NonlinearParams {
         cracking_pressure: 0.0,
         valve_transition: 1e3,
         ..NonlinearParams::default()
     };
-    let chain = HydraulicChain::new(&h).unwrap();
-    for f in [1.0f64, 3.0, 8.0] {
-        let settle = (12.0 * f).ceil() as usize;
-        let (z, e) = rig_impedance(&h, &nl, f, 0.002, [1.0, 0.0], settle, 4).unwrap();
-        let lin = chain
-            .strut(2.0 * std::f64::consts::PI * f)
-            .unwrap()
-            .impedance;
-        println!(
-            "{f} Hz: nonlinear z = {:.0} {:+.0}i, linear z = {:.0} {:+.0}i, energy residual {:.2e}",
-            z[0][0], z[0][1], lin.re, lin.im, e.relative_residual
-        );
-        assert!((z[0][0] / lin.re - 1.0).abs() < 0.35, "{f} Hz");
-        assert!(z[0][0] > 0.0);
-        assert!(e.relative_residual.abs() < 0.01);
+    let stored = damping_ratios(&HiirsParams::default(), &nl);
+    let bare_hiirs = HiirsParams {
+        hp_precharge_volume: 1e-7,
+        lp_precharge_volume: 1e-7 * 3.6 / 8.7,
+        ..HiirsParams::default()
+    };
+    let bare_nl = NonlinearParams {
+        manifold_volume: 1e-6,
+        ..nl
+    };
+    let bare = damping_ratios(&bare_hiirs, &bare_nl);
+    println!("nonlinear/linear damping: with storage {stored:.3?}, without {bare:.3?}");
+    for (k, (s, b)) in stored.iter().zip(&bare).enumerate() {
+        assert!((b - 1.0).abs() < 0.05, "without storage, ratio {b}");
+        assert!(s > b, "storage raises the nonlinear damping: {s} vs {b}");
+        if k < 2 {
+            assert!(*s > 1.05, "with storage, ratio {s}");
+        }
     }
 }
 
