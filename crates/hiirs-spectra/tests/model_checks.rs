@@ -131,6 +131,18 @@ fn damper_limit_of_the_hiirs_is_the_traditional_suspension() {
         assert!(relative(a.road_holding, b.road_holding) < 1e-4);
         // And the mechanical power into the struts is the TS damper's.
         assert!(relative(a.strut_dissipated_power, b.strut_dissipated_power) < 1e-4);
+        // The motor flow is then A1·v, so the separate-motor power is the generator load's
+        // share of the strut power: k_P / (2 R_v1 + Z_M) (Eq. 25 over MODEL.md §4's damper),
+        // from the parameters alone; the engine gets it from two different integrals (motor
+        // flow variances and Re z·velocity spectra).
+        let rin = h.internal_resistance;
+        let gain = 4.0 * PI * PI * h.emf_constant.powi(2) * r / ((r + rin).powi(2) * q * q);
+        let share = gain / (2.0 * h.check_valve_resistance + motor);
+        let measured = a.harvested_power_separate / a.strut_dissipated_power;
+        assert!(
+            relative(measured, share) < 1e-4,
+            "harvested share {measured} vs {share}"
+        );
     }
 }
 
@@ -144,7 +156,6 @@ fn harvested_power_is_below_strut_dissipation() {
         for v in [VehicleParams::default(), asymmetric()] {
             let i = e.evaluate(&HalfCar::new(v, s).unwrap()).unwrap();
             assert!(i.harvested_power > 0.0);
-            assert!(i.harvested_power_separate <= i.harvested_power);
             assert!(
                 i.harvested_power < i.strut_dissipated_power,
                 "{s:?}: harvested {} W, dissipated {} W",

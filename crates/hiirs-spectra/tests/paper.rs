@@ -1,6 +1,8 @@
 //! The paper's traditional-suspension results (Tables 5 and 6) and MODEL.md §7's
 //! reproduction targets.
 
+mod reference;
+
 use hiirs_model::{AntiRollBarParams, HalfCar, Suspension, TraditionalParams, VehicleParams};
 use hiirs_spectra::{Band, Evaluator, Indices, RoadParams};
 
@@ -108,9 +110,45 @@ fn table_5_and_6_optimised_ts_and_arb_within_3_percent() {
         "ARB roll {}",
         arb.roll_acceleration
     );
-    // The tables' total is the weighted combination of the two printed RMS values.
-    let j1 = (arb.bounce_acceleration.powi(2) + (0.63 * arb.roll_acceleration).powi(2)).sqrt();
-    assert!((j1 - arb.ride_comfort).abs() < 1e-12);
+    // J1 itself, computed independently (the slow reference of `reference/mod.rs`: its own
+    // 4×4 solve, road and weightings, trapezoid on a dense grid): the engine integrates to 1e-6.
+    let band = Band::default();
+    let r = reference::Reference::new(&RoadParams::default(), (band.f_min, band.f_max)).indices(
+        &VehicleParams::default(),
+        &Suspension::AntiRollBar(
+            TraditionalParams { damping: 2282.3 },
+            AntiRollBarParams {
+                stiffness: 47441.0,
+                mount_distance: 1.25,
+            },
+        ),
+    );
+    for (ours, independent) in [
+        (arb.ride_comfort, r.ride_comfort),
+        (arb.bounce_acceleration, r.bounce_acceleration),
+        (arb.roll_acceleration, r.roll_acceleration),
+    ] {
+        assert!(within(ours, independent, 1e-5), "{ours} vs {independent}");
+    }
+}
+
+/// MODEL.md §3: the tables' "bounce/roll acceleration RMS" are the weighted RMS values, so
+/// each optimised column's total is `sqrt(b² + 0.63² r²)` of its two printed values — checked
+/// on the paper's own numbers (Table 5), to their 4-decimal rounding. The "initial" column does
+/// not follow (MODEL.md §7), which this reading must also show.
+#[test]
+fn table_5_totals_are_the_weighted_combination_of_the_printed_rms_values() {
+    let total = |bounce: f64, roll: f64| (bounce * bounce + (0.63 * roll).powi(2)).sqrt();
+    // (bounce, roll, printed total): HIIRS, TS, ARB optimised.
+    for (b, r, j1) in [
+        (0.7338, 0.4807, 0.7938),
+        (0.9567, 0.5855, 1.0254),
+        (0.9541, 0.3416, 0.9781),
+    ] {
+        assert!((total(b, r) - j1).abs() < 1.5e-4, "{b}, {r}: {}", total(b, r));
+    }
+    // Initial HIIRS column: 1.5155, 0.5762 would give 1.558, the paper prints 1.6628.
+    assert!((total(1.5155, 0.5762) - 1.6628).abs() > 0.05);
 }
 
 /// MODEL.md §7: Table 5's "initial" TS column is inconsistent with the optimised ones; the

@@ -7,6 +7,9 @@
 //!
 //! Kept deliberately naive: every frequency builds the whole chain and the whole 4×4 system.
 
+// Each test crate that includes this module uses part of it.
+#![allow(dead_code)]
+
 use std::f64::consts::PI;
 
 use hiirs_model::{HiirsParams, Suspension, VehicleParams};
