@@ -245,18 +245,30 @@ mod tests {
         );
     }
 
+    /// Every initial node is evaluated once with its index, and the refinement (forced here
+    /// by a sharp peak) only with `None`.
     #[test]
     fn cached_indices_point_at_the_initial_nodes() {
         let grid = LogGrid::new(0.5, 80.0, &[1.0, 12.5], 0.7);
         let nodes = grid.initial_nodes();
-        let _ = grid
-            .integrate::<1, ()>(1e-3, 10_000, &[0], |f, cached| {
-                if let Some(k) = cached {
-                    assert_eq!(nodes[k], f);
+        let mut seen = vec![0usize; nodes.len()];
+        let mut refined = 0;
+        let r = grid
+            .integrate::<1, ()>(1e-8, 100_000, &[0], |f, cached| {
+                match cached {
+                    Some(k) => {
+                        assert_eq!(nodes[k], f);
+                        seen[k] += 1;
+                    }
+                    None => refined += 1,
                 }
-                Ok([1.0])
+                Ok([1.0 / ((f - 17.0f64).powi(2) + 0.01)])
             })
             .unwrap();
+        assert!(r.converged);
+        assert!(seen.iter().all(|&n| n == 1), "{seen:?}");
+        assert!(refined > 0);
+        assert_eq!(r.evaluations, nodes.len() + refined);
     }
 
     #[test]
