@@ -152,6 +152,9 @@ fn nsga2_dtlz2() {
 fn nsga2_bnh_constrained() {
     let p = Bnh::new();
     let r = run_nsga2(&p, 100, 150, 4);
+    // The checks below quantify over the result: it must not be empty.
+    assert_eq!(r.population.len(), 100);
+    assert!(r.best.len() >= 50, "{} points on the front", r.best.len());
     assert!(r.best.iter().all(|i| i.is_feasible()));
     assert!(r.population.iter().all(|i| i.is_feasible()));
     let mut true_front = Vec::new();
@@ -199,6 +202,13 @@ fn nsga2_constrained_domination_reaches_feasibility() {
         "{} feasible at start",
         first.feasible_count
     );
+    // The front is non-empty (the checks below quantify over it) and spread: the feasible
+    // triangle's Pareto set is the whole segment x0 + x1 = 1.9, x0 ∈ [0.9, 1].
+    assert!(r.best.len() >= 10, "{} points on the front", r.best.len());
+    let (lo, hi) = r.best.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), i| {
+        (lo.min(i.x[0]), hi.max(i.x[0]))
+    });
+    assert!(hi - lo > 0.05, "front spans x0 ∈ [{lo}, {hi}]");
     assert!(r.best.iter().all(|i| i.is_feasible()));
     // The front lies on the constraint boundary x0 + x1 = 1.9.
     for i in &r.best {
