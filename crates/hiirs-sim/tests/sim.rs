@@ -96,6 +96,10 @@ fn hiirs_static_equilibrium_is_kept() {
     );
     s.duration = 2.0;
     let r = simulate(&s, None).unwrap();
+    // The checks below quantify over the record: it must hold the whole run.
+    assert!(r.record.time.len() > 500);
+    assert_eq!(r.record.motor_speed.len(), r.record.time.len());
+    assert_eq!(r.record.chamber_pressure[0].len(), r.record.time.len());
     let p = HiirsParams::default().system_pressure;
     let worst = r
         .record
