@@ -205,9 +205,12 @@ fn nsga2_constrained_domination_reaches_feasibility() {
     // The front is non-empty (the checks below quantify over it) and spread: the feasible
     // triangle's Pareto set is the whole segment x0 + x1 = 1.9, x0 ∈ [0.9, 1].
     assert!(r.best.len() >= 10, "{} points on the front", r.best.len());
-    let (lo, hi) = r.best.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), i| {
-        (lo.min(i.x[0]), hi.max(i.x[0]))
-    });
+    let (lo, hi) = r
+        .best
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), i| {
+            (lo.min(i.x[0]), hi.max(i.x[0]))
+        });
     assert!(hi - lo > 0.05, "front spans x0 ∈ [{lo}, {hi}]");
     assert!(r.best.iter().all(|i| i.is_feasible()));
     // The front lies on the constraint boundary x0 + x1 = 1.9.

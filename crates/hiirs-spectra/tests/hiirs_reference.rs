@@ -246,8 +246,14 @@ fn reference_road_is_right() {
     ];
     for (x, k0, k1) in table {
         let e = f64::exp(x);
-        assert!(relative(e * reference::bessel_k(0.0, x), k0) < 1e-8, "K0({x})");
-        assert!(relative(e * reference::bessel_k(1.0, x), k1) < 1e-8, "K1({x})");
+        assert!(
+            relative(e * reference::bessel_k(0.0, x), k0) < 1e-8,
+            "K0({x})"
+        );
+        assert!(
+            relative(e * reference::bessel_k(1.0, x), k1) < 1e-8,
+            "K1({x})"
+        );
     }
     let road = RoadParams::default();
     let (sd, sx) = reference::road(&road, 1e-4);

@@ -145,7 +145,11 @@ fn table_5_totals_are_the_weighted_combination_of_the_printed_rms_values() {
         (0.9567, 0.5855, 1.0254),
         (0.9541, 0.3416, 0.9781),
     ] {
-        assert!((total(b, r) - j1).abs() < 1.5e-4, "{b}, {r}: {}", total(b, r));
+        assert!(
+            (total(b, r) - j1).abs() < 1.5e-4,
+            "{b}, {r}: {}",
+            total(b, r)
+        );
     }
     // Initial HIIRS column: 1.5155, 0.5762 would give 1.558, the paper prints 1.6628.
     assert!((total(1.5155, 0.5762) - 1.6628).abs() > 0.05);

@@ -49,9 +49,15 @@ fn psd_integrals_equal_the_evaluators_variances() {
         ..HiirsParams::default()
     });
     let cars = [
-        (VehicleParams::default(), Suspension::Hiirs(HiirsParams::default())),
+        (
+            VehicleParams::default(),
+            Suspension::Hiirs(HiirsParams::default()),
+        ),
         (asymmetric, hiirs),
-        (asymmetric, Suspension::Traditional(TraditionalParams::default())),
+        (
+            asymmetric,
+            Suspension::Traditional(TraditionalParams::default()),
+        ),
     ];
     for (v, s) in cars {
         let car = HalfCar::new(v, s).unwrap();
@@ -90,7 +96,11 @@ fn psd_integrals_equal_the_evaluators_variances() {
             }
             let d = relative(*sum, rms * rms);
             eprintln!("{:?} {name}: rel. difference {d:.2e}", s.kind());
-            assert!(d < 1e-6, "{name} of {s:?}: ∫PSD {sum} vs RMS² {}", rms * rms);
+            assert!(
+                d < 1e-6,
+                "{name} of {s:?}: ∫PSD {sum} vs RMS² {}",
+                rms * rms
+            );
         }
     }
 }

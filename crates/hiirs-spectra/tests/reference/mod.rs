@@ -62,7 +62,10 @@ fn line(h: &HiirsParams, area: f64, length: f64, s: C) -> M2 {
 
 /// Series resistance (check valve, Table 2 `T3,4`, `T9,10`).
 fn series(r: f64) -> M2 {
-    [[C::new(1.0, 0.0), C::new(-r, 0.0)], [C::new(0.0, 0.0), C::new(1.0, 0.0)]]
+    [
+        [C::new(1.0, 0.0), C::new(-r, 0.0)],
+        [C::new(0.0, 0.0), C::new(1.0, 0.0)],
+    ]
 }
 
 /// Accumulator shunt: `Q_out = Q_in − P/(Z_gas + R_v2)`, `Z_gas = γ P̄²/(s P_p V_p)`.
@@ -73,7 +76,10 @@ fn accumulator(h: &HiirsParams, precharge: f64, volume: f64, s: C) -> M2 {
         let z_gas = h.polytropic_index * h.system_pressure.powi(2) / (s * precharge * volume);
         1.0 / (z_gas + h.accumulator_valve_resistance)
     };
-    [[C::new(1.0, 0.0), C::new(0.0, 0.0)], [-admittance, C::new(1.0, 0.0)]]
+    [
+        [C::new(1.0, 0.0), C::new(0.0, 0.0)],
+        [-admittance, C::new(1.0, 0.0)],
+    ]
 }
 
 /// Motor–generator `T6,7`: `P_out = P_in − Z_M Q_in`, `Q_out = η_v Q_in`.
@@ -84,7 +90,10 @@ fn motor(h: &HiirsParams, s: C) -> M2 {
     let inertial =
         4.0 * PI * PI * h.rotor_inertia * h.volumetric_efficiency / (q2 * h.mechanical_efficiency);
     let zm = electric + inertial * s;
-    [[C::new(1.0, 0.0), -zm], [C::new(0.0, 0.0), C::new(h.volumetric_efficiency, 0.0)]]
+    [
+        [C::new(1.0, 0.0), -zm],
+        [C::new(0.0, 0.0), C::new(h.volumetric_efficiency, 0.0)],
+    ]
 }
 
 /// One strut at `s`: its impedance `z = F/v` (force on the body per compression velocity) and
@@ -93,7 +102,10 @@ fn strut(h: &HiirsParams, s: C) -> (C, C) {
     let a1 = PI * h.cylinder_bore * h.cylinder_bore / 4.0;
     let a2 = a1 * (1.0 - h.rod_diameter_ratio * h.rod_diameter_ratio);
     let ap = PI * h.pipe_diameter * h.pipe_diameter / 4.0;
-    let id = [[C::new(1.0, 0.0), C::new(0.0, 0.0)], [C::new(0.0, 0.0), C::new(1.0, 0.0)]];
+    let id = [
+        [C::new(1.0, 0.0), C::new(0.0, 0.0)],
+        [C::new(0.0, 0.0), C::new(1.0, 0.0)],
+    ];
     // Table 2 order, node 1 → node 12: T1,2 first.
     let elements: [M2; 11] = [
         line(h, a1, h.chamber_length, s),
@@ -186,7 +198,12 @@ fn point(v: &VehicleParams, s_: &Suspension, f: f64) -> Point {
             ([zs; 2], [q; 2])
         }
     };
-    let mass = [sides[0].unsprung_mass, sides[1].unsprung_mass, v.sprung_mass, v.roll_inertia];
+    let mass = [
+        sides[0].unsprung_mass,
+        sides[1].unsprung_mass,
+        v.sprung_mass,
+        v.roll_inertia,
+    ];
     let mut a = [[C::new(0.0, 0.0); 4]; 4];
     for i in 0..4 {
         a[i][i] += s * s * mass[i];
@@ -201,7 +218,12 @@ fn point(v: &VehicleParams, s_: &Suspension, f: f64) -> Point {
     }
     if let Suspension::AntiRollBar(_, bar) = s_ {
         // Eq. 14: K_a = k_a·g_a g_aᵀ with g_a = (1/l_a, −1/l_a, 0, −1).
-        let ga = [1.0 / bar.mount_distance, -1.0 / bar.mount_distance, 0.0, -1.0];
+        let ga = [
+            1.0 / bar.mount_distance,
+            -1.0 / bar.mount_distance,
+            0.0,
+            -1.0,
+        ];
         for p in 0..4 {
             for q in 0..4 {
                 a[p][q] += bar.stiffness * ga[p] * ga[q];
@@ -237,8 +259,14 @@ fn point(v: &VehicleParams, s_: &Suspension, f: f64) -> Point {
         velocity,
         impedance: z,
         flow: [
-            [flow_per_v[0] * velocity[0][0], flow_per_v[0] * velocity[0][1]],
-            [flow_per_v[1] * velocity[1][0], flow_per_v[1] * velocity[1][1]],
+            [
+                flow_per_v[0] * velocity[0][0],
+                flow_per_v[0] * velocity[0][1],
+            ],
+            [
+                flow_per_v[1] * velocity[1][0],
+                flow_per_v[1] * velocity[1][1],
+            ],
         ],
     }
 }
@@ -304,7 +332,11 @@ fn quad(a: [C; 2], b: [C; 2], sd: f64, sx: f64) -> f64 {
 /// returns `(f, trapezoid weight at step h, trapezoid weight at step 2h)`.
 pub fn grid(f_min: f64, f_max: f64, h: f64) -> Vec<(f64, f64, f64)> {
     let mut edges = vec![f_min];
-    edges.extend([1.0, 2.0, 4.0, 12.5].into_iter().filter(|&b| b > f_min && b < f_max));
+    edges.extend(
+        [1.0, 2.0, 4.0, 12.5]
+            .into_iter()
+            .filter(|&b| b > f_min && b < f_max),
+    );
     edges.push(f_max);
     let mut out = Vec::new();
     for pair in edges.windows(2) {
@@ -404,14 +436,20 @@ fn indices(
         .fold(0.0, f64::max);
     let (var_l, var_r) = (fine[4], fine[5]);
     let (sl, sr) = (var_l.sqrt(), var_r.sqrt());
-    let rho = if sl > 0.0 && sr > 0.0 { fine[6] / (sl * sr) } else { 0.0 };
+    let rho = if sl > 0.0 && sr > 0.0 {
+        fine[6] / (sl * sr)
+    } else {
+        0.0
+    };
     let (power_gain, rectified) = match suspension {
         Suspension::Hiirs(hp) => {
             let r = hp.external_resistance;
-            let gain = 4.0 * PI * PI * hp.volumetric_efficiency.powi(2) * hp.emf_constant.powi(2) * r
-                / ((r + hp.internal_resistance).powi(2) * hp.motor_displacement.powi(2));
+            let gain =
+                4.0 * PI * PI * hp.volumetric_efficiency.powi(2) * hp.emf_constant.powi(2) * r
+                    / ((r + hp.internal_resistance).powi(2) * hp.motor_displacement.powi(2));
             // E[(|X|+|Y|)²] with E|X||Y| = (2σxσy/π)(√(1−ρ²) + ρ asin ρ) (MODEL.md §5).
-            let abs_xy = 2.0 * sl * sr / PI * ((1.0 - rho * rho).max(0.0).sqrt() + rho * rho.asin());
+            let abs_xy =
+                2.0 * sl * sr / PI * ((1.0 - rho * rho).max(0.0).sqrt() + rho * rho.asin());
             (gain, var_l + var_r + 2.0 * abs_xy)
         }
         _ => (0.0, 0.0),
