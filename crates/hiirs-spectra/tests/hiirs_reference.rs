@@ -259,3 +259,30 @@ fn reference_road_is_right() {
     let (sd, sx) = reference::road(&road, 1e-4);
     assert!(relative(sd, sx) < 1e-3, "{sd} vs {sx}");
 }
+
+/// One level down: the engine's strut impedance and motor-flow transfer (MODEL.md §4) against
+/// the reference's own Table 2 chain, at 400 frequencies across the band for every design, to
+/// 1e-11 relative (both are double-precision products of eleven 2×2 matrices; the engine's is
+/// fused and reordered, so they differ by rounding only: measured 4e-14; 1e-11 leaves room for
+/// the cancellation in `(Q12 − T22 Q1)/T21`). Localises a disagreement of the indices to the
+/// hydraulics or to the car.
+#[test]
+fn strut_impedance_and_motor_flow_match_the_reference_chain() {
+    let mut worst = 0.0f64;
+    for h in random_designs() {
+        let chain = hiirs_model::HydraulicChain::new(&h).unwrap();
+        for f in hiirs_spectra::spectra::log_grid(0.5, 80.0, 400) {
+            let w = 2.0 * std::f64::consts::PI * f;
+            let engine = chain.strut(w).unwrap();
+            let (z, q) = reference::strut(&h, num_complex::Complex64::new(0.0, w));
+            let dz = (engine.impedance - z).norm() / z.norm();
+            let dq = (engine.motor_flow - q).norm() / q.norm();
+            worst = worst.max(dz).max(dq);
+            assert!(
+                dz < 1e-11 && dq < 1e-11,
+                "{f} Hz: z {dz:.1e}, Q {dq:.1e} for {h:?}"
+            );
+        }
+    }
+    eprintln!("worst relative difference of the strut responses: {worst:.1e}");
+}

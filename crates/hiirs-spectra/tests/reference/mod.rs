@@ -98,7 +98,7 @@ fn motor(h: &HiirsParams, s: C) -> M2 {
 
 /// One strut at `s`: its impedance `z = F/v` (force on the body per compression velocity) and
 /// the motor inlet flow per compression velocity (state after `T4,5`).
-fn strut(h: &HiirsParams, s: C) -> (C, C) {
+pub fn strut(h: &HiirsParams, s: C) -> (C, C) {
     let a1 = PI * h.cylinder_bore * h.cylinder_bore / 4.0;
     let a2 = a1 * (1.0 - h.rod_diameter_ratio * h.rod_diameter_ratio);
     let ap = PI * h.pipe_diameter * h.pipe_diameter / 4.0;
