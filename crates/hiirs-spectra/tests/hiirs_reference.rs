@@ -15,7 +15,7 @@ use reference::{RefIndices, Reference};
 
 /// Log-uniform draw from [lo, hi].
 fn log_uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
-    (lo.ln() + rng.gen::<f64>() * (hi.ln() - lo.ln())).exp()
+    (lo.ln() + rng.random::<f64>() * (hi.ln() - lo.ln())).exp()
 }
 
 /// Twenty designs drawn across Table 3 (pressures, volumes, R and q_m log-uniform, the two
@@ -27,7 +27,7 @@ fn random_designs() -> Vec<HiirsParams> {
             let bore = if k % 4 == 0 {
                 0.01
             } else {
-                rng.gen_range(0.01..0.07)
+                rng.random_range(0.01..0.07)
             };
             HiirsParams {
                 hp_precharge_pressure: log_uniform(&mut rng, 1e5, 3e6),
@@ -37,7 +37,7 @@ fn random_designs() -> Vec<HiirsParams> {
                 external_resistance: log_uniform(&mut rng, 0.5, 300.0),
                 cylinder_bore: bore,
                 motor_displacement: log_uniform(&mut rng, 5e-6, 1e-4),
-                pipe_diameter: rng.gen_range(0.01..0.03),
+                pipe_diameter: rng.random_range(0.01..0.03),
                 system_pressure: log_uniform(&mut rng, 1e5, 3e6),
                 ..HiirsParams::default()
             }

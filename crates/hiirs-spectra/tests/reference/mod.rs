@@ -9,6 +9,8 @@
 
 // Each test crate that includes this module uses part of it.
 #![allow(dead_code)]
+// Index loops mirror the matrix notation of the equations.
+#![allow(clippy::needless_range_loop)]
 
 use std::f64::consts::PI;
 
