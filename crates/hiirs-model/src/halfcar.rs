@@ -5,13 +5,18 @@
 //! `g_l = [1, 0, −1, b_l]`, `g_r = [0, 1, −1, −b_r]`. Stiffness and damping are assembled
 //! from that geometry (`Σ k g gᵀ`), not copied from the printed matrices (MODEL.md §1: the
 //! printed `K[2,2]` has a typo). A strut of mechanical impedance `z(s)` adds `s z g gᵀ` to
-//! the dynamic stiffness `B(s) = s²M + sC̃(s) + K` of Eq. 8.
+//! the dynamic stiffness `B(s) = s²M + sC̃(s) + K` of Eq. 8. A pair of struts coupled by a
+//! symmetric two-port (a [`PassiveStrut`]) has the impedance matrix
+//! `Z = [[d, o], [o, d]]`, `d = (z_b + z_r)/2`, `o = (z_b − z_r)/2`, and adds
+//! `s Σ_ij Z_ij g_i g_jᵀ`; the bounce sub-problem of the symmetric split then sees `z_b` and
+//! the roll one `z_r`.
 
 use std::f64::consts::PI;
 
 use crate::complex2::{solve2, solve_dense};
 use crate::hydraulic::HydraulicChain;
-use crate::params::{SideParams, Suspension, VehicleParams};
+use crate::params::{SideParams, Suspension, TraditionalParams, VehicleParams};
+use crate::passive::PassiveStrut;
 use crate::{ModelError, C64};
 
 /// Which linear-algebra path solves the equations of motion.
@@ -36,8 +41,12 @@ pub struct FrequencyResponse {
     pub tire_load: [[C64; 2]; 2],
     /// Compression velocity of the left and right strut, (m/s)/m.
     pub strut_velocity: [[C64; 2]; 2],
-    /// Mechanical impedance of the left and right strut, N·s/m (the damper `C_e` for TS/ARB).
+    /// Mechanical impedance of the left and right strut, N·s/m (the damper `C_e` for TS/ARB);
+    /// for coupled struts (a modal [`PassiveStrut`]) the direct term `(z_b + z_r)/2`.
     pub strut_impedance: [C64; 2],
+    /// Impedance `[z_b, z_r]` met by the in-phase `(v_l + v_r)/2` and anti-phase
+    /// `(v_l − v_r)/2` strut velocities; both equal `strut_impedance` for uncoupled struts.
+    pub modal_strut_impedance: [C64; 2],
     /// Motor inlet flow of the left and right HIIRS chain, (m³/s)/m; zero for TS and ARB.
     pub motor_flow: [[C64; 2]; 2],
 }
@@ -48,6 +57,7 @@ pub struct HalfCar {
     vehicle: VehicleParams,
     suspension: Suspension,
     chain: Option<HydraulicChain>,
+    passive: Option<PassiveStrut>,
     path: SolverPath,
     mass: [[f64; 4]; 4],
     stiffness: [[f64; 4]; 4],
@@ -108,6 +118,38 @@ impl HalfCar {
         suspension: Suspension,
         path: SolverPath,
     ) -> Result<Self, ModelError> {
+        Self::build(vehicle, suspension, None, path)
+    }
+
+    /// A car whose struts are a general passive network (in parallel with the car's own
+    /// springs). Its [`HalfCar::suspension`] is the bare springs (a TS with no damper); the
+    /// network is [`HalfCar::passive`]. A symmetric car takes the split path.
+    pub fn with_passive(vehicle: VehicleParams, strut: PassiveStrut) -> Result<Self, ModelError> {
+        let path = if vehicle.is_symmetric() {
+            SolverPath::Symmetric
+        } else {
+            SolverPath::General
+        };
+        Self::with_passive_path(vehicle, strut, path)
+    }
+
+    /// [`HalfCar::with_passive`] with a chosen solver path.
+    pub fn with_passive_path(
+        vehicle: VehicleParams,
+        strut: PassiveStrut,
+        path: SolverPath,
+    ) -> Result<Self, ModelError> {
+        strut.validate()?;
+        let springs_only = Suspension::Traditional(TraditionalParams { damping: 0.0 });
+        Self::build(vehicle, springs_only, Some(strut), path)
+    }
+
+    fn build(
+        vehicle: VehicleParams,
+        suspension: Suspension,
+        passive: Option<PassiveStrut>,
+        path: SolverPath,
+    ) -> Result<Self, ModelError> {
         vehicle.validate()?;
         suspension.validate()?;
         if path == SolverPath::Symmetric && !vehicle.is_symmetric() {
@@ -165,6 +207,7 @@ impl HalfCar {
             vehicle,
             suspension,
             chain,
+            passive,
             path,
             mass,
             stiffness,
@@ -189,20 +232,37 @@ impl HalfCar {
         self.path
     }
 
+    /// The general passive strut network, if this car has one.
+    pub fn passive(&self) -> Option<&PassiveStrut> {
+        self.passive.as_ref()
+    }
+
     /// The HIIRS hydraulic chain, if this car has one.
     pub fn chain(&self) -> Option<&HydraulicChain> {
         self.chain.as_ref()
     }
 
-    /// Strut impedance and motor flow per unit velocity at `ω` (identical on both sides).
-    fn strut(&self, omega: f64) -> Result<(C64, C64), ModelError> {
+    /// Modal strut impedances `[z_b, z_r]` and motor flow per unit velocity at `ω` (the
+    /// flow is identical on both sides).
+    fn strut(&self, omega: f64) -> Result<([C64; 2], C64), ModelError> {
+        let zero = C64::new(0.0, 0.0);
+        if let Some(p) = &self.passive {
+            let z = p.modal_impedance(omega);
+            if z.iter().any(|z| !(z.re.is_finite() && z.im.is_finite())) {
+                return Err(ModelError::NonFinite {
+                    what: "passive strut impedance",
+                    frequency_hz: omega / (2.0 * PI),
+                });
+            }
+            return Ok((z, zero));
+        }
         match (&self.suspension, &self.chain) {
             (Suspension::Hiirs(_), Some(chain)) => {
                 let s = chain.strut(omega)?;
-                Ok((s.impedance, s.motor_flow))
+                Ok(([s.impedance; 2], s.motor_flow))
             }
             (Suspension::Traditional(t), _) | (Suspension::AntiRollBar(t, _), _) => {
-                Ok((C64::new(t.damping, 0.0), C64::new(0.0, 0.0)))
+                Ok(([C64::new(t.damping, 0.0); 2], zero))
             }
             (Suspension::Hiirs(_), None) => unreachable!("a HIIRS car always has its chain"),
         }
@@ -258,7 +318,8 @@ impl HalfCar {
             displacement,
             tire_load,
             strut_velocity,
-            strut_impedance: [z, z],
+            strut_impedance: [(z[0] + z[1]) * 0.5; 2],
+            modal_strut_impedance: z,
             motor_flow,
         })
     }
@@ -266,13 +327,14 @@ impl HalfCar {
     fn solve_symmetric(
         &self,
         s: C64,
-        z: C64,
+        z: [C64; 2],
         tire: C64,
         frequency_hz: f64,
     ) -> Result<[[C64; 2]; 4], ModelError> {
         let s2 = s * s;
         let mut modal = [[C64::new(0.0, 0.0); 2]; 2];
         for (k, red) in self.reduced.iter().enumerate() {
+            let z = z[k];
             let mut b = [[C64::new(0.0, 0.0); 2]; 2];
             for i in 0..2 {
                 for j in 0..2 {
@@ -300,18 +362,20 @@ impl HalfCar {
     fn solve_general(
         &self,
         s: C64,
-        z: C64,
+        z: [C64; 2],
         tire: [C64; 2],
         frequency_hz: f64,
     ) -> Result<[[C64; 2]; 4], ModelError> {
         let s2 = s * s;
+        let (direct, cross) = ((z[0] + z[1]) * 0.5, (z[0] - z[1]) * 0.5);
+        let g = &self.geometry;
         let mut b = [[C64::new(0.0, 0.0); 4]; 4];
         for i in 0..4 {
             for j in 0..4 {
-                let struts = self.geometry[0][i] * self.geometry[0][j]
-                    + self.geometry[1][i] * self.geometry[1][j];
+                let struts = g[0][i] * g[0][j] + g[1][i] * g[1][j];
+                let coupled = g[0][i] * g[1][j] + g[1][i] * g[0][j];
                 b[i][j] = s2 * self.mass[i][j]
-                    + s * (self.tire_damping[i][j] + z * struts)
+                    + s * (self.tire_damping[i][j] + direct * struts + cross * coupled)
                     + self.stiffness[i][j];
             }
         }
@@ -376,6 +440,89 @@ mod tests {
         let roll = r.displacement[3][0] - r.displacement[3][1];
         // Rigid roll: θ = (ξ_r − ξ_l)/(b_l + b_r) per unit anti-phase (1, −1) input: −2/(2b).
         assert!((roll + 1.0 / b).norm() < 1e-6, "{roll}");
+    }
+
+    fn modal_strut() -> PassiveStrut {
+        use crate::passive::{InerterDamper, MaxwellBranch, PassiveNetwork};
+        let bounce = PassiveNetwork {
+            damping: 1800.0,
+            maxwell: vec![MaxwellBranch {
+                stiffness: 4e4,
+                damping: 2500.0,
+            }],
+            inertance: 30.0,
+            series: InerterDamper {
+                inertance: 80.0,
+                damping: 1500.0,
+            },
+        };
+        PassiveStrut::modal(bounce, PassiveNetwork::damper(4200.0), 3e4)
+    }
+
+    /// The coupled strut pair splits exactly into bounce and roll, like the HIIRS.
+    #[test]
+    fn passive_modal_strut_split_equals_general_solve() {
+        let v = VehicleParams::default();
+        let split = HalfCar::with_passive_path(v, modal_strut(), SolverPath::Symmetric).unwrap();
+        let general = HalfCar::with_passive_path(v, modal_strut(), SolverPath::General).unwrap();
+        for f in [0.5, 1.2, 3.6, 11.0, 45.0] {
+            let w = 2.0 * PI * f;
+            let (a, b) = (
+                split.frequency_response(w).unwrap(),
+                general.frequency_response(w).unwrap(),
+            );
+            for i in 0..4 {
+                for j in 0..2 {
+                    let (x, y) = (a.displacement[i][j], b.displacement[i][j]);
+                    assert!((x - y).norm() <= 1e-10 * (1.0 + y.norm()), "{f} {i}{j}");
+                }
+            }
+        }
+    }
+
+    /// A per-side network reduced to a damper is the TS, bit for bit; a pure roll spring
+    /// on the anti-phase compression loads roll like the ARB's `2 b² k` and leaves bounce.
+    #[test]
+    fn passive_damper_is_the_traditional_suspension() {
+        use crate::passive::PassiveNetwork;
+        let v = VehicleParams::default();
+        let ts = HalfCar::new(
+            v,
+            Suspension::Traditional(TraditionalParams { damping: 2500.0 }),
+        )
+        .unwrap();
+        let net = HalfCar::with_passive(v, PassiveStrut::per_side(PassiveNetwork::damper(2500.0)))
+            .unwrap();
+        for f in [0.5, 1.2, 9.0] {
+            let w = 2.0 * PI * f;
+            let (a, b) = (
+                ts.frequency_response(w).unwrap(),
+                net.frequency_response(w).unwrap(),
+            );
+            assert_eq!(a.displacement, b.displacement);
+        }
+        let spring = PassiveStrut::modal(
+            PassiveNetwork::damper(2500.0),
+            PassiveNetwork::damper(2500.0),
+            5e4,
+        );
+        let rolled = HalfCar::with_passive(v, spring).unwrap();
+        let w = 2.0 * PI * 1e-4;
+        let (a, b) = (
+            ts.frequency_response(w).unwrap(),
+            rolled.frequency_response(w).unwrap(),
+        );
+        // Same static bounce: the roll spring takes no part in the in-phase mode.
+        assert!((a.displacement[2][0] - b.displacement[2][0]).norm() < 1e-9);
+        let w = 2.0 * PI * 1.5;
+        let (a, b) = (
+            ts.frequency_response(w).unwrap(),
+            rolled.frequency_response(w).unwrap(),
+        );
+        let bounce = |r: &FrequencyResponse| r.displacement[2][0] + r.displacement[2][1];
+        let roll = |r: &FrequencyResponse| r.displacement[3][0] - r.displacement[3][1];
+        assert!((bounce(&a) - bounce(&b)).norm() < 1e-12);
+        assert!((roll(&a) - roll(&b)).norm() > 1e-3 * roll(&a).norm());
     }
 
     #[test]

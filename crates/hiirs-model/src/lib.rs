@@ -2,7 +2,8 @@
 //! suspensions: the traditional spring–damper suspension (TS, Eq. 11), the same with an
 //! anti-roll bar (ARB, Eq. 14) and the hydraulic integrated interconnected regenerative
 //! suspension (HIIRS), the last by the hydraulic impedance (transfer-matrix) method
-//! (Eqs. 1–10 and Table 2).
+//! (Eqs. 1–10 and Table 2). A fourth strut, a general passive network ([`passive`]), bounds
+//! what any passive linear strut could do on the car.
 //!
 //! Everything here is a linear, frequency-domain model evaluated at `s = jω`; the road,
 //! the spectra and the indices live in `hiirs-spectra`. Where the paper is ambiguous the
@@ -23,6 +24,7 @@ pub mod error;
 pub mod halfcar;
 pub mod hydraulic;
 pub mod params;
+pub mod passive;
 
 pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, SolverPath};
@@ -30,6 +32,9 @@ pub use hydraulic::{HydraulicChain, StrutResponse};
 pub use params::{
     AntiRollBarParams, HiirsParams, SideParams, Suspension, SuspensionKind, TraditionalParams,
     VehicleParams,
+};
+pub use passive::{
+    InerterDamper, MaxwellBranch, PassiveFamily, PassiveNetwork, PassiveStrut, MAX_MAXWELL_BRANCHES,
 };
 
 /// Complex numbers used throughout (`f64` parts).

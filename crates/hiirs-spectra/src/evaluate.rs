@@ -3,7 +3,7 @@
 
 use std::f64::consts::PI;
 
-use hiirs_model::{FrequencyResponse, HalfCar, Suspension, C64};
+use hiirs_model::{FrequencyResponse, HalfCar, PassiveStrut, Suspension, VehicleParams, C64};
 use serde::{Deserialize, Serialize};
 
 use crate::quadrature::LogGrid;
@@ -109,6 +109,18 @@ impl Evaluator {
         self.tolerance
     }
 
+    /// The indices of a car whose struts are the passive network `design` (issue 16): the
+    /// same road, spectra and quadrature as [`Evaluator::evaluate`]; nothing is harvested
+    /// (`J3 = 0`), and `strut_dissipated_power` is the power the network absorbs.
+    pub fn evaluate_passive(
+        &self,
+        vehicle: &VehicleParams,
+        design: &PassiveStrut,
+    ) -> Result<Indices, SpectraError> {
+        let car = HalfCar::with_passive(*vehicle, design.clone())?;
+        self.evaluate(&car)
+    }
+
     /// The indices of `car` on this road.
     pub fn evaluate(&self, car: &HalfCar) -> Result<Indices, SpectraError> {
         let result = self.grid.integrate(
@@ -211,8 +223,14 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENT
     let roll = output_psd(r.displacement[3], sd, sx) * w2 * w2;
     let wk = bounce_weighting(f);
     let we = roll_weighting(f);
-    let dissipated = r.strut_impedance[0].re * output_psd(r.strut_velocity[0], sd, sx)
-        + r.strut_impedance[1].re * output_psd(r.strut_velocity[1], sd, sx);
+    // Mean power into the strut pair, Re(vᴴ Z v): with the struts coupled only through the
+    // bounce and roll modes it is 2 Re z_b |v_b|² + 2 Re z_r |v_a|² (= Σ Re z |v_j|² uncoupled).
+    let [v_l, v_r] = r.strut_velocity;
+    let in_phase = [(v_l[0] + v_r[0]) * 0.5, (v_l[1] + v_r[1]) * 0.5];
+    let anti_phase = [(v_l[0] - v_r[0]) * 0.5, (v_l[1] - v_r[1]) * 0.5];
+    let [z_b, z_r] = r.modal_strut_impedance;
+    let dissipated =
+        2.0 * (z_b.re * output_psd(in_phase, sd, sx) + z_r.re * output_psd(anti_phase, sd, sx));
     [
         wk * wk * bounce,
         we * we * roll,
