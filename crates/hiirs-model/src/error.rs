@@ -29,4 +29,12 @@ pub enum ModelError {
         /// Frequency of the failure.
         frequency_hz: f64,
     },
+    /// A strut meant to be passive has `Re z(jω) < 0` (or a non-finite `z`) at a frequency.
+    #[error("the strut is not passive at {frequency_hz} Hz: Re z = {real_part} N·s/m")]
+    NotPassive {
+        /// Frequency of the failure.
+        frequency_hz: f64,
+        /// The real part found.
+        real_part: f64,
+    },
 }

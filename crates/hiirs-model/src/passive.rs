@@ -227,8 +227,8 @@ impl PassiveStrut {
     }
 
     /// The passivity check: `Re z(jω) ≥ 0` for both modal impedances at `points` log-spaced
-    /// frequencies over `[f_min, f_max]` Hz. Returns the smallest real part found, or an
-    /// error naming the first frequency where it is negative (or not finite).
+    /// frequencies over `[f_min, f_max]` Hz. Returns the smallest real part found, or
+    /// [`ModelError::NotPassive`] at the first frequency where it is negative (or not finite).
     pub fn check_passive(&self, f_min: f64, f_max: f64, points: usize) -> Result<f64, ModelError> {
         let points = points.max(2);
         let mut least = f64::INFINITY;
@@ -236,9 +236,9 @@ impl PassiveStrut {
             let f = f_min * (f_max / f_min).powf(k as f64 / (points - 1) as f64);
             for z in self.modal_impedance(2.0 * std::f64::consts::PI * f) {
                 if !(z.re.is_finite() && z.re >= 0.0) {
-                    return Err(ModelError::NonFinite {
-                        what: "passive strut impedance (Re z < 0: not passive)",
+                    return Err(ModelError::NotPassive {
                         frequency_hz: f,
+                        real_part: z.re,
                     });
                 }
                 least = least.min(z.re);
@@ -315,7 +315,10 @@ mod tests {
             roll: rich(),
             roll_stiffness: 0.0,
         };
-        assert!(strut.check_passive(0.5, 80.0, 10).is_err());
+        assert!(matches!(
+            strut.check_passive(0.5, 80.0, 10),
+            Err(ModelError::NotPassive { real_part, .. }) if real_part < 0.0
+        ));
     }
 
     /// A per-side strut has equal modal impedances; the roll spring adds `k/s` to roll only.

@@ -24,8 +24,13 @@ fn bench(c: &mut Criterion) {
     let mut group = c.benchmark_group("passive_limit");
     group.sample_size(10);
     group.measurement_time(std::time::Duration::from_secs(30));
-    for (name, settings) in [("modal_2_one_run_100x200", single), ("modal_2_default", default)] {
-        group.bench_function(name, |b| b.iter(|| passive_limit(&config, &settings).unwrap()));
+    for (name, settings) in [
+        ("modal_2_one_run_100x200", single),
+        ("modal_2_default", default),
+    ] {
+        group.bench_function(name, |b| {
+            b.iter(|| passive_limit(&config, &settings).unwrap())
+        });
     }
     group.finish();
 }

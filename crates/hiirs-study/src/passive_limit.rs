@@ -68,7 +68,7 @@ pub enum PassiveLimitError {
     Spectra(#[from] SpectraError),
     /// A network on the front failed the passivity check (a numerical failure: the family is
     /// passive by construction).
-    #[error("a network on the passive-limit front is not passive: {0}")]
+    #[error("a network on the passive-limit front failed the passivity check: {0}")]
     NotPassive(ModelError),
     /// The optimiser failed.
     #[error(transparent)]
