@@ -94,12 +94,12 @@ fn road_power_equals_tire_and_strut_dissipation() {
                 for input in 0..2 {
                     let mut into_car = 0.0;
                     let mut tires = 0.0;
-                    for tire in 0..2 {
+                    for (tire, c_t) in ct.iter().enumerate() {
                         let xi = if tire == input { 1.0 } else { 0.0 };
                         // tire_load = k_t(y_w − ξ) + c_t s (y_w − ξ) is minus the road's push.
                         into_car += (-(r.tire_load[tire][input]) * (s * xi).conj()).re;
                         let slip = s * (r.displacement[tire][input] - xi);
-                        tires += ct[tire] * slip.norm_sqr();
+                        tires += c_t * slip.norm_sqr();
                     }
                     let (vl, vr) = (r.strut_velocity[0][input], r.strut_velocity[1][input]);
                     let (vb, va) = ((vl + vr) * 0.5, (vl - vr) * 0.5);
