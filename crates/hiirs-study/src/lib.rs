@@ -26,6 +26,7 @@ pub mod stats;
 pub mod indices_json;
 pub mod optimize;
 pub mod paper;
+pub mod passive_limit;
 pub mod problem;
 pub mod progress;
 pub mod variable;
