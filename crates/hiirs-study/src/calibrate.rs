@@ -425,6 +425,7 @@ pub fn parameters_from_args(
         } else {
             "give --bounds"
         };
+        crate::variable::check_acts_on(&p.key, kind)?;
         p.check_ends(base, advice)?;
     }
     Ok(params)

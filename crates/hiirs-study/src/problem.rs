@@ -10,7 +10,7 @@ use hiirs_spectra::{Evaluator, Indices};
 use serde_json::Value;
 
 use crate::design::{design_text, Design, DesignEvaluator};
-use crate::variable::{DesignVariable, KeyRule};
+use crate::variable::{check_acts_on, DesignVariable, KeyRule};
 use crate::{Index, StudyError};
 
 /// Config keys as design variables and named indices as objectives, as a
@@ -42,6 +42,8 @@ impl DesignProblem {
         }
         for v in &variables {
             v.check(KeyRule::VARIABLES)?;
+            check_acts_on(&v.key, kind)?;
+            v.check_ends(base, "narrow --bounds")?;
         }
         if kind != SuspensionKind::Hiirs && objectives.contains(&Index::HarvestedPower) {
             return Err(StudyError::Input(format!(

@@ -310,6 +310,7 @@ impl SensitivitySettings {
         self.check()?;
         config.validate()?;
         for p in &self.parameters {
+            crate::variable::check_acts_on(&p.name, self.suspension)?;
             for value in [p.lower, p.upper] {
                 let mut probe = config.clone();
                 probe.set_value(&p.name, value)?;

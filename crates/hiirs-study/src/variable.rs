@@ -268,3 +268,31 @@ pub fn symbol(key: &str) -> &str {
         other => other,
     }
 }
+
+/// Whether a config key acts on the linear model of a suspension: `hiirs.*` on the HIIRS
+/// only, `anti_roll_bar.*` on the ARB only, `traditional.*` on TS and ARB, `simulation.*` on
+/// none (it is the nonlinear model's), the vehicle, road, band and integration on all.
+pub fn acts_on(key: &str, kind: hiirs_model::SuspensionKind) -> bool {
+    use hiirs_model::SuspensionKind::*;
+    let section = key.split('.').next().unwrap_or(key);
+    match section {
+        "hiirs" => kind == Hiirs,
+        "anti_roll_bar" => kind == Arb,
+        "traditional" => kind != Hiirs,
+        "simulation" => false,
+        _ => true,
+    }
+}
+
+/// Refuses a varied key that does not act on the suspension (its indices would not change,
+/// and a screening or an optimisation over it would silently return nothing).
+pub fn check_acts_on(key: &str, kind: hiirs_model::SuspensionKind) -> Result<(), StudyError> {
+    if acts_on(key, kind) {
+        return Ok(());
+    }
+    Err(StudyError::Input(format!(
+        "{key} does not act on the {} model; vary a key of that suspension or choose another \
+         (--suspension)",
+        kind.label()
+    )))
+}
