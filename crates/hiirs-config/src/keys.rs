@@ -370,6 +370,30 @@ pub fn keys() -> &'static [KeySpec] {
                 "1: one motor shared by both rectifiers (HIIRS); 0: one motor per side as the linear model",
                 simulation.shared_motor
             ),
+            key!(
+                "simulation.air_fraction",
+                "–",
+                "entrained air per unit fluid volume at atmospheric pressure (Simscape default 0.005); 0: pure liquid, no cavitation floor",
+                simulation.air_fraction
+            ),
+            key!(
+                "simulation.vapour_pressure",
+                "Pa",
+                "vapour pressure of the fluid, the floor of the absolute pressures (assumed)",
+                simulation.vapour_pressure
+            ),
+            key!(
+                "simulation.atmospheric_pressure",
+                "Pa",
+                "atmospheric pressure (ISO 2533), where the air fraction is given; below it a chamber counts as cavitating",
+                simulation.atmospheric_pressure
+            ),
+            key!(
+                "simulation.air_polytropic_index",
+                "–",
+                "polytropic index of the entrained air (1: isothermal, Simscape default)",
+                simulation.air_polytropic_index
+            ),
         ]);
         k
     })

@@ -19,6 +19,7 @@
 
 pub mod compare;
 pub mod error;
+pub mod fluid;
 pub mod integrate;
 pub mod model;
 pub mod params;
@@ -26,9 +27,10 @@ pub mod simulate;
 
 pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
 pub use error::SimError;
+pub use fluid::{Fluid, FluidParams};
 pub use model::{Excitation, System};
 pub use params::NonlinearParams;
 pub use simulate::{
-    indices_of, rig_impedance, simulate, EnergyBalance, InputSpec, Record, Scenario, SimIndices,
+    cavitation_share, indices_of, rig_impedance, simulate, EnergyBalance, InputSpec, Record, Scenario, SimIndices,
     SimResult, Weighting,
 };

@@ -22,9 +22,11 @@
 //! the current `I = k_e ω/(R + R_in)` and the torque `k_t I`. The accumulators follow
 //! `p V^γ = P_p V_p^γ` behind their valve resistances.
 //!
-//! Compliance of a node of volume `V` (chambers: changing with stroke) is written in its
-//! energy-consistent form `π̇ = (β/V)(ΣQ − V̇) − π V̇/(2V)`, whose stored energy is exactly
-//! `V π²/(2β)`; it differs from `(β/V)(ΣQ − V̇)` by `π/(2β)` relative (< 0.5 %).
+//! Every fluid node (chambers, rectifier nodes, manifolds) is liquid with entrained air whose
+//! bulk modulus falls with pressure and vanishes at the vapour pressure ([`crate::fluid`]):
+//! compliance of a node of volume `V` (chambers: changing with stroke) in its
+//! energy-consistent form `π̇ = [ΣQ − V̇(1 + e/π)] β_e/V`, whose stored energy is exactly
+//! `V e(π)`; with no air it is `π̇ = (β/V)(ΣQ − V̇) − π V̇/(2V)`, stored energy `V π²/(2β)`.
 
 // Dense numerical kernels: explicit index loops read like the equations.
 #![allow(clippy::needless_range_loop)]
@@ -34,6 +36,7 @@ use std::f64::consts::PI;
 use hiirs_model::{HiirsParams, Suspension, SuspensionKind, VehicleParams};
 use hiirs_spectra::synthesis::RoadInput;
 
+use crate::fluid::Fluid;
 use crate::integrate::Ode;
 use crate::{NonlinearParams, SimError};
 
@@ -90,7 +93,7 @@ struct Hydraulics {
     v2: f64,
     node_volume: f64,
     manifold_volume: f64,
-    beta: f64,
+    fluid: Fluid,
     pipe_inertance: f64,
     pipe_resistance: f64,
     valve_resistance: f64,
@@ -143,6 +146,13 @@ impl Hydraulics {
         let pipe_volume = ap * h.pipe_length;
         let gamma = h.polytropic_index;
         let p = h.system_pressure;
+        if !(p > nl.vapour_pressure) {
+            return Err(SimError::InvalidParameter {
+                name: "simulation.vapour_pressure",
+                value: nl.vapour_pressure,
+                expected: "an absolute pressure below hiirs.system_pressure, Pa",
+            });
+        }
         let circuits = if nl.shared_motor >= 0.5 { 1 } else { 2 };
         // A shared circuit carries both sides' accumulators in parallel.
         let m = (3 - circuits) as f64;
@@ -159,7 +169,7 @@ impl Hydraulics {
             v2: a2 * h.chamber_length + pipe_volume / 2.0,
             node_volume: pipe_volume / 2.0,
             manifold_volume: nl.manifold_volume,
-            beta: h.bulk_modulus,
+            fluid: Fluid::new(h.bulk_modulus, p, &nl.fluid()),
             pipe_inertance: h.fluid_density * h.pipe_length / ap,
             pipe_resistance: 8.0 * h.fluid_density * h.kinematic_viscosity * h.pipe_length
                 / (PI * r.powi(4)),
@@ -380,6 +390,11 @@ impl System {
         s
     }
 
+    /// Vapour pressure of the fluid (HIIRS), Pa absolute.
+    pub fn vapour_pressure(&self) -> Option<f64> {
+        self.hyd.map(|h| h.fluid.vapour_pressure())
+    }
+
     /// System pressure `P` (HIIRS), Pa.
     pub fn system_pressure(&self) -> Option<f64> {
         self.hyd.map(|h| h.system_pressure)
@@ -437,14 +452,15 @@ impl System {
                 let vol2 = h.v2 + h.a2 * comp[j];
                 let dv1 = -h.a1 * comp_v[j];
                 let dv2 = h.a2 * comp_v[j];
-                dy[o] = h.beta / vol1 * (-q1 - dv1) - p1 * dv1 / (2.0 * vol1);
-                dy[o + 1] = h.beta / vol2 * (-q2 - dv2) - p2 * dv2 / (2.0 * vol2);
+                let fl = &h.fluid;
+                dy[o] = fl.pressure_rate(p1, vol1, dv1, -q1);
+                dy[o + 1] = fl.pressure_rate(p2, vol2, dv2, -q2);
                 let f1h = h.valve(n1 - pm[0]);
                 let fl1 = h.valve(pm[1] - n1);
                 let f2h = h.valve(n2 - pm[0]);
                 let fl2 = h.valve(pm[1] - n2);
-                dy[o + 2] = h.beta / h.node_volume * (q1 - f1h + fl1);
-                dy[o + 3] = h.beta / h.node_volume * (q2 - f2h + fl2);
+                dy[o + 2] = fl.pressure_rate(n1, h.node_volume, 0.0, q1 - f1h + fl1);
+                dy[o + 3] = fl.pressure_rate(n2, h.node_volume, 0.0, q2 - f2h + fl2);
                 dy[o + 4] = (p1 - n1 - h.pipe_resistance * q1) / h.pipe_inertance;
                 dy[o + 5] = (p2 - n2 - h.pipe_resistance * q2) / h.pipe_inertance;
                 into_hp[c] += f1h + f2h;
@@ -458,9 +474,9 @@ impl System {
                         + fl1 * (pm[1] - n1)
                         + f2h * (n2 - pm[0])
                         + fl2 * (pm[1] - n2);
-                    stored += vol1 * p1 * p1 / (2.0 * h.beta)
-                        + vol2 * p2 * p2 / (2.0 * h.beta)
-                        + h.node_volume * (n1 * n1 + n2 * n2) / (2.0 * h.beta)
+                    stored += vol1 * fl.energy_density(p1)
+                        + vol2 * fl.energy_density(p2)
+                        + h.node_volume * (fl.energy_density(n1) + fl.energy_density(n2))
                         + 0.5 * h.pipe_inertance * (q1 * q1 + q2 * q2);
                 }
             }
@@ -473,8 +489,9 @@ impl System {
                 let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
                 let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
                 let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
-                dy[k + HP] = h.beta / h.manifold_volume * (into_hp[c] - motor_flow - q_ah);
-                dy[k + LP] = h.beta / h.manifold_volume * (motor_flow - out_of_lp[c] - q_al);
+                let (fl, vm) = (&h.fluid, h.manifold_volume);
+                dy[k + HP] = fl.pressure_rate(pm[0], vm, 0.0, into_hp[c] - motor_flow - q_ah);
+                dy[k + LP] = fl.pressure_rate(pm[1], vm, 0.0, motor_flow - out_of_lp[c] - q_al);
                 dy[k + GAS_HP] = -q_ah;
                 dy[k + GAS_LP] = -q_al;
                 let dp = pm[0] - pm[1];
@@ -494,7 +511,7 @@ impl System {
                         + q_al * (pm[1] + h.system_pressure - pg_l)
                         + (dp * motor_flow - shaft * omega)
                         + (h.kt * current * omega - harvested);
-                    stored += h.manifold_volume * (pm[0] * pm[0] + pm[1] * pm[1]) / (2.0 * h.beta)
+                    stored += vm * (fl.energy_density(pm[0]) + fl.energy_density(pm[1]))
                         + h.gas_energy(&h.hp, y[k + GAS_HP])
                         + h.gas_energy(&h.lp, y[k + GAS_LP])
                         + 0.5 * h.inertia * omega * omega;

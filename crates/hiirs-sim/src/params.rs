@@ -3,6 +3,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::fluid::FluidParams;
 use crate::SimError;
 
 /// Nonlinear-model and integration parameters (config keys `simulation.*`).
@@ -30,6 +31,19 @@ pub struct NonlinearParams {
     /// 1: one motor–generator shared by both rectifiers (the HIIRS, default); 0: one motor
     /// circuit per side, as the linear model assumes (MODEL.md §5), for comparison.
     pub shared_motor: f64,
+    /// Free (entrained) air per unit fluid volume at atmospheric pressure, `α` (default
+    /// 0.005, the default of Simscape's isothermal-liquid domain). 0: the pure liquid of
+    /// constant bulk modulus, with no cavitation floor (the model before the gas term).
+    pub air_fraction: f64,
+    /// Vapour pressure of the fluid `p_v`, Pa absolute: the floor the chamber pressures
+    /// approach when pulled (default 1e3, assumed; see `docs/nonlinear.md`).
+    pub vapour_pressure: f64,
+    /// Atmospheric pressure `p_atm`, Pa absolute, at which `α` is given; also the threshold
+    /// below which a chamber counts as cavitating (default 101325, ISO 2533).
+    pub atmospheric_pressure: f64,
+    /// Polytropic index `n` of the entrained air (default 1: isothermal bubbles, Simscape's
+    /// default).
+    pub air_polytropic_index: f64,
 }
 
 impl Default for NonlinearParams {
@@ -44,11 +58,25 @@ impl Default for NonlinearParams {
             warmup: 6.0,
             duration: 60.0,
             shared_motor: 1.0,
+            air_fraction: 0.005,
+            vapour_pressure: 1e3,
+            atmospheric_pressure: 101_325.0,
+            air_polytropic_index: 1.0,
         }
     }
 }
 
 impl NonlinearParams {
+    /// The fluid's parameters.
+    pub fn fluid(&self) -> FluidParams {
+        FluidParams {
+            air_fraction: self.air_fraction,
+            vapour_pressure: self.vapour_pressure,
+            atmospheric_pressure: self.atmospheric_pressure,
+            polytropic_index: self.air_polytropic_index,
+        }
+    }
+
     /// Checks every value.
     pub fn validate(&self) -> Result<(), SimError> {
         let check = |name: &'static str, v: f64, ok: bool, expected: &'static str| {
@@ -115,6 +143,30 @@ impl NonlinearParams {
             self.shared_motor,
             self.shared_motor == 0.0 || self.shared_motor == 1.0,
             "0 (one motor per side) or 1 (one shared motor)",
+        )?;
+        check(
+            "simulation.air_fraction",
+            self.air_fraction,
+            (0.0..0.5).contains(&self.air_fraction),
+            "a volume fraction in [0, 0.5)",
+        )?;
+        check(
+            "simulation.vapour_pressure",
+            self.vapour_pressure,
+            self.vapour_pressure >= 0.0,
+            "a finite absolute pressure >= 0 Pa",
+        )?;
+        check(
+            "simulation.atmospheric_pressure",
+            self.atmospheric_pressure,
+            self.atmospheric_pressure > self.vapour_pressure,
+            "a finite absolute pressure above simulation.vapour_pressure, Pa",
+        )?;
+        check(
+            "simulation.air_polytropic_index",
+            self.air_polytropic_index,
+            (1.0..=1.67).contains(&self.air_polytropic_index),
+            "a polytropic index in [1, 1.67]",
         )?;
         Ok(())
     }

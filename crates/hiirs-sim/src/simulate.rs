@@ -189,6 +189,15 @@ pub struct SimIndices {
     pub min_pressure: f64,
     /// Highest absolute pressure recorded, Pa.
     pub max_pressure: f64,
+    /// Lowest absolute pressure of each chamber `[left 1, left 2, right 1, right 2]`, Pa
+    /// (0 for TS/ARB).
+    pub chamber_min_pressure: [f64; 4],
+    /// Share of the record each chamber spends cavitating — below the atmospheric pressure,
+    /// where air saturated at atmosphere comes out of solution and the free gas grows beyond
+    /// its atmospheric volume (`docs/nonlinear.md`) — in `[0, 1]` (0 for TS/ARB).
+    pub cavitation_share: [f64; 4],
+    /// The pressure below which a chamber counts as cavitating, Pa absolute.
+    pub cavitation_threshold: f64,
 }
 
 /// Energy balance over the whole run (warm-up included): `input = dissipated + harvested +
@@ -484,7 +493,9 @@ pub fn simulate(
         },
         progress,
     )?;
-    let indices = indices_of(&rec, 1.0 / dt, &s.band, s.weighting);
+    let mut indices = indices_of(&rec, 1.0 / dt, &s.band, s.weighting);
+    indices.cavitation_threshold = s.nonlinear.atmospheric_pressure;
+    indices.cavitation_share = cavitation_share(&rec, indices.cavitation_threshold);
     Ok(SimResult {
         suspension: system.kind(),
         seed: s.seed,
@@ -521,6 +532,12 @@ pub fn indices_of(rec: &Record, fs: f64, band: &Band, weighting: Weighting) -> S
         lo = 0.0;
         hi = 0.0;
     }
+    let mut chamber_min = [0.0; 4];
+    for (m, p) in chamber_min.iter_mut().zip(&rec.chamber_pressure) {
+        if !p.is_empty() {
+            *m = p.iter().copied().fold(f64::INFINITY, f64::min);
+        }
+    }
     SimIndices {
         ride_comfort: ((BOUNCE_FACTOR * bounce).powi(2) + (ROLL_FACTOR * roll).powi(2)).sqrt(),
         bounce_acceleration: bounce,
@@ -535,7 +552,22 @@ pub fn indices_of(rec: &Record, fs: f64, band: &Band, weighting: Weighting) -> S
         motor_speed_rms: rms(&rec.motor_speed),
         min_pressure: lo,
         max_pressure: hi,
+        chamber_min_pressure: chamber_min,
+        cavitation_share: [0.0; 4],
+        cavitation_threshold: 0.0,
     }
+}
+
+/// Share of the samples of each chamber's absolute pressure below `threshold` (0 without
+/// chamber records).
+pub fn cavitation_share(rec: &Record, threshold: f64) -> [f64; 4] {
+    let mut share = [0.0; 4];
+    for (s, p) in share.iter_mut().zip(&rec.chamber_pressure) {
+        if !p.is_empty() {
+            *s = p.iter().filter(|&&x| x < threshold).count() as f64 / p.len() as f64;
+        }
+    }
+    share
 }
 
 /// The HIIRS hydraulics alone on a rig with prescribed harmonic strut compression

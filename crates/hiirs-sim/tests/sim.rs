@@ -172,3 +172,73 @@ fn bad_inputs_are_errors() {
     );
     assert!(simulate(&s, None).is_err());
 }
+
+fn road_scenario(hiirs: HiirsParams, air_fraction: f64, duration: f64) -> Scenario {
+    let mut s = Scenario::new(
+        VehicleParams::default(),
+        Suspension::Hiirs(hiirs),
+        InputSpec::Road,
+    );
+    s.seed = 2023;
+    s.duration = duration;
+    s.nonlinear.warmup = 1.0;
+    s.nonlinear.air_fraction = air_fraction;
+    s
+}
+
+fn lowest_pressure(r: &hiirs_sim::SimResult) -> f64 {
+    r.record
+        .chamber_pressure
+        .iter()
+        .chain(r.record.manifold_pressure.iter())
+        .flatten()
+        .copied()
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// On the default road the default design's suction chambers are pulled hard enough that the
+/// pure liquid (no air) goes to negative absolute pressure; with entrained air no recorded
+/// absolute pressure falls below the vapour pressure, the chambers do cavitate (below
+/// atmospheric for part of the record), and the energy balance still closes (to 1.5e-4 of the
+/// road work) with the gas energy counted.
+#[test]
+fn cavitation_floors_the_pressure_and_keeps_the_energy_balance() {
+    let liquid = simulate(&road_scenario(HiirsParams::default(), 0.0, 8.0), None).unwrap();
+    assert!(lowest_pressure(&liquid) < 0.0, "{}", lowest_pressure(&liquid));
+    let s = road_scenario(HiirsParams::default(), 0.005, 8.0);
+    let r = simulate(&s, None).unwrap();
+    let i = r.indices;
+    println!("{i:?}\n{:?}", r.energy);
+    assert!(lowest_pressure(&r) >= s.nonlinear.vapour_pressure);
+    for j in 0..4 {
+        assert!(i.chamber_min_pressure[j] >= s.nonlinear.vapour_pressure);
+        assert!((0.0..=1.0).contains(&i.cavitation_share[j]));
+    }
+    assert!(i.cavitation_share.iter().any(|&c| c > 0.0));
+    assert!(i.chamber_min_pressure.iter().any(|&p| p < i.cavitation_threshold));
+    // Measured 2.1e-5; dropping the volume-change term `e/π` of the energy-consistent law
+    // gives −5.0e-4, so this bound is tighter than the 1e-3 of the other cases.
+    assert!(r.energy.relative_residual.abs() < 1.5e-4, "{:?}", r.energy);
+}
+
+/// With a system pressure high enough that no chamber comes near the atmospheric pressure
+/// (10 MPa), entrained air is compressed to a negligible volume: the indices equal those of
+/// the pure liquid (the model without the gas term) to 1e-3.
+#[test]
+fn high_system_pressure_equals_the_pure_liquid() {
+    let h = HiirsParams {
+        system_pressure: 1e7,
+        ..HiirsParams::default()
+    };
+    let air = simulate(&road_scenario(h, 0.005, 6.0), None).unwrap().indices;
+    let liquid = simulate(&road_scenario(h, 0.0, 6.0), None).unwrap().indices;
+    assert_eq!(air.cavitation_share, [0.0; 4]);
+    for (name, a, b) in [
+        ("J1", air.ride_comfort, liquid.ride_comfort),
+        ("J2", air.road_holding, liquid.road_holding),
+        ("J3", air.harvested_power, liquid.harvested_power),
+        ("min pressure", air.min_pressure, liquid.min_pressure),
+    ] {
+        assert!((a / b - 1.0).abs() < 1e-3, "{name}: {a} vs {b}");
+    }
+}

@@ -1,0 +1,244 @@
+//! The working fluid of the nonlinear model: liquid with entrained air, whose effective bulk
+//! modulus falls with pressure, and a smooth floor at the vapour pressure (`docs/nonlinear.md`,
+//! "Cavitation and aeration").
+//!
+//! The compliance of a unit volume of mixture at absolute pressure `p` is the liquid's plus
+//! that of the free gas (the series form of the effective bulk modulus, Merritt 1967 §2.5;
+//! reviewed by Gholizadeh, Burton & Schoenau, Int. J. Fluid Power 12(3), 2011):
+//!
+//! `1/β_e(p) = 1/β + (α/n) a^{1/n} q^{−1−1/n}`, `q = p − p_v`, `a = p_atm − p_v`,
+//!
+//! where `α` is the free gas volume per unit volume at atmospheric pressure and `n` the
+//! polytropic index of the gas. The gas in a cavity is air at the partial pressure `p − p_v`
+//! over vapour at `p_v`, so its volume `α (a/q)^{1/n}` grows without bound as `p → p_v`: a
+//! chamber pulled towards the vapour pressure fills with air and vapour and its pressure
+//! approaches `p_v` from above without reaching it. To first order in the free-gas fraction
+//! this is the mixture bulk modulus of Simscape's isothermal-liquid and hydraulic-fluid models
+//! (`E = E_l (1 + α(p_a/p)^{1/n}) / (1 + α p_a^{1/n} E_l /(n p^{(n+1)/n}))`, with `p_v = 0`).
+//! It is smooth (C^∞) for `p > p_v`; with `α = 0` it is the constant-`β` liquid of the
+//! linear model exactly.
+//!
+//! A node of volume `V` (changing at `V̇`) with net inflow `ΣQ` obeys the energy-consistent
+//! law `π̇ = [ΣQ − V̇ (1 + e(π)/π)] β_e / V` (`π = p − P` gauge), whose stored energy is
+//! exactly `V e(π)`, `e(π) = ∫₀^π s/β_e ds`: for `α = 0` it is the model's earlier
+//! `π̇ = (β/V)(ΣQ − V̇) − πV̇/(2V)`.
+
+use serde::{Deserialize, Serialize};
+
+/// Fluid parameters (config keys `simulation.air_fraction`, `simulation.vapour_pressure`,
+/// `simulation.atmospheric_pressure`, `simulation.air_polytropic_index`).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct FluidParams {
+    /// Free (entrained) air volume per unit fluid volume at atmospheric pressure, `α`.
+    pub air_fraction: f64,
+    /// Vapour pressure `p_v`, Pa absolute.
+    pub vapour_pressure: f64,
+    /// Atmospheric pressure `p_atm`, Pa absolute.
+    pub atmospheric_pressure: f64,
+    /// Polytropic index `n` of the entrained air.
+    pub polytropic_index: f64,
+}
+
+/// The fluid linearised about nothing: evaluated at the gauge pressure `π` about a reference
+/// (system) pressure `P`.
+#[derive(Debug, Clone, Copy)]
+pub struct Fluid {
+    beta: f64,
+    /// `(α/n) a^{1/n}`, Pa^{1/n}; 0 for a pure liquid.
+    gas: f64,
+    /// `1/n`.
+    m: f64,
+    /// `Q0 = P − p_v`, Pa.
+    q0: f64,
+    /// `gas · Q0^{−1−1/n}`: the gas compliance at `π = 0`, 1/Pa.
+    c0: f64,
+    vapour: f64,
+    /// Coefficients `c_j/(j+2)` of the series of `f(x)` (see `gas_energy_over_x`).
+    series: [f64; SERIES_TERMS],
+}
+
+/// Below this `|x| = |π/Q0|` the gas energy is summed as a series (the closed form cancels).
+const SERIES_LIMIT: f64 = 0.05;
+const SERIES_TERMS: usize = 14;
+
+impl Fluid {
+    /// The fluid of liquid bulk modulus `beta` (Pa) about the absolute pressure `reference`
+    /// (Pa, > `p_v`). Parameters are assumed validated.
+    pub fn new(beta: f64, reference: f64, p: &FluidParams) -> Self {
+        let m = 1.0 / p.polytropic_index;
+        let a = p.atmospheric_pressure - p.vapour_pressure;
+        let gas = p.air_fraction * m * a.powf(m);
+        let q0 = reference - p.vapour_pressure;
+        // (1+t)^{−1−m} = Σ c_j t^j  ⇒  ∫₀^x t(1+t)^{−1−m} dt / x = Σ c_j x^{j+1}/(j+2).
+        let mut series = [0.0; SERIES_TERMS];
+        let mut c = 1.0;
+        for (j, s) in series.iter_mut().enumerate() {
+            *s = c / (j as f64 + 2.0);
+            c *= (-1.0 - m - j as f64) / (j as f64 + 1.0);
+        }
+        Fluid {
+            beta,
+            gas,
+            m,
+            q0,
+            c0: gas * q0.powf(-1.0 - m),
+            vapour: p.vapour_pressure,
+            series,
+        }
+    }
+
+    /// Vapour pressure, Pa absolute.
+    pub fn vapour_pressure(&self) -> f64 {
+        self.vapour
+    }
+
+    /// `(1 + x)^{−1−1/n}` (the gas compliance relative to its value at `π = 0`).
+    #[inline]
+    fn relative_gas_compliance(&self, x: f64) -> f64 {
+        let u = 1.0 + x;
+        if self.m == 1.0 {
+            1.0 / (u * u)
+        } else {
+            u.powf(-1.0 - self.m)
+        }
+    }
+
+    /// `f(x) = ∫₀^x t (1+t)^{−1−m} dt / x` (so that the gas energy is `gas Q0^{1−m} x f`).
+    fn gas_energy_over_x(&self, x: f64) -> f64 {
+        let m = self.m;
+        if x.abs() < SERIES_LIMIT {
+            // Horner on the precomputed coefficients.
+            return x * self.series.iter().rev().fold(0.0, |acc, c| acc * x + c);
+        }
+        let l = x.ln_1p();
+        if m == 1.0 {
+            // Isothermal air: [ln(1+x) − x/(1+x)]/x.
+            return (l - x / (1.0 + x)) / x;
+        }
+        // ∫ t(1+t)^{−1−m} dt = [(1+t)^{1−m} − 1]/(1−m) + [(1+t)^{−m} − 1]/m.
+        let first = if (1.0 - m).abs() < 1e-12 {
+            l
+        } else {
+            ((1.0 - m) * l).exp_m1() / (1.0 - m)
+        };
+        let second = (-m * l).exp_m1() / m;
+        (first + second) / x
+    }
+
+    /// Compliance `1/β_e` at gauge pressure `π`, 1/Pa (NaN at or below the vapour pressure
+    /// when there is air: the state is outside the fluid's domain).
+    #[inline]
+    pub fn compliance(&self, pi: f64) -> f64 {
+        if self.gas == 0.0 {
+            return 1.0 / self.beta;
+        }
+        let x = pi / self.q0;
+        if x <= -1.0 {
+            return f64::NAN;
+        }
+        1.0 / self.beta + self.c0 * self.relative_gas_compliance(x)
+    }
+
+    /// `e(π)/π`, with `e(π) = ∫₀^π s/β_e ds` the stored energy per unit volume, Pa/Pa.
+    #[inline]
+    pub fn energy_over_pressure(&self, pi: f64) -> f64 {
+        let liquid = pi / (2.0 * self.beta);
+        if self.gas == 0.0 {
+            return liquid;
+        }
+        let x = pi / self.q0;
+        if x <= -1.0 {
+            return f64::NAN;
+        }
+        liquid + self.c0 * self.q0 * self.gas_energy_over_x(x)
+    }
+
+    /// Stored energy per unit volume `e(π)`, J/m³.
+    pub fn energy_density(&self, pi: f64) -> f64 {
+        pi * self.energy_over_pressure(pi)
+    }
+
+    /// `dπ/dt` of a node of volume `volume` changing at `volume_rate` with net inflow
+    /// `inflow` (energy-consistent: `d(V e)/dt = π (ΣQ − V̇)` exactly).
+    #[inline]
+    pub fn pressure_rate(&self, pi: f64, volume: f64, volume_rate: f64, inflow: f64) -> f64 {
+        if self.gas == 0.0 {
+            // The pure liquid, as written before the gas term existed.
+            return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / (2.0 * volume);
+        }
+        let effective = inflow - volume_rate * (1.0 + self.energy_over_pressure(pi));
+        effective / (volume * self.compliance(pi))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn air(alpha: f64, n: f64) -> Fluid {
+        Fluid::new(
+            3e8,
+            1.5e6,
+            &FluidParams {
+                air_fraction: alpha,
+                vapour_pressure: 1e3,
+                atmospheric_pressure: 101_325.0,
+                polytropic_index: n,
+            },
+        )
+    }
+
+    /// `e' = π/β_e`: the stored energy is the integral of the compliance (checked by central
+    /// differences, on both sides of the series/closed-form switch and deep in suction).
+    #[test]
+    fn energy_is_the_integral_of_the_compliance() {
+        for n in [1.0, 1.2, 1.4] {
+            let f = air(0.005, n);
+            for pi in [-1.49e6f64, -1.2e6, -8e4, -7.4e4, -1e3, 0.5, 7.6e4, 2e6] {
+                let h = 1e-6 * (1.0 + pi.abs());
+                let de = (f.energy_density(pi + h) - f.energy_density(pi - h)) / (2.0 * h);
+                let want = pi * f.compliance(pi);
+                assert!(
+                    (de - want).abs() <= 1e-6 * want.abs() + 1e-18,
+                    "n {n} π {pi}: {de} vs {want}"
+                );
+            }
+        }
+    }
+
+    /// The gas term's compliance is `α/(n p)` times the gas volume fraction at `p` — the
+    /// polytropic gas law — and the mixture is the pure liquid with `α = 0`.
+    #[test]
+    fn compliance_is_the_gas_law_plus_the_liquid() {
+        let f = air(0.005, 1.4);
+        let p = 4e5;
+        let q: f64 = p - 1e3;
+        let volume_fraction = 0.005 * ((101_325.0f64 - 1e3) / q).powf(1.0 / 1.4);
+        let want = 1.0 / 3e8 + volume_fraction / (1.4 * q);
+        assert!((f.compliance(p - 1.5e6) / want - 1.0).abs() < 1e-12);
+        let liquid = air(0.0, 1.0);
+        assert_eq!(liquid.compliance(-2e6), 1.0 / 3e8);
+        assert_eq!(liquid.energy_density(1e6), 1e12 / 6e8);
+    }
+
+    /// Without air the node law is the earlier pure-liquid one, bit for bit.
+    #[test]
+    fn pure_liquid_is_the_earlier_law() {
+        let f = air(0.0, 1.0);
+        let (beta, v, dv, q) = (3e8, 7.3e-4, -2e-5, 1e-4);
+        for pi in [-2e6, 0.0, 3e5] {
+            let old = beta / v * (q - dv) - pi * dv / (2.0 * v);
+            assert_eq!(f.pressure_rate(pi, v, dv, q), old);
+        }
+    }
+
+    /// Pulled towards the vapour pressure the mixture's bulk modulus vanishes (the floor), and
+    /// below it the state is outside the domain.
+    #[test]
+    fn bulk_modulus_vanishes_at_the_vapour_pressure() {
+        let f = air(0.005, 1.0);
+        let near = 1e3 + 1.0 - 1.5e6;
+        assert!(1.0 / f.compliance(near) < 10.0);
+        assert!(f.compliance(1e3 - 1.5e6 - 1.0).is_nan());
+    }
+}
