@@ -40,6 +40,10 @@ pub struct FrequencyResponse {
     pub strut_impedance: [C64; 2],
     /// Motor inlet flow of the left and right HIIRS chain, (m³/s)/m; zero for TS and ARB.
     pub motor_flow: [[C64; 2]; 2],
+    /// Gauge pressure fluctuation of the chambers `[left 1, left 2, right 1, right 2]`
+    /// (piston side 1, rod side 2), Pa/m: the chain's pressure per unit compression velocity
+    /// (MODEL.md §4) times the strut velocity; zero for TS and ARB.
+    pub chamber_pressure: [[C64; 2]; 4],
 }
 
 /// A half-car with one suspension, ready to be evaluated at any frequency.
@@ -194,15 +198,21 @@ impl HalfCar {
         self.chain.as_ref()
     }
 
-    /// Strut impedance and motor flow per unit velocity at `ω` (identical on both sides).
-    fn strut(&self, omega: f64) -> Result<(C64, C64), ModelError> {
+    /// Strut impedance, motor flow and the two chamber pressures per unit velocity at `ω`
+    /// (identical on both sides).
+    fn strut(&self, omega: f64) -> Result<(C64, C64, [C64; 2]), ModelError> {
+        let zero = C64::new(0.0, 0.0);
         match (&self.suspension, &self.chain) {
             (Suspension::Hiirs(_), Some(chain)) => {
                 let s = chain.strut(omega)?;
-                Ok((s.impedance, s.motor_flow))
+                Ok((
+                    s.impedance,
+                    s.motor_flow,
+                    [s.piston_pressure, s.annulus_pressure],
+                ))
             }
             (Suspension::Traditional(t), _) | (Suspension::AntiRollBar(t, _), _) => {
-                Ok((C64::new(t.damping, 0.0), C64::new(0.0, 0.0)))
+                Ok((C64::new(t.damping, 0.0), zero, [zero; 2]))
             }
             (Suspension::Hiirs(_), None) => unreachable!("a HIIRS car always has its chain"),
         }
@@ -211,7 +221,7 @@ impl HalfCar {
     /// The full response at angular frequency `omega` (rad/s, > 0).
     pub fn frequency_response(&self, omega: f64) -> Result<FrequencyResponse, ModelError> {
         let frequency_hz = omega / (2.0 * PI);
-        let (z, q) = self.strut(omega)?;
+        let (z, q, pressure) = self.strut(omega)?;
         let s = C64::new(0.0, omega);
         let tire = [
             C64::new(
@@ -230,6 +240,7 @@ impl HalfCar {
         let mut tire_load = [[C64::new(0.0, 0.0); 2]; 2];
         let mut strut_velocity = [[C64::new(0.0, 0.0); 2]; 2];
         let mut motor_flow = [[C64::new(0.0, 0.0); 2]; 2];
+        let mut chamber_pressure = [[C64::new(0.0, 0.0); 2]; 4];
         let (b_l, b_r) = (self.geometry[0][3], -self.geometry[1][3]);
         for input in 0..2 {
             let h = |dof: usize| displacement[dof][input];
@@ -241,6 +252,12 @@ impl HalfCar {
             if q != C64::new(0.0, 0.0) {
                 motor_flow[0][input] = q * strut_velocity[0][input];
                 motor_flow[1][input] = q * strut_velocity[1][input];
+                for side in 0..2 {
+                    for chamber in 0..2 {
+                        chamber_pressure[2 * side + chamber][input] =
+                            pressure[chamber] * strut_velocity[side][input];
+                    }
+                }
             }
         }
         let finite = displacement
@@ -260,6 +277,7 @@ impl HalfCar {
             strut_velocity,
             strut_impedance: [z, z],
             motor_flow,
+            chamber_pressure,
         })
     }
 

@@ -39,15 +39,26 @@ pub struct Indices {
     pub motor_flow_correlation: f64,
     /// Mean mechanical power dissipated in the two struts, `Σ ∫ Re z G_v df`, W.
     pub strut_dissipated_power: f64,
+    /// RMS gauge pressure fluctuation `σ` of the chambers `[left 1, left 2, right 1,
+    /// right 2]` (piston side 1, rod side 2) over the band, Pa (0 for TS and ARB).
+    #[serde(default)]
+    pub chamber_pressure_rms: [f64; 4],
+    /// Pressure margin `P − 3σ` of the chamber with the largest `σ`, Pa absolute: how far
+    /// the chamber pressure's 3σ trough stays above vacuum (negative: the linear model
+    /// predicts the suction side to cavitate for more than ~0.1 % of the time). TS and ARB
+    /// have no fluid circuit: their margin is `f64::MAX` (finite, so it serialises and
+    /// satisfies any `pressure_margin >= x` constraint).
+    #[serde(default)]
+    pub pressure_margin: f64,
     /// Model evaluations the quadrature spent.
     pub evaluations: usize,
 }
 
 /// Number of integrated spectral densities.
-const COMPONENTS: usize = 10;
+const COMPONENTS: usize = 14;
 /// Component `i`'s tolerance also scales with component `SCALE_OF[i]` (the motor-flow
 /// cross-spectrum may cancel to zero; it is judged against the left flow's variance).
-const SCALE_OF: [usize; COMPONENTS] = [0, 1, 2, 3, 4, 5, 6, 7, 6, 9];
+const SCALE_OF: [usize; COMPONENTS] = [0, 1, 2, 3, 4, 5, 6, 7, 6, 9, 10, 11, 12, 13];
 
 /// Default relative tolerance of the frequency integration (each integral's estimated error
 /// is below this fraction of it; MODEL.md §3 asks 1e-4 on the indices).
@@ -134,10 +145,12 @@ impl Evaluator {
             });
         }
         let v = result.values;
-        let power_gain = match car.suspension() {
-            Suspension::Hiirs(h) => h.power_gain(),
-            _ => 0.0,
+        let (power_gain, system_pressure) = match car.suspension() {
+            Suspension::Hiirs(h) => (h.power_gain(), Some(h.system_pressure)),
+            _ => (0.0, None),
         };
+        let chamber_pressure_rms = [v[10], v[11], v[12], v[13]].map(|x| x.max(0.0).sqrt());
+        let pressure_margin = pressure_margin(system_pressure, &chamber_pressure_rms);
         let (var_l, var_r) = (v[6].max(0.0), v[7].max(0.0));
         let (sigma_l, sigma_r) = (var_l.sqrt(), var_r.sqrt());
         let correlation = if sigma_l > 0.0 && sigma_r > 0.0 {
@@ -158,10 +171,26 @@ impl Evaluator {
             motor_flow_rms: [sigma_l, sigma_r],
             motor_flow_correlation: correlation,
             strut_dissipated_power: v[9],
+            chamber_pressure_rms,
+            pressure_margin,
             evaluations: result.evaluations,
         };
         check_finite(&indices)?;
         Ok(indices)
+    }
+}
+
+/// Number of standard deviations of the pressure margin.
+pub const MARGIN_SIGMAS: f64 = 3.0;
+
+/// `P − 3 max σ` (Pa) for a HIIRS of system pressure `P`; `f64::MAX` without a fluid circuit.
+pub fn pressure_margin(system_pressure: Option<f64>, chamber_pressure_rms: &[f64; 4]) -> f64 {
+    match system_pressure {
+        Some(p) => {
+            let worst = chamber_pressure_rms.iter().copied().fold(0.0, f64::max);
+            p - MARGIN_SIGMAS * worst
+        }
+        None => f64::MAX,
     }
 }
 
@@ -181,6 +210,7 @@ fn check_finite(i: &Indices) -> Result<(), SpectraError> {
         ("harvested_power", i.harvested_power),
         ("harvested_power_separate", i.harvested_power_separate),
         ("strut_dissipated_power", i.strut_dissipated_power),
+        ("pressure_margin", i.pressure_margin),
     ];
     for (what, value) in named {
         if !value.is_finite() {
@@ -224,5 +254,9 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENT
         output_psd(r.motor_flow[1], sd, sx),
         cross_psd_re(r.motor_flow[0], r.motor_flow[1], sd, sx),
         dissipated,
+        output_psd(r.chamber_pressure[0], sd, sx),
+        output_psd(r.chamber_pressure[1], sd, sx),
+        output_psd(r.chamber_pressure[2], sd, sx),
+        output_psd(r.chamber_pressure[3], sd, sx),
     ]
 }

@@ -36,6 +36,9 @@ pub struct ResponseSpectra {
     pub motor_flow_left: Vec<f64>,
     /// Right chain motor-flow PSD, (m³/s)²/Hz.
     pub motor_flow_right: Vec<f64>,
+    /// Chamber pressure PSDs `[left 1, left 2, right 1, right 2]` (piston side 1, rod side
+    /// 2), Pa²/Hz (zero for TS and ARB).
+    pub chamber_pressure: [Vec<f64>; 4],
     /// `|H|` of each DOF (`DOF_NAMES`) to each road input (`INPUT_NAMES`), `[dof][input][k]`
     /// (m/m for the wheels and bounce, rad/m for roll).
     pub magnitude: [[Vec<f64>; 2]; 4],
@@ -67,6 +70,7 @@ pub fn response_spectra(
         tire_load_right: Vec::with_capacity(n),
         motor_flow_left: Vec::with_capacity(n),
         motor_flow_right: Vec::with_capacity(n),
+        chamber_pressure: Default::default(),
         magnitude: Default::default(),
     };
     for &f in grid {
@@ -87,6 +91,9 @@ pub fn response_spectra(
             .push(output_psd(r.motor_flow[0], sd, sx));
         out.motor_flow_right
             .push(output_psd(r.motor_flow[1], sd, sx));
+        for (psd, h) in out.chamber_pressure.iter_mut().zip(&r.chamber_pressure) {
+            psd.push(output_psd(*h, sd, sx));
+        }
         for dof in 0..4 {
             for input in 0..2 {
                 out.magnitude[dof][input].push(r.displacement[dof][input].norm());

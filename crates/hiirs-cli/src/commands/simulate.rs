@@ -293,6 +293,21 @@ fn summary_text(r: &SimResult) -> String {
             format!("{:.3} / {:.3}", i.min_pressure / 1e6, i.max_pressure / 1e6),
             "MPa".into(),
         ]);
+        let mpa = i.chamber_min_pressure.map(|p| format!("{:.3}", p / 1e6));
+        rows.push(vec![
+            "chamber minimum (left 1, 2 / right 1, 2)".into(),
+            format!("{} {} / {} {}", mpa[0], mpa[1], mpa[2], mpa[3]),
+            "MPa".into(),
+        ]);
+        let pct = i.cavitation_share.map(|c| format!("{:.2}", 100.0 * c));
+        rows.push(vec![
+            format!(
+                "time cavitating, below {:.3} MPa (left 1, 2 / right 1, 2)",
+                i.cavitation_threshold / 1e6
+            ),
+            format!("{} {} / {} {}", pct[0], pct[1], pct[2], pct[3]),
+            "%".into(),
+        ]);
     }
     let e = &r.energy;
     rows.push(vec![
@@ -319,7 +334,7 @@ fn summary_text(r: &SimResult) -> String {
     );
     out.push_str(&text_table(&["quantity", "value", "unit"], &rows));
     if r.suspension == SuspensionKind::Hiirs && i.min_pressure < 0.0 {
-        out.push_str("note: absolute pressure below zero: the fluid would cavitate, which the model does not represent\n");
+        out.push_str("note: absolute pressure below zero: with no entrained air (simulation.air_fraction = 0) the model has no cavitation floor\n");
     }
     out
 }
