@@ -4,7 +4,7 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use hiirs_model::{
-    AntiRollBarParams, HalfCar, HiirsParams, ModelError, Suspension, SuspensionKind,
+    AntiRollBarParams, BarGeometry, HalfCar, HiirsParams, ModelError, Suspension, SuspensionKind,
     TraditionalParams, VehicleParams,
 };
 use hiirs_spectra::evaluate::DEFAULT_TOLERANCE;
@@ -12,7 +12,9 @@ use hiirs_spectra::{Band, Evaluator, RoadClass, RoadParams, SpectraError};
 use serde::Serialize;
 
 use crate::error::one_line;
-use crate::keys::{key_spec, keys, suggest, ROAD_CLASS_KEY};
+use crate::keys::{
+    key_spec, keys, suggest, ARB_GEOMETRY_EXPECTED, ARB_GEOMETRY_KEY, ROAD_CLASS_KEY,
+};
 use crate::ConfigError;
 
 /// A complete configuration: the parameters of every model, the road and the integration.
@@ -99,12 +101,15 @@ impl Config {
                 toml::Value::Integer(i) => config.set_number(key, *i as f64, &prefix)?,
                 toml::Value::Float(x) => config.set_number(key, *x, &prefix)?,
                 toml::Value::String(s) if key == ROAD_CLASS_KEY => config.set_class(s, &prefix)?,
+                toml::Value::String(s) if key == ARB_GEOMETRY_KEY => {
+                    config.set_geometry(s, &prefix)?
+                }
                 other => {
                     config.check_key(key, &prefix)?;
-                    let expected = if key == ROAD_CLASS_KEY {
-                        "a road class \"A\" to \"H\""
-                    } else {
-                        "a number"
+                    let expected = match key.as_str() {
+                        ROAD_CLASS_KEY => "a road class \"A\" to \"H\"",
+                        ARB_GEOMETRY_KEY => ARB_GEOMETRY_EXPECTED,
+                        _ => "a number",
                     };
                     return Err(ConfigError::InvalidValue {
                         key: key.clone(),
@@ -135,6 +140,9 @@ impl Config {
         if key == ROAD_CLASS_KEY {
             return self.set_class(value, "");
         }
+        if key == ARB_GEOMETRY_KEY {
+            return self.set_geometry(value, "");
+        }
         self.check_key(key, "")?;
         let number: f64 = value.parse().map_err(|_| ConfigError::InvalidValue {
             key: key.into(),
@@ -158,7 +166,7 @@ impl Config {
     }
 
     fn check_key(&self, key: &str, origin: &str) -> Result<(), ConfigError> {
-        if key == ROAD_CLASS_KEY || key_spec(key).is_some() {
+        if key == ROAD_CLASS_KEY || key == ARB_GEOMETRY_KEY || key_spec(key).is_some() {
             Ok(())
         } else {
             Err(ConfigError::UnknownKey {
@@ -170,11 +178,16 @@ impl Config {
     }
 
     fn set_number(&mut self, key: &str, value: f64, origin: &str) -> Result<(), ConfigError> {
-        if key == ROAD_CLASS_KEY {
+        if key == ROAD_CLASS_KEY || key == ARB_GEOMETRY_KEY {
+            let expected = if key == ROAD_CLASS_KEY {
+                "a road class \"A\" to \"H\""
+            } else {
+                ARB_GEOMETRY_EXPECTED
+            };
             return Err(ConfigError::InvalidValue {
                 key: key.into(),
                 value: value.to_string(),
-                expected: "a road class \"A\" to \"H\"".into(),
+                expected: expected.into(),
                 origin: origin.into(),
             });
         }
@@ -205,6 +218,17 @@ impl Config {
         })?;
         self.road_class = Some(class);
         self.sync_class_roughness();
+        Ok(())
+    }
+
+    fn set_geometry(&mut self, value: &str, origin: &str) -> Result<(), ConfigError> {
+        self.anti_roll_bar.geometry =
+            BarGeometry::parse(value).ok_or_else(|| ConfigError::InvalidValue {
+                key: ARB_GEOMETRY_KEY.into(),
+                value: value.into(),
+                expected: ARB_GEOMETRY_EXPECTED.into(),
+                origin: origin.into(),
+            })?;
         Ok(())
     }
 
@@ -339,6 +363,10 @@ impl Config {
                 out.insert(spec.key.to_string(), ParamValue::Number((spec.get)(self)));
             }
         }
+        out.insert(
+            ARB_GEOMETRY_KEY.to_string(),
+            ParamValue::Text(self.anti_roll_bar.geometry.name().to_string()),
+        );
         if let Some(class) = self.road_class {
             out.insert(
                 ROAD_CLASS_KEY.to_string(),
@@ -402,6 +430,9 @@ mod tests {
             ("hiirs.cylinder_bore=abc", "hiirs.cylinder_bore"),
             ("hiirs.cylinder_bor=0.04", "hiirs.cylinder_bore"),
             ("road.class=Q", "road.class"),
+            ("anti_roll_bar.geometry=bent", "anti_roll_bar.geometry"),
+            ("simulation.air_fraction=-0.1", "simulation.air_fraction"),
+            ("simulation.vapour_pressure=2e5", "simulation.atmospheric_pressure"),
             (
                 "vehicle.left.strut_distance=-1",
                 "vehicle.left.strut_distance",
@@ -414,6 +445,24 @@ mod tests {
             assert!(!e.contains('\n'), "{e}");
         }
         assert!(Config::default().apply_override("no-equals").is_err());
+    }
+
+    #[test]
+    fn bar_geometry_is_a_text_key() {
+        let mut c = Config::default();
+        assert_eq!(c.anti_roll_bar.geometry, BarGeometry::Paper);
+        c.apply_override("anti_roll_bar.geometry=physical").unwrap();
+        assert_eq!(c.anti_roll_bar.geometry, BarGeometry::Physical);
+        let t = Config::from_toml_str("[anti_roll_bar]\ngeometry = \"physical\"\n", "g.toml").unwrap();
+        assert_eq!(t, c);
+        let e = Config::from_toml_str("[anti_roll_bar]\ngeometry = 1\n", "g.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("anti_roll_bar.geometry") && e.contains("physical"), "{e}");
+        assert_eq!(
+            c.values()["anti_roll_bar.geometry"],
+            ParamValue::Text("physical".into())
+        );
     }
 
     #[test]

@@ -71,6 +71,12 @@ macro_rules! side_keys {
 /// The string-valued key choosing an ISO 8608 road class.
 pub const ROAD_CLASS_KEY: &str = "road.class";
 
+/// The string-valued key choosing the anti-roll bar's twist kinematics.
+pub const ARB_GEOMETRY_KEY: &str = "anti_roll_bar.geometry";
+
+/// What `anti_roll_bar.geometry` accepts.
+pub const ARB_GEOMETRY_EXPECTED: &str = "\"paper\" (Eq. 14 as printed) or \"physical\"";
+
 static KEYS: std::sync::OnceLock<Vec<KeySpec>> = std::sync::OnceLock::new();
 
 /// Every numeric key, in the order `hiirs config` prints them. (`road.class` is the one
@@ -410,7 +416,7 @@ pub fn suggest(key: &str) -> Option<&'static str> {
     let all = keys()
         .iter()
         .map(|k| k.key)
-        .chain(std::iter::once(ROAD_CLASS_KEY));
+        .chain([ROAD_CLASS_KEY, ARB_GEOMETRY_KEY]);
     let last = key.rsplit('.').next().unwrap_or(key);
     let mut best: Option<(usize, &'static str)> = None;
     for candidate in all {
@@ -495,6 +501,12 @@ pub fn default_toml() -> String {
                 "{comment}{name} = {value}  # {} — {}\n",
                 spec.unit, spec.meaning
             ));
+            if spec.key == "anti_roll_bar.mount_distance" {
+                out.push_str(&format!(
+                    "geometry = \"{}\"  # – — bar twist: \"paper\" = Eq. 14 as printed (a rigid roll of the whole car twists it), \"physical\" = (x_l − x_r)/l_a from the two strut deflections\n",
+                    config.anti_roll_bar.geometry.name()
+                ));
+            }
             if spec.key == "road.roughness" {
                 out.push_str(
                     "# class = \"C\"  # – — ISO 8608 class A..H, an alternative to roughness (c = G_d(n0) n0^(2w))\n",

@@ -135,13 +135,8 @@ impl HalfCar {
         outer_add(&mut stiffness, &g_l, l.spring_stiffness);
         outer_add(&mut stiffness, &g_r, r.spring_stiffness);
         if let Suspension::AntiRollBar(_, bar) = &suspension {
-            // Eq. 14 as printed (MODEL.md §1): K_a = k_a g_a g_aᵀ, g_a = [1/l_a, −1/l_a, 0, −1].
-            let g_a = [
-                1.0 / bar.mount_distance,
-                -1.0 / bar.mount_distance,
-                0.0,
-                -1.0,
-            ];
+            // Eq. 14 (MODEL.md §1): K_a = k_a g_a g_aᵀ, g_a as printed or the physical bar's.
+            let g_a = bar.twist_vector(l.strut_distance, r.strut_distance);
             outer_add(&mut stiffness, &g_a, bar.stiffness);
         }
         let mut tire_damping = [[0.0; 4]; 4];
@@ -344,6 +339,43 @@ impl HalfCar {
 mod tests {
     use super::*;
     use crate::params::{AntiRollBarParams, HiirsParams, TraditionalParams};
+
+    /// A rigid roll of the whole car by `φ` — body rolled about its centre, both wheels and
+    /// the road under them moving with it, `y = [−b_l φ, b_r φ, 0, φ]` — deflects no
+    /// spring, strut or tire, so a physical anti-roll bar must give no force; the bar as
+    /// printed in Eq. 14 does (`k_a (b_l + b_r)/l_a + k_a` per radian, about 7.1e4 N·m here).
+    #[test]
+    fn rigid_roll_twists_only_the_paper_bar() {
+        use crate::params::BarGeometry;
+        let vehicle = VehicleParams::default();
+        let (b_l, b_r) = (vehicle.left.strut_distance, vehicle.right.strut_distance);
+        let phi = 0.01;
+        let y = [-b_l * phi, b_r * phi, 0.0, phi];
+        let residual = |geometry| {
+            let bar = AntiRollBarParams {
+                geometry,
+                ..AntiRollBarParams::default()
+            };
+            let car = HalfCar::new(
+                vehicle,
+                Suspension::AntiRollBar(TraditionalParams::default(), bar),
+            )
+            .unwrap();
+            // Static force K y without the tires (the road rotates with the car).
+            let mut f = [0.0f64; 4];
+            for i in 0..4 {
+                for j in 0..4 {
+                    let tire = if i == j && i < 2 { [vehicle.left.tire_stiffness, vehicle.right.tire_stiffness][i] } else { 0.0 };
+                    f[i] += (car.stiffness[i][j] - tire) * y[j];
+                }
+            }
+            f.iter().map(|x| x.abs()).fold(0.0, f64::max)
+        };
+        let physical = residual(BarGeometry::Physical);
+        let paper = residual(BarGeometry::Paper);
+        assert!(physical < 1e-9, "{physical}");
+        assert!(paper > 100.0, "{paper}");
+    }
 
     fn suspensions() -> Vec<Suspension> {
         vec![

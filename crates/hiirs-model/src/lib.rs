@@ -28,6 +28,7 @@ pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, SolverPath};
 pub use hydraulic::{HydraulicChain, StrutResponse};
 pub use params::{
+    BarGeometry,
     AntiRollBarParams, HiirsParams, SideParams, Suspension, SuspensionKind, TraditionalParams,
     VehicleParams,
 };

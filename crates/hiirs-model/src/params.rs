@@ -109,6 +109,41 @@ impl Default for TraditionalParams {
     }
 }
 
+/// How the anti-roll bar's twist follows the car's coordinates (config text key
+/// `anti_roll_bar.geometry`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum BarGeometry {
+    /// Eq. 14 as printed (MODEL.md §1): twist `(y_wl − y_wr)/l_a − θ`. A rigid roll of the
+    /// whole car twists it.
+    #[default]
+    Paper,
+    /// A bar mounted on the body whose two arms follow the two suspension deflections: twist
+    /// `(x_l − x_r)/l_a` with `x_j` the strut compressions, i.e.
+    /// `(y_wl − y_wr + (b_l + b_r) θ)/l_a`. Only relative wheel–body motion twists it, so a
+    /// rigid roll of the whole car gives no bar torque.
+    Physical,
+}
+
+impl BarGeometry {
+    /// The config text (`paper` or `physical`).
+    pub fn name(&self) -> &'static str {
+        match self {
+            BarGeometry::Paper => "paper",
+            BarGeometry::Physical => "physical",
+        }
+    }
+
+    /// Parses the config text (`paper` or `physical`).
+    pub fn parse(text: &str) -> Option<Self> {
+        match text.trim().to_ascii_lowercase().as_str() {
+            "paper" => Some(BarGeometry::Paper),
+            "physical" => Some(BarGeometry::Physical),
+            _ => None,
+        }
+    }
+}
+
 /// The anti-roll bar added to the traditional suspension (Eq. 14, MODEL.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AntiRollBarParams {
@@ -116,6 +151,9 @@ pub struct AntiRollBarParams {
     pub stiffness: f64,
     /// Distance `l_a` between the bar's mounting points, m (not in the paper; MODEL.md §1: 1.25).
     pub mount_distance: f64,
+    /// Twist kinematics: the paper's Eq. 14 (default) or the physical bar.
+    #[serde(default)]
+    pub geometry: BarGeometry,
 }
 
 impl Default for AntiRollBarParams {
@@ -123,7 +161,21 @@ impl Default for AntiRollBarParams {
         AntiRollBarParams {
             stiffness: 35e3,
             mount_distance: 1.25,
+            geometry: BarGeometry::Paper,
         }
+    }
+}
+
+impl AntiRollBarParams {
+    /// The bar's twist per unit displacement of `[y_wl, y_wr, y_b, θ]`, `g_a`, with the
+    /// strut distances `b_l`, `b_r`: its stiffness is `k_a g_a g_aᵀ` (Eq. 14).
+    pub fn twist_vector(&self, b_l: f64, b_r: f64) -> [f64; 4] {
+        let l = self.mount_distance;
+        let roll = match self.geometry {
+            BarGeometry::Paper => -1.0,
+            BarGeometry::Physical => (b_l + b_r) / l,
+        };
+        [1.0 / l, -1.0 / l, 0.0, roll]
     }
 }
 

@@ -300,12 +300,7 @@ impl System {
             Suspension::Traditional(t) => damper = t.damping,
             Suspension::AntiRollBar(t, bar) => {
                 damper = t.damping;
-                let g_a = [
-                    1.0 / bar.mount_distance,
-                    -1.0 / bar.mount_distance,
-                    0.0,
-                    -1.0,
-                ];
+                let g_a = bar.twist_vector(l.strut_distance, r.strut_distance);
                 outer_add(&mut stiffness, &g_a, bar.stiffness);
             }
             Suspension::Hiirs(h) => hyd = Some(Hydraulics::new(h, nonlinear)?),

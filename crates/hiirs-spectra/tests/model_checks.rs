@@ -33,6 +33,7 @@ fn designs() -> Vec<Suspension> {
             AntiRollBarParams {
                 stiffness: 47441.0,
                 mount_distance: 1.25,
+                ..AntiRollBarParams::default()
             },
         ),
         Suspension::Hiirs(HiirsParams::default()),

@@ -90,6 +90,7 @@ fn table_5_and_6_optimised_ts_and_arb_within_3_percent() {
         AntiRollBarParams {
             stiffness: 47441.0,
             mount_distance: 1.25,
+            ..AntiRollBarParams::default()
         },
     ));
     assert!(
