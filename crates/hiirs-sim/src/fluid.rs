@@ -166,7 +166,12 @@ impl Fluid {
             // The pure liquid, as written before the gas term existed.
             return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / (2.0 * volume);
         }
-        let effective = inflow - volume_rate * (1.0 + self.energy_over_pressure(pi));
+        // Fixed volumes (nodes, manifolds) skip the volume-change term.
+        let effective = if volume_rate == 0.0 {
+            inflow
+        } else {
+            inflow - volume_rate * (1.0 + self.energy_over_pressure(pi))
+        };
         effective / (volume * self.compliance(pi))
     }
 }
