@@ -131,6 +131,8 @@ pub fn indices_only_json(i: &Indices) -> Value {
         "motor_flow_rms": i.motor_flow_rms,
         "motor_flow_correlation": i.motor_flow_correlation,
         "strut_dissipated_power": i.strut_dissipated_power,
+        "chamber_pressure_rms": i.chamber_pressure_rms,
+        "pressure_margin": i.pressure_margin,
     })
 }
 

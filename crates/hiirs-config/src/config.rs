@@ -432,7 +432,10 @@ mod tests {
             ("road.class=Q", "road.class"),
             ("anti_roll_bar.geometry=bent", "anti_roll_bar.geometry"),
             ("simulation.air_fraction=-0.1", "simulation.air_fraction"),
-            ("simulation.vapour_pressure=2e5", "simulation.atmospheric_pressure"),
+            (
+                "simulation.vapour_pressure=2e5",
+                "simulation.atmospheric_pressure",
+            ),
             (
                 "vehicle.left.strut_distance=-1",
                 "vehicle.left.strut_distance",
@@ -453,12 +456,16 @@ mod tests {
         assert_eq!(c.anti_roll_bar.geometry, BarGeometry::Paper);
         c.apply_override("anti_roll_bar.geometry=physical").unwrap();
         assert_eq!(c.anti_roll_bar.geometry, BarGeometry::Physical);
-        let t = Config::from_toml_str("[anti_roll_bar]\ngeometry = \"physical\"\n", "g.toml").unwrap();
+        let t =
+            Config::from_toml_str("[anti_roll_bar]\ngeometry = \"physical\"\n", "g.toml").unwrap();
         assert_eq!(t, c);
         let e = Config::from_toml_str("[anti_roll_bar]\ngeometry = 1\n", "g.toml")
             .unwrap_err()
             .to_string();
-        assert!(e.contains("anti_roll_bar.geometry") && e.contains("physical"), "{e}");
+        assert!(
+            e.contains("anti_roll_bar.geometry") && e.contains("physical"),
+            "{e}"
+        );
         assert_eq!(
             c.values()["anti_roll_bar.geometry"],
             ParamValue::Text("physical".into())

@@ -365,7 +365,11 @@ mod tests {
             let mut f = [0.0f64; 4];
             for i in 0..4 {
                 for j in 0..4 {
-                    let tire = if i == j && i < 2 { [vehicle.left.tire_stiffness, vehicle.right.tire_stiffness][i] } else { 0.0 };
+                    let tire = if i == j && i < 2 {
+                        [vehicle.left.tire_stiffness, vehicle.right.tire_stiffness][i]
+                    } else {
+                        0.0
+                    };
                     f[i] += (car.stiffness[i][j] - tire) * y[j];
                 }
             }

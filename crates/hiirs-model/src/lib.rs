@@ -28,9 +28,8 @@ pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, SolverPath};
 pub use hydraulic::{HydraulicChain, StrutResponse};
 pub use params::{
-    BarGeometry,
-    AntiRollBarParams, HiirsParams, SideParams, Suspension, SuspensionKind, TraditionalParams,
-    VehicleParams,
+    AntiRollBarParams, BarGeometry, HiirsParams, SideParams, Suspension, SuspensionKind,
+    TraditionalParams, VehicleParams,
 };
 
 /// Complex numbers used throughout (`f64` parts).

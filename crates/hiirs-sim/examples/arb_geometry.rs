@@ -4,11 +4,17 @@
 //!
 //! `cargo run --release -p hiirs-sim --example arb_geometry`
 
-use hiirs_model::{AntiRollBarParams, BarGeometry, HalfCar, Suspension, TraditionalParams, VehicleParams};
+use hiirs_model::{
+    AntiRollBarParams, BarGeometry, HalfCar, Suspension, TraditionalParams, VehicleParams,
+};
 use hiirs_spectra::{Band, Evaluator, Indices, RoadParams};
 
 fn indices(e: &Evaluator, geometry: BarGeometry, damping: f64, stiffness: f64) -> Indices {
-    let bar = AntiRollBarParams { stiffness, geometry, ..AntiRollBarParams::default() };
+    let bar = AntiRollBarParams {
+        stiffness,
+        geometry,
+        ..AntiRollBarParams::default()
+    };
     let car = HalfCar::new(
         VehicleParams::default(),
         Suspension::AntiRollBar(TraditionalParams { damping }, bar),

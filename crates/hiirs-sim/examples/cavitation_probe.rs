@@ -1,13 +1,26 @@
-//! Probe: the default HIIRS on the default road with and without entrained air.
+//! The default HIIRS on the default road (seed 2023) with a given entrained-air fraction,
+//! record length and system pressure: indices, per-chamber minimum pressure and cavitation
+//! share, energy residual and integrator work (the before/after table of `docs/nonlinear.md`).
+//!
+//! `cargo run --release -p hiirs-sim --example cavitation_probe -- AIR_FRACTION SECONDS [P]`
 use hiirs_model::{HiirsParams, Suspension, VehicleParams};
 use hiirs_sim::{simulate, InputSpec, Scenario};
 
 fn main() {
-    let args: Vec<f64> = std::env::args().skip(1).map(|a| a.parse().unwrap()).collect();
+    let args: Vec<f64> = std::env::args()
+        .skip(1)
+        .map(|a| a.parse().unwrap())
+        .collect();
     let (alpha, dur, pressure) = (args[0], args[1], *args.get(2).unwrap_or(&1.5e6));
-    let mut h = HiirsParams::default();
-    h.system_pressure = pressure;
-    let mut s = Scenario::new(VehicleParams::default(), Suspension::Hiirs(h), InputSpec::Road);
+    let h = HiirsParams {
+        system_pressure: pressure,
+        ..HiirsParams::default()
+    };
+    let mut s = Scenario::new(
+        VehicleParams::default(),
+        Suspension::Hiirs(h),
+        InputSpec::Road,
+    );
     s.seed = 2023;
     s.duration = dur;
     s.nonlinear.air_fraction = alpha;

@@ -75,7 +75,11 @@ fn main() {
         let car = HalfCar::new(VehicleParams::default(), Suspension::Hiirs(h)).unwrap();
         let lin = evaluator.evaluate(&car).unwrap();
         let sigma = lin.chamber_pressure_rms.iter().copied().fold(0.0, f64::max);
-        let mut s = Scenario::new(VehicleParams::default(), Suspension::Hiirs(h), InputSpec::Road);
+        let mut s = Scenario::new(
+            VehicleParams::default(),
+            Suspension::Hiirs(h),
+            InputSpec::Road,
+        );
         s.seed = 2023;
         s.duration = seconds;
         s.nonlinear.warmup = 4.0;
@@ -83,8 +87,18 @@ fn main() {
         let cell = match simulate(&s, None) {
             Ok(r) => format!(
                 "{:.2} | {:.1} | {:.3} / {:.3}",
-                100.0 * r.indices.cavitation_share.iter().copied().fold(0.0, f64::max),
-                r.indices.chamber_min_pressure.iter().copied().fold(f64::INFINITY, f64::min) / 1e3,
+                100.0
+                    * r.indices
+                        .cavitation_share
+                        .iter()
+                        .copied()
+                        .fold(0.0, f64::max),
+                r.indices
+                    .chamber_min_pressure
+                    .iter()
+                    .copied()
+                    .fold(f64::INFINITY, f64::min)
+                    / 1e3,
                 lin.ride_comfort,
                 r.indices.ride_comfort
             ),
@@ -103,6 +117,10 @@ fn main() {
             sigma / 1e6,
             lin.pressure_margin / 1e6,
         );
-        eprintln!("design {} simulated in {:.1} s", k + 1, t.elapsed().as_secs_f64());
+        eprintln!(
+            "design {} simulated in {:.1} s",
+            k + 1,
+            t.elapsed().as_secs_f64()
+        );
     }
 }

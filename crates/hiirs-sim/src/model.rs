@@ -146,7 +146,7 @@ impl Hydraulics {
         let pipe_volume = ap * h.pipe_length;
         let gamma = h.polytropic_index;
         let p = h.system_pressure;
-        if !(p > nl.vapour_pressure) {
+        if p <= nl.vapour_pressure {
             return Err(SimError::InvalidParameter {
                 name: "simulation.vapour_pressure",
                 value: nl.vapour_pressure,

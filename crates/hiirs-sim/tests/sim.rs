@@ -204,7 +204,11 @@ fn lowest_pressure(r: &hiirs_sim::SimResult) -> f64 {
 #[test]
 fn cavitation_floors_the_pressure_and_keeps_the_energy_balance() {
     let liquid = simulate(&road_scenario(HiirsParams::default(), 0.0, 8.0), None).unwrap();
-    assert!(lowest_pressure(&liquid) < 0.0, "{}", lowest_pressure(&liquid));
+    assert!(
+        lowest_pressure(&liquid) < 0.0,
+        "{}",
+        lowest_pressure(&liquid)
+    );
     let s = road_scenario(HiirsParams::default(), 0.005, 8.0);
     let r = simulate(&s, None).unwrap();
     let i = r.indices;
@@ -215,7 +219,10 @@ fn cavitation_floors_the_pressure_and_keeps_the_energy_balance() {
         assert!((0.0..=1.0).contains(&i.cavitation_share[j]));
     }
     assert!(i.cavitation_share.iter().any(|&c| c > 0.0));
-    assert!(i.chamber_min_pressure.iter().any(|&p| p < i.cavitation_threshold));
+    assert!(i
+        .chamber_min_pressure
+        .iter()
+        .any(|&p| p < i.cavitation_threshold));
     // Measured 2.1e-5; dropping the volume-change term `e/π` of the energy-consistent law
     // gives −5.0e-4, so this bound is tighter than the 1e-3 of the other cases.
     assert!(r.energy.relative_residual.abs() < 1.5e-4, "{:?}", r.energy);
@@ -230,7 +237,9 @@ fn high_system_pressure_equals_the_pure_liquid() {
         system_pressure: 1e7,
         ..HiirsParams::default()
     };
-    let air = simulate(&road_scenario(h, 0.005, 6.0), None).unwrap().indices;
+    let air = simulate(&road_scenario(h, 0.005, 6.0), None)
+        .unwrap()
+        .indices;
     let liquid = simulate(&road_scenario(h, 0.0, 6.0), None).unwrap().indices;
     assert_eq!(air.cavitation_share, [0.0; 4]);
     for (name, a, b) in [

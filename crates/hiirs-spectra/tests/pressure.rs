@@ -62,18 +62,17 @@ fn pressure_margin_follows_the_chamber_rms() {
         .unwrap()
         .evaluate(&hiirs_car())
         .unwrap();
-    for k in 0..4 {
-        assert!((i4.chamber_pressure_rms[k] / sigma[k] - 2.0).abs() < 1e-5);
+    for (s4, s1) in i4.chamber_pressure_rms.iter().zip(&sigma) {
+        assert!((s4 / s1 - 2.0).abs() < 1e-5);
     }
 
     let grid = log_grid(band.f_min, band.f_max, 40_000);
     let spectra = response_spectra(&hiirs_car(), &RoadSpectrum::new(road).unwrap(), &grid).unwrap();
-    for k in 0..4 {
-        let g = &spectra.chamber_pressure[k];
+    for (k, (g, s1)) in spectra.chamber_pressure.iter().zip(&sigma).enumerate() {
         let var: f64 = (1..grid.len())
             .map(|j| 0.5 * (g[j] + g[j - 1]) * (grid[j] - grid[j - 1]))
             .sum();
-        assert!((var.sqrt() / sigma[k] - 1.0).abs() < 1e-3, "chamber {k}");
+        assert!((var.sqrt() / s1 - 1.0).abs() < 1e-3, "chamber {k}");
     }
 
     let ts = HalfCar::new(
@@ -81,7 +80,10 @@ fn pressure_margin_follows_the_chamber_rms() {
         Suspension::Traditional(TraditionalParams::default()),
     )
     .unwrap();
-    let t = Evaluator::new(road, band, 1e-6).unwrap().evaluate(&ts).unwrap();
+    let t = Evaluator::new(road, band, 1e-6)
+        .unwrap()
+        .evaluate(&ts)
+        .unwrap();
     assert_eq!(t.pressure_margin, f64::MAX);
     assert_eq!(t.chamber_pressure_rms, [0.0; 4]);
 }
