@@ -39,8 +39,8 @@ pub struct FluidParams {
     pub polytropic_index: f64,
 }
 
-/// The fluid linearised about nothing: evaluated at the gauge pressure `π` about a reference
-/// (system) pressure `P`.
+/// The fluid's law, evaluated at a gauge pressure `π` about the reference (system) pressure
+/// `P` in which the model's pressure states are written.
 #[derive(Debug, Clone, Copy)]
 pub struct Fluid {
     beta: f64,

@@ -1,6 +1,7 @@
 //! The nonlinear time-domain half-car of the HIIRS project (`docs/nonlinear.md`): the same
 //! mechanics as the linear model (MODEL.md §1) with the HIIRS as a lumped hydraulic network
-//! — chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
+//! — liquid with entrained air whose pressure is floored at the vapour pressure (cavitation),
+//! chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
 //! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
 //! and one shared motor–generator — driven by a synthesised two-track road (MODEL.md §2) or
 //! deterministic inputs, integrated by an adaptive L-stable TR-BDF2 scheme with an energy
