@@ -49,6 +49,10 @@ pub struct FrequencyResponse {
     pub modal_strut_impedance: [C64; 2],
     /// Motor inlet flow of the left and right HIIRS chain, (m³/s)/m; zero for TS and ARB.
     pub motor_flow: [[C64; 2]; 2],
+    /// Gauge pressure fluctuation of the chambers `[left 1, left 2, right 1, right 2]`
+    /// (piston side 1, rod side 2), Pa/m: the chain's pressure per unit compression velocity
+    /// (MODEL.md §4) times the strut velocity; zero for TS and ARB.
+    pub chamber_pressure: [[C64; 2]; 4],
 }
 
 /// A half-car with one suspension, ready to be evaluated at any frequency.
@@ -173,13 +177,8 @@ impl HalfCar {
         outer_add(&mut stiffness, &g_l, l.spring_stiffness);
         outer_add(&mut stiffness, &g_r, r.spring_stiffness);
         if let Suspension::AntiRollBar(_, bar) = &suspension {
-            // Eq. 14 as printed (MODEL.md §1): K_a = k_a g_a g_aᵀ, g_a = [1/l_a, −1/l_a, 0, −1].
-            let g_a = [
-                1.0 / bar.mount_distance,
-                -1.0 / bar.mount_distance,
-                0.0,
-                -1.0,
-            ];
+            // Eq. 14 (MODEL.md §1): K_a = k_a g_a g_aᵀ, g_a as printed or the physical bar's.
+            let g_a = bar.twist_vector(l.strut_distance, r.strut_distance);
             outer_add(&mut stiffness, &g_a, bar.stiffness);
         }
         let mut tire_damping = [[0.0; 4]; 4];
@@ -242,9 +241,9 @@ impl HalfCar {
         self.chain.as_ref()
     }
 
-    /// Modal strut impedances `[z_b, z_r]` and motor flow per unit velocity at `ω` (the
-    /// flow is identical on both sides).
-    fn strut(&self, omega: f64) -> Result<([C64; 2], C64), ModelError> {
+    /// Modal strut impedances `[z_b, z_r]`, motor flow and the two chamber pressures per
+    /// unit velocity at `ω` (the flow and pressures are identical on both sides).
+    fn strut(&self, omega: f64) -> Result<([C64; 2], C64, [C64; 2]), ModelError> {
         let zero = C64::new(0.0, 0.0);
         if let Some(p) = &self.passive {
             let z = p.modal_impedance(omega);
@@ -254,15 +253,19 @@ impl HalfCar {
                     frequency_hz: omega / (2.0 * PI),
                 });
             }
-            return Ok((z, zero));
+            return Ok((z, zero, [zero; 2]));
         }
         match (&self.suspension, &self.chain) {
             (Suspension::Hiirs(_), Some(chain)) => {
                 let s = chain.strut(omega)?;
-                Ok(([s.impedance; 2], s.motor_flow))
+                Ok((
+                    [s.impedance; 2],
+                    s.motor_flow,
+                    [s.piston_pressure, s.annulus_pressure],
+                ))
             }
             (Suspension::Traditional(t), _) | (Suspension::AntiRollBar(t, _), _) => {
-                Ok(([C64::new(t.damping, 0.0); 2], zero))
+                Ok(([C64::new(t.damping, 0.0); 2], zero, [zero; 2]))
             }
             (Suspension::Hiirs(_), None) => unreachable!("a HIIRS car always has its chain"),
         }
@@ -271,7 +274,7 @@ impl HalfCar {
     /// The full response at angular frequency `omega` (rad/s, > 0).
     pub fn frequency_response(&self, omega: f64) -> Result<FrequencyResponse, ModelError> {
         let frequency_hz = omega / (2.0 * PI);
-        let (z, q) = self.strut(omega)?;
+        let (z, q, pressure) = self.strut(omega)?;
         let s = C64::new(0.0, omega);
         let tire = [
             C64::new(
@@ -290,6 +293,7 @@ impl HalfCar {
         let mut tire_load = [[C64::new(0.0, 0.0); 2]; 2];
         let mut strut_velocity = [[C64::new(0.0, 0.0); 2]; 2];
         let mut motor_flow = [[C64::new(0.0, 0.0); 2]; 2];
+        let mut chamber_pressure = [[C64::new(0.0, 0.0); 2]; 4];
         let (b_l, b_r) = (self.geometry[0][3], -self.geometry[1][3]);
         for input in 0..2 {
             let h = |dof: usize| displacement[dof][input];
@@ -301,6 +305,12 @@ impl HalfCar {
             if q != C64::new(0.0, 0.0) {
                 motor_flow[0][input] = q * strut_velocity[0][input];
                 motor_flow[1][input] = q * strut_velocity[1][input];
+                for side in 0..2 {
+                    for chamber in 0..2 {
+                        chamber_pressure[2 * side + chamber][input] =
+                            pressure[chamber] * strut_velocity[side][input];
+                    }
+                }
             }
         }
         let finite = displacement
@@ -321,6 +331,7 @@ impl HalfCar {
             strut_impedance: [(z[0] + z[1]) * 0.5; 2],
             modal_strut_impedance: z,
             motor_flow,
+            chamber_pressure,
         })
     }
 
@@ -390,6 +401,47 @@ impl HalfCar {
 mod tests {
     use super::*;
     use crate::params::{AntiRollBarParams, HiirsParams, TraditionalParams};
+
+    /// A rigid roll of the whole car by `φ` — body rolled about its centre, both wheels and
+    /// the road under them moving with it, `y = [−b_l φ, b_r φ, 0, φ]` — deflects no
+    /// spring, strut or tire, so a physical anti-roll bar must give no force; the bar as
+    /// printed in Eq. 14 does (`k_a (b_l + b_r)/l_a + k_a` per radian, about 7.1e4 N·m here).
+    #[test]
+    fn rigid_roll_twists_only_the_paper_bar() {
+        use crate::params::BarGeometry;
+        let vehicle = VehicleParams::default();
+        let (b_l, b_r) = (vehicle.left.strut_distance, vehicle.right.strut_distance);
+        let phi = 0.01;
+        let y = [-b_l * phi, b_r * phi, 0.0, phi];
+        let residual = |geometry| {
+            let bar = AntiRollBarParams {
+                geometry,
+                ..AntiRollBarParams::default()
+            };
+            let car = HalfCar::new(
+                vehicle,
+                Suspension::AntiRollBar(TraditionalParams::default(), bar),
+            )
+            .unwrap();
+            // Static force K y without the tires (the road rotates with the car).
+            let mut f = [0.0f64; 4];
+            for i in 0..4 {
+                for j in 0..4 {
+                    let tire = if i == j && i < 2 {
+                        [vehicle.left.tire_stiffness, vehicle.right.tire_stiffness][i]
+                    } else {
+                        0.0
+                    };
+                    f[i] += (car.stiffness[i][j] - tire) * y[j];
+                }
+            }
+            f.iter().map(|x| x.abs()).fold(0.0, f64::max)
+        };
+        let physical = residual(BarGeometry::Physical);
+        let paper = residual(BarGeometry::Paper);
+        assert!(physical < 1e-9, "{physical}");
+        assert!(paper > 100.0, "{paper}");
+    }
 
     fn suspensions() -> Vec<Suspension> {
         vec![

@@ -30,8 +30,8 @@ pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, SolverPath};
 pub use hydraulic::{HydraulicChain, StrutResponse};
 pub use params::{
-    AntiRollBarParams, HiirsParams, SideParams, Suspension, SuspensionKind, TraditionalParams,
-    VehicleParams,
+    AntiRollBarParams, BarGeometry, HiirsParams, SideParams, Suspension, SuspensionKind,
+    TraditionalParams, VehicleParams,
 };
 pub use passive::{
     InerterDamper, MaxwellBranch, PassiveFamily, PassiveNetwork, PassiveStrut, MAX_MAXWELL_BRANCHES,

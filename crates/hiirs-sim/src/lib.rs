@@ -1,6 +1,7 @@
 //! The nonlinear time-domain half-car of the HIIRS project (`docs/nonlinear.md`): the same
 //! mechanics as the linear model (MODEL.md §1) with the HIIRS as a lumped hydraulic network
-//! — chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
+//! — liquid with entrained air whose pressure is floored at the vapour pressure (cavitation),
+//! chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
 //! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
 //! and one shared motor–generator — driven by a synthesised two-track road (MODEL.md §2) or
 //! deterministic inputs, integrated by an adaptive L-stable TR-BDF2 scheme with an energy
@@ -19,6 +20,7 @@
 
 pub mod compare;
 pub mod error;
+pub mod fluid;
 pub mod integrate;
 pub mod model;
 pub mod params;
@@ -26,9 +28,10 @@ pub mod simulate;
 
 pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
 pub use error::SimError;
+pub use fluid::{Fluid, FluidParams};
 pub use model::{Excitation, System};
 pub use params::NonlinearParams;
 pub use simulate::{
-    indices_of, rig_impedance, simulate, EnergyBalance, InputSpec, Record, Scenario, SimIndices,
-    SimResult, Weighting,
+    cavitation_share, indices_of, rig_impedance, simulate, EnergyBalance, InputSpec, Record,
+    Scenario, SimIndices, SimResult, Weighting,
 };

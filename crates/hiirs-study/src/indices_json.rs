@@ -18,6 +18,10 @@ struct Documented {
     motor_flow_rms: [f64; 2],
     motor_flow_correlation: f64,
     strut_dissipated_power: f64,
+    #[serde(default)]
+    chamber_pressure_rms: [f64; 4],
+    #[serde(default)]
+    pressure_margin: f64,
 }
 
 /// Writes the documented fields.
@@ -35,6 +39,8 @@ pub fn serialize<S: Serializer>(i: &Indices, s: S) -> Result<S::Ok, S::Error> {
         motor_flow_rms: i.motor_flow_rms,
         motor_flow_correlation: i.motor_flow_correlation,
         strut_dissipated_power: i.strut_dissipated_power,
+        chamber_pressure_rms: i.chamber_pressure_rms,
+        pressure_margin: i.pressure_margin,
     }
     .serialize(s)
 }
@@ -55,6 +61,8 @@ pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Indices, D::Error>
         motor_flow_rms: v.motor_flow_rms,
         motor_flow_correlation: v.motor_flow_correlation,
         strut_dissipated_power: v.strut_dissipated_power,
+        chamber_pressure_rms: v.chamber_pressure_rms,
+        pressure_margin: v.pressure_margin,
         evaluations: 0,
     })
 }
