@@ -155,6 +155,10 @@ pub struct SearchArgs {
     /// the paper).
     #[arg(long)]
     pub log_space: bool,
+    /// A constraint on an index, `INDEX>=VALUE` or `INDEX<=VALUE` (repeatable), e.g.
+    /// `pressure_margin>=2e5`: designs that break it lose to those that keep it.
+    #[arg(long = "constraint", value_name = "INDEX>=VALUE")]
+    pub constraints: Vec<String>,
     /// Seed of the search (printed and written in outputs).
     #[arg(long, default_value_t = DEFAULT_SEED, value_name = "S")]
     pub seed: u64,

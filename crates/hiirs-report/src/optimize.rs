@@ -55,7 +55,7 @@ pub fn render_table(report: &OptimizeReport) -> String {
     }
     let shown: Vec<Index> = Index::ALL
         .into_iter()
-        .filter(|o| s.suspension == SuspensionKind::Hiirs || !o.maximised())
+        .filter(|o| s.suspension == SuspensionKind::Hiirs || !o.hiirs_only())
         .collect();
     for o in shown {
         let mut row = vec![

@@ -84,6 +84,8 @@ pub struct ParetoSettings {
     pub checkpoint: Option<PathBuf>,
     /// Continue the run saved here.
     pub resume: Option<PathBuf>,
+    /// Constraints on indices (`pressure_margin>=2e5`); none by default.
+    pub constraints: Vec<crate::constraint::IndexConstraint>,
 }
 
 impl Default for ParetoSettings {
@@ -96,6 +98,7 @@ impl Default for ParetoSettings {
             seed: crate::DEFAULT_SEED,
             checkpoint: None,
             resume: None,
+            constraints: Vec::new(),
         }
     }
 }
@@ -233,7 +236,8 @@ pub fn pareto(
         SuspensionKind::Hiirs,
         settings.variables.clone(),
         OBJECTIVES.to_vec(),
-    )?;
+    )?
+    .with_constraints(settings.constraints.clone())?;
     let nsga2 = Nsga2::new(settings.nsga2_settings())?;
     let mut executor = match &settings.resume {
         Some(path) => {
@@ -386,6 +390,8 @@ impl Serialize for ParetoReport {
             hypervolume_history: &'a [HypervolumePoint],
             correlations: &'a [Correlation; 3],
             ts_optima: TsOptima<'a>,
+            #[serde(skip_serializing_if = "<[_]>::is_empty")]
+            constraints: &'a [crate::constraint::IndexConstraint],
         }
         let st = &self.settings;
         Json {
@@ -412,6 +418,7 @@ impl Serialize for ParetoReport {
                 ride_comfort: &self.ts_optima[0],
                 road_holding: &self.ts_optima[1],
             },
+            constraints: &st.constraints,
         }
         .serialize(s)
     }

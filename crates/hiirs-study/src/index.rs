@@ -22,16 +22,20 @@ pub enum Index {
     RollAcceleration,
     /// Weighted RMS bounce acceleration, m/s²; minimised.
     BounceAcceleration,
+    /// The smallest chamber's system pressure less three RMS pressure fluctuations (the
+    /// linear model's guard against cavitation), Pa; maximised (HIIRS only).
+    PressureMargin,
 }
 
 impl Index {
     /// Every index, in the order of the reports.
-    pub const ALL: [Index; 5] = [
+    pub const ALL: [Index; 6] = [
         Index::RideComfort,
         Index::RoadHolding,
         Index::HarvestedPower,
         Index::RollAcceleration,
         Index::BounceAcceleration,
+        Index::PressureMargin,
     ];
 
     /// The paper's three objectives J1, J2, J3.
@@ -57,6 +61,7 @@ impl Index {
             Index::HarvestedPower => "harvested_power",
             Index::RollAcceleration => "roll_acceleration",
             Index::BounceAcceleration => "bounce_acceleration",
+            Index::PressureMargin => "pressure_margin",
         }
     }
 
@@ -77,6 +82,7 @@ impl Index {
             Index::RoadHolding => "N",
             Index::HarvestedPower => "W",
             Index::RollAcceleration => "rad/s²",
+            Index::PressureMargin => "Pa",
         }
     }
 
@@ -88,6 +94,7 @@ impl Index {
             Index::HarvestedPower => "harvested power",
             Index::RollAcceleration => "roll acceleration",
             Index::BounceAcceleration => "bounce acceleration",
+            Index::PressureMargin => "pressure margin",
         }
     }
 
@@ -99,6 +106,7 @@ impl Index {
             Index::HarvestedPower => "J3 harvested power W",
             Index::RollAcceleration => "roll acceleration rad/s²",
             Index::BounceAcceleration => "bounce acceleration m/s²",
+            Index::PressureMargin => "pressure margin Pa",
         }
     }
 
@@ -114,7 +122,13 @@ impl Index {
 
     /// Whether a better design has a larger value.
     pub fn maximised(self) -> bool {
-        self == Index::HarvestedPower
+        matches!(self, Index::HarvestedPower | Index::PressureMargin)
+    }
+
+    /// Whether the index has a meaning for the HIIRS only (TS and ARB have no motor and no
+    /// chambers).
+    pub fn hiirs_only(self) -> bool {
+        matches!(self, Index::HarvestedPower | Index::PressureMargin)
     }
 
     /// The index's value in a set of indices (positive for the harvested power).
@@ -125,6 +139,7 @@ impl Index {
             Index::HarvestedPower => i.harvested_power,
             Index::RollAcceleration => i.roll_acceleration,
             Index::BounceAcceleration => i.bounce_acceleration,
+            Index::PressureMargin => i.pressure_margin,
         }
     }
 

@@ -14,6 +14,7 @@
 #![warn(missing_docs)]
 
 pub mod calibrate;
+pub mod constraint;
 pub mod design;
 pub mod error;
 pub mod front;

@@ -112,6 +112,8 @@ pub struct OptimizeSettings {
     pub checkpoint: Option<PathBuf>,
     /// Continue the run saved here (and checkpoint to `checkpoint`, or to this file).
     pub resume: Option<PathBuf>,
+    /// Constraints on indices (`pressure_margin>=2e5`); none by default.
+    pub constraints: Vec<crate::constraint::IndexConstraint>,
 }
 
 impl OptimizeSettings {
@@ -127,6 +129,7 @@ impl OptimizeSettings {
             seed: crate::DEFAULT_SEED,
             checkpoint: None,
             resume: None,
+            constraints: Vec::new(),
         }
     }
 
@@ -204,7 +207,8 @@ pub fn optimize(
         settings.suspension,
         settings.variables.clone(),
         vec![settings.objective],
-    )?;
+    )?
+    .with_constraints(settings.constraints.clone())?;
     let initial_design = problem.initial_design();
     let initial = DesignPoint {
         indices: problem
@@ -425,6 +429,10 @@ impl Serialize for OptimizeReport {
             best: &'a DesignPoint,
             #[serde(skip_serializing_if = "Option::is_none")]
             paper: Option<Paper<'a>>,
+            #[serde(skip_serializing_if = "<[_]>::is_empty")]
+            constraints: &'a [crate::constraint::IndexConstraint],
+            #[serde(skip_serializing_if = "Option::is_none")]
+            feasible: Option<bool>,
         }
         let st = &self.settings;
         Json {
@@ -442,6 +450,9 @@ impl Serialize for OptimizeReport {
                 design: p.design,
                 indices: p.best,
             }),
+            constraints: &st.constraints,
+            feasible: (!st.constraints.is_empty())
+                .then(|| st.constraints.iter().all(|c| c.holds(&self.best.indices))),
         }
         .serialize(s)
     }

@@ -9,6 +9,7 @@ use hiirs_optim::{Bounds, Checkpoint, Evaluation, Individual, Problem};
 use hiirs_spectra::{Evaluator, Indices};
 use serde_json::Value;
 
+use crate::constraint::IndexConstraint;
 use crate::design::{design_text, Design, DesignEvaluator};
 use crate::variable::{check_acts_on, DesignVariable, KeyRule};
 use crate::{Index, StudyError};
@@ -22,6 +23,7 @@ pub struct DesignProblem {
     evaluator: DesignEvaluator,
     variables: Vec<DesignVariable>,
     objectives: Vec<Index>,
+    constraints: Vec<IndexConstraint>,
 }
 
 impl DesignProblem {
@@ -45,11 +47,14 @@ impl DesignProblem {
             check_acts_on(&v.key, kind)?;
             v.check_ends(base, "narrow --bounds")?;
         }
-        if kind != SuspensionKind::Hiirs && objectives.contains(&Index::HarvestedPower) {
-            return Err(StudyError::Input(format!(
-                "harvested_power is 0 for {}; optimise it with --suspension hiirs",
-                kind.label()
-            )));
+        if let Some(o) = objectives.iter().find(|o| o.hiirs_only()) {
+            if kind != SuspensionKind::Hiirs {
+                return Err(StudyError::Input(format!(
+                    "{} has no meaning for {}; optimise it with --suspension hiirs",
+                    o.key(),
+                    kind.label()
+                )));
+            }
         }
         let evaluator = DesignEvaluator::new(base, &[])?;
         Ok(Self {
@@ -57,7 +62,29 @@ impl DesignProblem {
             evaluator,
             variables,
             objectives,
+            constraints: Vec::new(),
         })
+    }
+
+    /// The problem with constraints on indices (the GA and NSGA-II prefer feasible designs
+    /// by Deb's rules). A constraint on an index the suspension does not have is refused.
+    pub fn with_constraints(mut self, constraints: Vec<IndexConstraint>) -> Result<Self, StudyError> {
+        if let Some(c) = constraints.iter().find(|c| c.index.hiirs_only()) {
+            if self.kind != SuspensionKind::Hiirs {
+                return Err(StudyError::Input(format!(
+                    "--constraint {c}: {} has no meaning for {}",
+                    c.index.key(),
+                    self.kind.label()
+                )));
+            }
+        }
+        self.constraints = constraints;
+        Ok(self)
+    }
+
+    /// The constraints.
+    pub fn constraints(&self) -> &[IndexConstraint] {
+        &self.constraints
     }
 
     /// The design variables.
@@ -139,13 +166,17 @@ impl Problem for DesignProblem {
         self.objectives.len()
     }
 
+    fn num_constraints(&self) -> usize {
+        self.constraints.len()
+    }
+
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, StudyError> {
         let indices = self.indices(&self.design(x))?;
-        Ok(Evaluation::unconstrained(
-            self.objectives
-                .iter()
-                .map(|o| o.minimised(&indices))
-                .collect(),
+        let objectives = self.objectives.iter().map(|o| o.minimised(&indices));
+        let constraints = self.constraints.iter().map(|c| c.violation(&indices));
+        Ok(Evaluation::constrained(
+            objectives.collect(),
+            constraints.collect(),
         ))
     }
 }

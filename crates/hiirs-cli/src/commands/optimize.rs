@@ -1,5 +1,6 @@
 //! `hiirs optimize`: single-objective GA optimisation (Tables 5–7).
 
+use hiirs_study::constraint::parse_constraints;
 use hiirs_study::optimize::{optimize, variables_from_lists, OptimizeSettings};
 
 use crate::cli::{GlobalArgs, OptimizeArgs};
@@ -19,6 +20,7 @@ pub fn run(global: &GlobalArgs, args: &OptimizeArgs) -> Outcome {
         seed: s.seed,
         checkpoint: s.checkpoint.clone(),
         resume: s.resume.clone(),
+        constraints: parse_constraints(&s.constraints)?,
     };
     settings.check()?;
     let report = {

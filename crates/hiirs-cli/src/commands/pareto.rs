@@ -1,6 +1,7 @@
 //! `hiirs pareto`: the NSGA-II front of the HIIRS (Table 8, Figs. 9–11).
 
 use hiirs_report::output::OutputDir;
+use hiirs_study::constraint::parse_constraints;
 use hiirs_study::front::{extreme_spectra, pareto, ParetoSettings};
 use hiirs_study::optimize::{check_sizes, variables_from_lists};
 use hiirs_study::Suspension;
@@ -21,6 +22,7 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
         seed: s.seed,
         checkpoint: s.checkpoint.clone(),
         resume: s.resume.clone(),
+        constraints: parse_constraints(&s.constraints)?,
     };
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let report = {
