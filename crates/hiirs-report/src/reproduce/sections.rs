@@ -162,6 +162,7 @@ pub fn document(r: &Results) -> Result<Document, StudyError> {
         pareto_section(r)?,
         nonlinear_section(r),
     ];
+    sections.extend(super::physical::section(r)?);
     sections.push(conclusions_section(r));
     sections.push(assumptions_section(r));
     sections.push(files_section());

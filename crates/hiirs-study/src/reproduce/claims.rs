@@ -48,6 +48,7 @@ pub fn conclusions(r: &Results) -> Vec<Claim> {
     let mut claims = sensitivity_claims(r);
     claims.extend(optimum_claims(r));
     claims.extend(front_claims(r));
+    claims.extend(physical_claims(r));
     claims
 }
 
@@ -264,4 +265,67 @@ fn front_claims(r: &Results) -> Vec<Claim> {
         p[0] < p[1] && p[1] < p[2],
     ));
     claims
+}
+
+/// The nonlinear mean of one judged design's index (`None` when it was not simulated).
+fn nonlinear_of(r: &Results, label: &str, index: Index) -> Option<f64> {
+    let judged = r.physical.as_ref()?.nonlinear.iter().find(|j| j.label == label)?;
+    let f = &judged.comparison.nonlinear;
+    Some(match index {
+        Index::RideComfort => f.ride_comfort,
+        Index::RoadHolding => f.road_holding,
+        Index::HarvestedPower => f.harvested_power,
+        Index::BounceAcceleration => f.bounce_acceleration,
+        _ => f.roll_acceleration,
+    })
+}
+
+/// The paper's ranking of the optima, TS / ARB / HIIRS, checked by the nonlinear model,
+/// and the pressure margin of the optima it recommends.
+pub fn physical_claims(r: &Results) -> Vec<Claim> {
+    let mut claims = Vec::new();
+    for (o, index, id, what) in [
+        (&r.ride, Index::RideComfort, "nonlinear-hiirs-best-ride-comfort", "ride comfort"),
+        (&r.road, Index::RoadHolding, "nonlinear-hiirs-best-road-holding", "road holding"),
+    ] {
+        let values: Option<Vec<f64>> = [&o.hiirs, &o.ts, &o.arb]
+            .iter()
+            .map(|d| nonlinear_of(r, &d.label, index))
+            .collect();
+        let Some(v) = values else { continue };
+        let unit = if index == Index::RoadHolding { "N" } else { "" };
+        claims.push(claim(
+            id,
+            &format!(
+                "Judged by the nonlinear model, the optimised HIIRS has better {what} than the optimised TS and ARB."
+            ),
+            values_parts(index, &v, unit),
+            v[0] < v[1].min(v[2]),
+        ));
+    }
+    if let Some(p) = &r.physical {
+        let ours: Vec<&super::physical::Margin> =
+            p.margins.iter().filter(|m| !m.label.starts_with("paper")).collect();
+        let mut parts = Vec::new();
+        for (k, m) in ours.iter().enumerate() {
+            parts.push(text(format!("{}{}: ", if k == 0 { "" } else { "; " }, m.label)));
+            parts.push(Part::Number(m.margin / 1e6));
+            parts.push(text(" MPa"));
+        }
+        claims.push(claim(
+            "optima-keep-pressure",
+            "The recommended HIIRS designs keep a positive pressure margin (no cavitation expected).",
+            parts,
+            ours.iter().all(|m| m.margin >= p.margin_bound),
+        ));
+    }
+    claims
+}
+
+fn values_parts(index: Index, v: &[f64], unit: &str) -> Vec<Part> {
+    values(
+        &format!("{} (nonlinear): ", index.symbol()),
+        &[("HIIRS", v[0]), ("TS", v[1]), ("ARB", v[2])],
+        unit,
+    )
 }

@@ -5,6 +5,7 @@
 //! paper's claims checked against it as data ([`claims`]). Rendering is `hiirs-report`'s.
 
 pub mod claims;
+pub mod physical;
 pub mod search;
 
 use hiirs_config::Config;
@@ -187,6 +188,9 @@ pub struct Results {
     /// The linear-vs-nonlinear comparison of the initial TS and HIIRS (`None` when the
     /// budget skips it; the error text when the simulation failed).
     pub nonlinear: Option<Result<Comparison, String>>,
+    /// The designs judged against physics: pressure margins, the constrained front, the
+    /// optima simulated nonlinearly (`None` until computed).
+    pub physical: Option<physical::PhysicalChecks>,
 }
 
 /// Keys of the ARB search (k_a, c_e).
@@ -335,7 +339,7 @@ fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, StudyError> {
 }
 
 /// The stages of [`compute`], in order (one progress step each).
-pub const STAGES: [&str; 8] = [
+pub const STAGES: [&str; 9] = [
     "initial designs",
     "Morris screening",
     "ride comfort optima",
@@ -344,6 +348,7 @@ pub const STAGES: [&str; 8] = [
     "three-objective front",
     "linear vs nonlinear",
     "spectra",
+    "physical checks",
 ];
 
 /// Runs the whole study; `progress` advances once per stage of [`STAGES`].
@@ -402,8 +407,8 @@ pub fn compute(
     });
     step(7);
     let spectra = spectra(config, budget, &initial, &ride, &road, &front)?;
-    progress.advance(1);
-    Ok(Results {
+    step(8);
+    let mut results = Results {
         seed,
         quick,
         budget: budget.clone(),
@@ -416,7 +421,11 @@ pub fn compute(
         front,
         nonlinear,
         spectra,
-    })
+        physical: None,
+    };
+    results.physical = Some(physical::compute(config, budget, &results)?);
+    progress.advance(1);
+    Ok(results)
 }
 
 /// The spectra of the figures: the initial designs, the optima and the front's extremes.
@@ -536,6 +545,8 @@ impl Serialize for Results {
             roll_optima: &'a [Design; 2],
             nonlinear: serde_json::Value,
             front: FrontJson,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            physical: Option<&'a physical::PhysicalChecks>,
         }
         Json {
             seed: self.seed,
@@ -556,6 +567,7 @@ impl Serialize for Results {
                 size: f.params.len(),
                 picks,
             },
+            physical: self.physical.as_ref(),
         }
         .serialize(s)
     }

@@ -1,0 +1,32 @@
+#!/usr/bin/env bash
+# Every test of hiirs: Rust (unit, integration, doc), the library examples, the Python
+# package (in its own venv), and the browser checks of the report and the explorer.
+# Installs what the tests need on a fresh Debian machine (Chromium, a Python venv).
+# Usage: scripts/test-all.sh            (from anywhere; run as root for the apt install)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+export CARGO_TERM_COLOR=never
+target=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, sys; print(json.load(sys.stdin)["target_directory"])')
+
+echo "== Rust tests"
+cargo test --workspace --release --locked
+
+echo "== library examples"
+for example in evaluate front calibrate study; do
+  cargo run -p hiirs-study --release --locked --quiet --example "$example" > "$target/example-$example.out"
+  echo "example $example: $(wc -l < "$target/example-$example.out") lines"
+done
+
+echo "== Python package"
+bash scripts/python-test.sh
+
+echo "== browser: report and explorer"
+if ! [ -x /usr/bin/chromium ] || ! [ -x /usr/bin/chromedriver ]; then
+  apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver >/dev/null
+fi
+cargo build --release --locked -p hiirs
+"$target/release/hiirs" reproduce --quick --quiet --out "$target/test-report"
+python3 scripts/check-report.py "$target/test-report" --screenshot "$target/test-report/screenshot.png"
+python3 scripts/check-explorer.py --binary "$target/release/hiirs" --screenshot "$target/explorer.png"
+echo "all tests passed"
