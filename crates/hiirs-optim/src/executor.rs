@@ -13,7 +13,13 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 const CHECKPOINT_FORMAT: &str = "hiirs-optim-checkpoint";
-const CHECKPOINT_VERSION: u32 = 1;
+/// Version 2 added the integrity digest; version 1 checkpoints are refused.
+const CHECKPOINT_VERSION: u32 = 2;
+/// Largest checkpoint file read, bytes (512 MiB): far above any population the memory
+/// estimate of [`Executor::run`] admits, and small enough to parse on a laptop.
+pub const MAX_CHECKPOINT_BYTES: u64 = 512 << 20;
+/// Default memory budget of a run, bytes (4 GiB); see [`Executor::memory_limit`].
+pub const DEFAULT_MEMORY_LIMIT: u64 = 4 << 30;
 
 /// The exact state of a ChaCha8 generator: key (seed), stream and word position.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -75,19 +81,69 @@ pub struct Checkpoint<S> {
     pub state: S,
     /// One summary per generation so far.
     pub history: Vec<GenerationSummary>,
+    /// Integrity digest of everything else (`"fnv1a64:…"`, see [`crate::verify`]); filled in
+    /// by [`Checkpoint::save`] and checked by [`Checkpoint::load`].
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub digest: Option<String>,
+}
+
+/// How much of a checkpoint [`Executor::resume_with`] verifies.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Verification {
+    /// Everything: digest, shapes, counters, history, RNG seed and a bit-for-bit
+    /// re-evaluation of every stored design (the default of [`Executor::resume`]).
+    Full,
+    /// Everything except the re-evaluation, for a problem too expensive to evaluate the
+    /// population again; the digest still refuses an edited file.
+    SkipReevaluation,
 }
 
 impl<S: serde::de::DeserializeOwned> Checkpoint<S> {
-    /// Reads a checkpoint file.
+    /// Reads a checkpoint file and checks its integrity digest: a file larger than
+    /// [`MAX_CHECKPOINT_BYTES`], malformed, without a digest or whose digest does not match
+    /// its content is refused.
     pub fn load(path: &Path) -> Result<Self, OptimError> {
-        let text = fs::read_to_string(path).map_err(|source| OptimError::CheckpointIo {
-            path: path.to_path_buf(),
-            source,
-        })?;
-        serde_json::from_str(&text).map_err(|source| OptimError::CheckpointFormat {
+        let value = read_json(path)?;
+        crate::verify::check_digest(&value).map_err(|e| in_file(path, e))?;
+        serde_json::from_value(value).map_err(|source| OptimError::CheckpointFormat {
             path: path.to_path_buf(),
             source,
         })
+    }
+}
+
+fn read_json(path: &Path) -> Result<serde_json::Value, OptimError> {
+    let io = |source| OptimError::CheckpointIo {
+        path: path.to_path_buf(),
+        source,
+    };
+    let file = fs::File::open(path).map_err(io)?;
+    let size = file.metadata().map_err(io)?.len();
+    if size > MAX_CHECKPOINT_BYTES {
+        return Err(OptimError::CheckpointMismatch(format!(
+            "{} is {size} bytes, larger than any checkpoint ({MAX_CHECKPOINT_BYTES} bytes at most)",
+            path.display()
+        )));
+    }
+    let mut text = String::new();
+    std::io::Read::read_to_string(
+        &mut std::io::Read::take(file, MAX_CHECKPOINT_BYTES),
+        &mut text,
+    )
+    .map_err(io)?;
+    serde_json::from_str(&text).map_err(|source| OptimError::CheckpointFormat {
+        path: path.to_path_buf(),
+        source,
+    })
+}
+
+/// Prefixes a mismatch with the file it is about.
+fn in_file(path: &Path, e: OptimError) -> OptimError {
+    match e {
+        OptimError::CheckpointMismatch(m) => {
+            OptimError::CheckpointMismatch(format!("{}: {m}", path.display()))
+        }
+        other => other,
     }
 }
 
@@ -100,10 +156,19 @@ impl<S: Serialize> Checkpoint<S> {
             path: path.to_path_buf(),
             source,
         };
-        let text = serde_json::to_vec(self).map_err(|source| OptimError::CheckpointFormat {
+        let format = |source| OptimError::CheckpointFormat {
             path: path.to_path_buf(),
             source,
-        })?;
+        };
+        let mut value = serde_json::to_value(self).map_err(format)?;
+        let digest = crate::verify::content_digest(&value);
+        if let Some(map) = value.as_object_mut() {
+            map.insert(
+                crate::verify::DIGEST_FIELD.into(),
+                serde_json::Value::String(digest),
+            );
+        }
+        let text = serde_json::to_vec(&value).map_err(format)?;
         let dir = match path.parent() {
             Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
             _ => PathBuf::from("."),
@@ -113,18 +178,24 @@ impl<S: Serialize> Checkpoint<S> {
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_else(|| "checkpoint".into());
         let tmp = dir.join(format!(".{name}.tmp"));
-        {
-            let mut file = fs::File::create(&tmp).map_err(io)?;
-            file.write_all(&text).map_err(io)?;
-            file.sync_all().map_err(io)?;
+        let written = write_synced(&tmp, &text).and_then(|()| fs::rename(&tmp, path));
+        if let Err(e) = written {
+            // Leave nothing behind: a failed write must not litter the folder with a `.tmp`.
+            let _ = fs::remove_file(&tmp);
+            return Err(io(e));
         }
-        fs::rename(&tmp, path).map_err(io)?;
         // Make the rename durable; not every platform can open a directory, so ignore failure.
         if let Ok(d) = fs::File::open(&dir) {
             let _ = d.sync_all();
         }
         Ok(())
     }
+}
+
+fn write_synced(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
+    let mut file = fs::File::create(path)?;
+    file.write_all(bytes)?;
+    file.sync_all()
 }
 
 /// The outcome of a run.
@@ -178,6 +249,7 @@ pub struct Executor<'a, P: Problem, A: Algorithm> {
     observers: Vec<&'a mut dyn Observer>,
     checkpoint_path: Option<PathBuf>,
     resumed: Option<Progress<A::State>>,
+    memory_limit: u64,
 }
 
 impl<'a, P: Problem, A: Algorithm> Executor<'a, P, A> {
@@ -191,72 +263,60 @@ impl<'a, P: Problem, A: Algorithm> Executor<'a, P, A> {
             observers: Vec::new(),
             checkpoint_path: None,
             resumed: None,
+            memory_limit: DEFAULT_MEMORY_LIMIT,
         }
     }
 
-    /// Continues the run saved at `path`, checkpointing to the same path.
+    /// Continues the run saved at `path`, checkpointing to the same path, after verifying
+    /// the checkpoint whole ([`Verification::Full`]).
     ///
-    /// Refuses (with [`OptimError::CheckpointMismatch`]) a checkpoint of another algorithm,
-    /// with other algorithm settings, or of a problem with another signature (numbers of
-    /// variables, objectives and constraints, bounds compared bitwise). The termination is
-    /// not part of the match: set it as for a fresh run; the history, counters and RNG carry
-    /// on, so the run ends bit-identically to an uninterrupted one with the same seed.
+    /// Refuses (with [`OptimError::CheckpointMismatch`]) a checkpoint whose integrity digest
+    /// does not match its content, of another algorithm, with other algorithm settings, of a
+    /// problem with another signature (numbers of variables, objectives and constraints,
+    /// bounds compared bitwise), whose population, counters, history or RNG do not fit
+    /// together, or whose stored designs do not evaluate to the stored values bit for bit.
+    /// The termination is not part of the match: set it as for a fresh run (a generation
+    /// limit below the checkpoint's generation is refused by [`run`](Self::run)); the
+    /// history, counters and RNG carry on, so the run ends bit-identically to an
+    /// uninterrupted one with the same seed.
     pub fn resume(
         problem: &'a P,
         algorithm: A,
         path: impl AsRef<Path>,
     ) -> Result<Self, OptimError> {
+        Self::resume_with(problem, algorithm, path, Verification::Full)
+    }
+
+    /// [`resume`](Self::resume) with a choice of verification: a caller with an expensive
+    /// problem may skip the re-evaluation of the stored designs explicitly.
+    pub fn resume_with(
+        problem: &'a P,
+        algorithm: A,
+        path: impl AsRef<Path>,
+        verification: Verification,
+    ) -> Result<Self, OptimError> {
         let path = path.as_ref();
         let value: Checkpoint<serde_json::Value> = Checkpoint::load(path)?;
-        if value.format != CHECKPOINT_FORMAT || value.version != CHECKPOINT_VERSION {
-            return Err(OptimError::CheckpointMismatch(format!(
-                "{} is format {:?} version {}, expected {CHECKPOINT_FORMAT:?} version {CHECKPOINT_VERSION}",
-                path.display(),
-                value.format,
-                value.version
-            )));
-        }
-        if value.algorithm != algorithm.name() {
-            return Err(OptimError::CheckpointMismatch(format!(
-                "checkpoint is for algorithm {:?}, resuming with {:?}",
-                value.algorithm,
-                algorithm.name()
-            )));
-        }
-        let settings = settings_json(&algorithm)?;
-        if value.settings != settings {
-            return Err(OptimError::CheckpointMismatch(format!(
-                "algorithm settings differ: checkpoint {}, now {}",
-                value.settings, settings
-            )));
-        }
-        if let Some(diff) = value.problem.difference(&problem.signature()) {
-            return Err(OptimError::CheckpointMismatch(format!(
-                "problem signature differs (checkpoint vs now): {diff}"
-            )));
-        }
-        let state: A::State =
-            serde_json::from_value(value.state).map_err(|source| OptimError::CheckpointFormat {
-                path: path.to_path_buf(),
-                source,
-            })?;
-        let rng = value.rng.restore()?;
+        let progress = verified_progress(problem, &algorithm, path, value, verification)
+            .map_err(|e| in_file(path, e))?;
         Ok(Self {
             problem,
             algorithm,
-            seed: value.seed,
+            seed: progress.1,
             termination: Termination::MaxGenerations(100),
             observers: Vec::new(),
             checkpoint_path: Some(path.to_path_buf()),
-            resumed: Some(Progress {
-                state,
-                rng,
-                generation: value.generation,
-                evaluations: value.evaluations,
-                elapsed_before: Duration::from_secs_f64(value.elapsed_seconds.max(0.0)),
-                history: value.history,
-            }),
+            resumed: Some(progress.0),
+            memory_limit: DEFAULT_MEMORY_LIMIT,
         })
+    }
+
+    /// Sets the memory budget of the run, bytes (default [`DEFAULT_MEMORY_LIMIT`]): a run
+    /// whose estimated peak memory (population, offspring, checkpoint text and history)
+    /// exceeds it is refused before anything is allocated.
+    pub fn memory_limit(mut self, bytes: u64) -> Self {
+        self.memory_limit = bytes;
+        self
     }
 
     /// Sets the termination criterion.
@@ -282,6 +342,15 @@ impl<'a, P: Problem, A: Algorithm> Executor<'a, P, A> {
         self.termination.validate()?;
         let bounds = self.problem.bounds();
         check_bounds(&bounds)?;
+        self.check_memory()?;
+        if let (Some(p), Some(limit)) = (&self.resumed, self.termination.max_generations()) {
+            if p.generation > limit {
+                return Err(OptimError::CheckpointMismatch(format!(
+                    "the checkpoint is at generation {}, beyond the {limit} generations asked for",
+                    p.generation
+                )));
+            }
+        }
         let start = Instant::now();
         let mut progress = match self.resumed.take() {
             Some(p) => p,
@@ -355,11 +424,195 @@ impl<'a, P: Problem, A: Algorithm> Executor<'a, P, A> {
                 elapsed_seconds: (p.elapsed_before + start.elapsed()).as_secs_f64(),
                 state: &p.state,
                 history: p.history.clone(),
+                digest: None,
             };
             checkpoint.save(path)?;
         }
         Ok(())
     }
+}
+
+impl<P: Problem, A: Algorithm> Executor<'_, P, A> {
+    /// Refuses a run whose estimated peak memory exceeds the budget, naming the setting
+    /// that makes it so (population size or number of generations).
+    fn check_memory(&self) -> Result<(), OptimError> {
+        let Some(n) = self.algorithm.population_size() else {
+            return Ok(());
+        };
+        let sig = self.problem.signature();
+        let per_member = member_bytes(sig.num_variables + sig.num_objectives + sig.num_constraints);
+        let population = (n as u64).saturating_mul(per_member);
+        let generations = self.termination.max_generations().unwrap_or(0) as u64;
+        let history = generations
+            .saturating_add(1)
+            .saturating_mul(history_bytes(sig.num_objectives));
+        let total = population.saturating_add(history);
+        if total <= self.memory_limit {
+            return Ok(());
+        }
+        let (name, reason) = if population >= history {
+            (
+                "population_size",
+                format!("{n} members of {} variables", sig.num_variables),
+            )
+        } else {
+            (
+                "generations",
+                format!("a history of {generations} generations"),
+            )
+        };
+        Err(OptimError::InvalidParameter {
+            name,
+            reason: format!(
+                "{reason} need about {} of memory, above the limit of {}",
+                human_bytes(total),
+                human_bytes(self.memory_limit)
+            ),
+        })
+    }
+}
+
+/// Peak bytes per population member with `k` stored values: parents, offspring and the
+/// merged set (three `Individual`s of three vectors each, with allocator overhead), the
+/// offspring designs, and the checkpoint's JSON value and text (about 100 bytes a value).
+fn member_bytes(k: usize) -> u64 {
+    let k = k as u64;
+    3 * (4 * 32 + 8 * k) + (32 + 8 * k) + 100 * k + 200
+}
+
+/// Bytes per generation of the history (a summary, its best objectives, and its JSON).
+fn history_bytes(objectives: usize) -> u64 {
+    400 + 40 * objectives as u64
+}
+
+/// Bytes in binary units, for messages.
+pub(crate) fn human_bytes(b: u64) -> String {
+    let units = ["bytes", "KiB", "MiB", "GiB", "TiB", "PiB", "EiB"];
+    let mut v = b as f64;
+    let mut i = 0;
+    while v >= 1024.0 && i + 1 < units.len() {
+        v /= 1024.0;
+        i += 1;
+    }
+    if i == 0 {
+        format!("{b} bytes")
+    } else {
+        format!("{v:.1} {}", units[i])
+    }
+}
+
+/// Verifies a loaded checkpoint against the problem and algorithm and returns the progress
+/// to continue from, with the run's seed.
+fn verified_progress<P: Problem, A: Algorithm>(
+    problem: &P,
+    algorithm: &A,
+    path: &Path,
+    value: Checkpoint<serde_json::Value>,
+    verification: Verification,
+) -> Result<(Progress<A::State>, u64), OptimError> {
+    let mismatch = |m: String| Err(OptimError::CheckpointMismatch(m));
+    if value.format != CHECKPOINT_FORMAT || value.version != CHECKPOINT_VERSION {
+        return mismatch(format!(
+            "it is format {} version {}, expected {CHECKPOINT_FORMAT:?} version {CHECKPOINT_VERSION}",
+            crate::verify::shorten(&format!("{:?}", value.format)),
+            value.version
+        ));
+    }
+    if value.algorithm != algorithm.name() {
+        return mismatch(format!(
+            "it is for algorithm {}, resuming with {:?}",
+            crate::verify::shorten(&format!("{:?}", value.algorithm)),
+            algorithm.name()
+        ));
+    }
+    let settings = settings_json(algorithm)?;
+    if value.settings != settings {
+        return mismatch(format!(
+            "algorithm settings differ: checkpoint {}, now {}",
+            crate::verify::shorten(&value.settings.to_string()),
+            crate::verify::shorten(&settings.to_string())
+        ));
+    }
+    let signature = problem.signature();
+    if let Some(diff) = value.problem.difference(&signature) {
+        return mismatch(format!(
+            "problem signature differs (checkpoint vs now): {}",
+            crate::verify::shorten(&diff)
+        ));
+    }
+    let state: A::State =
+        serde_json::from_value(value.state).map_err(|source| OptimError::CheckpointFormat {
+            path: path.to_path_buf(),
+            source,
+        })?;
+    algorithm.check_state(&state, &signature)?;
+    let rng = value.rng.restore()?;
+    if value.rng.seed != OptimRng::seed_from_u64(value.seed).get_seed() || value.rng.stream != 0 {
+        return mismatch("its RNG state does not belong to its seed".into());
+    }
+    check_counters(
+        algorithm,
+        &state,
+        value.generation,
+        value.evaluations,
+        &value.history,
+    )?;
+    let elapsed = Duration::try_from_secs_f64(value.elapsed_seconds)
+        .map_err(|_| OptimError::CheckpointMismatch("its elapsed time is not a duration".into()))?;
+    if verification == Verification::Full {
+        crate::verify::reevaluate_population(problem, algorithm.population(&state))?;
+    }
+    let progress = Progress {
+        state,
+        rng,
+        generation: value.generation,
+        evaluations: value.evaluations,
+        elapsed_before: elapsed,
+        history: value.history,
+    };
+    Ok((progress, value.seed))
+}
+
+/// The generation and evaluation counters, and the history, agree with each other, with
+/// the algorithm's settings and with the stored state.
+fn check_counters<A: Algorithm>(
+    algorithm: &A,
+    state: &A::State,
+    generation: usize,
+    evaluations: usize,
+    history: &[GenerationSummary],
+) -> Result<(), OptimError> {
+    let mismatch = |m: String| Err(OptimError::CheckpointMismatch(m));
+    if history.len() != generation.saturating_add(1) {
+        return mismatch(format!(
+            "it is at generation {generation} but holds a history of {} generations",
+            history.len()
+        ));
+    }
+    for (g, summary) in history.iter().enumerate() {
+        let expected = algorithm.evaluations_after(g);
+        if summary.generation != g || expected.is_some_and(|e| e != summary.evaluations) {
+            return mismatch(format!(
+                "history entry {g} says generation {} after {} evaluations",
+                summary.generation, summary.evaluations
+            ));
+        }
+    }
+    if let Some(expected) = algorithm.evaluations_after(generation) {
+        if evaluations != expected {
+            return mismatch(format!(
+                "it counts {evaluations} evaluations after {generation} generations, \
+                 the settings give {expected}"
+            ));
+        }
+    }
+    let mut last = algorithm.summarize(state);
+    last.generation = generation;
+    last.evaluations = evaluations;
+    if history.last() != Some(&last) {
+        return mismatch("its last history entry does not describe its population".into());
+    }
+    Ok(())
 }
 
 fn check_bounds(bounds: &crate::Bounds) -> Result<(), OptimError> {

@@ -94,12 +94,13 @@ mod serde_f64;
 pub mod survival;
 pub mod termination;
 pub mod test_problems;
+pub mod verify;
 
 pub use algorithms::{
     Algorithm, GaSettings, GaState, GeneticAlgorithm, Nsga2, Nsga2Settings, Nsga2State,
 };
 pub use error::OptimError;
-pub use executor::{Checkpoint, Executor, RunResult};
+pub use executor::{Checkpoint, Executor, RunResult, Verification};
 pub use least_squares::{
     levenberg_marquardt, Convergence, LeastSquaresResult, LeastSquaresSettings,
 };

@@ -53,6 +53,16 @@ impl Termination {
         }
     }
 
+    /// The generation limit this criterion implies, if any: the smallest
+    /// [`MaxGenerations`](Termination::MaxGenerations) of an [`AnyOf`](Termination::AnyOf).
+    pub fn max_generations(&self) -> Option<usize> {
+        match self {
+            Termination::MaxGenerations(g) => Some(*g),
+            Termination::AnyOf(v) => v.iter().filter_map(Termination::max_generations).min(),
+            _ => None,
+        }
+    }
+
     /// Checks parameter ranges.
     pub fn validate(&self) -> Result<(), OptimError> {
         match self {

@@ -164,4 +164,12 @@ impl Algorithm for GeneticAlgorithm {
             progress: best.map(|b| b.objectives[0]),
         }
     }
+
+    fn population_size(&self) -> Option<usize> {
+        Some(self.settings.population_size)
+    }
+
+    fn evaluations_after(&self, generation: usize) -> Option<usize> {
+        super::generational_evaluations(self.settings.population_size, generation)
+    }
 }

@@ -7,7 +7,9 @@ mod nsga2;
 pub use ga::{GaSettings, GaState, GeneticAlgorithm};
 pub use nsga2::{Nsga2, Nsga2Settings, Nsga2State};
 
-use crate::{Bounds, GenerationSummary, Individual, OptimError, OptimRng, Problem};
+use crate::{
+    Bounds, GenerationSummary, Individual, OptimError, OptimRng, Problem, ProblemSignature,
+};
 use serde::de::DeserializeOwned;
 use serde::Serialize;
 
@@ -54,6 +56,36 @@ pub trait Algorithm {
 
     /// Summary of the current generation (the executor fills `generation` and `evaluations`).
     fn summarize(&self, state: &Self::State) -> GenerationSummary;
+
+    /// The population size the settings ask for, when fixed: a resumed checkpoint must hold
+    /// exactly this many members, and the executor estimates memory from it.
+    fn population_size(&self) -> Option<usize> {
+        None
+    }
+
+    /// The evaluations made once `generation` generations follow the initial population,
+    /// when that is a fixed count (`None` skips the check of a checkpoint's counters).
+    fn evaluations_after(&self, generation: usize) -> Option<usize> {
+        let _ = generation;
+        None
+    }
+
+    /// Checks a state read from a checkpoint against the problem: by default the shapes of
+    /// the population ([`check_population`](crate::verify::check_population)); algorithms
+    /// with more state (ranks, crowding) check it too. Runs before any generation, so that a
+    /// malformed checkpoint is an error and never a panic.
+    fn check_state(
+        &self,
+        state: &Self::State,
+        problem: &ProblemSignature,
+    ) -> Result<(), OptimError> {
+        crate::verify::check_population(self.population(state), self.population_size(), problem)
+    }
+}
+
+/// `N` initial evaluations plus `N` per generation, as both GA and NSGA-II make.
+pub(crate) fn generational_evaluations(n: usize, generation: usize) -> Option<usize> {
+    generation.checked_add(1)?.checked_mul(n)
 }
 
 /// Offspring by tournament selection, SBX and polynomial mutation. `winners` holds selected

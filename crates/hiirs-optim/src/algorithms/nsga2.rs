@@ -3,9 +3,10 @@ use crate::indicators::hypervolume;
 use crate::operators::{
     binary_tournament, random_designs, PolynomialMutation, SimulatedBinaryCrossover,
 };
-use crate::survival::rank_and_crowding_survival;
+use crate::survival::{fast_non_dominated_sort, rank_and_crowding_survival, ranks_from_fronts};
 use crate::{
     evaluate_designs, Bounds, GenerationSummary, Individual, OptimError, OptimRng, Problem,
+    ProblemSignature,
 };
 use serde::{Deserialize, Serialize};
 use std::cmp::Ordering;
@@ -251,5 +252,53 @@ impl Algorithm for Nsga2 {
             hypervolume: hv,
             progress: hv.map(|h| -h),
         }
+    }
+
+    fn population_size(&self) -> Option<usize> {
+        Some(self.settings.population_size)
+    }
+
+    fn evaluations_after(&self, generation: usize) -> Option<usize> {
+        super::generational_evaluations(self.settings.population_size, generation)
+    }
+
+    fn check_state(
+        &self,
+        state: &Nsga2State,
+        problem: &ProblemSignature,
+    ) -> Result<(), OptimError> {
+        crate::verify::check_population(&state.population, self.population_size(), problem)?;
+        let n = state.population.len();
+        let bad = |what: String| Err(OptimError::CheckpointMismatch(what));
+        if state.rank.len() != n || state.crowding.len() != n {
+            return bad(format!(
+                "the stored population has {n} members but {} ranks and {} crowding distances",
+                state.rank.len(),
+                state.crowding.len()
+            ));
+        }
+        if state.crowding.iter().any(|c| c.is_nan() || *c < 0.0) {
+            return bad("a stored crowding distance is negative or not a number".into());
+        }
+        // The survivors' ranks are their ranks among themselves: every member of front k > 0
+        // is dominated by a member of front k − 1, and whole fronts survive before a partial one.
+        if ranks_from_fronts(&fast_non_dominated_sort(&state.population), n) != state.rank {
+            return bad("the stored ranks do not follow from the stored objectives".into());
+        }
+        if let Some(r) = &state.hypervolume_reference {
+            if r.len() != problem.num_objectives || r.iter().any(|v| !v.is_finite()) {
+                return bad(format!(
+                    "the stored hypervolume reference has {} values, the problem has {} objectives",
+                    r.len(),
+                    problem.num_objectives
+                ));
+            }
+        }
+        if self.settings.hypervolume_reference.is_some()
+            && self.settings.hypervolume_reference != state.hypervolume_reference
+        {
+            return bad("the stored hypervolume reference differs from the settings".into());
+        }
+        Ok(())
     }
 }
