@@ -136,6 +136,23 @@ impl Hydraulics {
         )?;
         require("hiirs.hp_precharge_volume", h.hp_precharge_volume)?;
         require("hiirs.lp_precharge_volume", h.lp_precharge_volume)?;
+        // Pre-charged above the system pressure, an accumulator is empty and its separator
+        // rests on its stop; the linear model treats that (zero gas compliance), but this
+        // model's gas law has no stop, so it refuses rather than give the gas a volume
+        // larger than its shell.
+        for (name, pp) in [
+            ("hiirs.hp_precharge_pressure", h.hp_precharge_pressure),
+            ("hiirs.lp_precharge_pressure", h.lp_precharge_pressure),
+        ] {
+            if pp > h.system_pressure {
+                return Err(SimError::InvalidParameter {
+                    name,
+                    value: pp,
+                    expected: "a pre-charge at most hiirs.system_pressure in the time-domain \
+                               model (an empty accumulator is not modelled there)",
+                });
+            }
+        }
         let a1 = h.piston_area();
         let a2 = h.annulus_area();
         let ap = h.pipe_area();
