@@ -139,6 +139,24 @@ pub fn compare_one(
             expected: "at least 2 seeds for a confidence interval",
         });
     }
+    let scenario = |seed: u64| Scenario {
+        vehicle: *vehicle,
+        suspension: *suspension,
+        road: *road,
+        band: *band,
+        nonlinear: *nonlinear,
+        input: InputSpec::Road,
+        seed,
+        duration: options.duration,
+        weighting: Weighting::Paper,
+    };
+    // All seeds' work together, and the memory of the runs made at once, before any runs.
+    nonlinear.validate()?;
+    crate::budget::check(
+        &scenario(options.first_seed),
+        options.seeds,
+        rayon::current_num_threads(),
+    )?;
     let evaluator = Evaluator::new(*road, *band, options.tolerance)?;
     let car = HalfCar::new(*vehicle, *suspension)?;
     let lin = evaluator.evaluate(&car)?;
@@ -152,18 +170,7 @@ pub fn compare_one(
     let runs: Result<Vec<_>, SimError> = (0..options.seeds)
         .into_par_iter()
         .map(|i| {
-            let scenario = Scenario {
-                vehicle: *vehicle,
-                suspension: *suspension,
-                road: *road,
-                band: *band,
-                nonlinear: *nonlinear,
-                input: InputSpec::Road,
-                seed: options.first_seed + i as u64,
-                duration: options.duration,
-                weighting: Weighting::Paper,
-            };
-            let r = simulate(&scenario, None)?;
+            let r = simulate(&scenario(options.first_seed + i as u64), None)?;
             if let Some(p) = progress {
                 p(1);
             }

@@ -17,6 +17,19 @@ pub enum SimError {
         /// What a valid value is.
         expected: &'static str,
     },
+    /// The simulation asked for would not fit in memory or would take far too long
+    /// (estimated before anything is allocated; see [`crate::budget`]).
+    #[error("{name} = {value}: {estimate}, above the limit of {limit}")]
+    TooLarge {
+        /// The key or option that makes it too large.
+        name: &'static str,
+        /// Its value.
+        value: f64,
+        /// What it would need.
+        estimate: String,
+        /// The limit.
+        limit: String,
+    },
     /// The mechanical or hydraulic parameters are invalid.
     #[error(transparent)]
     Model(#[from] ModelError),

@@ -17,6 +17,7 @@
 //! assert!(r.indices.ride_comfort > 0.3 && r.energy.relative_residual.abs() < 0.01);
 //! ```
 
+pub mod budget;
 pub mod compare;
 pub mod error;
 pub mod integrate;

@@ -436,6 +436,7 @@ pub fn simulate(
     check_input(s)?;
     s.nonlinear.validate()?;
     s.band.validate()?;
+    crate::budget::check(s, 1, 1)?;
     let (input, t0, length, periodic) = excitation(s)?;
     let system = System::new(
         &s.vehicle,

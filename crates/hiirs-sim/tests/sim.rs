@@ -172,3 +172,92 @@ fn bad_inputs_are_errors() {
     );
     assert!(simulate(&s, None).is_err());
 }
+
+/// Issue 15 item 4: scenarios that cannot fit or would run for days are refused before
+/// anything is allocated, naming the key; research-sized ones are not.
+mod resource_bounds {
+    use hiirs_model::{HiirsParams, Suspension, TraditionalParams, VehicleParams};
+    use hiirs_sim::budget::{check, estimate, MAX_MEMORY_BYTES, MAX_STEPS};
+    use hiirs_sim::{simulate, InputSpec, Scenario, SimError};
+
+    fn hiirs(input: InputSpec) -> Scenario {
+        Scenario::new(
+            VehicleParams::default(),
+            Suspension::Hiirs(HiirsParams::default()),
+            input,
+        )
+    }
+
+    fn refused_key(s: &Scenario) -> String {
+        match simulate(s, None) {
+            Err(SimError::TooLarge { name, .. }) => name.to_string(),
+            Err(e) => panic!("expected a resource refusal, got {e}"),
+            Ok(_) => panic!("an absurd scenario ran"),
+        }
+    }
+
+    #[test]
+    fn absurd_scenarios_are_refused_naming_the_key() {
+        let mut s = hiirs(InputSpec::Road);
+        s.duration = 1e9;
+        assert_eq!(refused_key(&s), "duration");
+        let mut s = hiirs(InputSpec::Road);
+        s.nonlinear.road_rate = 1e9;
+        assert_eq!(refused_key(&s), "simulation.road_rate");
+        let mut s = hiirs(InputSpec::Road);
+        s.nonlinear.output_rate = 1e9;
+        assert_eq!(refused_key(&s), "simulation.output_rate");
+        let mut s = hiirs(InputSpec::Road);
+        s.nonlinear.warmup = 1e9;
+        assert_eq!(refused_key(&s), "simulation.warmup");
+        let sine = InputSpec::Sine {
+            frequency: 1e6,
+            amplitude: 0.01,
+            tracks: hiirs_spectra::synthesis::Tracks::InPhase,
+        };
+        let e = simulate(&hiirs(sine), None).unwrap_err().to_string();
+        assert!(e.contains("frequency") && e.contains("steps"), "{e}");
+        let mut s = hiirs(InputSpec::Road);
+        if let Suspension::Hiirs(h) = &mut s.suspension {
+            h.bulk_modulus = 1e15;
+        }
+        let e = simulate(&s, None).unwrap_err().to_string();
+        assert!(e.contains("hiirs.bulk_modulus") && !e.contains('\n'), "{e}");
+    }
+
+    #[test]
+    fn research_sized_scenarios_fit() {
+        // The paper's 60 s record and an hour at the default 512 Hz output rate.
+        for duration in [60.0, 3600.0] {
+            let mut s = hiirs(InputSpec::Road);
+            s.duration = duration;
+            let e = check(&s, 1, 2).unwrap();
+            assert!(e.bytes < MAX_MEMORY_BYTES && e.steps < MAX_STEPS, "{e:?}");
+        }
+        // Eight seeds of 60 s for --compare, and a stiff but real oil (2 GPa).
+        let mut s = hiirs(InputSpec::Road);
+        if let Suspension::Hiirs(h) = &mut s.suspension {
+            h.bulk_modulus = 2e9;
+        }
+        check(&s, 8, 2).unwrap();
+        let ts = Scenario::new(
+            VehicleParams::default(),
+            Suspension::Traditional(TraditionalParams::default()),
+            InputSpec::Road,
+        );
+        assert!(estimate(&ts).steps <= estimate(&hiirs(InputSpec::Road)).steps);
+    }
+
+    #[test]
+    fn the_step_estimate_bounds_the_measured_steps() {
+        // An upper bound of the work, within a factor of a few (not a timing test: steps are
+        // counted by the integrator).
+        let mut s = hiirs(InputSpec::Road);
+        s.duration = 2.0;
+        s.nonlinear.warmup = 0.5;
+        let r = simulate(&s, None).unwrap();
+        let e = estimate(&s);
+        let steps = (r.stats.steps + r.stats.rejected) as f64;
+        assert!(e.steps >= steps && e.steps < 5.0 * steps, "{} vs {steps}", e.steps);
+    }
+}
