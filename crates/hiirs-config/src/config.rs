@@ -123,7 +123,8 @@ impl Config {
     pub fn apply_override(&mut self, assignment: &str) -> Result<(), ConfigError> {
         let (key, value) = assignment.split_once('=').ok_or_else(|| {
             ConfigError::Other(format!(
-                "--set {assignment}: expected key=value, e.g. hiirs.cylinder_bore=0.04"
+                "--set {}: expected key=value, e.g. hiirs.cylinder_bore=0.04",
+                crate::shorten(assignment)
             ))
         })?;
         self.set(key.trim(), value.trim())?;
@@ -229,6 +230,16 @@ impl Config {
         self.road
             .validate()
             .map_err(|e| self.spectra_error(e, origin))?;
+        if self.band.f_min.is_finite()
+            && self.band.f_max.is_finite()
+            && self.band.f_min >= self.band.f_max
+        {
+            // Either key may be the wrong one: name both.
+            return Err(ConfigError::Other(format!(
+                "{origin}road.f_min = {} must be below road.f_max = {}",
+                self.band.f_min, self.band.f_max
+            )));
+        }
         self.band
             .validate()
             .map_err(|e| self.spectra_error(e, origin))?;
@@ -252,6 +263,33 @@ impl Config {
                 expected: expected.into(),
                 origin: origin.into(),
             });
+        }
+        Ok(())
+    }
+
+    /// Checks a design range `[lower, upper]` of `key` on this configuration: finite,
+    /// `lower < upper`, and both ends admissible (the configuration validates with either).
+    /// Every admissible set is an interval, so the whole range is then admissible.
+    ///
+    /// This is the one rule for the bounds of a design variable in every command; for
+    /// example `hiirs.rod_diameter_ratio` admits `[0, 1)` (a rod as wide as the bore leaves
+    /// no annulus), so an upper bound of 1 is refused whichever command is given it.
+    pub fn check_range(&self, key: &str, lower: f64, upper: f64) -> Result<(), ConfigError> {
+        self.check_key(key, "")?;
+        if !(lower.is_finite() && upper.is_finite() && lower < upper) {
+            return Err(ConfigError::Other(format!(
+                "bounds of {}: [{lower}, {upper}] must be finite with lower < upper",
+                crate::shorten(key)
+            )));
+        }
+        for end in [lower, upper] {
+            let mut probe = self.clone();
+            probe.set_number(key, end, "")?;
+            probe.validate().map_err(|e| {
+                ConfigError::Other(format!(
+                    "bounds of {key}: [{lower}, {upper}] leave the admissible values ({e})"
+                ))
+            })?;
         }
         Ok(())
     }

@@ -6,7 +6,7 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum ConfigError {
     /// A key that does not exist.
-    #[error("{origin}unknown key '{key}'{}", suggestion.as_ref().map(|s| format!(" (did you mean '{s}'?)")).unwrap_or_default())]
+    #[error("{origin}unknown key '{}'{}", shorten(key), suggestion.as_ref().map(|s| format!(" (did you mean '{s}'?)")).unwrap_or_default())]
     UnknownKey {
         /// The key given.
         key: String,
@@ -16,7 +16,7 @@ pub enum ConfigError {
         origin: String,
     },
     /// A value of the wrong type or outside its range.
-    #[error("{origin}{key} = {value}: expected {expected}")]
+    #[error("{origin}{} = {}: expected {expected}", shorten(key), shorten(value))]
     InvalidValue {
         /// The key.
         key: String,
@@ -48,11 +48,26 @@ pub enum ConfigError {
     Other(String),
 }
 
-/// Folds a multi-line message (such as the TOML parser's) to one line.
+/// Longest echo of user text in a message, characters.
+const MAX_ECHO: usize = 60;
+
+/// Cuts a text to at most 60 characters, ending in an ellipsis when cut, so that an error
+/// never echoes a huge value (a 50 MB `--set` value must not become a 50 MB stderr line).
+pub fn shorten(text: &str) -> String {
+    if text.chars().count() <= MAX_ECHO {
+        return text.to_string();
+    }
+    let cut: String = text.chars().take(MAX_ECHO - 1).collect();
+    format!("{cut}…")
+}
+
+/// Folds a multi-line message (such as the TOML parser's) to one line, each line cut to a
+/// readable length (the parser quotes the offending input line).
 pub(crate) fn one_line(text: &str) -> String {
     text.lines()
-        .map(str::trim)
+        .map(|l| shorten(l.trim()))
         .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))
+        .take(8)
         .collect::<Vec<_>>()
         .join("; ")
 }

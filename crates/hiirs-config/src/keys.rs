@@ -383,6 +383,10 @@ pub fn key_spec(key: &str) -> Option<&'static KeySpec> {
 /// The valid key nearest to a misspelt one, if it is close enough to be a likely typo
 /// (edit distance on the whole key, or on its last segment).
 pub fn suggest(key: &str) -> Option<&'static str> {
+    // No key is near a text this long, and the edit distance would cost its length × keys.
+    if key.len() > 100 {
+        return None;
+    }
     let all = keys()
         .iter()
         .map(|k| k.key)

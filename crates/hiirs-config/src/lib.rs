@@ -18,5 +18,5 @@ mod error;
 mod keys;
 
 pub use config::{flatten_toml, Config, ParamValue};
-pub use error::ConfigError;
+pub use error::{shorten, ConfigError};
 pub use keys::{default_toml, key_spec, keys, nearest, suggest, KeySpec};

@@ -135,9 +135,10 @@ pub fn check(s: &Scenario, runs: usize, concurrent: usize) -> Result<Estimate, S
             ("duration", s.duration, 60.0),
             ("simulation.warmup", warmup(s), 6.0),
         );
-        let (rate_key, _) = rate_terms(s)
-            .into_iter()
-            .fold(("", f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
+        let (rate_key, _) =
+            rate_terms(s)
+                .into_iter()
+                .fold(("", f64::MIN), |a, b| if b.1 > a.1 { b } else { a });
         let runs_text = if runs > 1 {
             format!(" over {runs} runs")
         } else {

@@ -258,6 +258,10 @@ mod resource_bounds {
         let r = simulate(&s, None).unwrap();
         let e = estimate(&s);
         let steps = (r.stats.steps + r.stats.rejected) as f64;
-        assert!(e.steps >= steps && e.steps < 5.0 * steps, "{} vs {steps}", e.steps);
+        assert!(
+            e.steps >= steps && e.steps < 5.0 * steps,
+            "{} vs {steps}",
+            e.steps
+        );
     }
 }
