@@ -49,6 +49,7 @@ proptest! {
     fn toml_text_never_panics(text in any::<String>()) {
         if let Err(e) = Config::from_toml_str(&text, "fuzz.toml") {
             prop_assert!(!e.to_string().contains('\n'), "{}", e);
+            prop_assert!(e.to_string().len() < 1200, "{} bytes", e.to_string().len());
         }
     }
 

@@ -84,3 +84,15 @@ fn an_accumulator_precharged_above_the_system_pressure_is_accepted() {
     let j = c.evaluator().unwrap().evaluate(&car).unwrap();
     assert!(j.ride_comfort.is_finite() && j.ride_comfort > 0.0);
 }
+
+#[test]
+fn deeply_nested_toml_is_an_error_not_a_stack_overflow() {
+    for (open, close) in [("[", "]"), ("{a=", "}")] {
+        let depth = 100_000;
+        let text = format!("x = {}1{}\n", open.repeat(depth), close.repeat(depth));
+        let e = Config::from_toml_str(&text, "deep.toml")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("deep.toml") && e.len() < 1200, "{e}");
+    }
+}
