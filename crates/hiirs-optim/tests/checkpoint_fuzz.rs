@@ -53,6 +53,7 @@ fn replacement() -> impl Strategy<Value = Value> {
             .prop_map(Value::from),
         any::<u64>().prop_map(Value::from),
         any::<i64>().prop_map(Value::from),
+        prop_oneof![Just(1e300), Just(-1.0), Just(1e20), Just(0.5)].prop_map(Value::from),
         Just(Value::Null),
         Just(Value::Array(vec![])),
         ".{0,8}".prop_map(Value::String),
@@ -98,6 +99,19 @@ proptest! {
             let digest = content_digest(&v);
             v[DIGEST_FIELD] = Value::String(digest);
         }
+        resume(dir.path(), &serde_json::to_vec(&v).unwrap());
+    }
+
+    #[test]
+    fn edited_counters_never_panic(
+        field in proptest::sample::select(vec!["generation", "evaluations", "elapsed_seconds", "seed", "version"]),
+        new in replacement(),
+    ) {
+        let dir = tempfile::tempdir().unwrap();
+        let mut v = valid().clone();
+        v[field] = new;
+        let digest = content_digest(&v);
+        v[DIGEST_FIELD] = Value::String(digest);
         resume(dir.path(), &serde_json::to_vec(&v).unwrap());
     }
 
