@@ -40,6 +40,14 @@
 //! assert!(!result.best.is_empty());
 //! ```
 //!
+//! A checkpoint is trusted only as a whole: [`Executor::resume`] checks its integrity digest
+//! (FNV-1a over the canonical JSON, [`verify`]), the shapes of the stored population against
+//! the problem, the counters and history against the settings, the RNG against the seed,
+//! and re-evaluates every stored design bit for bit ([`Verification::SkipReevaluation`]
+//! opts out of the last for expensive problems). A run whose population, offspring,
+//! checkpoint and history would exceed the memory budget ([`Executor::memory_limit`],
+//! 4 GiB by default) is refused before anything is allocated.
+//!
 //! Checkpoint every generation, stop early, resume, and watch progress with observers:
 //!
 //! ```
