@@ -14,6 +14,7 @@ export RUSTC_BOOTSTRAP=1
 for target in config_toml checkpoint_json; do
     mkdir -p "corpus/$target"
     echo "fuzzing $target for ${seconds}s"
-    cargo fuzz run "$target" "corpus/$target" -- \
+    mkdir -p "seeds/$target"
+    cargo fuzz run "$target" "corpus/$target" "seeds/$target" -- \
         -max_total_time="$seconds" -rss_limit_mb=2048 -max_len=65536 -print_final_stats=1
 done
