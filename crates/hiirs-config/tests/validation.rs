@@ -75,7 +75,8 @@ fn design_ranges_follow_one_rule() {
 
 #[test]
 fn an_accumulator_precharged_above_the_system_pressure_is_accepted() {
-    // The linear model treats it as empty (MODEL.md §4; hiirs-model's gas_compliance).
+    // The paper's Table 3 ranges put the pre-charge above the system pressure half the time:
+    // the linear model must evaluate there (it extrapolates the paper's gas compliance).
     let mut c = Config::default();
     c.apply_override("hiirs.system_pressure=1e6").unwrap();
     c.apply_override("hiirs.hp_precharge_pressure=2.5e6")

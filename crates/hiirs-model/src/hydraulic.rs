@@ -111,23 +111,6 @@ impl Accumulator {
     }
 }
 
-/// Small-signal gas compliance `P_p V_p / (γ P̄²)` of an accumulator pre-charged to `P_p`
-/// with gas volume `V_p` at system pressure `P̄` (MODEL.md §4).
-///
-/// The formula assumes the gas is compressed by the fluid, `P̄ ≥ P_p` (its gas volume at
-/// `P̄` is then at most `V_p`). Pre-charged above the system pressure, the gas fills the whole
-/// shell and the separator rests on its stop: the accumulator is empty, small pressure
-/// changes do not move the gas, and it takes no flow — compliance 0, leaving only the
-/// fluid's compliance in the chambers and lines. (Extrapolating the formula would give the
-/// gas a volume `V_p P_p / P̄` larger than its shell.)
-pub fn gas_compliance(precharge_pressure: f64, precharge_volume: f64, p: &HiirsParams) -> f64 {
-    if precharge_pressure > p.system_pressure {
-        return 0.0;
-    }
-    precharge_pressure * precharge_volume
-        / (p.polytropic_index * p.system_pressure * p.system_pressure)
-}
-
 impl HydraulicChain {
     /// Builds the chain from validated parameters.
     pub fn new(p: &HiirsParams) -> Result<Self, ModelError> {
@@ -142,6 +125,7 @@ impl HydraulicChain {
         let motor_resistance = two_pi_sq * p.emf_constant * p.torque_constant * gain
             / (p.external_resistance + p.internal_resistance);
         let motor_inertance = two_pi_sq * p.rotor_inertia * gain;
+        let pbar_sq = p.system_pressure * p.system_pressure;
         Ok(HydraulicChain {
             piston_area,
             annulus_area,
@@ -150,11 +134,13 @@ impl HydraulicChain {
             annulus_line: LineElement::new(annulus_area, p.chamber_length, p),
             check_valve_resistance: p.check_valve_resistance,
             hp_accumulator: Accumulator {
-                compliance: gas_compliance(p.hp_precharge_pressure, p.hp_precharge_volume, p),
+                compliance: p.hp_precharge_pressure * p.hp_precharge_volume
+                    / (p.polytropic_index * pbar_sq),
                 valve_resistance: p.accumulator_valve_resistance,
             },
             lp_accumulator: Accumulator {
-                compliance: gas_compliance(p.lp_precharge_pressure, p.lp_precharge_volume, p),
+                compliance: p.lp_precharge_pressure * p.lp_precharge_volume
+                    / (p.polytropic_index * pbar_sq),
                 valve_resistance: p.accumulator_valve_resistance,
             },
             motor_resistance,
@@ -275,47 +261,6 @@ impl HydraulicChain {
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// An accumulator pre-charged above the system pressure is empty: the chain is exactly
-    /// the chain without that accumulator (no gas volume), and just below the system
-    /// pressure the gas is compressed and the strut differs.
-    #[test]
-    fn an_accumulator_precharged_above_the_system_pressure_is_empty() {
-        let base = HiirsParams {
-            system_pressure: 1.5e6,
-            ..HiirsParams::default()
-        };
-        let above = HiirsParams {
-            hp_precharge_pressure: 2.5e6,
-            lp_precharge_pressure: 1.6e6,
-            ..base
-        };
-        let without = HiirsParams {
-            hp_precharge_volume: 0.0,
-            lp_precharge_volume: 0.0,
-            ..above
-        };
-        let below = HiirsParams {
-            hp_precharge_pressure: 1.4e6,
-            lp_precharge_pressure: 1.4e6,
-            ..base
-        };
-        let strut = |p: &HiirsParams, f: f64| {
-            HydraulicChain::new(p)
-                .unwrap()
-                .strut(2.0 * PI * f)
-                .unwrap()
-                .impedance
-        };
-        for f in [0.5, 3.0, 20.0] {
-            assert_eq!(strut(&above, f), strut(&without, f), "at {f} Hz");
-            assert_ne!(strut(&below, f), strut(&without, f), "at {f} Hz");
-        }
-        assert_eq!(gas_compliance(2.5e6, 8.7e-4, &above), 0.0);
-        // At P_p = P̄ the gas fills its shell exactly: V_p / (γ P̄).
-        let c = gas_compliance(1.5e6, 8.7e-4, &base);
-        assert!((c - 8.7e-4 / (1.4 * 1.5e6)).abs() < 1e-22);
-    }
 
     /// MODEL.md §4 check (a): the strut is passive (Re z > 0) over the band, at the defaults
     /// and at the corners of the paper's Table 3 ranges.
