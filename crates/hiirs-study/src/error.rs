@@ -64,7 +64,9 @@ impl From<SpectraError> for StudyError {
 impl From<SimError> for StudyError {
     fn from(e: SimError) -> Self {
         match e {
-            SimError::InvalidParameter { .. } => StudyError::Input(e.to_string()),
+            SimError::InvalidParameter { .. } | SimError::TooLarge { .. } => {
+                StudyError::Input(e.to_string())
+            }
             SimError::Spectra(s) => s.into(),
             other => StudyError::Numerical(other.to_string()),
         }
