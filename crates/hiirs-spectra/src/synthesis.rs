@@ -11,107 +11,45 @@
 //! period `T`, which lets the simulation run a warm-up on the record's tail and then analyse
 //! exactly one period without leakage.
 //!
-//! Also here: a small FFT (radix-2, Bluestein for other lengths) and Welch PSD/CSD estimates
-//! with a Hann window, used by the tests and by the simulation's spectral indices.
+//! Also here: thin FFT wrappers over rustfft/realfft and Welch PSD/CSD estimates with a Hann
+//! window, used by the tests and by the simulation's spectral indices.
 
 use std::f64::consts::PI;
 
 use num_complex::Complex64 as C64;
 use rand::SeedableRng;
 use rand_chacha::ChaCha20Rng;
+use realfft::RealFftPlanner;
+use rustfft::FftPlanner;
 
 use crate::{Band, RoadSpectrum, SpectraError};
 
-/// In-place forward DFT `X_k = Σ x_n e^{−2πikn/N}` for any length (radix-2 when `N` is a
-/// power of two, Bluestein's chirp-z otherwise).
+/// In-place forward DFT `X_k = Σ x_n e^{−2πikn/N}` for any length (rustfft: mixed radix,
+/// Rader/Bluestein for awkward prime factors).
 pub fn fft(data: &mut [C64]) {
-    let n = data.len();
-    if n <= 1 {
+    if data.len() <= 1 {
         return;
     }
-    if n.is_power_of_two() {
-        radix2(data, false);
-    } else {
-        bluestein(data);
-    }
+    FftPlanner::new().plan_fft_forward(data.len()).process(data);
 }
 
 /// In-place inverse DFT without the `1/N` factor: `x_n = Σ X_k e^{+2πikn/N}`.
 pub fn ifft_unscaled(data: &mut [C64]) {
-    for z in data.iter_mut() {
-        *z = z.conj();
+    if data.len() <= 1 {
+        return;
     }
-    fft(data);
-    for z in data.iter_mut() {
-        *z = z.conj();
-    }
+    FftPlanner::new().plan_fft_inverse(data.len()).process(data);
 }
 
-fn radix2(data: &mut [C64], inverse: bool) {
-    let n = data.len();
-    let mut j = 0usize;
-    for i in 1..n {
-        let mut bit = n >> 1;
-        while j & bit != 0 {
-            j ^= bit;
-            bit >>= 1;
-        }
-        j |= bit;
-        if i < j {
-            data.swap(i, j);
-        }
-    }
-    let sign = if inverse { 1.0 } else { -1.0 };
-    let mut len = 2;
-    while len <= n {
-        let angle = sign * 2.0 * PI / len as f64;
-        let half = len / 2;
-        // Twiddles computed directly (not by recurrence) to keep round-off at machine level.
-        let twiddles: Vec<C64> = (0..half)
-            .map(|k| C64::from_polar(1.0, angle * k as f64))
-            .collect();
-        for start in (0..n).step_by(len) {
-            for k in 0..half {
-                let u = data[start + k];
-                let v = data[start + k + half] * twiddles[k];
-                data[start + k] = u + v;
-                data[start + k + half] = u - v;
-            }
-        }
-        len <<= 1;
-    }
-}
-
-fn bluestein(data: &mut [C64]) {
-    let n = data.len();
-    let m = (2 * n - 1).next_power_of_two();
-    // chirp w_k = e^{−iπk²/n}; k² taken mod 2n to keep the angle small.
-    let chirp: Vec<C64> = (0..n)
-        .map(|k| {
-            let k2 = ((k as u128 * k as u128) % (2 * n as u128)) as f64;
-            C64::from_polar(1.0, -PI * k2 / n as f64)
-        })
-        .collect();
-    let mut a = vec![C64::new(0.0, 0.0); m];
-    for k in 0..n {
-        a[k] = data[k] * chirp[k];
-    }
-    let mut b = vec![C64::new(0.0, 0.0); m];
-    b[0] = chirp[0].conj();
-    for k in 1..n {
-        b[k] = chirp[k].conj();
-        b[m - k] = chirp[k].conj();
-    }
-    radix2(&mut a, false);
-    radix2(&mut b, false);
-    for k in 0..m {
-        a[k] *= b[k];
-    }
-    radix2(&mut a, true);
-    let scale = 1.0 / m as f64;
-    for k in 0..n {
-        data[k] = a[k] * scale * chirp[k];
-    }
+/// The unscaled real inverse DFT of the Hermitian spectrum whose non-negative half is
+/// `half` (`N/2 + 1` bins; the imaginary parts of bin 0 and, for even `N`, bin `N/2` must be
+/// zero): `x_n = Σ_k X_k e^{+2πikn/N}` over all `N` bins.
+fn real_ifft_unscaled(half: &mut [C64], n: usize) -> Vec<f64> {
+    let plan = RealFftPlanner::<f64>::new().plan_fft_inverse(n);
+    let mut out = plan.make_output_vec();
+    plan.process(half, &mut out)
+        .expect("spectrum of length N/2+1 with real end bins");
+    out
 }
 
 /// Settings of the random two-track synthesis (MODEL.md §2).
@@ -263,8 +201,9 @@ pub fn synthesize(
     let period = n as f64 * options.dt;
     let df = 1.0 / period;
     let mut rng = ChaCha20Rng::seed_from_u64(options.seed);
-    let mut left = vec![C64::new(0.0, 0.0); n];
-    let mut right = vec![C64::new(0.0, 0.0); n];
+    // Only the non-negative half of the Hermitian spectrum is stored (real inverse FFT).
+    let mut left = vec![C64::new(0.0, 0.0); n / 2 + 1];
+    let mut right = vec![C64::new(0.0, 0.0); n / 2 + 1];
     let band = options.band;
     let lowest = options.taper_start.unwrap_or(band.f_min);
     let coherence = crate::road::CoherenceTable::new(spectrum, lowest.min(band.f_min), band.f_max);
@@ -288,16 +227,12 @@ pub fn synthesize(
         let xr = (z1 * rho + z2 * (1.0 - rho * rho).max(0.0).sqrt()) * scale;
         // x(t) = Σ 2 Re(X_k e^{iω_k t}) with E|X_k|² = S df / 2: variance Σ S df.
         left[k] = xl;
-        left[n - k] = xl.conj();
         right[k] = xr;
-        right[n - k] = xr.conj();
     }
-    ifft_unscaled(&mut left);
-    ifft_unscaled(&mut right);
     Ok(TwoTrackProfile {
         dt: options.dt,
-        left: left.iter().map(|z| z.re).collect(),
-        right: right.iter().map(|z| z.re).collect(),
+        left: real_ifft_unscaled(&mut left, n),
+        right: real_ifft_unscaled(&mut right, n),
         seed: options.seed,
     })
 }
@@ -342,17 +277,20 @@ pub fn welch(x: &[f64], y: &[f64], fs: f64, segment: usize) -> WelchEstimate {
     let step = segment / 2;
     let mut count = 0;
     let mut start = 0;
-    let mut bx = vec![C64::new(0.0, 0.0); segment];
-    let mut by = vec![C64::new(0.0, 0.0); segment];
+    let plan = RealFftPlanner::<f64>::new().plan_fft_forward(segment);
+    let (mut sx, mut sy) = (plan.make_input_vec(), plan.make_input_vec());
+    let (mut bx, mut by) = (plan.make_output_vec(), plan.make_output_vec());
     while start + segment <= x.len() {
         let mx = x[start..start + segment].iter().sum::<f64>() / segment as f64;
         let my = y[start..start + segment].iter().sum::<f64>() / segment as f64;
         for i in 0..segment {
-            bx[i] = C64::new((x[start + i] - mx) * window[i], 0.0);
-            by[i] = C64::new((y[start + i] - my) * window[i], 0.0);
+            sx[i] = (x[start + i] - mx) * window[i];
+            sy[i] = (y[start + i] - my) * window[i];
         }
-        fft(&mut bx);
-        fft(&mut by);
+        plan.process(&mut sx, &mut bx)
+            .expect("buffers from the plan");
+        plan.process(&mut sy, &mut by)
+            .expect("buffers from the plan");
         for k in 0..bins {
             pxx[k] += bx[k].norm_sqr();
             pyy[k] += by[k].norm_sqr();
@@ -385,8 +323,11 @@ pub fn welch(x: &[f64], y: &[f64], fs: f64, segment: usize) -> WelchEstimate {
 /// free of leakage. Returns `(frequencies, PSD)` for bins `k = 0 ..= N/2`.
 pub fn periodogram(x: &[f64], fs: f64) -> (Vec<f64>, Vec<f64>) {
     let n = x.len();
-    let mut buf: Vec<C64> = x.iter().map(|&v| C64::new(v, 0.0)).collect();
-    fft(&mut buf);
+    let plan = RealFftPlanner::<f64>::new().plan_fft_forward(n);
+    let mut input = x.to_vec();
+    let mut buf = plan.make_output_vec();
+    plan.process(&mut input, &mut buf)
+        .expect("buffers from the plan");
     let bins = n / 2 + 1;
     let scale = 1.0 / (fs * n as f64);
     let psd = (0..bins)
@@ -548,6 +489,35 @@ mod tests {
                     .map(|(j, xj)| xj * C64::from_polar(1.0, -2.0 * PI * (j * k) as f64 / n as f64))
                     .sum();
                 assert!((direct - yk).norm() < 1e-9 * n as f64, "n={n} k={k}");
+            }
+        }
+    }
+
+    /// The real inverse used by the synthesis equals the complex inverse of the full
+    /// Hermitian spectrum, for even and odd lengths (odd has no Nyquist bin).
+    #[test]
+    fn real_inverse_matches_the_complex_inverse_of_the_hermitian_spectrum() {
+        for n in [10usize, 15, 64, 99] {
+            let half: Vec<C64> = (0..n / 2 + 1)
+                .map(|k| {
+                    let real_bin = k == 0 || (n % 2 == 0 && k == n / 2);
+                    C64::new(
+                        (k as f64 * 0.7).cos(),
+                        if real_bin { 0.0 } else { (k as f64).sin() },
+                    )
+                })
+                .collect();
+            let mut full = vec![C64::new(0.0, 0.0); n];
+            for (k, z) in half.iter().enumerate() {
+                full[k] = *z;
+                if k > 0 {
+                    full[n - k] = z.conj();
+                }
+            }
+            ifft_unscaled(&mut full);
+            let real = real_ifft_unscaled(&mut half.clone(), n);
+            for (a, b) in real.iter().zip(&full) {
+                assert!((a - b.re).abs() < 1e-10 && b.im.abs() < 1e-10, "n={n}");
             }
         }
     }
