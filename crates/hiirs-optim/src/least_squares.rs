@@ -26,6 +26,7 @@
 // Dense linear algebra on small matrices reads best with explicit indices.
 #![allow(clippy::needless_range_loop)]
 
+use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
 
@@ -475,107 +476,33 @@ fn norm(v: &[f64]) -> f64 {
     v.iter().map(|a| a * a).sum::<f64>().sqrt()
 }
 
-/// Solves `A x = b` for a symmetric positive definite `A` by Cholesky; `None` when `A` is not
-/// (numerically) positive definite.
+/// Solves `A x = b` for a symmetric positive definite `A` by Cholesky (nalgebra); `None`
+/// when `A` is not (numerically) positive definite.
 fn cholesky_solve(a: &[Vec<f64>], b: &[f64]) -> Option<Vec<f64>> {
     let n = b.len();
-    let mut l = vec![vec![0.0; n]; n];
-    for i in 0..n {
-        for j in 0..=i {
-            let mut s = a[i][j];
-            for k in 0..j {
-                s -= l[i][k] * l[j][k];
-            }
-            if i == j {
-                if s.is_nan() || s <= 0.0 || !s.is_finite() {
-                    return None;
-                }
-                l[i][i] = s.sqrt();
-            } else {
-                l[i][j] = s / l[j][j];
-            }
-        }
-    }
-    let mut y = vec![0.0; n];
-    for i in 0..n {
-        let mut s = b[i];
-        for k in 0..i {
-            s -= l[i][k] * y[k];
-        }
-        y[i] = s / l[i][i];
-    }
-    let mut x = vec![0.0; n];
-    for i in (0..n).rev() {
-        let mut s = y[i];
-        for k in i + 1..n {
-            s -= l[k][i] * x[k];
-        }
-        x[i] = s / l[i][i];
-    }
-    if x.iter().all(|v| v.is_finite()) {
-        Some(x)
-    } else {
-        None
-    }
+    let m = DMatrix::from_fn(n, n, |i, j| a[i][j]);
+    let x = m.cholesky()?.solve(&DVector::from_column_slice(b));
+    x.iter()
+        .all(|v| v.is_finite())
+        .then(|| x.as_slice().to_vec())
 }
 
-/// The eigen-decomposition of a symmetric matrix by cyclic Jacobi rotations: eigenvalues in
+/// The eigen-decomposition of a symmetric matrix (nalgebra's symmetric QR): eigenvalues in
 /// decreasing order and the matching unit eigenvectors (`vectors[k]` belongs to
 /// `values[k]`). Used for singular values (`sqrt` of the eigenvalues of `JᵀJ`) and
 /// pseudo-inverses in identifiability analyses.
 pub fn symmetric_eigen(a: &[Vec<f64>]) -> (Vec<f64>, Vec<Vec<f64>>) {
     let n = a.len();
-    let mut m: Vec<Vec<f64>> = a.to_vec();
-    let mut v = vec![vec![0.0; n]; n];
-    for (i, row) in v.iter_mut().enumerate() {
-        row[i] = 1.0;
+    if n == 0 {
+        return (Vec::new(), Vec::new());
     }
-    for _sweep in 0..100 {
-        let off: f64 = (0..n)
-            .flat_map(|i| (0..n).filter(move |&j| j != i).map(move |j| (i, j)))
-            .map(|(i, j)| m[i][j] * m[i][j])
-            .sum();
-        let total: f64 = m.iter().flatten().map(|x| x * x).sum();
-        if off <= 1e-30 * total.max(f64::MIN_POSITIVE) {
-            break;
-        }
-        for p in 0..n {
-            for q in p + 1..n {
-                if m[p][q].abs() < f64::MIN_POSITIVE {
-                    continue;
-                }
-                let theta = (m[q][q] - m[p][p]) / (2.0 * m[p][q]);
-                let t = theta.signum() / (theta.abs() + (theta * theta + 1.0).sqrt());
-                let t = if theta == 0.0 { 1.0 } else { t };
-                let c = 1.0 / (t * t + 1.0).sqrt();
-                let s = t * c;
-                for k in 0..n {
-                    let mkp = m[k][p];
-                    let mkq = m[k][q];
-                    m[k][p] = c * mkp - s * mkq;
-                    m[k][q] = s * mkp + c * mkq;
-                }
-                for k in 0..n {
-                    let mpk = m[p][k];
-                    let mqk = m[q][k];
-                    m[p][k] = c * mpk - s * mqk;
-                    m[q][k] = s * mpk + c * mqk;
-                }
-                for row in v.iter_mut() {
-                    let vkp = row[p];
-                    let vkq = row[q];
-                    row[p] = c * vkp - s * vkq;
-                    row[q] = s * vkp + c * vkq;
-                }
-            }
-        }
-    }
+    let eig = DMatrix::from_fn(n, n, |i, j| a[i][j]).symmetric_eigen();
     let mut order: Vec<usize> = (0..n).collect();
-    order.sort_by(|&i, &j| m[j][j].total_cmp(&m[i][i]));
-    let values = order.iter().map(|&i| m[i][i]).collect();
+    order.sort_by(|&i, &j| eig.eigenvalues[j].total_cmp(&eig.eigenvalues[i]));
+    let values = order.iter().map(|&k| eig.eigenvalues[k]).collect();
     let vectors = order
         .iter()
-        .map(|&k| (0..n).map(|i| v[i][k]).collect())
+        .map(|&k| eig.eigenvectors.column(k).iter().copied().collect())
         .collect();
     (values, vectors)
 }
@@ -722,12 +649,27 @@ mod tests {
         let (values, vectors) = symmetric_eigen(&a);
         assert!(values[0] >= values[1] && values[1] >= values[2]);
         for (lam, v) in values.iter().zip(&vectors) {
+            // Unit length: `A v = λ v` alone would also hold for v = 0.
+            let len: f64 = v.iter().map(|x| x * x).sum::<f64>().sqrt();
+            assert!((len - 1.0).abs() < 1e-12, "|v| = {len}");
             for i in 0..3 {
                 let av: f64 = (0..3).map(|k| a[i][k] * v[k]).sum();
                 assert!((av - lam * v[i]).abs() < 1e-10);
             }
         }
+        // Distinct eigenvalues: the eigenvectors are mutually orthogonal.
+        for p in 0..3 {
+            for q in p + 1..3 {
+                let dot: f64 = (0..3).map(|i| vectors[p][i] * vectors[q][i]).sum();
+                assert!(dot.abs() < 1e-12, "v{p}·v{q} = {dot}");
+            }
+        }
+        // Invariants of the characteristic polynomial: trace and determinant.
         let trace: f64 = values.iter().sum();
         assert!((trace - 8.0).abs() < 1e-12);
+        let det = 4.0 * (3.0 * 1.0 - 0.2 * 0.2) - 1.0 * (1.0 * 1.0 - 0.2 * 0.5)
+            + 0.5 * (1.0 * 0.2 - 3.0 * 0.5);
+        let product: f64 = values.iter().product();
+        assert!((product - det).abs() < 1e-10, "{product} vs {det}");
     }
 }

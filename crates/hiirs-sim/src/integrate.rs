@@ -12,6 +12,8 @@
 // Dense numerical kernels: explicit index loops read like the equations.
 #![allow(clippy::needless_range_loop)]
 
+use nalgebra::{DMatrix, DVectorViewMut, Dyn, LU};
+
 /// A system `ẏ = f(t, y)`.
 pub trait Ode {
     /// Number of states.
@@ -59,8 +61,7 @@ pub struct TrBdf2 {
     jac: Vec<f64>,
     jac_fresh: bool,
     have_jac: bool,
-    lu: Vec<f64>,
-    piv: Vec<usize>,
+    lu: Option<LU<f64, Dyn, Dyn>>,
     lu_h: f64,
     f0: Vec<f64>,
     z: Vec<f64>,
@@ -99,8 +100,7 @@ impl TrBdf2 {
             jac: vec![0.0; n * n],
             jac_fresh: false,
             have_jac: false,
-            lu: vec![0.0; n * n],
-            piv: vec![0; n],
+            lu: None,
             lu_h: f64::NAN,
             f0: vec![0.0; n],
             z: vec![0.0; n],
@@ -138,15 +138,22 @@ impl TrBdf2 {
     fn factorise(&mut self, h: f64) -> bool {
         let n = self.n;
         let dh = D * h;
-        for i in 0..n {
-            for j in 0..n {
-                self.lu[i * n + j] = -dh * self.jac[i * n + j];
-            }
-            self.lu[i * n + i] += 1.0;
-        }
+        let m = DMatrix::from_fn(n, n, |i, j| {
+            f64::from(u8::from(i == j)) - dh * self.jac[i * n + j]
+        });
         self.stats.factorisations += 1;
         self.lu_h = h;
-        lu_factor(&mut self.lu, &mut self.piv, n)
+        let lu = m.lu();
+        let ok = lu.is_invertible() && lu.u().diagonal().iter().all(|d| d.is_finite());
+        self.lu = ok.then_some(lu);
+        ok
+    }
+
+    /// Solves `(I − d h J) x = b` in place with the current factors.
+    fn solve(&self, b: &mut [f64]) {
+        let lu = self.lu.as_ref().expect("factorised before solving");
+        let mut v = DVectorViewMut::from_slice(b, self.n);
+        lu.solve_mut(&mut v);
     }
 
     fn wnorm(&self, v: &[f64]) -> f64 {
@@ -177,7 +184,9 @@ impl TrBdf2 {
             for i in 0..self.n {
                 self.res[i] = rhs[i] + dh * f_out[i] - y[i];
             }
-            lu_solve(&self.lu, &self.piv, self.n, &mut self.res);
+            let mut res = std::mem::take(&mut self.res);
+            self.solve(&mut res);
+            self.res = res;
             let norm = self.wnorm(&self.res);
             if !norm.is_finite() {
                 return None;
@@ -286,7 +295,7 @@ impl TrBdf2 {
                                 + (WEIGHTS[2] - BHAT[2]) * k3[i]);
                     }
                     let mut est = std::mem::take(&mut self.res);
-                    lu_solve(&self.lu, &self.piv, n, &mut est);
+                    self.solve(&mut est);
                     for i in 0..n {
                         self.weight[i] = self.atol[i] + self.rtol * y[i].abs().max(y1[i].abs());
                     }
@@ -343,63 +352,6 @@ impl TrBdf2 {
         self.k3 = k3;
         self.tmp = tmp;
         result
-    }
-}
-
-/// In-place LU factorisation with partial pivoting of the row-major `n × n` matrix `a`.
-/// Returns false if it is singular.
-pub fn lu_factor(a: &mut [f64], piv: &mut [usize], n: usize) -> bool {
-    for k in 0..n {
-        let mut p = k;
-        let mut best = a[k * n + k].abs();
-        for i in k + 1..n {
-            let v = a[i * n + k].abs();
-            if v > best {
-                best = v;
-                p = i;
-            }
-        }
-        piv[k] = p;
-        if best == 0.0 || !best.is_finite() {
-            return false;
-        }
-        if p != k {
-            for j in 0..n {
-                a.swap(k * n + j, p * n + j);
-            }
-        }
-        let pivot = a[k * n + k];
-        for i in k + 1..n {
-            let m = a[i * n + k] / pivot;
-            a[i * n + k] = m;
-            if m != 0.0 {
-                for j in k + 1..n {
-                    a[i * n + j] -= m * a[k * n + j];
-                }
-            }
-        }
-    }
-    true
-}
-
-/// Solves `A x = b` in place with the factors of [`lu_factor`].
-pub fn lu_solve(lu: &[f64], piv: &[usize], n: usize, b: &mut [f64]) {
-    for k in 0..n {
-        b.swap(k, piv[k]);
-    }
-    for i in 0..n {
-        let mut s = b[i];
-        for j in 0..i {
-            s -= lu[i * n + j] * b[j];
-        }
-        b[i] = s;
-    }
-    for i in (0..n).rev() {
-        let mut s = b[i];
-        for j in i + 1..n {
-            s -= lu[i * n + j] * b[j];
-        }
-        b[i] = s / lu[i * n + i];
     }
 }
 
