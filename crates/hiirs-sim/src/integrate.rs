@@ -5,7 +5,12 @@
 //! `c = [0, γ, 1]`, `A = [[0], [d, d], [w, w, d]]`, `d = γ/2`, `w = √2/4`, with the embedded
 //! third-order weights `b̂ = [(1−w)/3, (3w+1)/3, d/3]`. Each implicit stage is solved by a
 //! simplified Newton iteration on `(I − d h J)` with a finite-difference Jacobian `J`, reused
-//! across steps while Newton converges fast. The local error estimate
+//! across steps while Newton converges fast. The Jacobian's sparsity is learnt from the
+//! system itself (the union of the non-zeros of occasional dense finite-difference
+//! Jacobians) and the other Jacobians are taken by column groups that share no row (Curtis,
+//! Powell & Reid 1974): the integrator knows nothing of the model's structure, and a
+//! coupling it has not yet seen only slows Newton down, which triggers a dense Jacobian that
+//! adds it. The local error estimate
 //! `(I − d h J)⁻¹ h Σ (b − b̂)_i k_i` (filtered as Shampine recommends for stiff problems)
 //! drives the step size.
 
@@ -32,6 +37,57 @@ pub const WEIGHTS: [f64; 3] = [W, W, D];
 pub const NODES: [f64; 3] = [0.0, GAMMA, 1.0];
 const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 
+/// Jacobians taken densely at the start, while the sparsity is learnt.
+const LEARN: usize = 4;
+/// One Jacobian in this many is taken densely to learn couplings not seen yet.
+const DENSE_EVERY: usize = 64;
+
+/// The learnt structural non-zeros of the Jacobian and the column groups (no two columns in
+/// a group share a non-zero row), so that one right-hand side per group gives all columns.
+#[derive(Debug, Clone)]
+struct Sparsity {
+    n: usize,
+    nonzero: Vec<bool>,
+    groups: Vec<Vec<usize>>,
+}
+
+impl Sparsity {
+    fn new(n: usize) -> Self {
+        Sparsity {
+            n,
+            nonzero: vec![true; n * n],
+            groups: (0..n).map(|j| vec![j]).collect(),
+        }
+    }
+
+    /// Adds the non-zeros of a dense Jacobian (the union over every dense Jacobian so far,
+    /// after the first) and regroups the columns greedily.
+    fn learn(&mut self, jac: &[f64]) {
+        let n = self.n;
+        let first = self.groups.len() == n && self.nonzero.iter().all(|&b| b);
+        for (nz, v) in self.nonzero.iter_mut().zip(jac) {
+            *nz = if first { *v != 0.0 } else { *nz || *v != 0.0 };
+        }
+        self.groups.clear();
+        let mut rows_used: Vec<Vec<bool>> = Vec::new();
+        for j in 0..n {
+            let rows: Vec<usize> = (0..n).filter(|&i| self.nonzero[i * n + j]).collect();
+            let slot = rows_used
+                .iter()
+                .position(|used| rows.iter().all(|&i| !used[i]));
+            let g = slot.unwrap_or_else(|| {
+                rows_used.push(vec![false; n]);
+                self.groups.push(Vec::new());
+                rows_used.len() - 1
+            });
+            for &i in &rows {
+                rows_used[g][i] = true;
+            }
+            self.groups[g].push(j);
+        }
+    }
+}
+
 /// Counters of the work done.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq, serde::Serialize)]
 pub struct Stats {
@@ -57,9 +113,14 @@ pub struct TrBdf2 {
     pub h_max: f64,
     /// Smallest step before giving up, s.
     pub h_min: f64,
+    /// Retake the Jacobian after an error-test failure too (off by default: the failure
+    /// says nothing of the Jacobian; kept to measure the policy).
+    pub refresh_on_error: bool,
     h: f64,
     jac: Vec<f64>,
+    sparsity: Sparsity,
     jac_fresh: bool,
+    jac_dense: bool,
     have_jac: bool,
     lu: Option<LU<f64, Dyn, Dyn>>,
     lu_h: f64,
@@ -83,6 +144,27 @@ pub struct StepView<'a> {
     pub h: f64,
     /// Stage states at `t + c_i h`.
     pub stages: [&'a [f64]; 3],
+    /// `f(t, y_n)` and the derivative at `t + h` from the last stage equation.
+    pub derivatives: [&'a [f64]; 2],
+}
+
+impl StepView<'_> {
+    /// The state at `tau ∈ [t, t + h]` from the cubic Hermite interpolant through the step's
+    /// end values and derivatives (third order, one better than the step's local accuracy
+    /// needs), so outputs need not be stepped onto.
+    pub fn interpolate(&self, tau: f64, out: &mut [f64]) {
+        let s = ((tau - self.t) / self.h).clamp(0.0, 1.0);
+        let (s2, s3) = (s * s, s * s * s);
+        let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+        let h10 = (s3 - 2.0 * s2 + s) * self.h;
+        let h01 = -2.0 * s3 + 3.0 * s2;
+        let h11 = (s3 - s2) * self.h;
+        let (y0, y1) = (self.stages[0], self.stages[2]);
+        let (f0, f1) = (self.derivatives[0], self.derivatives[1]);
+        for i in 0..out.len() {
+            out[i] = h00 * y0[i] + h10 * f0[i] + h01 * y1[i] + h11 * f1[i];
+        }
+    }
 }
 
 impl TrBdf2 {
@@ -96,9 +178,12 @@ impl TrBdf2 {
             atol,
             h_max,
             h_min: 1e-12,
+            refresh_on_error: false,
             h: h_max.min(1e-4),
             jac: vec![0.0; n * n],
+            sparsity: Sparsity::new(n),
             jac_fresh: false,
+            jac_dense: false,
             have_jac: false,
             lu: None,
             lu_h: f64::NAN,
@@ -114,23 +199,55 @@ impl TrBdf2 {
         }
     }
 
-    fn jacobian<O: Ode>(&mut self, ode: &O, t: f64, y: &[f64], f0: &[f64]) {
+    /// Finite-difference increment of state `j`.
+    fn delta(&self, j: usize, yj: f64) -> f64 {
+        let scale = self.atol[j] / self.rtol.max(1e-12);
+        1e-7 * yj.abs().max(scale).max(1e-12)
+    }
+
+    /// A finite-difference Jacobian at `(t, y)`: dense while the sparsity is being learnt
+    /// (and every [`DENSE_EVERY`]-th time, or when `dense` is asked), by column groups
+    /// otherwise.
+    fn jacobian<O: Ode>(&mut self, ode: &O, t: f64, y: &[f64], f0: &[f64], dense: bool) {
         let n = self.n;
         let mut yp = y.to_vec();
         let mut fp = vec![0.0; n];
-        for j in 0..n {
-            let scale = self.atol[j] / self.rtol.max(1e-12);
-            let delta = 1e-7 * y[j].abs().max(scale).max(1e-12);
-            yp[j] = y[j] + delta;
-            ode.rhs(t, &yp, &mut fp);
-            yp[j] = y[j];
-            for i in 0..n {
-                self.jac[i * n + j] = (fp[i] - f0[i]) / delta;
+        let dense = dense || self.stats.jacobians % DENSE_EVERY < LEARN;
+        if dense {
+            for j in 0..n {
+                let delta = self.delta(j, y[j]);
+                yp[j] = y[j] + delta;
+                ode.rhs(t, &yp, &mut fp);
+                yp[j] = y[j];
+                for i in 0..n {
+                    self.jac[i * n + j] = (fp[i] - f0[i]) / delta;
+                }
             }
+            self.stats.rhs_evaluations += n;
+            self.sparsity.learn(&self.jac);
+        } else {
+            for group in 0..self.sparsity.groups.len() {
+                for &j in &self.sparsity.groups[group] {
+                    yp[j] = y[j] + self.delta(j, y[j]);
+                }
+                ode.rhs(t, &yp, &mut fp);
+                for &j in &self.sparsity.groups[group] {
+                    let delta = self.delta(j, y[j]);
+                    for i in 0..n {
+                        self.jac[i * n + j] = if self.sparsity.nonzero[i * n + j] {
+                            (fp[i] - f0[i]) / delta
+                        } else {
+                            0.0
+                        };
+                    }
+                    yp[j] = y[j];
+                }
+            }
+            self.stats.rhs_evaluations += self.sparsity.groups.len();
         }
-        self.stats.rhs_evaluations += n;
         self.stats.jacobians += 1;
         self.jac_fresh = true;
+        self.jac_dense = dense;
         self.have_jac = true;
         self.lu_h = f64::NAN;
     }
@@ -154,6 +271,19 @@ impl TrBdf2 {
         let lu = self.lu.as_ref().expect("factorised before solving");
         let mut v = DVectorViewMut::from_slice(b, self.n);
         lu.solve_mut(&mut v);
+    }
+
+    /// After a Newton failure: a stale Jacobian is refreshed, a fresh grouped one is retaken
+    /// densely (a coupling the sparsity has not seen yet), and only a fresh dense one cuts
+    /// the step.
+    fn newton_failed<O: Ode>(&mut self, ode: &O, t: f64, y: &[f64], f0: &[f64], h: &mut f64) {
+        if !self.jac_fresh {
+            self.jacobian(ode, t, y, f0, false);
+        } else if !self.jac_dense {
+            self.jacobian(ode, t, y, f0, true);
+        } else {
+            *h *= 0.25;
+        }
     }
 
     fn wnorm(&self, v: &[f64]) -> f64 {
@@ -195,9 +325,9 @@ impl TrBdf2 {
                 y[i] += self.res[i];
             }
             let rate = norm / previous;
+            // Converged. No final evaluation: the caller recovers the stage derivative from
+            // the stage equation itself.
             if norm < 1e-3 || (iter > 1 && rate < 0.9 && rate / (1.0 - rate) * norm < 0.03) {
-                ode.rhs(t, y, f_out);
-                self.stats.rhs_evaluations += 1;
                 return Some(iter);
             }
             if iter > 2 && rate > 0.9 {
@@ -241,7 +371,7 @@ impl TrBdf2 {
                     self.weight[i] = self.atol[i] + self.rtol * y[i].abs();
                 }
                 if !self.have_jac {
-                    self.jacobian(ode, *t, y, &f0);
+                    self.jacobian(ode, *t, y, &f0, false);
                 }
                 loop {
                     if h < self.h_min {
@@ -249,7 +379,7 @@ impl TrBdf2 {
                     }
                     if self.lu_h != h && !self.factorise(h) {
                         if !self.jac_fresh {
-                            self.jacobian(ode, *t, y, &f0);
+                            self.jacobian(ode, *t, y, &f0, false);
                         }
                         h *= 0.25;
                         self.stats.rejected += 1;
@@ -264,11 +394,7 @@ impl TrBdf2 {
                     let it2 = self.newton(ode, *t + GAMMA * h, h, &tmp, &mut z, &mut k2);
                     let Some(it2) = it2 else {
                         self.stats.rejected += 1;
-                        if self.jac_fresh {
-                            h *= 0.25;
-                        } else {
-                            self.jacobian(ode, *t, y, &f0);
-                        }
+                        self.newton_failed(ode, *t, y, &f0, &mut h);
                         continue;
                     };
                     // Stage 3 (BDF2 to t + h); k2 = f(z) from the stage equation.
@@ -280,11 +406,7 @@ impl TrBdf2 {
                     let it3 = self.newton(ode, *t + h, h, &tmp, &mut y1, &mut k3);
                     let Some(it3) = it3 else {
                         self.stats.rejected += 1;
-                        if self.jac_fresh {
-                            h *= 0.25;
-                        } else {
-                            self.jacobian(ode, *t, y, &f0);
-                        }
+                        self.newton_failed(ode, *t, y, &f0, &mut h);
                         continue;
                     };
                     for i in 0..n {
@@ -310,8 +432,10 @@ impl TrBdf2 {
                     if err > 1.0 {
                         self.stats.rejected += 1;
                         h *= factor.min(0.9);
-                        if !self.jac_fresh {
-                            self.jacobian(ode, *t, y, &f0);
+                        // An error-test failure says the step was too long, not that the
+                        // Jacobian is stale (Newton converged): keep it unless asked.
+                        if self.refresh_on_error && !self.jac_fresh {
+                            self.jacobian(ode, *t, y, &f0, false);
                         }
                         continue;
                     }
@@ -321,6 +445,7 @@ impl TrBdf2 {
                         t: *t,
                         h,
                         stages: [y, &z, &y1],
+                        derivatives: [&f0, &k3],
                     });
                     y.copy_from_slice(&y1);
                     *t = if last { t_end } else { *t + h };
@@ -415,5 +540,83 @@ mod tests {
             .unwrap();
         assert!((y[0] - 1.0).abs() < 1e-4 && y[1].abs() < 1e-4, "{y:?}");
         assert!((quad - std::f64::consts::PI).abs() < 1e-4, "{quad}");
+    }
+
+    /// A chain of `n` masses and springs (tridiagonal coupling) whose last spring only
+    /// engages once the last mass has moved past 0.5: a coupling absent at the start.
+    struct Chain(usize);
+    impl Ode for Chain {
+        fn dim(&self) -> usize {
+            2 * self.0
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            let n = self.0;
+            for i in 0..n {
+                let left = if i > 0 { y[i - 1] } else { 0.0 };
+                let right = if i + 1 < n { y[i + 1] } else { 0.0 };
+                dy[i] = y[n + i];
+                dy[n + i] = -100.0 * (2.0 * y[i] - left - right) - 0.5 * y[n + i];
+            }
+            let last = y[n - 1];
+            if last > 0.5 {
+                dy[2 * n - 1] -= 1e4 * (last - 0.5) * y[0];
+            }
+        }
+    }
+
+    /// The grouped Jacobian equals the dense one on the learnt pattern, costs one evaluation
+    /// per group (far fewer than columns for a banded system) and a coupling that appears
+    /// later is learnt from the next dense Jacobian.
+    #[test]
+    fn grouped_jacobian_matches_the_dense_one_with_fewer_evaluations() {
+        let ode = Chain(10);
+        let n = ode.dim();
+        let mut integ = TrBdf2::new(n, 1e-6, vec![1e-8; n], 0.01);
+        let y: Vec<f64> = (0..n).map(|i| 0.1 * (i as f64 + 1.0).sin()).collect();
+        let mut f0 = vec![0.0; n];
+        ode.rhs(0.0, &y, &mut f0);
+        for _ in 0..LEARN {
+            integ.jacobian(&ode, 0.0, &y, &f0, false);
+        }
+        let dense = integ.jac.clone();
+        let before = integ.stats.rhs_evaluations;
+        integ.jacobian(&ode, 0.0, &y, &f0, false);
+        let used = integ.stats.rhs_evaluations - before;
+        assert!(used <= 6, "{used} evaluations for {n} columns");
+        for (a, b) in integ.jac.iter().zip(&dense) {
+            assert!((a - b).abs() <= 1e-6 * (1.0 + b.abs()), "{a} vs {b}");
+        }
+        // Past 0.5 the last row depends on y[0]: a dense Jacobian adds it to the pattern.
+        let mut y2 = y.clone();
+        y2[n / 2 - 1] = 0.7;
+        ode.rhs(0.0, &y2, &mut f0);
+        integ.jacobian(&ode, 0.0, &y2, &f0, true);
+        assert!(integ.sparsity.nonzero[(n - 1) * n]);
+        integ.jacobian(&ode, 0.0, &y2, &f0, false);
+        assert!(integ.jac[(n - 1) * n] < -1e3, "{}", integ.jac[(n - 1) * n]);
+    }
+
+    /// The dense output between steps is as accurate as the steps: the oscillator's
+    /// interpolated states match `cos t` at points that are not step ends.
+    #[test]
+    fn interpolated_output_meets_the_tolerance_between_steps() {
+        let mut integ = TrBdf2::new(2, 1e-8, vec![1e-10, 1e-10], 0.05);
+        let mut t = 0.0;
+        let mut y = vec![1.0, 0.0];
+        let mut worst: f64 = 0.0;
+        let mut out = [0.0; 2];
+        let mut inside = 0;
+        integ
+            .advance(&Oscillator, &mut t, &mut y, 6.0, |s| {
+                for k in 1..4 {
+                    let tau = s.t + s.h * k as f64 / 4.0;
+                    s.interpolate(tau, &mut out);
+                    worst = worst.max((out[0] - tau.cos()).abs());
+                    inside += 1;
+                }
+            })
+            .unwrap();
+        assert!(inside > 30);
+        assert!(worst < 1e-5, "{worst}");
     }
 }

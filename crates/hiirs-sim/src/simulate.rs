@@ -381,36 +381,62 @@ pub(crate) fn integrate_system(
     let stored0 = system.aux(t, &y).stored_energy;
     let (mut input, mut dissipated, mut harvested) = (0.0, 0.0, 0.0);
     let total = warm_steps + samples;
+    let t_end = t0 + total as f64 * dt;
     let mut dy = vec![0.0; n];
     let mut aux = crate::model::Aux::default();
-    for k in 0..total {
-        if k >= warm_steps {
-            record(t, &y);
-        }
-        let t_end = t0 + (k + 1) as f64 * dt;
-        integ
-            .advance(system, &mut t, &mut y, t_end, |step| {
-                for (i, stage) in step.stages.iter().enumerate() {
-                    let ts = step.t + crate::integrate::NODES[i] * step.h;
-                    system.eval(ts, stage, &mut dy, Some(&mut aux));
-                    let w = step.h * WEIGHTS[i];
-                    input += w * aux.input_power;
-                    dissipated += w * aux.dissipated_power;
-                    harvested += w * aux.harvested_power;
+    let mut state = vec![0.0; n];
+    // The next output index; outputs are read off the steps' interpolants.
+    let mut next = warm_steps;
+    if next == 0 {
+        record(t0, &y);
+        next = 1;
+    }
+    // Powers at the end of the previous step: the start of this one (stiffly accurate).
+    let mut carried: Option<(f64, [f64; 3])> = None;
+    integ
+        .advance(system, &mut t, &mut y, t_end, |step| {
+            for (i, stage) in step.stages.iter().enumerate() {
+                let ts = step.t + crate::integrate::NODES[i] * step.h;
+                let powers = match carried {
+                    Some((tc, p)) if i == 0 && tc == ts => p,
+                    _ => {
+                        system.eval(ts, stage, &mut dy, Some(&mut aux));
+                        [aux.input_power, aux.dissipated_power, aux.harvested_power]
+                    }
+                };
+                let w = step.h * WEIGHTS[i];
+                input += w * powers[0];
+                dissipated += w * powers[1];
+                harvested += w * powers[2];
+                if i == 2 {
+                    carried = Some((step.t + step.h, powers));
                 }
-            })
-            .map_err(|(time, step)| {
-                if y.iter().all(|v| v.is_finite()) {
-                    SimError::StepTooSmall { time, step }
-                } else {
-                    SimError::NonFinite { time }
-                }
-            })?;
-        if let Some(p) = progress {
-            if k % 64 == 0 || k + 1 == total {
-                p((k + 1) as f64 / total as f64);
             }
-        }
+            let end = step.t + step.h;
+            while next < total {
+                let tau = t0 + next as f64 * dt;
+                if tau > end + 1e-9 * dt {
+                    break;
+                }
+                step.interpolate(tau, &mut state);
+                record(tau, &state);
+                next += 1;
+                if let Some(p) = progress {
+                    if next % 64 == 0 {
+                        p(next as f64 / total as f64);
+                    }
+                }
+            }
+        })
+        .map_err(|(time, step)| {
+            if y.iter().all(|v| v.is_finite()) {
+                SimError::StepTooSmall { time, step }
+            } else {
+                SimError::NonFinite { time }
+            }
+        })?;
+    if let Some(p) = progress {
+        p(1.0);
     }
     let stored1 = system.aux(t, &y).stored_energy;
     let stored_change = stored1 - stored0;
