@@ -49,6 +49,7 @@ struct Sparsity {
     n: usize,
     nonzero: Vec<bool>,
     groups: Vec<Vec<usize>>,
+    learnt: bool,
 }
 
 impl Sparsity {
@@ -57,6 +58,7 @@ impl Sparsity {
             n,
             nonzero: vec![true; n * n],
             groups: (0..n).map(|j| vec![j]).collect(),
+            learnt: false,
         }
     }
 
@@ -64,10 +66,10 @@ impl Sparsity {
     /// after the first) and regroups the columns greedily.
     fn learn(&mut self, jac: &[f64]) {
         let n = self.n;
-        let first = self.groups.len() == n && self.nonzero.iter().all(|&b| b);
         for (nz, v) in self.nonzero.iter_mut().zip(jac) {
-            *nz = if first { *v != 0.0 } else { *nz || *v != 0.0 };
+            *nz = (self.learnt && *nz) || *v != 0.0;
         }
+        self.learnt = true;
         self.groups.clear();
         let mut rows_used: Vec<Vec<bool>> = Vec::new();
         for j in 0..n {

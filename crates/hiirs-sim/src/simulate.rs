@@ -422,7 +422,7 @@ pub(crate) fn integrate_system(
                 record(tau, &state);
                 next += 1;
                 if let Some(p) = progress {
-                    if next % 64 == 0 {
+                    if next.is_multiple_of(64) {
                         p(next as f64 / total as f64);
                     }
                 }
