@@ -1,0 +1,167 @@
+//! Python values to study inputs and study results to Python values (numpy arrays where
+//! there are arrays).
+
+use std::path::PathBuf;
+
+use hiirs_config::Config;
+use hiirs_sim::SimIndices;
+use hiirs_spectra::Indices;
+use hiirs_study::{parse_suspension, Index, StudyError, Suspension};
+use numpy::{PyArray1, PyArrayMethods};
+use pyo3::exceptions::PyValueError;
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyString};
+
+/// The base config of a call: the defaults, or a TOML file (a path), or a dict of dotted keys
+/// to numbers (and a letter for `road.class`) over the defaults; then `extra` on top.
+pub fn config_from(
+    config: Option<&Bound<'_, PyAny>>,
+    extra: Option<&Bound<'_, PyDict>>,
+) -> PyResult<Config> {
+    let mut base = match config {
+        None => Config::default(),
+        Some(c) if c.is_none() => Config::default(),
+        Some(c) if c.downcast::<PyDict>().is_ok() => {
+            let mut base = Config::default();
+            apply(&mut base, c.downcast::<PyDict>()?)?;
+            base
+        }
+        Some(c) => {
+            let path: PathBuf = c.extract().map_err(|_| {
+                PyValueError::new_err(
+                    "config: expected None, a dict of dotted keys, or the path of a TOML file",
+                )
+            })?;
+            Config::load(&path).map_err(|e| PyValueError::new_err(e.to_string()))?
+        }
+    };
+    if let Some(extra) = extra {
+        apply(&mut base, extra)?;
+    }
+    base.validate()
+        .map_err(|e| PyValueError::new_err(e.to_string()))?;
+    Ok(base)
+}
+
+/// Sets every `key: value` of a dict (numbers exactly, text as the config file would).
+fn apply(config: &mut Config, values: &Bound<'_, PyDict>) -> PyResult<()> {
+    for (key, value) in values.iter() {
+        let key: String = key
+            .extract()
+            .map_err(|_| PyValueError::new_err(format!("config key {key}: expected a string")))?;
+        let result = if let Ok(text) = value.downcast::<PyString>() {
+            config.set(&key, &text.to_cow()?)
+        } else if let Ok(number) = value.extract::<f64>() {
+            config.set_value(&key, number)
+        } else {
+            return Err(PyValueError::new_err(format!(
+                "{key} = {value}: expected a number (or a letter for road.class)"
+            )));
+        };
+        result.map_err(|e| PyValueError::new_err(e.to_string()))?;
+    }
+    Ok(())
+}
+
+/// A suspension name, as a `ValueError` when unknown.
+pub fn suspension(name: &str) -> PyResult<Suspension> {
+    parse_suspension(name).map_err(crate::run::to_py)
+}
+
+/// An index name (`ride_comfort`, …, or `J1`…`J3`).
+pub fn index(name: &str) -> PyResult<Index> {
+    name.parse().map_err(|e: String| PyValueError::new_err(e))
+}
+
+/// A study input error as a Python one.
+pub fn input(message: String) -> PyErr {
+    crate::run::to_py(StudyError::Input(message))
+}
+
+fn array<'py>(py: Python<'py>, values: Vec<f64>) -> Bound<'py, PyAny> {
+    PyArray1::from_vec(py, values).into_any()
+}
+
+/// `rows` × `columns` values (row-major) as a 2-D array.
+pub fn matrix<'py>(
+    py: Python<'py>,
+    values: Vec<f64>,
+    rows: usize,
+    columns: usize,
+) -> PyResult<Bound<'py, PyAny>> {
+    Ok(PyArray1::from_vec(py, values)
+        .reshape([rows, columns])?
+        .into_any())
+}
+
+/// Fills `dict[name] = array of field` for each named field of the rows.
+fn columns_of<'py, T>(
+    py: Python<'py>,
+    dict: &Bound<'py, PyDict>,
+    rows: &[T],
+    fields: &[(&str, fn(&T) -> f64)],
+) -> PyResult<()> {
+    for (name, get) in fields {
+        dict.set_item(*name, array(py, rows.iter().map(get).collect()))?;
+    }
+    Ok(())
+}
+
+/// The linear indices of many designs as a dict of arrays, with the names of `hiirs evaluate
+/// --json` (`motor_flow_rms` is `n × 2`, left and right).
+pub fn indices_columns<'py>(py: Python<'py>, rows: &[Indices]) -> PyResult<Bound<'py, PyDict>> {
+    let dict = PyDict::new(py);
+    let fields: [(&str, fn(&Indices) -> f64); 11] = [
+        ("ride_comfort", |i| i.ride_comfort),
+        ("road_holding", |i| i.road_holding),
+        ("road_holding_right", |i| i.road_holding_right),
+        ("harvested_power", |i| i.harvested_power),
+        ("harvested_power_separate", |i| i.harvested_power_separate),
+        ("bounce_acceleration", |i| i.bounce_acceleration),
+        ("roll_acceleration", |i| i.roll_acceleration),
+        ("bounce_acceleration_unweighted", |i| i.bounce_acceleration_unweighted),
+        ("roll_acceleration_unweighted", |i| i.roll_acceleration_unweighted),
+        ("motor_flow_correlation", |i| i.motor_flow_correlation),
+        ("strut_dissipated_power", |i| i.strut_dissipated_power),
+    ];
+    columns_of(py, &dict, rows, &fields)?;
+    let flows: Vec<f64> = rows.iter().flat_map(|i| i.motor_flow_rms).collect();
+    dict.set_item("motor_flow_rms", matrix(py, flows, rows.len(), 2)?)?;
+    Ok(dict)
+}
+
+/// The nonlinear indices of many designs as a dict of arrays.
+pub fn sim_columns<'py>(py: Python<'py>, rows: &[SimIndices]) -> PyResult<Bound<'py, PyDict>> {
+    let dict = PyDict::new(py);
+    let fields: [(&str, fn(&SimIndices) -> f64); 13] = [
+        ("ride_comfort", |i| i.ride_comfort),
+        ("bounce_acceleration", |i| i.bounce_acceleration),
+        ("roll_acceleration", |i| i.roll_acceleration),
+        ("bounce_acceleration_rms", |i| i.bounce_acceleration_rms),
+        ("roll_acceleration_rms", |i| i.roll_acceleration_rms),
+        ("road_holding", |i| i.road_holding),
+        ("road_holding_right", |i| i.road_holding_right),
+        ("road_holding_rms", |i| i.road_holding_rms),
+        ("harvested_power", |i| i.harvested_power),
+        ("motor_speed_mean", |i| i.motor_speed_mean),
+        ("motor_speed_rms", |i| i.motor_speed_rms),
+        ("min_pressure", |i| i.min_pressure),
+        ("max_pressure", |i| i.max_pressure),
+    ];
+    columns_of(py, &dict, rows, &fields)?;
+    Ok(dict)
+}
+
+/// Any serialisable study value as Python objects (dicts, lists, floats).
+pub fn to_python<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
+    pythonize::pythonize(py, value).map_err(|e| {
+        pyo3::exceptions::PyRuntimeError::new_err(format!("internal error: cannot convert a result: {e}"))
+    })
+}
+
+/// A list of equal-length vectors (`[k][n]`) as a `k × n` array.
+pub fn stacked<'py>(py: Python<'py>, rows: &[&Vec<f64>]) -> PyResult<Bound<'py, PyAny>> {
+    let n = rows.first().map_or(0, |r| r.len());
+    let flat: Vec<f64> = rows.iter().flat_map(|r| r.iter().copied()).collect();
+    matrix(py, flat, rows.len(), n)
+}

@@ -1,0 +1,536 @@
+//! `hiirs._hiirs`: the native half of the Python package `hiirs`. A thin layer: every
+//! computation is a call into `hiirs-study`; this crate turns Python values into its inputs
+//! and its results into dicts of numpy arrays. The Python half (`python/hiirs`) reads
+//! dicts and DataFrames into columns and holds the pymoo, SALib and Dask adapters.
+
+mod convert;
+mod run;
+
+use hiirs_model::SuspensionKind;
+use hiirs_study::batch::{self, NonlinearSettings};
+use hiirs_study::front::{pareto as run_pareto, ParetoSettings};
+use hiirs_study::optimize::{optimize as run_optimize, variables_from_args, OptimizeSettings};
+use hiirs_study::problem::DesignProblem;
+use hiirs_study::sensitivity::{screen, Analysis, Method, SensitivityRequest, SensitivitySettings};
+use hiirs_study::simulate::{parse_tracks, parse_weighting, scenario, InputKind, SimulationRequest};
+use hiirs_study::{DesignVariable, Index, StudyError};
+use numpy::{PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
+use pyo3::prelude::*;
+use pyo3::types::{PyDict, PyList};
+
+use convert::{config_from, index, input, matrix, stacked, suspension, to_python};
+use run::{run_long, run_short, to_py, NumericalError};
+
+/// Every numeric config key as `(key, default, unit, meaning)`, in the order of the
+/// config file.
+#[pyfunction]
+fn config_keys(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
+    let defaults = hiirs_config::Config::default();
+    let rows: Vec<(String, f64, String, String)> = hiirs_config::keys()
+        .iter()
+        .map(|k| {
+            (
+                k.key.to_string(),
+                (k.get)(&defaults),
+                k.unit.to_string(),
+                k.meaning.to_string(),
+            )
+        })
+        .collect();
+    PyList::new(py, rows)
+}
+
+/// The default config as `{key: value}` (per-side keys only where the sides differ).
+#[pyfunction]
+fn default_config(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
+    to_python(py, &hiirs_config::Config::default().values())
+}
+
+/// Columns of numbers from numpy arrays.
+fn columns(arrays: Vec<PyReadonlyArray1<'_, f64>>) -> Vec<Vec<f64>> {
+    arrays.iter().map(|a| a.as_array().to_vec()).collect()
+}
+
+/// The linear indices of many designs (`columns[k][row]` is `keys[k]` of design `row`).
+#[pyfunction]
+#[pyo3(signature = (keys, columns, suspension_name, config=None, extra=None))]
+fn evaluate_columns<'py>(
+    py: Python<'py>,
+    keys: Vec<String>,
+    columns: Vec<PyReadonlyArray1<'py, f64>>,
+    suspension_name: &str,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let columns = self::columns(columns);
+    let rows = columns.first().map_or(1, Vec::len);
+    let work = |p: &dyn hiirs_study::Progress| batch::evaluate_columns(&base, &keys, &columns, kind, p);
+    let indices = if rows <= 64 {
+        run_short(py, work)?
+    } else {
+        run_long(py, None, work)?
+    };
+    convert::indices_columns(py, &indices)
+}
+
+/// Seconds per call of the engine alone on one design (`repeats` calls): the reference of
+/// the per-call overhead measured by `scripts/bench-python.py`.
+#[pyfunction]
+fn _engine_seconds_per_design(py: Python<'_>, repeats: usize) -> PyResult<f64> {
+    let base = hiirs_config::Config::default();
+    let keys = vec!["hiirs.cylinder_bore".to_string()];
+    let columns = vec![vec![0.04]];
+    run_short(py, |p| {
+        let start = std::time::Instant::now();
+        for _ in 0..repeats.max(1) {
+            batch::evaluate_columns(&base, &keys, &columns, SuspensionKind::Hiirs, p)?;
+        }
+        Ok(start.elapsed().as_secs_f64() / repeats.max(1) as f64)
+    })
+}
+
+/// The nonlinear indices of many designs, each the mean over the seeded roads.
+#[pyfunction]
+#[pyo3(signature = (keys, columns, suspension_name, seeds, duration=None, weighting="paper", config=None, extra=None, threads=None))]
+#[allow(clippy::too_many_arguments)]
+fn simulate_columns<'py>(
+    py: Python<'py>,
+    keys: Vec<String>,
+    columns: Vec<PyReadonlyArray1<'py, f64>>,
+    suspension_name: &str,
+    seeds: Vec<u64>,
+    duration: Option<f64>,
+    weighting: &str,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+    threads: Option<usize>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let settings = NonlinearSettings {
+        seeds,
+        duration,
+        weighting: parse_weighting(weighting).map_err(input)?,
+    };
+    let columns = self::columns(columns);
+    let indices = run_long(py, threads, |p| {
+        batch::simulate_columns(&base, &keys, &columns, kind, &settings, p)
+    })?;
+    convert::sim_columns(py, &indices)
+}
+
+/// A design problem (variables, objectives, suspension, base config) built once, evaluated
+/// for whole populations.
+#[pyclass(module = "hiirs._hiirs", frozen)]
+struct Problem {
+    problem: DesignProblem,
+}
+
+#[pymethods]
+impl Problem {
+    /// `variables`: `(key, lower, upper, log)`; `objectives`: index names.
+    #[new]
+    #[pyo3(signature = (variables, objectives, suspension_name="hiirs", config=None, extra=None))]
+    fn new(
+        variables: Vec<(String, f64, f64, bool)>,
+        objectives: Vec<String>,
+        suspension_name: &str,
+        config: Option<&Bound<'_, PyAny>>,
+        extra: Option<&Bound<'_, PyDict>>,
+    ) -> PyResult<Self> {
+        let base = config_from(config, extra)?;
+        let kind = suspension(suspension_name)?;
+        let variables = variables
+            .into_iter()
+            .map(|(key, lower, upper, log)| DesignVariable {
+                key,
+                lower,
+                upper,
+                log,
+            })
+            .collect();
+        let objectives = objectives
+            .iter()
+            .map(|o| index(o))
+            .collect::<PyResult<Vec<Index>>>()?;
+        let problem = DesignProblem::new(&base, kind, variables, objectives).map_err(to_py)?;
+        Ok(Self { problem })
+    }
+
+    /// Lower and upper bounds of the search space (`ln` of the bounds for log variables).
+    fn search_bounds(&self) -> (Vec<f64>, Vec<f64>) {
+        self.problem
+            .variables()
+            .iter()
+            .map(|v| v.search_bounds())
+            .unzip()
+    }
+
+    /// The config values of search-space points (`n × d`).
+    fn values<'py>(&self, py: Python<'py>, x: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyAny>> {
+        let x = x.as_array();
+        let vars = self.problem.variables();
+        let flat: Vec<f64> = x
+            .rows()
+            .into_iter()
+            .flat_map(|r| vars.iter().zip(r).map(|(v, &s)| v.value(s)).collect::<Vec<_>>())
+            .collect();
+        matrix(py, flat, x.nrows(), vars.len())
+    }
+
+    /// The minimised objectives (`n × m`; maximised indices negated) of search-space points
+    /// (`n × d`), on all cores.
+    fn evaluate<'py>(&self, py: Python<'py>, x: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyAny>> {
+        let points: Vec<Vec<f64>> = x.as_array().rows().into_iter().map(|r| r.to_vec()).collect();
+        let m = self.problem.objectives().len();
+        let work = |p: &dyn hiirs_study::Progress| batch::evaluate_population(&self.problem, &points, p);
+        let f = if points.len() <= 64 {
+            run_short(py, work)?
+        } else {
+            run_long(py, None, work)?
+        };
+        matrix(py, f.concat(), points.len(), m)
+    }
+}
+
+/// Response spectra of one design on its road.
+#[pyfunction]
+#[pyo3(signature = (suspension_name, points, config=None, extra=None))]
+fn response<'py>(
+    py: Python<'py>,
+    suspension_name: &str,
+    points: usize,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let designs = vec![(kind.name().to_string(), base, kind)];
+    let mut out = run_short(py, |_| hiirs_study::response::compute(&designs, points))?;
+    let (_, s) = out.pop().ok_or_else(|| input("no design".into()))?;
+    let dict = PyDict::new(py);
+    let series = [
+        ("frequency", &s.frequency),
+        ("bounce_acceleration", &s.bounce_acceleration),
+        ("bounce_acceleration_weighted", &s.bounce_acceleration_weighted),
+        ("roll_acceleration", &s.roll_acceleration),
+        ("roll_acceleration_weighted", &s.roll_acceleration_weighted),
+        ("tire_load_left", &s.tire_load_left),
+        ("tire_load_right", &s.tire_load_right),
+        ("motor_flow_left", &s.motor_flow_left),
+        ("motor_flow_right", &s.motor_flow_right),
+    ];
+    for (name, values) in series {
+        dict.set_item(name, numpy::PyArray1::from_slice(py, values))?;
+    }
+    let n = s.frequency.len();
+    let flat: Vec<f64> = s.magnitude.iter().flatten().flatten().copied().collect();
+    let magnitude = numpy::PyArray1::from_vec(py, flat).reshape([4, 2, n])?;
+    dict.set_item("magnitude", magnitude)?;
+    dict.set_item("dof_names", hiirs_spectra::spectra::DOF_NAMES.to_vec())?;
+    dict.set_item("input_names", hiirs_spectra::spectra::INPUT_NAMES.to_vec())?;
+    Ok(dict)
+}
+
+/// One nonlinear simulation: time histories and indices.
+#[pyfunction]
+#[pyo3(signature = (suspension_name, input_kind, duration, seed, frequency, amplitude, height, length, tracks, weighting, config=None, extra=None))]
+#[allow(clippy::too_many_arguments)]
+fn simulate<'py>(
+    py: Python<'py>,
+    suspension_name: &str,
+    input_kind: &str,
+    duration: Option<f64>,
+    seed: u64,
+    frequency: f64,
+    amplitude: f64,
+    height: Option<f64>,
+    length: f64,
+    tracks: Option<&str>,
+    weighting: &str,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let request = SimulationRequest {
+        suspension: suspension(suspension_name)?,
+        input: input_kind.parse::<InputKind>().map_err(input)?,
+        duration,
+        seed,
+        frequency,
+        amplitude,
+        height,
+        length,
+        tracks: tracks.map(parse_tracks).transpose().map_err(input)?,
+        weighting: parse_weighting(weighting).map_err(input)?,
+    };
+    let scenario = scenario(&base, &request).map_err(to_py)?;
+    let result = run_long(py, Some(1), |p| hiirs_study::simulate::simulate(&scenario, p))?;
+    let dict = to_python(py, &result)?.downcast_into::<PyDict>()?;
+    let r = &result.record;
+    let series = [
+        ("time", &r.time),
+        ("bounce", &r.bounce),
+        ("roll", &r.roll),
+        ("bounce_acceleration", &r.bounce_acceleration),
+        ("roll_acceleration", &r.roll_acceleration),
+        ("motor_speed", &r.motor_speed),
+        ("harvested_power", &r.harvested_power),
+    ];
+    let record = PyDict::new(py);
+    for (name, values) in series {
+        record.set_item(name, numpy::PyArray1::from_slice(py, values))?;
+    }
+    let pairs: [(&str, Vec<&Vec<f64>>); 6] = [
+        ("road", r.road.iter().collect()),
+        ("tire_load", r.tire_load.iter().collect()),
+        ("compression", r.compression.iter().collect()),
+        ("strut_force", r.strut_force.iter().collect()),
+        ("chamber_pressure", r.chamber_pressure.iter().collect()),
+        ("manifold_pressure", r.manifold_pressure.iter().collect()),
+    ];
+    for (name, rows) in pairs {
+        record.set_item(name, stacked(py, &rows)?)?;
+    }
+    dict.set_item("record", record)?;
+    Ok(dict)
+}
+
+/// Morris screening or Sobol' indices of the objectives over a box of config keys.
+#[pyfunction]
+#[pyo3(signature = (method, parameters, bounds, trajectories, samples, levels, pool, seed, scale, suspension_name, config=None, extra=None))]
+#[allow(clippy::too_many_arguments)]
+fn sensitivity<'py>(
+    py: Python<'py>,
+    method: &str,
+    parameters: Vec<String>,
+    bounds: Vec<(String, f64, f64)>,
+    trajectories: Option<usize>,
+    samples: Option<usize>,
+    levels: Option<usize>,
+    pool: Option<usize>,
+    seed: u64,
+    scale: &str,
+    suspension_name: &str,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let request = SensitivityRequest {
+        method: method.parse::<Method>().map_err(input)?,
+        parameters,
+        bounds: bounds_text(&bounds),
+        trajectories,
+        samples,
+        levels,
+        pool,
+        seed,
+        scale: match scale {
+            "uniform" => hiirs_sensitivity::Scale::Uniform,
+            "log" => hiirs_sensitivity::Scale::Log,
+            other => return Err(input(format!("scale '{other}': expected uniform or log"))),
+        },
+        suspension: suspension(suspension_name)?,
+    };
+    let settings = SensitivitySettings::from_request(&request).map_err(to_py)?;
+    let report = run_long(py, None, |p| screen(&base, &settings, p))?;
+    let dict = PyDict::new(py);
+    dict.set_item("method", settings.method.name())?;
+    dict.set_item("suspension", settings.suspension.name())?;
+    dict.set_item("seed", settings.seed)?;
+    dict.set_item("parameters", to_python(py, &settings.parameters)?)?;
+    let names: Vec<&str> = report.objectives.iter().map(|o| o.key()).collect();
+    dict.set_item("objectives", names)?;
+    let k = settings.parameters.len();
+    let points = report.points();
+    dict.set_item("points", matrix(py, points.concat(), points.len(), k)?)?;
+    let m = report.objectives.len();
+    dict.set_item("outputs", matrix(py, report.outputs.concat(), report.outputs.len(), m)?)?;
+    let indices = PyDict::new(py);
+    for (o, objective) in report.objectives.iter().enumerate() {
+        let table = PyDict::new(py);
+        match &report.analysis {
+            Analysis::Morris { .. } => {
+                let rows = report.morris_rows(o).unwrap_or_default();
+                let col = |f: fn(&hiirs_study::sensitivity::MorrisRow) -> f64| {
+                    numpy::PyArray1::from_vec(py, rows.iter().map(f).collect())
+                };
+                table.set_item("mu", col(|r| r.mu))?;
+                table.set_item("mu_star", col(|r| r.mu_star))?;
+                table.set_item("sigma", col(|r| r.sigma))?;
+                table.set_item("mu_star_conf", col(|r| r.mu_star_conf))?;
+                table.set_item("share", col(|r| r.share))?;
+                table.set_item("cumulative_share", col(|r| r.cumulative_share))?;
+                table.set_item("rank", rows.iter().map(|r| r.rank).collect::<Vec<_>>())?;
+                if let Some(paper) = report.paper_shares(o) {
+                    table.set_item("paper_share", numpy::PyArray1::from_vec(py, paper))?;
+                }
+            }
+            Analysis::Sobol { analysis, .. } => {
+                let s = &analysis.outputs[o];
+                table.set_item("variance", s.variance)?;
+                for (name, v) in [
+                    ("first_order", &s.first_order),
+                    ("first_order_conf", &s.first_order_conf),
+                    ("total_order", &s.total_order),
+                    ("total_order_conf", &s.total_order_conf),
+                ] {
+                    table.set_item(name, numpy::PyArray1::from_slice(py, v))?;
+                }
+            }
+        }
+        indices.set_item(objective.key(), table)?;
+    }
+    dict.set_item("indices", indices)?;
+    Ok(dict)
+}
+
+/// `KEY=LO:HI` of each range (exact: Rust prints the shortest round-trip digits).
+fn bounds_text(bounds: &[(String, f64, f64)]) -> Vec<String> {
+    bounds
+        .iter()
+        .map(|(k, lo, hi)| format!("{k}={lo:?}:{hi:?}"))
+        .collect()
+}
+
+/// The genetic algorithm on one objective of one suspension.
+#[pyfunction]
+#[pyo3(signature = (objective, suspension_name, variables, bounds, log_space, population, generations, seed, config=None, extra=None))]
+#[allow(clippy::too_many_arguments)]
+fn optimize<'py>(
+    py: Python<'py>,
+    objective: &str,
+    suspension_name: &str,
+    variables: Vec<String>,
+    bounds: Vec<(String, f64, f64)>,
+    log_space: bool,
+    population: usize,
+    generations: usize,
+    seed: u64,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let objective = index(objective)?;
+    let settings = OptimizeSettings {
+        variables: variables_from_args(kind, &variables, &bounds_text(&bounds), log_space)
+            .map_err(to_py)?,
+        population,
+        generations,
+        seed,
+        ..OptimizeSettings::paper(kind, objective)
+    };
+    let report = run_long(py, None, |p| run_optimize(&base, &settings, p))?;
+    let dict = to_python(py, &report)?.downcast_into::<PyDict>()?;
+    let history = PyDict::new(py);
+    let h = &report.history;
+    let sign = if objective.maximised() { -1.0 } else { 1.0 };
+    history.set_item("generation", h.iter().map(|s| s.generation).collect::<Vec<_>>())?;
+    history.set_item("evaluations", h.iter().map(|s| s.evaluations).collect::<Vec<_>>())?;
+    let best: Vec<f64> = h
+        .iter()
+        .map(|s| {
+            s.best_objectives
+                .as_ref()
+                .and_then(|b| b.first())
+                .map_or(f64::NAN, |v| sign * v)
+        })
+        .collect();
+    history.set_item("best", numpy::PyArray1::from_vec(py, best))?;
+    dict.set_item("history", history)?;
+    Ok(dict)
+}
+
+/// NSGA-II on the HIIRS over J1, J2 (minimised) and J3 (maximised).
+#[pyfunction]
+#[pyo3(signature = (variables, bounds, log_space, population, generations, seed, config=None, extra=None))]
+#[allow(clippy::too_many_arguments)]
+fn pareto<'py>(
+    py: Python<'py>,
+    variables: Vec<String>,
+    bounds: Vec<(String, f64, f64)>,
+    log_space: bool,
+    population: usize,
+    generations: usize,
+    seed: u64,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = SuspensionKind::Hiirs;
+    let settings = ParetoSettings {
+        variables: variables_from_args(kind, &variables, &bounds_text(&bounds), log_space)
+            .map_err(to_py)?,
+        population,
+        generations,
+        seed,
+        ..ParetoSettings::default()
+    };
+    let report = run_long(py, None, |p| run_pareto(&base, &settings, p))?;
+    let dict = PyDict::new(py);
+    dict.set_item("seed", report.settings.seed)?;
+    dict.set_item("population", population)?;
+    dict.set_item("generations", report.generations)?;
+    dict.set_item("evaluations", report.evaluations)?;
+    dict.set_item("variables", to_python(py, &report.settings.variables)?)?;
+    let front = PyDict::new(py);
+    for (k, v) in report.settings.variables.iter().enumerate() {
+        let values: Vec<f64> = report.front.iter().map(|p| p.design[k].1).collect();
+        front.set_item(&v.key, numpy::PyArray1::from_vec(py, values))?;
+    }
+    let indices: Vec<_> = report.front.iter().map(|p| p.indices).collect();
+    for (name, values) in convert::indices_columns(py, &indices)?.iter() {
+        front.set_item(name, values)?;
+    }
+    dict.set_item("front", front)?;
+    dict.set_item("extremes", report.extremes.to_vec())?;
+    dict.set_item("hypervolume", report.hypervolume)?;
+    let hv = PyDict::new(py);
+    let h = &report.hypervolume_history;
+    hv.set_item("generation", h.iter().map(|p| p.generation).collect::<Vec<_>>())?;
+    hv.set_item("evaluations", h.iter().map(|p| p.evaluations).collect::<Vec<_>>())?;
+    let values: Vec<f64> = h.iter().map(|p| p.hypervolume).collect();
+    hv.set_item("hypervolume", numpy::PyArray1::from_vec(py, values))?;
+    dict.set_item("hypervolume_history", hv)?;
+    dict.set_item("correlations", to_python(py, &report.correlations)?)?;
+    dict.set_item("ts_optima", to_python(py, &report.ts_optima)?)?;
+    Ok(dict)
+}
+
+/// The normalised hypervolume of minimised (J1, J2, −J3) points with the study's fixed
+/// bounds (the `hypervolume` of `pareto`).
+#[pyfunction]
+fn normalised_hypervolume(points: PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
+    let points: Vec<Vec<f64>> = points.as_array().rows().into_iter().map(|r| r.to_vec()).collect();
+    if points.iter().any(|p| p.len() != 3) {
+        return Err(input("points: expected n × 3 objectives (J1, J2, −J3)".into()));
+    }
+    let bounds = hiirs_study::front::HYPERVOLUME_BOUNDS;
+    let hv = hiirs_optim::indicators::hypervolume(&points, &bounds.reference())
+        .map_err(|e| to_py(StudyError::from(e)))?;
+    Ok(hv / bounds.volume())
+}
+
+/// The native module.
+#[pymodule]
+fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
+    run::install_panic_hook();
+    m.add("NumericalError", m.py().get_type::<NumericalError>())?;
+    m.add("DEFAULT_SEED", hiirs_study::DEFAULT_SEED)?;
+    m.add_class::<Problem>()?;
+    m.add_function(wrap_pyfunction!(config_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(default_config, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(_engine_seconds_per_design, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(response, m)?)?;
+    m.add_function(wrap_pyfunction!(simulate, m)?)?;
+    m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
+    m.add_function(wrap_pyfunction!(optimize, m)?)?;
+    m.add_function(wrap_pyfunction!(pareto, m)?)?;
+    m.add_function(wrap_pyfunction!(normalised_hypervolume, m)?)?;
+    Ok(())
+}
