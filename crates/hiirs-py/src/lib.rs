@@ -514,6 +514,25 @@ fn normalised_hypervolume(points: PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
     Ok(hv / bounds.volume())
 }
 
+/// The nine parameters of the paper's Table 3 as `(key, symbol, lower, upper, shares)`,
+/// `shares` the Table 4 sensitivities for J1, J2, J3.
+#[pyfunction]
+fn paper_parameters() -> Vec<(&'static str, &'static str, f64, f64, [f64; 3])> {
+    hiirs_study::sensitivity::PAPER_PARAMETERS
+        .iter()
+        .map(|p| (p.key, p.symbol, p.lower, p.upper, p.paper_share))
+        .collect()
+}
+
+/// The paper's design variables of a suspension as `(key, lower, upper)` (Tables 5, 6).
+#[pyfunction]
+fn default_variables(suspension_name: &str) -> PyResult<Vec<(String, f64, f64)>> {
+    Ok(hiirs_study::optimize::default_variables(suspension(suspension_name)?)
+        .into_iter()
+        .map(|v| (v.key, v.lower, v.upper))
+        .collect())
+}
+
 /// The native module.
 #[pymodule]
 fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -532,5 +551,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(pareto, m)?)?;
     m.add_function(wrap_pyfunction!(normalised_hypervolume, m)?)?;
+    m.add_function(wrap_pyfunction!(paper_parameters, m)?)?;
+    m.add_function(wrap_pyfunction!(default_variables, m)?)?;
     Ok(())
 }

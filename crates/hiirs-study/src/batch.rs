@@ -20,7 +20,8 @@ use crate::simulate::{scenario, InputKind, SimulationRequest};
 use crate::{Index, StudyError};
 
 /// Checks the columns of a batch: known numeric keys, each once, all of the same length.
-/// Returns the number of rows.
+/// Returns the number of rows: the columns' length, or 1 (the base config itself) when there
+/// are no columns.
 pub fn check_columns(keys: &[String], columns: &[Vec<f64>]) -> Result<usize, StudyError> {
     if keys.len() != columns.len() {
         return Err(StudyError::Input(format!(
@@ -49,7 +50,7 @@ pub fn check_columns(keys: &[String], columns: &[Vec<f64>]) -> Result<usize, Stu
             .into());
         }
     }
-    let rows = columns.first().map_or(0, Vec::len);
+    let rows = columns.first().map_or(1, Vec::len);
     if let Some(k) = columns.iter().position(|c| c.len() != rows) {
         return Err(StudyError::Input(format!(
             "{} has {} values but {} has {rows}: every key needs one value per design",
@@ -354,6 +355,8 @@ mod tests {
         );
         let e = err(&["hiirs.cylinder_bore"], vec![vec![0.04, 0.05, -1.0]]);
         assert!(e.is_input() && e.to_string().contains("design 2"), "{e}");
+        let base_only = evaluate_columns(&base, &[], &[], kind, &Silent).unwrap();
+        assert_eq!(base_only, vec![design::evaluate(&base, kind).unwrap()]);
         let e = err(&["road.class"], vec![vec![3.0]]);
         assert!(e.is_input() && e.to_string().contains("road.class"), "{e}");
     }

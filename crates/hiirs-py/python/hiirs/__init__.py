@@ -1,0 +1,391 @@
+"""hiirs — hydraulically interconnected regenerative suspensions at Rust speed.
+
+The study of Guo et al., *Electronics* 2023, 12, 891 (half-car with a traditional
+suspension "ts", an anti-roll bar "arb", or the hydraulically interconnected regenerative
+suspension "hiirs") as Python functions on dicts and numpy arrays:
+
+* :func:`evaluate` — the linear (frequency-domain) indices of one design or of many
+  (a dict of 1-D arrays or a pandas DataFrame), on all cores;
+* :func:`response` — PSDs and frequency responses; :func:`simulate` — one nonlinear
+  time-domain run; :func:`simulate_designs` — nonlinear indices of many designs averaged
+  over seeded roads;
+* :func:`sensitivity`, :func:`optimize`, :func:`pareto` — the study's Morris/Sobol'
+  screening, genetic algorithm and NSGA-II front;
+* :mod:`hiirs.pymoo`, :mod:`hiirs.salib`, :mod:`hiirs.distributed` — adapters for pymoo,
+  SALib and dask.distributed.
+
+A *design* is a mapping of dotted config keys (see :func:`config_keys`) to values, e.g.
+``{"hiirs.cylinder_bore": 0.04, "hiirs.external_resistance": 20.0}``; keys not given keep
+the value of the base ``config`` (default: the paper's vehicle on a class-C road at 20 m/s).
+
+Errors: bad input raises :class:`ValueError` naming the key (and the design's row); a
+numerical failure raises :class:`NumericalError`; Ctrl-C interrupts long calls.
+"""
+
+from __future__ import annotations
+
+from collections import namedtuple
+from collections.abc import Mapping
+from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _hiirs
+from ._hiirs import DEFAULT_SEED, NumericalError
+
+__all__ = [
+    "DEFAULT_SEED",
+    "NumericalError",
+    "KeyInfo",
+    "config_keys",
+    "default_config",
+    "evaluate",
+    "response",
+    "simulate",
+    "simulate_designs",
+    "sensitivity",
+    "optimize",
+    "pareto",
+    "calibrate",
+    "PAPER_OBJECTIVES",
+    "PAPER_VARIABLES",
+]
+
+#: The paper's three objectives: J1 ride comfort (m/s², minimised), J2 road holding
+#: (N, minimised), J3 harvested power (W, maximised).
+PAPER_OBJECTIVES = ("ride_comfort", "road_holding", "harvested_power")
+
+#: The paper's HIIRS design variables and ranges (Tables 5, 6): R, D_c, q_m.
+PAPER_VARIABLES = {k: (lo, hi) for k, lo, hi in _hiirs.default_variables("hiirs")}
+
+KeyInfo = namedtuple("KeyInfo", ["key", "default", "unit", "meaning"])
+KeyInfo.__doc__ = "A numeric config key: its name, default value, unit and meaning."
+
+#: A base config: None (the defaults), a dict of dotted keys, or the path of a TOML file.
+Config = Any
+
+
+def config_keys() -> List[KeyInfo]:
+    """Every numeric config key as ``KeyInfo(key, default, unit, meaning)``.
+
+    ``road.class`` (a letter "A" to "H") is a key too; setting it sets the roughness.
+    """
+    return [KeyInfo(*row) for row in _hiirs.config_keys()]
+
+
+def default_config() -> Dict[str, Any]:
+    """The default config as ``{key: value}`` (per-side keys only where the sides differ)."""
+    return dict(_hiirs.default_config())
+
+
+def _columns(designs: Any) -> Tuple[List[str], List[np.ndarray], Dict[str, str], bool]:
+    """Splits designs into numeric columns, text values (for every design) and whether all
+    values were scalars. Scalars are broadcast to the length of the arrays."""
+    if designs is None:
+        designs = {}
+    if hasattr(designs, "columns") and hasattr(designs, "to_numpy"):  # a pandas DataFrame
+        items = [(str(c), designs[c].to_numpy()) for c in designs.columns]
+    elif isinstance(designs, Mapping):
+        items = list(designs.items())
+    else:
+        raise TypeError(
+            "designs: expected a dict of dotted keys or a pandas DataFrame, "
+            f"got {type(designs).__name__}"
+        )
+    text: Dict[str, str] = {}
+    values: List[Tuple[str, np.ndarray]] = []
+    length: Optional[Tuple[str, int]] = None
+    for key, value in items:
+        if not isinstance(key, str):
+            raise ValueError(f"design key {key!r}: expected a dotted config key (a string)")
+        if isinstance(value, str):
+            text[key] = value
+            continue
+        try:
+            array = np.asarray(value, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise ValueError(f"{key}: expected a number or a 1-D array of numbers, got {value!r}") from None
+        if array.ndim > 1:
+            raise ValueError(f"{key}: expected a number or a 1-D array, got a {array.ndim}-D array")
+        if array.ndim == 1:
+            if length is None:
+                length = (key, len(array))
+            elif len(array) != length[1]:
+                raise ValueError(
+                    f"{key} has {len(array)} values but {length[0]} has {length[1]}: "
+                    "every key needs one value per design"
+                )
+        values.append((key, array))
+    scalar = length is None
+    n = 1 if scalar else length[1]
+    keys = [k for k, _ in values]
+    columns = [np.ascontiguousarray(np.broadcast_to(a, (n,))) for _, a in values]
+    return keys, columns, text, scalar
+
+
+def _scalar(result: Dict[str, np.ndarray]) -> Dict[str, Any]:
+    return {k: (float(v[0]) if v.ndim == 1 else v[0].copy()) for k, v in result.items()}
+
+
+def evaluate(designs: Any = None, suspension: str = "hiirs", config: Config = None) -> Dict[str, Any]:
+    """The linear (frequency-domain) indices of one design or of many.
+
+    ``designs`` is a dict of dotted config keys to numbers (one design), a dict of keys to
+    1-D numpy arrays of equal length (one design per row; scalars are shared by all rows),
+    or a pandas DataFrame with keys as columns. A text value (``"road.class": "D"``)
+    applies to every design. ``suspension`` is "ts", "arb" or "hiirs"; ``config`` the base
+    (None: defaults; a dict of keys; or the path of a TOML file).
+
+    Returns the indices of ``hiirs evaluate --json`` as a dict: ``ride_comfort`` (J1, m/s²),
+    ``road_holding`` (J2, N), ``road_holding_right``, ``harvested_power`` (J3, W, 0 for ts
+    and arb), ``harvested_power_separate``, ``bounce_acceleration``, ``roll_acceleration``,
+    their ``_unweighted`` forms, ``motor_flow_rms`` (left, right), ``motor_flow_correlation``
+    and ``strut_dissipated_power``: floats for one design of scalars, numpy arrays of one
+    value per row otherwise (``motor_flow_rms``: n × 2). Runs on all cores without the GIL.
+
+    Raises ValueError naming the key (and the row) for bad input, NumericalError when the
+    model fails for a design.
+    """
+    keys, columns, text, scalar = _columns(designs)
+    result = _hiirs.evaluate_columns(keys, columns, suspension, config, text or None)
+    return _scalar(result) if scalar else result
+
+
+def response(
+    design: Optional[Mapping] = None,
+    suspension: str = "hiirs",
+    points: int = 400,
+    config: Config = None,
+) -> Dict[str, Any]:
+    """PSDs and frequency responses of one design on its road (the data of the paper's
+    Figs. 6–8, 11).
+
+    Returns ``frequency`` (Hz, ``points`` log-spaced over the band) and the PSDs
+    ``bounce_acceleration``, ``bounce_acceleration_weighted`` ((m/s²)²/Hz),
+    ``roll_acceleration``, ``roll_acceleration_weighted`` ((rad/s²)²/Hz),
+    ``tire_load_left``, ``tire_load_right`` (N²/Hz), ``motor_flow_left``,
+    ``motor_flow_right`` ((m³/s)²/Hz), and ``magnitude`` (4 × 2 × points: ``|H|`` of each
+    degree of freedom in ``dof_names`` to each road input in ``input_names``).
+    """
+    extra = _scalar_design(design)
+    return _hiirs.response(suspension, int(points), config, extra or None)
+
+
+def _scalar_design(design: Optional[Mapping]) -> Dict[str, Any]:
+    if design is None:
+        return {}
+    if not isinstance(design, Mapping):
+        raise TypeError(f"design: expected a dict of dotted keys, got {type(design).__name__}")
+    out: Dict[str, Any] = {}
+    for key, value in design.items():
+        if isinstance(value, str):
+            out[key] = value
+            continue
+        array = np.asarray(value, dtype=np.float64)
+        if array.ndim != 0:
+            raise ValueError(f"{key}: expected one number for one design, got an array")
+        out[key] = float(array)
+    return out
+
+
+def simulate(
+    design: Optional[Mapping] = None,
+    suspension: str = "hiirs",
+    input: str = "road",
+    duration: Optional[float] = None,
+    seed: int = DEFAULT_SEED,
+    frequency: float = 3.0,
+    amplitude: float = 0.007,
+    height: Optional[float] = None,
+    length: float = 0.5,
+    tracks: Optional[str] = None,
+    weighting: str = "paper",
+    config: Config = None,
+) -> Dict[str, Any]:
+    """One run of the nonlinear time-domain model (as ``hiirs simulate``).
+
+    ``input`` is "road" (seeded random two-track road of the config's class and speed),
+    "sine" (``frequency`` Hz, ``amplitude`` m), "step" (``height`` m, default 0.02) or
+    "bump" (``height`` default 0.05 m, ``length`` m); ``tracks`` "in-phase", "anti-phase" or
+    "left"; ``duration`` the analysed record (default: ``simulation.duration`` for the road,
+    5 s otherwise); ``weighting`` "paper" or "iso" for J1.
+
+    Returns ``indices`` (ride_comfort, road_holding, harvested_power, …), ``energy`` (the
+    energy balance), ``stats`` (integrator work), ``seed``, ``duration``, ``warmup``, ``dt``
+    and ``record``: numpy time histories ``time``, ``bounce``, ``roll``,
+    ``bounce_acceleration``, ``roll_acceleration``, ``motor_speed``, ``harvested_power`` and
+    the two-row ``road``, ``tire_load``, ``compression``, ``strut_force``,
+    ``manifold_pressure`` (HP, LP) and four-row ``chamber_pressure``.
+    """
+    extra = _scalar_design(design)
+    return _hiirs.simulate(
+        suspension, input, duration, int(seed), float(frequency), float(amplitude), height,
+        float(length), tracks, weighting, config, extra or None,
+    )
+
+
+def _seeds(seeds: Union[int, Sequence[int]], first_seed: int) -> List[int]:
+    if isinstance(seeds, (int, np.integer)):
+        if seeds < 1:
+            raise ValueError(f"seeds {seeds}: need at least one road")
+        return [int(first_seed) + k for k in range(int(seeds))]
+    out = [int(s) for s in seeds]
+    if not out:
+        raise ValueError("seeds: need at least one road")
+    return out
+
+
+def simulate_designs(
+    designs: Any = None,
+    suspension: str = "hiirs",
+    seeds: Union[int, Sequence[int]] = 8,
+    first_seed: int = DEFAULT_SEED,
+    duration: Optional[float] = None,
+    weighting: str = "paper",
+    config: Config = None,
+    threads: Optional[int] = None,
+) -> Dict[str, Any]:
+    """The nonlinear indices of one design or many (``designs`` as for :func:`evaluate`),
+    each the mean over seeded random roads.
+
+    ``seeds`` is a number of roads (seeds ``first_seed``, ``first_seed + 1``, …) or the list
+    of seeds; ``duration`` the record per road (default ``simulation.duration``, 60 s).
+    Every (design, road) pair is one task on ``threads`` threads (default: all cores). The
+    same seeds give the same numbers on any machine, in any order, so a distributed run
+    (:func:`hiirs.distributed.simulate_many`) equals this one.
+
+    Returns ``ride_comfort``, ``road_holding``, ``road_holding_right``, ``harvested_power``,
+    ``bounce_acceleration``, ``roll_acceleration``, their ``_rms`` forms,
+    ``road_holding_rms``, ``motor_speed_mean``, ``motor_speed_rms`` (means over the roads)
+    and ``min_pressure``, ``max_pressure`` (extremes over the roads).
+    """
+    keys, columns, text, scalar = _columns(designs)
+    result = _hiirs.simulate_columns(
+        keys, columns, suspension, _seeds(seeds, first_seed), duration, weighting, config,
+        text or None, threads,
+    )
+    return _scalar(result) if scalar else result
+
+
+def _bounds(bounds: Optional[Mapping]) -> List[Tuple[str, float, float]]:
+    if bounds is None:
+        return []
+    if not isinstance(bounds, Mapping):
+        raise TypeError("bounds: expected a dict {key: (lower, upper)}")
+    out = []
+    for key, pair in bounds.items():
+        try:
+            lower, upper = pair
+            out.append((str(key), float(lower), float(upper)))
+        except (TypeError, ValueError):
+            raise ValueError(f"bounds of {key}: expected (lower, upper), got {pair!r}") from None
+    return out
+
+
+def sensitivity(
+    method: str = "morris",
+    parameters: Optional[Sequence[str]] = None,
+    bounds: Optional[Mapping] = None,
+    trajectories: Optional[int] = None,
+    samples: Optional[int] = None,
+    levels: Optional[int] = None,
+    pool: Optional[int] = None,
+    seed: int = DEFAULT_SEED,
+    scale: str = "uniform",
+    suspension: str = "hiirs",
+    config: Config = None,
+) -> Dict[str, Any]:
+    """Morris screening (the paper's §4, Table 4) or Sobol' indices of J1, J2 (and J3 for
+    the HIIRS) over a box of config keys (as ``hiirs sensitivity``).
+
+    ``parameters`` default to the nine of Table 3 on their ranges; ``bounds`` is
+    ``{key: (lower, upper)}`` (required for keys outside Table 3). Morris: ``trajectories``
+    r (100), ``levels`` p (4), ``pool`` (Campolongo's optimisation); Sobol':
+    ``samples`` N (1024). ``scale`` "uniform" or "log".
+
+    Returns ``method``, ``parameters``, ``objectives``, ``points`` (n × k design),
+    ``outputs`` (n × objectives) and ``indices[objective]``: for Morris arrays ``mu``,
+    ``mu_star``, ``sigma``, ``mu_star_conf``, ``share`` (μ*/Σμ*, the paper's
+    "sensitivity"), ``rank``, ``cumulative_share`` (and ``paper_share`` for Table 3's
+    case); for Sobol' ``first_order``, ``total_order`` and their ``_conf`` half-widths.
+    """
+    return _hiirs.sensitivity(
+        method, list(parameters or []), _bounds(bounds), trajectories, samples, levels, pool,
+        int(seed), scale, suspension, config, None,
+    )
+
+
+def optimize(
+    objective: str = "ride_comfort",
+    suspension: str = "hiirs",
+    variables: Optional[Sequence[str]] = None,
+    bounds: Optional[Mapping] = None,
+    log_space: bool = False,
+    population: int = 40,
+    generations: int = 60,
+    seed: int = DEFAULT_SEED,
+    config: Config = None,
+) -> Dict[str, Any]:
+    """The genetic algorithm on one index of one suspension (the paper's §5.1, Tables 5–7;
+    as ``hiirs optimize``).
+
+    ``variables`` default to the paper's for the suspension (TS: damping; ARB: damping and
+    bar stiffness; HIIRS: R, D_c, q_m) on their ranges; ``bounds`` overrides ranges;
+    ``log_space`` searches ranges spanning decades in ln x.
+
+    Returns the JSON of ``hiirs optimize`` as a dict (``initial`` and ``best`` designs with
+    their indices, ``evaluations``, ``paper`` values for the paper's cases) and ``history``
+    (``generation``, ``evaluations`` and the ``best`` index value per generation, arrays).
+    """
+    return _hiirs.optimize(
+        objective, suspension, list(variables or []), _bounds(bounds), bool(log_space),
+        int(population), int(generations), int(seed), config, None,
+    )
+
+
+def pareto(
+    variables: Optional[Sequence[str]] = None,
+    bounds: Optional[Mapping] = None,
+    log_space: bool = False,
+    population: int = 100,
+    generations: int = 100,
+    seed: int = DEFAULT_SEED,
+    config: Config = None,
+) -> Dict[str, Any]:
+    """The NSGA-II front of the HIIRS over J1, J2 (minimised) and J3 (maximised), the
+    paper's §5.2 (Table 8; as ``hiirs pareto``).
+
+    Returns ``front`` (a dict of arrays: the design variables and every index of each
+    distinct design of the first front, by ascending J1), ``extremes`` (rows of X1, X2, X3:
+    best J1, J2, J3), ``hypervolume`` (normalised with fixed bounds J1 ∈ [0.5, 3] m/s²,
+    J2 ∈ [1500, 4500] N, J3 ∈ [0, 400] W), ``hypervolume_history``, ``correlations``
+    (Spearman's ρ of J1–J2, J1–J3, J2–J3), ``ts_optima`` (the J1- and J2-optimal
+    traditional suspensions), ``generations``, ``evaluations``, ``seed``.
+    """
+    return _hiirs.pareto(
+        list(variables or []), _bounds(bounds), bool(log_space), int(population),
+        int(generations), int(seed), config, None,
+    )
+
+
+def calibrate(*args: Any, **kwargs: Any) -> Dict[str, Any]:
+    """Fitting the model's unmeasured parameters to measurements (``hiirs calibrate``).
+
+    Not yet available from Python: the calibration is being moved into the study library.
+    """
+    raise NotImplementedError(
+        "hiirs.calibrate is not available in this build: the calibration is being moved "
+        "into the study library; use the hiirs command's calibrate for now"
+    )
+
+
+def hypervolume(objectives: Any) -> float:
+    """The normalised hypervolume of ``n × 3`` minimised objectives (J1, J2, −J3) with the
+    fixed bounds of :func:`pareto` (so values from pymoo and from :func:`pareto` compare)."""
+    points = np.ascontiguousarray(np.asarray(objectives, dtype=np.float64))
+    if points.ndim != 2 or points.shape[1] != 3:
+        raise ValueError("objectives: expected an n × 3 array (J1, J2, −J3)")
+    return _hiirs.normalised_hypervolume(points)
+
+
+__all__.append("hypervolume")
