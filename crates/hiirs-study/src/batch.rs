@@ -5,6 +5,11 @@
 //! roads ([`simulate_columns`]). Rows run in parallel; results come back in row order, and
 //! the first failing row (in row order, so the same for every thread count) is the error,
 //! naming the row and its design.
+//!
+//! **Stopping.** Besides one `advance(1)` per finished row, every row reports
+//! `advance(0)` before it starts (and a simulation during its integration), so a front end
+//! whose progress hook unwinds (the Python package on Ctrl-C) stops the run within one
+//! step instead of after the rows already queued.
 
 use hiirs_config::{key_spec, suggest, Config, ConfigError};
 use hiirs_model::SuspensionKind;
@@ -110,6 +115,7 @@ pub fn evaluate_columns(
     let evaluator = DesignEvaluator::new(base, keys)?;
     progress.stage("evaluating designs", rows as u64);
     let one = |row: usize| {
+        progress.advance(0);
         let design = design_of(keys, columns, row);
         let config = row_config(&evaluator, &design, row)?;
         let indices = evaluator
@@ -155,6 +161,7 @@ pub fn evaluate_population(
             .par_iter()
             .enumerate()
             .map(|(row, x)| {
+                progress.advance(0);
                 let evaluation = problem
                     .evaluate(x)
                     .map_err(|e| e.context(&format!("design {row}")))?;
@@ -272,8 +279,10 @@ pub fn simulate_columns(
                     weighting: settings.weighting,
                     ..SimulationRequest::default()
                 };
+                progress.advance(0);
+                let during = |_: f64| progress.advance(0);
                 let result = scenario(config, &request)
-                    .and_then(|s| Ok(hiirs_sim::simulate(&s, None)?))
+                    .and_then(|s| Ok(hiirs_sim::simulate(&s, Some(&during))?))
                     .map_err(|e| {
                         row_failure(kind, design, row, e.context(&format!("seed {seed}")))
                     })?;

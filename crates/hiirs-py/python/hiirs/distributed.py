@@ -12,6 +12,7 @@ the file at that path; a dict config travels with the tasks.
 
 from __future__ import annotations
 
+import re
 from typing import Any, Dict, List, Optional, Sequence, Union
 
 import numpy as np
@@ -21,15 +22,20 @@ import hiirs
 __all__ = ["simulate_many"]
 
 
-def _task(keys: List[str], columns: List[np.ndarray], text: Dict[str, str], suspension: str,
-          seeds: List[int], duration: Optional[float], weighting: str, config: Any,
-          threads: Optional[int]) -> Dict[str, np.ndarray]:
+def _task(first_row: int, keys: List[str], columns: List[np.ndarray], text: Dict[str, str],
+          suspension: str, seeds: List[int], duration: Optional[float], weighting: str,
+          config: Any, threads: Optional[int]) -> Dict[str, np.ndarray]:
     designs: Dict[str, Any] = dict(zip(keys, columns))
     designs.update(text)
-    return _broadcast(hiirs.simulate_designs(
-        designs, suspension=suspension, seeds=seeds, duration=duration, weighting=weighting,
-        config=config, threads=threads,
-    ))
+    try:
+        return _broadcast(hiirs.simulate_designs(
+            designs, suspension=suspension, seeds=seeds, duration=duration,
+            weighting=weighting, config=config, threads=threads,
+        ))
+    except (ValueError, hiirs.NumericalError) as e:
+        # Errors name the row of the task's chunk: name the row of the whole batch.
+        message = re.sub(r"^design (\d+)", lambda m: f"design {first_row + int(m.group(1))}", str(e))
+        raise type(e)(message) from None
 
 
 def _broadcast(result: Dict[str, Any]) -> Dict[str, np.ndarray]:
@@ -65,7 +71,7 @@ def simulate_many(
     for start in range(0, n, chunk_size):
         part = [c[start:start + chunk_size] for c in columns]
         futures.append(client.submit(
-            _task, keys, part, text, suspension, seed_list, duration, weighting, config,
+            _task, start, keys, part, text, suspension, seed_list, duration, weighting, config,
             threads_per_task, pure=False,
         ))
     results = client.gather(futures)

@@ -1,0 +1,55 @@
+"""Spectra and nonlinear runs: shapes, physical bounds, and agreement between paths."""
+
+import numpy as np
+import pytest
+
+import hiirs
+from conftest import close
+
+
+def test_response_grid_and_weighting():
+    r = hiirs.response(points=64)
+    f = r["frequency"]
+    assert f.shape == (64,) and np.all(np.diff(np.log(f)) > 0)
+    assert np.allclose(np.diff(np.log(f)), np.log(f[1] / f[0]), rtol=1e-9)  # log-spaced
+    assert r["magnitude"].shape == (4, 2, 64)
+    for name in ["bounce_acceleration", "roll_acceleration", "tire_load_left", "motor_flow_left"]:
+        assert np.all(r[name] >= 0), name
+    # The comfort weightings never exceed 1: weighted PSDs lie below the raw ones.
+    assert np.all(r["bounce_acceleration_weighted"] <= r["bounce_acceleration"] * (1 + 1e-12))
+    assert np.all(r["roll_acceleration_weighted"] <= r["roll_acceleration"] * (1 + 1e-12))
+    # A symmetric car: the left and right tire loads have the same PSD.
+    assert close(r["tire_load_left"], r["tire_load_right"], 1e-9)
+
+
+def test_ts_has_no_motor_flow():
+    r = hiirs.response(suspension="ts", points=16)
+    assert np.all(r["motor_flow_left"] == 0)
+
+
+def test_simulate_record_and_energy():
+    s = hiirs.simulate(duration=2.0)
+    rec = s["record"]
+    n = rec["time"].shape[0]
+    assert n > 100
+    assert rec["road"].shape == (2, n) and rec["chamber_pressure"].shape == (4, n)
+    assert rec["time"][-1] - rec["time"][0] == pytest.approx(2.0, abs=2 * s["dt"])
+    assert s["indices"]["harvested_power"] > 0
+    # The road's work is dissipated, harvested or stored: the balance closes.
+    assert abs(s["energy"]["relative_residual"]) < 0.05
+
+
+def test_simulate_designs_equals_simulate_per_seed():
+    # One design, one seed: the batch path and the single run agree to the last bit.
+    many = hiirs.simulate_designs({"hiirs.cylinder_bore": [0.04]}, seeds=[5], duration=2.0)
+    one = hiirs.simulate({"hiirs.cylinder_bore": 0.04}, seed=5, duration=2.0)
+    for key, value in one["indices"].items():
+        assert close(many[key][0], value), key
+
+
+def test_simulate_designs_mean_over_seeds():
+    both = hiirs.simulate_designs({}, seeds=[3, 4], duration=2.0)
+    a = hiirs.simulate_designs({}, seeds=[3], duration=2.0)
+    b = hiirs.simulate_designs({}, seeds=[4], duration=2.0)
+    assert both["ride_comfort"] == pytest.approx(0.5 * (a["ride_comfort"] + b["ride_comfort"]), rel=1e-14)
+    assert a["ride_comfort"] != b["ride_comfort"]
