@@ -130,6 +130,24 @@ pub fn indices_columns<'py>(py: Python<'py>, rows: &[Indices]) -> PyResult<Bound
     Ok(dict)
 }
 
+/// The linear indices of one design as a dict of floats (`motor_flow_rms` a 2-array).
+pub fn indices_dict<'py>(py: Python<'py>, i: &Indices) -> PyResult<Bound<'py, PyDict>> {
+    let dict = PyDict::new(py);
+    dict.set_item("ride_comfort", i.ride_comfort)?;
+    dict.set_item("road_holding", i.road_holding)?;
+    dict.set_item("road_holding_right", i.road_holding_right)?;
+    dict.set_item("harvested_power", i.harvested_power)?;
+    dict.set_item("harvested_power_separate", i.harvested_power_separate)?;
+    dict.set_item("bounce_acceleration", i.bounce_acceleration)?;
+    dict.set_item("roll_acceleration", i.roll_acceleration)?;
+    dict.set_item("bounce_acceleration_unweighted", i.bounce_acceleration_unweighted)?;
+    dict.set_item("roll_acceleration_unweighted", i.roll_acceleration_unweighted)?;
+    dict.set_item("motor_flow_correlation", i.motor_flow_correlation)?;
+    dict.set_item("strut_dissipated_power", i.strut_dissipated_power)?;
+    dict.set_item("motor_flow_rms", PyArray1::from_slice(py, &i.motor_flow_rms))?;
+    Ok(dict)
+}
+
 /// The nonlinear indices of many designs as a dict of arrays.
 pub fn sim_columns<'py>(py: Python<'py>, rows: &[SimIndices]) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);

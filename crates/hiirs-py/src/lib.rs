@@ -6,6 +6,9 @@
 mod convert;
 mod run;
 
+use std::sync::{Arc, Mutex};
+
+use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_study::batch::{self, NonlinearSettings};
 use hiirs_study::front::{pareto as run_pareto, ParetoSettings};
@@ -13,7 +16,8 @@ use hiirs_study::optimize::{optimize as run_optimize, variables_from_args, Optim
 use hiirs_study::problem::DesignProblem;
 use hiirs_study::sensitivity::{screen, Analysis, Method, SensitivityRequest, SensitivitySettings};
 use hiirs_study::simulate::{parse_tracks, parse_weighting, scenario, InputKind, SimulationRequest};
-use hiirs_study::{DesignVariable, Index, StudyError};
+use hiirs_study::design::changes_road;
+use hiirs_study::{DesignEvaluator, DesignVariable, Index, StudyError};
 use numpy::{PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -25,7 +29,7 @@ use run::{run_long, run_short, to_py, NumericalError};
 /// config file.
 #[pyfunction]
 fn config_keys(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
-    let defaults = hiirs_config::Config::default();
+    let defaults = Config::default();
     let rows: Vec<(String, f64, String, String)> = hiirs_config::keys()
         .iter()
         .map(|k| {
@@ -43,12 +47,31 @@ fn config_keys(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
 /// The default config as `{key: value}` (per-side keys only where the sides differ).
 #[pyfunction]
 fn default_config(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
-    to_python(py, &hiirs_config::Config::default().values())
+    to_python(py, &Config::default().values())
 }
 
 /// Columns of numbers from numpy arrays.
 fn columns(arrays: Vec<PyReadonlyArray1<'_, f64>>) -> Vec<Vec<f64>> {
     arrays.iter().map(|a| a.as_array().to_vec()).collect()
+}
+
+/// The evaluator of the last base config (and whether its keys change the road), kept
+/// between calls: building the road's tables costs more than evaluating one design.
+static EVALUATOR: Mutex<Option<(Config, bool, Arc<DesignEvaluator>)>> = Mutex::new(None);
+
+/// The evaluator of designs varying `keys` of `base`, from the cache when the base is the
+/// last one.
+fn design_evaluator(base: &Config, keys: &[String]) -> Result<Arc<DesignEvaluator>, StudyError> {
+    let own_road = keys.iter().any(|k| changes_road(k));
+    let mut slot = EVALUATOR.lock().unwrap_or_else(|e| e.into_inner());
+    if let Some((config, own, evaluator)) = slot.as_ref() {
+        if config == base && *own == own_road {
+            return Ok(evaluator.clone());
+        }
+    }
+    let evaluator = Arc::new(DesignEvaluator::new(base, keys)?);
+    *slot = Some((base.clone(), own_road, evaluator.clone()));
+    Ok(evaluator)
 }
 
 /// The linear indices of many designs (`columns[k][row]` is `keys[k]` of design `row`).
@@ -66,7 +89,10 @@ fn evaluate_columns<'py>(
     let kind = suspension(suspension_name)?;
     let columns = self::columns(columns);
     let rows = columns.first().map_or(1, Vec::len);
-    let work = |p: &dyn hiirs_study::Progress| batch::evaluate_columns(&base, &keys, &columns, kind, p);
+    let evaluator = design_evaluator(&base, &keys).map_err(to_py)?;
+    let work = |p: &dyn hiirs_study::Progress| {
+        batch::evaluate_columns_with(&evaluator, &keys, &columns, kind, p)
+    };
     let indices = if rows <= 64 {
         run_short(py, work)?
     } else {
@@ -75,17 +101,42 @@ fn evaluate_columns<'py>(
     convert::indices_columns(py, &indices)
 }
 
-/// Seconds per call of the engine alone on one design (`repeats` calls): the reference of
-/// the per-call overhead measured by `scripts/bench-python.py`.
+/// The linear indices of one design given as numbers: floats (and `motor_flow_rms` as a
+/// 2-array), without the arrays of [`evaluate_columns`].
+#[pyfunction]
+#[pyo3(signature = (keys, values, suspension_name, config=None, extra=None))]
+fn evaluate_design<'py>(
+    py: Python<'py>,
+    keys: Vec<String>,
+    values: Vec<f64>,
+    suspension_name: &str,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let columns: Vec<Vec<f64>> = values.into_iter().map(|v| vec![v]).collect();
+    let evaluator = design_evaluator(&base, &keys).map_err(to_py)?;
+    let mut indices = run_short(py, |p| {
+        batch::evaluate_columns_with(&evaluator, &keys, &columns, kind, p)
+    })?;
+    let i = indices.pop().ok_or_else(|| input("no design".into()))?;
+    convert::indices_dict(py, &i)
+}
+
+/// Seconds per call of the engine alone on one design of the default config (`repeats`
+/// calls, the evaluator built once as for `evaluate`): the reference of the per-call
+/// overhead measured by `scripts/bench-python.py`.
 #[pyfunction]
 fn _engine_seconds_per_design(py: Python<'_>, repeats: usize) -> PyResult<f64> {
-    let base = hiirs_config::Config::default();
+    let base = Config::default();
     let keys = vec!["hiirs.cylinder_bore".to_string()];
     let columns = vec![vec![0.04]];
+    let evaluator = design_evaluator(&base, &keys).map_err(to_py)?;
     run_short(py, |p| {
         let start = std::time::Instant::now();
         for _ in 0..repeats.max(1) {
-            batch::evaluate_columns(&base, &keys, &columns, SuspensionKind::Hiirs, p)?;
+            batch::evaluate_columns_with(&evaluator, &keys, &columns, SuspensionKind::Hiirs, p)?;
         }
         Ok(start.elapsed().as_secs_f64() / repeats.max(1) as f64)
     })
@@ -543,6 +594,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(config_keys, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_columns, m)?)?;
+    m.add_function(wrap_pyfunction!(evaluate_design, m)?)?;
     m.add_function(wrap_pyfunction!(_engine_seconds_per_design, m)?)?;
     m.add_function(wrap_pyfunction!(simulate_columns, m)?)?;
     m.add_function(wrap_pyfunction!(response, m)?)?;

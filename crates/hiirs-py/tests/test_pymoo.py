@@ -13,7 +13,7 @@ import hiirs.pymoo  # noqa: E402
 from pymoo.algorithms.moo.nsga2 import NSGA2  # noqa: E402
 from pymoo.optimize import minimize  # noqa: E402
 
-POPULATION, GENERATIONS = 40, 40
+POPULATION, GENERATIONS = 40, 60
 
 
 def test_vectorised_objectives_are_the_indices(designs):

@@ -111,13 +111,28 @@ pub fn evaluate_columns(
     kind: SuspensionKind,
     progress: &dyn Progress,
 ) -> Result<Vec<Indices>, StudyError> {
-    let rows = check_columns(keys, columns)?;
+    check_columns(keys, columns)?;
     let evaluator = DesignEvaluator::new(base, keys)?;
+    evaluate_columns_with(&evaluator, keys, columns, kind, progress)
+}
+
+/// [`evaluate_columns`] on an evaluator built before, by `DesignEvaluator::new(base, keys)`
+/// for these keys or for keys that change the road exactly when these do
+/// ([`crate::design::changes_road`]): a front end that evaluates designs on the same base
+/// again and again builds the road's tables once.
+pub fn evaluate_columns_with(
+    evaluator: &DesignEvaluator,
+    keys: &[String],
+    columns: &[Vec<f64>],
+    kind: SuspensionKind,
+    progress: &dyn Progress,
+) -> Result<Vec<Indices>, StudyError> {
+    let rows = check_columns(keys, columns)?;
     progress.stage("evaluating designs", rows as u64);
     let one = |row: usize| {
         progress.advance(0);
         let design = design_of(keys, columns, row);
-        let config = row_config(&evaluator, &design, row)?;
+        let config = row_config(evaluator, &design, row)?;
         let indices = evaluator
             .evaluate(&config, kind)
             .map_err(|e| row_failure(kind, &design, row, e))?;
@@ -365,6 +380,9 @@ mod tests {
         let e = err(&["hiirs.cylinder_bore"], vec![vec![0.04, 0.05, -1.0]]);
         assert!(e.is_input() && e.to_string().contains("design 2"), "{e}");
         let base_only = evaluate_columns(&base, &[], &[], kind, &Silent).unwrap();
+        let prebuilt = DesignEvaluator::new(&base, &[]).unwrap();
+        let again = evaluate_columns_with(&prebuilt, &[], &[], kind, &Silent).unwrap();
+        assert_eq!(again, base_only);
         assert_eq!(base_only, vec![design::evaluate(&base, kind).unwrap()]);
         let e = err(&["road.class"], vec![vec![3.0]]);
         assert!(e.is_input() && e.to_string().contains("road.class"), "{e}");

@@ -146,6 +146,9 @@ def evaluate(designs: Any = None, suspension: str = "hiirs", config: Config = No
     Raises ValueError naming the key (and the row) for bad input, NumericalError when the
     model fails for a design.
     """
+    if type(designs) is dict and all(type(v) is float or type(v) is int for v in designs.values()):
+        # One design of plain numbers: no arrays on the way in or out.
+        return _hiirs.evaluate_design(list(designs), list(designs.values()), suspension, config, None)
     keys, columns, text, scalar = _columns(designs)
     result = _hiirs.evaluate_columns(keys, columns, suspension, config, text or None)
     return _scalar(result) if scalar else result
