@@ -94,12 +94,15 @@ pub fn matrix<'py>(
         .into_any())
 }
 
+/// A named field of a result row.
+type Field<T> = (&'static str, fn(&T) -> f64);
+
 /// Fills `dict[name] = array of field` for each named field of the rows.
 fn columns_of<'py, T>(
     py: Python<'py>,
     dict: &Bound<'py, PyDict>,
     rows: &[T],
-    fields: &[(&str, fn(&T) -> f64)],
+    fields: &[Field<T>],
 ) -> PyResult<()> {
     for (name, get) in fields {
         dict.set_item(*name, array(py, rows.iter().map(get).collect()))?;
@@ -111,7 +114,7 @@ fn columns_of<'py, T>(
 /// --json` (`motor_flow_rms` is `n × 2`, left and right).
 pub fn indices_columns<'py>(py: Python<'py>, rows: &[Indices]) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
-    let fields: [(&str, fn(&Indices) -> f64); 11] = [
+    let fields: [Field<Indices>; 11] = [
         ("ride_comfort", |i| i.ride_comfort),
         ("road_holding", |i| i.road_holding),
         ("road_holding_right", |i| i.road_holding_right),
@@ -119,8 +122,12 @@ pub fn indices_columns<'py>(py: Python<'py>, rows: &[Indices]) -> PyResult<Bound
         ("harvested_power_separate", |i| i.harvested_power_separate),
         ("bounce_acceleration", |i| i.bounce_acceleration),
         ("roll_acceleration", |i| i.roll_acceleration),
-        ("bounce_acceleration_unweighted", |i| i.bounce_acceleration_unweighted),
-        ("roll_acceleration_unweighted", |i| i.roll_acceleration_unweighted),
+        ("bounce_acceleration_unweighted", |i| {
+            i.bounce_acceleration_unweighted
+        }),
+        ("roll_acceleration_unweighted", |i| {
+            i.roll_acceleration_unweighted
+        }),
         ("motor_flow_correlation", |i| i.motor_flow_correlation),
         ("strut_dissipated_power", |i| i.strut_dissipated_power),
     ];
@@ -140,18 +147,27 @@ pub fn indices_dict<'py>(py: Python<'py>, i: &Indices) -> PyResult<Bound<'py, Py
     dict.set_item("harvested_power_separate", i.harvested_power_separate)?;
     dict.set_item("bounce_acceleration", i.bounce_acceleration)?;
     dict.set_item("roll_acceleration", i.roll_acceleration)?;
-    dict.set_item("bounce_acceleration_unweighted", i.bounce_acceleration_unweighted)?;
-    dict.set_item("roll_acceleration_unweighted", i.roll_acceleration_unweighted)?;
+    dict.set_item(
+        "bounce_acceleration_unweighted",
+        i.bounce_acceleration_unweighted,
+    )?;
+    dict.set_item(
+        "roll_acceleration_unweighted",
+        i.roll_acceleration_unweighted,
+    )?;
     dict.set_item("motor_flow_correlation", i.motor_flow_correlation)?;
     dict.set_item("strut_dissipated_power", i.strut_dissipated_power)?;
-    dict.set_item("motor_flow_rms", PyArray1::from_slice(py, &i.motor_flow_rms))?;
+    dict.set_item(
+        "motor_flow_rms",
+        PyArray1::from_slice(py, &i.motor_flow_rms),
+    )?;
     Ok(dict)
 }
 
 /// The nonlinear indices of many designs as a dict of arrays.
 pub fn sim_columns<'py>(py: Python<'py>, rows: &[SimIndices]) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
-    let fields: [(&str, fn(&SimIndices) -> f64); 13] = [
+    let fields: [Field<SimIndices>; 13] = [
         ("ride_comfort", |i| i.ride_comfort),
         ("bounce_acceleration", |i| i.bounce_acceleration),
         ("roll_acceleration", |i| i.roll_acceleration),
@@ -171,9 +187,14 @@ pub fn sim_columns<'py>(py: Python<'py>, rows: &[SimIndices]) -> PyResult<Bound<
 }
 
 /// Any serialisable study value as Python objects (dicts, lists, floats).
-pub fn to_python<'py, T: serde::Serialize>(py: Python<'py>, value: &T) -> PyResult<Bound<'py, PyAny>> {
+pub fn to_python<'py, T: serde::Serialize>(
+    py: Python<'py>,
+    value: &T,
+) -> PyResult<Bound<'py, PyAny>> {
     pythonize::pythonize(py, value).map_err(|e| {
-        pyo3::exceptions::PyRuntimeError::new_err(format!("internal error: cannot convert a result: {e}"))
+        pyo3::exceptions::PyRuntimeError::new_err(format!(
+            "internal error: cannot convert a result: {e}"
+        ))
     })
 }
 

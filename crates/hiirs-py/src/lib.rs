@@ -11,12 +11,14 @@ use std::sync::{Arc, Mutex};
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_study::batch::{self, NonlinearSettings};
+use hiirs_study::design::changes_road;
 use hiirs_study::front::{pareto as run_pareto, ParetoSettings};
 use hiirs_study::optimize::{optimize as run_optimize, variables_from_args, OptimizeSettings};
 use hiirs_study::problem::DesignProblem;
 use hiirs_study::sensitivity::{screen, Analysis, Method, SensitivityRequest, SensitivitySettings};
-use hiirs_study::simulate::{parse_tracks, parse_weighting, scenario, InputKind, SimulationRequest};
-use hiirs_study::design::changes_road;
+use hiirs_study::simulate::{
+    parse_tracks, parse_weighting, scenario, InputKind, SimulationRequest,
+};
 use hiirs_study::{DesignEvaluator, DesignVariable, Index, StudyError};
 use numpy::{PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
@@ -220,23 +222,42 @@ impl Problem {
     }
 
     /// The config values of search-space points (`n × d`).
-    fn values<'py>(&self, py: Python<'py>, x: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyAny>> {
+    fn values<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
         let x = x.as_array();
         let vars = self.problem.variables();
         let flat: Vec<f64> = x
             .rows()
             .into_iter()
-            .flat_map(|r| vars.iter().zip(r).map(|(v, &s)| v.value(s)).collect::<Vec<_>>())
+            .flat_map(|r| {
+                vars.iter()
+                    .zip(r)
+                    .map(|(v, &s)| v.value(s))
+                    .collect::<Vec<_>>()
+            })
             .collect();
         matrix(py, flat, x.nrows(), vars.len())
     }
 
     /// The minimised objectives (`n × m`; maximised indices negated) of search-space points
     /// (`n × d`), on all cores.
-    fn evaluate<'py>(&self, py: Python<'py>, x: PyReadonlyArray2<'py, f64>) -> PyResult<Bound<'py, PyAny>> {
-        let points: Vec<Vec<f64>> = x.as_array().rows().into_iter().map(|r| r.to_vec()).collect();
+    fn evaluate<'py>(
+        &self,
+        py: Python<'py>,
+        x: PyReadonlyArray2<'py, f64>,
+    ) -> PyResult<Bound<'py, PyAny>> {
+        let points: Vec<Vec<f64>> = x
+            .as_array()
+            .rows()
+            .into_iter()
+            .map(|r| r.to_vec())
+            .collect();
         let m = self.problem.objectives().len();
-        let work = |p: &dyn hiirs_study::Progress| batch::evaluate_population(&self.problem, &points, p);
+        let work =
+            |p: &dyn hiirs_study::Progress| batch::evaluate_population(&self.problem, &points, p);
         let f = if points.len() <= 64 {
             run_short(py, work)?
         } else {
@@ -265,7 +286,10 @@ fn response<'py>(
     let series = [
         ("frequency", &s.frequency),
         ("bounce_acceleration", &s.bounce_acceleration),
-        ("bounce_acceleration_weighted", &s.bounce_acceleration_weighted),
+        (
+            "bounce_acceleration_weighted",
+            &s.bounce_acceleration_weighted,
+        ),
         ("roll_acceleration", &s.roll_acceleration),
         ("roll_acceleration_weighted", &s.roll_acceleration_weighted),
         ("tire_load_left", &s.tire_load_left),
@@ -318,7 +342,9 @@ fn simulate<'py>(
         weighting: parse_weighting(weighting).map_err(input)?,
     };
     let scenario = scenario(&base, &request).map_err(to_py)?;
-    let result = run_long(py, Some(1), |p| hiirs_study::simulate::simulate(&scenario, p))?;
+    let result = run_long(py, Some(1), |p| {
+        hiirs_study::simulate::simulate(&scenario, p)
+    })?;
     let dict = to_python(py, &result)?.downcast_into::<PyDict>()?;
     let r = &result.record;
     let series = [
@@ -398,7 +424,10 @@ fn sensitivity<'py>(
     let points = report.points();
     dict.set_item("points", matrix(py, points.concat(), points.len(), k)?)?;
     let m = report.objectives.len();
-    dict.set_item("outputs", matrix(py, report.outputs.concat(), report.outputs.len(), m)?)?;
+    dict.set_item(
+        "outputs",
+        matrix(py, report.outputs.concat(), report.outputs.len(), m)?,
+    )?;
     let indices = PyDict::new(py);
     for (o, objective) in report.objectives.iter().enumerate() {
         let table = PyDict::new(py);
@@ -479,8 +508,14 @@ fn optimize<'py>(
     let history = PyDict::new(py);
     let h = &report.history;
     let sign = if objective.maximised() { -1.0 } else { 1.0 };
-    history.set_item("generation", h.iter().map(|s| s.generation).collect::<Vec<_>>())?;
-    history.set_item("evaluations", h.iter().map(|s| s.evaluations).collect::<Vec<_>>())?;
+    history.set_item(
+        "generation",
+        h.iter().map(|s| s.generation).collect::<Vec<_>>(),
+    )?;
+    history.set_item(
+        "evaluations",
+        h.iter().map(|s| s.evaluations).collect::<Vec<_>>(),
+    )?;
     let best: Vec<f64> = h
         .iter()
         .map(|s| {
@@ -541,8 +576,14 @@ fn pareto<'py>(
     dict.set_item("hypervolume", report.hypervolume)?;
     let hv = PyDict::new(py);
     let h = &report.hypervolume_history;
-    hv.set_item("generation", h.iter().map(|p| p.generation).collect::<Vec<_>>())?;
-    hv.set_item("evaluations", h.iter().map(|p| p.evaluations).collect::<Vec<_>>())?;
+    hv.set_item(
+        "generation",
+        h.iter().map(|p| p.generation).collect::<Vec<_>>(),
+    )?;
+    hv.set_item(
+        "evaluations",
+        h.iter().map(|p| p.evaluations).collect::<Vec<_>>(),
+    )?;
     let values: Vec<f64> = h.iter().map(|p| p.hypervolume).collect();
     hv.set_item("hypervolume", numpy::PyArray1::from_vec(py, values))?;
     dict.set_item("hypervolume_history", hv)?;
@@ -555,9 +596,16 @@ fn pareto<'py>(
 /// bounds (the `hypervolume` of `pareto`).
 #[pyfunction]
 fn normalised_hypervolume(points: PyReadonlyArray2<'_, f64>) -> PyResult<f64> {
-    let points: Vec<Vec<f64>> = points.as_array().rows().into_iter().map(|r| r.to_vec()).collect();
+    let points: Vec<Vec<f64>> = points
+        .as_array()
+        .rows()
+        .into_iter()
+        .map(|r| r.to_vec())
+        .collect();
     if points.iter().any(|p| p.len() != 3) {
-        return Err(input("points: expected n × 3 objectives (J1, J2, −J3)".into()));
+        return Err(input(
+            "points: expected n × 3 objectives (J1, J2, −J3)".into(),
+        ));
     }
     let bounds = hiirs_study::front::HYPERVOLUME_BOUNDS;
     let hv = hiirs_optim::indicators::hypervolume(&points, &bounds.reference())
@@ -578,10 +626,12 @@ fn paper_parameters() -> Vec<(&'static str, &'static str, f64, f64, [f64; 3])> {
 /// The paper's design variables of a suspension as `(key, lower, upper)` (Tables 5, 6).
 #[pyfunction]
 fn default_variables(suspension_name: &str) -> PyResult<Vec<(String, f64, f64)>> {
-    Ok(hiirs_study::optimize::default_variables(suspension(suspension_name)?)
-        .into_iter()
-        .map(|v| (v.key, v.lower, v.upper))
-        .collect())
+    Ok(
+        hiirs_study::optimize::default_variables(suspension(suspension_name)?)
+            .into_iter()
+            .map(|v| (v.key, v.lower, v.upper))
+            .collect(),
+    )
 }
 
 /// The native module.

@@ -75,10 +75,15 @@ fn finish<T>(outcome: Outcome<T>) -> PyResult<T> {
 }
 
 /// Runs `work` on `threads` threads (the global pool of all cores when `None`).
-fn on_threads<T: Send>(threads: Option<usize>, work: impl FnOnce() -> T + Send) -> Result<T, StudyError> {
+fn on_threads<T: Send>(
+    threads: Option<usize>,
+    work: impl FnOnce() -> T + Send,
+) -> Result<T, StudyError> {
     match threads {
         None => Ok(work()),
-        Some(0) => Err(StudyError::Input("threads 0: need at least one thread".into())),
+        Some(0) => Err(StudyError::Input(
+            "threads 0: need at least one thread".into(),
+        )),
         Some(n) => rayon::ThreadPoolBuilder::new()
             .num_threads(n)
             .build()
@@ -139,11 +144,9 @@ pub fn run_long<T: Send>(
                         return Err(interrupt);
                     }
                 }
-                Err(RecvTimeoutError::Disconnected) => {
-                    return Err(PyRuntimeError::new_err(
-                        "internal error in the hiirs engine: the computation ended without a result",
-                    ))
-                }
+                Err(RecvTimeoutError::Disconnected) => return Err(PyRuntimeError::new_err(
+                    "internal error in the hiirs engine: the computation ended without a result",
+                )),
             }
         }
     })
