@@ -44,6 +44,7 @@ def test_short_nonlinear_front_under_dask(client):
     result = minimize(problem, NSGA2(pop_size=4), ("n_gen", 2), seed=3)
     F = np.atleast_2d(result.F)
     assert F.shape[1] == 3 and np.all(np.isfinite(F))
+    assert np.all(F[:, :2] > 0) and np.all(F[:, 2] < 0)  # J3 is maximised: negated for pymoo
     # The front's values are those of a serial nonlinear evaluation of its designs.
     serial = hiirs.pymoo.DesignProblem(fidelity="nonlinear", seeds=1, duration=2.0)
     assert np.array_equal(serial.evaluate(np.atleast_2d(result.X)), F)

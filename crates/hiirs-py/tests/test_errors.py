@@ -76,3 +76,25 @@ def test_ctrl_c_interrupts_a_long_call():
     assert elapsed < 10.0, elapsed
     # The engine is usable again afterwards.
     assert hiirs.evaluate()["ride_comfort"] > 0
+
+
+@pytest.mark.parametrize("call", [
+    lambda: hiirs.response(points=10**9),
+    lambda: hiirs.simulate(duration=float("nan")),
+    lambda: hiirs.simulate(input="sine", frequency=-1.0),
+    lambda: hiirs.simulate_designs({}, seeds=[]),
+    lambda: hiirs.simulate_designs({}, seeds=[-1]),
+    lambda: hiirs.sensitivity(method="sobol", trajectories=10),
+    lambda: hiirs.sensitivity(parameters=["vehicle.sprung_mass"]),
+    lambda: hiirs.optimize(objective="comfort"),
+    lambda: hiirs.pareto(bounds={"hiirs.cylinder_bore": (0.0, 0.0)}),
+    lambda: hiirs.evaluate({"road.class": 3.0}),
+    lambda: hiirs.evaluate({"hiirs.cylinder_bore": 1e308}),
+    lambda: hiirs.evaluate(config={"hiirs.cylinder_bore": "wide"}),
+    lambda: hiirs.evaluate(config="/no/such/file.toml"),
+    lambda: hiirs.hypervolume([[1.0, 2.0]]),
+])
+def test_odd_input_raises_an_ordinary_exception(call):
+    # A panic would surface as pyo3's PanicException, a BaseException that this does not catch.
+    with pytest.raises((ValueError, TypeError, OverflowError, hiirs.NumericalError)):
+        call()
