@@ -410,6 +410,52 @@ mod tests {
         assert!(e.is_input(), "{e}");
     }
 
+    /// Every row reports before it starts (so a hook that unwinds stops the run within one
+    /// row) and once when it is done.
+    #[test]
+    fn rows_report_before_they_start() {
+        use crate::ProgressEvent;
+        use std::sync::atomic::{AtomicU64, Ordering};
+        let (starts, done) = (AtomicU64::new(0), AtomicU64::new(0));
+        let progress = |e: ProgressEvent<'_>| match e {
+            ProgressEvent::Advance(0) => {
+                starts.fetch_add(1, Ordering::Relaxed);
+            }
+            ProgressEvent::Advance(n) => {
+                done.fetch_add(n, Ordering::Relaxed);
+            }
+            _ => {}
+        };
+        let k = keys(&["hiirs.cylinder_bore"]);
+        let columns = vec![vec![0.03, 0.04, 0.05, 0.06]];
+        evaluate_columns(
+            &Config::default(),
+            &k,
+            &columns,
+            SuspensionKind::Hiirs,
+            &progress,
+        )
+        .unwrap();
+        assert_eq!(starts.load(Ordering::Relaxed), 4);
+        assert_eq!(done.load(Ordering::Relaxed), 4);
+        // A hook that unwinds at the first report stops the batch before any row finishes.
+        let stop = |e: ProgressEvent<'_>| {
+            if e == ProgressEvent::Advance(0) {
+                panic!("stop");
+            }
+        };
+        let stopped = std::panic::catch_unwind(|| {
+            evaluate_columns(
+                &Config::default(),
+                &k,
+                &columns,
+                SuspensionKind::Hiirs,
+                &stop,
+            )
+        });
+        assert!(stopped.is_err());
+    }
+
     /// The nonlinear mean over seeds is the mean of the single-seed runs, and it does not
     /// depend on how the (design, seed) tasks are ordered: one design with seeds [a, b]
     /// averages the runs of [a] and [b].
