@@ -49,6 +49,18 @@ def test_dataframe_equals_dict(designs):
         assert np.array_equal(a[field], b[field])
 
 
+def test_dataframe_text_column_applies_to_every_row(designs):
+    pd = pytest.importorskip("pandas")
+    frame = pd.DataFrame(designs)
+    frame["road.class"] = "D"
+    a = hiirs.evaluate(frame)
+    b = hiirs.evaluate({**designs, "road.class": "D"})
+    assert np.array_equal(a["ride_comfort"], b["ride_comfort"])
+    frame.loc[0, "road.class"] = "C"
+    with pytest.raises(ValueError, match="road.class: a text value must be the same"):
+        hiirs.evaluate(frame)
+
+
 def test_scalars_are_shared_by_every_row(designs):
     bore = designs.pop("hiirs.cylinder_bore")
     shared = hiirs.evaluate({**designs, "hiirs.cylinder_bore": 0.04})

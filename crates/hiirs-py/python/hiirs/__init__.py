@@ -101,6 +101,17 @@ def _columns(designs: Any) -> Tuple[List[str], List[np.ndarray], Dict[str, str],
         if isinstance(value, str):
             text[key] = value
             continue
+        if isinstance(value, np.ndarray) and value.dtype.kind in "OUS":
+            # A text column (road.class in a DataFrame): one value for every design.
+            distinct = set(value.tolist())
+            if len(distinct) == 1 and isinstance(next(iter(distinct)), str):
+                text[key] = next(iter(distinct))
+                continue
+            if not all(isinstance(v, (int, float, np.number)) for v in distinct):
+                raise ValueError(
+                    f"{key}: a text value must be the same for every design "
+                    f"(got {len(distinct)} different); vary a numeric key such as road.roughness"
+                )
         try:
             array = np.asarray(value, dtype=np.float64)
         except (TypeError, ValueError):
