@@ -18,15 +18,15 @@ pub mod design;
 pub mod error;
 pub mod front;
 pub mod index;
-pub mod indices_json;
 pub mod optimize;
-pub mod paper;
 pub mod problem;
-pub mod progress;
 pub mod response;
 pub mod sensitivity;
 pub mod simulate;
 pub mod stats;
+pub mod indices_json;
+pub mod paper;
+pub mod progress;
 pub mod variable;
 
 pub use design::{Design, DesignEvaluator, DesignPoint};
