@@ -13,6 +13,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod batch;
 pub mod calibrate;
 pub mod constraint;
 pub mod design;
