@@ -129,6 +129,8 @@ mod tests {
             motor_flow_rms: [10.0, 11.0],
             motor_flow_correlation: 12.0,
             strut_dissipated_power: 13.0,
+            chamber_pressure_rms: [0.0; 4],
+            pressure_margin: 0.0,
             evaluations: 14,
         };
         let json = serde_json::to_value(i).unwrap();

@@ -5,27 +5,7 @@ use hiirs_spectra::Indices;
 
 use crate::table::text_table;
 
-/// Names of the index columns in CSV outputs, in order, with [`index_values`].
-pub const INDEX_COLUMNS: [&str; 6] = [
-    "ride_comfort",
-    "road_holding",
-    "harvested_power",
-    "harvested_power_separate",
-    "bounce_acceleration",
-    "roll_acceleration",
-];
-
-/// The values of [`INDEX_COLUMNS`].
-pub fn index_values(i: &Indices) -> [f64; 6] {
-    [
-        i.ride_comfort,
-        i.road_holding,
-        i.harvested_power,
-        i.harvested_power_separate,
-        i.bounce_acceleration,
-        i.roll_acceleration,
-    ]
-}
+pub use crate::csv_out::{index_values, INDEX_COLUMNS};
 
 /// The readable table of `hiirs evaluate`.
 pub fn indices_table(results: &[(SuspensionKind, Indices)]) -> String {

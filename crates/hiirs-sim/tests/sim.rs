@@ -313,6 +313,9 @@ fn high_system_pressure_equals_the_pure_liquid() {
         ("min pressure", air.min_pressure, liquid.min_pressure),
     ] {
         assert!((a / b - 1.0).abs() < 1e-3, "{name}: {a} vs {b}");
+    }
+}
+
 /// Issue 15 item 4: scenarios that cannot fit or would run for days are refused before
 /// anything is allocated, naming the key; research-sized ones are not.
 mod resource_bounds {

@@ -200,6 +200,7 @@ fn engine_matches_the_reference_off_the_default_car_and_road() {
                 AntiRollBarParams {
                     stiffness: 47441.0,
                     mount_distance: 1.25,
+                    ..AntiRollBarParams::default()
                 },
             ),
         ),

@@ -1539,7 +1539,8 @@ fn files_section() -> Section {
 
 #[cfg(test)]
 mod tests {
-    use super::crate::doc::{pct, relative_difference};
+    use crate::doc::relative_difference;
+    use crate::format::percent_value as pct;
     use super::*;
 
     #[test]
