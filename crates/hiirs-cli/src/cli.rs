@@ -62,6 +62,26 @@ pub enum Command {
     Reproduce(ReproduceArgs),
     /// Fit the model's unmeasured parameters to measured indices; flag what the targets cannot determine.
     Calibrate(CalibrateArgs),
+    /// A live design explorer in the browser: sliders, indices, spectra, fronts, sensitivity
+    /// (a local web server; loopback only unless --host says otherwise).
+    Serve(ServeArgs),
+}
+
+/// `hiirs serve`.
+#[derive(Debug, Args)]
+pub struct ServeArgs {
+    /// TCP port (0: any free port; the URL is printed).
+    #[arg(long, default_value_t = 8023, value_name = "PORT")]
+    pub port: u16,
+    /// Address to listen on; anything but loopback lets other machines use the explorer.
+    #[arg(long, default_value = "127.0.0.1", value_name = "ADDRESS")]
+    pub host: std::net::IpAddr,
+    /// Open the page in the default browser.
+    #[arg(long)]
+    pub open: bool,
+    /// A front written by `hiirs pareto --out` (DIR/front.json) to show (repeatable).
+    #[arg(long = "front", value_name = "FILE")]
+    pub fronts: Vec<PathBuf>,
 }
 
 /// `hiirs evaluate`.

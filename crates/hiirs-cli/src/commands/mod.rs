@@ -7,6 +7,7 @@ pub mod optimize;
 pub mod pareto;
 pub mod reproduce;
 pub mod response;
+pub mod serve;
 pub mod sensitivity;
 pub mod simulate;
 
@@ -30,6 +31,7 @@ pub fn dispatch(cli: &Cli) -> Outcome {
         Command::Simulate(args) => simulate::run(g, args),
         Command::Reproduce(args) => reproduce::run(g, args),
         Command::Calibrate(args) => calibrate::run(g, args),
+        Command::Serve(args) => serve::run(g, args),
     }
 }
 

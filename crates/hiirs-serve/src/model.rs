@@ -1,0 +1,195 @@
+//! A design as the page sends it (a suspension and config values), checked by the config's
+//! own rules (those of `--set`), and what the page draws of it: the indices of the three
+//! suspensions at its parameters, its response spectra and its strut impedance.
+
+use std::collections::BTreeMap;
+
+use hiirs_config::Config;
+use hiirs_model::HydraulicChain;
+use hiirs_spectra::spectra::log_grid;
+use hiirs_spectra::{Indices, ResponseSpectra};
+use hiirs_study::{design, response, DesignEvaluator, Suspension};
+use serde::{Deserialize, Serialize};
+
+use crate::ApiError;
+
+/// Most values one design may carry (the config has fewer keys).
+pub const MAX_VALUES: usize = 128;
+
+/// Frequencies of the spectra unless the request asks for another number.
+pub const DEFAULT_POINTS: usize = 160;
+
+/// Most frequencies a request may ask for.
+pub const MAX_POINTS: usize = 2000;
+
+/// A design as sent by the page: a suspension and config values (numbers, or text as
+/// `--set` takes it, e.g. `"road.class": "D"`) over the server's base config.
+#[derive(Debug, Clone, Default, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DesignRequest {
+    /// `ts`, `arb` or `hiirs` (default `hiirs`).
+    #[serde(default)]
+    pub suspension: Option<String>,
+    /// Config key → value.
+    #[serde(default)]
+    pub values: BTreeMap<String, serde_json::Value>,
+}
+
+/// A checked design.
+#[derive(Debug, Clone)]
+pub struct Design {
+    /// Its suspension.
+    pub kind: Suspension,
+    /// The base config with its values, validated.
+    pub config: Config,
+}
+
+/// Checks a design: a known suspension, at most [`MAX_VALUES`] values, each a number or
+/// text the config's `set` accepts, the whole validated. Errors name the key; `role` (e.g.
+/// `"pinned design"`) prefixes the message when the design is not the current one.
+pub fn parse_design(base: &Config, request: &DesignRequest, role: Option<&str>) -> Result<Design, ApiError> {
+    let prefix = |e: ApiError| match role {
+        Some(r) => ApiError { error: format!("{r}: {}", e.error), ..e },
+        None => e,
+    };
+    let kind = match &request.suspension {
+        None => Suspension::Hiirs,
+        Some(name) => hiirs_study::parse_suspension(name)
+            .map_err(|e| prefix(ApiError::with(422, Some("suspension".to_string()), e.to_string())))?,
+    };
+    if request.values.len() > MAX_VALUES {
+        return Err(prefix(ApiError::with(
+            422,
+            Some("values".to_string()),
+            format!("{} values: expected at most {MAX_VALUES}", request.values.len()),
+        )));
+    }
+    let mut config = base.clone();
+    for (key, value) in &request.values {
+        let text = match value {
+            serde_json::Value::Number(n) => n.to_string(),
+            serde_json::Value::String(s) => s.trim().to_string(),
+            other => {
+                return Err(prefix(ApiError::with(
+                    422,
+                    Some(key.clone()),
+                    format!("{key} = {other}: expected a number or a text value"),
+                )))
+            }
+        };
+        config.set(key, &text).map_err(|e| prefix(ApiError::config(&e)))?;
+    }
+    config.validate().map_err(|e| prefix(ApiError::config(&e)))?;
+    Ok(Design { kind, config })
+}
+
+/// Evaluates designs over the base config's road, or over a design's own road when it
+/// changes the road, the band or the integration.
+#[derive(Debug, Clone)]
+pub struct Evaluator {
+    shared: DesignEvaluator,
+}
+
+impl Evaluator {
+    /// The evaluator of a validated base config.
+    pub fn new(base: &Config) -> Result<Self, hiirs_study::StudyError> {
+        Ok(Self {
+            shared: DesignEvaluator::new(base, &[])?,
+        })
+    }
+
+    /// The indices of one suspension of a design's config.
+    pub fn indices(&self, config: &Config, kind: Suspension) -> Result<Indices, ApiError> {
+        let base = self.shared.base();
+        let same_road = config.road == base.road && config.band == base.band && config.tolerance == base.tolerance;
+        if same_road {
+            Ok(self.shared.evaluate(config, kind)?)
+        } else {
+            Ok(design::evaluate(config, kind)?)
+        }
+    }
+}
+
+/// The indices of one suspension, as the documented JSON.
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct IndicesJson(#[serde(with = "hiirs_study::indices_json")] pub Indices);
+
+/// The strut seen from the car: `|z|` of its mechanical impedance F/v and its real part (the
+/// effective damping), N·s/m, per frequency (MODEL.md §4 for the HIIRS; a damper `C_e` for
+/// TS and ARB, whose bar acts on roll only).
+#[derive(Debug, Clone, Serialize)]
+pub struct Impedance {
+    /// Frequencies, Hz.
+    pub frequency: Vec<f64>,
+    /// `|z|`, N·s/m.
+    pub magnitude: Vec<f64>,
+    /// `Re z`, N·s/m.
+    pub damping: Vec<f64>,
+}
+
+/// Everything the page draws of one design.
+#[derive(Debug, Clone, Serialize)]
+pub struct DesignResult {
+    /// The design's suspension.
+    pub suspension: Suspension,
+    /// The indices of TS, ARB and HIIRS at the design's parameters, by suspension name.
+    pub indices: BTreeMap<&'static str, IndicesJson>,
+    /// Response spectra of the design's suspension.
+    pub spectra: ResponseSpectra,
+    /// Its strut impedance.
+    pub impedance: Impedance,
+}
+
+/// Computes what the page draws of a design over `points` frequencies of its band.
+pub fn compute(evaluator: &Evaluator, design: &Design, points: usize) -> Result<DesignResult, ApiError> {
+    let mut indices = BTreeMap::new();
+    for kind in Suspension::ALL {
+        indices.insert(kind.name(), IndicesJson(evaluator.indices(&design.config, kind)?));
+    }
+    let named = [("design".to_string(), design.config.clone(), design.kind)];
+    let spectra = response::compute(&named, points)?
+        .pop()
+        .map(|(_, s)| s)
+        .ok_or_else(|| ApiError::with(500, None, "no spectra computed"))?;
+    let impedance = impedance(&design.config, design.kind, &spectra.frequency)?;
+    Ok(DesignResult {
+        suspension: design.kind,
+        indices,
+        spectra,
+        impedance,
+    })
+}
+
+/// The strut impedance of a suspension on a frequency grid.
+pub fn impedance(config: &Config, kind: Suspension, frequency: &[f64]) -> Result<Impedance, ApiError> {
+    let (magnitude, damping) = match kind {
+        Suspension::Hiirs => {
+            let chain = HydraulicChain::new(&config.hiirs).map_err(|e| ApiError::with(422, None, e.to_string()))?;
+            let mut magnitude = Vec::with_capacity(frequency.len());
+            let mut damping = Vec::with_capacity(frequency.len());
+            for f in frequency {
+                let z = chain
+                    .strut(2.0 * std::f64::consts::PI * f)
+                    .map_err(|e| ApiError::with(500, None, format!("numerical failure: {e}")))?
+                    .impedance;
+                magnitude.push(z.norm());
+                damping.push(z.re);
+            }
+            (magnitude, damping)
+        }
+        Suspension::Ts | Suspension::Arb => {
+            let c = config.traditional.damping;
+            (vec![c; frequency.len()], vec![c; frequency.len()])
+        }
+    };
+    Ok(Impedance {
+        frequency: frequency.to_vec(),
+        magnitude,
+        damping,
+    })
+}
+
+/// The frequency grid of a config (as [`response::compute`] makes it), for tests.
+pub fn grid(config: &Config, points: usize) -> Vec<f64> {
+    log_grid(config.band.f_min, config.band.f_max, points)
+}
