@@ -13,7 +13,7 @@ use axum::{Json, Router};
 use hiirs_config::Config;
 use hiirs_study::front::ParetoSettings;
 use hiirs_study::sensitivity::{SensitivityRequest, SensitivitySettings};
-use hiirs_study::{Suspension, StudyError};
+use hiirs_study::{Index, StudyError, Suspension};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use tokio::sync::Semaphore;
@@ -125,6 +125,7 @@ async fn blocking<T: Send + 'static>(
 struct Setup<'a> {
     fields: &'a [Field],
     suspensions: Vec<SuspensionInfo>,
+    indices: Vec<IndexInfo>,
     road_classes: [&'static str; 8],
     base: BaseDesign,
     fronts: Vec<FrontInfo<'a>>,
@@ -135,6 +136,15 @@ struct Setup<'a> {
 struct SuspensionInfo {
     name: &'static str,
     label: &'static str,
+}
+
+#[derive(Serialize)]
+struct IndexInfo {
+    key: &'static str,
+    symbol: &'static str,
+    unit: &'static str,
+    label: &'static str,
+    maximised: bool,
 }
 
 #[derive(Serialize)]
@@ -167,6 +177,16 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
         suspensions: Suspension::ALL
             .iter()
             .map(|k| SuspensionInfo { name: k.name(), label: k.label() })
+            .collect(),
+        indices: Index::ALL
+            .iter()
+            .map(|&i| IndexInfo {
+                key: i.key(),
+                symbol: i.symbol(),
+                unit: i.unit(),
+                label: i.label(),
+                maximised: i.maximised(),
+            })
             .collect(),
         road_classes: ["A", "B", "C", "D", "E", "F", "G", "H"],
         base: BaseDesign {
