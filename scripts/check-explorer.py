@@ -172,7 +172,7 @@ def run_checks(page, url, problems):
     loaded = page.wait("the clicked front design", lambda s: s["drawn"] > before["drawn"] and s["R"] != before["R"])
     design = d.script(f"return window.explorer.front[{n // 2}].design")
     for key, got in (("hiirs.external_resistance", loaded["R"]), ("hiirs.cylinder_bore", loaded["Dc"]), ("hiirs.motor_displacement", loaded["qm"])):
-        if abs(float(got) - design[key]) > 1e-9 * abs(design[key]):
+        if abs(float(got) - design[key]) > 1e-5 * abs(design[key]):  # the field shows 6 digits
             problems.append(f"{key}: panel shows {got}, the front point has {design[key]}")
     if loaded["boreError"]:
         problems.append(f"the bore message stayed after a front design was loaded: {loaded['boreError']}")
