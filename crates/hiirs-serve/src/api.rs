@@ -20,9 +20,12 @@ use tokio::sync::Semaphore;
 
 use crate::fields::{fields, morris_ranges, Field};
 use crate::fronts::Front;
-use crate::jobs::{Jobs, JobStatus};
+use crate::jobs::{JobStatus, Jobs};
 use crate::model::{self, DesignRequest, DesignResult, Evaluator, DEFAULT_POINTS, MAX_POINTS};
 use crate::{assets, ApiError};
+
+/// Results remembered by [`State::cached`].
+pub const RECENT_RESULTS: usize = 64;
 
 /// Largest request body, bytes (a design is a few hundred).
 pub const MAX_BODY: usize = 64 * 1024;
@@ -40,6 +43,8 @@ pub struct State {
     fronts: Vec<Front>,
     fields: Vec<Field>,
     evaluations: Semaphore,
+    /// Recent results by request (the pinned design is asked for with every slider move).
+    recent: std::sync::Mutex<std::collections::VecDeque<(String, Arc<DesignResult>)>>,
     /// Background jobs.
     pub jobs: Arc<Jobs>,
 }
@@ -53,9 +58,44 @@ impl State {
             base,
             fronts,
             evaluations: Semaphore::new(MAX_EVALUATIONS),
+            recent: Default::default(),
             jobs: Arc::new(Jobs::default()),
         })
     }
+}
+
+impl State {
+    fn recent(
+        &self,
+    ) -> std::sync::MutexGuard<'_, std::collections::VecDeque<(String, Arc<DesignResult>)>> {
+        self.recent.lock().unwrap_or_else(|p| p.into_inner())
+    }
+
+    /// The result of a checked design, computed or remembered (`key` is the canonical text
+    /// of its request; the same request always gives the same result).
+    fn cached(
+        &self,
+        key: &str,
+        design: &model::Design,
+        points: usize,
+    ) -> Result<Arc<DesignResult>, ApiError> {
+        if let Some((_, r)) = self.recent().iter().find(|(k, _)| k == key) {
+            return Ok(r.clone());
+        }
+        let result = Arc::new(model::compute(&self.evaluator, design, points)?);
+        let mut memo = self.recent();
+        if memo.len() >= RECENT_RESULTS {
+            memo.pop_front();
+        }
+        memo.push_back((key.to_string(), result.clone()));
+        Ok(result)
+    }
+}
+
+/// The canonical text of a design request at a number of points (values are sorted).
+fn request_key(design: &model::Design, request: &DesignRequest, points: usize) -> String {
+    let values = serde_json::to_string(&request.values).unwrap_or_default();
+    format!("{}|{points}|{values}", design.kind.name())
 }
 
 type Shared = Arc<State>;
@@ -63,9 +103,18 @@ type Shared = Arc<State>;
 /// The router of the explorer.
 pub fn router(state: Shared) -> Router {
     Router::new()
-        .route("/", get(|| async { page(assets::INDEX_HTML, "text/html; charset=utf-8") }))
-        .route("/app.js", get(|| async { page(assets::APP_JS, "text/javascript; charset=utf-8") }))
-        .route("/app.css", get(|| async { page(assets::APP_CSS, "text/css; charset=utf-8") }))
+        .route(
+            "/",
+            get(|| async { page(assets::INDEX_HTML, "text/html; charset=utf-8") }),
+        )
+        .route(
+            "/app.js",
+            get(|| async { page(assets::APP_JS, "text/javascript; charset=utf-8") }),
+        )
+        .route(
+            "/app.css",
+            get(|| async { page(assets::APP_CSS, "text/css; charset=utf-8") }),
+        )
         .route("/api/setup", get(setup))
         .route("/api/evaluate", post(evaluate))
         .route("/api/export", post(export))
@@ -91,19 +140,32 @@ fn page(body: &'static str, kind: &'static str) -> Response {
 }
 
 async fn no_route(method: Method, uri: Uri) -> ApiError {
-    ApiError::with(404, Some("route".to_string()), format!("no route {method} {}", uri.path()))
+    ApiError::with(
+        404,
+        Some("route".to_string()),
+        format!("no route {method} {}", uri.path()),
+    )
 }
 
 async fn no_method(method: Method, uri: Uri) -> ApiError {
-    ApiError::with(405, Some("method".to_string()), format!("{method} is not allowed on {}", uri.path()))
+    ApiError::with(
+        405,
+        Some("method".to_string()),
+        format!("{method} is not allowed on {}", uri.path()),
+    )
 }
 
 /// Reads a JSON body of at most [`MAX_BODY`] bytes into `T` (unknown fields refused).
 async fn read_json<T: DeserializeOwned>(body: Body) -> Result<T, ApiError> {
-    let bytes = axum::body::to_bytes(body, MAX_BODY)
-        .await
-        .map_err(|_| ApiError::with(413, Some("body".to_string()), format!("request body larger than {MAX_BODY} bytes")))?;
-    serde_json::from_slice(&bytes).map_err(|e| ApiError::bad(Some("body".to_string()), format!("malformed request: {e}")))
+    let bytes = axum::body::to_bytes(body, MAX_BODY).await.map_err(|_| {
+        ApiError::with(
+            413,
+            Some("body".to_string()),
+            format!("request body larger than {MAX_BODY} bytes"),
+        )
+    })?;
+    serde_json::from_slice(&bytes)
+        .map_err(|e| ApiError::bad(Some("body".to_string()), format!("malformed request: {e}")))
 }
 
 /// Runs a computation on the blocking pool, at most [`MAX_EVALUATIONS`] at once.
@@ -176,7 +238,10 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
         fields: &state.fields,
         suspensions: Suspension::ALL
             .iter()
-            .map(|k| SuspensionInfo { name: k.name(), label: k.label() })
+            .map(|k| SuspensionInfo {
+                name: k.name(),
+                label: k.label(),
+            })
             .collect(),
         indices: Index::ALL
             .iter()
@@ -201,7 +266,11 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
             .fronts
             .iter()
             .enumerate()
-            .map(|(id, f)| FrontInfo { id, name: &f.name, points: f.front.len() })
+            .map(|(id, f)| FrontInfo {
+                id,
+                name: &f.name,
+                points: f.front.len(),
+            })
             .collect(),
         limits: Limits {
             body_bytes: MAX_BODY,
@@ -227,14 +296,18 @@ struct EvaluateRequest {
 
 #[derive(Serialize)]
 struct EvaluateResponse {
-    current: DesignResult,
-    pinned: Option<DesignResult>,
+    current: Arc<DesignResult>,
+    pinned: Option<Arc<DesignResult>>,
 }
 
 fn check_points(points: Option<usize>) -> Result<usize, ApiError> {
     let points = points.unwrap_or(DEFAULT_POINTS);
     if !(2..=MAX_POINTS).contains(&points) {
-        return Err(ApiError::with(422, Some("points".to_string()), format!("points {points}: expected 2 to {MAX_POINTS}")));
+        return Err(ApiError::with(
+            422,
+            Some("points".to_string()),
+            format!("points {points}: expected 2 to {MAX_POINTS}"),
+        ));
     }
     Ok(points)
 }
@@ -249,12 +322,20 @@ async fn evaluate(Extract(state): Extract<Shared>, body: Body) -> Result<Respons
         Some(p) => Some(model::parse_design(&state.base, p, Some("pinned design"))?),
         None => None,
     };
+    let current_key = request_key(&current, &request.current, points);
+    let pinned_key = request
+        .pinned
+        .as_ref()
+        .zip(pinned.as_ref())
+        .map(|(r, d)| request_key(d, r, points));
     let shared = state.clone();
     let response = blocking(&state, move || {
-        let e = &shared.evaluator;
         Ok(EvaluateResponse {
-            current: model::compute(e, &current, points)?,
-            pinned: pinned.map(|p| model::compute(e, &p, points)).transpose()?,
+            current: shared.cached(&current_key, &current, points)?,
+            pinned: match (pinned, pinned_key) {
+                (Some(p), Some(k)) => Some(shared.cached(&k, &p, points)?),
+                _ => None,
+            },
         })
     })
     .await?;
@@ -274,7 +355,10 @@ async fn export(Extract(state): Extract<Shared>, body: Body) -> Result<Response,
     Ok((
         [
             (header::CONTENT_TYPE, "application/toml; charset=utf-8"),
-            (header::CONTENT_DISPOSITION, "attachment; filename=\"design.toml\""),
+            (
+                header::CONTENT_DISPOSITION,
+                "attachment; filename=\"design.toml\"",
+            ),
         ],
         text,
     )
@@ -282,17 +366,29 @@ async fn export(Extract(state): Extract<Shared>, body: Body) -> Result<Response,
 }
 
 fn parse_id(text: &str, what: &str) -> Result<u64, ApiError> {
-    text.parse::<u64>()
-        .map_err(|_| ApiError::bad(Some("id".to_string()), format!("{what} '{text}': expected a number")))
+    text.parse::<u64>().map_err(|_| {
+        ApiError::bad(
+            Some("id".to_string()),
+            format!("{what} '{text}': expected a number"),
+        )
+    })
 }
 
 /// `GET /api/fronts/{id}`: a front named on the command line.
-async fn front(Extract(state): Extract<Shared>, Path(id): Path<String>) -> Result<Response, ApiError> {
+async fn front(
+    Extract(state): Extract<Shared>,
+    Path(id): Path<String>,
+) -> Result<Response, ApiError> {
     let n = parse_id(&id, "front")?;
     let front = usize::try_from(n)
         .ok()
         .and_then(|n| state.fronts.get(n))
-        .ok_or_else(|| ApiError::not_found(format!("front {n}: {} fronts were loaded", state.fronts.len())))?;
+        .ok_or_else(|| {
+            ApiError::not_found(format!(
+                "front {n}: {} fronts were loaded",
+                state.fronts.len()
+            ))
+        })?;
     Ok(Json(front).into_response())
 }
 
@@ -313,17 +409,32 @@ fn within(key: &str, value: usize, (lo, hi): (usize, usize)) -> Result<usize, Ap
     if (lo..=hi).contains(&value) {
         Ok(value)
     } else {
-        Err(ApiError::with(422, Some(key.to_string()), format!("{key} {value}: expected {lo} to {hi}")))
+        Err(ApiError::with(
+            422,
+            Some(key.to_string()),
+            format!("{key} {value}: expected {lo} to {hi}"),
+        ))
     }
 }
 
 /// `POST /api/jobs/front`: NSGA-II over R, D_c, q_m (the paper's ranges) at the design.
-async fn start_front(Extract(state): Extract<Shared>, body: Body) -> Result<(StatusCode, Json<JobStatus>), ApiError> {
+async fn start_front(
+    Extract(state): Extract<Shared>,
+    body: Body,
+) -> Result<(StatusCode, Json<JobStatus>), ApiError> {
     let request: FrontJob = read_json(body).await?;
     let design = model::parse_design(&state.base, &request.design, None)?;
     let settings = ParetoSettings {
-        population: within("population", request.population.unwrap_or(40), FRONT_LIMITS[0])?,
-        generations: within("generations", request.generations.unwrap_or(30), FRONT_LIMITS[1])?,
+        population: within(
+            "population",
+            request.population.unwrap_or(40),
+            FRONT_LIMITS[0],
+        )?,
+        generations: within(
+            "generations",
+            request.generations.unwrap_or(30),
+            FRONT_LIMITS[1],
+        )?,
         seed: request.seed.unwrap_or(hiirs_study::DEFAULT_SEED),
         ..ParetoSettings::default()
     };
@@ -351,14 +462,24 @@ struct MorrisJob {
 
 /// `POST /api/jobs/morris`: Morris screening of the suspension's parameters over the
 /// sliders' travels, at the design.
-async fn start_morris(Extract(state): Extract<Shared>, body: Body) -> Result<(StatusCode, Json<JobStatus>), ApiError> {
+async fn start_morris(
+    Extract(state): Extract<Shared>,
+    body: Body,
+) -> Result<(StatusCode, Json<JobStatus>), ApiError> {
     let request: MorrisJob = read_json(body).await?;
     let design = model::parse_design(&state.base, &request.design, None)?;
     let ranges = morris_ranges(&state.base, design.kind);
     let study_request = SensitivityRequest {
         parameters: ranges.iter().map(|r| r.0.clone()).collect(),
-        bounds: ranges.iter().map(|(k, lo, hi)| format!("{k}={lo}:{hi}")).collect(),
-        trajectories: Some(within("trajectories", request.trajectories.unwrap_or(50), TRAJECTORY_LIMITS)?),
+        bounds: ranges
+            .iter()
+            .map(|(k, lo, hi)| format!("{k}={lo}:{hi}"))
+            .collect(),
+        trajectories: Some(within(
+            "trajectories",
+            request.trajectories.unwrap_or(50),
+            TRAJECTORY_LIMITS,
+        )?),
         seed: request.seed.unwrap_or(hiirs_study::DEFAULT_SEED),
         suspension: design.kind,
         ..SensitivityRequest::default()
@@ -377,21 +498,32 @@ async fn start_morris(Extract(state): Extract<Shared>, body: Body) -> Result<(St
 }
 
 fn to_value<T: Serialize>(value: &T) -> Result<serde_json::Value, StudyError> {
-    serde_json::to_value(value).map_err(|e| StudyError::Numerical(format!("cannot write the result: {e}")))
+    serde_json::to_value(value)
+        .map_err(|e| StudyError::Numerical(format!("cannot write the result: {e}")))
 }
 
 fn job(state: &State, id: &str) -> Result<Arc<crate::jobs::Job>, ApiError> {
     let n = parse_id(id, "job")?;
-    state.jobs.get(n).ok_or_else(|| ApiError::not_found(format!("job {n}: no such job (finished jobs are kept for five minutes)")))
+    state.jobs.get(n).ok_or_else(|| {
+        ApiError::not_found(format!(
+            "job {n}: no such job (finished jobs are kept for five minutes)"
+        ))
+    })
 }
 
 /// `GET /api/jobs/{id}`: progress, then the result.
-async fn poll_job(Extract(state): Extract<Shared>, Path(id): Path<String>) -> Result<Json<JobStatus>, ApiError> {
+async fn poll_job(
+    Extract(state): Extract<Shared>,
+    Path(id): Path<String>,
+) -> Result<Json<JobStatus>, ApiError> {
     Ok(Json(job(&state, &id)?.poll()))
 }
 
 /// `DELETE /api/jobs/{id}`: cancels a job.
-async fn cancel_job(Extract(state): Extract<Shared>, Path(id): Path<String>) -> Result<Json<JobStatus>, ApiError> {
+async fn cancel_job(
+    Extract(state): Extract<Shared>,
+    Path(id): Path<String>,
+) -> Result<Json<JobStatus>, ApiError> {
     let job = job(&state, &id)?;
     job.cancel("cancelled on request");
     Ok(Json(job.poll()))

@@ -51,7 +51,14 @@ const SPEED_TRAVEL: (f64, f64) = (10.0, 120.0);
 pub fn fields(base: &Config) -> Vec<Field> {
     let mut out = Vec::new();
     for p in &PAPER_PARAMETERS {
-        out.push(field(base, p.key, p.symbol, "HIIRS (Table 3)", (p.lower, p.upper), &[Suspension::Hiirs]));
+        out.push(field(
+            base,
+            p.key,
+            p.symbol,
+            "HIIRS (Table 3)",
+            (p.lower, p.upper),
+            &[Suspension::Hiirs],
+        ));
     }
     out.push(field(
         base,
@@ -71,9 +78,23 @@ pub fn fields(base: &Config) -> Vec<Field> {
     ));
     for (key, symbol) in VEHICLE_KEYS {
         let v = base.get(key).unwrap_or(1.0);
-        out.push(field(base, key, symbol, "Vehicle", (0.5 * v, 2.0 * v), &Suspension::ALL));
+        out.push(field(
+            base,
+            key,
+            symbol,
+            "Vehicle",
+            (0.5 * v, 2.0 * v),
+            &Suspension::ALL,
+        ));
     }
-    out.push(field(base, "road.speed", "u", "Road", SPEED_TRAVEL, &Suspension::ALL));
+    out.push(field(
+        base,
+        "road.speed",
+        "u",
+        "Road",
+        SPEED_TRAVEL,
+        &Suspension::ALL,
+    ));
     out
 }
 
@@ -107,7 +128,9 @@ fn field(
 pub fn morris_ranges(base: &Config, kind: Suspension) -> Vec<(String, f64, f64)> {
     fields(base)
         .into_iter()
-        .filter(|f| f.group != "Road" && f.group != "Vehicle" || f.key == "vehicle.spring_stiffness")
+        .filter(|f| {
+            f.group != "Road" && f.group != "Vehicle" || f.key == "vehicle.spring_stiffness"
+        })
         .filter(|f| f.suspensions.contains(&kind))
         .map(|f| (f.key.to_string(), f.lower, f.upper))
         .collect()
@@ -126,7 +149,10 @@ mod tests {
             assert!(f.lower > 0.0 && f.upper > f.lower, "{}", f.key);
             assert!(key_spec(f.key).is_some());
         }
-        let bore = fields(&base).into_iter().find(|f| f.key == "hiirs.cylinder_bore").unwrap();
+        let bore = fields(&base)
+            .into_iter()
+            .find(|f| f.key == "hiirs.cylinder_bore")
+            .unwrap();
         assert_eq!(bore.upper, 0.2);
     }
 
@@ -135,7 +161,10 @@ mod tests {
         let base = Config::default();
         let hiirs = morris_ranges(&base, Suspension::Hiirs);
         assert_eq!(hiirs.len(), 10, "{hiirs:?}");
-        let ts: Vec<_> = morris_ranges(&base, Suspension::Ts).into_iter().map(|r| r.0).collect();
+        let ts: Vec<_> = morris_ranges(&base, Suspension::Ts)
+            .into_iter()
+            .map(|r| r.0)
+            .collect();
         assert_eq!(ts, ["traditional.damping", "vehicle.spring_stiffness"]);
     }
 }

@@ -34,16 +34,24 @@ pub fn load_all(paths: &[PathBuf]) -> Result<Vec<Front>, StudyError> {
 pub fn load(path: &Path) -> Result<Front, StudyError> {
     let name = path.display().to_string();
     let input = |m: String| StudyError::Input(format!("front file {name}: {m}"));
-    let meta = std::fs::metadata(path).map_err(|e| StudyError::Io(format!("cannot read front file {name}: {e}")))?;
+    let meta = std::fs::metadata(path)
+        .map_err(|e| StudyError::Io(format!("cannot read front file {name}: {e}")))?;
     if !meta.is_file() {
         return Err(input("not a regular file".into()));
     }
     if meta.len() > MAX_FRONT_BYTES {
-        return Err(input(format!("{} bytes: expected at most {MAX_FRONT_BYTES}", meta.len())));
+        return Err(input(format!(
+            "{} bytes: expected at most {MAX_FRONT_BYTES}",
+            meta.len()
+        )));
     }
-    let text = std::fs::read_to_string(path).map_err(|e| StudyError::Io(format!("cannot read front file {name}: {e}")))?;
-    let file: FrontFile = serde_json::from_str(&text)
-        .map_err(|e| input(format!("expected the JSON of `hiirs pareto --out` (front.json): {e}")))?;
+    let text = std::fs::read_to_string(path)
+        .map_err(|e| StudyError::Io(format!("cannot read front file {name}: {e}")))?;
+    let file: FrontFile = serde_json::from_str(&text).map_err(|e| {
+        input(format!(
+            "expected the JSON of `hiirs pareto --out` (front.json): {e}"
+        ))
+    })?;
     if file.front.is_empty() {
         return Err(input("the front is empty".into()));
     }
@@ -53,13 +61,21 @@ pub fn load(path: &Path) -> Result<Front, StudyError> {
                 return Err(input(format!("design {i}: unknown key '{key}'")));
             }
             if !value.is_finite() {
-                return Err(input(format!("design {i}: {key} = {value}: expected a finite number")));
+                return Err(input(format!(
+                    "design {i}: {key} = {value}: expected a finite number"
+                )));
             }
         }
         let i3 = &point.indices;
-        if ![i3.ride_comfort, i3.road_holding, i3.harvested_power].iter().all(|v| v.is_finite()) {
+        if ![i3.ride_comfort, i3.road_holding, i3.harvested_power]
+            .iter()
+            .all(|v| v.is_finite())
+        {
             return Err(input(format!("design {i}: indices are not finite")));
         }
     }
-    Ok(Front { name, front: file.front })
+    Ok(Front {
+        name,
+        front: file.front,
+    })
 }

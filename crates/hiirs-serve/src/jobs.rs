@@ -102,7 +102,10 @@ impl Job {
     }
 
     fn idle_for(&self) -> Duration {
-        self.seen.lock().unwrap_or_else(|p| p.into_inner()).elapsed()
+        self.seen
+            .lock()
+            .unwrap_or_else(|p| p.into_inner())
+            .elapsed()
     }
 
     fn finish(&self, outcome: std::thread::Result<Result<serde_json::Value, StudyError>>) {

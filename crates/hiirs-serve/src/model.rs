@@ -47,21 +47,36 @@ pub struct Design {
 /// Checks a design: a known suspension, at most [`MAX_VALUES`] values, each a number or
 /// text the config's `set` accepts, the whole validated. Errors name the key; `role` (e.g.
 /// `"pinned design"`) prefixes the message when the design is not the current one.
-pub fn parse_design(base: &Config, request: &DesignRequest, role: Option<&str>) -> Result<Design, ApiError> {
+pub fn parse_design(
+    base: &Config,
+    request: &DesignRequest,
+    role: Option<&str>,
+) -> Result<Design, ApiError> {
     let prefix = |e: ApiError| match role {
-        Some(r) => ApiError { error: format!("{r}: {}", e.error), ..e },
+        Some(r) => ApiError {
+            error: format!("{r}: {}", e.error),
+            ..e
+        },
         None => e,
     };
     let kind = match &request.suspension {
         None => Suspension::Hiirs,
-        Some(name) => hiirs_study::parse_suspension(name)
-            .map_err(|e| prefix(ApiError::with(422, Some("suspension".to_string()), e.to_string())))?,
+        Some(name) => hiirs_study::parse_suspension(name).map_err(|e| {
+            prefix(ApiError::with(
+                422,
+                Some("suspension".to_string()),
+                e.to_string(),
+            ))
+        })?,
     };
     if request.values.len() > MAX_VALUES {
         return Err(prefix(ApiError::with(
             422,
             Some("values".to_string()),
-            format!("{} values: expected at most {MAX_VALUES}", request.values.len()),
+            format!(
+                "{} values: expected at most {MAX_VALUES}",
+                request.values.len()
+            ),
         )));
     }
     let mut config = base.clone();
@@ -77,9 +92,13 @@ pub fn parse_design(base: &Config, request: &DesignRequest, role: Option<&str>) 
                 )))
             }
         };
-        config.set(key, &text).map_err(|e| prefix(ApiError::config(&e)))?;
+        config
+            .set(key, &text)
+            .map_err(|e| prefix(ApiError::config(&e)))?;
     }
-    config.validate().map_err(|e| prefix(ApiError::config(&e)))?;
+    config
+        .validate()
+        .map_err(|e| prefix(ApiError::config(&e)))?;
     Ok(Design { kind, config })
 }
 
@@ -101,7 +120,9 @@ impl Evaluator {
     /// The indices of one suspension of a design's config.
     pub fn indices(&self, config: &Config, kind: Suspension) -> Result<Indices, ApiError> {
         let base = self.shared.base();
-        let same_road = config.road == base.road && config.band == base.band && config.tolerance == base.tolerance;
+        let same_road = config.road == base.road
+            && config.band == base.band
+            && config.tolerance == base.tolerance;
         if same_road {
             Ok(self.shared.evaluate(config, kind)?)
         } else {
@@ -141,10 +162,17 @@ pub struct DesignResult {
 }
 
 /// Computes what the page draws of a design over `points` frequencies of its band.
-pub fn compute(evaluator: &Evaluator, design: &Design, points: usize) -> Result<DesignResult, ApiError> {
+pub fn compute(
+    evaluator: &Evaluator,
+    design: &Design,
+    points: usize,
+) -> Result<DesignResult, ApiError> {
     let mut indices = BTreeMap::new();
     for kind in Suspension::ALL {
-        indices.insert(kind.name(), IndicesJson(evaluator.indices(&design.config, kind)?));
+        indices.insert(
+            kind.name(),
+            IndicesJson(evaluator.indices(&design.config, kind)?),
+        );
     }
     let named = [("design".to_string(), design.config.clone(), design.kind)];
     let spectra = response::compute(&named, points)?
@@ -161,10 +189,15 @@ pub fn compute(evaluator: &Evaluator, design: &Design, points: usize) -> Result<
 }
 
 /// The strut impedance of a suspension on a frequency grid.
-pub fn impedance(config: &Config, kind: Suspension, frequency: &[f64]) -> Result<Impedance, ApiError> {
+pub fn impedance(
+    config: &Config,
+    kind: Suspension,
+    frequency: &[f64],
+) -> Result<Impedance, ApiError> {
     let (magnitude, damping) = match kind {
         Suspension::Hiirs => {
-            let chain = HydraulicChain::new(&config.hiirs).map_err(|e| ApiError::with(422, None, e.to_string()))?;
+            let chain = HydraulicChain::new(&config.hiirs)
+                .map_err(|e| ApiError::with(422, None, e.to_string()))?;
             let mut magnitude = Vec::with_capacity(frequency.len());
             let mut damping = Vec::with_capacity(frequency.len());
             for f in frequency {

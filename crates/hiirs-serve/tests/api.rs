@@ -14,7 +14,10 @@ use hiirs_study::{design, Suspension};
 use serde_json::{json, Value};
 
 fn server() -> Running {
-    server_with(ServeOptions { port: 0, ..ServeOptions::default() })
+    server_with(ServeOptions {
+        port: 0,
+        ..ServeOptions::default()
+    })
 }
 
 fn server_with(options: ServeOptions) -> Running {
@@ -36,15 +39,26 @@ fn close(a: f64, b: f64) -> bool {
 #[test]
 fn the_page_and_its_assets_are_served_with_no_external_url() {
     let s = server();
-    for (path, kind) in [("/", "text/html"), ("/app.js", "text/javascript"), ("/app.css", "text/css")] {
+    for (path, kind) in [
+        ("/", "text/html"),
+        ("/app.js", "text/javascript"),
+        ("/app.css", "text/css"),
+    ] {
         let a = request(s.addr(), "GET", path, "");
         assert_eq!(a.status, 200, "{path}");
-        assert!(a.content_type.starts_with(kind), "{path}: {}", a.content_type);
+        assert!(
+            a.content_type.starts_with(kind),
+            "{path}: {}",
+            a.content_type
+        );
         // Works offline: nothing is fetched from another host.
         for external in ["http://", "https://", "//cdn", "@import"] {
             let hits: Vec<_> = a.body.match_indices(external).collect();
             let allowed = a.body.matches("http://www.w3.org/2000/svg").count();
-            assert!(hits.len() <= allowed, "{path} names an external URL ({external})");
+            assert!(
+                hits.len() <= allowed,
+                "{path} names an external URL ({external})"
+            );
         }
     }
 }
@@ -59,15 +73,26 @@ fn setup_gives_every_slider_a_config_key_unit_and_a_travel_holding_the_base_valu
     assert!(fields.len() >= 17, "{} fields", fields.len());
     for f in fields {
         let key = f["key"].as_str().unwrap();
-        let spec = hiirs_config::key_spec(key).unwrap_or_else(|| panic!("{key} is not a config key"));
+        let spec =
+            hiirs_config::key_spec(key).unwrap_or_else(|| panic!("{key} is not a config key"));
         assert_eq!(f["unit"], spec.unit, "{key}");
-        let (lo, hi, v) = (f["lower"].as_f64().unwrap(), f["upper"].as_f64().unwrap(), f["value"].as_f64().unwrap());
+        let (lo, hi, v) = (
+            f["lower"].as_f64().unwrap(),
+            f["upper"].as_f64().unwrap(),
+            f["value"].as_f64().unwrap(),
+        );
         assert!(lo < hi && lo <= v && v <= hi, "{key}: {lo} {v} {hi}");
         assert_eq!(v, (spec.get)(&Config::default()), "{key}");
     }
-    let bore = fields.iter().find(|f| f["key"] == "hiirs.cylinder_bore").unwrap();
+    let bore = fields
+        .iter()
+        .find(|f| f["key"] == "hiirs.cylinder_bore")
+        .unwrap();
     // Table 3's range of D_c.
-    assert_eq!((bore["lower"].as_f64(), bore["upper"].as_f64()), (Some(0.01), Some(0.07)));
+    assert_eq!(
+        (bore["lower"].as_f64(), bore["upper"].as_f64()),
+        (Some(0.01), Some(0.07))
+    );
     assert_eq!(setup["suspensions"].as_array().unwrap().len(), 3);
 }
 
@@ -86,13 +111,40 @@ fn an_evaluation_is_the_studys_and_the_strut_is_passive() {
     for kind in Suspension::ALL {
         let direct = design::evaluate(&config, kind).unwrap();
         let served = &r["current"]["indices"][kind.name()];
-        assert!(close(served["ride_comfort"].as_f64().unwrap(), direct.ride_comfort), "{kind:?}");
-        assert!(close(served["road_holding"].as_f64().unwrap(), direct.road_holding), "{kind:?}");
-        assert!(close(served["harvested_power"].as_f64().unwrap(), direct.harvested_power), "{kind:?}");
+        assert!(
+            close(
+                served["ride_comfort"].as_f64().unwrap(),
+                direct.ride_comfort
+            ),
+            "{kind:?}"
+        );
+        assert!(
+            close(
+                served["road_holding"].as_f64().unwrap(),
+                direct.road_holding
+            ),
+            "{kind:?}"
+        );
+        assert!(
+            close(
+                served["harvested_power"].as_f64().unwrap(),
+                direct.harvested_power
+            ),
+            "{kind:?}"
+        );
     }
     let current = &r["current"];
-    assert_eq!(current["spectra"]["frequency"].as_array().unwrap().len(), 64);
-    assert_eq!(current["spectra"]["bounce_acceleration"].as_array().unwrap().len(), 64);
+    assert_eq!(
+        current["spectra"]["frequency"].as_array().unwrap().len(),
+        64
+    );
+    assert_eq!(
+        current["spectra"]["bounce_acceleration"]
+            .as_array()
+            .unwrap()
+            .len(),
+        64
+    );
     // MODEL.md §4: the strut is a passive one-port, its effective damping Re z ≥ 0.
     for d in current["impedance"]["damping"].as_array().unwrap() {
         assert!(d.as_f64().unwrap() >= 0.0, "Re z = {d}");
@@ -106,16 +158,24 @@ fn an_evaluation_is_the_studys_and_the_strut_is_passive() {
     let mut ts = Config::default();
     ts.set("traditional.damping", "2500").unwrap();
     let direct = design::evaluate(&ts, Suspension::Ts).unwrap();
-    assert!(close(pinned["indices"]["ts"]["ride_comfort"].as_f64().unwrap(), direct.ride_comfort));
+    assert!(close(
+        pinned["indices"]["ts"]["ride_comfort"].as_f64().unwrap(),
+        direct.ride_comfort
+    ));
 }
 
 #[test]
 fn a_larger_bore_changes_j1_on_the_base_road_and_the_road_class_counts() {
     let s = server();
     let j1 = |values: Value| {
-        let a = evaluate(s.addr(), &json!({"current": {"values": values}, "points": 8}));
+        let a = evaluate(
+            s.addr(),
+            &json!({"current": {"values": values}, "points": 8}),
+        );
         assert_eq!(a.status, 200, "{}", a.body);
-        a.json()["current"]["indices"]["hiirs"]["ride_comfort"].as_f64().unwrap()
+        a.json()["current"]["indices"]["hiirs"]["ride_comfort"]
+            .as_f64()
+            .unwrap()
     };
     let base = j1(json!({}));
     assert_ne!(j1(json!({"hiirs.cylinder_bore": 0.06})), base);
@@ -132,24 +192,135 @@ fn bad_inputs_get_a_4xx_naming_the_culprit_and_the_server_stays_up() {
     let addr = s.addr();
     let design = |values: Value| json!({"current": {"values": values}});
     let cases: Vec<(&str, &str, String, u16, &str)> = vec![
-        ("unknown key", "/api/evaluate", design(json!({"hiirs.cylinder_bor": 0.04})).to_string(), 422, "hiirs.cylinder_bor"),
-        ("out of range", "/api/evaluate", design(json!({"hiirs.cylinder_bore": -0.01})).to_string(), 422, "hiirs.cylinder_bore"),
-        ("not a number", "/api/evaluate", design(json!({"hiirs.cylinder_bore": "abc"})).to_string(), 422, "hiirs.cylinder_bore"),
-        ("NaN", "/api/evaluate", design(json!({"hiirs.cylinder_bore": "NaN"})).to_string(), 422, "hiirs.cylinder_bore"),
-        ("infinite", "/api/evaluate", design(json!({"vehicle.sprung_mass": "inf"})).to_string(), 422, "vehicle.sprung_mass"),
-        ("huge", "/api/evaluate", r#"{"current": {"values": {"vehicle.sprung_mass": 1e400}}}"#.to_string(), 400, "body"),
-        ("wrong type", "/api/evaluate", design(json!({"road.speed": true})).to_string(), 422, "road.speed"),
-        ("bad class", "/api/evaluate", design(json!({"road.class": "Z"})).to_string(), 422, "road.class"),
-        ("bad suspension", "/api/evaluate", json!({"current": {"suspension": "mcpherson"}}).to_string(), 422, "suspension"),
-        ("too few points", "/api/evaluate", json!({"current": {}, "points": 1}).to_string(), 422, "points"),
-        ("too many points", "/api/evaluate", json!({"current": {}, "points": 1_000_000}).to_string(), 422, "points"),
-        ("bad pinned", "/api/evaluate", json!({"current": {}, "pinned": {"values": {"hiirs.pipe_diameter": 0}}}).to_string(), 422, "hiirs.pipe_diameter"),
-        ("malformed", "/api/evaluate", "{\"current\": ".to_string(), 400, "body"),
-        ("unknown field", "/api/evaluate", json!({"current": {}, "extra": 1}).to_string(), 400, "body"),
-        ("oversized", "/api/evaluate", format!("{{\"current\": {{}}, \"pad\": \"{}\"}}", "x".repeat(100_000)), 413, "body"),
-        ("bad export", "/api/export", json!({"values": {"road.waviness": -3}}).to_string(), 422, "road.waviness"),
-        ("big population", "/api/jobs/front", json!({"population": 100_000}).to_string(), 422, "population"),
-        ("few trajectories", "/api/jobs/morris", json!({"trajectories": 1}).to_string(), 422, "trajectories"),
+        (
+            "unknown key",
+            "/api/evaluate",
+            design(json!({"hiirs.cylinder_bor": 0.04})).to_string(),
+            422,
+            "hiirs.cylinder_bor",
+        ),
+        (
+            "out of range",
+            "/api/evaluate",
+            design(json!({"hiirs.cylinder_bore": -0.01})).to_string(),
+            422,
+            "hiirs.cylinder_bore",
+        ),
+        (
+            "not a number",
+            "/api/evaluate",
+            design(json!({"hiirs.cylinder_bore": "abc"})).to_string(),
+            422,
+            "hiirs.cylinder_bore",
+        ),
+        (
+            "NaN",
+            "/api/evaluate",
+            design(json!({"hiirs.cylinder_bore": "NaN"})).to_string(),
+            422,
+            "hiirs.cylinder_bore",
+        ),
+        (
+            "infinite",
+            "/api/evaluate",
+            design(json!({"vehicle.sprung_mass": "inf"})).to_string(),
+            422,
+            "vehicle.sprung_mass",
+        ),
+        (
+            "huge",
+            "/api/evaluate",
+            r#"{"current": {"values": {"vehicle.sprung_mass": 1e400}}}"#.to_string(),
+            400,
+            "body",
+        ),
+        (
+            "wrong type",
+            "/api/evaluate",
+            design(json!({"road.speed": true})).to_string(),
+            422,
+            "road.speed",
+        ),
+        (
+            "bad class",
+            "/api/evaluate",
+            design(json!({"road.class": "Z"})).to_string(),
+            422,
+            "road.class",
+        ),
+        (
+            "bad suspension",
+            "/api/evaluate",
+            json!({"current": {"suspension": "mcpherson"}}).to_string(),
+            422,
+            "suspension",
+        ),
+        (
+            "too few points",
+            "/api/evaluate",
+            json!({"current": {}, "points": 1}).to_string(),
+            422,
+            "points",
+        ),
+        (
+            "too many points",
+            "/api/evaluate",
+            json!({"current": {}, "points": 1_000_000}).to_string(),
+            422,
+            "points",
+        ),
+        (
+            "bad pinned",
+            "/api/evaluate",
+            json!({"current": {}, "pinned": {"values": {"hiirs.pipe_diameter": 0}}}).to_string(),
+            422,
+            "hiirs.pipe_diameter",
+        ),
+        (
+            "malformed",
+            "/api/evaluate",
+            "{\"current\": ".to_string(),
+            400,
+            "body",
+        ),
+        (
+            "unknown field",
+            "/api/evaluate",
+            json!({"current": {}, "extra": 1}).to_string(),
+            400,
+            "body",
+        ),
+        (
+            "oversized",
+            "/api/evaluate",
+            format!(
+                "{{\"current\": {{}}, \"pad\": \"{}\"}}",
+                "x".repeat(100_000)
+            ),
+            413,
+            "body",
+        ),
+        (
+            "bad export",
+            "/api/export",
+            json!({"values": {"road.waviness": -3}}).to_string(),
+            422,
+            "road.waviness",
+        ),
+        (
+            "big population",
+            "/api/jobs/front",
+            json!({"population": 100_000}).to_string(),
+            422,
+            "population",
+        ),
+        (
+            "few trajectories",
+            "/api/jobs/morris",
+            json!({"trajectories": 1}).to_string(),
+            422,
+            "trajectories",
+        ),
     ];
     for (what, path, body, status, key) in cases {
         let a = request(addr, "POST", path, &body);
@@ -179,18 +350,29 @@ fn bad_inputs_get_a_4xx_naming_the_culprit_and_the_server_stays_up() {
             assert_eq!(e["key"], key, "{method} {path}");
         }
     }
-    assert_eq!(request(addr, "GET", "/api/setup", "").status, 200, "the server is still up");
+    assert_eq!(
+        request(addr, "GET", "/api/setup", "").status,
+        200,
+        "the server is still up"
+    );
 }
 
 #[test]
 fn the_export_loads_back_as_the_same_design() {
     let s = server();
-    let a = post(s.addr(), "/api/export", &json!({"suspension": "arb", "values": {"anti_roll_bar.stiffness": 42000, "road.speed": 72}}));
+    let a = post(
+        s.addr(),
+        "/api/export",
+        &json!({"suspension": "arb", "values": {"anti_roll_bar.stiffness": 42000, "road.speed": 72}}),
+    );
     assert_eq!(a.status, 200, "{}", a.body);
     let config = Config::from_toml_str(&a.body, "export").unwrap();
     assert_eq!(config.get("anti_roll_bar.stiffness").unwrap(), 42000.0);
     assert_eq!(config.get("road.speed").unwrap(), 72.0);
-    assert_eq!(config.get("hiirs.cylinder_bore").unwrap(), Config::default().get("hiirs.cylinder_bore").unwrap());
+    assert_eq!(
+        config.get("hiirs.cylinder_bore").unwrap(),
+        Config::default().get("hiirs.cylinder_bore").unwrap()
+    );
 }
 
 fn wait_job(addr: SocketAddr, id: u64, timeout: Duration) -> Value {
@@ -215,22 +397,44 @@ fn start_job(addr: SocketAddr, kind: &str, body: Value) -> u64 {
 #[test]
 fn morris_shares_sum_to_one_and_the_front_is_non_dominated() {
     let s = server();
-    let id = start_job(s.addr(), "morris", json!({"design": {"suspension": "hiirs"}, "trajectories": 10}));
+    let id = start_job(
+        s.addr(),
+        "morris",
+        json!({"design": {"suspension": "hiirs"}, "trajectories": 10}),
+    );
     let j = wait_job(s.addr(), id, Duration::from_secs(60));
     assert_eq!(j["state"], "done", "{j}");
     assert_eq!(j["done"], j["total"]);
     for (o, r) in j["result"]["results"].as_object().unwrap() {
-        let sum: f64 = r["share"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).sum();
+        let sum: f64 = r["share"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|v| v.as_f64().unwrap())
+            .sum();
         assert!((sum - 1.0).abs() < 1e-9, "{o}: shares sum to {sum}");
     }
-    let id = start_job(s.addr(), "front", json!({"population": 12, "generations": 4}));
+    let id = start_job(
+        s.addr(),
+        "front",
+        json!({"population": 12, "generations": 4}),
+    );
     let j = wait_job(s.addr(), id, Duration::from_secs(120));
     assert_eq!(j["state"], "done", "{j}");
     let objectives = |p: &Value| {
         let i = &p["indices"];
-        [i["ride_comfort"].as_f64().unwrap(), i["road_holding"].as_f64().unwrap(), -i["harvested_power"].as_f64().unwrap()]
+        [
+            i["ride_comfort"].as_f64().unwrap(),
+            i["road_holding"].as_f64().unwrap(),
+            -i["harvested_power"].as_f64().unwrap(),
+        ]
     };
-    let front: Vec<[f64; 3]> = j["result"]["front"].as_array().unwrap().iter().map(objectives).collect();
+    let front: Vec<[f64; 3]> = j["result"]["front"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(objectives)
+        .collect();
     assert!(!front.is_empty());
     for a in &front {
         for b in &front {
@@ -259,7 +463,10 @@ fn jobs_are_bounded_and_cancelled_jobs_stop() {
     }
     // Room again.
     let again = start_job(s.addr(), "morris", json!({"trajectories": 4}));
-    assert_eq!(wait_job(s.addr(), again, Duration::from_secs(60))["state"], "done");
+    assert_eq!(
+        wait_job(s.addr(), again, Duration::from_secs(60))["state"],
+        "done"
+    );
 }
 
 #[test]
@@ -271,11 +478,22 @@ fn a_front_file_named_on_the_command_line_is_served_and_a_bad_one_refused() {
         let mut c = config.clone();
         c.set_value("hiirs.external_resistance", r).unwrap();
         let indices = design::evaluate(&c, Suspension::Hiirs).unwrap();
-        hiirs_study::DesignPoint { design: vec![("hiirs.external_resistance".into(), r)], indices }
+        hiirs_study::DesignPoint {
+            design: vec![("hiirs.external_resistance".into(), r)],
+            indices,
+        }
     };
     let good = dir.join("front.json");
-    std::fs::write(&good, serde_json::to_string(&json!({"front": [point(5.0), point(50.0)], "seed": 1})).unwrap()).unwrap();
-    let s = server_with(ServeOptions { port: 0, fronts: vec![good.clone()], ..ServeOptions::default() });
+    std::fs::write(
+        &good,
+        serde_json::to_string(&json!({"front": [point(5.0), point(50.0)], "seed": 1})).unwrap(),
+    )
+    .unwrap();
+    let s = server_with(ServeOptions {
+        port: 0,
+        fronts: vec![good.clone()],
+        ..ServeOptions::default()
+    });
     let setup = request(s.addr(), "GET", "/api/setup", "").json();
     assert_eq!(setup["fronts"][0]["points"], 2);
     let f = request(s.addr(), "GET", "/api/fronts/0", "").json();
@@ -284,10 +502,26 @@ fn a_front_file_named_on_the_command_line_is_served_and_a_bad_one_refused() {
     drop(s);
 
     let bad = dir.join("bad.json");
-    std::fs::write(&bad, r#"{"front": [{"design": {"hiirs.nope": 1.0}, "indices": {}}]}"#).unwrap();
-    let e = spawn(ServeOptions { port: 0, fronts: vec![bad.clone()], ..ServeOptions::default() }).err().expect("refused");
+    std::fs::write(
+        &bad,
+        r#"{"front": [{"design": {"hiirs.nope": 1.0}, "indices": {}}]}"#,
+    )
+    .unwrap();
+    let e = spawn(ServeOptions {
+        port: 0,
+        fronts: vec![bad.clone()],
+        ..ServeOptions::default()
+    })
+    .err()
+    .expect("refused");
     assert!(e.is_input() && e.to_string().contains("bad.json"), "{e}");
-    let missing = spawn(ServeOptions { port: 0, fronts: vec![dir.join("missing.json")], ..ServeOptions::default() }).err().expect("refused");
+    let missing = spawn(ServeOptions {
+        port: 0,
+        fronts: vec![dir.join("missing.json")],
+        ..ServeOptions::default()
+    })
+    .err()
+    .expect("refused");
     assert!(missing.to_string().contains("missing.json"), "{missing}");
     std::fs::remove_dir_all(&dir).ok();
 }

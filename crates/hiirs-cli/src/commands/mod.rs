@@ -7,8 +7,8 @@ pub mod optimize;
 pub mod pareto;
 pub mod reproduce;
 pub mod response;
-pub mod serve;
 pub mod sensitivity;
+pub mod serve;
 pub mod simulate;
 
 use hiirs_config::Config;

@@ -34,7 +34,10 @@ impl Connection {
         let stream = TcpStream::connect(addr)?;
         stream.set_read_timeout(Some(Duration::from_secs(60)))?;
         stream.set_nodelay(true)?;
-        Ok(Self { reader: BufReader::new(stream), addr })
+        Ok(Self {
+            reader: BufReader::new(stream),
+            addr,
+        })
     }
 
     /// Sends one request and reads its answer.
