@@ -53,6 +53,8 @@ return {
   plots: document.querySelectorAll('#plots .plot svg').length,
   points: document.querySelectorAll('#front-plot circle.point').length,
   bars: document.querySelectorAll('#morris-plot rect.bar').length,
+  pinned: document.querySelector('#indices thead').textContent.includes('pinned'),
+  pinnedLines: document.querySelectorAll('#plot-bounce path.series[data-series="pinned"]').length,
   frontStatus: document.getElementById('front-status').textContent,
   boreError: err.hidden ? '' : err.textContent,
   R: text('hiirs.external_resistance'), Dc: text('hiirs.cylinder_bore'), qm: text('hiirs.motor_displacement'),
@@ -144,6 +146,13 @@ def run_checks(page, url, problems):
         problems.append(f"J1 did not change when D_c moved {s0['Dc']} → {s1['Dc']} ({s1['j1']})")
     if s1["bounce"] == s0["bounce"]:
         problems.append("the bounce acceleration PSD did not change when D_c moved")
+
+    # Pin this design: the comparison column and the dashed curves appear.
+    before = page.state()["drawn"]
+    page.click("#pin")
+    pinned = page.wait("the pinned design", lambda s: s["drawn"] > before)
+    if not (pinned["pinned"] and pinned["pinnedLines"] == 1):
+        problems.append("pinning did not add the pinned column and curve")
 
     # More slider steps (keyboard) for the latency figure.
     for _ in range(15):

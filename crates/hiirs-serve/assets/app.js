@@ -312,7 +312,7 @@ function lineChart(spec) {
       d += (d ? "L" : "M") + fx(s.x[k]).toFixed(1) + " " + y.toFixed(1);
     }
     lines += `<path class="series" data-series="${s.name}" d="${d}" fill="none" stroke="${s.color}" stroke-width="1.6"${s.dash ? ` stroke-dasharray="${s.dash}"` : ""}/>`;
-    legend += `<line x1="${L + 8 + n * 110}" x2="${L + 26 + n * 110}" y1="${T - 9}" y2="${T - 9}" stroke="${s.color}" stroke-width="2"${s.dash ? ` stroke-dasharray="${s.dash}"` : ""}/><text x="${L + 30 + n * 110}" y="${T - 5}">${s.name}</text>`;
+    legend += `<line x1="${L + 8 + n * 88}" x2="${L + 26 + n * 88}" y1="${T - 9}" y2="${T - 9}" stroke="${s.color}" stroke-width="2"${s.dash ? ` stroke-dasharray="${s.dash}"` : ""}/><text x="${L + 30 + n * 88}" y="${T - 5}">${s.name}</text>`;
   });
   return `<svg xmlns="${SVG_NS}" viewBox="0 0 ${W} ${H}" role="img" aria-label="${spec.title}">` +
     `<text x="${L}" y="12" font-weight="600">${spec.title}</text>` + g +
@@ -475,7 +475,7 @@ function drawMorris(result) {
   for (const o of objectives) {
     const share = result.results[o].share;
     const info = state.setup.indices.find((i) => i.key === o);
-    g += `<text x="4" y="${y + 10}" font-weight="600">${info ? info.symbol + " " + info.label : o}</text>`;
+    g += `<text x="4" y="${y + 10}" font-weight="600">${info ? info.label : o}</text>`;
     y += 16;
     names.forEach((n, i) => {
       const w = (W - L - 50) * share[i];
