@@ -302,8 +302,8 @@ function lineChart(spec) {
     const y = fy(t).toFixed(1);
     g += `<line class="grid" x1="${L}" x2="${W - R}" y1="${y}" y2="${y}"/><text x="${L - 4}" y="${y}" dy="4" text-anchor="end">${tickText(t, logy)}</text>`;
   }
-  let lines = "", legend = "";
-  spec.series.forEach((s, n) => {
+  let lines = "", legend = "", lx = L + 8;
+  spec.series.forEach((s) => {
     let d = "";
     for (let k = 0; k < s.x.length; k++) {
       const v = s.y[k];
@@ -311,8 +311,10 @@ function lineChart(spec) {
       const y = Math.min(H - B, Math.max(T, fy(v)));
       d += (d ? "L" : "M") + fx(s.x[k]).toFixed(1) + " " + y.toFixed(1);
     }
-    lines += `<path class="series" data-series="${s.name}" d="${d}" fill="none" stroke="${s.color}" stroke-width="1.6"${s.dash ? ` stroke-dasharray="${s.dash}"` : ""}/>`;
-    legend += `<line x1="${L + 8 + n * 88}" x2="${L + 26 + n * 88}" y1="${T - 9}" y2="${T - 9}" stroke="${s.color}" stroke-width="2"${s.dash ? ` stroke-dasharray="${s.dash}"` : ""}/><text x="${L + 30 + n * 88}" y="${T - 5}">${s.name}</text>`;
+    const dash = s.dash ? ` stroke-dasharray="${s.dash}"` : "";
+    lines += `<path class="series" data-series="${s.name}" d="${d}" fill="none" stroke="${s.color}" stroke-width="1.6"${dash}/>`;
+    legend += `<line x1="${lx}" x2="${lx + 18}" y1="${T - 9}" y2="${T - 9}" stroke="${s.color}" stroke-width="2"${dash}/><text x="${lx + 22}" y="${T - 5}">${s.name}</text>`;
+    lx += 30 + 6 * s.name.length;  // about 6 px a character at 11 px
   });
   return `<svg xmlns="${SVG_NS}" viewBox="0 0 ${W} ${H}" role="img" aria-label="${spec.title}">` +
     `<text x="${L}" y="12" font-weight="600">${spec.title}</text>` + g +
