@@ -12,7 +12,7 @@ WebDriver HTTP API (the client of scripts/check-report.py, standard library only
 * a bad value typed into the bore field shows the config's message next to it and leaves
   J1 as it was;
 * clicking a front point loads its design into the panel (R, D_c, q_m) and redraws;
-* Morris and NSGA-II run in the background with progress and draw their charts;
+* Morris, NSGA-II and the passive limit run in the background and draw their charts;
 * the browser logs no SEVERE entry (except the 4xx answer to the bad value, which the page
   shows as the message).
 It saves a full-page screenshot and prints the slider → redraw latency measured in the
@@ -45,7 +45,8 @@ const cell = document.querySelector('#indices tr[data-index="ride_comfort"] td.v
 const bounce = document.querySelector('#plot-bounce path.series[data-series="current"]');
 const field = (k) => document.querySelector(`.field[data-key="${k}"]`);
 const text = (k) => field(k) ? field(k).querySelector('input[type=text]').value : null;
-const err = field('hiirs.cylinder_bore').querySelector('.error');
+const bore = field('hiirs.cylinder_bore');
+const err = bore ? bore.querySelector('.error') : {hidden: true};
 return {
   drawn: Number(document.body.dataset.drawn || 0),
   j1: cell ? cell.textContent : null,
@@ -53,7 +54,8 @@ return {
   plots: document.querySelectorAll('#plots .plot svg').length,
   points: document.querySelectorAll('#front-plot circle.point').length,
   bars: document.querySelectorAll('#morris-plot rect.bar').length,
-  pinned: document.querySelector('#indices thead').textContent.includes('pinned'),
+  passive: document.querySelectorAll('#front-plot path.passive-limit').length,
+  pinned: (document.querySelector('#indices thead') || {textContent: ''}).textContent.includes('pinned'),
   pinnedLines: document.querySelectorAll('#plot-bounce path.series[data-series="pinned"]').length,
   frontStatus: document.getElementById('front-status').textContent,
   boreError: err.hidden ? '' : err.textContent,
@@ -193,6 +195,8 @@ def run_checks(page, url, problems):
     page.type("#generations", "8")
     page.click("#run-front")
     page.wait("the NSGA-II front", lambda s: "hypervolume" in s["frontStatus"], timeout=120)
+    page.click("#run-passive")
+    page.wait("the passive limit on the front", lambda s: s["passive"] == 1, timeout=120)
     final = page.state()
     return final, entries_before + entries_after + page.logs()
 

@@ -15,6 +15,7 @@ const state = {
   controller: null,
   last: null,          // last evaluate answer
   front: null,         // [{design, indices}]
+  passive: null,       // the passive limit's front [{network, indices}]
   latencies: [],       // input -> redraw, ms (read by the browser test)
 };
 window.explorer = state;
@@ -389,7 +390,8 @@ function drawFront() {
   const pts = state.front;
   const W = 420, H = 300, L = 58, R = 60, T = 14, B = 38;
   const xs = pts.map((p) => p.indices.ride_comfort), ys = pts.map((p) => p.indices.road_holding), cs = pts.map((p) => p.indices.harvested_power);
-  const [x0, x1] = extent([xs], false), [y0, y1] = extent([ys], false);
+  const lim = (state.passive || []).map((p) => [p.indices.ride_comfort, p.indices.road_holding]).sort((a, b) => a[1] - b[1]);
+  const [x0, x1] = extent([xs, lim.map((p) => p[0])], false), [y0, y1] = extent([ys, lim.map((p) => p[1])], false);
   const c0 = Math.min(...cs), c1 = Math.max(...cs);
   const pad = (a, b) => [a - 0.05 * (b - a || 1), b + 0.05 * (b - a || 1)];
   const [X0, X1] = pad(x0, x1), [Y0, Y1] = pad(y0, y1);
@@ -401,6 +403,11 @@ function drawFront() {
   pts.forEach((p, i) => {
     dots += `<circle class="point" data-i="${i}" cx="${fx(xs[i]).toFixed(1)}" cy="${fy(ys[i]).toFixed(1)}" r="4.5" fill="${colour((cs[i] - c0) / (c1 - c0 || 1))}"><title>J1 ${fmt(xs[i])} · J2 ${fmt(ys[i])} · J3 ${fmt(cs[i])}</title></circle>`;
   });
+  let limit = "";
+  if (lim.length) {
+    limit = `<path class="passive-limit" d="${lim.map((p, i) => (i ? "L" : "M") + fx(p[0]).toFixed(1) + " " + fy(p[1]).toFixed(1)).join("")}" fill="none" stroke="#555" stroke-width="1.5" stroke-dasharray="5 3"/>` +
+      `<text x="${fx(lim[lim.length - 1][0]) + 4}" y="${fy(lim[lim.length - 1][1])}" fill="#555">passive limit</text>`;
+  }
   let mark = "";
   const cur = state.last && state.last.current.indices.hiirs;
   if (cur && cur.ride_comfort >= X0 && cur.ride_comfort <= X1 && cur.road_holding >= Y0 && cur.road_holding <= Y1) {
@@ -411,7 +418,7 @@ function drawFront() {
   for (let k = 0; k < 20; k++) bar += `<rect x="${W - R + 14}" y="${T + (H - T - B) * (1 - (k + 1) / 20)}" width="12" height="${(H - T - B) / 20 + 0.5}" fill="${colour((k + 0.5) / 20)}"/>`;
   bar += `<text x="${W - R + 30}" y="${T + 8}">${fmt(c1)}</text><text x="${W - R + 30}" y="${H - B}">${fmt(c0)}</text><text x="${W - R + 14}" y="${H - B + 14}">J3, W</text>`;
   const svg = `<svg xmlns="${SVG_NS}" viewBox="0 0 ${W} ${H}" role="img" aria-label="front">` + g +
-    `<rect class="axis" x="${L}" y="${T}" width="${W - L - R}" height="${H - T - B}"/>` + dots + mark + bar +
+    `<rect class="axis" x="${L}" y="${T}" width="${W - L - R}" height="${H - T - B}"/>` + limit + dots + mark + bar +
     `<text x="${(L + W - R) / 2}" y="${H - 6}" text-anchor="middle">J1 ride comfort, m/s²</text>` +
     `<text transform="translate(12 ${(T + H - B) / 2}) rotate(-90)" text-anchor="middle">J2 road holding, N</text></svg>`;
   const box = $("front-plot");
@@ -460,6 +467,14 @@ function runFront() {
   }, (result) => {
     state.front = result.front;
     $("front-status").textContent = `${result.front.length} designs, hypervolume ${fmt(result.hypervolume)}; click a point to load it`;
+    drawFront();
+  });
+}
+function runPassive() {
+  startJob("passive", { design: request(current()) }, (result) => {
+    state.passive = result.front;
+    $("passive-status").textContent = `passive limit: ${result.front.length} networks (${result.family}, ${result.branches} branches); designs left of the dashed line beat every passive strut`;
+    if (!state.front) state.front = [];
     drawFront();
   });
 }
@@ -517,6 +532,7 @@ async function start() {
   $("run-front").onclick = runFront;
   $("cancel-front").onclick = () => cancelJob("front");
   $("run-morris").onclick = runMorris;
+  $("run-passive").onclick = runPassive;
   $("cancel-morris").onclick = () => cancelJob("morris");
   const files = $("front-files");
   for (const f of state.setup.fronts) files.add(new Option(`${f.name} (${f.points})`, String(f.id)));

@@ -12,6 +12,7 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use hiirs_config::Config;
 use hiirs_study::front::ParetoSettings;
+use hiirs_study::passive_limit::{passive_limit, PassiveLimitError, PassiveLimitSettings};
 use hiirs_study::sensitivity::{SensitivityRequest, SensitivitySettings};
 use hiirs_study::{Index, StudyError, Suspension};
 use serde::de::DeserializeOwned;
@@ -33,6 +34,10 @@ pub const MAX_BODY: usize = 64 * 1024;
 pub const MAX_EVALUATIONS: usize = 8;
 /// NSGA-II population and generations allowed from the page.
 pub const FRONT_LIMITS: [(usize, usize); 2] = [(4, 200), (1, 200)];
+/// Passive-limit NSGA-II population and generations allowed from the page (one run, short
+/// polish: the study's computation reports no progress, so it cannot be cancelled and must
+/// stay short).
+pub const PASSIVE_LIMITS: [(usize, usize); 2] = [(4, 100), (1, 100)];
 /// Morris trajectories allowed from the page.
 pub const TRAJECTORY_LIMITS: (usize, usize) = (2, 500);
 
@@ -121,6 +126,7 @@ pub fn router(state: Shared) -> Router {
         .route("/api/fronts/{id}", get(front))
         .route("/api/jobs/front", post(start_front))
         .route("/api/jobs/morris", post(start_morris))
+        .route("/api/jobs/passive", post(start_passive))
         .route("/api/jobs/{id}", get(poll_job).delete(cancel_job))
         .fallback(no_route)
         .method_not_allowed_fallback(no_method)
@@ -492,6 +498,58 @@ async fn start_morris(
         Box::new(move |progress| {
             let report = hiirs_study::sensitivity::screen(&config, &settings, progress)?;
             to_value(&report)
+        }),
+    )?;
+    Ok((StatusCode::ACCEPTED, Json(status)))
+}
+
+#[derive(Deserialize)]
+#[serde(deny_unknown_fields)]
+struct PassiveJob {
+    #[serde(default)]
+    design: DesignRequest,
+    #[serde(default)]
+    population: Option<usize>,
+    #[serde(default)]
+    generations: Option<usize>,
+}
+
+/// `POST /api/jobs/passive`: the passive limit (the best J1 of any passive linear strut
+/// network at each J2) for the design's car and road, one short NSGA-II run.
+async fn start_passive(
+    Extract(state): Extract<Shared>,
+    body: Body,
+) -> Result<(StatusCode, Json<JobStatus>), ApiError> {
+    let request: PassiveJob = read_json(body).await?;
+    let design = model::parse_design(&state.base, &request.design, None)?;
+    let settings = PassiveLimitSettings {
+        population: within(
+            "population",
+            request.population.unwrap_or(40),
+            PASSIVE_LIMITS[0],
+        )?,
+        generations: within(
+            "generations",
+            request.generations.unwrap_or(40),
+            PASSIVE_LIMITS[1],
+        )?,
+        restarts: 1,
+        polish_evaluations: 300,
+        ..PassiveLimitSettings::default()
+    };
+    let config = design.config;
+    let status = state.jobs.start(
+        "passive",
+        Box::new(move |progress| {
+            progress.stage("passive limit", 1);
+            let limit = passive_limit(&config, &settings).map_err(|e| match e {
+                PassiveLimitError::Config(_) | PassiveLimitError::Input { .. } => {
+                    StudyError::Input(e.to_string())
+                }
+                other => StudyError::Numerical(other.to_string()),
+            })?;
+            progress.advance(1);
+            to_value(&limit)
         }),
     )?;
     Ok((StatusCode::ACCEPTED, Json(status)))

@@ -46,7 +46,7 @@ pub enum JobState {
 pub struct JobStatus {
     /// Job id.
     pub id: u64,
-    /// `front` or `morris`.
+    /// `front`, `morris` or `passive`.
     pub kind: &'static str,
     /// State.
     pub state: JobState,

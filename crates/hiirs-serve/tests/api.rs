@@ -532,3 +532,40 @@ fn loopback_is_the_default() {
     assert!(s.addr().ip().is_loopback());
     assert!(hiirs_serve::is_loopback(ServeOptions::default().host));
 }
+
+#[test]
+fn the_passive_limit_is_a_non_dominated_front_of_networks_harvesting_nothing() {
+    let s = server();
+    let id = start_job(
+        s.addr(),
+        "passive",
+        json!({"population": 12, "generations": 5}),
+    );
+    let j = wait_job(s.addr(), id, Duration::from_secs(120));
+    assert_eq!(j["state"], "done", "{j}");
+    let front = j["result"]["front"].as_array().unwrap();
+    assert!(!front.is_empty());
+    let point = |p: &Value| {
+        [
+            p["indices"]["ride_comfort"].as_f64().unwrap(),
+            p["indices"]["road_holding"].as_f64().unwrap(),
+        ]
+    };
+    for p in front {
+        // A passive network has no generator: nothing is harvested.
+        assert_eq!(p["indices"]["harvested_power"].as_f64(), Some(0.0));
+        let a = point(p);
+        for q in front {
+            let b = point(q);
+            assert!(
+                !(b[0] <= a[0] && b[1] <= a[1] && b != a),
+                "{b:?} dominates {a:?}"
+            );
+        }
+    }
+    let bad = post(s.addr(), "/api/jobs/passive", &json!({"generations": 1000}));
+    assert_eq!(
+        (bad.status, bad.json()["key"].clone()),
+        (422, json!("generations"))
+    );
+}
