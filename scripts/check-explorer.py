@@ -163,6 +163,23 @@ def run_checks(page, url, problems):
         page.wait("a redraw after a slider step", lambda s: s["drawn"] > before)
     time.sleep(0.3)
 
+    # A burst of slider moves: only the last is drawn (no stale answer drawn last).
+    burst = d.script("""
+      const row = document.querySelector('.field[data-key="hiirs.cylinder_bore"]');
+      const slider = row.querySelector('input[type=range]');
+      let v = 0;
+      for (let k = 0; k < 25; k++) {
+        v = 200 + 20 * k;
+        slider.value = v;
+        slider.dispatchEvent(new Event('input'));
+      }
+      return row.querySelector('input[type=text]').value;
+    """)
+    settled = page.wait("the burst to settle", lambda s: d.script("return window.explorer.drawn === window.explorer.seq"))
+    drawn_bore = d.script("return String(window.explorer.values['hiirs.cylinder_bore'])")
+    if settled["Dc"] != burst or float(drawn_bore) != float(burst):
+        problems.append(f"after a burst of moves the panel shows D_c {settled['Dc']}, drawn {drawn_bore}, last move {burst}")
+
     # 2. A bad value: the message next to its field, nothing else changes.
     good = page.state()
     entries_before = page.logs()

@@ -337,8 +337,8 @@ function plotBox(id, svg, name) {
 const PLOTS = [
   ["plot-bounce", "bounce acceleration PSD", "(m/s²)²/Hz", (s) => [["", s.bounce_acceleration]]],
   ["plot-roll", "roll acceleration PSD", "(rad/s²)²/Hz", (s) => [["", s.roll_acceleration]]],
-  ["plot-tire", "tire load PSD", "N²/Hz", (s) => [[" left", s.tire_load_left], [" right", s.tire_load_right]]],
-  ["plot-flow", "motor flow PSD", "(m³/s)²/Hz", (s) => [[" left", s.motor_flow_left], [" right", s.motor_flow_right]]],
+  ["plot-tire", "tire load PSD (L, R: left, right)", "N²/Hz", (s) => [[" L", s.tire_load_left], [" R", s.tire_load_right]]],
+  ["plot-flow", "motor flow PSD (L, R: left, right)", "(m³/s)²/Hz", (s) => [[" L", s.motor_flow_left], [" R", s.motor_flow_right]]],
 ];
 function drawPlots() {
   const cur = state.last.current, pin = state.last.pinned;
