@@ -35,7 +35,7 @@ pub fn load(path: &Path) -> Result<Front, StudyError> {
     let name = path.display().to_string();
     let input = |m: String| StudyError::Input(format!("front file {name}: {m}"));
     let meta = std::fs::metadata(path)
-        .map_err(|e| StudyError::Io(format!("cannot read front file {name}: {e}")))?;
+        .map_err(|e| StudyError::Input(format!("cannot read front file {name}: {e}")))?;
     if !meta.is_file() {
         return Err(input("not a regular file".into()));
     }
@@ -46,7 +46,7 @@ pub fn load(path: &Path) -> Result<Front, StudyError> {
         )));
     }
     let text = std::fs::read_to_string(path)
-        .map_err(|e| StudyError::Io(format!("cannot read front file {name}: {e}")))?;
+        .map_err(|e| StudyError::Input(format!("cannot read front file {name}: {e}")))?;
     let file: FrontFile = serde_json::from_str(&text).map_err(|e| {
         input(format!(
             "expected the JSON of `hiirs pareto --out` (front.json): {e}"

@@ -522,7 +522,10 @@ fn a_front_file_named_on_the_command_line_is_served_and_a_bad_one_refused() {
     })
     .err()
     .expect("refused");
-    assert!(missing.to_string().contains("missing.json"), "{missing}");
+    assert!(
+        missing.is_input() && missing.to_string().contains("missing.json"),
+        "{missing}"
+    );
     std::fs::remove_dir_all(&dir).ok();
 }
 
