@@ -8,6 +8,7 @@ pub mod pareto;
 pub mod reproduce;
 pub mod response;
 pub mod sensitivity;
+pub mod serve;
 pub mod simulate;
 
 use hiirs_config::Config;
@@ -30,6 +31,7 @@ pub fn dispatch(cli: &Cli) -> Outcome {
         Command::Simulate(args) => simulate::run(g, args),
         Command::Reproduce(args) => reproduce::run(g, args),
         Command::Calibrate(args) => calibrate::run(g, args),
+        Command::Serve(args) => serve::run(g, args),
     }
 }
 
