@@ -5,6 +5,7 @@ use std::path::PathBuf;
 
 use clap::builder::{PossibleValuesParser, TypedValueParser};
 use clap::{Args, Parser, Subcommand};
+use hiirs_model::PassiveFamily;
 use hiirs_sensitivity::Scale;
 use hiirs_sim::Weighting;
 use hiirs_spectra::synthesis::Tracks;
@@ -62,6 +63,9 @@ pub enum Command {
     Reproduce(ReproduceArgs),
     /// Fit the model's unmeasured parameters to measured indices; flag what the targets cannot determine.
     Calibrate(CalibrateArgs),
+    /// The passive limit: the best ride comfort J1 any passive strut network could give this
+    /// car at each road holding J2, and where designs sit against it.
+    Bound(BoundArgs),
 }
 
 /// `hiirs evaluate`.
@@ -302,6 +306,37 @@ pub struct CalibrateArgs {
     /// Print the report as JSON.
     #[arg(long)]
     pub json: bool,
+}
+
+/// `hiirs bound`.
+#[derive(Debug, Args)]
+pub struct BoundArgs {
+    /// Networks searched: per-side (the same strut on both sides) or modal (a bounce and a
+    /// roll network and a roll spring: any symmetric interconnection, the HIIRS included).
+    #[arg(long, default_value = "modal", value_parser = PossibleValuesParser::new(["per-side", "modal"]).map(|s| if s == "modal" { PassiveFamily::Modal } else { PassiveFamily::PerSide }))]
+    pub family: PassiveFamily,
+    /// Spring–damper (Maxwell) branches per network, 1 to 3.
+    #[arg(long, default_value_t = 2, value_parser = clap::value_parser!(u32).range(1..=3), value_name = "N")]
+    pub branches: u32,
+    /// NSGA-II population size of each of the four merged runs (≥ 4).
+    #[arg(long, default_value_t = 100, value_name = "N")]
+    pub population: usize,
+    /// NSGA-II generations of each run (≥ 1).
+    #[arg(long, default_value_t = 200, value_name = "G")]
+    pub generations: usize,
+    /// Seed of the first run (run k uses S + k).
+    #[arg(long, default_value_t = DEFAULT_SEED, value_name = "S")]
+    pub seed: u64,
+    /// Directory for the front (CSV, JSON), the designs' distances and the chart (SVG).
+    #[arg(long, value_name = "DIR")]
+    pub out: Option<PathBuf>,
+    /// Print the result as JSON.
+    #[arg(long)]
+    pub json: bool,
+    /// CSV of designs to place against the limit: a `suspension` column (ts, arb or hiirs)
+    /// and traditional.*, anti_roll_bar.* or hiirs.* config keys as the other columns.
+    #[arg(long, value_name = "CSV")]
+    pub designs: Option<PathBuf>,
 }
 
 /// One of `names`, parsed by the type's own `FromStr` (help lists the names).

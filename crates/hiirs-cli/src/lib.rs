@@ -8,6 +8,7 @@
 
 pub mod cli;
 pub mod commands;
+pub mod csv_in;
 pub mod progress;
 pub mod stdout;
 

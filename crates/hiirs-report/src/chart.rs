@@ -39,6 +39,8 @@ pub enum Style {
     Lines,
     /// Markers.
     Points,
+    /// The first `n` series as lines (e.g. limits), the others as markers (e.g. designs).
+    LinesThenPoints(usize),
 }
 
 /// A 2-D chart.
@@ -212,20 +214,31 @@ impl Chart {
             .map_err(plot_error)?;
         for (k, s) in series.iter().enumerate() {
             let color = PALETTE[k % PALETTE.len()];
-            let drawn = match self.style {
-                Style::Lines => chart
-                    .draw_series(LineSeries::new(
+            let drawn =
+                match self.style {
+                    Style::Lines => chart.draw_series(LineSeries::new(
                         s.points.iter().copied(),
                         color.stroke_width(2),
-                    ))
-                    .map_err(plot_error)?,
-                Style::Points => chart
-                    .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled())))
-                    .map_err(plot_error)?,
-            };
-            drawn.label(s.name.clone()).legend(move |(x, y)| {
-                PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
-            });
+                    )),
+                    Style::LinesThenPoints(n) if k < n => chart.draw_series(LineSeries::new(
+                        s.points.iter().copied(),
+                        color.stroke_width(2),
+                    )),
+                    Style::Points => chart
+                        .draw_series(s.points.iter().map(|&p| Circle::new(p, 3, color.filled()))),
+                    Style::LinesThenPoints(_) => chart
+                        .draw_series(s.points.iter().map(|&p| Circle::new(p, 5, color.filled()))),
+                }
+                .map_err(plot_error)?
+                .label(s.name.clone());
+            // Designs drawn among lines get a marker swatch, so that they read as points.
+            if matches!(self.style, Style::LinesThenPoints(n) if k >= n) {
+                drawn.legend(move |(x, y)| Circle::new((x + 9, y), 5, color.filled()));
+            } else {
+                drawn.legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(3))
+                });
+            }
         }
         if series.iter().any(|s| !s.name.is_empty()) {
             draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;

@@ -22,6 +22,7 @@
 //! ```
 #![warn(missing_docs)]
 
+pub mod bound;
 pub mod calibrate;
 pub mod chart;
 pub mod csv_out;

@@ -29,7 +29,7 @@ fn bench(c: &mut Criterion) {
         ("modal_2_default", default),
     ] {
         group.bench_function(name, |b| {
-            b.iter(|| passive_limit(&config, &settings).unwrap())
+            b.iter(|| passive_limit(&config, &settings, &hiirs_study::Silent).unwrap())
         });
     }
     group.finish();

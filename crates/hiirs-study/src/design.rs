@@ -211,3 +211,68 @@ fn probe_value(base: &Config, key: &str) -> String {
             .unwrap_or_else(|_| "0".into())
     }
 }
+
+/// The column of a mixed batch that names each row's suspension (`ts`, `arb`, `hiirs`).
+pub const SUSPENSION_COLUMN: &str = "suspension";
+
+/// The result of one row of a mixed batch: its suspension and indices.
+pub type KindRow = Result<(SuspensionKind, Indices), StudyError>;
+
+/// Evaluates a batch whose [`SUSPENSION_COLUMN`] names each row's suspension and whose
+/// other columns are config keys: the rows of each suspension go through [`evaluate_batch`]
+/// together; the results come back in the rows' order. A missing suspension column or an
+/// unknown key fails the batch; a bad row fails only its row.
+pub fn evaluate_kinds_batch(
+    base: &Config,
+    header: &[String],
+    rows: &[Vec<String>],
+    progress: &dyn Progress,
+) -> Result<Vec<KindRow>, StudyError> {
+    let Some(column) = header.iter().position(|h| h == SUSPENSION_COLUMN) else {
+        return Err(StudyError::Input(format!(
+            "the header needs a '{SUSPENSION_COLUMN}' column (ts, arb or hiirs per row)"
+        )));
+    };
+    let keys: Vec<String> = without(header, column);
+    check_columns(base, &keys)?;
+    let mut results: Vec<Option<KindRow>> = vec![None; rows.len()];
+    let mut groups: Vec<(SuspensionKind, Vec<usize>)> = Vec::new();
+    for (n, row) in rows.iter().enumerate() {
+        let Some(name) = row.get(column) else {
+            results[n] = Some(Err(StudyError::Input(format!(
+                "expected {} fields, found {}",
+                header.len(),
+                row.len()
+            ))));
+            continue;
+        };
+        match crate::parse_suspension(name) {
+            Ok(kind) => match groups.iter_mut().find(|(k, _)| *k == kind) {
+                Some((_, members)) => members.push(n),
+                None => groups.push((kind, vec![n])),
+            },
+            Err(e) => results[n] = Some(Err(e.context(&format!("column '{SUSPENSION_COLUMN}'")))),
+        }
+    }
+    for (kind, members) in groups {
+        let values: Vec<Vec<String>> = members.iter().map(|&n| without(&rows[n], column)).collect();
+        let evaluated = evaluate_batch(base, &keys, &values, &[kind], progress)?;
+        for (n, row) in members.into_iter().zip(evaluated) {
+            results[n] = Some(row.map(|mut r| r.remove(0)));
+        }
+    }
+    Ok(results
+        .into_iter()
+        .map(|r| r.expect("every row is evaluated or failed"))
+        .collect())
+}
+
+/// `items` without the one at `index`.
+fn without(items: &[String], index: usize) -> Vec<String> {
+    items
+        .iter()
+        .enumerate()
+        .filter(|(k, _)| *k != index)
+        .map(|(_, v)| v.clone())
+        .collect()
+}

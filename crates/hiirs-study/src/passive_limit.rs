@@ -10,15 +10,16 @@
 //! ```no_run
 //! use hiirs_study::passive_limit::{passive_limit, PassiveLimitSettings};
 //! let config = hiirs_config::Config::default();
-//! let limit = passive_limit(&config, &PassiveLimitSettings::default()).unwrap();
+//! let settings = PassiveLimitSettings::default();
+//! let limit = passive_limit(&config, &settings, &hiirs_study::Silent).unwrap();
 //! let place = limit.place(0.7938, 2935.3); // the paper's Table 5 HIIRS point
 //! println!("{:?} {:?}", place.position, place.distance);
 //! ```
 
-use hiirs_config::{Config, ConfigError};
+use hiirs_config::Config;
 use hiirs_model::{
-    InerterDamper, MaxwellBranch, ModelError, PassiveFamily, PassiveNetwork, PassiveStrut,
-    VehicleParams, MAX_MAXWELL_BRANCHES,
+    InerterDamper, MaxwellBranch, PassiveFamily, PassiveNetwork, PassiveStrut, VehicleParams,
+    MAX_MAXWELL_BRANCHES,
 };
 use hiirs_optim::{
     evaluate_designs, Bounds, Evaluation, Executor, Individual, Nsga2, Nsga2Settings, OptimError,
@@ -26,7 +27,9 @@ use hiirs_optim::{
 };
 use hiirs_spectra::{Evaluator, Indices, SpectraError};
 use serde::{Deserialize, Serialize};
-use thiserror::Error;
+
+use crate::progress::{GenerationProgress, Progress};
+use crate::StudyError;
 
 /// Damping range of every damper, N·s/m (the paper's TS optima are 2438 and 8541).
 pub const DAMPING_RANGE: [f64; 2] = [10.0, 1e5];
@@ -46,34 +49,6 @@ const POLISH_STEPS: [f64; 2] = [0.2, 0.005];
 /// Weight of the relative road-holding excess over a cap in the polishing objective: 1 %
 /// over the cap costs as much as 0.2 m/s² of ride comfort, so the polished design keeps to it.
 const CAP_PENALTY: f64 = 20.0;
-
-/// A passive-limit computation failed.
-#[derive(Debug, Error)]
-pub enum PassiveLimitError {
-    /// The configuration (vehicle, road, band) is invalid.
-    #[error(transparent)]
-    Config(#[from] ConfigError),
-    /// A setting is out of range.
-    #[error("passive limit: {name} = {value} is invalid: expected {expected}")]
-    Input {
-        /// The setting.
-        name: &'static str,
-        /// The value given.
-        value: String,
-        /// What a valid value is.
-        expected: &'static str,
-    },
-    /// A network could not be evaluated.
-    #[error(transparent)]
-    Spectra(#[from] SpectraError),
-    /// A network on the front failed the passivity check (a numerical failure: the family is
-    /// passive by construction).
-    #[error("a network on the passive-limit front failed the passivity check: {0}")]
-    NotPassive(ModelError),
-    /// The optimiser failed.
-    #[error(transparent)]
-    Optim(#[from] OptimError),
-}
 
 /// How the limit is computed.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -116,13 +91,10 @@ impl Default for PassiveLimitSettings {
 }
 
 impl PassiveLimitSettings {
-    fn validate(&self) -> Result<(), PassiveLimitError> {
-        let bad = |name, value: usize, expected| {
-            Err(PassiveLimitError::Input {
-                name,
-                value: value.to_string(),
-                expected,
-            })
+    /// Checks every setting; the error names the setting and what is expected.
+    pub fn validate(&self) -> Result<(), StudyError> {
+        let bad = |name: &str, value: usize, expected: &str| {
+            Err(invalid(name, &value.to_string(), expected))
         };
         if !(1..=MAX_MAXWELL_BRANCHES).contains(&self.branches) {
             return bad("branches", self.branches, "1, 2 or 3 Maxwell branches");
@@ -138,15 +110,22 @@ impl PassiveLimitSettings {
         }
         if let Some(caps) = &self.road_holding_caps {
             if let Some(c) = caps.iter().find(|c| !(c.is_finite() && **c > 0.0)) {
-                return Err(PassiveLimitError::Input {
-                    name: "road_holding_caps",
-                    value: c.to_string(),
-                    expected: "finite road-holding caps > 0 N",
-                });
+                return Err(invalid(
+                    "road_holding_caps",
+                    &c.to_string(),
+                    "finite road-holding caps > 0 N",
+                ));
             }
         }
         Ok(())
     }
+}
+
+/// The one-line input error of a setting.
+fn invalid(name: &str, value: &str, expected: &str) -> StudyError {
+    StudyError::Input(format!(
+        "passive limit: {name} = {value} is invalid: expected {expected}"
+    ))
 }
 
 /// One network of the front with its indices.
@@ -312,11 +291,14 @@ impl Problem for LimitProblem<'_> {
 }
 
 /// The passive-limit front of `settings.family` for the vehicle and road of `config`.
-/// Every network on the front is checked passive over the config's band.
+/// Every network on the front is checked passive over the config's band. `progress` gets a
+/// stage per NSGA-II run (a step per generation) and one for the polishing (a step per
+/// target).
 pub fn passive_limit(
     config: &Config,
     settings: &PassiveLimitSettings,
-) -> Result<PassiveLimit, PassiveLimitError> {
+    progress: &dyn Progress,
+) -> Result<PassiveLimit, StudyError> {
     settings.validate()?;
     config.validate()?;
     let evaluator = config.evaluator()?;
@@ -327,17 +309,7 @@ pub fn passive_limit(
         branches: settings.branches,
         bounds: bounds(settings.family, settings.branches)?,
     };
-    let mut best: Vec<Individual> = Vec::new();
-    for k in 0..settings.restarts as u64 {
-        let algorithm = Nsga2::new(Nsga2Settings {
-            population_size: settings.population,
-            ..Nsga2Settings::default()
-        })?;
-        let run = Executor::new(&problem, algorithm, settings.seed.wrapping_add(k))
-            .termination(Termination::MaxGenerations(settings.generations))
-            .run()?;
-        best.extend(run.best);
-    }
+    let best = search(&problem, settings, progress)?;
     let mut designs: Vec<Vec<f64>> = best.iter().map(|i| i.x.clone()).collect();
     if settings.polish_evaluations > 0 {
         let least = best
@@ -345,33 +317,80 @@ pub fn passive_limit(
             .map(|i| i.objectives[1])
             .fold(f64::INFINITY, f64::min);
         let most = best.iter().map(|i| i.objectives[1]).fold(least, f64::max);
-        for target in polish_targets(settings, least, most) {
+        let targets = polish_targets(settings, least, most);
+        progress.stage("polishing the passive limit", targets.len() as u64);
+        for target in targets {
             designs.push(polish(
                 &problem,
                 &best,
                 target,
                 settings.polish_evaluations,
             )?);
+            progress.advance(1);
         }
     }
     designs.sort_by(|a, b| a.partial_cmp(b).unwrap_or(std::cmp::Ordering::Equal));
     designs.dedup();
-    let band = config.band;
-    let decades = (band.f_max / band.f_min).log10().max(1.0);
     let mut front = Vec::with_capacity(designs.len());
     for x in designs {
-        let network = decode(settings.family, settings.branches, &x);
-        network
-            .check_passive(
-                band.f_min,
-                band.f_max,
-                (decades * PASSIVITY_POINTS as f64) as usize,
-            )
-            .map_err(PassiveLimitError::NotPassive)?;
-        let indices = evaluator.evaluate_passive(&config.vehicle, &network)?;
-        front.push(FrontPoint { network, indices });
+        front.push(front_point(config, &evaluator, settings, &x)?);
     }
     Ok(assemble(settings, front))
+}
+
+/// The merged best individuals of the independent NSGA-II runs.
+fn search(
+    problem: &LimitProblem<'_>,
+    settings: &PassiveLimitSettings,
+    progress: &dyn Progress,
+) -> Result<Vec<Individual>, StudyError> {
+    let mut best: Vec<Individual> = Vec::new();
+    for k in 0..settings.restarts {
+        let algorithm = Nsga2::new(Nsga2Settings {
+            population_size: settings.population,
+            ..Nsga2Settings::default()
+        })?;
+        let name = format!(
+            "passive limit ({}) run {}/{}",
+            settings.family.name(),
+            k + 1,
+            settings.restarts
+        );
+        let mut observer = GenerationProgress::new(progress, &name, settings.generations, |s| {
+            format!("gen {} · front {}", s.generation, s.front_size)
+        });
+        let run = Executor::new(problem, algorithm, settings.seed.wrapping_add(k as u64))
+            .termination(Termination::MaxGenerations(settings.generations))
+            .observer(&mut observer)
+            .run()?;
+        best.extend(run.best);
+    }
+    Ok(best)
+}
+
+/// A front network decoded from `x`, checked passive over the band, with its indices.
+fn front_point(
+    config: &Config,
+    evaluator: &Evaluator,
+    settings: &PassiveLimitSettings,
+    x: &[f64],
+) -> Result<FrontPoint, StudyError> {
+    let band = config.band;
+    let decades = (band.f_max / band.f_min).log10().max(1.0);
+    let network = decode(settings.family, settings.branches, x);
+    network
+        .check_passive(
+            band.f_min,
+            band.f_max,
+            (decades * PASSIVITY_POINTS as f64) as usize,
+        )
+        .map_err(|e| {
+            StudyError::Numerical(format!(
+                "a network on the passive-limit front failed the passivity check: {e}"
+            ))
+        })?;
+    let indices = evaluator.evaluate_passive(&config.vehicle, &network)?;
+    Ok(FrontPoint { network, indices })
 }
 
 /// What a polishing run aims at: the least `J2`, or the least `J1` within a `J2` cap.
@@ -538,5 +557,51 @@ impl PassiveLimit {
             road_holding_beyond_by: (self.least_road_holding / road_holding - 1.0).max(0.0),
             position,
         }
+    }
+}
+
+/// A design placed against the limit (`hiirs bound --designs`).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PlacedDesign {
+    /// Its position among the designs, from 1 (the row of a designs file).
+    pub row: usize,
+    /// Its suspension.
+    pub suspension: hiirs_model::SuspensionKind,
+    /// The config values it sets, as given.
+    pub parameters: std::collections::BTreeMap<String, String>,
+    /// Its indices and where they sit against the limit.
+    pub placement: Placement,
+}
+
+/// What `hiirs bound` reports: the limit (its keys at the top level) and the designs placed
+/// against it (left out when there are none).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BoundReport {
+    /// The limit.
+    #[serde(flatten)]
+    pub limit: PassiveLimit,
+    /// The designs placed against it.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub designs: Vec<PlacedDesign>,
+}
+
+/// Config sections a design placed against the limit may set: its strut. The limit holds
+/// for the configuration's car and road; a design with another vehicle, road, band or
+/// integration would be compared with a limit it was not measured against.
+pub const DESIGN_SECTIONS: [&str; 3] = ["traditional.", "anti_roll_bar.", "hiirs."];
+
+/// Checks that the keys of designs to be placed against the limit set only their strut
+/// ([`DESIGN_SECTIONS`]).
+pub fn check_design_keys(keys: &[String]) -> Result<(), StudyError> {
+    match keys
+        .iter()
+        .find(|k| !DESIGN_SECTIONS.iter().any(|s| k.starts_with(s)))
+    {
+        Some(key) => Err(StudyError::Input(format!(
+            "column '{key}': a design placed against the passive limit sets only traditional.*, \
+             anti_roll_bar.* or hiirs.* keys (the limit holds for the configuration's car and \
+             road; change those with --set or --config)"
+        ))),
+        None => Ok(()),
     }
 }

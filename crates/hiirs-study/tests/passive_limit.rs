@@ -8,9 +8,10 @@ use hiirs_config::Config;
 use hiirs_model::{PassiveFamily, PassiveNetwork, PassiveStrut, Suspension, SuspensionKind};
 use hiirs_spectra::Indices;
 use hiirs_study::passive_limit::{
-    passive_limit, CapPoint, FrontPoint, LimitPosition, PassiveLimit, PassiveLimitError,
-    PassiveLimitSettings, PAPER_TABLE5_ROAD_HOLDING,
+    passive_limit, CapPoint, FrontPoint, LimitPosition, PassiveLimit, PassiveLimitSettings,
+    PAPER_TABLE5_ROAD_HOLDING,
 };
+use hiirs_study::{Silent, StudyError};
 use rand::{Rng, SeedableRng};
 
 /// The limits are costly: each (family, branches) is computed once per test binary.
@@ -26,7 +27,7 @@ fn limit(family: PassiveFamily, branches: usize) -> &'static PassiveLimit {
             branches,
             ..PassiveLimitSettings::default()
         };
-        passive_limit(&Config::default(), &settings).unwrap()
+        passive_limit(&Config::default(), &settings, &Silent).unwrap()
     })
 }
 
@@ -316,8 +317,9 @@ fn bad_settings_are_one_line_errors() {
             "road_holding_caps",
         ),
     ] {
-        let e = passive_limit(&config, &settings).unwrap_err();
-        assert!(matches!(e, PassiveLimitError::Input { .. }), "{e}");
+        let e = passive_limit(&config, &settings, &Silent).unwrap_err();
+        assert!(matches!(e, StudyError::Input(_)), "{e}");
+        assert_eq!(e.exit_code(), 2);
         let text = e.to_string();
         assert!(text.contains(key) && !text.contains('\n'), "{text}");
     }

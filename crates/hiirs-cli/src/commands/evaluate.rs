@@ -7,6 +7,7 @@ use hiirs_report::indices::{batch_csv, indices_table, IndicesJson};
 use hiirs_study::{design, StudyError, Suspension};
 
 use crate::cli::{EvaluateArgs, GlobalArgs};
+use crate::csv_in::read_csv;
 use crate::progress::Bar;
 use crate::stdout::{note, print, print_bytes, print_json, Outcome};
 
@@ -78,40 +79,4 @@ fn run_batch(
         .into());
     }
     Ok(())
-}
-
-/// Rows of a batch file: its trimmed header, each row with its line number, and the rows
-/// that could not be read.
-type CsvRows = (Vec<String>, Vec<(u64, Vec<String>)>, Vec<String>);
-
-fn read_csv(path: &Path) -> Result<CsvRows, StudyError> {
-    let unreadable = |e: csv::Error| StudyError::Input(format!("cannot read {}: {e}", path.display()));
-    let mut reader = csv::ReaderBuilder::new()
-        .trim(csv::Trim::All)
-        .from_path(path)
-        .map_err(unreadable)?;
-    let header: Vec<String> = reader
-        .headers()
-        .map_err(unreadable)?
-        .iter()
-        .map(String::from)
-        .collect();
-    if header.is_empty() || header.iter().all(|h| h.is_empty()) {
-        return Err(StudyError::Input(format!(
-            "{}: the header row must name config keys",
-            path.display()
-        )));
-    }
-    let mut rows = Vec::new();
-    let mut errors = Vec::new();
-    for record in reader.records() {
-        match record {
-            Ok(r) => rows.push((
-                r.position().map(|p| p.line()).unwrap_or(0),
-                r.iter().map(String::from).collect(),
-            )),
-            Err(e) => errors.push(e.to_string()),
-        }
-    }
-    Ok((header, rows, errors))
 }

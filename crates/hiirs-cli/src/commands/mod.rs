@@ -1,5 +1,6 @@
 //! One module per command; none imports another.
 
+pub mod bound;
 pub mod calibrate;
 pub mod config;
 pub mod evaluate;
@@ -30,6 +31,7 @@ pub fn dispatch(cli: &Cli) -> Outcome {
         Command::Simulate(args) => simulate::run(g, args),
         Command::Reproduce(args) => reproduce::run(g, args),
         Command::Calibrate(args) => calibrate::run(g, args),
+        Command::Bound(args) => bound::run(g, args),
     }
 }
 

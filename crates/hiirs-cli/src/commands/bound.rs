@@ -1,0 +1,105 @@
+//! `hiirs bound`: the passive limit (the best ride comfort any passive strut network could
+//! give the car at each road holding) and designs placed against it.
+
+use std::collections::BTreeMap;
+use std::path::Path;
+
+use hiirs_config::Config;
+use hiirs_report::output::OutputDir;
+use hiirs_spectra::Indices;
+use hiirs_study::design::{evaluate_kinds_batch, SUSPENSION_COLUMN};
+use hiirs_study::passive_limit::{
+    check_design_keys, passive_limit, BoundReport, PassiveLimitSettings, PlacedDesign,
+};
+use hiirs_study::{StudyError, Suspension};
+
+use crate::cli::{BoundArgs, GlobalArgs};
+use crate::csv_in::read_csv;
+use crate::progress::Bar;
+use crate::stdout::{print, print_json, Outcome};
+
+/// A design read from the designs file: its suspension, the values it sets, its indices.
+type Design = (Suspension, BTreeMap<String, String>, Indices);
+
+/// Runs the command.
+pub fn run(global: &GlobalArgs, args: &BoundArgs) -> Outcome {
+    let config = super::load_config(global)?;
+    let settings = PassiveLimitSettings {
+        family: args.family,
+        branches: args.branches as usize,
+        population: args.population,
+        generations: args.generations,
+        seed: args.seed,
+        ..PassiveLimitSettings::default()
+    };
+    settings.validate()?;
+    // The designs first: a bad file fails before the minutes of the search.
+    let designs = match &args.designs {
+        Some(path) => read_designs(&config, path, global.quiet)?,
+        None => Vec::new(),
+    };
+    let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
+    let limit = {
+        let bar = Bar::new(global.quiet);
+        passive_limit(&config, &settings, &bar)?
+    };
+    let designs = designs
+        .into_iter()
+        .enumerate()
+        .map(|(n, (suspension, parameters, i))| PlacedDesign {
+            row: n + 1,
+            suspension,
+            parameters,
+            placement: limit.place(i.ride_comfort, i.road_holding),
+        })
+        .collect();
+    let report = BoundReport { limit, designs };
+    if let Some(out) = &mut out {
+        hiirs_report::bound::write_outputs(out, &report)?;
+        super::list_written(out, global.quiet);
+    }
+    if args.json {
+        print_json(&report)
+    } else {
+        print(&hiirs_report::bound::render_text(&report))
+    }
+}
+
+/// Reads and evaluates the designs file; any bad row fails the command, naming its line.
+fn read_designs(config: &Config, path: &Path, quiet: bool) -> Result<Vec<Design>, StudyError> {
+    let file = path.display().to_string();
+    let (header, rows, read_errors) = read_csv(path)?;
+    if let Some(e) = read_errors.first() {
+        return Err(StudyError::Input(format!("{file}: {e}")));
+    }
+    if rows.is_empty() {
+        return Err(StudyError::Input(format!(
+            "{file}: no designs below the header"
+        )));
+    }
+    let keys: Vec<String> = header
+        .iter()
+        .filter(|h| *h != SUSPENSION_COLUMN)
+        .cloned()
+        .collect();
+    check_design_keys(&keys).map_err(|e| e.context(&file))?;
+    let values: Vec<Vec<String>> = rows.iter().map(|(_, v)| v.clone()).collect();
+    let results = {
+        let bar = Bar::new(quiet);
+        evaluate_kinds_batch(config, &header, &values, &bar).map_err(|e| e.context(&file))?
+    };
+    results
+        .into_iter()
+        .zip(&rows)
+        .map(|(result, (line, row))| {
+            let (kind, indices) = result.map_err(|e| e.context(&format!("{file}: line {line}")))?;
+            let parameters = header
+                .iter()
+                .zip(row)
+                .filter(|(h, _)| *h != SUSPENSION_COLUMN)
+                .map(|(h, v)| (h.clone(), v.clone()))
+                .collect();
+            Ok((kind, parameters, indices))
+        })
+        .collect()
+}
