@@ -2,6 +2,7 @@
 //! study's results and claims ([`build_document`]), and every file of the report folder
 //! ([`write_report`]).
 
+mod passive;
 mod sections;
 
 pub use sections::{conflict, evidence, peaks, DECISIONS, MODEL_DEFAULTS};

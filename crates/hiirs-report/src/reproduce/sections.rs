@@ -160,6 +160,7 @@ pub fn document(r: &Results) -> Result<Document, StudyError> {
         ride_section(r)?,
         road_section(r)?,
         pareto_section(r)?,
+        super::passive::section(r)?,
         nonlinear_section(r),
     ];
     sections.push(conclusions_section(r));

@@ -6,6 +6,7 @@ use hiirs_model::SuspensionKind;
 use serde::{Deserialize, Serialize};
 
 use super::{Results, ARB_KEYS, TS_KEY};
+use crate::passive_limit::LimitPosition;
 use crate::stats::Correlation;
 use crate::{paper, Index};
 
@@ -48,6 +49,7 @@ pub fn conclusions(r: &Results) -> Vec<Claim> {
     let mut claims = sensitivity_claims(r);
     claims.extend(optimum_claims(r));
     claims.extend(front_claims(r));
+    claims.push(passive_claim(r));
     claims
 }
 
@@ -264,4 +266,47 @@ fn front_claims(r: &Results) -> Vec<Claim> {
         p[0] < p[1] && p[1] < p[2],
     ));
     claims
+}
+
+/// Issue 16: the paper's optimised HIIRS results against the modal passive limit (any
+/// symmetric interconnection of passive struts, the HIIRS included): each result's distance,
+/// and whether all of them are within reach.
+pub fn passive_claim(r: &Results) -> Claim {
+    let limit = &r.passive.modal;
+    let mut ours = vec![text("against the best passive strut network at the same J2: ")];
+    let mut all_within = true;
+    for (k, (name, j1, j2)) in super::paper_hiirs_points().into_iter().enumerate() {
+        let p = limit.place(j1, j2);
+        if k > 0 {
+            ours.push(text("; "));
+        }
+        ours.push(text(format!("{name} ")));
+        match p.position {
+            LimitPosition::Within => {
+                ours.push(text("within, J1 "));
+                ours.push(Part::Percent(p.distance.unwrap_or(f64::NAN)));
+                ours.push(text(" worse"));
+            }
+            LimitPosition::Beyond => {
+                all_within = false;
+                ours.push(text("beyond, J1 "));
+                ours.push(Part::Percent(p.beyond_by.unwrap_or(f64::NAN)));
+                ours.push(text(" better"));
+            }
+            LimitPosition::OutOfReach => {
+                all_within = false;
+                ours.push(text("out of reach, J2 "));
+                ours.push(Part::Percent(p.road_holding_beyond_by));
+                ours.push(text(" below the least of "));
+                ours.push(Part::Number(limit.least_road_holding));
+                ours.push(text(" N"));
+            }
+        }
+    }
+    claim(
+        "paper-hiirs-within-passive-limit",
+        "The paper's HIIRS results lie within what any passive strut can reach.",
+        ours,
+        all_within,
+    )
 }

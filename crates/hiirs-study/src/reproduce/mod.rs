@@ -8,7 +8,7 @@ pub mod claims;
 pub mod search;
 
 use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
+use hiirs_model::{PassiveFamily, SuspensionKind};
 use hiirs_sim::Comparison;
 use hiirs_spectra::{Indices, ResponseSpectra};
 use serde::Serialize;
@@ -17,6 +17,7 @@ use crate::design::DesignEvaluator;
 use crate::front::{self, ParetoSettings};
 use crate::optimize::{self, OptimizeSettings};
 use crate::paper;
+use crate::passive_limit::{passive_limit, PassiveLimit, PassiveLimitSettings};
 use crate::progress::{Progress, Silent};
 use crate::sensitivity::{self, SensitivityReport, SensitivitySettings};
 use crate::{response, simulate, Index, StudyError};
@@ -44,6 +45,14 @@ pub struct Budget {
     pub sim_duration: f64,
     /// Frequencies of the spectra in the figures.
     pub spectra_points: usize,
+    /// NSGA-II population of each passive-limit run.
+    pub limit_population: usize,
+    /// NSGA-II generations of each passive-limit run.
+    pub limit_generations: usize,
+    /// Merged NSGA-II runs per passive-limit family.
+    pub limit_restarts: usize,
+    /// Evaluations of each polishing search of the passive limit.
+    pub limit_polish_evaluations: usize,
 }
 
 impl Budget {
@@ -60,6 +69,10 @@ impl Budget {
             sim_seeds: 4,
             sim_duration: 30.0,
             spectra_points: 800,
+            limit_population: LIMIT_DEFAULTS.population,
+            limit_generations: LIMIT_DEFAULTS.generations,
+            limit_restarts: LIMIT_DEFAULTS.restarts,
+            limit_polish_evaluations: LIMIT_DEFAULTS.polish_evaluations,
         }
     }
 
@@ -76,8 +89,70 @@ impl Budget {
             sim_seeds: 2,
             sim_duration: 3.0,
             spectra_points: 240,
+            limit_population: 40,
+            limit_generations: 40,
+            limit_restarts: 2,
+            limit_polish_evaluations: 400,
         }
     }
+}
+
+/// The passive-limit settings of the full budget: the library's defaults (modal, two
+/// Maxwell branches, four runs of 100 × 200 and the polishing).
+const LIMIT_DEFAULTS: PassiveLimitSettings = PassiveLimitSettings {
+    family: PassiveFamily::Modal,
+    branches: 2,
+    population: 100,
+    generations: 200,
+    seed: crate::DEFAULT_SEED,
+    restarts: 4,
+    road_holding_caps: None,
+    polish_evaluations: 1500,
+};
+
+/// The passive limits of the car (issue 16): the best ride comfort any passive strut
+/// network reaches at each road holding, with the same network on both sides and with
+/// separate bounce and roll networks (any symmetric interconnection, the HIIRS included).
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct PassiveLimits {
+    /// The same network on both struts.
+    pub per_side: PassiveLimit,
+    /// Bounce and roll networks and a roll spring.
+    pub modal: PassiveLimit,
+}
+
+/// The paper's optimised HIIRS results as (name, J1, J2): the Table 5 ride-comfort optimum,
+/// the Table 6 road-holding optimum (J1 and J2 from Table 7) and Table 8's X1–X3.
+pub fn paper_hiirs_points() -> [(&'static str, f64, f64); 5] {
+    let x = |k: usize| (paper::TABLE8[k].j1, paper::TABLE8[k].j2);
+    [
+        ("Table 5 HIIRS (ride comfort optimum)", paper::T7_J1[0], paper::T7_J2[0]),
+        ("Table 6 HIIRS (road holding optimum)", paper::T7_J1[1], paper::T7_J2[1]),
+        ("Table 8 X1", x(0).0, x(0).1),
+        ("Table 8 X2", x(1).0, x(1).1),
+        ("Table 8 X3", x(2).0, x(2).1),
+    ]
+}
+
+/// Both passive limits of `config` with the budget's NSGA-II and polishing.
+fn passive_limits(
+    config: &Config,
+    budget: &Budget,
+    seed: u64,
+) -> Result<PassiveLimits, StudyError> {
+    let settings = |family| PassiveLimitSettings {
+        family,
+        population: budget.limit_population,
+        generations: budget.limit_generations,
+        restarts: budget.limit_restarts,
+        polish_evaluations: budget.limit_polish_evaluations,
+        seed,
+        ..LIMIT_DEFAULTS
+    };
+    Ok(PassiveLimits {
+        per_side: passive_limit(config, &settings(PassiveFamily::PerSide), &Silent)?,
+        modal: passive_limit(config, &settings(PassiveFamily::Modal), &Silent)?,
+    })
 }
 
 /// One evaluated design.
@@ -187,6 +262,8 @@ pub struct Results {
     /// The linear-vs-nonlinear comparison of the initial TS and HIIRS (`None` when the
     /// budget skips it; the error text when the simulation failed).
     pub nonlinear: Option<Result<Comparison, String>>,
+    /// The passive limits.
+    pub passive: PassiveLimits,
 }
 
 /// Keys of the ARB search (k_a, c_e).
@@ -335,7 +412,7 @@ fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, StudyError> {
 }
 
 /// The stages of [`compute`], in order (one progress step each).
-pub const STAGES: [&str; 8] = [
+pub const STAGES: [&str; 9] = [
     "initial designs",
     "Morris screening",
     "ride comfort optima",
@@ -343,6 +420,7 @@ pub const STAGES: [&str; 8] = [
     "roll acceleration optima",
     "three-objective front",
     "linear vs nonlinear",
+    "passive limit",
     "spectra",
 ];
 
@@ -401,6 +479,8 @@ pub fn compute(
             .map_err(|e| e.to_string())
     });
     step(7);
+    let passive = passive_limits(config, budget, seed)?;
+    step(8);
     let spectra = spectra(config, budget, &initial, &ride, &road, &front)?;
     progress.advance(1);
     Ok(Results {
@@ -416,6 +496,7 @@ pub fn compute(
         front,
         nonlinear,
         spectra,
+        passive,
     })
 }
 
@@ -536,6 +617,7 @@ impl Serialize for Results {
             roll_optima: &'a [Design; 2],
             nonlinear: serde_json::Value,
             front: FrontJson,
+            passive_limit: &'a PassiveLimits,
         }
         Json {
             seed: self.seed,
@@ -556,6 +638,7 @@ impl Serialize for Results {
                 size: f.params.len(),
                 picks,
             },
+            passive_limit: &self.passive,
         }
         .serialize(s)
     }
