@@ -53,11 +53,22 @@ fn report(with_designs: bool) -> BoundReport {
 fn the_bound_json_has_the_issues_shape() {
     let value: serde_json::Value =
         serde_json::from_str(&hiirs_report::json_text(&report(false)).unwrap()).unwrap();
-    let mut keys: Vec<&str> = value.as_object().unwrap().keys().map(String::as_str).collect();
+    let mut keys: Vec<&str> = value
+        .as_object()
+        .unwrap()
+        .keys()
+        .map(String::as_str)
+        .collect();
     keys.sort_unstable();
     assert_eq!(
         keys,
-        ["best_ride_comfort_at", "branches", "family", "front", "least_road_holding"]
+        [
+            "best_ride_comfort_at",
+            "branches",
+            "family",
+            "front",
+            "least_road_holding"
+        ]
     );
     assert_eq!(value["family"], "per-side");
     assert_eq!(value["branches"], 1);
@@ -93,7 +104,11 @@ fn the_bound_text_and_files() {
     hiirs_report::bound::write_outputs(&mut out, &r).unwrap();
     let csv = std::fs::read_to_string(dir.path().join("passive_limit_front.csv")).unwrap();
     assert_eq!(csv.lines().count(), r.limit.front.len() + 1);
-    assert!(csv.lines().next().unwrap().contains("bounce.maxwell1.stiffness"));
+    assert!(csv
+        .lines()
+        .next()
+        .unwrap()
+        .contains("bounce.maxwell1.stiffness"));
     let placed = std::fs::read_to_string(dir.path().join("designs_placement.csv")).unwrap();
     assert!(placed.lines().nth(1).unwrap().contains("beyond"));
     let svg = std::fs::read_to_string(dir.path().join("passive_limit.svg")).unwrap();
@@ -137,11 +152,22 @@ fn the_report_section_draws_its_data() {
     check_draws_data(&svg, 7, 2).unwrap();
     let marks = data_marks(&svg);
     let r = results();
-    for (k, limit) in [&r.passive.per_side, &r.passive.modal].into_iter().enumerate() {
-        assert!(marks[k].line_points >= limit.front.len().min(3), "{k}: {:?}", marks[k]);
+    for (k, limit) in [&r.passive.per_side, &r.passive.modal]
+        .into_iter()
+        .enumerate()
+    {
+        assert!(
+            marks[k].line_points >= limit.front.len().min(3),
+            "{k}: {:?}",
+            marks[k]
+        );
     }
     // The paper's five results (and a legend marker).
-    assert!(marks[6].markers > paper_hiirs_points().len(), "{:?}", marks[6]);
+    assert!(
+        marks[6].markers > paper_hiirs_points().len(),
+        "{:?}",
+        marks[6]
+    );
 }
 
 /// The table places each of the paper's five results, flagged when beyond the limit, and the
@@ -165,16 +191,25 @@ fn the_report_places_the_papers_results() {
     assert_eq!(paper_rows.len(), paper_hiirs_points().len());
     let modal = &results().passive.modal;
     for (row, (_, j1, j2)) in paper_rows.iter().zip(paper_hiirs_points()) {
-        let beyond = modal.place(j1, j2).position != hiirs_study::passive_limit::LimitPosition::Within;
+        let beyond =
+            modal.place(j1, j2).position != hiirs_study::passive_limit::LimitPosition::Within;
         assert_eq!(row[5].flagged, beyond, "{row:?}");
     }
-    assert!(paper_rows[0][5].text.starts_with("beyond"), "{:?}", paper_rows[0]);
+    assert!(
+        paper_rows[0][5].text.starts_with("beyond"),
+        "{:?}",
+        paper_rows[0]
+    );
     let scorecard = section("conclusions");
     let line = scorecard
         .blocks
         .iter()
         .find_map(|b| match b {
-            Block::Table(t) => t.rows.iter().find(|r| r[0].text.contains("passive strut")).cloned(),
+            Block::Table(t) => t
+                .rows
+                .iter()
+                .find(|r| r[0].text.contains("passive strut"))
+                .cloned(),
             _ => None,
         })
         .expect("the passive-limit conclusion");

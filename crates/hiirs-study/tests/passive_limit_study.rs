@@ -55,15 +55,30 @@ fn our_optima_and_front_lie_inside_the_modal_limit() {
         &r.road.arb,
         &r.road.hiirs,
     ] {
-        assert_within(modal, &d.label, d.indices.ride_comfort, d.indices.road_holding);
+        assert_within(
+            modal,
+            &d.label,
+            d.indices.ride_comfort,
+            d.indices.road_holding,
+        );
     }
     for d in [&r.ride.ts, &r.road.ts] {
         let i = &d.indices;
-        assert_within(&r.passive.per_side, &d.label, i.ride_comfort, i.road_holding);
+        assert_within(
+            &r.passive.per_side,
+            &d.label,
+            i.ride_comfort,
+            i.road_holding,
+        );
     }
     assert!(r.front.indices.len() >= 3);
     for (k, i) in r.front.indices.iter().enumerate() {
-        assert_within(modal, &format!("front design {k}"), i.ride_comfort, i.road_holding);
+        assert_within(
+            modal,
+            &format!("front design {k}"),
+            i.ride_comfort,
+            i.road_holding,
+        );
     }
     // Any symmetric interconnection contains the per-side struts.
     let at = |l: &PassiveLimit| l.ride_comfort_limit(3000.0).unwrap();
@@ -82,7 +97,12 @@ fn the_papers_hiirs_results_lie_beyond_the_limit() {
     assert!(place(0).beyond_by.unwrap() > 0.15, "{:?}", place(0));
     assert_eq!(place(2).position, LimitPosition::Beyond, "{:?}", place(2));
     for k in [1, 3] {
-        assert_eq!(place(k).position, LimitPosition::OutOfReach, "{:?}", place(k));
+        assert_eq!(
+            place(k).position,
+            LimitPosition::OutOfReach,
+            "{:?}",
+            place(k)
+        );
         assert!(place(k).road_holding_beyond_by > 0.0);
     }
     let claim = passive_claim(r);
@@ -141,13 +161,16 @@ fn a_mixed_batch_evaluates_each_row_as_its_suspension() {
     assert!(e.is_input() && e.to_string().contains("bogus"), "{e}");
     assert_eq!(results[3].as_ref().unwrap().0, Suspension::Arb);
 
-    let e = evaluate_kinds_batch(&base, &strings(&["traditional.damping"]), &[], &Silent)
-        .unwrap_err();
+    let e =
+        evaluate_kinds_batch(&base, &strings(&["traditional.damping"]), &[], &Silent).unwrap_err();
     assert!(e.is_input() && e.to_string().contains("suspension"), "{e}");
     for key in ["vehicle.sprung_mass", "road.class"] {
         let e = check_design_keys(&strings(&["hiirs.cylinder_bore", key])).unwrap_err();
         let text = e.to_string();
-        assert!(e.is_input() && text.contains(key) && !text.contains('\n'), "{text}");
+        assert!(
+            e.is_input() && text.contains(key) && !text.contains('\n'),
+            "{text}"
+        );
     }
     assert!(check_design_keys(&strings(&["anti_roll_bar.stiffness", "hiirs.pipe_length"])).is_ok());
 }

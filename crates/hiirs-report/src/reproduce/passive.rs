@@ -21,8 +21,14 @@ fn j1_j2(d: &Design) -> (f64, f64) {
 /// The point sets of the figure, in the order of the chart's series after the two limits.
 pub fn point_sets(r: &Results) -> Vec<PointSet> {
     vec![
-        ("our TS optima (J1, J2)".into(), vec![j1_j2(&r.ride.ts), j1_j2(&r.road.ts)]),
-        ("our ARB optima (J1, J2)".into(), vec![j1_j2(&r.ride.arb), j1_j2(&r.road.arb)]),
+        (
+            "our TS optima (J1, J2)".into(),
+            vec![j1_j2(&r.ride.ts), j1_j2(&r.road.ts)],
+        ),
+        (
+            "our ARB optima (J1, J2)".into(),
+            vec![j1_j2(&r.ride.arb), j1_j2(&r.road.arb)],
+        ),
         (
             "our HIIRS optima (J1, J2)".into(),
             vec![j1_j2(&r.ride.hiirs), j1_j2(&r.road.hiirs)],
@@ -69,7 +75,14 @@ fn placement_table(r: &Results) -> Table {
         .iter()
         .map(|(name, j1, j2)| (format!("paper: {name}"), *j1, *j2, true))
         .collect();
-    for d in [&r.ride.ts, &r.ride.arb, &r.ride.hiirs, &r.road.ts, &r.road.arb, &r.road.hiirs] {
+    for d in [
+        &r.ride.ts,
+        &r.ride.arb,
+        &r.ride.hiirs,
+        &r.road.ts,
+        &r.road.arb,
+        &r.road.hiirs,
+    ] {
         let (j1, j2) = j1_j2(d);
         rows.push((format!("ours: {}", d.label), j1, j2, false));
     }
@@ -101,7 +114,12 @@ fn placement_table(r: &Results) -> Table {
 /// Whether all of our HIIRS designs (optima and front) lie within the modal limit.
 fn ours_within(r: &Results) -> bool {
     let mut points = vec![j1_j2(&r.ride.hiirs), j1_j2(&r.road.hiirs)];
-    points.extend(r.front.indices.iter().map(|i| (i.ride_comfort, i.road_holding)));
+    points.extend(
+        r.front
+            .indices
+            .iter()
+            .map(|i| (i.ride_comfort, i.road_holding)),
+    );
     points
         .iter()
         .all(|&(j1, j2)| r.passive.modal.place(j1, j2).position == LimitPosition::Within)
@@ -113,7 +131,10 @@ pub fn section(r: &Results) -> Result<Section, StudyError> {
     let claim = passive_claim(r);
     let svg = limit_chart(
         "The passive limit in the J1–J2 plane",
-        &[("per-side passive limit", side), ("modal passive limit", modal)],
+        &[
+            ("per-side passive limit", side),
+            ("modal passive limit", modal),
+        ],
         &point_sets(r),
     )?;
     let ours = if ours_within(r) {

@@ -273,7 +273,9 @@ fn front_claims(r: &Results) -> Vec<Claim> {
 /// and whether all of them are within reach.
 pub fn passive_claim(r: &Results) -> Claim {
     let limit = &r.passive.modal;
-    let mut ours = vec![text("against the best passive strut network at the same J2: ")];
+    let mut ours = vec![text(
+        "against the best passive strut network at the same J2: ",
+    )];
     let mut all_within = true;
     for (k, (name, j1, j2)) in super::paper_hiirs_points().into_iter().enumerate() {
         let p = limit.place(j1, j2);

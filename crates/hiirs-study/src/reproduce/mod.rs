@@ -126,8 +126,16 @@ pub struct PassiveLimits {
 pub fn paper_hiirs_points() -> [(&'static str, f64, f64); 5] {
     let x = |k: usize| (paper::TABLE8[k].j1, paper::TABLE8[k].j2);
     [
-        ("Table 5 HIIRS (ride comfort optimum)", paper::T7_J1[0], paper::T7_J2[0]),
-        ("Table 6 HIIRS (road holding optimum)", paper::T7_J1[1], paper::T7_J2[1]),
+        (
+            "Table 5 HIIRS (ride comfort optimum)",
+            paper::T7_J1[0],
+            paper::T7_J2[0],
+        ),
+        (
+            "Table 6 HIIRS (road holding optimum)",
+            paper::T7_J1[1],
+            paper::T7_J2[1],
+        ),
         ("Table 8 X1", x(0).0, x(0).1),
         ("Table 8 X2", x(1).0, x(1).1),
         ("Table 8 X3", x(2).0, x(2).1),
