@@ -125,6 +125,14 @@ pub fn write_report(
             )?;
         }
     }
+    // The passive-limit fronts.
+    for (family, limit) in [
+        ("per_side", &results.passive.per_side),
+        ("modal", &results.passive.modal),
+    ] {
+        let csv = crate::bound::front_csv(limit)?;
+        out.write(&format!("passive_limit_{family}.csv"), csv.as_bytes())?;
+    }
     out.write("results.json", crate::json_text(results)?.as_bytes())?;
     out.write("report.md", markdown::render(document).as_bytes())?;
     out.write("index.html", html::render(document).as_bytes())?;
