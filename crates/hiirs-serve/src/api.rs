@@ -12,7 +12,7 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use hiirs_config::Config;
 use hiirs_study::front::ParetoSettings;
-use hiirs_study::passive_limit::{passive_limit, PassiveLimitError, PassiveLimitSettings};
+use hiirs_study::passive_limit::{passive_limit, PassiveLimitSettings};
 use hiirs_study::sensitivity::{SensitivityRequest, SensitivitySettings};
 use hiirs_study::{Index, StudyError, Suspension};
 use serde::de::DeserializeOwned;
@@ -541,14 +541,7 @@ async fn start_passive(
     let status = state.jobs.start(
         "passive",
         Box::new(move |progress| {
-            progress.stage("passive limit", 1);
-            let limit = passive_limit(&config, &settings).map_err(|e| match e {
-                PassiveLimitError::Config(_) | PassiveLimitError::Input { .. } => {
-                    StudyError::Input(e.to_string())
-                }
-                other => StudyError::Numerical(other.to_string()),
-            })?;
-            progress.advance(1);
+            let limit = passive_limit(&config, &settings, progress)?;
             to_value(&limit)
         }),
     )?;

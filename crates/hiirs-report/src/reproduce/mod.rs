@@ -2,6 +2,7 @@
 //! study's results and claims ([`build_document`]), and every file of the report folder
 //! ([`write_report`]).
 
+mod passive;
 mod physical;
 mod sections;
 
@@ -124,6 +125,14 @@ pub fn write_report(
                 response::frf_csv(spectra)?.as_bytes(),
             )?;
         }
+    }
+    // The passive-limit fronts.
+    for (family, limit) in [
+        ("per_side", &results.passive.per_side),
+        ("modal", &results.passive.modal),
+    ] {
+        let csv = crate::bound::front_csv(limit)?;
+        out.write(&format!("passive_limit_{family}.csv"), csv.as_bytes())?;
     }
     out.write("results.json", crate::json_text(results)?.as_bytes())?;
     out.write("report.md", markdown::render(document).as_bytes())?;
