@@ -1,25 +1,6 @@
 //! End-to-end tests of `hiirs simulate`.
 
-use std::process::{Command, Output};
-
-fn hiirs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hiirs"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn assert_input_error(args: &[&str], needle: &str) {
-    let o = hiirs(args);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-    assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: {err}");
-}
+use super::helpers::{assert_input_error, hiirs, stderr};
 
 #[test]
 fn bad_simulate_input_is_a_one_line_exit_2() {

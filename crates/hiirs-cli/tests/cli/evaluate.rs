@@ -1,31 +1,9 @@
-//! End-to-end tests of the `hiirs` binary: outputs, exit codes and error messages.
+//! `hiirs evaluate`, `hiirs config` and `hiirs response`: outputs, exit codes and error
+//! messages.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn hiirs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hiirs"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Bad input: exit code 2 and a single line naming what is wrong.
-fn assert_input_error(args: &[&str], needle: &str) {
-    let o = hiirs(args);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {err}"
-    );
-}
+use super::helpers::{assert_input_error, hiirs, stderr};
 
 #[test]
 fn evaluate_json_has_the_documented_keys() {

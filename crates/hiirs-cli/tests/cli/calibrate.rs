@@ -2,27 +2,9 @@
 //! tests (recovery, identifiability, targets validation) are in hiirs-study's
 //! tests/calibrate.rs.
 
-use std::path::Path;
-use std::process::{Command, Output};
-
 use hiirs_config::Config;
 
-fn hiirs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hiirs"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
-
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-fn write(dir: &Path, name: &str, text: &str) -> String {
-    let p = dir.join(name);
-    std::fs::write(&p, text).unwrap();
-    p.display().to_string()
-}
+use super::helpers::{hiirs, stderr, write};
 
 #[test]
 fn command_writes_a_loadable_config_and_json_with_the_seed() {

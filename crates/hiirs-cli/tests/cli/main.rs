@@ -1,0 +1,11 @@
+//! End-to-end tests of the `hiirs` binary, one module per command: outputs, exit codes and
+//! error messages. The study itself is tested in hiirs-study's tests, the rendering in
+//! hiirs-report's.
+
+mod calibrate;
+mod evaluate;
+mod helpers;
+mod optimize;
+mod reproduce;
+mod sensitivity;
+mod simulate;
