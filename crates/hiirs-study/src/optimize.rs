@@ -209,7 +209,8 @@ pub fn optimize(
     let initial = DesignPoint {
         indices: problem
             .indices(&initial_design)
-            .map_err(|e| StudyError::Input(format!("the initial design: {e}")))?,
+            // Keeps the kind: a design the model cannot evaluate is a numerical failure.
+            .map_err(|e| e.context("the initial design"))?,
         design: initial_design,
     };
     let ga = GeneticAlgorithm::new(settings.ga_settings())?;

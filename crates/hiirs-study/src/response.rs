@@ -29,10 +29,35 @@ pub fn compute(
             let car = config.half_car(*kind)?;
             let evaluator = config.evaluator()?;
             let grid = log_grid(config.band.f_min, config.band.f_max, points);
-            Ok((
-                name.clone(),
-                response_spectra(&car, evaluator.road(), &grid)?,
-            ))
+            let spectra = response_spectra(&car, evaluator.road(), &grid)?;
+            check_finite(name, &spectra)?;
+            Ok((name.clone(), spectra))
         })
         .collect()
+}
+
+/// A spectrum that overflowed is a numerical failure, never a silent `inf` in a table.
+fn check_finite(name: &str, s: &ResponseSpectra) -> Result<(), StudyError> {
+    let series = [
+        &s.bounce_acceleration,
+        &s.bounce_acceleration_weighted,
+        &s.roll_acceleration,
+        &s.roll_acceleration_weighted,
+        &s.tire_load_left,
+        &s.tire_load_right,
+        &s.motor_flow_left,
+        &s.motor_flow_right,
+    ];
+    let magnitudes = s.magnitude.iter().flatten();
+    let bad = series
+        .into_iter()
+        .chain(magnitudes)
+        .flat_map(|v| v.iter().zip(&s.frequency))
+        .find(|(v, _)| !v.is_finite());
+    match bad {
+        Some((_, f)) => Err(StudyError::Numerical(format!(
+            "{name}: the response is not finite at {f} Hz"
+        ))),
+        None => Ok(()),
+    }
 }

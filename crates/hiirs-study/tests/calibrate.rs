@@ -436,3 +436,69 @@ fn report_json_has_the_command_shape_and_reads_back() {
     assert_eq!(back.parameters, report.parameters);
     assert_eq!(back.residuals, report.residuals);
 }
+
+/// `examples/paper-targets.toml` (the paper's published HIIRS results) parses into its five
+/// cases with their designs and values, and a fit to it lowers the misfit; the fitted
+/// model's values are those of an independent evaluation of the fitted config with each
+/// case's design, and the reported relative errors follow from them.
+#[test]
+fn the_paper_targets_example_parses_and_fits() {
+    let path =
+        std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper-targets.toml");
+    let targets = Targets::load(&path).unwrap();
+    let names: Vec<&str> = targets.cases.iter().map(|c| c.name.as_str()).collect();
+    assert_eq!(
+        names,
+        [
+            "table5-ride-comfort-optimum",
+            "table6-road-holding-optimum",
+            "table8-X1",
+            "table8-X2",
+            "table8-X3"
+        ]
+    );
+    assert_eq!(targets.num_measurements(), 4 + 2 + 5 + 5 + 5);
+    let t5 = &targets.cases[0];
+    assert!(t5
+        .design
+        .iter()
+        .any(|(k, v)| k == "hiirs.external_resistance" && v.parse::<f64>().unwrap() == 203.0));
+    let j1 = t5
+        .measured
+        .iter()
+        .find(|m| m.index == Index::RideComfort)
+        .unwrap();
+    assert_eq!(j1.value, hiirs_study::paper::T5_HIIRS.j1[1]);
+    assert_eq!(j1.uncertainty, 0.05);
+
+    let settings = CalibrationSettings {
+        generations: 3,
+        ..CalibrationSettings::new(SuspensionKind::Hiirs)
+    };
+    let report = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    eprintln!(
+        "paper targets: RMS log error {:.4} -> {:.4}",
+        report.rms_log_error_start, report.rms_log_error
+    );
+    assert!(report.cost <= report.start_cost);
+    assert!(report.rms_log_error < report.rms_log_error_start);
+    assert_eq!(report.residuals.len(), targets.num_measurements());
+    for r in &report.residuals {
+        let case = targets.cases.iter().find(|c| c.name == r.case).unwrap();
+        let mut config = report.config.clone();
+        for (k, v) in &case.design {
+            config.set(k, v).unwrap();
+        }
+        let direct = r
+            .index
+            .value(&hiirs_study::design::evaluate(&config, SuspensionKind::Hiirs).unwrap());
+        assert!(
+            (direct - r.model).abs() <= 1e-9 * direct.abs(),
+            "{} {}: {direct} vs {}",
+            r.case,
+            r.index,
+            r.model
+        );
+        assert!((r.relative_error - (r.model / r.measured - 1.0)).abs() < 1e-12);
+    }
+}

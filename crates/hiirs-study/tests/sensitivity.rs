@@ -7,9 +7,18 @@ use hiirs_study::{Silent, DEFAULT_SEED};
 /// The paper's screening (nine Table 3 parameters, r = 100, p = 4, seed 2023) with our model,
 /// printed beside Table 4. Asserted: what holds for our model over seeds 1–12 (checked when
 /// this test was written), not the paper's ranking, which our model only partly reproduces.
+///
+/// Why the rankings below are pins of our model's results and not a reference: no
+/// independent Morris ranking of this model exists, and the paper's Table 4 is exactly what
+/// MODEL.md §7 says the model need not reproduce. The pins are seed-robust properties (they
+/// held for seeds 1–12), not one sample's numbers; the first rank of J1 and J2 is also
+/// checked by a second, independent estimator in `one_at_a_time_sweeps_agree_on_the_first_rank`.
+/// The distribution checks (shares sum to 1, ranks a permutation, cumulative monotone) are
+/// invariants.
 #[test]
 fn paper_screening_vs_table4() {
     let settings = SensitivitySettings::default();
+    // Spec: the default run is the paper's screening, with the one default seed.
     assert_eq!(settings.seed, DEFAULT_SEED);
     assert!(settings.is_paper_table());
     let report = screen(&Config::default(), &settings, &Silent).expect("screening runs");
@@ -118,4 +127,38 @@ fn library_settings_match_the_command_defaults() {
     assert_eq!(settings.trajectories, 100);
     assert_eq!(settings.levels, 4);
     assert_eq!(settings.evaluations(), 1000);
+}
+
+/// A second estimator of the first rank: from the centre of the Table 3 box, sweep each
+/// parameter alone over its range (9 levels) and take the swing (max − min) of J1 and J2.
+/// The widest swing must be the parameter Morris ranks first (D_c).
+#[test]
+fn one_at_a_time_sweeps_agree_on_the_first_rank() {
+    use hiirs_study::Index;
+    let centre = |p: &hiirs_study::sensitivity::PaperParameter| 0.5 * (p.lower + p.upper);
+    for index in [Index::RideComfort, Index::RoadHolding] {
+        let swings: Vec<(f64, &str)> = PAPER_PARAMETERS
+            .iter()
+            .map(|p| {
+                let values: Vec<f64> = (0..9)
+                    .map(|k| {
+                        let mut config = Config::default();
+                        for q in &PAPER_PARAMETERS {
+                            config.set(q.key, &centre(q).to_string()).unwrap();
+                        }
+                        let x = p.lower + (p.upper - p.lower) * k as f64 / 8.0;
+                        config.set(p.key, &x.to_string()).unwrap();
+                        let kind = hiirs_study::Suspension::Hiirs;
+                        index.value(&hiirs_study::design::evaluate(&config, kind).unwrap())
+                    })
+                    .collect();
+                let max = values.iter().cloned().fold(f64::MIN, f64::max);
+                let min = values.iter().cloned().fold(f64::MAX, f64::min);
+                (max - min, p.key)
+            })
+            .collect();
+        let widest = swings.iter().max_by(|a, b| a.0.total_cmp(&b.0)).unwrap();
+        eprintln!("{index}: one-at-a-time swings {swings:?}");
+        assert_eq!(widest.1, "hiirs.cylinder_bore", "{index}");
+    }
 }

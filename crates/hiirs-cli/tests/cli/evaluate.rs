@@ -3,6 +3,8 @@
 
 use std::path::Path;
 
+use hiirs_report::chart::data_marks;
+
 use super::helpers::{assert_input_error, hiirs, stderr};
 
 #[test]
@@ -38,7 +40,25 @@ fn evaluate_json_has_the_documented_keys() {
     ]);
     let v: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
     assert!(v.is_object());
-    assert!((v["ride_comfort"].as_f64().unwrap() - 1.0023).abs() < 1e-3);
+    // The command prints the library's value for the config with --set applied, and that
+    // value is the paper's Table 5 TS optimum (1.0254 at C_e = 2438) within MODEL.md §7's
+    // stated 3 % gap.
+    let mut config = hiirs_config::Config::default();
+    config.set("traditional.damping", "2438").unwrap();
+    let library = hiirs_study::design::evaluate(&config, hiirs_study::Suspension::Ts).unwrap();
+    let printed = v["ride_comfort"].as_f64().unwrap();
+    assert_eq!(printed, library.ride_comfort);
+    let paper = hiirs_study::paper::T5_TS.j1[1];
+    assert!(
+        (printed - paper).abs() / paper < 0.03,
+        "{printed} vs {paper}"
+    );
+    let default = hiirs(&["evaluate", "--suspension", "ts", "--json"]);
+    let default: serde_json::Value = serde_json::from_slice(&default.stdout).unwrap();
+    assert_ne!(
+        default["ride_comfort"], v["ride_comfort"],
+        "--set was applied"
+    );
 }
 
 #[test]
@@ -152,9 +172,11 @@ fn batch_reports_bad_rows_and_writes_the_others() {
     );
 }
 
-fn svg_has_drawing(path: &Path) -> bool {
-    let text = std::fs::read_to_string(path).unwrap();
-    text.contains("<svg") && (text.contains("<polyline") || text.contains("<path"))
+/// Whether the chart draws `points` points in each of the series colours `series` (the data,
+/// not only the axes: [`data_marks`]).
+fn draws_series(path: &Path, series: &[usize], points: usize) -> bool {
+    let marks = data_marks(&std::fs::read_to_string(path).unwrap());
+    series.iter().all(|&k| marks[k].line_points >= points)
 }
 
 #[test]
@@ -177,13 +199,15 @@ fn response_writes_csv_and_svg_for_every_suspension() {
         assert_eq!(r.records().count(), 200);
         assert!(dir.path().join(format!("frf_{name}.csv")).exists());
     }
-    for svg in [
-        "bounce_acceleration_psd.svg",
-        "roll_acceleration_psd.svg",
-        "tire_load_psd.svg",
-        "left_wheel_right_road.svg",
-        "motor_flow_psd.svg",
+    // One curve of 200 points per suspension; the motor flow of the HIIRS only (its colour
+    // is the third).
+    for (svg, series) in [
+        ("bounce_acceleration_psd.svg", &[0, 1, 2][..]),
+        ("roll_acceleration_psd.svg", &[0, 1, 2]),
+        ("tire_load_psd.svg", &[0, 1, 2]),
+        ("left_wheel_right_road.svg", &[0, 1, 2]),
+        ("motor_flow_psd.svg", &[2]),
     ] {
-        assert!(svg_has_drawing(&dir.path().join(svg)), "{svg}");
+        assert!(draws_series(&dir.path().join(svg), series, 200), "{svg}");
     }
 }

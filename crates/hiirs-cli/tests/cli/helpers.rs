@@ -36,7 +36,6 @@ pub fn assert_input_error(args: &[&str], needle: &str) {
 }
 
 /// A numerical failure: exit code 1 and a single line containing `needle`.
-#[allow(dead_code)] // used by the exit-code tests added next
 pub fn assert_numerical_error(args: &[&str], needle: &str) {
     let o = hiirs(args);
     let err = stderr(&o);

@@ -5,6 +5,7 @@
 mod calibrate;
 mod evaluate;
 mod helpers;
+mod numerical;
 mod optimize;
 mod reproduce;
 mod sensitivity;

@@ -99,7 +99,12 @@ fn json_outputs_have_the_documented_structure() {
     for key in ["ride_comfort", "road_holding", "harvested_power"] {
         assert!(v["extremes"][key]["design"]["hiirs.motor_displacement"].is_f64());
     }
-    assert!(v["hypervolume"].as_f64().unwrap() >= 0.0);
+    // The normalised hypervolume is a share of the box, and it is the last of its history.
+    let hv = v["hypervolume"].as_f64().unwrap();
+    assert!(hv > 0.0 && hv <= 1.0, "{hv}");
+    let history = v["hypervolume_history"].as_array().unwrap();
+    assert_eq!(history.len(), 3, "generations 0, 1, 2");
+    assert_eq!(history.last().unwrap()["hypervolume"].as_f64().unwrap(), hv);
     for file in [
         "front.csv",
         "front.json",
@@ -246,4 +251,46 @@ fn a_failed_evaluation_names_the_design() {
     assert_eq!(o.status.code(), Some(1), "{err}");
     assert!(err.contains("hiirs.cylinder_bore=-"), "{err}");
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+}
+
+/// `hiirs optimize --checkpoint` then `--resume` ends bit-identically to one uninterrupted
+/// run (the JSON printed is the same byte for byte, but for nothing), and resuming a
+/// checkpoint that already reached the target generation returns its result without
+/// evaluating again.
+#[test]
+fn a_resumed_optimize_run_ends_bit_identically_and_a_finished_one_is_returned() {
+    let dir = tempfile::tempdir().unwrap();
+    let cp = dir.path().join("ga.json");
+    let cp = cp.to_str().unwrap();
+    let small = [
+        "optimize",
+        "--suspension",
+        "hiirs",
+        "--objective",
+        "ride_comfort",
+        "--population",
+        "6",
+        "--json",
+        "-q",
+    ];
+    let run = |extra: &[&str]| hiirs(&[&small[..], extra].concat());
+    let whole = run(&["--generations", "6"]);
+    assert!(whole.status.success(), "{}", stderr(&whole));
+    let part = json(&run(&["--generations", "3", "--checkpoint", cp]));
+    assert_eq!(part["generations"], 3);
+    let resumed = run(&["--generations", "6", "--resume", cp, "--seed", "99"]);
+    assert!(resumed.status.success(), "{}", stderr(&resumed));
+    assert_eq!(
+        String::from_utf8_lossy(&resumed.stdout),
+        String::from_utf8_lossy(&whole.stdout),
+        "resumed and uninterrupted runs differ"
+    );
+    // A checkpoint at generation 6 resumed to 6: the same result, no new evaluation.
+    let cp6 = dir.path().join("ga6.json");
+    let cp6 = cp6.to_str().unwrap();
+    let done = json(&run(&["--generations", "6", "--checkpoint", cp6]));
+    let again = json(&run(&["--generations", "6", "--resume", cp6]));
+    assert_eq!(again, done);
+    assert_eq!(again["evaluations"], done["evaluations"]);
+    assert_eq!(again["generations"], 6);
 }

@@ -4,6 +4,8 @@
 use std::path::Path;
 use std::process::Command;
 
+use hiirs_report::chart::check_draws_data;
+
 fn reproduce(dir: &Path, seed: u64) -> std::process::Output {
     Command::new(env!("CARGO_BIN_EXE_hiirs"))
         .args(["reproduce", "--quick", "--out"])
@@ -69,6 +71,90 @@ fn has_non_finite(text: &str) -> bool {
             })
 }
 
+/// Data series of each figure and the marks each must draw at least (`--quick`: 240-point
+/// spectra, a front of about 16 designs, 9-parameter bar charts): the highlighted designs
+/// of the scatter plots draw one marker and one legend marker each.
+fn figure_series(id: &str) -> (usize, usize) {
+    match id {
+        "fig-4a" | "fig-4b" | "fig-4c" => (4, 10),
+        "fig-5a" => (4, 4),
+        "fig-5b" => (2, 7),
+        "fig-6a" | "fig-6b" | "fig-7" | "fig-8" => (3, 100),
+        "fig-9" | "fig-10a" | "fig-10b" | "fig-10c" => (4, 2),
+        "fig-11a" | "fig-11b" | "fig-11c" => (4, 100),
+        "fig-11d" => (2, 4),
+        other => panic!("no series count for {other}"),
+    }
+}
+
+/// The HTML of the figure with this id.
+fn figure_html<'a>(html: &'a str, id: &str) -> &'a str {
+    let start = html
+        .find(&format!("<figure id=\"{id}\">"))
+        .unwrap_or_else(|| panic!("figure {id} missing"));
+    let end = html[start..].find("</figure>").unwrap() + start;
+    &html[start..end]
+}
+
+/// The caption's text, tags removed.
+fn caption_text(figure: &str) -> String {
+    let start = figure.find("<figcaption>").expect("caption");
+    let mut out = String::new();
+    let mut in_tag = false;
+    for c in figure[start..].chars() {
+        match c {
+            '<' => in_tag = true,
+            '>' => in_tag = false,
+            c if !in_tag => out.push(c),
+            _ => {}
+        }
+    }
+    out
+}
+
+/// How many verdicts the caption states: "agrees" or "does not agree" (a bare "agree" in
+/// another phrase is none).
+fn verdicts(caption: &str) -> usize {
+    caption.matches("agrees").count() + caption.matches("does not agree").count()
+}
+
+/// Checks every "difference" cell of the report (a signed percentage after "ours" and
+/// "the paper's" cells): flagged ⇔ |difference| > 10 %, and the difference is that of the
+/// two printed numbers (to their rounding). Returns how many cells were checked.
+fn check_difference_flags(html: &str) -> usize {
+    let number = |cell: &str| -> Option<f64> {
+        let text = cell.split('>').nth(1)?.split('<').next()?;
+        text.trim().parse::<f64>().ok()
+    };
+    let mut checked = 0;
+    for row in html.split("<tr>").skip(1) {
+        let row = &row[..row.find("</tr>").unwrap_or(row.len())];
+        let cells: Vec<&str> = row.split("<td").skip(1).collect();
+        let Some(last) = cells.last() else { continue };
+        if !(last.contains(" %") && (last.contains(">+") || last.contains(">-"))) {
+            continue;
+        }
+        let text = last.split('>').nth(1).unwrap().split('<').next().unwrap();
+        let d: f64 = text
+            .trim_end_matches(" ⚠")
+            .trim_end_matches(" %")
+            .parse()
+            .unwrap();
+        let flagged = last.contains("flag\"");
+        assert_eq!(flagged, text.ends_with('⚠'), "{row}");
+        assert_eq!(flagged, d.abs() > 10.0, "flag of {text}: {row}");
+        let n = cells.len();
+        if let (Some(ours), Some(paper)) = (number(cells[n - 3]), number(cells[n - 2])) {
+            let expected = 100.0 * (ours - paper) / paper.abs();
+            // The printed numbers have 4 significant digits.
+            let tolerance = 0.1 + 100.0 * 1e-3 * (ours / paper).abs();
+            assert!((expected - d).abs() < tolerance, "{d} vs {expected}: {row}");
+        }
+        checked += 1;
+    }
+    checked
+}
+
 #[test]
 fn quick_report_is_complete_self_contained_and_deterministic() {
     let a = tempfile::tempdir().unwrap();
@@ -107,19 +193,20 @@ fn quick_report_is_complete_self_contained_and_deterministic() {
         let end = html[start..].find("</figure>").unwrap() + start;
         let figure = &html[start..end];
         assert!(figure.contains("<svg"), "{id}: no inline svg");
-        let drawn = ["<path", "<polyline", "<line", "<circle", "<rect"]
-            .iter()
-            .map(|t| figure.matches(t).count())
-            .sum::<usize>();
-        assert!(drawn >= 10, "{id}: only {drawn} drawn elements");
+        // Each data series draws its marks (lines, markers, bars), not only axes.
+        let (series, min_marks) = figure_series(id);
+        let svg = read(&a.path().join(format!("figures/{id}.svg")));
+        check_draws_data(&svg, series, min_marks).unwrap_or_else(|e| panic!("{id}: {e}"));
+        check_draws_data(figure, series, min_marks).unwrap_or_else(|e| panic!("{id}: {e}"));
         assert!(figure.contains("<figcaption>"), "{id}: no caption");
         assert!(
             figure.contains("The paper&#39;s"),
             "{id}: caption does not cite the paper"
         );
+        let caption = caption_text(figure);
         assert!(
-            figure.contains("agree"),
-            "{id}: caption does not say whether ours agrees"
+            verdicts(&caption) > 0,
+            "{id}: caption does not say whether ours agrees: {caption}"
         );
         assert!(
             md.contains(&format!("(figures/{id}.svg)")),
@@ -160,8 +247,28 @@ fn quick_report_is_complete_self_contained_and_deterministic() {
     .is_some());
     let front = html_table(&html, "claims-front");
     assert!(row_with(front, &["maximum harvested power on the front, W", "255.1"]).is_some());
-    // Large differences are marked.
-    assert!(html.contains("flag\">"));
+    // Large differences are marked, and only they: in every comparison cell of every table,
+    // the ⚠ flag is there exactly when |difference| > 10 %.
+    let checked = check_difference_flags(&html);
+    assert!(checked > 50, "only {checked} difference cells");
+    // The figures' verdicts are the conclusions' verdicts.
+    let conclusions = html_table(&html, "conclusions");
+    for (id, statement) in [
+        ("fig-10a", "J1 and J2 conflict on the front."),
+        ("fig-10b", "J1 and J3 conflict on the front."),
+        ("fig-10c", "J2 and J3 do not conflict on the front."),
+        ("fig-11d", "The harvested power rises from X1 to X2 to X3."),
+    ] {
+        let row = row_with(conclusions, &[statement]).unwrap_or_else(|| panic!("{statement}"));
+        let confirmed = row.contains(">confirmed<");
+        assert!(confirmed || row.contains(">not confirmed<"), "{row}");
+        let caption = caption_text(figure_html(&html, id));
+        assert_eq!(
+            !caption.contains("not agree"),
+            confirmed,
+            "{id}: caption '{caption}' vs conclusion '{row}'"
+        );
+    }
     // Conclusions and assumptions.
     assert!(html.contains("Confirmed by our model"));
     assert!(html.contains("Not confirmed"));

@@ -280,7 +280,8 @@ fn a_failing_design_is_named() {
         "-q",
     ]);
     let stderr = String::from_utf8(out.stderr).unwrap();
-    assert_ne!(out.status.code(), Some(0));
+    // The failing design has f_max below f_min: the input is at fault, exit code 2.
+    assert_eq!(out.status.code(), Some(2), "{stderr}");
     assert_eq!(stderr.trim().lines().count(), 1, "{stderr}");
     assert!(stderr.contains("design "), "{stderr}");
     assert!(stderr.contains("road.f_min=") && stderr.contains("road.f_max="));

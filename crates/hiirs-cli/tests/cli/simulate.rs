@@ -84,3 +84,142 @@ fn compare_json_has_linear_nonlinear_and_ci() {
         }
     }
 }
+
+/// The indices of one `hiirs simulate --json` run.
+fn simulate_json(args: &[&str]) -> serde_json::Value {
+    let o = hiirs(&[&["simulate", "--json", "-q"][..], args].concat());
+    super::helpers::json(&o)
+}
+
+fn index(v: &serde_json::Value, key: &str) -> f64 {
+    v["indices"][key]
+        .as_f64()
+        .unwrap_or_else(|| panic!("{key}"))
+}
+
+/// A sine on both tracks through the TS, which is linear: after the transient, the bounce
+/// acceleration is a sine of amplitude (2πf)²·|H_b,l + H_b,r|·A = (2πf)²·2|H_b,l|·A (the two
+/// tracks excite the bounce alike by symmetry), with H the frequency response of the
+/// frequency-domain model: the time integrator against the linear model, independently.
+/// A deterministic record starts at rest, so its mean square is the steady one plus the
+/// start-up transient's fixed energy over the duration T: two whole-period durations
+/// (20 s, 40 s) give the steady value as 2·ms(40) − ms(20).
+/// In phase the roll is exactly zero; in anti-phase (HIIRS) the bounce nearly is.
+#[test]
+fn a_sine_input_matches_the_linear_frequency_response() {
+    let (f, a) = (1.0, 0.007);
+    let sine = |duration: &str| {
+        simulate_json(&[
+            "--suspension",
+            "ts",
+            "--input",
+            "sine",
+            "--frequency",
+            "1",
+            "--amplitude",
+            "0.007",
+            "--duration",
+            duration,
+        ])
+    };
+    let (v, long) = (sine("20"), sine("40"));
+    assert_eq!(v["input"]["kind"], "sine");
+    let config = hiirs_config::Config::default();
+    let car = config.half_car(hiirs_model::SuspensionKind::Ts).unwrap();
+    let evaluator = config.evaluator().unwrap();
+    let h = hiirs_spectra::response_spectra(&car, evaluator.road(), &[f]).unwrap();
+    let bounce_left = h.magnitude[2][0][0];
+    let w2 = (2.0 * std::f64::consts::PI * f).powi(2);
+    let expected_rms = w2 * 2.0 * bounce_left * a / std::f64::consts::SQRT_2;
+    let ms = |v: &serde_json::Value| index(v, "bounce_acceleration_rms").powi(2);
+    let rms = (2.0 * ms(&long) - ms(&v)).sqrt();
+    eprintln!("TS sine 1 Hz: steady bounce RMS {rms:.5} (time domain) vs {expected_rms:.5} (FRF)");
+    assert!(
+        (rms - expected_rms).abs() / expected_rms < 0.003,
+        "{rms} vs {expected_rms}"
+    );
+    assert_eq!(index(&v, "roll_acceleration_rms"), 0.0, "in phase: no roll");
+    assert!(v["energy"]["relative_residual"].as_f64().unwrap().abs() < 1e-3);
+
+    let anti = simulate_json(&[
+        "--suspension",
+        "hiirs",
+        "--input",
+        "sine",
+        "--frequency",
+        "1",
+        "--tracks",
+        "anti-phase",
+        "--duration",
+        "5",
+        "--set",
+        "simulation.warmup=1",
+    ]);
+    assert_eq!(anti["input"]["tracks"], "antiphase");
+    let bounce = index(&anti, "bounce_acceleration_rms");
+    let roll_linear = index(&anti, "roll_acceleration_rms") * 0.5 * 1.65;
+    assert!(
+        roll_linear > 0.05,
+        "anti-phase excites the roll: {roll_linear}"
+    );
+    assert!(
+        bounce < 0.01 * roll_linear,
+        "bounce {bounce} vs roll·L/2 {roll_linear}"
+    );
+    assert!(index(&anti, "harvested_power") > 0.0);
+}
+
+/// A bump under the left wheel: the left tire load varies more than the right, the energy
+/// balances, and the harvested energy is a part of what the road put in.
+#[test]
+fn a_bump_on_the_left_track_loads_the_left_wheel() {
+    let v = simulate_json(&[
+        "--suspension",
+        "hiirs",
+        "--input",
+        "bump",
+        "--duration",
+        "3",
+    ]);
+    assert_eq!(v["input"]["kind"], "bump");
+    assert_eq!(v["input"]["tracks"], "left");
+    assert!(index(&v, "road_holding") > 2.0 * index(&v, "road_holding_right"));
+    let e = &v["energy"];
+    assert!(e["relative_residual"].as_f64().unwrap().abs() < 1e-3);
+    let (harvested, input) = (
+        e["harvested"].as_f64().unwrap(),
+        e["input"].as_f64().unwrap(),
+    );
+    assert!(
+        harvested > 0.0 && harvested < input,
+        "{harvested} of {input}"
+    );
+}
+
+/// `--weighting iso` (the exact ISO 2631-1 filters) changes J1 only: on the same road the
+/// unweighted RMS values are identical, and J1 stays near the paper weighting's, which
+/// approximates the same filters piecewise.
+#[test]
+fn iso_weighting_changes_only_the_weighted_index() {
+    let args = [
+        "--duration",
+        "3",
+        "--set",
+        "simulation.warmup=0.5",
+        "--seed",
+        "3",
+    ];
+    let paper = simulate_json(&args);
+    let iso = simulate_json(&[&args[..], &["--weighting", "iso"]].concat());
+    for key in [
+        "bounce_acceleration_rms",
+        "roll_acceleration_rms",
+        "road_holding",
+    ] {
+        assert_eq!(index(&paper, key), index(&iso, key), "{key}");
+    }
+    let (a, b) = (index(&paper, "ride_comfort"), index(&iso, "ride_comfort"));
+    eprintln!("J1: paper weighting {a:.4}, ISO filters {b:.4}");
+    assert_ne!(a, b);
+    assert!((a - b).abs() / a < 0.2, "{a} vs {b}");
+}

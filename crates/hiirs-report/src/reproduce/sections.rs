@@ -1357,7 +1357,9 @@ pub fn evidence(parts: &[Part]) -> String {
             Part::Text(t) => t.clone(),
             Part::Number(v) => num(*v),
             Part::Percent(v) => format!("{:.1} %", 100.0 * v),
-            Part::Signed(v) => v.map(|v| format!("{v:+.3}")).unwrap_or_else(|| "n/a".into()),
+            Part::Signed(v) => v
+                .map(|v| format!("{v:+.3}"))
+                .unwrap_or_else(|| "n/a".into()),
         })
         .collect()
 }
@@ -1538,8 +1540,9 @@ fn files_section() -> Section {
 
 #[cfg(test)]
 mod tests {
-    use super::crate::doc::{pct, relative_difference};
     use super::*;
+    use crate::doc::relative_difference;
+    use crate::format::percent_value;
 
     #[test]
     fn peaks_of_two_resonances() {
@@ -1561,6 +1564,6 @@ mod tests {
             relative_difference(1.1, 1.0).map(|d| (d * 10.0).round()),
             Some(1.0)
         );
-        assert_eq!(pct(22.58), "22.58 %");
+        assert_eq!(percent_value(22.58), "22.58 %");
     }
 }

@@ -1,0 +1,96 @@
+//! Exit code 1 for a numerical failure, for each command that can fail numerically. A road
+//! of roughness 1e300 m³ is valid input (a positive number), but its response spectra
+//! overflow f64: the model cannot produce a number, and no command may print one.
+
+use super::helpers::{assert_numerical_error, hiirs, stderr};
+
+/// The `--set` that makes every evaluation overflow.
+const OVERFLOW: [&str; 2] = ["--set", "road.roughness=1e300"];
+
+fn with(args: &[&str]) -> Vec<String> {
+    args.iter()
+        .chain(OVERFLOW.iter())
+        .map(|s| s.to_string())
+        .collect()
+}
+
+fn check(args: &[&str], needle: &str) {
+    let all = with(args);
+    let refs: Vec<&str> = all.iter().map(String::as_str).collect();
+    assert_numerical_error(&refs, needle);
+}
+
+#[test]
+fn every_command_exits_1_when_the_model_fails_numerically() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = |name: &str| dir.path().join(name).display().to_string();
+    check(&["evaluate", "--suspension", "all"], "did not converge");
+    // The initial design already fails: a numerical failure, not bad input.
+    check(
+        &[
+            "optimize",
+            "--suspension",
+            "hiirs",
+            "--objective",
+            "ride_comfort",
+            "--population",
+            "4",
+            "--generations",
+            "1",
+        ],
+        "the initial design",
+    );
+    check(
+        &["pareto", "--population", "4", "--generations", "1", "-q"],
+        "evaluation failed at design",
+    );
+    check(&["sensitivity", "--trajectories", "2", "-q"], "design 0");
+    check(
+        &[
+            "response",
+            "--points",
+            "20",
+            "-q",
+            "--out",
+            &out("response"),
+        ],
+        "not finite",
+    );
+    check(&["simulate", "--duration", "3", "-q"], "integrator failed");
+    check(
+        &[
+            "simulate",
+            "--compare",
+            "--seeds",
+            "2",
+            "--duration",
+            "3",
+            "-q",
+        ],
+        "did not converge",
+    );
+    let targets = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../../examples/paper-targets.toml"
+    );
+    check(
+        &[
+            "calibrate",
+            "--targets",
+            targets,
+            "--generations",
+            "1",
+            "-q",
+        ],
+        "case '",
+    );
+    check(
+        &["reproduce", "--quick", "-q", "--out", &out("report")],
+        "did not converge",
+    );
+    // Nothing was written by the failed response run.
+    assert!(!dir.path().join("response").join("psd_hiirs.csv").exists());
+    // And the same commands succeed on the default road (the failure is the road's).
+    let o = hiirs(&["evaluate", "--suspension", "all"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
