@@ -4,8 +4,9 @@
 //! `cargo bench -p hiirs --bench pareto`
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use hiirs::commands::pareto::{pareto, ParetoSettings};
 use hiirs_config::Config;
+use hiirs_study::front::{pareto, ParetoSettings};
+use hiirs_study::Silent;
 
 fn nsga2_hiirs(c: &mut Criterion) {
     let config = Config::default();
@@ -18,7 +19,7 @@ fn nsga2_hiirs(c: &mut Criterion) {
                 generations: 200,
                 ..ParetoSettings::default()
             };
-            let report = pareto(&config, &settings, None).expect("runs");
+            let report = pareto(&config, &settings, &Silent).expect("runs");
             assert_eq!(report.evaluations, 100 * 201);
             report.hypervolume
         })

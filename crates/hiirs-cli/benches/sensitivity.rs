@@ -7,8 +7,9 @@
 //!   (45,056 evaluations) is ≤ 10 s; the cost is linear in N, so multiply by 8.
 
 use criterion::{criterion_group, criterion_main, Criterion};
-use hiirs::commands::sensitivity::{screen, Method, SensitivitySettings};
 use hiirs_config::Config;
+use hiirs_study::sensitivity::{screen, Method, SensitivitySettings};
+use hiirs_study::Silent;
 
 fn bench(c: &mut Criterion) {
     let config = Config::default();
@@ -17,7 +18,7 @@ fn bench(c: &mut Criterion) {
 
     let morris = SensitivitySettings::default();
     group.bench_function("morris_r100_k9", |b| {
-        b.iter(|| screen(&config, &morris, None).expect("screening"))
+        b.iter(|| screen(&config, &morris, &Silent).expect("screening"))
     });
 
     let sobol = SensitivitySettings {
@@ -26,7 +27,7 @@ fn bench(c: &mut Criterion) {
         ..SensitivitySettings::default()
     };
     group.bench_function("sobol_n512_k9", |b| {
-        b.iter(|| screen(&config, &sobol, None).expect("sobol"))
+        b.iter(|| screen(&config, &sobol, &Silent).expect("sobol"))
     });
     group.finish();
 }
