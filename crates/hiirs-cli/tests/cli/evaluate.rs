@@ -101,6 +101,40 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
     );
 }
 
+/// `hiirs config` prints the effective configuration: the file and `--set` applied and
+/// validated, so an unknown key or a bad value is an input error.
+#[test]
+fn config_prints_the_effective_configuration() {
+    let o = hiirs(&["config", "--set", "traditional.damping=2438"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.lines().any(|l| l.starts_with("damping = 2438.0")),
+        "{text}"
+    );
+    assert_input_error(&["config", "--set", "foo=1"], "unknown key 'foo'");
+    assert_input_error(
+        &["config", "--set", "vehicle.sprung_mass=0"],
+        "vehicle.sprung_mass",
+    );
+}
+
+/// A reader that closes the pipe early ends the command quietly with exit code 0.
+#[test]
+fn a_closed_stdout_pipe_exits_0_quietly() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hiirs"))
+        .args(["config"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // close the read end before the command writes
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(o.stderr.is_empty(), "{}", stderr(&o));
+}
+
 #[test]
 fn default_config_round_trips_through_a_file() {
     let dir = tempfile::tempdir().unwrap();
@@ -160,6 +194,16 @@ fn batch_reports_bad_rows_and_writes_the_others() {
     assert_eq!(first, v["ride_comfort"].as_f64().unwrap());
     assert!(rows[2][j1].is_empty() && rows[3][j1].is_empty());
     assert!(!rows[4][j1].is_empty());
+    // A column given twice is refused, naming it.
+    std::fs::write(
+        &input,
+        "hiirs.cylinder_bore,hiirs.cylinder_bore\n0.04,0.05\n",
+    )
+    .unwrap();
+    assert_input_error(
+        &["evaluate", "--batch", input.to_str().unwrap()],
+        "column 'hiirs.cylinder_bore' is given twice",
+    );
     // An unknown column fails the whole file at once, with a suggestion.
     std::fs::write(&input, "hiirs.bore\n0.04\n").unwrap();
     assert_input_error(

@@ -74,7 +74,9 @@ fn json_outputs_have_the_documented_structure() {
     let best = v["best"]["indices"]["harvested_power"].as_f64().unwrap();
     assert!(best >= v["initial"]["indices"]["harvested_power"].as_f64().unwrap());
     assert_eq!(v["variables"][0]["log"], true, "R spans 2.8 decades");
-    assert_eq!(v["variables"][1]["log"], false);
+    assert_eq!(v["variables"][1]["log"], false, "D_c spans a factor 7");
+    // The one log-space rule is upper/lower > 10: q_m (5e-6 to 1e-4, a factor 20) too.
+    assert_eq!(v["variables"][2]["log"], true, "q_m spans a factor 20");
 
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("front");
