@@ -1,31 +1,11 @@
-//! End-to-end tests of the `hiirs` binary: outputs, exit codes and error messages.
+//! `hiirs evaluate`, `hiirs config` and `hiirs response`: outputs, exit codes and error
+//! messages.
 
 use std::path::Path;
-use std::process::{Command, Output};
 
-fn hiirs(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_hiirs"))
-        .args(args)
-        .output()
-        .expect("binary runs")
-}
+use hiirs_report::chart::data_marks;
 
-fn stderr(o: &Output) -> String {
-    String::from_utf8_lossy(&o.stderr).into_owned()
-}
-
-/// Bad input: exit code 2 and a single line naming what is wrong.
-fn assert_input_error(args: &[&str], needle: &str) {
-    let o = hiirs(args);
-    let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
-    assert!(err.contains(needle), "{args:?}: '{err}' lacks '{needle}'");
-    assert_eq!(
-        err.trim_end().lines().count(),
-        1,
-        "{args:?}: not one line: {err}"
-    );
-}
+use super::helpers::{assert_input_error, hiirs, stderr};
 
 #[test]
 fn evaluate_json_has_the_documented_keys() {
@@ -60,7 +40,25 @@ fn evaluate_json_has_the_documented_keys() {
     ]);
     let v: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
     assert!(v.is_object());
-    assert!((v["ride_comfort"].as_f64().unwrap() - 1.0023).abs() < 1e-3);
+    // The command prints the library's value for the config with --set applied, and that
+    // value is the paper's Table 5 TS optimum (1.0254 at C_e = 2438) within MODEL.md §7's
+    // stated 3 % gap.
+    let mut config = hiirs_config::Config::default();
+    config.set("traditional.damping", "2438").unwrap();
+    let library = hiirs_study::design::evaluate(&config, hiirs_study::Suspension::Ts).unwrap();
+    let printed = v["ride_comfort"].as_f64().unwrap();
+    assert_eq!(printed, library.ride_comfort);
+    let paper = hiirs_study::paper::T5_TS.j1[1];
+    assert!(
+        (printed - paper).abs() / paper < 0.03,
+        "{printed} vs {paper}"
+    );
+    let default = hiirs(&["evaluate", "--suspension", "ts", "--json"]);
+    let default: serde_json::Value = serde_json::from_slice(&default.stdout).unwrap();
+    assert_ne!(
+        default["ride_comfort"], v["ride_comfort"],
+        "--set was applied"
+    );
 }
 
 #[test]
@@ -101,6 +99,40 @@ fn bad_input_is_a_one_line_error_with_exit_code_2() {
         &["evaluate", "--config", bad.to_str().unwrap()],
         "vehicle.sprung_mass",
     );
+}
+
+/// `hiirs config` prints the effective configuration: the file and `--set` applied and
+/// validated, so an unknown key or a bad value is an input error.
+#[test]
+fn config_prints_the_effective_configuration() {
+    let o = hiirs(&["config", "--set", "traditional.damping=2438"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.lines().any(|l| l.starts_with("damping = 2438.0")),
+        "{text}"
+    );
+    assert_input_error(&["config", "--set", "foo=1"], "unknown key 'foo'");
+    assert_input_error(
+        &["config", "--set", "vehicle.sprung_mass=0"],
+        "vehicle.sprung_mass",
+    );
+}
+
+/// A reader that closes the pipe early ends the command quietly with exit code 0.
+#[test]
+fn a_closed_stdout_pipe_exits_0_quietly() {
+    use std::process::{Command, Stdio};
+    let mut child = Command::new(env!("CARGO_BIN_EXE_hiirs"))
+        .args(["config"])
+        .stdout(Stdio::piped())
+        .stderr(Stdio::piped())
+        .spawn()
+        .unwrap();
+    drop(child.stdout.take()); // close the read end before the command writes
+    let o = child.wait_with_output().unwrap();
+    assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
+    assert!(o.stderr.is_empty(), "{}", stderr(&o));
 }
 
 #[test]
@@ -162,6 +194,16 @@ fn batch_reports_bad_rows_and_writes_the_others() {
     assert_eq!(first, v["ride_comfort"].as_f64().unwrap());
     assert!(rows[2][j1].is_empty() && rows[3][j1].is_empty());
     assert!(!rows[4][j1].is_empty());
+    // A column given twice is refused, naming it.
+    std::fs::write(
+        &input,
+        "hiirs.cylinder_bore,hiirs.cylinder_bore\n0.04,0.05\n",
+    )
+    .unwrap();
+    assert_input_error(
+        &["evaluate", "--batch", input.to_str().unwrap()],
+        "column 'hiirs.cylinder_bore' is given twice",
+    );
     // An unknown column fails the whole file at once, with a suggestion.
     std::fs::write(&input, "hiirs.bore\n0.04\n").unwrap();
     assert_input_error(
@@ -174,9 +216,11 @@ fn batch_reports_bad_rows_and_writes_the_others() {
     );
 }
 
-fn svg_has_drawing(path: &Path) -> bool {
-    let text = std::fs::read_to_string(path).unwrap();
-    text.contains("<svg") && (text.contains("<polyline") || text.contains("<path"))
+/// Whether the chart draws `points` points in each of the series colours `series` (the data,
+/// not only the axes: [`data_marks`]).
+fn draws_series(path: &Path, series: &[usize], points: usize) -> bool {
+    let marks = data_marks(&std::fs::read_to_string(path).unwrap());
+    series.iter().all(|&k| marks[k].line_points >= points)
 }
 
 #[test]
@@ -199,13 +243,15 @@ fn response_writes_csv_and_svg_for_every_suspension() {
         assert_eq!(r.records().count(), 200);
         assert!(dir.path().join(format!("frf_{name}.csv")).exists());
     }
-    for svg in [
-        "bounce_acceleration_psd.svg",
-        "roll_acceleration_psd.svg",
-        "tire_load_psd.svg",
-        "left_wheel_right_road.svg",
-        "motor_flow_psd.svg",
+    // One curve of 200 points per suspension; the motor flow of the HIIRS only (its colour
+    // is the third).
+    for (svg, series) in [
+        ("bounce_acceleration_psd.svg", &[0, 1, 2][..]),
+        ("roll_acceleration_psd.svg", &[0, 1, 2]),
+        ("tire_load_psd.svg", &[0, 1, 2]),
+        ("left_wheel_right_road.svg", &[0, 1, 2]),
+        ("motor_flow_psd.svg", &[2]),
     ] {
-        assert!(svg_has_drawing(&dir.path().join(svg)), "{svg}");
+        assert!(draws_series(&dir.path().join(svg), series, 200), "{svg}");
     }
 }
