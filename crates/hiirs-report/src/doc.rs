@@ -6,7 +6,7 @@ use hiirs_study::StudyError;
 use crate::format::{number, paper_number, percent};
 
 /// Relative differences above this are marked in every comparison table.
-pub const LARGE_DIFFERENCE: f64 = 0.10;
+pub const LARGE_DIFFERENCE: f64 = hiirs_study::reproduce::claims::TOLERANCE;
 
 /// The whole report.
 #[derive(Debug, Clone, Default)]

@@ -11,9 +11,9 @@ use crate::optimize::fmt_value;
 use crate::chart::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
 use crate::csv_out::csv_rows;
 
+use crate::indices::{index_values, INDEX_COLUMNS};
 use crate::output::OutputDir;
 use crate::response;
-use crate::indices::{index_values, INDEX_COLUMNS};
 use crate::table::text_table;
 
 /// How every output states the rank correlations along a front.
@@ -300,4 +300,3 @@ pub fn write_outputs(
     )?;
     Ok(())
 }
-

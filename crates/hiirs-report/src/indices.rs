@@ -55,7 +55,6 @@ pub fn indices_table(results: &[(SuspensionKind, Indices)]) -> String {
     text_table(&header, &rows)
 }
 
-
 /// One evaluated design as `hiirs evaluate --json` prints it: the indices with the
 /// documented names, the suspension and every config value.
 #[derive(Debug, Clone, serde::Serialize)]

@@ -80,4 +80,3 @@ pub fn render_table(report: &OptimizeReport) -> String {
     }
     out
 }
-

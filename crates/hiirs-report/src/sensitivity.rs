@@ -44,7 +44,11 @@ pub fn render_table(report: &SensitivityReport) -> String {
     };
     for (o, objective) in report.objectives.iter().enumerate() {
         out.push('\n');
-        out.push_str(&format!("{} {}\n", objective.symbol(), objective.name_with_unit()));
+        out.push_str(&format!(
+            "{} {}\n",
+            objective.symbol(),
+            objective.name_with_unit()
+        ));
         match &report.analysis {
             Analysis::Morris { .. } => {
                 let rows = report.morris_rows(o).expect("morris");
@@ -234,7 +238,10 @@ pub fn write_outputs(
         }
     }
     write(format!("{method}.csv"), csv_rows(&rows)?.as_bytes())?;
-    write(format!("{method}.json"), crate::json_text(report)?.as_bytes())?;
+    write(
+        format!("{method}.json"),
+        crate::json_text(report)?.as_bytes(),
+    )?;
 
     // Charts.
     for (o, objective) in report.objectives.iter().enumerate() {

@@ -294,4 +294,3 @@ pub fn comparison_table(c: &Comparison) -> String {
     ));
     out
 }
-

@@ -267,7 +267,9 @@ pub fn pareto(
     });
     best.dedup_by(|a, b| a.x == b.x);
     if best.is_empty() {
-        return Err(StudyError::Numerical("NSGA-II returned an empty front".into()));
+        return Err(StudyError::Numerical(
+            "NSGA-II returned an empty front".into(),
+        ));
     }
     let front: Vec<DesignPoint> = best
         .iter()

@@ -97,7 +97,9 @@ impl std::str::FromStr for Method {
         match s.trim() {
             "morris" => Ok(Method::Morris),
             "sobol" => Ok(Method::Sobol),
-            other => Err(format!("unknown method '{other}' (expected morris or sobol)")),
+            other => Err(format!(
+                "unknown method '{other}' (expected morris or sobol)"
+            )),
         }
     }
 }
@@ -555,10 +557,11 @@ fn evaluation_error(
             "{} failed: objective #{output} is not finite ({value})",
             design(index)
         )),
-        EvaluationError::Output(other) => StudyError::Numerical(format!("evaluation failed: {other}")),
+        EvaluationError::Output(other) => {
+            StudyError::Numerical(format!("evaluation failed: {other}"))
+        }
     }
 }
-
 
 /// The name of a scale in outputs.
 pub fn scale_name(scale: Scale) -> &'static str {

@@ -60,7 +60,9 @@ pub fn parse_weighting(s: &str) -> Result<Weighting, String> {
     match s.trim() {
         "paper" => Ok(Weighting::Paper),
         "iso" => Ok(Weighting::Iso),
-        other => Err(format!("unknown weighting '{other}' (expected paper or iso)")),
+        other => Err(format!(
+            "unknown weighting '{other}' (expected paper or iso)"
+        )),
     }
 }
 
@@ -213,7 +215,6 @@ pub fn compare_config(
         Some(&tick),
     )?)
 }
-
 
 /// The summary of one simulation (`hiirs simulate --json`, `summary.json`).
 #[derive(Debug, Clone, Serialize)]

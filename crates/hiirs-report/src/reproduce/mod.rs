@@ -1,12 +1,14 @@
 //! The report of the paper's whole study (`hiirs reproduce`): the document built from the
 //! study's results and claims ([`build_document`]), and every file of the report folder
-//! ([`write_report`]).
+//! ([`write_report`]), among them `claims.json`, every claim of the report as data.
 
 mod sections;
 
-pub use sections::{conflict, evidence, peaks, DECISIONS, MODEL_DEFAULTS};
+pub use hiirs_study::reproduce::claims::peaks;
+pub use sections::{evidence, DECISIONS, MODEL_DEFAULTS};
 
 use hiirs_study::paper;
+use hiirs_study::reproduce::claims::Claims;
 use hiirs_study::reproduce::{Design, Results, ARB_KEYS, TS_KEY};
 use hiirs_study::StudyError;
 
@@ -22,8 +24,8 @@ pub fn build_document(results: &Results) -> Result<Document, StudyError> {
 }
 
 /// Writes the report into the folder: the tables and figures of the document, the raw
-/// sensitivity data, every design, the front, the spectra, `results.json`, `report.md` and
-/// `index.html`.
+/// sensitivity data, every design, the front, the spectra, `results.json`, `claims.json`,
+/// `report.md` and `index.html`.
 pub fn write_report(
     out: &mut OutputDir,
     results: &Results,
@@ -62,11 +64,7 @@ pub fn write_report(
     for d in &designs {
         let mut row = vec![d.label.clone(), d.kind.name().to_string()];
         row.extend(keys.iter().map(|k| d.value(k).to_string()));
-        row.extend(
-            index_values(&d.indices)
-                .iter()
-                .map(|v| v.to_string()),
-        );
+        row.extend(index_values(&d.indices).iter().map(|v| v.to_string()));
         row.push(d.evaluations.to_string());
         row.push(results.seed.to_string());
         rows.push(row);
@@ -125,8 +123,11 @@ pub fn write_report(
         }
     }
     out.write("results.json", crate::json_text(results)?.as_bytes())?;
+    out.write(
+        "claims.json",
+        crate::json_text(&Claims::of(results)?)?.as_bytes(),
+    )?;
     out.write("report.md", markdown::render(document).as_bytes())?;
     out.write("index.html", html::render(document).as_bytes())?;
     Ok(())
 }
-

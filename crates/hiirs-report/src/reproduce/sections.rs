@@ -1,24 +1,25 @@
-//! Builds the report's sections from the results: every comparison against [`paper`], every
-//! caption and every conclusion is computed here, none is hard-coded.
+//! Builds the report's sections from the results and their [`Claims`]: the tables compare
+//! our values with [`paper`]'s, the captions quote the claims (the paper's statement, our
+//! evidence and whether they agree). Every verdict is the claims'; nothing is decided here.
 
 use hiirs_config::key_spec;
 use hiirs_config::ParamValue;
 use hiirs_model::SuspensionKind;
-use hiirs_spectra::{Indices, ResponseSpectra};
+use hiirs_spectra::ResponseSpectra;
 
 use hiirs_study::paper;
-use hiirs_study::reproduce::claims::{self, Claim, Part};
+use hiirs_study::reproduce::claims::figures::parameter_ratios;
+use hiirs_study::reproduce::claims::{Claim, Claims, Part};
 use hiirs_study::reproduce::{Design, Results, ARB_KEYS, TS_KEY};
 use hiirs_study::sensitivity::short_name;
-use hiirs_study::stats::Correlation;
-use hiirs_study::{Index, StudyError};
+use hiirs_study::StudyError;
 
 use crate::chart::{
     cumulative_shares, grouped_bars, scatter2d, scatter3d, BarChart, Chart, Series,
     SeriesLabelPosition,
 };
 use crate::doc::{Block, Cell, Document, Figure, Section, Table};
-use crate::format::{frequency_hz as hz, number as num, paper_number as paper_num};
+use crate::format::{number as num, paper_number as paper_num};
 
 type Named = (String, ResponseSpectra);
 
@@ -75,53 +76,23 @@ fn yes(agree: bool) -> &'static str {
     }
 }
 
-/// Peaks `(frequency, value)` of a curve within `[lo, hi]`: local maxima standing at
-/// least 5 % above the lower of the valleys that separate them from their neighbours, and
-/// at least 1e-3 of the largest value in the band.
-pub fn peaks(f: &[f64], y: &[f64], lo: f64, hi: f64) -> Vec<(f64, f64)> {
-    let n = f.len().min(y.len());
-    let band: Vec<usize> = (0..n).filter(|&k| f[k] >= lo && f[k] <= hi).collect();
-    if band.len() < 3 {
-        return Vec::new();
-    }
-    let top = band.iter().map(|&k| y[k]).fold(0.0f64, f64::max);
-    let maxima: Vec<usize> = band
-        .windows(3)
-        .filter(|w| y[w[1]] > y[w[0]] && y[w[1]] >= y[w[2]])
-        .map(|w| w[1])
-        .collect();
-    let first = band[0];
-    let last = *band.last().expect("non-empty");
-    let min_between = |a: usize, b: usize| (a..=b).map(|k| y[k]).fold(f64::INFINITY, f64::min);
-    maxima
-        .iter()
-        .enumerate()
-        .filter(|&(i, &k)| {
-            let left = min_between(if i == 0 { first } else { maxima[i - 1] }, k);
-            let right = min_between(
-                k,
-                if i + 1 == maxima.len() {
-                    last
-                } else {
-                    maxima[i + 1]
-                },
-            );
-            let valley = left.max(right);
-            y[k] >= 1e-3 * top && y[k] >= 1.05 * valley
-        })
-        .map(|(_, &k)| (f[k], y[k]))
-        .collect()
+/// `{label}. {the paper's statement} {lead} {our evidence} — {subject}agrees with the paper.`
+fn caption(label: &str, lead: &str, claim: &Claim, subject: &str) -> String {
+    format!(
+        "{label}. {} {lead} {} — {subject}{} with the paper.",
+        claim.statement,
+        evidence(&claim.ours),
+        yes(claim.agrees)
+    )
 }
 
-fn peak_list(p: &[(f64, f64)]) -> String {
-    if p.is_empty() {
-        return "none".into();
-    }
-    p.iter()
-        .map(|(f, _)| format!("{f:.2}"))
-        .collect::<Vec<_>>()
-        .join(", ")
-        + " Hz"
+/// The figure `id` with the caption of its claim (same id).
+fn claim_figure(claims: &Claims, id: &str, label: &str, svg: String) -> Result<Block, StudyError> {
+    Ok(figure(
+        id,
+        caption(label, "Ours:", claims.get(id)?, ""),
+        svg,
+    ))
 }
 
 fn overlay(
@@ -140,31 +111,27 @@ fn overlay(
         .to_svg()
 }
 
-fn find<'a>(spectra: &'a [Named], name: &str) -> &'a ResponseSpectra {
-    &spectra
-        .iter()
-        .find(|(n, _)| n == name)
-        .expect("spectrum computed")
-        .1
-}
-
-fn improvement(ours: f64, reference: f64) -> f64 {
-    100.0 * (1.0 - ours / reference)
+/// A row of a claims table: the claim, our value, the paper's and their difference.
+fn claim_row(t: &mut Table, claims: &Claims, id: &str) -> Result<(), StudyError> {
+    let c = claims.get(id)?;
+    t.compare(&[&c.statement], c.number().unwrap_or(f64::NAN), c.paper);
+    Ok(())
 }
 
 /// The whole document.
 pub fn document(r: &Results) -> Result<Document, StudyError> {
-    let mut sections = vec![
+    let claims = Claims::of(r)?;
+    let sections = vec![
         initial_section(r),
-        sensitivity_section(r)?,
-        ride_section(r)?,
-        road_section(r)?,
-        pareto_section(r)?,
+        sensitivity_section(r, &claims)?,
+        ride_section(r, &claims)?,
+        road_section(r, &claims)?,
+        pareto_section(r, &claims)?,
         nonlinear_section(r),
+        conclusions_section(&claims),
+        assumptions_section(r),
+        files_section(),
     ];
-    sections.push(conclusions_section(r));
-    sections.push(assumptions_section(r));
-    sections.push(files_section());
     Ok(Document {
         title: "HIIRS: reproduction of Guo et al., Electronics 2023, 12, 891".into(),
         intro: vec![
@@ -247,8 +214,30 @@ fn paper_rank(o: usize) -> Vec<usize> {
     rank
 }
 
-fn sensitivity_section(r: &Results) -> Result<Section, StudyError> {
+fn sensitivity_section(r: &Results, claims: &Claims) -> Result<Section, StudyError> {
     let s = &r.sensitivity.settings;
+    let mut blocks = vec![
+        para(format!(
+            "Morris screening of the nine Table 3 parameters on their Table 3 ranges (uniform): r = {} trajectories, p = {} levels, {} evaluations, seed {}. The paper's \"sensitivity\" is the share μ*/Σμ*.",
+            s.trajectories,
+            s.levels,
+            s.evaluations(),
+            s.seed
+        )),
+        Block::Table(table_4(r)),
+    ];
+    for o in 0..r.sensitivity.objectives.len() {
+        blocks.push(fig_4(r, claims, o)?);
+    }
+    Ok(Section {
+        id: "sensitivity".into(),
+        title: "Sensitivity: Morris screening (Table 4, Fig. 4)".into(),
+        blocks,
+    })
+}
+
+/// Table 4: our Morris shares and ranks against the paper's.
+fn table_4(r: &Results) -> Table {
     let mut t = Table::new(
         "table-4",
         "Table 4: Morris sensitivity (share μ*/Σμ*) of the nine Table 3 parameters",
@@ -262,14 +251,6 @@ fn sensitivity_section(r: &Results) -> Result<Section, StudyError> {
             "paper rank",
         ],
     );
-    let mut blocks = vec![para(format!(
-        "Morris screening of the nine Table 3 parameters on their Table 3 ranges (uniform): r = {} trajectories, p = {} levels, {} evaluations, seed {}. The paper's \"sensitivity\" is the share μ*/Σμ*.",
-        s.trajectories,
-        s.levels,
-        s.evaluations(),
-        s.seed
-    ))];
-    let mut figures = Vec::new();
     for (o, objective) in r.sensitivity.objectives.iter().enumerate() {
         let rows = r.sensitivity.morris_rows(o).unwrap_or_default();
         let paper_row = objective.paper_row().unwrap_or(o);
@@ -287,78 +268,82 @@ fn sensitivity_section(r: &Results) -> Result<Section, StudyError> {
             cells.push(Cell::new(prank[p].to_string()));
             t.rows.push(cells);
         }
-        let mut sorted = rows.clone();
-        sorted.sort_by_key(|row| row.rank);
-        let paper_of = |key: &str| {
-            paper::TABLE4
-                .iter()
-                .find(|(k, ..)| *k == key)
-                .map(|(.., shares)| shares[paper_row])
-                .unwrap_or(f64::NAN)
-        };
-        let our_shares: Vec<f64> = sorted.iter().map(|row| row.share).collect();
-        let paper_shares: Vec<f64> = sorted.iter().map(|row| paper_of(&row.key)).collect();
-        let svg = BarChart::new(
-            &format!(
-                "Morris shares of {} {} (r = {}, seed {})",
-                objective.symbol(),
-                objective.label(),
-                s.trajectories,
-                s.seed
-            ),
-            &sorted
-                .iter()
-                .map(|row| short_name(&row.key))
-                .collect::<Vec<_>>(),
-            "sensitivity μ*/Σμ*",
-        )
-        .bars("share (ours)", &our_shares)
-        .bars("share (paper)", &paper_shares)
-        .line(
-            "cumulative (ours)",
-            &cumulative_shares(&our_shares),
-            "cumulative share",
-        )
-        .line(
-            "cumulative (paper)",
-            &cumulative_shares(&paper_shares),
-            "cumulative share",
-        )
-        .legend(SeriesLabelPosition::MiddleRight)
-        .to_svg()?;
-        let (top, cumulative) = claims::top3(r, o);
-        let paper_top: &[&str] = if paper_row == 2 {
-            &paper::TOP3_J3
-        } else {
-            &paper::TOP3_J1_J2
-        };
-        let same_set = paper_top.iter().all(|p| top.iter().any(|t| t == p));
-        let same_order = top.iter().zip(paper_top).all(|(a, b)| a == b);
-        let letter = ['a', 'b', 'c'][o.min(2)];
-        figures.push(figure(
-            &format!("fig-4{letter}"),
-            format!(
-                "Fig. 4{letter} ({}). The paper's Fig. 4 shows each parameter's share with the cumulative share (here ours and the paper's side by side, in our rank order): for {} the top three are {} with more than {:.0} % cumulative. Ours: the top three are {} with {:.1} % cumulative — the set {}, the order {}, the cumulative share {} 90 %.",
-                objective.symbol(),
-                objective.symbol(),
-                paper_top.join(", "),
-                100.0 * paper::TOP3_CUMULATIVE,
-                top.join(", "),
-                100.0 * cumulative,
-                if same_set { "agrees" } else { "does not agree" },
-                if same_order { "agrees" } else { "does not agree" },
-                if cumulative > paper::TOP3_CUMULATIVE { "exceeds" } else { "does not exceed" },
-            ),
-            svg,
-        ));
     }
-    blocks.push(Block::Table(t));
-    blocks.extend(figures);
-    Ok(Section {
-        id: "sensitivity".into(),
-        title: "Sensitivity: Morris screening (Table 4, Fig. 4)".into(),
-        blocks,
-    })
+    t
+}
+
+/// Fig. 4a–c: the shares of objective `o`, ours and the paper's, with the three claims on
+/// its top three parameters.
+fn fig_4(r: &Results, claims: &Claims, o: usize) -> Result<Block, StudyError> {
+    let s = &r.sensitivity.settings;
+    let objective = r.sensitivity.objectives[o];
+    let paper_row = objective.paper_row().unwrap_or(o);
+    let mut sorted = r.sensitivity.morris_rows(o).unwrap_or_default();
+    sorted.sort_by_key(|row| row.rank);
+    let paper_of = |key: &str| {
+        paper::TABLE4
+            .iter()
+            .find(|(k, ..)| *k == key)
+            .map(|(.., shares)| shares[paper_row])
+            .unwrap_or(f64::NAN)
+    };
+    let our_shares: Vec<f64> = sorted.iter().map(|row| row.share).collect();
+    let paper_shares: Vec<f64> = sorted.iter().map(|row| paper_of(&row.key)).collect();
+    let svg = BarChart::new(
+        &format!(
+            "Morris shares of {} {} (r = {}, seed {})",
+            objective.symbol(),
+            objective.label(),
+            s.trajectories,
+            s.seed
+        ),
+        &sorted
+            .iter()
+            .map(|row| short_name(&row.key))
+            .collect::<Vec<_>>(),
+        "sensitivity μ*/Σμ*",
+    )
+    .bars("share (ours)", &our_shares)
+    .bars("share (paper)", &paper_shares)
+    .line(
+        "cumulative (ours)",
+        &cumulative_shares(&our_shares),
+        "cumulative share",
+    )
+    .line(
+        "cumulative (paper)",
+        &cumulative_shares(&paper_shares),
+        "cumulative share",
+    )
+    .legend(SeriesLabelPosition::MiddleRight)
+    .to_svg()?;
+    let id = format!("fig-4{}", ['a', 'b', 'c'][o.min(2)]);
+    let set = claims.get(&format!("{id}-top-three"))?;
+    let order = claims.get(&format!("{id}-order"))?;
+    let share = claims.get(&format!("{id}-cumulative"))?;
+    let paper_statement = lower_first(&set.statement);
+    let caption = format!(
+        "Fig. 4{} ({}). The paper's Fig. 4 shows each parameter's share with the cumulative share (here ours and the paper's side by side, in our rank order): {} Ours: the top three are {} with {} cumulative — the set {}, the order {}, the cumulative share {} {:.0} %.",
+        &id[5..],
+        objective.symbol(),
+        paper_statement,
+        evidence(&set.ours),
+        evidence(&share.ours),
+        yes(set.agrees),
+        yes(order.agrees),
+        if share.agrees { "exceeds" } else { "does not exceed" },
+        100.0 * share.paper.unwrap_or(f64::NAN),
+    );
+    Ok(figure(&id, caption, svg))
+}
+
+/// `text` with its first letter in lower case (a statement quoted inside a sentence).
+fn lower_first(text: &str) -> String {
+    let mut chars = text.chars();
+    match chars.next() {
+        Some(c) => c.to_lowercase().chain(chars).collect(),
+        None => String::new(),
+    }
 }
 
 fn range_text(lo: f64, hi: f64) -> String {
@@ -425,7 +410,54 @@ fn initial_of(r: &Results, kind: SuspensionKind) -> &Design {
         .expect("initial design")
 }
 
-fn ride_section(r: &Results) -> Result<Section, StudyError> {
+fn ride_section(r: &Results, claims: &Claims) -> Result<Section, StudyError> {
+    let s = &r.spectra.ride;
+    let fig6a = overlay(
+        "Body bounce acceleration PSD, ride-comfort optima",
+        "PSD, (m/s²)²/Hz",
+        s,
+        |x| &x.bounce_acceleration,
+        true,
+    )?;
+    let fig6b = overlay(
+        "Body roll acceleration PSD, ride-comfort optima",
+        "PSD, (rad/s²)²/Hz",
+        s,
+        |x| &x.roll_acceleration,
+        true,
+    )?;
+    let (h, a) = (&r.roll[0], &r.roll[1]);
+    let roll_text = format!(
+        "Roll optima: HIIRS at R = {} Ω, D_c = {} m, q_m = {} m³/rev; ARB at k_a = {} N·m/rad, c_e = {} N·s/m (both within the Table 5 ranges).",
+        num(h.value(paper::HIIRS_KEYS[0])), num(h.value(paper::HIIRS_KEYS[1])), num(h.value(paper::HIIRS_KEYS[2])),
+        num(a.value(ARB_KEYS[0])), num(a.value(ARB_KEYS[1])),
+    );
+    let fig5b = claims.get("fig-5b")?;
+    Ok(Section {
+        id: "ride".into(),
+        title: "Ride comfort optimisation (Table 5, Figs. 5–6, §5.1.1)".into(),
+        blocks: vec![
+            para(format!(
+                "Each suspension's J1 minimised over its Table 5 variables (TS: c_e; ARB: k_a, c_e; HIIRS: R, D_c, q_m) by the genetic algorithm of `hiirs optimize` (population {}, {} generations, seed {}; R searched in log space), its best design then polished by a compass search down to a unit step of {}.",
+                r.budget.population, r.budget.generations, r.seed, num(r.budget.tolerance)
+            )),
+            Block::Table(table_5(r)),
+            claim_figure(claims, "fig-5a", "Fig. 5a", fig_5a(r)?)?,
+            figure(
+                "fig-5b",
+                format!("Fig. 5b. {} Ours (optimised/initial): {}.", fig5b.statement, evidence(&fig5b.ours)),
+                fig_5b(r)?,
+            ),
+            claim_figure(claims, "fig-6a", "Fig. 6a", fig6a)?,
+            claim_figure(claims, "fig-6b", "Fig. 6b", fig6b)?,
+            Block::Table(roll_table(r, claims)?),
+            para(roll_text),
+        ],
+    })
+}
+
+/// Table 5: the ride-comfort optima against the paper's.
+fn table_5(r: &Results) -> Table {
     let o = &r.ride;
     let mut t = Table::new(
         "table-5",
@@ -454,41 +486,46 @@ fn ride_section(r: &Results) -> Result<Section, StudyError> {
     ] {
         let k = d.kind.label();
         let init = &initial_of(r, d.kind).indices;
-        t.compare(
-            &[
-                &format!("Bounce acceleration RMS of {k}"),
-                "",
-                &num(init.bounce_acceleration),
-            ],
-            d.indices.bounce_acceleration,
-            Some(p.bounce[1]),
-        );
-        t.compare(
-            &[
-                &format!("Roll acceleration RMS of {k}"),
-                "",
-                &num(init.roll_acceleration),
-            ],
-            d.indices.roll_acceleration,
-            Some(p.roll[1]),
-        );
-        t.compare(
-            &[
-                &format!("Total weighted acceleration RMS of {k}"),
-                "",
-                &num(init.ride_comfort),
-            ],
-            d.indices.ride_comfort,
-            Some(p.j1[1]),
-        );
+        let rows = [
+            (
+                "Bounce acceleration RMS",
+                init.bounce_acceleration,
+                d.indices.bounce_acceleration,
+                p.bounce[1],
+            ),
+            (
+                "Roll acceleration RMS",
+                init.roll_acceleration,
+                d.indices.roll_acceleration,
+                p.roll[1],
+            ),
+            (
+                "Total weighted acceleration RMS",
+                init.ride_comfort,
+                d.indices.ride_comfort,
+                p.j1[1],
+            ),
+        ];
+        for (name, initial, ours, theirs) in rows {
+            t.compare(
+                &[&format!("{name} of {k}"), "", &num(initial)],
+                ours,
+                Some(theirs),
+            );
+        }
     }
+    t
+}
 
-    // Fig. 5a: J1 initial and optimised.
-    let kinds = [
-        SuspensionKind::Ts,
-        SuspensionKind::Arb,
-        SuspensionKind::Hiirs,
-    ];
+const KINDS: [SuspensionKind; 3] = [
+    SuspensionKind::Ts,
+    SuspensionKind::Arb,
+    SuspensionKind::Hiirs,
+];
+
+/// Fig. 5a: J1 of the three suspensions, initial and optimised, ours and the paper's.
+fn fig_5a(r: &Results) -> Result<String, StudyError> {
+    let o = &r.ride;
     let opt = |k: SuspensionKind| match k {
         SuspensionKind::Ts => &o.ts,
         SuspensionKind::Arb => &o.arb,
@@ -499,180 +536,45 @@ fn ride_section(r: &Results) -> Result<Section, StudyError> {
         SuspensionKind::Arb => paper::T5_ARB,
         SuspensionKind::Hiirs => paper::T5_HIIRS,
     };
-    let fig5a = grouped_bars(
+    let series = |f: &dyn Fn(SuspensionKind) -> f64| KINDS.iter().map(|&k| f(k)).collect();
+    grouped_bars(
         "J1 before and after ride-comfort optimisation",
-        &kinds
+        &KINDS
             .iter()
             .map(|k| k.label().to_string())
             .collect::<Vec<_>>(),
         &[
             (
                 "initial (ours)".into(),
-                kinds
-                    .iter()
-                    .map(|&k| initial_of(r, k).indices.ride_comfort)
-                    .collect(),
+                series(&|k| initial_of(r, k).indices.ride_comfort),
             ),
             (
                 "optimised (ours)".into(),
-                kinds.iter().map(|&k| opt(k).indices.ride_comfort).collect(),
+                series(&|k| opt(k).indices.ride_comfort),
             ),
-            (
-                "initial (paper)".into(),
-                kinds.iter().map(|&k| paper_row(k).j1[0]).collect(),
-            ),
-            (
-                "optimised (paper)".into(),
-                kinds.iter().map(|&k| paper_row(k).j1[1]).collect(),
-            ),
+            ("initial (paper)".into(), series(&|k| paper_row(k).j1[0])),
+            ("optimised (paper)".into(), series(&|k| paper_row(k).j1[1])),
         ],
         "J1, m/s²",
-    )?;
-    let all_fall = kinds
-        .iter()
-        .all(|&k| opt(k).indices.ride_comfort < initial_of(r, k).indices.ride_comfort);
-    let best = kinds
-        .iter()
-        .min_by(|a, b| {
-            opt(**a)
-                .indices
-                .ride_comfort
-                .total_cmp(&opt(**b).indices.ride_comfort)
-        })
-        .expect("three");
-    let (p_hiirs, p_ts, p_arb) = (
-        paper::T5_HIIRS.j1[1],
-        paper::T5_TS.j1[1],
-        paper::T5_ARB.j1[1],
-    );
-    let fig5a_caption = format!(
-        "Fig. 5a. The paper's Fig. 5a compares the performances before and after optimisation: J1 falls for all three suspensions and the optimised HIIRS is lowest ({p_hiirs} against {p_ts} for TS and {p_arb} for ARB). Ours: J1 falls from {} to {} (TS), {} to {} (ARB), {} to {} (HIIRS); it {} for all three; the lowest optimised J1 is the {} — {} with the paper.",
-        num(initial_of(r, SuspensionKind::Ts).indices.ride_comfort), num(o.ts.indices.ride_comfort),
-        num(initial_of(r, SuspensionKind::Arb).indices.ride_comfort), num(o.arb.indices.ride_comfort),
-        num(initial_of(r, SuspensionKind::Hiirs).indices.ride_comfort), num(o.hiirs.indices.ride_comfort),
-        if all_fall { "falls" } else { "does not fall" },
-        best.label(),
-        yes(all_fall && *best == SuspensionKind::Hiirs),
-    );
+    )
+}
 
-    // Fig. 5b: parameters relative to initial.
-    let init_h = initial_of(r, SuspensionKind::Hiirs);
-    let ratios_ours = [
-        o.hiirs.value(paper::HIIRS_KEYS[0]) / init_h.value(paper::HIIRS_KEYS[0]),
-        o.hiirs.value(paper::HIIRS_KEYS[1]) / init_h.value(paper::HIIRS_KEYS[1]),
-        o.hiirs.value(paper::HIIRS_KEYS[2]) / init_h.value(paper::HIIRS_KEYS[2]),
-        o.ts.value(TS_KEY) / init_h.value(TS_KEY),
-        o.arb.value(ARB_KEYS[0]) / init_h.value(ARB_KEYS[0]),
-        o.arb.value(ARB_KEYS[1]) / init_h.value(ARB_KEYS[1]),
-    ];
-    let ratios_paper = [
-        paper::T5_HIIRS_PARAMS[0] / paper::INITIAL_HIIRS_PARAMS[0],
-        paper::T5_HIIRS_PARAMS[1] / paper::INITIAL_HIIRS_PARAMS[1],
-        paper::T5_HIIRS_PARAMS[2] / paper::INITIAL_HIIRS_PARAMS[2],
-        paper::T5_TS_DAMPING / paper::INITIAL_DAMPING,
-        paper::T5_ARB_PARAMS[0] / paper::INITIAL_ARB_STIFFNESS,
-        paper::T5_ARB_PARAMS[1] / paper::INITIAL_DAMPING,
-    ];
-    let names = ["R", "D_c", "q_m", "c_e TS", "k_a ARB", "c_e ARB"];
-    let fig5b = grouped_bars(
+/// Fig. 5b: the optimised parameters relative to their initial values.
+fn fig_5b(r: &Results) -> Result<String, StudyError> {
+    let (names, ours, theirs) = parameter_ratios(r);
+    grouped_bars(
         "Optimised parameters relative to their initial values",
         &names.iter().map(|n| n.to_string()).collect::<Vec<_>>(),
         &[
-            ("ours".into(), ratios_ours.to_vec()),
-            ("paper".into(), ratios_paper.to_vec()),
+            ("ours".into(), ours.to_vec()),
+            ("paper".into(), theirs.to_vec()),
         ],
         "optimised / initial",
-    )?;
-    let direction = |x: f64| {
-        if x > 1.0 {
-            "up"
-        } else if x < 1.0 {
-            "down"
-        } else {
-            "unchanged"
-        }
-    };
-    let same: Vec<&str> = names
-        .iter()
-        .zip(ratios_ours.iter().zip(&ratios_paper))
-        .filter(|(_, (a, b))| direction(**a) == direction(**b))
-        .map(|(n, _)| *n)
-        .collect();
-    let fig5b_caption = format!(
-        "Fig. 5b. The paper's Fig. 5b compares the parameters: the TS and ARB damping falls, and for the HIIRS R and q_m rise while D_c falls (a softer HIIRS). Ours (optimised/initial): {}. The direction of change agrees for {} of 6 parameters ({}).",
-        names.iter().zip(&ratios_ours).map(|(n, v)| format!("{n} ×{}", num(*v))).collect::<Vec<_>>().join(", "),
-        same.len(),
-        if same.is_empty() { "none".to_string() } else { same.join(", ") },
-    );
+    )
+}
 
-    // Fig. 6.
-    let s = &r.spectra.ride;
-    let fig6a = overlay(
-        "Body bounce acceleration PSD, ride-comfort optima",
-        "PSD, (m/s²)²/Hz",
-        s,
-        |x| &x.bounce_acceleration,
-        true,
-    )?;
-    let fig6b = overlay(
-        "Body roll acceleration PSD, ride-comfort optima",
-        "PSD, (rad/s²)²/Hz",
-        s,
-        |x| &x.roll_acceleration,
-        true,
-    )?;
-    let first_bounce: Vec<(String, Option<(f64, f64)>)> = s
-        .iter()
-        .map(|(n, x)| {
-            (
-                n.clone(),
-                peaks(&x.frequency, &x.bounce_acceleration, 0.5, 20.0)
-                    .first()
-                    .copied(),
-            )
-        })
-        .collect();
-    let rms = [
-        ("optimised TS", o.ts.indices.bounce_acceleration),
-        ("optimised ARB", o.arb.indices.bounce_acceleration),
-        ("optimised HIIRS", o.hiirs.indices.bounce_acceleration),
-    ];
-    let lowest = rms
-        .iter()
-        .min_by(|a, b| a.1.total_cmp(&b.1))
-        .map(|(n, _)| n.to_string())
-        .unwrap_or_default();
-    let fig6a_caption = format!(
-        "Fig. 6a. The paper's Fig. 6a overlays the bounce acceleration PSDs of the three ride-comfort optima; its Table 5 gives the optimised HIIRS the lowest bounce RMS (0.7338 against 0.9567 for TS and 0.9541 for ARB). Ours: first bounce peaks {}; weighted bounce RMS {}; the lowest is the {} — {} with the paper.",
-        first_bounce
-            .iter()
-            .map(|(n, p)| match p {
-                Some((f, v)) => format!("{n} {} at {}", num(*v), hz(*f)),
-                None => format!("{n} none"),
-            })
-            .collect::<Vec<_>>()
-            .join("; "),
-        rms.iter().map(|(n, v)| format!("{n} {}", num(*v))).collect::<Vec<_>>().join(", "),
-        lowest,
-        yes(lowest == "optimised HIIRS"),
-    );
-    let arb = find(s, "optimised ARB");
-    let minimal = (0..arb.frequency.len())
-        .filter(|&k| {
-            s.iter()
-                .all(|(_, x)| arb.roll_acceleration[k] <= x.roll_acceleration[k] * (1.0 + 1e-12))
-        })
-        .count() as f64
-        / arb.frequency.len().max(1) as f64;
-    let fig6b_caption = format!(
-        "Fig. 6b. The paper's Fig. 6b shows the roll acceleration PSD of the optimised ARB minimal at every frequency. Ours: the optimised ARB's roll PSD is the lowest of the three at {:.0} % of the frequencies from {} to {} — {} with the paper.",
-        100.0 * minimal,
-        hz(arb.frequency[0]),
-        hz(*arb.frequency.last().expect("grid")),
-        yes(minimal > 0.95),
-    );
-
-    // Roll optimisation (§5.1.1).
+/// §5.1.1: the roll-acceleration optima of the HIIRS and the ARB.
+fn roll_table(r: &Results, claims: &Claims) -> Result<Table, StudyError> {
     let [h, a] = &r.roll;
     let mut roll = Table::new(
         "roll-optimum",
@@ -689,37 +591,62 @@ fn ride_section(r: &Results) -> Result<Section, StudyError> {
         a.indices.roll_acceleration,
         Some(paper::ROLL_OPTIMUM[1]),
     );
-    roll.compare(
-        &["HIIRS advantage over ARB, %"],
-        improvement(h.indices.roll_acceleration, a.indices.roll_acceleration),
-        Some(paper::ROLL_ADVANTAGE),
-    );
-    let roll_text = format!(
-        "Roll optima: HIIRS at R = {} Ω, D_c = {} m, q_m = {} m³/rev; ARB at k_a = {} N·m/rad, c_e = {} N·s/m (both within the Table 5 ranges).",
-        num(h.value(paper::HIIRS_KEYS[0])), num(h.value(paper::HIIRS_KEYS[1])), num(h.value(paper::HIIRS_KEYS[2])),
-        num(a.value(ARB_KEYS[0])), num(a.value(ARB_KEYS[1])),
-    );
+    claim_row(&mut roll, claims, "hiirs-roll-advantage")?;
+    Ok(roll)
+}
 
+fn road_section(r: &Results, claims: &Claims) -> Result<Section, StudyError> {
+    let s = &r.spectra.road;
+    let fig7 = overlay(
+        "Left tire dynamic load PSD, road-holding optima",
+        "PSD, N²/Hz",
+        s,
+        |x| &x.tire_load_left,
+        false,
+    )?;
+    let fig8 = overlay(
+        "|H| left wheel displacement / right road input, road-holding optima",
+        "|H|, m/m",
+        s,
+        |x| &x.magnitude[0][1],
+        true,
+    )?;
+    let mut single = Table::new(
+        "claims-single",
+        "Claims of §5.1: improvements of the optimised suspensions, %",
+        &["claim", "ours", "paper", "difference"],
+    );
+    for id in [
+        "ride-comfort-hiirs-vs-ts",
+        "ride-comfort-hiirs-vs-arb",
+        "road-holding-hiirs-vs-ts",
+        "road-holding-hiirs-vs-arb",
+        "ts-road-holding-decrease",
+        "arb-road-holding-decrease",
+    ] {
+        claim_row(&mut single, claims, id)?;
+    }
     Ok(Section {
-        id: "ride".into(),
-        title: "Ride comfort optimisation (Table 5, Figs. 5–6, §5.1.1)".into(),
+        id: "road".into(),
+        title: "Road holding optimisation (Tables 6–7, Figs. 7–8)".into(),
         blocks: vec![
             para(format!(
-                "Each suspension's J1 minimised over its Table 5 variables (TS: c_e; ARB: k_a, c_e; HIIRS: R, D_c, q_m) by the genetic algorithm of `hiirs optimize` (population {}, {} generations, seed {}; R searched in log space), its best design then polished by a compass search down to a unit step of {}.",
-                r.budget.population, r.budget.generations, r.seed, num(r.budget.tolerance)
+                "Each suspension's J2 minimised over its Table 6 variables, as for J1. The paper's ARB optimum k_a = {:e} lies outside its own range; ours is kept within [{:e}, {:e}], so a large difference in that row is expected.",
+                paper::T6_ARB_PARAMS[0],
+                paper::ARB_STIFFNESS_RANGE.0,
+                paper::ARB_STIFFNESS_RANGE.1,
             )),
-            Block::Table(t),
-            figure("fig-5a", fig5a_caption, fig5a),
-            figure("fig-5b", fig5b_caption, fig5b),
-            figure("fig-6a", fig6a_caption, fig6a),
-            figure("fig-6b", fig6b_caption, fig6b),
-            Block::Table(roll),
-            para(roll_text),
+            Block::Table(table_6(r)),
+            Block::Table(table_7(r)),
+            Block::Table(single),
+            claim_figure(claims, "fig-7", "Fig. 7", fig7)?,
+            claim_figure(claims, "fig-8", "Fig. 8", fig8)?,
         ],
     })
 }
 
-fn road_section(r: &Results) -> Result<Section, StudyError> {
+/// Table 6: the road-holding optima against the paper's.
+fn table_6(r: &Results) -> Table {
     let o = &r.road;
     let mut t = Table::new(
         "table-6",
@@ -757,6 +684,11 @@ fn road_section(r: &Results) -> Result<Section, StudyError> {
             Some(p[1]),
         );
     }
+    t
+}
+
+/// Table 7: the HIIRS optimised for ride comfort and for road holding.
+fn table_7(r: &Results) -> Table {
     let mut t7 = Table::new(
         "table-7",
         "Table 7: the two optimised HIIRS",
@@ -789,332 +721,31 @@ fn road_section(r: &Results) -> Result<Section, StudyError> {
             Some(paper::T7_J2[k]),
         );
     }
-
-    // Claims of §5.1.
-    let mut claims = Table::new(
-        "claims-single",
-        "Claims of §5.1: improvements of the optimised suspensions, %",
-        &["claim", "ours", "paper", "difference"],
-    );
-    let (ride, road) = (&r.ride, &r.road);
-    claims.compare(
-        &["ride comfort: optimised HIIRS vs optimised TS"],
-        improvement(
-            ride.hiirs.indices.ride_comfort,
-            ride.ts.indices.ride_comfort,
-        ),
-        Some(paper::RIDE_IMPROVEMENT[0]),
-    );
-    claims.compare(
-        &["ride comfort: optimised HIIRS vs optimised ARB"],
-        improvement(
-            ride.hiirs.indices.ride_comfort,
-            ride.arb.indices.ride_comfort,
-        ),
-        Some(paper::RIDE_IMPROVEMENT[1]),
-    );
-    claims.compare(
-        &["road holding: optimised HIIRS vs optimised TS"],
-        improvement(
-            road.hiirs.indices.road_holding,
-            road.ts.indices.road_holding,
-        ),
-        Some(paper::ROAD_IMPROVEMENT[0]),
-    );
-    claims.compare(
-        &["road holding: optimised HIIRS vs optimised ARB"],
-        improvement(
-            road.hiirs.indices.road_holding,
-            road.arb.indices.road_holding,
-        ),
-        Some(paper::ROAD_IMPROVEMENT[1]),
-    );
-    let its = &initial_of(r, SuspensionKind::Ts).indices;
-    let iarb = &initial_of(r, SuspensionKind::Arb).indices;
-    claims.compare(
-        &["J2 decrease of TS, initial to optimised"],
-        improvement(road.ts.indices.road_holding, its.road_holding),
-        Some(paper::T6_J2_DECREASE[0]),
-    );
-    claims.compare(
-        &["J2 decrease of ARB, initial to optimised"],
-        improvement(road.arb.indices.road_holding, iarb.road_holding),
-        Some(paper::T6_J2_DECREASE[1]),
-    );
-
-    // Fig. 7 and 8.
-    let s = &r.spectra.road;
-    let fig7 = overlay(
-        "Left tire dynamic load PSD, road-holding optima",
-        "PSD, N²/Hz",
-        s,
-        |x| &x.tire_load_left,
-        false,
-    )?;
-    let fig8 = overlay(
-        "|H| left wheel displacement / right road input, road-holding optima",
-        "|H|, m/m",
-        s,
-        |x| &x.magnitude[0][1],
-        true,
-    )?;
-    let tire: Vec<(String, Vec<(f64, f64)>)> = s
-        .iter()
-        .map(|(n, x)| (n.clone(), peaks(&x.frequency, &x.tire_load_left, 0.5, 25.0)))
-        .collect();
-    let hiirs_peaks = &tire
-        .iter()
-        .find(|(n, _)| n == "optimised HIIRS")
-        .expect("hiirs")
-        .1;
-    let others_max = tire
-        .iter()
-        .filter(|(n, _)| n != "optimised HIIRS")
-        .map(|(_, p)| p.len())
-        .max()
-        .unwrap_or(0);
-    let near = |p: &[(f64, f64)]| {
-        p.iter()
-            .find(|(f, _)| (3.0..=4.2).contains(f))
-            .map(|(f, _)| *f)
-    };
-    let extra = near(hiirs_peaks);
-    let fig7_caption = format!(
-        "Fig. 7. The paper's Fig. 7 shows the tire dynamic load PSDs of the road-holding optima: the HIIRS curve has {} peaks, one more than TS and ARB, the additional one at {} Hz. Ours: peaks {}. The HIIRS has {} peaks against at most {} for TS and ARB{} — {} with the paper.",
-        paper::HIIRS_TIRE_PEAKS,
-        paper::EXTRA_TIRE_PEAK_HZ,
-        tire.iter().map(|(n, p)| format!("{n} at {}", peak_list(p))).collect::<Vec<_>>().join("; "),
-        hiirs_peaks.len(),
-        others_max,
-        match extra {
-            Some(f) => format!(", with a peak at {} (paper {} Hz)", hz(f), paper::EXTRA_TIRE_PEAK_HZ),
-            None => ", with no peak between 3.0 and 4.2 Hz".into(),
-        },
-        yes(hiirs_peaks.len() > others_max && extra.is_some()),
-    );
-    let cross: Vec<(String, Vec<(f64, f64)>)> = s
-        .iter()
-        .map(|(n, x)| {
-            (
-                n.clone(),
-                peaks(&x.frequency, &x.magnitude[0][1], 0.5, 25.0),
-            )
-        })
-        .collect();
-    let hc = &cross
-        .iter()
-        .find(|(n, _)| n == "optimised HIIRS")
-        .expect("hiirs")
-        .1;
-    let ts_near = cross
-        .iter()
-        .filter(|(n, _)| n != "optimised HIIRS")
-        .any(|(_, p)| near(p).is_some());
-    let fig8_caption = format!(
-        "Fig. 8. The paper's Fig. 8 shows the amplitude of the left wheel displacement per right road input: the HIIRS curve has an additional peak near 3.6 Hz (the interconnection). Ours: peaks {}. {} — {} with the paper.",
-        cross.iter().map(|(n, p)| format!("{n} at {}", peak_list(p))).collect::<Vec<_>>().join("; "),
-        match near(hc) {
-            Some(f) => format!("The HIIRS has a peak at {}{}", hz(f), if ts_near { ", but so does TS or ARB" } else { " that TS and ARB lack" }),
-            None => "The HIIRS has no peak between 3.0 and 4.2 Hz".into(),
-        },
-        yes(near(hc).is_some() && !ts_near),
-    );
-
-    Ok(Section {
-        id: "road".into(),
-        title: "Road holding optimisation (Tables 6–7, Figs. 7–8)".into(),
-        blocks: vec![
-            para(format!(
-                "Each suspension's J2 minimised over its Table 6 variables, as for J1. The paper's ARB optimum k_a = {:e} lies outside its own range; ours is kept within [{:e}, {:e}], so a large difference in that row is expected.",
-                paper::T6_ARB_PARAMS[0],
-                paper::ARB_STIFFNESS_RANGE.0,
-                paper::ARB_STIFFNESS_RANGE.1,
-            )),
-            Block::Table(t),
-            Block::Table(t7),
-            Block::Table(claims),
-            figure("fig-7", fig7_caption, fig7),
-            figure("fig-8", fig8_caption, fig8),
-        ],
-    })
+    t7
 }
 
-/// Spearman's ρ between two of J1, J2, J3 (0, 1, 2) on the front, as reported, and whether
-/// they conflict (the convention of [`Correlation`]).
-pub fn conflict(front: &[Indices], a: usize, b: usize) -> (Option<f64>, Option<bool>) {
-    let c = Correlation::along(front, Index::PAPER[a], Index::PAPER[b]);
-    (c.spearman, c.conflict)
-}
-
-fn pareto_section(r: &Results) -> Result<Section, StudyError> {
+fn pareto_section(r: &Results, claims: &Claims) -> Result<Section, StudyError> {
     let f = &r.front;
-    let mut t = Table::new(
-        "table-8",
-        "Table 8: the front's best ride comfort (X1), best road holding (X2) and most power (X3)",
-        &["point", "quantity", "ours", "paper", "difference"],
-    );
-    for k in 0..3 {
-        let (p, i) = f.pick(k);
-        let pp = paper::TABLE8[k];
-        let name = format!("X{}", k + 1);
-        t.compare(&[&name, "Resistance R, Ω"], p[0], Some(pp.params[0]));
-        t.compare(
-            &[&name, "Inner diameter of hydraulic cylinder D_c, m"],
-            p[1],
-            Some(pp.params[1]),
-        );
-        t.compare(
-            &[&name, "Displacement of hydraulic motor q_m, m³/rev"],
-            p[2],
-            Some(pp.params[2]),
-        );
-        t.compare(
-            &[&name, "Bounce acceleration RMS, m/s²"],
-            i.bounce_acceleration,
-            Some(pp.bounce),
-        );
-        t.compare(
-            &[&name, "Roll acceleration RMS, rad/s²"],
-            i.roll_acceleration,
-            Some(pp.roll),
-        );
-        t.compare(
-            &[&name, "Total acceleration RMS J1, m/s²"],
-            i.ride_comfort,
-            Some(pp.j1),
-        );
-        t.compare(
-            &[&name, "Tire dynamic load RMS J2, N"],
-            i.road_holding,
-            Some(pp.j2),
-        );
-        t.compare(
-            &[&name, "Energy-harvesting power J3, W"],
-            i.harvested_power,
-            Some(pp.j3),
-        );
-    }
-    let (_, x3) = f.pick(2);
-    let mut claims = Table::new(
+    let mut front_claims = Table::new(
         "claims-front",
         "Claims of §5.2 about the front",
         &["claim", "ours", "paper", "difference"],
     );
-    claims.compare(
-        &["maximum harvested power on the front, W"],
-        x3.harvested_power,
-        Some(paper::MAX_POWER),
-    );
-    claims.compare(
-        &["ride comfort of X3 vs the J1-optimised TS, % better"],
-        improvement(x3.ride_comfort, r.ride.ts.indices.ride_comfort),
-        Some(paper::PARETO_IMPROVEMENT[0]),
-    );
-    claims.compare(
-        &["road holding of X3 vs the J2-optimised TS, % better"],
-        improvement(x3.road_holding, r.road.ts.indices.road_holding),
-        Some(paper::PARETO_IMPROVEMENT[1]),
-    );
-
-    let mut conflicts = Table::new(
-        "conflicts",
-        "Trade-offs on the front (Fig. 10): Spearman's rank correlation between the objectives over the non-dominated designs",
-        &["pair", "Spearman ρ", "ours", "paper", "agrees"],
-    );
-    let symbols = ["J1", "J2", "J3"];
-    let mut verdicts = Vec::new();
-    for (a, b, paper_conflict) in paper::CONFLICTS {
-        let ia = symbols.iter().position(|s| *s == a).expect("symbol");
-        let ib = symbols.iter().position(|s| *s == b).expect("symbol");
-        let (rho, ours) = conflict(&f.indices, ia, ib);
-        let text = |c: bool| if c { "conflict" } else { "no conflict" };
-        let agrees = ours == Some(paper_conflict);
-        verdicts.push((a, b, rho, ours, paper_conflict));
-        conflicts.rows.push(vec![
-            Cell::new(format!("{a}–{b}")),
-            Cell::new(
-                rho.map(|v| format!("{v:+.3}"))
-                    .unwrap_or_else(|| "n/a".into()),
-            ),
-            Cell::new(ours.map(text).unwrap_or("n/a")),
-            Cell::new(text(paper_conflict)),
-            if agrees {
-                Cell::new("yes")
-            } else {
-                Cell::flagged("no ⚠")
-            },
-        ]);
+    for id in [
+        "front-maximum-power",
+        "x3-ride-comfort-vs-ts",
+        "x3-road-holding-vs-ts",
+    ] {
+        claim_row(&mut front_claims, claims, id)?;
     }
-
-    // Fig. 9 and 10.
-    let points: Vec<[f64; 3]> = f
-        .indices
-        .iter()
-        .map(|i| [i.ride_comfort, i.road_holding, i.harvested_power])
-        .collect();
-    let highlighted: Vec<(String, [f64; 3])> = (0..3)
-        .map(|k| (format!("X{}", k + 1), points[f.picks[k]]))
-        .collect();
+    let points = front_points(r);
+    let highlighted = picks(r);
     let fig9 = scatter3d(
         "Pareto front in the objective space",
         ["J1, m/s²", "J2, N", "J3, W"],
         &points,
         &highlighted,
     )?;
-    let span = |k: usize| {
-        (
-            points.iter().map(|p| p[k]).fold(f64::INFINITY, f64::min),
-            points
-                .iter()
-                .map(|p| p[k])
-                .fold(f64::NEG_INFINITY, f64::max),
-        )
-    };
-    let paper_span = |pick: fn(&paper::ParetoPoint) -> f64| {
-        (
-            paper::TABLE8.iter().map(pick).fold(f64::INFINITY, f64::min),
-            paper::TABLE8
-                .iter()
-                .map(pick)
-                .fold(f64::NEG_INFINITY, f64::max),
-        )
-    };
-    let spans = [span(0), span(1), span(2)];
-    let paper_spans = [
-        paper_span(|p| p.j1),
-        paper_span(|p| p.j2),
-        paper_span(|p| p.j3),
-    ];
-    let overlaps: Vec<bool> = spans
-        .iter()
-        .zip(&paper_spans)
-        .map(|(o, p)| o.0 <= p.1 && p.0 <= o.1)
-        .collect();
-    let [(p_j1_lo, p_j1_hi), (p_j2_lo, p_j2_hi), (p_j3_lo, p_j3_hi)] = paper_spans;
-    let fig9_caption = format!(
-        "Fig. 9. The paper's Fig. 9 shows the NSGA-II front in (J1, J2, J3) with X1, X2, X3 marked (X1–X3 span J1 {p_j1_lo}–{p_j1_hi}, J2 {p_j2_lo}–{p_j2_hi} N, J3 {p_j3_lo}–{p_j3_hi} W). Ours: {} front designs from {} evaluations; J1 {}–{} m/s², J2 {}–{} N, J3 {}–{} W; X1 = ({}, {}, {}), X2 = ({}, {}, {}), X3 = ({}, {}, {}). Our front's ranges overlap the paper's in J1: {}, J2: {}, J3: {} — {} with the paper.",
-        points.len(),
-        f.evaluated,
-        num(spans[0].0),
-        num(spans[0].1),
-        num(spans[1].0),
-        num(spans[1].1),
-        num(spans[2].0),
-        num(spans[2].1),
-        num(highlighted[0].1[0]),
-        num(highlighted[0].1[1]),
-        num(highlighted[0].1[2]),
-        num(highlighted[1].1[0]),
-        num(highlighted[1].1[1]),
-        num(highlighted[1].1[2]),
-        num(highlighted[2].1[0]),
-        num(highlighted[2].1[1]),
-        num(highlighted[2].1[2]),
-        if overlaps[0] { "yes" } else { "no" },
-        if overlaps[1] { "yes" } else { "no" },
-        if overlaps[2] { "yes" } else { "no" },
-        yes(overlaps.iter().all(|&o| o)),
-    );
     let mut blocks = vec![
         para(format!(
             "The three objectives (J1, J2 minimised, J3 maximised) over R, D_c, q_m on their Table 5 ranges, solved as in the paper by NSGA-II (`hiirs pareto`: population {}, {} generations, seed {}, R searched in log space): {} evaluations, {} distinct designs on the first front, normalised hypervolume {}. X1, X2, X3 are the front's best J1, best J2 and largest J3.",
@@ -1125,12 +756,120 @@ fn pareto_section(r: &Results) -> Result<Section, StudyError> {
             f.params.len(),
             num(f.hypervolume),
         )),
-        Block::Table(t),
-        Block::Table(claims),
-        Block::Table(conflicts),
-        figure("fig-9", fig9_caption, fig9),
+        Block::Table(table_8(r)),
+        Block::Table(front_claims),
+        Block::Table(conflicts_table(claims)?),
+        claim_figure(claims, "fig-9", "Fig. 9", fig9)?,
     ];
+    blocks.extend(fig_10(r, claims)?);
+    blocks.extend(fig_11(r, claims)?);
+    Ok(Section {
+        id: "pareto".into(),
+        title: "Three-objective front (Table 8, Figs. 9–11)".into(),
+        blocks,
+    })
+}
+
+/// Table 8: X1, X2, X3 against the paper's.
+fn table_8(r: &Results) -> Table {
+    let mut t = Table::new(
+        "table-8",
+        "Table 8: the front's best ride comfort (X1), best road holding (X2) and most power (X3)",
+        &["point", "quantity", "ours", "paper", "difference"],
+    );
+    for (k, pp) in paper::TABLE8.iter().enumerate() {
+        let (p, i) = r.front.pick(k);
+        let name = format!("X{}", k + 1);
+        let rows = [
+            ("Resistance R, Ω", p[0], pp.params[0]),
+            (
+                "Inner diameter of hydraulic cylinder D_c, m",
+                p[1],
+                pp.params[1],
+            ),
+            (
+                "Displacement of hydraulic motor q_m, m³/rev",
+                p[2],
+                pp.params[2],
+            ),
+            (
+                "Bounce acceleration RMS, m/s²",
+                i.bounce_acceleration,
+                pp.bounce,
+            ),
+            (
+                "Roll acceleration RMS, rad/s²",
+                i.roll_acceleration,
+                pp.roll,
+            ),
+            ("Total acceleration RMS J1, m/s²", i.ride_comfort, pp.j1),
+            ("Tire dynamic load RMS J2, N", i.road_holding, pp.j2),
+            ("Energy-harvesting power J3, W", i.harvested_power, pp.j3),
+        ];
+        for (quantity, ours, theirs) in rows {
+            t.compare(&[&name, quantity], ours, Some(theirs));
+        }
+    }
+    t
+}
+
+/// The conflicts table: Spearman's ρ of each pair on the front, our verdict and the paper's.
+fn conflicts_table(claims: &Claims) -> Result<Table, StudyError> {
+    let mut conflicts = Table::new(
+        "conflicts",
+        "Trade-offs on the front (Fig. 10): Spearman's rank correlation between the objectives over the non-dominated designs",
+        &["pair", "Spearman ρ", "ours", "paper", "agrees"],
+    );
+    let text = |c: bool| if c { "conflict" } else { "no conflict" };
+    for c in &claims.correlations {
+        let Some(paper_conflict) = paper::conflict(c.a, c.b) else {
+            continue;
+        };
+        let (a, b) = (c.a.symbol(), c.b.symbol());
+        let claim = claims.get(&format!(
+            "{}-{}-conflict",
+            a.to_lowercase(),
+            b.to_lowercase()
+        ))?;
+        conflicts.rows.push(vec![
+            Cell::new(format!("{a}–{b}")),
+            Cell::new(evidence(&[Part::Signed(c.spearman)])),
+            Cell::new(c.conflict.map(text).unwrap_or("n/a")),
+            Cell::new(text(paper_conflict)),
+            if claim.agrees {
+                Cell::new("yes")
+            } else {
+                Cell::flagged("no ⚠")
+            },
+        ]);
+    }
+    Ok(conflicts)
+}
+
+/// The front's designs as (J1, J2, J3).
+fn front_points(r: &Results) -> Vec<[f64; 3]> {
+    r.front
+        .indices
+        .iter()
+        .map(|i| [i.ride_comfort, i.road_holding, i.harvested_power])
+        .collect()
+}
+
+/// X1, X2, X3 as named (J1, J2, J3).
+fn picks(r: &Results) -> Vec<(String, [f64; 3])> {
+    let points = front_points(r);
+    (0..3)
+        .map(|k| (format!("X{}", k + 1), points[r.front.picks[k]]))
+        .collect()
+}
+
+/// Fig. 10a–c: the front projected on J1–J2, J1–J3 and J2–J3.
+fn fig_10(r: &Results, claims: &Claims) -> Result<Vec<Block>, StudyError> {
+    let points = front_points(r);
+    let highlighted = picks(r);
+    let symbols = ["J1", "J2", "J3"];
     let labels = ["J1, m/s²", "J2, N", "J3, W"];
+    let mut blocks = Vec::new();
     for (letter, (a, b)) in ['a', 'b', 'c']
         .into_iter()
         .zip([(0usize, 1usize), (0, 2), (1, 2)])
@@ -1145,23 +884,14 @@ fn pareto_section(r: &Results) -> Result<Section, StudyError> {
                 .map(|(name, p)| (name.clone(), (p[a], p[b])))
                 .collect::<Vec<_>>(),
         )?;
-        let v = verdicts
-            .iter()
-            .find(|(x, y, ..)| *x == symbols[a] && *y == symbols[b])
-            .expect("pair");
-        let caption = format!(
-            "Fig. 10{letter}. The paper's Fig. 10{letter} shows {}–{} {} on the front. Ours: Spearman ρ({}, {}) = {}, so {} — {} with the paper.",
-            symbols[a], symbols[b],
-            if v.4 { "in conflict" } else { "not (completely) in conflict" },
-            symbols[a], symbols[b],
-            v.2.map(|x| format!("{x:+.3}")).unwrap_or_else(|| "n/a".into()),
-            match v.3 { Some(true) => "they conflict", Some(false) => "they do not conflict", None => "undetermined" },
-            yes(v.3 == Some(v.4)),
-        );
-        blocks.push(figure(&format!("fig-10{letter}"), caption, svg));
+        let id = format!("fig-10{letter}");
+        blocks.push(claim_figure(claims, &id, &format!("Fig. 10{letter}"), svg)?);
     }
+    Ok(blocks)
+}
 
-    // Fig. 11.
+/// Fig. 11a–d: the spectra of the optimised TS and X1–X3, and their harvested power.
+fn fig_11(r: &Results, claims: &Claims) -> Result<Vec<Block>, StudyError> {
     let s = &r.spectra.front;
     let fig11a = overlay(
         "Bounce acceleration PSD: optimised TS and X1–X3",
@@ -1184,100 +914,33 @@ fn pareto_section(r: &Results) -> Result<Section, StudyError> {
         |x| &x.tire_load_left,
         false,
     )?;
-    let first =
-        |x: &ResponseSpectra, y: &Vec<f64>| peaks(&x.frequency, y, 0.5, 25.0).first().copied();
-    let bounce_first: Vec<(String, f64)> = s
-        .iter()
-        .map(|(n, x)| {
-            (
-                n.clone(),
-                first(x, &x.bounce_acceleration)
-                    .map(|p| p.1)
-                    .unwrap_or(f64::NAN),
-            )
-        })
-        .collect();
-    let mut order = bounce_first.clone();
-    order.sort_by(|a, b| b.1.total_cmp(&a.1));
-    let ts_largest = order
-        .first()
-        .map(|o| o.0 == "optimised TS")
-        .unwrap_or(false);
-    let x1_next = order.get(1).map(|o| o.0 == "X1").unwrap_or(false);
-    let fig11a_caption = format!(
-        "Fig. 11a. The paper's Fig. 11a: the first bounce peak is largest for the optimised TS, then X1, and lowest for X2 and X3. Ours, first bounce peak from largest: {} — {} with the paper.",
-        order.iter().map(|(n, v)| format!("{n} {}", num(*v))).collect::<Vec<_>>().join(" > "),
-        yes(ts_largest && x1_next),
-    );
-    let roll_first: Vec<(String, Option<f64>)> = s
-        .iter()
-        .map(|(n, x)| (n.clone(), first(x, &x.roll_acceleration).map(|p| p.0)))
-        .collect();
-    let ts_roll = roll_first
-        .iter()
-        .find(|(n, _)| n == "optimised TS")
-        .and_then(|(_, f)| *f);
-    let x_roll: Vec<f64> = roll_first
-        .iter()
-        .filter(|(n, _)| n != "optimised TS")
-        .filter_map(|(_, f)| *f)
-        .collect();
-    let higher = ts_roll
-        .map(|t| !x_roll.is_empty() && x_roll.iter().all(|&f| f > t))
-        .unwrap_or(false);
-    let fig11b_caption = format!(
-        "Fig. 11b. The paper's Fig. 11b: the first roll peak of the optimised HIIRS is near {} Hz, that of the TS near {} Hz (the accumulator adds roll stiffness). Ours: first roll peaks {}. The HIIRS's first roll peak {} above the TS's — {} with the paper.",
-        paper::ROLL_PEAK_HZ[0],
-        paper::ROLL_PEAK_HZ[1],
-        roll_first.iter().map(|(n, f)| format!("{n} at {}", f.map(hz).unwrap_or_else(|| "none".into()))).collect::<Vec<_>>().join("; "),
-        if higher { "lies" } else { "does not lie" },
-        yes(higher),
-    );
-    let tire_peaks: Vec<(String, Vec<(f64, f64)>)> = s
-        .iter()
-        .map(|(n, x)| (n.clone(), peaks(&x.frequency, &x.tire_load_left, 0.5, 25.0)))
-        .collect();
-    let ts_count = tire_peaks
-        .iter()
-        .find(|(n, _)| n == "optimised TS")
-        .map(|(_, p)| p.len())
-        .unwrap_or(0);
-    let extra_all = tire_peaks
-        .iter()
-        .filter(|(n, _)| n != "optimised TS")
-        .all(|(_, p)| p.len() > ts_count && p.iter().any(|(f, _)| (3.0..=4.0).contains(f)));
-    let fig11c_caption = format!(
-        "Fig. 11c. The paper's Fig. 11c: compared with the TS, the optimised HIIRS tire load PSDs have additional peaks at 3.2–3.6 Hz. Ours: peaks {}. {} — {} with the paper.",
-        tire_peaks.iter().map(|(n, p)| format!("{n} at {}", peak_list(p))).collect::<Vec<_>>().join("; "),
-        if extra_all { "Every X has more peaks than the TS, one between 3.0 and 4.0 Hz" } else { "Not every X has an additional peak between 3.0 and 4.0 Hz" },
-        yes(extra_all),
-    );
-    let powers: Vec<f64> = (0..3).map(|k| f.pick(k).1.harvested_power).collect();
     let fig11d = grouped_bars(
         "Harvested power J3 of X1, X2, X3",
         &["X1".to_string(), "X2".to_string(), "X3".to_string()],
         &[
-            ("ours".into(), powers.clone()),
+            (
+                "ours".into(),
+                (0..3).map(|k| r.front.pick(k).1.harvested_power).collect(),
+            ),
             ("paper".into(), paper::TABLE8.iter().map(|p| p.j3).collect()),
         ],
         "J3, W",
     )?;
-    let increasing = powers[0] < powers[1] && powers[1] < powers[2];
-    let [x1, x2, x3] = paper::TABLE8.map(|p| p.j3);
-    let fig11d_caption = format!(
-        "Fig. 11d. The paper's Fig. 11d: the harvested power rises from X1 ({x1} W) to X2 ({x2} W) to X3 ({x3} W). Ours: {} W, {} W, {} W — the order {} with the paper.",
-        num(powers[0]), num(powers[1]), num(powers[2]),
-        yes(increasing),
-    );
-    blocks.push(figure("fig-11a", fig11a_caption, fig11a));
-    blocks.push(figure("fig-11b", fig11b_caption, fig11b));
-    blocks.push(figure("fig-11c", fig11c_caption, fig11c));
-    blocks.push(figure("fig-11d", fig11d_caption, fig11d));
-    Ok(Section {
-        id: "pareto".into(),
-        title: "Three-objective front (Table 8, Figs. 9–11)".into(),
-        blocks,
-    })
+    let lead = "Ours, first bounce peak from largest:";
+    Ok(vec![
+        figure(
+            "fig-11a",
+            caption("Fig. 11a", lead, claims.get("fig-11a")?, ""),
+            fig11a,
+        ),
+        claim_figure(claims, "fig-11b", "Fig. 11b", fig11b)?,
+        claim_figure(claims, "fig-11c", "Fig. 11c", fig11c)?,
+        figure(
+            "fig-11d",
+            caption("Fig. 11d", "Ours:", claims.get("fig-11d")?, "the order "),
+            fig11d,
+        ),
+    ])
 }
 
 fn nonlinear_section(r: &Results) -> Section {
@@ -1357,21 +1020,24 @@ pub fn evidence(parts: &[Part]) -> String {
             Part::Text(t) => t.clone(),
             Part::Number(v) => num(*v),
             Part::Percent(v) => format!("{:.1} %", 100.0 * v),
-            Part::Signed(v) => v.map(|v| format!("{v:+.3}")).unwrap_or_else(|| "n/a".into()),
+            Part::Signed(v) => v
+                .map(|v| format!("{v:+.3}"))
+                .unwrap_or_else(|| "n/a".into()),
+            Part::Frequency(f) => crate::format::frequency_hz(*f),
+            Part::Fixed { value, decimals } => crate::format::fixed(*value, *decimals),
         })
         .collect()
 }
 
-fn conclusions_section(r: &Results) -> Section {
+fn conclusions_section(claims: &Claims) -> Section {
     let mut t = Table::new(
         "conclusions",
         "The paper's conclusions, checked against this run",
         &["conclusion of the paper", "ours", "verdict"],
     );
-    let all: Vec<Claim> = claims::conclusions(r);
     let mut confirmed = Vec::new();
     let mut refuted = Vec::new();
-    for c in &all {
+    for c in &claims.conclusions {
         t.rows.push(vec![
             Cell::new(c.statement.clone()),
             Cell::new(evidence(&c.ours)),
@@ -1538,22 +1204,8 @@ fn files_section() -> Section {
 
 #[cfg(test)]
 mod tests {
-    use super::crate::doc::{pct, relative_difference};
     use super::*;
-
-    #[test]
-    fn peaks_of_two_resonances() {
-        let f: Vec<f64> = (1..2000).map(|k| k as f64 * 0.01).collect();
-        let y: Vec<f64> = f
-            .iter()
-            .map(|&x| {
-                1.0 / (1.0 + ((x - 1.2) / 0.1).powi(2)) + 0.5 / (1.0 + ((x - 10.0) / 0.5).powi(2))
-            })
-            .collect();
-        let p = peaks(&f, &y, 0.5, 20.0);
-        assert_eq!(p.len(), 2, "{p:?}");
-        assert!((p[0].0 - 1.2).abs() < 0.02 && (p[1].0 - 10.0).abs() < 0.05);
-    }
+    use crate::doc::relative_difference;
 
     #[test]
     fn relative_difference_is_signed() {
@@ -1561,6 +1213,29 @@ mod tests {
             relative_difference(1.1, 1.0).map(|d| (d * 10.0).round()),
             Some(1.0)
         );
-        assert_eq!(pct(22.58), "22.58 %");
+        assert_eq!(
+            relative_difference(0.9, -1.0).map(|d| (d * 10.0).round()),
+            Some(19.0)
+        );
+    }
+
+    #[test]
+    fn a_caption_quotes_the_statement_the_evidence_and_the_verdict() {
+        let claim = Claim {
+            id: "fig-11d".into(),
+            statement: "The paper's Fig. 11d: the power rises.".into(),
+            ours: vec![
+                Part::Number(1.0),
+                Part::Text(" W, ".into()),
+                Part::Frequency(3.6),
+            ],
+            paper: None,
+            agrees: false,
+        };
+        assert_eq!(
+            caption("Fig. 11d", "Ours:", &claim, "the order "),
+            "Fig. 11d. The paper's Fig. 11d: the power rises. Ours: 1 W, 3.60 Hz — the order does not agree with the paper."
+        );
+        assert_eq!(lower_first("For J1"), "for J1");
     }
 }

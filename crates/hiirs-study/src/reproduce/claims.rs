@@ -1,13 +1,37 @@
 //! The paper's claims, checked against a run as data: each [`Claim`] says what the paper
 //! states, the evidence of this run (numbers and words; the report formats the numbers) and
-//! whether they agree. The report renders them; it decides nothing.
+//! whether they agree. [`Claims::of`] computes every claim of the report once: those behind
+//! the figure captions ([`figures`]), the rows of the claims tables ([`table_claims`]) and
+//! the paper's conclusions ([`conclusions`]). The report renders them; it decides nothing.
+//!
+//! ```
+//! use hiirs_study::reproduce::claims::{Claim, Part};
+//! let claim = Claim {
+//!     id: "fig-11d".into(),
+//!     statement: "The harvested power rises from X1 to X2 to X3.".into(),
+//!     ours: vec![Part::Number(80.0), Part::Text(" W".into())],
+//!     paper: None,
+//!     agrees: true,
+//! };
+//! assert_eq!(claim.number(), Some(80.0));
+//! ```
+
+pub mod figures;
+pub mod peaks;
 
 use hiirs_model::SuspensionKind;
 use serde::{Deserialize, Serialize};
 
-use super::{Results, ARB_KEYS, TS_KEY};
+use super::{Design, Results, ARB_KEYS, TS_KEY};
 use crate::stats::Correlation;
-use crate::{paper, Index};
+use crate::{paper, Index, StudyError};
+
+pub use figures::figure_claims;
+pub use peaks::peaks;
+
+/// The largest relative difference from the paper's value at which a numeric claim still
+/// agrees (the report flags larger differences with ⚠).
+pub const TOLERANCE: f64 = 0.10;
 
 /// One piece of evidence: words, or a number that the report formats.
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
@@ -21,6 +45,15 @@ pub enum Part {
     Percent(f64),
     /// A signed coefficient such as a correlation, with three decimals (`n/a` when absent).
     Signed(Option<f64>),
+    /// A frequency in Hz, with two decimals and its unit.
+    Frequency(f64),
+    /// A value with a fixed number of decimals.
+    Fixed {
+        /// The value.
+        value: f64,
+        /// Its decimals.
+        decimals: usize,
+    },
 }
 
 /// A claim of the paper checked on a run.
@@ -38,6 +71,51 @@ pub struct Claim {
     pub agrees: bool,
 }
 
+impl Claim {
+    /// Our value, when the evidence is a single number.
+    pub fn number(&self) -> Option<f64> {
+        match self.ours.as_slice() {
+            [Part::Number(v)] => Some(*v),
+            _ => None,
+        }
+    }
+}
+
+/// Every claim of a run's report, computed once (`claims.json` of the report folder).
+#[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
+pub struct Claims {
+    /// The claims behind the figure captions, in the report's order.
+    pub figures: Vec<Claim>,
+    /// The rows of the claims tables (§5.1, §5.1.1, §5.2).
+    pub tables: Vec<Claim>,
+    /// The paper's conclusions (sections 4–6), in the order of the scorecard.
+    pub conclusions: Vec<Claim>,
+    /// Spearman's ρ of J1–J2, J1–J3, J2–J3 over the front (the conflicts table).
+    pub correlations: [Correlation; 3],
+}
+
+impl Claims {
+    /// Every claim of the run's report.
+    pub fn of(r: &Results) -> Result<Claims, StudyError> {
+        Ok(Claims {
+            figures: figure_claims(r)?,
+            tables: table_claims(r),
+            conclusions: conclusions(r),
+            correlations: Correlation::paper_pairs(&r.front.indices),
+        })
+    }
+
+    /// The claim `id` (an error naming it when it was not computed).
+    pub fn get(&self, id: &str) -> Result<&Claim, StudyError> {
+        self.figures
+            .iter()
+            .chain(&self.tables)
+            .chain(&self.conclusions)
+            .find(|c| c.id == id)
+            .ok_or_else(|| StudyError::Numerical(format!("the claim '{id}' was not computed")))
+    }
+}
+
 fn text(s: impl Into<String>) -> Part {
     Part::Text(s.into())
 }
@@ -49,6 +127,18 @@ pub fn conclusions(r: &Results) -> Vec<Claim> {
     claims.extend(optimum_claims(r));
     claims.extend(front_claims(r));
     claims
+}
+
+/// `items` as evidence, each by `each`, separated by `sep`.
+fn joined_with<T>(items: &[T], sep: &str, each: impl Fn(&T) -> Vec<Part>) -> Vec<Part> {
+    let mut out = Vec::new();
+    for (k, item) in items.iter().enumerate() {
+        if k > 0 {
+            out.push(text(sep));
+        }
+        out.extend(each(item));
+    }
+    out
 }
 
 fn claim(id: &str, statement: &str, ours: Vec<Part>, agrees: bool) -> Claim {
@@ -106,13 +196,17 @@ fn sensitivity_claims(r: &Results) -> Vec<Claim> {
         claim(
             "top-three-parameters",
             "The three most sensitive parameters of J1, J2 and J3 are D_c, q_m and R.",
-            joined(&tops, |s, (t, _)| vec![text(format!("{s}: {}", t.join(", ")))]),
+            joined(&tops, |s, (t, _)| {
+                vec![text(format!("{s}: {}", t.join(", ")))]
+            }),
             all_key,
         ),
         claim(
             "top-three-share",
             "Together they account for more than 90 % of every objective's sensitivity.",
-            joined(&tops, |s, (_, c)| vec![text(format!("{s}: ")), Part::Percent(*c)]),
+            joined(&tops, |s, (_, c)| {
+                vec![text(format!("{s}: ")), Part::Percent(*c)]
+            }),
             tops.iter().all(|(_, c)| *c > paper::TOP3_CUMULATIVE),
         ),
         claim(
@@ -148,9 +242,9 @@ fn values(prefix: &str, items: &[(&str, f64)], unit: &str) -> Vec<Part> {
 
 fn optimum_claims(r: &Results) -> Vec<Claim> {
     let (ride, road) = (&r.ride, &r.road);
-    let j1 = |d: &super::Design| d.indices.ride_comfort;
-    let j2 = |d: &super::Design| d.indices.road_holding;
-    let roll = |d: &super::Design| d.indices.roll_acceleration;
+    let j1 = |d: &Design| d.indices.ride_comfort;
+    let j2 = |d: &Design| d.indices.road_holding;
+    let roll = |d: &Design| d.indices.roll_acceleration;
     let c_ride = [ride.ts.value(TS_KEY), ride.arb.value(ARB_KEYS[1])];
     let c_road = [road.ts.value(TS_KEY), road.arb.value(ARB_KEYS[1])];
     let c0 = r
@@ -225,7 +319,10 @@ fn front_claims(r: &Results) -> Vec<Claim> {
         claims.push(claim(
             &format!("{}-{}-conflict", a.to_lowercase(), b.to_lowercase()),
             &format!("{a} and {b} {verb} on the front."),
-            vec![text(format!("Spearman ρ({a}, {b}) = ")), Part::Signed(c.spearman)],
+            vec![
+                text(format!("Spearman ρ({a}, {b}) = ")),
+                Part::Signed(c.spearman),
+            ],
             c.conflict == Some(paper_conflict),
         ));
     }
@@ -249,7 +346,9 @@ fn front_claims(r: &Results) -> Vec<Claim> {
         ],
         better > 0,
     ));
-    let p: Vec<f64> = (0..3).map(|k| Index::HarvestedPower.value(&r.front.pick(k).1)).collect();
+    let p: Vec<f64> = (0..3)
+        .map(|k| Index::HarvestedPower.value(&r.front.pick(k).1))
+        .collect();
     claims.push(claim(
         "power-rises-x1-x3",
         "The harvested power rises from X1 to X2 to X3.",
@@ -264,4 +363,101 @@ fn front_claims(r: &Results) -> Vec<Claim> {
         p[0] < p[1] && p[1] < p[2],
     ));
     claims
+}
+
+/// `100 (1 − ours/reference)`: how much better (lower) `ours` is, %.
+fn improvement(ours: f64, reference: f64) -> f64 {
+    100.0 * (1.0 - ours / reference)
+}
+
+/// A numeric claim: our value against the paper's, agreeing within [`TOLERANCE`].
+fn number_claim(id: &str, statement: &str, ours: f64, paper: f64) -> Claim {
+    let within = paper != 0.0 && ((ours - paper) / paper.abs()).abs() <= TOLERANCE;
+    Claim {
+        id: id.into(),
+        statement: statement.into(),
+        ours: vec![Part::Number(ours)],
+        paper: Some(paper),
+        agrees: within,
+    }
+}
+
+fn initial(r: &Results, kind: SuspensionKind) -> f64 {
+    r.initial
+        .iter()
+        .find(|d| d.kind == kind)
+        .map(|d| d.indices.road_holding)
+        .unwrap_or(f64::NAN)
+}
+
+/// The rows of the report's claims tables: the improvements of §5.1 (`claims-single`), the
+/// roll advantage of §5.1.1 and the front's claims of §5.2 (`claims-front`).
+pub fn table_claims(r: &Results) -> Vec<Claim> {
+    let (ride, road) = (&r.ride, &r.road);
+    let j1 = |d: &Design| d.indices.ride_comfort;
+    let j2 = |d: &Design| d.indices.road_holding;
+    let roll = |d: &Design| d.indices.roll_acceleration;
+    let x3 = r.front.pick(2).1;
+    vec![
+        number_claim(
+            "ride-comfort-hiirs-vs-ts",
+            "ride comfort: optimised HIIRS vs optimised TS",
+            improvement(j1(&ride.hiirs), j1(&ride.ts)),
+            paper::RIDE_IMPROVEMENT[0],
+        ),
+        number_claim(
+            "ride-comfort-hiirs-vs-arb",
+            "ride comfort: optimised HIIRS vs optimised ARB",
+            improvement(j1(&ride.hiirs), j1(&ride.arb)),
+            paper::RIDE_IMPROVEMENT[1],
+        ),
+        number_claim(
+            "road-holding-hiirs-vs-ts",
+            "road holding: optimised HIIRS vs optimised TS",
+            improvement(j2(&road.hiirs), j2(&road.ts)),
+            paper::ROAD_IMPROVEMENT[0],
+        ),
+        number_claim(
+            "road-holding-hiirs-vs-arb",
+            "road holding: optimised HIIRS vs optimised ARB",
+            improvement(j2(&road.hiirs), j2(&road.arb)),
+            paper::ROAD_IMPROVEMENT[1],
+        ),
+        number_claim(
+            "ts-road-holding-decrease",
+            "J2 decrease of TS, initial to optimised",
+            improvement(j2(&road.ts), initial(r, SuspensionKind::Ts)),
+            paper::T6_J2_DECREASE[0],
+        ),
+        number_claim(
+            "arb-road-holding-decrease",
+            "J2 decrease of ARB, initial to optimised",
+            improvement(j2(&road.arb), initial(r, SuspensionKind::Arb)),
+            paper::T6_J2_DECREASE[1],
+        ),
+        number_claim(
+            "hiirs-roll-advantage",
+            "HIIRS advantage over ARB, %",
+            improvement(roll(&r.roll[0]), roll(&r.roll[1])),
+            paper::ROLL_ADVANTAGE,
+        ),
+        number_claim(
+            "front-maximum-power",
+            "maximum harvested power on the front, W",
+            x3.harvested_power,
+            paper::MAX_POWER,
+        ),
+        number_claim(
+            "x3-ride-comfort-vs-ts",
+            "ride comfort of X3 vs the J1-optimised TS, % better",
+            improvement(x3.ride_comfort, j1(&ride.ts)),
+            paper::PARETO_IMPROVEMENT[0],
+        ),
+        number_claim(
+            "x3-road-holding-vs-ts",
+            "road holding of X3 vs the J2-optimised TS, % better",
+            improvement(x3.road_holding, j2(&road.ts)),
+            paper::PARETO_IMPROVEMENT[1],
+        ),
+    ]
 }

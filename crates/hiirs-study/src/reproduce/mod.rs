@@ -304,7 +304,9 @@ fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, StudyError>
             .unwrap_or(f64::NAN)
     };
     if report.front.is_empty() {
-        return Err(StudyError::Numerical("NSGA-II returned an empty front".into()));
+        return Err(StudyError::Numerical(
+            "NSGA-II returned an empty front".into(),
+        ));
     }
     Ok(Front {
         params: report
@@ -390,8 +392,22 @@ pub fn compute(
     let road = optima(&designs, Index::RoadHolding, "J2", budget, seed)?;
     step(4);
     let roll = [
-        optimise(&designs, SuspensionKind::Hiirs, Index::RollAcceleration, "HIIRS (roll)", budget, seed)?,
-        optimise(&designs, SuspensionKind::Arb, Index::RollAcceleration, "ARB (roll)", budget, seed)?,
+        optimise(
+            &designs,
+            SuspensionKind::Hiirs,
+            Index::RollAcceleration,
+            "HIIRS (roll)",
+            budget,
+            seed,
+        )?,
+        optimise(
+            &designs,
+            SuspensionKind::Arb,
+            Index::RollAcceleration,
+            "ARB (roll)",
+            budget,
+            seed,
+        )?,
     ];
     step(5);
     let front = front(config, budget, seed)?;
@@ -562,4 +578,5 @@ impl Serialize for Results {
 }
 
 /// How the study's optima are found, as `results.json` states it.
-pub const OPTIMISER: &str = "genetic algorithm and a compass-search polish (single objective); NSGA-II (the front)";
+pub const OPTIMISER: &str =
+    "genetic algorithm and a compass-search polish (single objective); NSGA-II (the front)";

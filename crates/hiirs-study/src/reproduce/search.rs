@@ -19,7 +19,10 @@ pub struct Minimum {
 }
 
 fn physical(vars: &[DesignVariable], u: &[f64]) -> Vec<f64> {
-    vars.iter().zip(u).map(|(v, &u)| v.value_at_unit(u)).collect()
+    vars.iter()
+        .zip(u)
+        .map(|(v, &u)| v.value_at_unit(u))
+        .collect()
 }
 
 /// The unit coordinate of a physical value (0.5 when it has none).
@@ -106,5 +109,4 @@ mod tests {
         let m = polish(&vars, |x| (x[0] - 0.25).powi(2), &[0.9], 0.1, 1e-7);
         assert!((m.x[0] - 0.25).abs() < 1e-5, "{m:?}");
     }
-
 }
