@@ -12,6 +12,7 @@
 //! assert_eq!(config.get("hiirs.cylinder_bore").unwrap(), 0.04);
 //! assert!(config.apply_override("hiirs.cylinder_bor=0.04").unwrap_err().to_string().contains("hiirs.cylinder_bore"));
 //! ```
+#![warn(missing_docs)]
 
 mod config;
 mod error;

@@ -16,6 +16,7 @@
 //! let r = simulate(&s, None).unwrap();
 //! assert!(r.indices.ride_comfort > 0.3 && r.energy.relative_residual.abs() < 0.01);
 //! ```
+#![warn(missing_docs)]
 
 pub mod compare;
 pub mod error;

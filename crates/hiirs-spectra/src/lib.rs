@@ -13,6 +13,7 @@
 //! ```
 
 // Index loops mirror the matrix notation of the equations they implement.
+#![warn(missing_docs)]
 #![allow(clippy::needless_range_loop)]
 
 pub mod error;

@@ -275,7 +275,7 @@ pub struct PaperCase {
     pub initial_design: &'static [(&'static str, f64)],
     /// The paper's optimised design (empty when not printed).
     pub design: &'static [(&'static str, f64)],
-    /// The paper's initial indices (field names of [`Indices`]).
+    /// The paper's initial indices (field names of [`Indices`](hiirs_spectra::Indices)).
     pub initial: &'static [(&'static str, f64)],
     /// The paper's optimised indices.
     pub best: &'static [(&'static str, f64)],

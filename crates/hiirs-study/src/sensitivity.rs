@@ -377,8 +377,8 @@ pub enum Analysis {
     },
 }
 
-/// Result of [`screen`]: plain data, rendered by [`render_table`], [`report_json`] and
-/// [`write_outputs`].
+/// Result of [`screen`]: plain data, rendered by `hiirs_report::sensitivity` (its table,
+/// JSON and files).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SensitivityReport {
     /// The settings of the run.
