@@ -146,6 +146,16 @@ pub fn write_outputs(
     report: &ParetoReport,
     spectra: &[(String, ResponseSpectra)],
 ) -> Result<(), StudyError> {
+    write_front(out, report)?;
+    write_projections(out, report)?;
+    // Fig. 11a–c.
+    response::write_all(out, spectra)?;
+    write_power(out, report)?;
+    write_hypervolume(out, report)
+}
+
+/// `front.csv`, `front.json`, `extremes.csv`.
+fn write_front(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyError> {
     let seed = report.settings.seed.to_string();
     let mut write = |name: &str, bytes: &[u8]| out.write(name, bytes);
     let keys: Vec<String> = report
@@ -154,8 +164,6 @@ pub fn write_outputs(
         .iter()
         .map(|v| v.key.clone())
         .collect();
-
-    // The front.
     let mut rows = vec![{
         let mut h = keys.clone();
         h.extend(INDEX_COLUMNS.iter().map(|c| c.to_string()));
@@ -174,7 +182,12 @@ pub fn write_outputs(
     rows.insert(0, header);
     write("extremes.csv", csv_rows(&rows)?.as_bytes())?;
 
-    // Figs. 9 and 10.
+    Ok(())
+}
+
+/// Figs. 9 and 10: the front in 3-D and its three projections.
+fn write_projections(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyError> {
+    let mut write = |name: &str, bytes: &[u8]| out.write(name, bytes);
     let labels = ["J1 ride comfort, m/s²", "J2 road holding, N", "J3 power, W"];
     let triple = |p: &DesignPoint| {
         [
@@ -221,10 +234,12 @@ pub fn write_outputs(
         write(file, chart.to_svg()?.as_bytes())?;
     }
 
-    // Fig. 11a–c.
-    response::write_all(out, spectra)?;
+    Ok(())
+}
 
-    // Fig. 11d.
+/// Fig. 11d: `power.csv`, `power.svg`.
+fn write_power(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyError> {
+    let seed = report.settings.seed.to_string();
     let mut write = |name: &str, bytes: &[u8]| out.write(name, bytes);
     let ours: Vec<f64> = (0..3)
         .map(|k| report.extreme(k).indices.harvested_power)
@@ -261,7 +276,13 @@ pub fn write_outputs(
         .as_bytes(),
     )?;
 
-    // Hypervolume per generation.
+    Ok(())
+}
+
+/// `hypervolume.csv`, `hypervolume.svg`: the normalised hypervolume per generation.
+fn write_hypervolume(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyError> {
+    let seed = report.settings.seed.to_string();
+    let mut write = |name: &str, bytes: &[u8]| out.write(name, bytes);
     let mut rows = vec![["generation", "evaluations", "hypervolume", "seed"]
         .map(String::from)
         .to_vec()];

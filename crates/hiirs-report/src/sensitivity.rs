@@ -131,13 +131,27 @@ pub fn write_outputs(
     prefix: &str,
     report: &SensitivityReport,
 ) -> Result<(), StudyError> {
-    let s = &report.settings;
-    let method = s.method.name();
-    let seed = s.seed.to_string();
-    let keys = s.keys();
+    let method = report.settings.method.name();
     let mut write = |name: String, bytes: &[u8]| out.write(&format!("{prefix}{name}"), bytes);
+    write("samples.csv".into(), csv_rows(&sample_rows(report))?.as_bytes())?;
+    let design = design_json(report)?;
+    write("design.json".into(), crate::json_text(&design)?.as_bytes())?;
+    write(format!("{method}.csv"), csv_rows(&index_rows(report))?.as_bytes())?;
+    write(
+        format!("{method}.json"),
+        crate::json_text(report)?.as_bytes(),
+    )?;
+    for (o, objective) in report.objectives.iter().enumerate() {
+        let svg = chart(report, o)?;
+        write(format!("{method}_{}.svg", objective.key()), svg.as_bytes())?;
+    }
+    Ok(())
+}
 
-    // Raw design points and outputs.
+/// `samples.csv`: the raw design points and outputs, each with its trajectory or base row.
+fn sample_rows(report: &SensitivityReport) -> Vec<Vec<String>> {
+    let seed = report.settings.seed.to_string();
+    let keys = report.settings.keys();
     let (group_name, group_len) = match &report.analysis {
         Analysis::Morris { sample, .. } => ("trajectory", sample.trajectory_len()),
         Analysis::Sobol { sample, .. } => ("base_row", sample.block_len()),
@@ -154,140 +168,147 @@ pub fn write_outputs(
         row.extend(output.iter().map(|v| v.to_string()));
         rows.push(row);
     }
-    write("samples.csv".into(), csv_rows(&rows)?.as_bytes())?;
-    let design = design_json(report)?;
-    write("design.json".into(), crate::json_text(&design)?.as_bytes())?;
+    rows
+}
 
-    // Indices.
+/// The rows of `<method>.csv`: the indices of every parameter for every objective.
+fn index_rows(report: &SensitivityReport) -> Vec<Vec<String>> {
+    match &report.analysis {
+        Analysis::Morris { .. } => morris_rows(report),
+        Analysis::Sobol { analysis, .. } => sobol_rows(report, analysis),
+    }
+}
+
+fn morris_rows(report: &SensitivityReport) -> Vec<Vec<String>> {
+    let seed = report.settings.seed.to_string();
     let paper = report.settings.is_paper_table();
     let mut rows: Vec<Vec<String>> = Vec::new();
-    match &report.analysis {
+    let mut header: Vec<String> = [
+        "objective",
+        "parameter",
+        "symbol",
+        "mu",
+        "mu_star",
+        "sigma",
+        "mu_star_conf",
+        "share",
+        "rank",
+        "cumulative_share",
+        "seed",
+    ]
+    .map(String::from)
+    .to_vec();
+    if paper {
+        header.push("paper_share".into());
+    }
+    rows.push(header);
+    for (o, objective) in report.objectives.iter().enumerate() {
+        let paper_shares = report.paper_shares(o);
+        for (i, r) in report.morris_rows(o).expect("morris").iter().enumerate() {
+            let mut row = vec![
+                objective.key().to_string(),
+                r.key.clone(),
+                short_name(&r.key),
+                r.mu.to_string(),
+                r.mu_star.to_string(),
+                r.sigma.to_string(),
+                r.mu_star_conf.to_string(),
+                r.share.to_string(),
+                r.rank.to_string(),
+                r.cumulative_share.to_string(),
+                seed.clone(),
+            ];
+            if let Some(p) = &paper_shares {
+                row.push(p[i].to_string());
+            }
+            rows.push(row);
+        }
+    }
+    rows
+}
+
+fn sobol_rows(report: &SensitivityReport, analysis: &hiirs_sensitivity::sobol::SobolAnalysis,
+) -> Vec<Vec<String>> {
+    let seed = report.settings.seed.to_string();
+    let mut rows: Vec<Vec<String>> = Vec::new();
+    rows.push(
+        [
+            "objective",
+            "parameter",
+            "symbol",
+            "s1",
+            "s1_conf",
+            "st",
+            "st_conf",
+            "seed",
+        ]
+        .map(String::from)
+        .to_vec(),
+    );
+    for (o, objective) in report.objectives.iter().enumerate() {
+        let idx = &analysis.outputs[o];
+        for (i, key) in idx.names.iter().enumerate() {
+            rows.push(vec![
+                objective.key().to_string(),
+                key.clone(),
+                short_name(key),
+                idx.first_order[i].to_string(),
+                idx.first_order_conf[i].to_string(),
+                idx.total_order[i].to_string(),
+                idx.total_order_conf[i].to_string(),
+                seed.clone(),
+            ]);
+        }
+    }
+    rows
+}
+
+/// The chart of objective `o`: Morris shares with the cumulative line (Fig. 4), or Sobol'
+/// ST and S1 bars.
+fn chart(report: &SensitivityReport, o: usize) -> Result<String, StudyError> {
+    let s = &report.settings;
+    let objective = report.objectives[o];
+    let svg = match &report.analysis {
         Analysis::Morris { .. } => {
-            let mut header: Vec<String> = [
-                "objective",
-                "parameter",
-                "symbol",
-                "mu",
-                "mu_star",
-                "sigma",
-                "mu_star_conf",
-                "share",
-                "rank",
-                "cumulative_share",
-                "seed",
-            ]
-            .map(String::from)
-            .to_vec();
-            if paper {
-                header.push("paper_share".into());
-            }
-            rows.push(header);
-            for (o, objective) in report.objectives.iter().enumerate() {
-                let paper_shares = report.paper_shares(o);
-                for (i, r) in report.morris_rows(o).expect("morris").iter().enumerate() {
-                    let mut row = vec![
-                        objective.key().to_string(),
-                        r.key.clone(),
-                        short_name(&r.key),
-                        r.mu.to_string(),
-                        r.mu_star.to_string(),
-                        r.sigma.to_string(),
-                        r.mu_star_conf.to_string(),
-                        r.share.to_string(),
-                        r.rank.to_string(),
-                        r.cumulative_share.to_string(),
-                        seed.clone(),
-                    ];
-                    if let Some(p) = &paper_shares {
-                        row.push(p[i].to_string());
-                    }
-                    rows.push(row);
-                }
-            }
+            let mut rows = report.morris_rows(o).expect("morris");
+            rows.sort_by_key(|r| r.rank);
+            bar_with_cumulative(
+                &format!(
+                    "Morris μ* shares of {} {} (r = {}, seed {})",
+                    objective.symbol(),
+                    objective.name_with_unit(),
+                    s.trajectories,
+                    s.seed
+                ),
+                &rows.iter().map(|r| short_name(&r.key)).collect::<Vec<_>>(),
+                &rows.iter().map(|r| r.share).collect::<Vec<_>>(),
+                &rows.iter().map(|r| r.cumulative_share).collect::<Vec<_>>(),
+                "sensitivity μ*/Σμ*",
+            )?
         }
         Analysis::Sobol { analysis, .. } => {
-            rows.push(
-                [
-                    "objective",
-                    "parameter",
-                    "symbol",
-                    "s1",
-                    "s1_conf",
-                    "st",
-                    "st_conf",
-                    "seed",
-                ]
-                .map(String::from)
-                .to_vec(),
-            );
-            for (o, objective) in report.objectives.iter().enumerate() {
-                let idx = &analysis.outputs[o];
-                for (i, key) in idx.names.iter().enumerate() {
-                    rows.push(vec![
-                        objective.key().to_string(),
-                        key.clone(),
-                        short_name(key),
-                        idx.first_order[i].to_string(),
-                        idx.first_order_conf[i].to_string(),
-                        idx.total_order[i].to_string(),
-                        idx.total_order_conf[i].to_string(),
-                        seed.clone(),
-                    ]);
-                }
-            }
+            let idx = &analysis.outputs[o];
+            let mut order: Vec<usize> = (0..idx.names.len()).collect();
+            order.sort_by(|&a, &b| idx.total_order[b].total_cmp(&idx.total_order[a]));
+            let values = |v: &[f64]| order.iter().map(|&i| v[i]).collect::<Vec<_>>();
+            BarChart::new(
+                &format!(
+                    "Sobol' indices of {} {} (N = {}, seed {})",
+                    objective.symbol(),
+                    objective.name_with_unit(),
+                    s.samples,
+                    s.seed
+                ),
+                &order
+                    .iter()
+                    .map(|&i| short_name(&idx.names[i]))
+                    .collect::<Vec<_>>(),
+                "Sobol' index",
+            )
+            .bars("ST (total order)", &values(&idx.total_order))
+            .bars("S1 (first order)", &values(&idx.first_order))
+            .to_svg()?
         }
-    }
-    write(format!("{method}.csv"), csv_rows(&rows)?.as_bytes())?;
-    write(
-        format!("{method}.json"),
-        crate::json_text(report)?.as_bytes(),
-    )?;
-
-    // Charts.
-    for (o, objective) in report.objectives.iter().enumerate() {
-        let svg = match &report.analysis {
-            Analysis::Morris { .. } => {
-                let mut rows = report.morris_rows(o).expect("morris");
-                rows.sort_by_key(|r| r.rank);
-                bar_with_cumulative(
-                    &format!(
-                        "Morris μ* shares of {} {} (r = {}, seed {})",
-                        objective.symbol(),
-                        objective.name_with_unit(),
-                        s.trajectories,
-                        s.seed
-                    ),
-                    &rows.iter().map(|r| short_name(&r.key)).collect::<Vec<_>>(),
-                    &rows.iter().map(|r| r.share).collect::<Vec<_>>(),
-                    &rows.iter().map(|r| r.cumulative_share).collect::<Vec<_>>(),
-                    "sensitivity μ*/Σμ*",
-                )?
-            }
-            Analysis::Sobol { analysis, .. } => {
-                let idx = &analysis.outputs[o];
-                let mut order: Vec<usize> = (0..idx.names.len()).collect();
-                order.sort_by(|&a, &b| idx.total_order[b].total_cmp(&idx.total_order[a]));
-                let values = |v: &[f64]| order.iter().map(|&i| v[i]).collect::<Vec<_>>();
-                BarChart::new(
-                    &format!(
-                        "Sobol' indices of {} {} (N = {}, seed {})",
-                        objective.symbol(),
-                        objective.name_with_unit(),
-                        s.samples,
-                        s.seed
-                    ),
-                    &order
-                        .iter()
-                        .map(|&i| short_name(&idx.names[i]))
-                        .collect::<Vec<_>>(),
-                    "Sobol' index",
-                )
-                .bars("ST (total order)", &values(&idx.total_order))
-                .bars("S1 (first order)", &values(&idx.first_order))
-                .to_svg()?
-            }
-        };
-        write(format!("{method}_{}.svg", objective.key()), svg.as_bytes())?;
-    }
-    Ok(())
+    };
+    Ok(svg)
 }

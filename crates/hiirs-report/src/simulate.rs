@@ -92,6 +92,14 @@ pub fn write_outputs(
     r: &SimResult,
     summary: &SimulationSummary,
 ) -> Result<(), StudyError> {
+    out.write("timeseries.csv", timeseries_csv(r).as_bytes())?;
+    out.write("summary.json", crate::json_text(summary)?.as_bytes())?;
+    write_plots(out, r)
+}
+
+/// `timeseries.csv`: every recorded signal, one row per time step (the HIIRS's pressures,
+/// motor speed and power when it has them).
+fn timeseries_csv(r: &SimResult) -> String {
     let rec = &r.record;
     let hiirs = !rec.motor_speed.is_empty();
     let mut header: Vec<&str> = vec![
@@ -153,8 +161,13 @@ pub fn write_outputs(
         text.push_str(&cells.join(","));
         text.push('\n');
     }
-    out.write("timeseries.csv", text.as_bytes())?;
-    out.write("summary.json", crate::json_text(summary)?.as_bytes())?;
+    text
+}
+
+/// The plots of one simulation.
+fn write_plots(out: &mut OutputDir, r: &SimResult) -> Result<(), StudyError> {
+    let rec = &r.record;
+    let hiirs = !rec.motor_speed.is_empty();
     // Plots, decimated to at most ~4000 points per curve.
     let step = (rec.time.len() / 4000).max(1);
     let pick = |x: &[f64]| x.iter().step_by(step).copied().collect::<Vec<_>>();

@@ -7,13 +7,13 @@
 //! ```
 //! use hiirs_study::reproduce::claims::{Claim, Part};
 //! let claim = Claim {
-//!     id: "fig-11d".into(),
-//!     statement: "The harvested power rises from X1 to X2 to X3.".into(),
-//!     ours: vec![Part::Number(80.0), Part::Text(" W".into())],
-//!     paper: None,
+//!     id: "front-maximum-power".into(),
+//!     statement: "maximum harvested power on the front, W".into(),
+//!     ours: vec![Part::Number(263.7)],
+//!     paper: Some(255.1),
 //!     agrees: true,
 //! };
-//! assert_eq!(claim.number(), Some(80.0));
+//! assert_eq!(claim.number(), Some(263.7));
 //! ```
 
 pub mod figures;
