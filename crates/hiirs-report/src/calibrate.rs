@@ -3,24 +3,13 @@
 
 use hiirs_study::calibrate::{CalibrationReport, WEAK_DIRECTION};
 
-/// A number with four significant digits, scientific outside `[1e-3, 1e5)`.
-// NOTE(lead): differs from `doc::num` (which drops exact trailing zeros and writes n/a for
-// non-finite values); kept so that the text output stays the same until formatters are unified.
-fn num(v: f64) -> String {
-    let a = v.abs();
-    if v == 0.0 {
-        "0".into()
-    } else if !(1e-3..1e5).contains(&a) {
-        format!("{v:.3e}")
-    } else {
-        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-        format!("{v:.digits$}")
-    }
-}
+use crate::format::{percent, significant_padded};
+use crate::table::text_table;
 
-/// A signed percentage with one decimal.
-fn percent(v: f64) -> String {
-    format!("{:+.1} %", 100.0 * v)
+/// A number with four significant digits (trailing zeros kept), in exponent form outside
+/// `[1e-3, 1e5)`: the calibration tables' format.
+fn num(v: f64) -> String {
+    significant_padded(v, 4, 1e-3)
 }
 
 /// The readable report of a calibration: the fit, the parameters, the residuals and the
@@ -212,41 +201,6 @@ fn correlation_table(r: &CalibrationReport) -> String {
 /// The last part of a config key (table headers).
 fn short(key: &str) -> String {
     key.rsplit('.').next().unwrap_or(key).to_string()
-}
-
-/// A plain-text table with right-aligned columns (the first left-aligned).
-// NOTE(lead): a copy of hiirs-cli's `output::text_table`; unify with the report's table
-// module.
-fn text_table(header: &[&str], rows: &[Vec<String>]) -> String {
-    let n = header.len();
-    let mut width: Vec<usize> = header.iter().map(|h| h.chars().count()).collect();
-    for row in rows {
-        for (k, cell) in row.iter().enumerate().take(n) {
-            width[k] = width[k].max(cell.chars().count());
-        }
-    }
-    let line = |cells: Vec<&str>| {
-        cells
-            .iter()
-            .enumerate()
-            .map(|(k, c)| {
-                let pad = width[k] - c.chars().count();
-                if k == 0 {
-                    format!("{c}{}", " ".repeat(pad))
-                } else {
-                    format!("{}{c}", " ".repeat(pad))
-                }
-            })
-            .collect::<Vec<_>>()
-            .join("  ")
-    };
-    let mut out = line(header.to_vec());
-    out.push('\n');
-    for row in rows {
-        out.push_str(&line(row.iter().map(String::as_str).collect()));
-        out.push('\n');
-    }
-    out
 }
 
 #[cfg(test)]

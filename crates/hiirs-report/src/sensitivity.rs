@@ -133,10 +133,16 @@ pub fn write_outputs(
 ) -> Result<(), StudyError> {
     let method = report.settings.method.name();
     let mut write = |name: String, bytes: &[u8]| out.write(&format!("{prefix}{name}"), bytes);
-    write("samples.csv".into(), csv_rows(&sample_rows(report))?.as_bytes())?;
+    write(
+        "samples.csv".into(),
+        csv_rows(&sample_rows(report))?.as_bytes(),
+    )?;
     let design = design_json(report)?;
     write("design.json".into(), crate::json_text(&design)?.as_bytes())?;
-    write(format!("{method}.csv"), csv_rows(&index_rows(report))?.as_bytes())?;
+    write(
+        format!("{method}.csv"),
+        csv_rows(&index_rows(report))?.as_bytes(),
+    )?;
     write(
         format!("{method}.json"),
         crate::json_text(report)?.as_bytes(),
@@ -227,7 +233,9 @@ fn morris_rows(report: &SensitivityReport) -> Vec<Vec<String>> {
     rows
 }
 
-fn sobol_rows(report: &SensitivityReport, analysis: &hiirs_sensitivity::sobol::SobolAnalysis,
+fn sobol_rows(
+    report: &SensitivityReport,
+    analysis: &hiirs_sensitivity::sobol::SobolAnalysis,
 ) -> Vec<Vec<String>> {
     let seed = report.settings.seed.to_string();
     let mut rows: Vec<Vec<String>> = Vec::new();

@@ -15,7 +15,10 @@ fn main() -> Result<(), StudyError> {
     }
     let before = design::evaluate(&initial, Suspension::Hiirs)?;
     let after = design::evaluate(&optimum, Suspension::Hiirs)?;
-    println!("{:<32} {:>12} {:>12}", "HIIRS index", "initial", "Table 5 J1");
+    println!(
+        "{:<32} {:>12} {:>12}",
+        "HIIRS index", "initial", "Table 5 J1"
+    );
     for index in Index::ALL {
         println!(
             "{:<32} {:>12.4} {:>12.4}",

@@ -24,7 +24,11 @@ fn main() -> Result<(), StudyError> {
     );
     for k in 0..3 {
         let x = report.extreme(k);
-        let design: Vec<String> = x.design.iter().map(|(key, v)| format!("{key} = {v:.4e}")).collect();
+        let design: Vec<String> = x
+            .design
+            .iter()
+            .map(|(key, v)| format!("{key} = {v:.4e}"))
+            .collect();
         let indices: Vec<String> = Index::PAPER
             .iter()
             .map(|i| format!("{} {:.4} {}", i.symbol(), i.value(&x.indices), i.unit()))
@@ -32,7 +36,10 @@ fn main() -> Result<(), StudyError> {
         println!("X{}: {}; {}", k + 1, design.join(", "), indices.join(", "));
     }
     for c in &report.correlations {
-        let rho = c.spearman.map(|r| format!("{r:+.3}")).unwrap_or_else(|| "n/a".into());
+        let rho = c
+            .spearman
+            .map(|r| format!("{r:+.3}"))
+            .unwrap_or_else(|| "n/a".into());
         println!("Spearman ρ({}, {}) = {rho}", c.a.symbol(), c.b.symbol());
     }
     Ok(())

@@ -10,10 +10,19 @@ use hiirs_study::reproduce::{compute, Budget};
 use hiirs_study::{Silent, StudyError, DEFAULT_SEED};
 
 fn main() -> Result<(), StudyError> {
-    let results = compute(&Config::default(), &Budget::quick(), DEFAULT_SEED, true, &Silent)?;
+    let results = compute(
+        &Config::default(),
+        &Budget::quick(),
+        DEFAULT_SEED,
+        true,
+        &Silent,
+    )?;
     let claims = Claims::of(&results)?;
     let agreeing = claims.conclusions.iter().filter(|c| c.agrees).count();
-    eprintln!("{agreeing} of {} conclusions of the paper confirmed", claims.conclusions.len());
+    eprintln!(
+        "{agreeing} of {} conclusions of the paper confirmed",
+        claims.conclusions.len()
+    );
     let json = serde_json::json!({ "results": results, "claims": claims });
     let text = serde_json::to_string_pretty(&json)
         .map_err(|e| StudyError::Numerical(format!("cannot serialise the results: {e}")))?;

@@ -107,7 +107,7 @@ impl Default for PassiveLimitSettings {
             branches: 2,
             population: 100,
             generations: 200,
-            seed: 2023,
+            seed: crate::DEFAULT_SEED,
             restarts: 4,
             road_holding_caps: None,
             polish_evaluations: 1500,
