@@ -135,13 +135,13 @@ pub fn write_outputs(
     let mut write = |name: String, bytes: &[u8]| out.write(&format!("{prefix}{name}"), bytes);
     write(
         "samples.csv".into(),
-        csv_rows(&sample_rows(report))?.as_bytes(),
+        csv_rows(sample_rows(report))?.as_bytes(),
     )?;
     let design = design_json(report)?;
     write("design.json".into(), crate::json_text(&design)?.as_bytes())?;
     write(
         format!("{method}.csv"),
-        csv_rows(&index_rows(report))?.as_bytes(),
+        csv_rows(index_rows(report))?.as_bytes(),
     )?;
     write(
         format!("{method}.json"),
