@@ -206,6 +206,102 @@ impl Hydraulics {
     }
 }
 
+impl Hydraulics {
+    /// The hydraulic states' derivatives (chambers, nodes, pipes, manifolds, gas, motor:
+    /// MODEL.md §4–5) into `dy`, and the strut forces; with `aux`, the pressures, motor
+    /// quantities and the dissipated power and stored energy of the circuit.
+    #[inline]
+    fn flows(
+        &self,
+        y: &[f64],
+        comp: [f64; 2],
+        comp_v: [f64; 2],
+        dy: &mut [f64],
+        mut aux: Option<&mut Aux>,
+    ) -> ([f64; 2], f64, f64) {
+        let h = self;
+        let mut strut = [0.0; 2];
+        let mut dissipated = 0.0;
+        let mut stored = 0.0;
+        let mut into_hp = [0.0; 2];
+        let mut out_of_lp = [0.0; 2];
+        for j in 0..2 {
+            let c = if h.circuits == 1 { 0 } else { j };
+            let pm = [y[circuit_offset(c) + HP], y[circuit_offset(c) + LP]];
+            let o = side_offset(j);
+            let (p1, p2, n1, n2, q1, q2) = (y[o], y[o + 1], y[o + 2], y[o + 3], y[o + 4], y[o + 5]);
+            // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
+            let vol1 = h.v1 - h.a1 * comp[j];
+            let vol2 = h.v2 + h.a2 * comp[j];
+            let dv1 = -h.a1 * comp_v[j];
+            let dv2 = h.a2 * comp_v[j];
+            dy[o] = h.beta / vol1 * (-q1 - dv1) - p1 * dv1 / (2.0 * vol1);
+            dy[o + 1] = h.beta / vol2 * (-q2 - dv2) - p2 * dv2 / (2.0 * vol2);
+            let f1h = h.valve(n1 - pm[0]);
+            let fl1 = h.valve(pm[1] - n1);
+            let f2h = h.valve(n2 - pm[0]);
+            let fl2 = h.valve(pm[1] - n2);
+            dy[o + 2] = h.beta / h.node_volume * (q1 - f1h + fl1);
+            dy[o + 3] = h.beta / h.node_volume * (q2 - f2h + fl2);
+            dy[o + 4] = (p1 - n1 - h.pipe_resistance * q1) / h.pipe_inertance;
+            dy[o + 5] = (p2 - n2 - h.pipe_resistance * q2) / h.pipe_inertance;
+            into_hp[c] += f1h + f2h;
+            out_of_lp[c] += fl1 + fl2;
+            strut[j] = h.a1 * p1 - h.a2 * p2;
+            if let Some(a) = aux.as_deref_mut() {
+                a.chamber_pressure[2 * j] = p1;
+                a.chamber_pressure[2 * j + 1] = p2;
+                dissipated += h.pipe_resistance * (q1 * q1 + q2 * q2)
+                    + f1h * (n1 - pm[0])
+                    + fl1 * (pm[1] - n1)
+                    + f2h * (n2 - pm[0])
+                    + fl2 * (pm[1] - n2);
+                stored += vol1 * p1 * p1 / (2.0 * h.beta)
+                    + vol2 * p2 * p2 / (2.0 * h.beta)
+                    + h.node_volume * (n1 * n1 + n2 * n2) / (2.0 * h.beta)
+                    + 0.5 * h.pipe_inertance * (q1 * q1 + q2 * q2);
+            }
+        }
+        for c in 0..h.circuits {
+            let k = circuit_offset(c);
+            let pm = [y[k + HP], y[k + LP]];
+            let omega = y[k + OMEGA];
+            let motor_flow = h.displacement * omega / (2.0 * PI * h.eta_v);
+            let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
+            let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
+            let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
+            let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
+            dy[k + HP] = h.beta / h.manifold_volume * (into_hp[c] - motor_flow - q_ah);
+            dy[k + LP] = h.beta / h.manifold_volume * (motor_flow - out_of_lp[c] - q_al);
+            dy[k + GAS_HP] = -q_ah;
+            dy[k + GAS_LP] = -q_al;
+            let dp = pm[0] - pm[1];
+            let current = h.ke * omega / (h.load + h.internal);
+            let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
+            dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
+            if let Some(a) = aux.as_deref_mut() {
+                let harvested = current * current * h.load;
+                if c == 0 {
+                    a.manifold_pressure = pm;
+                    a.motor_flow = motor_flow;
+                    a.motor_speed = omega;
+                    a.current = current;
+                }
+                a.harvested_power += harvested;
+                dissipated += q_ah * (pm[0] + h.system_pressure - pg_h)
+                    + q_al * (pm[1] + h.system_pressure - pg_l)
+                    + (dp * motor_flow - shaft * omega)
+                    + (h.kt * current * omega - harvested);
+                stored += h.manifold_volume * (pm[0] * pm[0] + pm[1] * pm[1]) / (2.0 * h.beta)
+                    + h.gas_energy(&h.hp, y[k + GAS_HP])
+                    + h.gas_energy(&h.lp, y[k + GAS_LP])
+                    + 0.5 * h.inertia * omega * omega;
+            }
+        }
+        (strut, dissipated, stored)
+    }
+}
+
 /// Everything the model computes at one instant besides the derivatives.
 #[derive(Debug, Clone, Copy, Default, PartialEq)]
 pub struct Aux {
@@ -395,111 +491,13 @@ impl System {
             Excitation::Road(input) => input.sample(t),
             Excitation::Rig { .. } => ([0.0; 2], [0.0; 2]),
         };
-        // Strut kinematics.
-        let mut comp = [0.0; 2];
-        let mut comp_v = [0.0; 2];
-        match &self.excitation {
-            Excitation::Rig {
-                frequency,
-                amplitude,
-                sides,
-            } => {
-                let w = 2.0 * PI * frequency;
-                let (s, c) = (w * t).sin_cos();
-                for j in 0..2 {
-                    comp[j] = sides[j] * amplitude * s;
-                    comp_v[j] = sides[j] * amplitude * w * c;
-                }
-            }
-            Excitation::Road(_) => {
-                for j in 0..2 {
-                    let g = &self.geometry[j];
-                    comp[j] = (0..4).map(|i| g[i] * x[i]).sum();
-                    comp_v[j] = (0..4).map(|i| g[i] * v[i]).sum();
-                }
-            }
-        }
+        let (comp, comp_v) = self.strut_kinematics(t, x, v);
         let mut strut = [0.0; 2];
         let mut input = 0.0;
         let mut dissipated = 0.0;
         let mut stored = 0.0;
         if let Some(h) = &self.hyd {
-            let mut into_hp = [0.0; 2];
-            let mut out_of_lp = [0.0; 2];
-            for j in 0..2 {
-                let c = if h.circuits == 1 { 0 } else { j };
-                let pm = [y[circuit_offset(c) + HP], y[circuit_offset(c) + LP]];
-                let o = side_offset(j);
-                let (p1, p2, n1, n2, q1, q2) =
-                    (y[o], y[o + 1], y[o + 2], y[o + 3], y[o + 4], y[o + 5]);
-                // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
-                let vol1 = h.v1 - h.a1 * comp[j];
-                let vol2 = h.v2 + h.a2 * comp[j];
-                let dv1 = -h.a1 * comp_v[j];
-                let dv2 = h.a2 * comp_v[j];
-                dy[o] = h.beta / vol1 * (-q1 - dv1) - p1 * dv1 / (2.0 * vol1);
-                dy[o + 1] = h.beta / vol2 * (-q2 - dv2) - p2 * dv2 / (2.0 * vol2);
-                let f1h = h.valve(n1 - pm[0]);
-                let fl1 = h.valve(pm[1] - n1);
-                let f2h = h.valve(n2 - pm[0]);
-                let fl2 = h.valve(pm[1] - n2);
-                dy[o + 2] = h.beta / h.node_volume * (q1 - f1h + fl1);
-                dy[o + 3] = h.beta / h.node_volume * (q2 - f2h + fl2);
-                dy[o + 4] = (p1 - n1 - h.pipe_resistance * q1) / h.pipe_inertance;
-                dy[o + 5] = (p2 - n2 - h.pipe_resistance * q2) / h.pipe_inertance;
-                into_hp[c] += f1h + f2h;
-                out_of_lp[c] += fl1 + fl2;
-                strut[j] = h.a1 * p1 - h.a2 * p2;
-                if want {
-                    a.chamber_pressure[2 * j] = p1;
-                    a.chamber_pressure[2 * j + 1] = p2;
-                    dissipated += h.pipe_resistance * (q1 * q1 + q2 * q2)
-                        + f1h * (n1 - pm[0])
-                        + fl1 * (pm[1] - n1)
-                        + f2h * (n2 - pm[0])
-                        + fl2 * (pm[1] - n2);
-                    stored += vol1 * p1 * p1 / (2.0 * h.beta)
-                        + vol2 * p2 * p2 / (2.0 * h.beta)
-                        + h.node_volume * (n1 * n1 + n2 * n2) / (2.0 * h.beta)
-                        + 0.5 * h.pipe_inertance * (q1 * q1 + q2 * q2);
-                }
-            }
-            for c in 0..h.circuits {
-                let k = circuit_offset(c);
-                let pm = [y[k + HP], y[k + LP]];
-                let omega = y[k + OMEGA];
-                let motor_flow = h.displacement * omega / (2.0 * PI * h.eta_v);
-                let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
-                let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
-                let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
-                let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
-                dy[k + HP] = h.beta / h.manifold_volume * (into_hp[c] - motor_flow - q_ah);
-                dy[k + LP] = h.beta / h.manifold_volume * (motor_flow - out_of_lp[c] - q_al);
-                dy[k + GAS_HP] = -q_ah;
-                dy[k + GAS_LP] = -q_al;
-                let dp = pm[0] - pm[1];
-                let current = h.ke * omega / (h.load + h.internal);
-                let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
-                dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
-                if want {
-                    let harvested = current * current * h.load;
-                    if c == 0 {
-                        a.manifold_pressure = pm;
-                        a.motor_flow = motor_flow;
-                        a.motor_speed = omega;
-                        a.current = current;
-                    }
-                    a.harvested_power += harvested;
-                    dissipated += q_ah * (pm[0] + h.system_pressure - pg_h)
-                        + q_al * (pm[1] + h.system_pressure - pg_l)
-                        + (dp * motor_flow - shaft * omega)
-                        + (h.kt * current * omega - harvested);
-                    stored += h.manifold_volume * (pm[0] * pm[0] + pm[1] * pm[1]) / (2.0 * h.beta)
-                        + h.gas_energy(&h.hp, y[k + GAS_HP])
-                        + h.gas_energy(&h.lp, y[k + GAS_LP])
-                        + 0.5 * h.inertia * omega * omega;
-                }
-            }
+            (strut, dissipated, stored) = h.flows(y, comp, comp_v, dy, want.then_some(&mut a));
         } else {
             for j in 0..2 {
                 strut[j] = self.damper * comp_v[j];
@@ -563,6 +561,36 @@ impl System {
             a.stored_energy = stored;
             *out = a;
         }
+    }
+
+    /// Strut compressions and their rates: imposed by the rig, or from the body and wheel
+    /// motion on the road (the geometry rows of MODEL.md §1).
+    #[inline]
+    fn strut_kinematics(&self, t: f64, x: &[f64], v: &[f64]) -> ([f64; 2], [f64; 2]) {
+        let mut comp = [0.0; 2];
+        let mut comp_v = [0.0; 2];
+        match &self.excitation {
+            Excitation::Rig {
+                frequency,
+                amplitude,
+                sides,
+            } => {
+                let w = 2.0 * PI * frequency;
+                let (s, c) = (w * t).sin_cos();
+                for j in 0..2 {
+                    comp[j] = sides[j] * amplitude * s;
+                    comp_v[j] = sides[j] * amplitude * w * c;
+                }
+            }
+            Excitation::Road(_) => {
+                for j in 0..2 {
+                    let g = &self.geometry[j];
+                    comp[j] = (0..4).map(|i| g[i] * x[i]).sum();
+                    comp_v[j] = (0..4).map(|i| g[i] * v[i]).sum();
+                }
+            }
+        }
+        (comp, comp_v)
     }
 
     /// The derived quantities at `(t, y)`.
