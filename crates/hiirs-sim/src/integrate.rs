@@ -199,6 +199,53 @@ impl TrBdf2 {
         None
     }
 
+    /// A failed Newton iteration: a fresh Jacobian, or a quarter of the step when it was
+    /// fresh already.
+    fn newton_failed<O: Ode>(&mut self, ode: &O, t: f64, y: &[f64], f0: &[f64], h: &mut f64) {
+        self.stats.rejected += 1;
+        if self.jac_fresh {
+            *h *= 0.25;
+        } else {
+            self.jacobian(ode, t, y, f0);
+        }
+    }
+
+    /// The weighted norm of the embedded error estimate of a step of size `h` from `y` to
+    /// `y1` with stage derivatives `k` (filtered through the iteration matrix).
+    fn error_norm(&mut self, h: f64, y: &[f64], y1: &[f64], k: [&[f64]; 3]) -> f64 {
+        let n = self.n;
+        for i in 0..n {
+            self.res[i] = h
+                * ((WEIGHTS[0] - BHAT[0]) * k[0][i]
+                    + (WEIGHTS[1] - BHAT[1]) * k[1][i]
+                    + (WEIGHTS[2] - BHAT[2]) * k[2][i]);
+        }
+        let mut est = std::mem::take(&mut self.res);
+        lu_solve(&self.lu, &self.piv, n, &mut est);
+        for i in 0..n {
+            self.weight[i] = self.atol[i] + self.rtol * y[i].abs().max(y1[i].abs());
+        }
+        let err = self.wnorm(&est);
+        self.res = est;
+        err
+    }
+
+    /// The next step size after an accepted step of size `h` (`factor` from its error);
+    /// `slow`: the Newton iterations were slow, so the Jacobian is refreshed.
+    fn adapt_step(&mut self, h: f64, factor: f64, last: bool, slow: bool) {
+        self.jac_fresh = false;
+        if slow {
+            self.have_jac = false;
+        }
+        let proposed = h * factor;
+        // Keep the factorisation when the change would be small.
+        if !((0.9..=1.3).contains(&(proposed / h)) || (last && proposed >= self.h)) {
+            self.h = proposed;
+        } else if !last {
+            self.h = h;
+        }
+    }
+
     /// Advances `y` from `t` to exactly `t_end`, calling `on_step` for each accepted step.
     /// Returns an error message-free failure as `Err(t)` with the time reached.
     pub fn advance<O: Ode, F: FnMut(&StepView<'_>)>(
@@ -254,12 +301,7 @@ impl TrBdf2 {
                     }
                     let it2 = self.newton(ode, *t + GAMMA * h, h, &tmp, &mut z, &mut k2);
                     let Some(it2) = it2 else {
-                        self.stats.rejected += 1;
-                        if self.jac_fresh {
-                            h *= 0.25;
-                        } else {
-                            self.jacobian(ode, *t, y, &f0);
-                        }
+                        self.newton_failed(ode, *t, y, &f0, &mut h);
                         continue;
                     };
                     // Stage 3 (BDF2 to t + h); k2 = f(z) from the stage equation.
@@ -270,28 +312,13 @@ impl TrBdf2 {
                     }
                     let it3 = self.newton(ode, *t + h, h, &tmp, &mut y1, &mut k3);
                     let Some(it3) = it3 else {
-                        self.stats.rejected += 1;
-                        if self.jac_fresh {
-                            h *= 0.25;
-                        } else {
-                            self.jacobian(ode, *t, y, &f0);
-                        }
+                        self.newton_failed(ode, *t, y, &f0, &mut h);
                         continue;
                     };
                     for i in 0..n {
                         k3[i] = (y1[i] - tmp[i]) / dh;
-                        self.res[i] = h
-                            * ((WEIGHTS[0] - BHAT[0]) * f0[i]
-                                + (WEIGHTS[1] - BHAT[1]) * k2[i]
-                                + (WEIGHTS[2] - BHAT[2]) * k3[i]);
                     }
-                    let mut est = std::mem::take(&mut self.res);
-                    lu_solve(&self.lu, &self.piv, n, &mut est);
-                    for i in 0..n {
-                        self.weight[i] = self.atol[i] + self.rtol * y[i].abs().max(y1[i].abs());
-                    }
-                    let err = self.wnorm(&est);
-                    self.res = est;
+                    let err = self.error_norm(h, y, &y1, [&f0, &k2, &k3]);
                     if !err.is_finite() {
                         self.stats.rejected += 1;
                         h *= 0.25;
@@ -316,18 +343,7 @@ impl TrBdf2 {
                     y.copy_from_slice(&y1);
                     *t = if last { t_end } else { *t + h };
                     self.stats.steps += 1;
-                    // Slow Newton: refresh the Jacobian for the next step.
-                    self.jac_fresh = false;
-                    if it2 + it3 > 6 {
-                        self.have_jac = false;
-                    }
-                    let proposed = h * factor;
-                    // Keep the factorisation when the change would be small.
-                    if !((0.9..=1.3).contains(&(proposed / h)) || (last && proposed >= self.h)) {
-                        self.h = proposed;
-                    } else if !last {
-                        self.h = h;
-                    }
+                    self.adapt_step(h, factor, last, it2 + it3 > 6);
                     if !y.iter().all(|v| v.is_finite()) {
                         return Err((*t, h));
                     }
