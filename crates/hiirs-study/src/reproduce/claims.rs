@@ -461,3 +461,29 @@ pub fn table_claims(r: &Results) -> Vec<Claim> {
         ),
     ]
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_numeric_claim_agrees_within_ten_percent_of_the_paper_on_either_side() {
+        assert!(number_claim("a", "a", 10.9, 10.0).agrees);
+        assert!(number_claim("a", "a", 9.1, 10.0).agrees);
+        assert!(!number_claim("a", "a", 11.2, 10.0).agrees);
+        assert!(!number_claim("a", "a", -10.0, 10.0).agrees);
+        assert!(number_claim("a", "a", -10.5, -10.0).agrees);
+        assert!(!number_claim("a", "a", f64::NAN, 10.0).agrees);
+        assert!(
+            !number_claim("a", "a", 0.0, 0.0).agrees,
+            "no relative difference to 0"
+        );
+        assert_eq!(number_claim("a", "a", 7.0, 7.35).number(), Some(7.0));
+    }
+
+    #[test]
+    fn an_improvement_is_the_relative_reduction_in_percent() {
+        assert!((improvement(0.75, 1.0) - 25.0).abs() < 1e-12);
+        assert!(improvement(1.2, 1.0) < 0.0);
+    }
+}
