@@ -30,7 +30,9 @@ pub fn print(text: &str) -> Outcome {
         .and_then(|()| out.flush())
         .map_err(|e| match e.kind() {
             std::io::ErrorKind::BrokenPipe => Stop::ClosedPipe,
-            _ => Stop::Error(StudyError::Io(format!("cannot write to standard output: {e}"))),
+            _ => Stop::Error(StudyError::Io(format!(
+                "cannot write to standard output: {e}"
+            ))),
         })
 }
 

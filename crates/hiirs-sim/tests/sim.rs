@@ -189,9 +189,12 @@ fn damping_ratios(h: &HiirsParams, nl: &NonlinearParams) -> Vec<f64> {
 /// asserted > 5 % at 1 and 3 Hz, and larger with storage than without at every frequency.
 #[test]
 fn hiirs_damping_gap_to_the_linear_model_is_the_storage_behind_the_rectifier() {
+    // The linear chain is a pure liquid: the rig's fluid carries no entrained air either
+    // (with the default 0.5 % air the chambers' compliance lowers the 8 Hz ratio to 0.94).
     let nl = NonlinearParams {
         cracking_pressure: 0.0,
         valve_transition: 1e3,
+        air_fraction: 0.0,
         ..NonlinearParams::default()
     };
     let stored = damping_ratios(&HiirsParams::default(), &nl);

@@ -220,7 +220,11 @@ pub fn sim_value(index: Index, i: &SimIndices) -> f64 {
         Index::RollAcceleration => i.roll_acceleration,
         Index::BounceAcceleration => i.bounce_acceleration,
         // The nonlinear model's own margin: the lowest absolute chamber pressure.
-        Index::PressureMargin => i.chamber_min_pressure.iter().copied().fold(f64::INFINITY, f64::min),
+        Index::PressureMargin => i
+            .chamber_min_pressure
+            .iter()
+            .copied()
+            .fold(f64::INFINITY, f64::min),
     }
 }
 

@@ -68,7 +68,10 @@ impl DesignProblem {
 
     /// The problem with constraints on indices (the GA and NSGA-II prefer feasible designs
     /// by Deb's rules). A constraint on an index the suspension does not have is refused.
-    pub fn with_constraints(mut self, constraints: Vec<IndexConstraint>) -> Result<Self, StudyError> {
+    pub fn with_constraints(
+        mut self,
+        constraints: Vec<IndexConstraint>,
+    ) -> Result<Self, StudyError> {
         if let Some(c) = constraints.iter().find(|c| c.index.hiirs_only()) {
             if self.kind != SuspensionKind::Hiirs {
                 return Err(StudyError::Input(format!(

@@ -57,7 +57,10 @@ fn run_compare(config: &Config, global: &GlobalArgs, args: &SimulateArgs) -> Out
     let summary = ComparisonSummary::new(&c, config);
     if let Some(dir) = &args.out {
         let mut out = OutputDir::create(dir)?;
-        out.write("compare.json", hiirs_report::json_text(&summary)?.as_bytes())?;
+        out.write(
+            "compare.json",
+            hiirs_report::json_text(&summary)?.as_bytes(),
+        )?;
     }
     if args.json {
         print_json(&summary)

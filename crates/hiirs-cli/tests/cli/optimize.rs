@@ -234,8 +234,10 @@ fn bad_input_exits_with_code_2_and_one_line() {
     assert_input_error(&["pareto", "--resume", cp], "checkpoint");
 }
 
+/// Issue 15 item 6: one rule for bounds in every command, checked before the search starts
+/// (the range used to start and then fail with exit 1 at the first negative bore).
 #[test]
-fn a_failed_evaluation_names_the_design() {
+fn bounds_the_config_refuses_are_refused_up_front() {
     let o = hiirs(&[
         "optimize",
         "--suspension",
@@ -250,8 +252,11 @@ fn a_failed_evaluation_names_the_design() {
         "1",
     ]);
     let err = stderr(&o);
-    assert_eq!(o.status.code(), Some(1), "{err}");
-    assert!(err.contains("hiirs.cylinder_bore=-"), "{err}");
+    assert_eq!(o.status.code(), Some(2), "{err}");
+    assert!(
+        err.contains("hiirs.cylinder_bore") && err.contains("-0.05"),
+        "{err}"
+    );
     assert_eq!(err.trim_end().lines().count(), 1, "{err}");
 }
 

@@ -105,7 +105,10 @@ fn nonlinear_table(judged: &[Judged]) -> Table {
 
 fn nonlinear_figure(judged: &[Judged]) -> Result<Figure, StudyError> {
     let names: Vec<String> = judged.iter().map(|j| j.label.clone()).collect();
-    let linear: Vec<f64> = judged.iter().map(|j| j.comparison.linear.ride_comfort).collect();
+    let linear: Vec<f64> = judged
+        .iter()
+        .map(|j| j.comparison.linear.ride_comfort)
+        .collect();
     let nonlinear: Vec<f64> = judged
         .iter()
         .map(|j| j.comparison.nonlinear.ride_comfort)

@@ -370,7 +370,12 @@ fn front_claims(r: &Results) -> Vec<Claim> {
 
 /// The nonlinear mean of one judged design's index (`None` when it was not simulated).
 fn nonlinear_of(r: &Results, label: &str, index: Index) -> Option<f64> {
-    let judged = r.physical.as_ref()?.nonlinear.iter().find(|j| j.label == label)?;
+    let judged = r
+        .physical
+        .as_ref()?
+        .nonlinear
+        .iter()
+        .find(|j| j.label == label)?;
     let f = &judged.comparison.nonlinear;
     Some(match index {
         Index::RideComfort => f.ride_comfort,
@@ -386,8 +391,18 @@ fn nonlinear_of(r: &Results, label: &str, index: Index) -> Option<f64> {
 pub fn physical_claims(r: &Results) -> Vec<Claim> {
     let mut claims = Vec::new();
     for (o, index, id, what) in [
-        (&r.ride, Index::RideComfort, "nonlinear-hiirs-best-ride-comfort", "ride comfort"),
-        (&r.road, Index::RoadHolding, "nonlinear-hiirs-best-road-holding", "road holding"),
+        (
+            &r.ride,
+            Index::RideComfort,
+            "nonlinear-hiirs-best-ride-comfort",
+            "ride comfort",
+        ),
+        (
+            &r.road,
+            Index::RoadHolding,
+            "nonlinear-hiirs-best-road-holding",
+            "road holding",
+        ),
     ] {
         let values: Option<Vec<f64>> = [&o.hiirs, &o.ts, &o.arb]
             .iter()
@@ -405,11 +420,18 @@ pub fn physical_claims(r: &Results) -> Vec<Claim> {
         ));
     }
     if let Some(p) = &r.physical {
-        let ours: Vec<&super::physical::Margin> =
-            p.margins.iter().filter(|m| !m.label.starts_with("paper")).collect();
+        let ours: Vec<&super::physical::Margin> = p
+            .margins
+            .iter()
+            .filter(|m| !m.label.starts_with("paper"))
+            .collect();
         let mut parts = Vec::new();
         for (k, m) in ours.iter().enumerate() {
-            parts.push(text(format!("{}{}: ", if k == 0 { "" } else { "; " }, m.label)));
+            parts.push(text(format!(
+                "{}{}: ",
+                if k == 0 { "" } else { "; " },
+                m.label
+            )));
             parts.push(Part::Number(m.margin / 1e6));
             parts.push(text(" MPa"));
         }

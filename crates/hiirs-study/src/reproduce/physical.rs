@@ -62,7 +62,11 @@ pub struct PhysicalChecks {
 pub const MARGIN_BOUND: f64 = 0.0;
 
 /// Runs the physical checks on the study's results.
-pub fn compute(config: &Config, budget: &Budget, r: &Results) -> Result<PhysicalChecks, StudyError> {
+pub fn compute(
+    config: &Config,
+    budget: &Budget,
+    r: &Results,
+) -> Result<PhysicalChecks, StudyError> {
     let (front, extremes) = constrained_front(config, budget, r.seed)?;
     let feasible = front
         .front
@@ -87,12 +91,7 @@ fn hiirs_params(d: &Design) -> [f64; 3] {
 
 fn margins(config: &Config, r: &Results) -> Result<Vec<Margin>, StudyError> {
     let mut out = Vec::new();
-    let ours = [
-        &r.initial[2],
-        &r.ride.hiirs,
-        &r.road.hiirs,
-        &r.roll[0],
-    ];
+    let ours = [&r.initial[2], &r.ride.hiirs, &r.road.hiirs, &r.roll[0]];
     for d in ours {
         out.push(Margin {
             label: d.label.clone(),
@@ -167,7 +166,12 @@ fn constrained_front(
             let i = &p.indices;
             (
                 params,
-                [i.ride_comfort, i.road_holding, i.harvested_power, i.pressure_margin],
+                [
+                    i.ride_comfort,
+                    i.road_holding,
+                    i.harvested_power,
+                    i.pressure_margin,
+                ],
             )
         })
         .collect();
