@@ -530,6 +530,36 @@ fn optimize<'py>(
     Ok(dict)
 }
 
+/// Fits unmeasured parameters to measured indices (`hiirs calibrate`): `targets` is the text
+/// of a targets TOML file (`origin` names it in errors).
+#[pyfunction]
+#[pyo3(signature = (targets, origin, suspension_name, parameters, bounds, seed, generations, config=None, extra=None))]
+#[allow(clippy::too_many_arguments)]
+fn calibrate<'py>(
+    py: Python<'py>,
+    targets: &str,
+    origin: &str,
+    suspension_name: &str,
+    parameters: Vec<String>,
+    bounds: Vec<(String, f64, f64)>,
+    seed: u64,
+    generations: usize,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyAny>> {
+    use hiirs_study::calibrate::{calibrate, parameters_from_args, CalibrationSettings, Targets};
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let targets = Targets::from_toml_str(targets, origin).map_err(to_py)?;
+    let fitted = parameters_from_args(&base, kind, &parameters, &bounds_text(&bounds))
+        .map_err(to_py)?;
+    let mut settings = CalibrationSettings::new(kind).with_parameters(fitted);
+    settings.seed = seed;
+    settings.generations = generations;
+    let report = run_long(py, None, |p| calibrate(&base, &targets, &settings, p))?;
+    to_python(py, &report)
+}
+
 /// NSGA-II on the HIIRS over J1, J2 (minimised) and J3 (maximised).
 #[pyfunction]
 #[pyo3(signature = (variables, bounds, log_space, population, generations, seed, config=None, extra=None))]
@@ -652,6 +682,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;
     m.add_function(wrap_pyfunction!(pareto, m)?)?;
+    m.add_function(wrap_pyfunction!(calibrate, m)?)?;
     m.add_function(wrap_pyfunction!(normalised_hypervolume, m)?)?;
     m.add_function(wrap_pyfunction!(paper_parameters, m)?)?;
     m.add_function(wrap_pyfunction!(default_variables, m)?)?;

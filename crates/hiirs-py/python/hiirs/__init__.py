@@ -26,6 +26,7 @@ from __future__ import annotations
 
 from collections import namedtuple
 from collections.abc import Mapping
+import os
 from typing import Any, Dict, List, Optional, Sequence, Tuple, Union
 
 import numpy as np
@@ -382,14 +383,35 @@ def pareto(
     )
 
 
-def calibrate(*args: Any, **kwargs: Any) -> Dict[str, Any]:
-    """Fitting the model's unmeasured parameters to measurements (``hiirs calibrate``).
+def calibrate(
+    targets: Union[str, "os.PathLike[str]"],
+    suspension: str = "hiirs",
+    parameters: Optional[Sequence[str]] = None,
+    bounds: Optional[Mapping] = None,
+    seed: int = DEFAULT_SEED,
+    generations: int = 30,
+    config: Config = None,
+) -> Dict[str, Any]:
+    """Fits the model's unmeasured parameters (MODEL.md §6) to measured or published indices
+    and tells what the targets cannot determine (as ``hiirs calibrate``).
 
-    Not yet available from Python: the calibration is being moved into the study library.
+    ``targets`` is the path of a targets TOML file (``[[case]]`` tables with a ``design`` and
+    ``measured`` indices; see docs/calibration.md). ``parameters`` default to the
+    identifiable assumptions of the suspension, ``bounds`` overrides their ranges.
+
+    Returns the JSON of ``hiirs calibrate --json`` as a dict: the fitted ``parameters`` with
+    standard errors and identifiability, the residual of every measured index, the weak
+    directions, and ``config_toml``, a configuration ready for ``--config``.
     """
-    raise NotImplementedError(
-        "hiirs.calibrate is not available in this build: the calibration is being moved "
-        "into the study library; use the hiirs command's calibrate for now"
+    path = os.fspath(targets)
+    try:
+        with open(path, encoding="utf-8") as f:
+            text = f.read()
+    except OSError as e:
+        raise ValueError(f"cannot read {path}: {e.strerror}") from None
+    return _hiirs.calibrate(
+        text, path, suspension, list(parameters or []), _bounds(bounds), int(seed),
+        int(generations), config, None,
     )
 
 

@@ -99,6 +99,17 @@ def pareto(
     config: ConfigArg = None,
     extra: Optional[Mapping[str, Any]] = None,
 ) -> Dict[str, Any]: ...
+def calibrate(
+    targets: str,
+    origin: str,
+    suspension_name: str,
+    parameters: Sequence[str],
+    bounds: Sequence[Tuple[str, float, float]],
+    seed: int,
+    generations: int,
+    config: ConfigArg = None,
+    extra: Optional[Mapping[str, Any]] = None,
+) -> Dict[str, Any]: ...
 def normalised_hypervolume(points: Array) -> float: ...
 
 class Problem:
