@@ -28,5 +28,5 @@ fi
 cargo build --release --locked -p hiirs
 "$target/release/hiirs" reproduce --quick --quiet --out "$target/test-report"
 python3 scripts/check-report.py "$target/test-report" --screenshot "$target/test-report/screenshot.png"
-python3 scripts/check-explorer.py --binary "$target/release/hiirs" --screenshot "$target/explorer.png"
+python3 scripts/check-explorer.py --hiirs "$target/release/hiirs" --screenshot "$target/explorer.png"
 echo "all tests passed"
