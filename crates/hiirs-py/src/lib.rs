@@ -551,8 +551,8 @@ fn calibrate<'py>(
     let base = config_from(config, extra)?;
     let kind = suspension(suspension_name)?;
     let targets = Targets::from_toml_str(targets, origin).map_err(to_py)?;
-    let fitted = parameters_from_args(&base, kind, &parameters, &bounds_text(&bounds))
-        .map_err(to_py)?;
+    let fitted =
+        parameters_from_args(&base, kind, &parameters, &bounds_text(&bounds)).map_err(to_py)?;
     let mut settings = CalibrationSettings::new(kind).with_parameters(fitted);
     settings.seed = seed;
     settings.generations = generations;
