@@ -134,6 +134,10 @@ pub fn indices_columns<'py>(py: Python<'py>, rows: &[Indices]) -> PyResult<Bound
     columns_of(py, &dict, rows, &fields)?;
     let flows: Vec<f64> = rows.iter().flat_map(|i| i.motor_flow_rms).collect();
     dict.set_item("motor_flow_rms", matrix(py, flows, rows.len(), 2)?)?;
+    let margins: Vec<f64> = rows.iter().map(|i| i.pressure_margin).collect();
+    dict.set_item("pressure_margin", PyArray1::from_vec(py, margins))?;
+    let sigma: Vec<f64> = rows.iter().flat_map(|i| i.chamber_pressure_rms).collect();
+    dict.set_item("chamber_pressure_rms", matrix(py, sigma, rows.len(), 4)?)?;
     Ok(dict)
 }
 
@@ -161,13 +165,18 @@ pub fn indices_dict<'py>(py: Python<'py>, i: &Indices) -> PyResult<Bound<'py, Py
         "motor_flow_rms",
         PyArray1::from_slice(py, &i.motor_flow_rms),
     )?;
+    dict.set_item("pressure_margin", i.pressure_margin)?;
+    dict.set_item(
+        "chamber_pressure_rms",
+        PyArray1::from_slice(py, &i.chamber_pressure_rms),
+    )?;
     Ok(dict)
 }
 
 /// The nonlinear indices of many designs as a dict of arrays.
 pub fn sim_columns<'py>(py: Python<'py>, rows: &[SimIndices]) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
-    let fields: [Field<SimIndices>; 13] = [
+    let fields: [Field<SimIndices>; 14] = [
         ("ride_comfort", |i| i.ride_comfort),
         ("bounce_acceleration", |i| i.bounce_acceleration),
         ("roll_acceleration", |i| i.roll_acceleration),
@@ -181,8 +190,13 @@ pub fn sim_columns<'py>(py: Python<'py>, rows: &[SimIndices]) -> PyResult<Bound<
         ("motor_speed_rms", |i| i.motor_speed_rms),
         ("min_pressure", |i| i.min_pressure),
         ("max_pressure", |i| i.max_pressure),
+        ("cavitation_threshold", |i| i.cavitation_threshold),
     ];
     columns_of(py, &dict, rows, &fields)?;
+    let minima: Vec<f64> = rows.iter().flat_map(|i| i.chamber_min_pressure).collect();
+    dict.set_item("chamber_min_pressure", matrix(py, minima, rows.len(), 4)?)?;
+    let shares: Vec<f64> = rows.iter().flat_map(|i| i.cavitation_share).collect();
+    dict.set_item("cavitation_share", matrix(py, shares, rows.len(), 4)?)?;
     Ok(dict)
 }
 

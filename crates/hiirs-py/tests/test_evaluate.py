@@ -10,7 +10,7 @@ FIELDS = [
     "ride_comfort", "road_holding", "road_holding_right", "harvested_power",
     "harvested_power_separate", "bounce_acceleration", "roll_acceleration",
     "bounce_acceleration_unweighted", "roll_acceleration_unweighted", "motor_flow_rms",
-    "motor_flow_correlation", "strut_dissipated_power",
+    "motor_flow_correlation", "strut_dissipated_power", "chamber_pressure_rms", "pressure_margin",
 ]
 
 
@@ -120,3 +120,29 @@ def test_config_from_a_toml_file(tmp_path):
     a = hiirs.evaluate(config=path)
     b = hiirs.evaluate({"hiirs.cylinder_bore": 0.03})
     assert a["ride_comfort"] == b["ride_comfort"]
+
+
+def test_values_equal_the_command_json():
+    # The same design through `hiirs evaluate --json` (the binary) and hiirs.evaluate.
+    import json
+    import subprocess
+    from test_calibrate import binary
+
+    args = ["evaluate", "--suspension", "hiirs", "--json", "--set", "hiirs.cylinder_bore=0.042"]
+    cli = json.loads(subprocess.run([str(binary()), *args], capture_output=True, text=True, check=True).stdout)
+    ours = hiirs.evaluate({"hiirs.cylinder_bore": 0.042})
+    for field in FIELDS:
+        assert close(ours[field], cli[field]), field
+
+
+def test_front_equals_the_command_json():
+    import json
+    import subprocess
+    from test_calibrate import binary
+
+    args = ["pareto", "--population", "12", "--generations", "4", "--json", "--quiet"]
+    cli = json.loads(subprocess.run([str(binary()), *args], capture_output=True, text=True, check=True).stdout)
+    ours = hiirs.pareto(population=12, generations=4)
+    assert ours["hypervolume"] == pytest.approx(cli["hypervolume"], rel=1e-12)
+    j1 = sorted(p["indices"]["ride_comfort"] for p in cli["front"])
+    assert close(np.sort(np.asarray(ours["front"]["ride_comfort"])), np.asarray(j1))

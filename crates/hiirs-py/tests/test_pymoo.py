@@ -42,7 +42,7 @@ def test_log_space_and_bounds():
     assert values["hiirs.external_resistance"][0] == pytest.approx(20.0, rel=1e-12)
     with pytest.raises(ValueError, match="no default range"):
         hiirs.pymoo.DesignProblem(variables=["vehicle.sprung_mass"])
-    with pytest.raises(ValueError, match="harvested_power is 0 for TS"):
+    with pytest.raises(ValueError, match="harvested_power has no meaning for TS"):
         hiirs.pymoo.DesignProblem(suspension="ts")
 
 
