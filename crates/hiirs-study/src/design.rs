@@ -189,6 +189,15 @@ fn batch_row(
 /// Checks the columns of a batch: known keys, each at most once (the whole batch would fail
 /// the same way otherwise).
 pub fn check_columns(base: &Config, keys: &[String]) -> Result<(), StudyError> {
+    if ["road.class", "road.roughness"]
+        .iter()
+        .all(|k| keys.iter().any(|c| c == k))
+    {
+        // As in a TOML file and a targets file: the class sets the roughness.
+        return Err(StudyError::Input(
+            "columns road.class and road.roughness are alternatives: give one of them".into(),
+        ));
+    }
     let mut probe = base.clone();
     for (i, key) in keys.iter().enumerate() {
         if keys[..i].contains(key) {
