@@ -29,4 +29,7 @@ cargo build --release --locked -p hiirs
 "$target/release/hiirs" reproduce --quick --quiet --out "$target/test-report"
 python3 scripts/check-report.py "$target/test-report" --screenshot "$target/test-report/screenshot.png"
 python3 scripts/check-explorer.py --hiirs "$target/release/hiirs" --screenshot "$target/explorer.png"
+
+echo "== the explorer under load (loopback, bounded: 32 clients, 5000 requests)"
+cargo run --release --locked --quiet -p hiirs-serve --example load -- "$target/release/hiirs" 32 5000
 echo "all tests passed"
