@@ -29,6 +29,8 @@
 use nalgebra::{DMatrix, DVector};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::OnceLock;
 
 use crate::{Bounds, OptimError};
 
@@ -181,6 +183,88 @@ where
     E: std::error::Error + Send + Sync + 'static,
 {
     settings.validate()?;
+    let (lower, upper) = checked_box(x0, bounds)?;
+    let n = x0.len();
+    let problem = Problem {
+        residuals: &residuals,
+        lower,
+        upper,
+        settings,
+        evaluations: AtomicUsize::new(0),
+        m_expected: OnceLock::new(),
+    };
+    let mut x = x0.to_vec();
+    problem.project(&mut x);
+    let r = problem.eval(&x)?;
+    let m = r.len();
+    let cost = cost_of(&r);
+    let initial_cost = cost;
+    let mut it = Iterate { x, r, cost };
+    let mut damping = Damping {
+        lambda: 0.0,
+        nu: 2.0,
+        scale: vec![0.0f64; n],
+    };
+    let mut iterations = 0usize;
+    let mut reason = Convergence::MaxIterations;
+    let mut jac: Option<Vec<Vec<f64>>> = None;
+
+    while iterations < settings.max_iterations {
+        if it.cost == 0.0 || it.cost <= f64::MIN_POSITIVE {
+            reason = Convergence::ZeroResidual;
+            break;
+        }
+        let j = match jac.take() {
+            Some(j) => j,
+            None => problem.jacobian(&it.x, &it.r)?,
+        };
+        iterations += 1;
+        let (jtj, g) = normal_equations(&j, &it.r, n);
+        let free = problem.free_set(&it.x, &g);
+        let cosine = gradient_cosine(&jtj, &g, &free, it.cost);
+        if free.is_empty() || cosine <= settings.gradient_tolerance {
+            reason = Convergence::Gradient;
+            jac = Some(j);
+            break;
+        }
+        damping.rescale(&jtj, settings.initial_damping);
+        let (accepted, stop) = problem.damped_step(&mut it, &mut damping, &j, &jtj, &g, &free)?;
+        if !accepted {
+            jac = Some(j);
+        }
+        if let Some(s) = stop {
+            reason = s;
+            break;
+        }
+    }
+    let Iterate { x, r, cost } = it;
+    if cost == 0.0 {
+        reason = Convergence::ZeroResidual;
+    }
+    let jacobian = match jac {
+        Some(j) => j,
+        None => problem.jacobian(&x, &r)?,
+    };
+    debug_assert_eq!(jacobian.len(), m);
+    let at_bound = (0..n)
+        .map(|a| x[a] <= problem.lower[a] || x[a] >= problem.upper[a])
+        .collect();
+    Ok(LeastSquaresResult {
+        x,
+        residuals: r,
+        cost,
+        initial_cost,
+        jacobian,
+        iterations,
+        evaluations: problem.evaluations.into_inner(),
+        reason,
+        at_bound,
+    })
+}
+
+/// Checks the starting point and the bounds and returns the box `(lower, upper)`, infinite
+/// when there are no bounds.
+fn checked_box(x0: &[f64], bounds: Option<&Bounds>) -> Result<(Vec<f64>, Vec<f64>), OptimError> {
     let n = x0.len();
     if n == 0 {
         return Err(OptimError::InvalidInput("no variables".into()));
@@ -198,24 +282,98 @@ where
             "starting point {x0:?} is not finite"
         )));
     }
-    let (lower, upper): (Vec<f64>, Vec<f64>) = match bounds {
+    Ok(match bounds {
         Some(b) => (b.lower().to_vec(), b.upper().to_vec()),
         None => (vec![f64::NEG_INFINITY; n], vec![f64::INFINITY; n]),
-    };
-    let project = |x: &mut [f64]| {
-        for j in 0..n {
-            x[j] = x[j].clamp(lower[j], upper[j]);
+    })
+}
+
+/// The current point with its residuals and cost.
+struct Iterate {
+    x: Vec<f64>,
+    r: Vec<f64>,
+    cost: f64,
+}
+
+/// Marquardt's damping `λ`, Nielsen's growth factor `ν` and the running column scale `D`.
+struct Damping {
+    lambda: f64,
+    nu: f64,
+    scale: Vec<f64>,
+}
+
+impl Damping {
+    /// Updates the running scale from the diagonal of `JᵀJ` (Moré 1978) and sets the first
+    /// damping relative to its largest element.
+    fn rescale(&mut self, jtj: &[Vec<f64>], initial_damping: f64) {
+        let n = jtj.len();
+        let max_diag = (0..n).map(|a| jtj[a][a]).fold(0.0f64, f64::max);
+        for a in 0..n {
+            self.scale[a] = self.scale[a].max(jtj[a][a]).max(1e-300);
         }
-    };
-    let evaluations = std::sync::atomic::AtomicUsize::new(0);
-    let m_expected = std::sync::OnceLock::new();
-    let eval = |x: &[f64]| -> Result<Vec<f64>, OptimError> {
-        evaluations.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-        let r = residuals(x).map_err(|e| OptimError::EvaluationFailed {
+        if self.lambda == 0.0 {
+            self.lambda = initial_damping * max_diag.max(1e-300)
+                / self
+                    .scale
+                    .iter()
+                    .cloned()
+                    .fold(0.0f64, f64::max)
+                    .max(1e-300);
+            self.lambda = self.lambda.max(1e-300);
+        }
+    }
+
+    /// Raises the damping after a rejected step (Nielsen); `false` once it has run away.
+    fn raise(&mut self) -> bool {
+        self.lambda *= self.nu;
+        self.nu *= 2.0;
+        self.lambda <= 1e300 && self.lambda.is_finite()
+    }
+}
+
+/// The residual function with the box, the settings and the evaluation bookkeeping.
+struct Problem<'a, F> {
+    residuals: &'a F,
+    lower: Vec<f64>,
+    upper: Vec<f64>,
+    settings: &'a LeastSquaresSettings,
+    evaluations: AtomicUsize,
+    m_expected: OnceLock<usize>,
+}
+
+impl<F> Problem<'_, F> {
+    /// Clips `x` into the box.
+    fn project(&self, x: &mut [f64]) {
+        for j in 0..x.len() {
+            x[j] = x[j].clamp(self.lower[j], self.upper[j]);
+        }
+    }
+
+    /// The free set: every variable except those fixed by equal bounds and those on a bound
+    /// with the descent direction `−g` pointing out of the box.
+    fn free_set(&self, x: &[f64], g: &[f64]) -> Vec<usize> {
+        (0..x.len())
+            .filter(|&a| {
+                let blocked_low = x[a] <= self.lower[a] && g[a] > 0.0;
+                let blocked_up = x[a] >= self.upper[a] && g[a] < 0.0;
+                let fixed = self.lower[a] == self.upper[a];
+                !(blocked_low || blocked_up || fixed)
+            })
+            .collect()
+    }
+
+    /// Evaluates the residuals at `x`, checking their number and finiteness.
+    fn eval<E>(&self, x: &[f64]) -> Result<Vec<f64>, OptimError>
+    where
+        F: Fn(&[f64]) -> Result<Vec<f64>, E>,
+        E: std::error::Error + Send + Sync + 'static,
+    {
+        self.evaluations.fetch_add(1, Ordering::Relaxed);
+        let r = (self.residuals)(x).map_err(|e| OptimError::EvaluationFailed {
             design: x.to_vec(),
             source: Box::new(e),
         })?;
-        let m = *m_expected.get_or_init(|| r.len());
+        let m = *self.m_expected.get_or_init(|| r.len());
         if r.is_empty() || r.len() != m {
             return Err(OptimError::InvalidEvaluation {
                 design: x.to_vec(),
@@ -229,45 +387,17 @@ where
             });
         }
         Ok(r)
-    };
-    let jacobian = |x: &[f64], r: &[f64]| -> Result<Vec<Vec<f64>>, OptimError> {
-        let column = |j: usize| -> Result<Vec<f64>, OptimError> {
-            let h = settings.fd_step * x[j].abs().max(1.0);
-            let room_up = upper[j] - x[j];
-            let room_down = x[j] - lower[j];
-            if settings.central_differences && room_up >= h && room_down >= h {
-                let mut xp = x.to_vec();
-                xp[j] = x[j] + h;
-                let mut xm = x.to_vec();
-                xm[j] = x[j] - h;
-                let rp = eval(&xp)?;
-                let rm = eval(&xm)?;
-                return Ok(rp
-                    .iter()
-                    .zip(&rm)
-                    .map(|(a, b)| (a - b) / (2.0 * h))
-                    .collect());
-            }
-            // One-sided, into the box (a fixed variable gets a zero column).
-            let step = if room_up >= h {
-                h
-            } else if room_down >= h {
-                -h
-            } else if room_up >= room_down {
-                room_up
-            } else {
-                -room_down
-            };
-            if step == 0.0 {
-                return Ok(vec![0.0; r.len()]);
-            }
-            let mut xs = x.to_vec();
-            xs[j] = x[j] + step;
-            let step = xs[j] - x[j];
-            let rs = eval(&xs)?;
-            Ok(rs.iter().zip(r).map(|(a, b)| (a - b) / step).collect())
-        };
-        let columns: Vec<Vec<f64>> = if settings.parallel {
+    }
+
+    /// Finite-difference Jacobian at `x` (residuals `r`), rows = residuals.
+    fn jacobian<E>(&self, x: &[f64], r: &[f64]) -> Result<Vec<Vec<f64>>, OptimError>
+    where
+        F: Fn(&[f64]) -> Result<Vec<f64>, E> + Sync,
+        E: std::error::Error + Send + Sync + 'static,
+    {
+        let n = x.len();
+        let column = |j: usize| self.column(x, r, j);
+        let columns: Vec<Vec<f64>> = if self.settings.parallel {
             (0..n)
                 .into_par_iter()
                 .map(column)
@@ -275,201 +405,189 @@ where
         } else {
             (0..n).map(column).collect::<Result<_, _>>()?
         };
-        // Rows = residuals.
         Ok((0..r.len())
             .map(|i| columns.iter().map(|c| c[i]).collect())
             .collect())
-    };
-    let cost_of = |r: &[f64]| 0.5 * r.iter().map(|v| v * v).sum::<f64>();
+    }
 
-    let mut x = x0.to_vec();
-    project(&mut x);
-    let mut r = eval(&x)?;
-    let m = r.len();
-    let mut cost = cost_of(&r);
-    let initial_cost = cost;
-    let mut lambda = 0.0f64;
-    let mut nu = 2.0f64;
-    let mut scale = vec![0.0f64; n];
-    let mut iterations = 0usize;
-    let mut reason = Convergence::MaxIterations;
-    let mut jac: Option<Vec<Vec<f64>>> = None;
-
-    while iterations < settings.max_iterations {
-        if cost == 0.0 || cost <= f64::MIN_POSITIVE {
-            reason = Convergence::ZeroResidual;
-            break;
+    /// Column `j` of the finite-difference Jacobian: central when asked for and there is room
+    /// on both sides, otherwise one-sided into the box (a fixed variable gets a zero column).
+    fn column<E>(&self, x: &[f64], r: &[f64], j: usize) -> Result<Vec<f64>, OptimError>
+    where
+        F: Fn(&[f64]) -> Result<Vec<f64>, E>,
+        E: std::error::Error + Send + Sync + 'static,
+    {
+        let h = self.settings.fd_step * x[j].abs().max(1.0);
+        let room_up = self.upper[j] - x[j];
+        let room_down = x[j] - self.lower[j];
+        if self.settings.central_differences && room_up >= h && room_down >= h {
+            let mut xp = x.to_vec();
+            xp[j] = x[j] + h;
+            let mut xm = x.to_vec();
+            xm[j] = x[j] - h;
+            let rp = self.eval(&xp)?;
+            let rm = self.eval(&xm)?;
+            return Ok(rp
+                .iter()
+                .zip(&rm)
+                .map(|(a, b)| (a - b) / (2.0 * h))
+                .collect());
         }
-        let j = match jac.take() {
-            Some(j) => j,
-            None => jacobian(&x, &r)?,
+        let step = if room_up >= h {
+            h
+        } else if room_down >= h {
+            -h
+        } else if room_up >= room_down {
+            room_up
+        } else {
+            -room_down
         };
-        iterations += 1;
-        // Normal equations.
-        let mut jtj = vec![vec![0.0; n]; n];
-        let mut g = vec![0.0; n];
-        for (row, &ri) in j.iter().zip(&r) {
-            for a in 0..n {
-                g[a] += row[a] * ri;
-                for b in a..n {
-                    jtj[a][b] += row[a] * row[b];
-                }
-            }
+        if step == 0.0 {
+            return Ok(vec![0.0; r.len()]);
         }
-        for a in 0..n {
-            for b in 0..a {
-                jtj[a][b] = jtj[b][a];
-            }
-        }
-        // Active set: on a bound with the descent direction −g pointing outward.
-        let free: Vec<usize> = (0..n)
-            .filter(|&a| {
-                let blocked_low = x[a] <= lower[a] && g[a] > 0.0;
-                let blocked_up = x[a] >= upper[a] && g[a] < 0.0;
-                let fixed = lower[a] == upper[a];
-                !(blocked_low || blocked_up || fixed)
-            })
-            .collect();
-        // Gradient test (scale-free cosine), on the free variables.
-        let rnorm = (2.0 * cost).sqrt();
-        let cosine = free
-            .iter()
-            .map(|&a| {
-                let cn = jtj[a][a].sqrt();
-                if cn > 0.0 {
-                    g[a].abs() / (cn * rnorm)
-                } else {
-                    0.0
-                }
-            })
-            .fold(0.0f64, f64::max);
-        if free.is_empty() || cosine <= settings.gradient_tolerance {
-            reason = Convergence::Gradient;
-            jac = Some(j);
-            break;
-        }
-        let max_diag = (0..n).map(|a| jtj[a][a]).fold(0.0f64, f64::max);
-        for a in 0..n {
-            scale[a] = scale[a].max(jtj[a][a]).max(1e-300);
-        }
-        if lambda == 0.0 {
-            lambda = settings.initial_damping * max_diag.max(1e-300)
-                / scale.iter().cloned().fold(0.0f64, f64::max).max(1e-300);
-            lambda = lambda.max(1e-300);
-        }
-        // Inner loop: find an accepted step or give up.
-        let mut accepted = false;
-        let mut stop: Option<Convergence> = None;
+        let mut xs = x.to_vec();
+        xs[j] = x[j] + step;
+        let step = xs[j] - x[j];
+        let rs = self.eval(&xs)?;
+        Ok(rs.iter().zip(r).map(|(a, b)| (a - b) / step).collect())
+    }
+
+    /// The inner loop: raises the damping until a step lowers the cost, and moves `it` there.
+    /// Returns whether a step was accepted and the stopping test that held, if any.
+    fn damped_step<E>(
+        &self,
+        it: &mut Iterate,
+        d: &mut Damping,
+        j: &[Vec<f64>],
+        jtj: &[Vec<f64>],
+        g: &[f64],
+        free: &[usize],
+    ) -> Result<(bool, Option<Convergence>), OptimError>
+    where
+        F: Fn(&[f64]) -> Result<Vec<f64>, E>,
+        E: std::error::Error + Send + Sync + 'static,
+    {
+        let tol = self.settings.step_tolerance;
         loop {
-            let k = free.len();
-            let mut a_mat = vec![vec![0.0; k]; k];
-            let mut rhs = vec![0.0; k];
-            for (p, &ap) in free.iter().enumerate() {
-                rhs[p] = -g[ap];
-                for (q, &aq) in free.iter().enumerate() {
-                    a_mat[p][q] = jtj[ap][aq];
+            let Some(delta_free) = solve_damped(jtj, g, free, d) else {
+                if !d.raise() {
+                    return Ok((false, Some(Convergence::NoProgress)));
                 }
-                a_mat[p][p] += lambda * scale[ap];
-            }
-            let delta_free = match cholesky_solve(&a_mat, &rhs) {
-                Some(d) => d,
-                None => {
-                    lambda *= nu;
-                    nu *= 2.0;
-                    if lambda > 1e300 || !lambda.is_finite() {
-                        stop = Some(Convergence::NoProgress);
-                        break;
-                    }
-                    continue;
-                }
+                continue;
             };
-            let mut x_new = x.clone();
+            let mut x_new = it.x.clone();
             for (p, &ap) in free.iter().enumerate() {
                 x_new[ap] += delta_free[p];
             }
-            project(&mut x_new);
-            let delta: Vec<f64> = x_new.iter().zip(&x).map(|(a, b)| a - b).collect();
+            self.project(&mut x_new);
+            let delta: Vec<f64> = x_new.iter().zip(&it.x).map(|(a, b)| a - b).collect();
             let step_norm = norm(&delta);
-            let x_norm = norm(&x);
-            if step_norm <= settings.step_tolerance * (x_norm + settings.step_tolerance) {
-                stop = Some(Convergence::Step);
-                break;
+            if step_norm <= tol * (norm(&it.x) + tol) {
+                return Ok((false, Some(Convergence::Step)));
             }
-            // Predicted cost from the linear model at the (projected) step.
-            let predicted_cost = 0.5
-                * j.iter()
-                    .zip(&r)
-                    .map(|(row, &ri)| {
-                        let v = ri + row.iter().zip(&delta).map(|(a, b)| a * b).sum::<f64>();
-                        v * v
-                    })
-                    .sum::<f64>();
-            let predicted = cost - predicted_cost;
-            let r_new = eval(&x_new)?;
+            let predicted = it.cost - predicted_cost(j, &it.r, &delta);
+            let r_new = self.eval(&x_new)?;
             let cost_new = cost_of(&r_new);
-            let actual = cost - cost_new;
+            let actual = it.cost - cost_new;
             let rho = if predicted > 0.0 {
                 actual / predicted
             } else {
                 -1.0
             };
             if actual > 0.0 && rho > 0.0 {
-                let relative_actual = actual / cost;
-                let relative_predicted = predicted / cost;
-                x = x_new;
-                r = r_new;
-                cost = cost_new;
-                lambda *= (1.0 / 3.0f64).max(1.0 - (2.0 * rho - 1.0).powi(3));
-                nu = 2.0;
-                accepted = true;
-                if relative_actual <= settings.cost_tolerance
-                    && relative_predicted <= settings.cost_tolerance
-                {
-                    stop = Some(Convergence::Cost);
-                } else if step_norm
-                    <= settings.step_tolerance * (norm(&x) + settings.step_tolerance)
-                {
-                    stop = Some(Convergence::Step);
-                }
-                break;
+                let relative_actual = actual / it.cost;
+                let relative_predicted = predicted / it.cost;
+                *it = Iterate {
+                    x: x_new,
+                    r: r_new,
+                    cost: cost_new,
+                };
+                d.lambda *= (1.0 / 3.0f64).max(1.0 - (2.0 * rho - 1.0).powi(3));
+                d.nu = 2.0;
+                let cost_tol = self.settings.cost_tolerance;
+                let stop = if relative_actual <= cost_tol && relative_predicted <= cost_tol {
+                    Some(Convergence::Cost)
+                } else if step_norm <= tol * (norm(&it.x) + tol) {
+                    Some(Convergence::Step)
+                } else {
+                    None
+                };
+                return Ok((true, stop));
             }
-            lambda *= nu;
-            nu *= 2.0;
-            if lambda > 1e300 || !lambda.is_finite() || nu > 1e300 {
-                stop = Some(Convergence::NoProgress);
-                break;
+            if !d.raise() || d.nu > 1e300 {
+                return Ok((false, Some(Convergence::NoProgress)));
             }
         }
-        if !accepted {
-            jac = Some(j);
-        }
-        if let Some(s) = stop {
-            reason = s;
-            break;
+    }
+}
+
+/// `½ Σ r_i²`.
+fn cost_of(r: &[f64]) -> f64 {
+    0.5 * r.iter().map(|v| v * v).sum::<f64>()
+}
+
+/// The normal equations' matrix `JᵀJ` and the gradient `g = Jᵀr`.
+fn normal_equations(j: &[Vec<f64>], r: &[f64], n: usize) -> (Vec<Vec<f64>>, Vec<f64>) {
+    let mut jtj = vec![vec![0.0; n]; n];
+    let mut g = vec![0.0; n];
+    for (row, &ri) in j.iter().zip(r) {
+        for a in 0..n {
+            g[a] += row[a] * ri;
+            for b in a..n {
+                jtj[a][b] += row[a] * row[b];
+            }
         }
     }
-    if cost == 0.0 {
-        reason = Convergence::ZeroResidual;
+    for a in 0..n {
+        for b in 0..a {
+            jtj[a][b] = jtj[b][a];
+        }
     }
-    let jacobian = match jac {
-        Some(j) => j,
-        None => jacobian(&x, &r)?,
-    };
-    debug_assert_eq!(jacobian.len(), m);
-    let at_bound = (0..n)
-        .map(|a| x[a] <= lower[a] || x[a] >= upper[a])
-        .collect();
-    Ok(LeastSquaresResult {
-        x,
-        residuals: r,
-        cost,
-        initial_cost,
-        jacobian,
-        iterations,
-        evaluations: evaluations.into_inner(),
-        reason,
-        at_bound,
-    })
+    (jtj, g)
+}
+
+/// The gradient test's measure (MINPACK's scale-free cosine): the largest cosine between the
+/// residual vector and a free Jacobian column.
+fn gradient_cosine(jtj: &[Vec<f64>], g: &[f64], free: &[usize], cost: f64) -> f64 {
+    let rnorm = (2.0 * cost).sqrt();
+    free.iter()
+        .map(|&a| {
+            let cn = jtj[a][a].sqrt();
+            if cn > 0.0 {
+                g[a].abs() / (cn * rnorm)
+            } else {
+                0.0
+            }
+        })
+        .fold(0.0f64, f64::max)
+}
+
+/// Solves the damped normal equations `(JᵀJ + λ D) δ = −g` on the free variables; `None` when
+/// the matrix is not numerically positive definite.
+fn solve_damped(jtj: &[Vec<f64>], g: &[f64], free: &[usize], d: &Damping) -> Option<Vec<f64>> {
+    let k = free.len();
+    let mut a_mat = vec![vec![0.0; k]; k];
+    let mut rhs = vec![0.0; k];
+    for (p, &ap) in free.iter().enumerate() {
+        rhs[p] = -g[ap];
+        for (q, &aq) in free.iter().enumerate() {
+            a_mat[p][q] = jtj[ap][aq];
+        }
+        a_mat[p][p] += d.lambda * d.scale[ap];
+    }
+    cholesky_solve(&a_mat, &rhs)
+}
+
+/// Cost predicted by the linear model `r + J δ` at the (projected) step `δ`.
+fn predicted_cost(j: &[Vec<f64>], r: &[f64], delta: &[f64]) -> f64 {
+    0.5 * j
+        .iter()
+        .zip(r)
+        .map(|(row, &ri)| {
+            let v = ri + row.iter().zip(delta).map(|(a, b)| a * b).sum::<f64>();
+            v * v
+        })
+        .sum::<f64>()
 }
 
 fn norm(v: &[f64]) -> f64 {
