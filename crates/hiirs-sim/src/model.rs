@@ -231,6 +231,121 @@ impl Hydraulics {
             (x - 0.5 * self.transition) / self.valve_resistance
         }
     }
+
+    /// The two struts' chambers, nodes and pipes: their derivatives, the strut forces
+    /// `A1π1 − A2π2`, and the check-valve flows into the HP and out of the LP manifold of each
+    /// circuit (with, when `want`, their dissipation and storage).
+    fn sides(
+        &self,
+        y: &[f64],
+        dy: &mut [f64],
+        k: &Kinematics,
+        want: bool,
+        a: &mut Aux,
+    ) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        let mut strut = [0.0; 2];
+        let mut into_hp = [0.0; 2];
+        let mut out_of_lp = [0.0; 2];
+        for j in 0..2 {
+            let c = if self.circuits == 1 { 0 } else { j };
+            let pm = [y[circuit_offset(c) + HP], y[circuit_offset(c) + LP]];
+            let o = side_offset(j);
+            let (p1, p2, n1, n2, q1, q2) = (y[o], y[o + 1], y[o + 2], y[o + 3], y[o + 4], y[o + 5]);
+            // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
+            let vol1 = self.v1 - self.a1 * k.comp[j];
+            let vol2 = self.v2 + self.a2 * k.comp[j];
+            let dv1 = -self.a1 * k.comp_v[j];
+            let dv2 = self.a2 * k.comp_v[j];
+            let fl = &self.fluid;
+            dy[o] = fl.pressure_rate(p1, vol1, dv1, -q1);
+            dy[o + 1] = fl.pressure_rate(p2, vol2, dv2, -q2);
+            let f1h = self.valve(n1 - pm[0]);
+            let fl1 = self.valve(pm[1] - n1);
+            let f2h = self.valve(n2 - pm[0]);
+            let fl2 = self.valve(pm[1] - n2);
+            dy[o + 2] = fl.pressure_rate(n1, self.node_volume, 0.0, q1 - f1h + fl1);
+            dy[o + 3] = fl.pressure_rate(n2, self.node_volume, 0.0, q2 - f2h + fl2);
+            dy[o + 4] = (p1 - n1 - self.pipe_resistance * q1) / self.pipe_inertance;
+            dy[o + 5] = (p2 - n2 - self.pipe_resistance * q2) / self.pipe_inertance;
+            into_hp[c] += f1h + f2h;
+            out_of_lp[c] += fl1 + fl2;
+            strut[j] = self.a1 * p1 - self.a2 * p2;
+            if want {
+                a.chamber_pressure[2 * j] = p1;
+                a.chamber_pressure[2 * j + 1] = p2;
+                a.dissipated_power += self.pipe_resistance * (q1 * q1 + q2 * q2)
+                    + f1h * (n1 - pm[0])
+                    + fl1 * (pm[1] - n1)
+                    + f2h * (n2 - pm[0])
+                    + fl2 * (pm[1] - n2);
+                a.stored_energy += vol1 * fl.energy_density(p1)
+                    + vol2 * fl.energy_density(p2)
+                    + self.node_volume * (fl.energy_density(n1) + fl.energy_density(n2))
+                    + 0.5 * self.pipe_inertance * (q1 * q1 + q2 * q2);
+            }
+        }
+        (strut, into_hp, out_of_lp)
+    }
+
+    /// Each circuit's manifolds, accumulators and motor–generator: their derivatives and, when
+    /// `want`, the harvested power, dissipation and storage.
+    fn circuits(
+        &self,
+        y: &[f64],
+        dy: &mut [f64],
+        into_hp: [f64; 2],
+        out_of_lp: [f64; 2],
+        want: bool,
+        a: &mut Aux,
+    ) {
+        let h = self;
+        for c in 0..h.circuits {
+            let k = circuit_offset(c);
+            let pm = [y[k + HP], y[k + LP]];
+            let omega = y[k + OMEGA];
+            let motor_flow = h.displacement * omega / (2.0 * PI * h.eta_v);
+            let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
+            let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
+            let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
+            let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
+            let (fl, vm) = (&h.fluid, h.manifold_volume);
+            dy[k + HP] = fl.pressure_rate(pm[0], vm, 0.0, into_hp[c] - motor_flow - q_ah);
+            dy[k + LP] = fl.pressure_rate(pm[1], vm, 0.0, motor_flow - out_of_lp[c] - q_al);
+            dy[k + GAS_HP] = -q_ah;
+            dy[k + GAS_LP] = -q_al;
+            let dp = pm[0] - pm[1];
+            let current = h.ke * omega / (h.load + h.internal);
+            let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
+            dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
+            if want {
+                let harvested = current * current * h.load;
+                if c == 0 {
+                    a.manifold_pressure = pm;
+                    a.motor_flow = motor_flow;
+                    a.motor_speed = omega;
+                    a.current = current;
+                }
+                a.harvested_power += harvested;
+                a.dissipated_power += q_ah * (pm[0] + h.system_pressure - pg_h)
+                    + q_al * (pm[1] + h.system_pressure - pg_l)
+                    + (dp * motor_flow - shaft * omega)
+                    + (h.kt * current * omega - harvested);
+                a.stored_energy += vm * (fl.energy_density(pm[0]) + fl.energy_density(pm[1]))
+                    + h.gas_energy(&h.hp, y[k + GAS_HP])
+                    + h.gas_energy(&h.lp, y[k + GAS_LP])
+                    + 0.5 * h.inertia * omega * omega;
+            }
+        }
+    }
+}
+
+/// The road under the tires and the strut compressions, with their velocities.
+#[derive(Debug, Clone, Copy, Default)]
+struct Kinematics {
+    road: [f64; 2],
+    road_v: [f64; 2],
+    comp: [f64; 2],
+    comp_v: [f64; 2],
 }
 
 /// Everything the model computes at one instant besides the derivatives.
@@ -416,15 +531,36 @@ impl System {
     pub fn eval(&self, t: f64, y: &[f64], dy: &mut [f64], aux: Option<&mut Aux>) {
         let want = aux.is_some();
         let mut a = Aux::default();
-        let (x, v) = (&y[0..4], &y[4..8]);
-        let rig = matches!(self.excitation, Excitation::Rig { .. });
-        let (road, road_v) = match &self.excitation {
-            Excitation::Road(input) => input.sample(t),
-            Excitation::Rig { .. } => ([0.0; 2], [0.0; 2]),
+        let k = self.kinematics(t, y);
+        let strut = if let Some(h) = &self.hyd {
+            let (strut, into_hp, out_of_lp) = h.sides(y, dy, &k, want, &mut a);
+            h.circuits(y, dy, into_hp, out_of_lp, want, &mut a);
+            strut
+        } else {
+            let comp_v = k.comp_v;
+            if want {
+                a.dissipated_power += self.damper * (comp_v[0] * comp_v[0] + comp_v[1] * comp_v[1]);
+            }
+            [self.damper * comp_v[0], self.damper * comp_v[1]]
         };
-        // Strut kinematics.
-        let mut comp = [0.0; 2];
-        let mut comp_v = [0.0; 2];
+        let tire = self.mechanics(y, &k, strut, dy, want, &mut a);
+        if let Some(out) = aux {
+            a.road = k.road;
+            a.road_velocity = k.road_v;
+            a.tire_load = tire;
+            a.compression = k.comp;
+            a.compression_velocity = k.comp_v;
+            a.strut_force = strut;
+            a.acceleration = [dy[4], dy[5], dy[6], dy[7]];
+            *out = a;
+        }
+    }
+
+    /// The road under the tires and the strut compressions (prescribed on the rig, `g·y` on
+    /// the road), with their velocities.
+    fn kinematics(&self, t: f64, y: &[f64]) -> Kinematics {
+        let (x, v) = (&y[0..4], &y[4..8]);
+        let mut k = Kinematics::default();
         match &self.excitation {
             Excitation::Rig {
                 frequency,
@@ -434,164 +570,77 @@ impl System {
                 let w = 2.0 * PI * frequency;
                 let (s, c) = (w * t).sin_cos();
                 for j in 0..2 {
-                    comp[j] = sides[j] * amplitude * s;
-                    comp_v[j] = sides[j] * amplitude * w * c;
+                    k.comp[j] = sides[j] * amplitude * s;
+                    k.comp_v[j] = sides[j] * amplitude * w * c;
                 }
             }
-            Excitation::Road(_) => {
+            Excitation::Road(input) => {
+                (k.road, k.road_v) = input.sample(t);
                 for j in 0..2 {
                     let g = &self.geometry[j];
-                    comp[j] = (0..4).map(|i| g[i] * x[i]).sum();
-                    comp_v[j] = (0..4).map(|i| g[i] * v[i]).sum();
+                    k.comp[j] = (0..4).map(|i| g[i] * x[i]).sum();
+                    k.comp_v[j] = (0..4).map(|i| g[i] * v[i]).sum();
                 }
             }
         }
-        let mut strut = [0.0; 2];
-        let mut input = 0.0;
-        let mut dissipated = 0.0;
-        let mut stored = 0.0;
-        if let Some(h) = &self.hyd {
-            let mut into_hp = [0.0; 2];
-            let mut out_of_lp = [0.0; 2];
-            for j in 0..2 {
-                let c = if h.circuits == 1 { 0 } else { j };
-                let pm = [y[circuit_offset(c) + HP], y[circuit_offset(c) + LP]];
-                let o = side_offset(j);
-                let (p1, p2, n1, n2, q1, q2) =
-                    (y[o], y[o + 1], y[o + 2], y[o + 3], y[o + 4], y[o + 5]);
-                // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
-                let vol1 = h.v1 - h.a1 * comp[j];
-                let vol2 = h.v2 + h.a2 * comp[j];
-                let dv1 = -h.a1 * comp_v[j];
-                let dv2 = h.a2 * comp_v[j];
-                let fl = &h.fluid;
-                dy[o] = fl.pressure_rate(p1, vol1, dv1, -q1);
-                dy[o + 1] = fl.pressure_rate(p2, vol2, dv2, -q2);
-                let f1h = h.valve(n1 - pm[0]);
-                let fl1 = h.valve(pm[1] - n1);
-                let f2h = h.valve(n2 - pm[0]);
-                let fl2 = h.valve(pm[1] - n2);
-                dy[o + 2] = fl.pressure_rate(n1, h.node_volume, 0.0, q1 - f1h + fl1);
-                dy[o + 3] = fl.pressure_rate(n2, h.node_volume, 0.0, q2 - f2h + fl2);
-                dy[o + 4] = (p1 - n1 - h.pipe_resistance * q1) / h.pipe_inertance;
-                dy[o + 5] = (p2 - n2 - h.pipe_resistance * q2) / h.pipe_inertance;
-                into_hp[c] += f1h + f2h;
-                out_of_lp[c] += fl1 + fl2;
-                strut[j] = h.a1 * p1 - h.a2 * p2;
-                if want {
-                    a.chamber_pressure[2 * j] = p1;
-                    a.chamber_pressure[2 * j + 1] = p2;
-                    dissipated += h.pipe_resistance * (q1 * q1 + q2 * q2)
-                        + f1h * (n1 - pm[0])
-                        + fl1 * (pm[1] - n1)
-                        + f2h * (n2 - pm[0])
-                        + fl2 * (pm[1] - n2);
-                    stored += vol1 * fl.energy_density(p1)
-                        + vol2 * fl.energy_density(p2)
-                        + h.node_volume * (fl.energy_density(n1) + fl.energy_density(n2))
-                        + 0.5 * h.pipe_inertance * (q1 * q1 + q2 * q2);
-                }
-            }
-            for c in 0..h.circuits {
-                let k = circuit_offset(c);
-                let pm = [y[k + HP], y[k + LP]];
-                let omega = y[k + OMEGA];
-                let motor_flow = h.displacement * omega / (2.0 * PI * h.eta_v);
-                let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
-                let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
-                let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
-                let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
-                let (fl, vm) = (&h.fluid, h.manifold_volume);
-                dy[k + HP] = fl.pressure_rate(pm[0], vm, 0.0, into_hp[c] - motor_flow - q_ah);
-                dy[k + LP] = fl.pressure_rate(pm[1], vm, 0.0, motor_flow - out_of_lp[c] - q_al);
-                dy[k + GAS_HP] = -q_ah;
-                dy[k + GAS_LP] = -q_al;
-                let dp = pm[0] - pm[1];
-                let current = h.ke * omega / (h.load + h.internal);
-                let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
-                dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
-                if want {
-                    let harvested = current * current * h.load;
-                    if c == 0 {
-                        a.manifold_pressure = pm;
-                        a.motor_flow = motor_flow;
-                        a.motor_speed = omega;
-                        a.current = current;
-                    }
-                    a.harvested_power += harvested;
-                    dissipated += q_ah * (pm[0] + h.system_pressure - pg_h)
-                        + q_al * (pm[1] + h.system_pressure - pg_l)
-                        + (dp * motor_flow - shaft * omega)
-                        + (h.kt * current * omega - harvested);
-                    stored += vm * (fl.energy_density(pm[0]) + fl.energy_density(pm[1]))
-                        + h.gas_energy(&h.hp, y[k + GAS_HP])
-                        + h.gas_energy(&h.lp, y[k + GAS_LP])
-                        + 0.5 * h.inertia * omega * omega;
-                }
-            }
-        } else {
-            for j in 0..2 {
-                strut[j] = self.damper * comp_v[j];
-            }
-            if want {
-                dissipated += self.damper * (comp_v[0] * comp_v[0] + comp_v[1] * comp_v[1]);
-            }
-        }
-        // Mechanics.
+        k
+    }
+
+    /// The mechanical derivatives (zero on the rig) from the strut forces, the tire loads, and
+    /// (when `want`) the power put in and the mechanical dissipation and storage.
+    fn mechanics(
+        &self,
+        y: &[f64],
+        k: &Kinematics,
+        strut: [f64; 2],
+        dy: &mut [f64],
+        want: bool,
+        a: &mut Aux,
+    ) -> [f64; 2] {
+        let (x, v) = (&y[0..4], &y[4..8]);
+        let (road, road_v) = (k.road, k.road_v);
         let mut tire = [0.0; 2];
         for j in 0..2 {
             tire[j] = self.tire_k[j] * (x[j] - road[j]) + self.tire_c[j] * (v[j] - road_v[j]);
         }
-        if rig {
+        if matches!(self.excitation, Excitation::Rig { .. }) {
             for i in 0..8 {
                 dy[i] = 0.0;
             }
-            input = strut[0] * comp_v[0] + strut[1] * comp_v[1];
-        } else {
+            a.input_power = strut[0] * k.comp_v[0] + strut[1] * k.comp_v[1];
+            return tire;
+        }
+        for i in 0..4 {
+            let mut f = 0.0;
+            for k in 0..4 {
+                f -= self.stiffness[i][k] * x[k];
+            }
+            for (j, g) in self.geometry.iter().enumerate() {
+                f -= g[i] * strut[j];
+            }
+            if i < 2 {
+                f -= tire[i];
+            }
+            dy[i] = v[i];
+            dy[4 + i] = f / self.mass[i];
+        }
+        if want {
+            for j in 0..2 {
+                // The road pushes the tire up with force −tire (tire load is compressive
+                // when positive deflection y_w − ξ < 0).
+                a.input_power += -tire[j] * road_v[j];
+                let slip = v[j] - road_v[j];
+                a.dissipated_power += self.tire_c[j] * slip * slip;
+                a.stored_energy += 0.5 * self.tire_k[j] * (x[j] - road[j]).powi(2);
+            }
             for i in 0..4 {
-                let mut f = 0.0;
+                a.stored_energy += 0.5 * self.mass[i] * v[i] * v[i];
                 for k in 0..4 {
-                    f -= self.stiffness[i][k] * x[k];
-                }
-                for (j, g) in self.geometry.iter().enumerate() {
-                    f -= g[i] * strut[j];
-                }
-                if i < 2 {
-                    f -= tire[i];
-                }
-                dy[i] = v[i];
-                dy[4 + i] = f / self.mass[i];
-            }
-            if want {
-                for j in 0..2 {
-                    // The road pushes the tire up with force −tire (tire load is compressive
-                    // when positive deflection y_w − ξ < 0).
-                    input += -tire[j] * road_v[j];
-                    let slip = v[j] - road_v[j];
-                    dissipated += self.tire_c[j] * slip * slip;
-                    stored += 0.5 * self.tire_k[j] * (x[j] - road[j]).powi(2);
-                }
-                for i in 0..4 {
-                    stored += 0.5 * self.mass[i] * v[i] * v[i];
-                    for k in 0..4 {
-                        stored += 0.5 * x[i] * self.stiffness[i][k] * x[k];
-                    }
+                    a.stored_energy += 0.5 * x[i] * self.stiffness[i][k] * x[k];
                 }
             }
         }
-        if let Some(out) = aux {
-            a.road = road;
-            a.road_velocity = road_v;
-            a.tire_load = tire;
-            a.compression = comp;
-            a.compression_velocity = comp_v;
-            a.strut_force = strut;
-            a.acceleration = [dy[4], dy[5], dy[6], dy[7]];
-            a.input_power = input;
-            a.dissipated_power = dissipated;
-            a.stored_energy = stored;
-            *out = a;
-        }
+        tire
     }
 
     /// The derived quantities at `(t, y)`.
