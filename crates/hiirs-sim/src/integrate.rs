@@ -350,136 +350,184 @@ impl TrBdf2 {
         t_end: f64,
         mut on_step: F,
     ) -> Result<(), (f64, f64)> {
-        let n = self.n;
-        let mut f0 = std::mem::take(&mut self.f0);
-        let mut z = std::mem::take(&mut self.z);
-        let mut y1 = std::mem::take(&mut self.y1);
-        let mut k2 = std::mem::take(&mut self.k2);
-        let mut k3 = std::mem::take(&mut self.k3);
-        let mut tmp = std::mem::take(&mut self.tmp);
-        let result = (|| {
-            while *t < t_end {
-                let remaining = t_end - *t;
-                let mut h = self.h.min(self.h_max);
-                let last = h >= remaining * (1.0 - 1e-9);
-                if last {
-                    h = remaining;
-                } else if h > 0.5 * remaining {
-                    h = 0.5 * remaining;
-                }
-                ode.rhs(*t, y, &mut f0);
-                self.stats.rhs_evaluations += 1;
-                for i in 0..n {
-                    self.weight[i] = self.atol[i] + self.rtol * y[i].abs();
-                }
-                if !self.have_jac {
-                    self.jacobian(ode, *t, y, &f0, false);
-                }
-                loop {
-                    if h < self.h_min {
-                        return Err((*t, h));
-                    }
-                    if self.lu_h != h && !self.factorise(h) {
-                        if !self.jac_fresh {
-                            self.jacobian(ode, *t, y, &f0, false);
-                        }
-                        h *= 0.25;
-                        self.stats.rejected += 1;
-                        continue;
-                    }
-                    let dh = D * h;
-                    // Stage 2 (trapezoid to t + γh).
-                    for i in 0..n {
-                        tmp[i] = y[i] + dh * f0[i];
-                        z[i] = y[i] + GAMMA * h * f0[i];
-                    }
-                    let it2 = self.newton(ode, *t + GAMMA * h, h, &tmp, &mut z, &mut k2);
-                    let Some(it2) = it2 else {
-                        self.stats.rejected += 1;
-                        self.newton_failed(ode, *t, y, &f0, &mut h);
-                        continue;
-                    };
-                    // Stage 3 (BDF2 to t + h); k2 = f(z) from the stage equation.
-                    for i in 0..n {
-                        k2[i] = (z[i] - tmp[i]) / dh;
-                        tmp[i] = y[i] + W * h * (f0[i] + k2[i]);
-                        y1[i] = y[i] + (z[i] - y[i]) / GAMMA;
-                    }
-                    let it3 = self.newton(ode, *t + h, h, &tmp, &mut y1, &mut k3);
-                    let Some(it3) = it3 else {
-                        self.stats.rejected += 1;
-                        self.newton_failed(ode, *t, y, &f0, &mut h);
-                        continue;
-                    };
-                    for i in 0..n {
-                        k3[i] = (y1[i] - tmp[i]) / dh;
-                        self.res[i] = h
-                            * ((WEIGHTS[0] - BHAT[0]) * f0[i]
-                                + (WEIGHTS[1] - BHAT[1]) * k2[i]
-                                + (WEIGHTS[2] - BHAT[2]) * k3[i]);
-                    }
-                    let mut est = std::mem::take(&mut self.res);
-                    self.solve(&mut est);
-                    for i in 0..n {
-                        self.weight[i] = self.atol[i] + self.rtol * y[i].abs().max(y1[i].abs());
-                    }
-                    let err = self.wnorm(&est);
-                    self.res = est;
-                    if !err.is_finite() {
-                        self.stats.rejected += 1;
-                        h *= 0.25;
-                        continue;
-                    }
-                    let factor = (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 4.0);
-                    if err > 1.0 {
-                        self.stats.rejected += 1;
-                        h *= factor.min(0.9);
-                        // An error-test failure says the step was too long, not that the
-                        // Jacobian is stale (Newton converged): keep it unless asked.
-                        if self.refresh_on_error && !self.jac_fresh {
-                            self.jacobian(ode, *t, y, &f0, false);
-                        }
-                        continue;
-                    }
-                    // Accepted. (`h` may have been cut since `last` was decided.)
-                    let last = last && h >= remaining * (1.0 - 1e-9);
-                    on_step(&StepView {
-                        t: *t,
-                        h,
-                        stages: [y, &z, &y1],
-                        derivatives: [&f0, &k3],
-                    });
-                    y.copy_from_slice(&y1);
-                    *t = if last { t_end } else { *t + h };
-                    self.stats.steps += 1;
-                    // Slow Newton: refresh the Jacobian for the next step.
-                    self.jac_fresh = false;
-                    if it2 + it3 > 6 {
-                        self.have_jac = false;
-                    }
-                    let proposed = h * factor;
-                    // Keep the factorisation when the change would be small.
-                    if !((0.9..=1.3).contains(&(proposed / h)) || (last && proposed >= self.h)) {
-                        self.h = proposed;
-                    } else if !last {
-                        self.h = h;
-                    }
-                    if !y.iter().all(|v| v.is_finite()) {
-                        return Err((*t, h));
-                    }
-                    break;
-                }
-            }
-            Ok(())
-        })();
-        self.f0 = f0;
-        self.z = z;
-        self.y1 = y1;
-        self.k2 = k2;
-        self.k3 = k3;
-        self.tmp = tmp;
+        let mut w = Stages {
+            f0: std::mem::take(&mut self.f0),
+            z: std::mem::take(&mut self.z),
+            y1: std::mem::take(&mut self.y1),
+            k2: std::mem::take(&mut self.k2),
+            k3: std::mem::take(&mut self.k3),
+            tmp: std::mem::take(&mut self.tmp),
+        };
+        let mut result = Ok(());
+        while result.is_ok() && *t < t_end {
+            result = self.step(ode, t, y, t_end, &mut w, &mut on_step);
+        }
+        self.f0 = w.f0;
+        self.z = w.z;
+        self.y1 = w.y1;
+        self.k2 = w.k2;
+        self.k3 = w.k3;
+        self.tmp = w.tmp;
         result
     }
+
+    /// One accepted step from `t` towards `t_end`, retrying with smaller steps (and fresher
+    /// Jacobians) until one passes Newton and the error test.
+    fn step<O: Ode, F: FnMut(&StepView<'_>)>(
+        &mut self,
+        ode: &O,
+        t: &mut f64,
+        y: &mut [f64],
+        t_end: f64,
+        w: &mut Stages,
+        on_step: &mut F,
+    ) -> Result<(), (f64, f64)> {
+        let remaining = t_end - *t;
+        let mut h = self.h.min(self.h_max);
+        let last = h >= remaining * (1.0 - 1e-9);
+        if last {
+            h = remaining;
+        } else if h > 0.5 * remaining {
+            h = 0.5 * remaining;
+        }
+        ode.rhs(*t, y, &mut w.f0);
+        self.stats.rhs_evaluations += 1;
+        for i in 0..self.n {
+            self.weight[i] = self.atol[i] + self.rtol * y[i].abs();
+        }
+        if !self.have_jac {
+            self.jacobian(ode, *t, y, &w.f0, false);
+        }
+        loop {
+            if h < self.h_min {
+                return Err((*t, h));
+            }
+            if self.lu_h != h && !self.factorise(h) {
+                if !self.jac_fresh {
+                    self.jacobian(ode, *t, y, &w.f0, false);
+                }
+                h *= 0.25;
+                self.stats.rejected += 1;
+                continue;
+            }
+            let Some(iterations) = self.stages(ode, *t, y, h, w) else {
+                self.stats.rejected += 1;
+                self.newton_failed(ode, *t, y, &w.f0, &mut h);
+                continue;
+            };
+            let err = self.error_estimate(y, h, w);
+            if !err.is_finite() {
+                self.stats.rejected += 1;
+                h *= 0.25;
+                continue;
+            }
+            let factor = (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 4.0);
+            if err > 1.0 {
+                self.stats.rejected += 1;
+                h *= factor.min(0.9);
+                // An error-test failure says the step was too long, not that the
+                // Jacobian is stale (Newton converged): keep it unless asked.
+                if self.refresh_on_error && !self.jac_fresh {
+                    self.jacobian(ode, *t, y, &w.f0, false);
+                }
+                continue;
+            }
+            // Accepted. (`h` may have been cut since `last` was decided.)
+            let last = last && h >= remaining * (1.0 - 1e-9);
+            on_step(&StepView {
+                t: *t,
+                h,
+                stages: [y, &w.z, &w.y1],
+                derivatives: [&w.f0, &w.k3],
+            });
+            y.copy_from_slice(&w.y1);
+            *t = if last { t_end } else { *t + h };
+            self.stats.steps += 1;
+            // Slow Newton: refresh the Jacobian for the next step.
+            self.jac_fresh = false;
+            if iterations > 6 {
+                self.have_jac = false;
+            }
+            self.propose(h, factor, last);
+            if !y.iter().all(|v| v.is_finite()) {
+                return Err((*t, h));
+            }
+            return Ok(());
+        }
+    }
+
+    /// The two implicit stages of a step of size `h` from `(t, y)` (with `f0 = f(t, y)`):
+    /// the trapezoid to `t + γh` into `z`, `k2`, then BDF2 to `t + h` into `y1`, `k3`.
+    /// Returns the Newton iterations of both, or `None` if either did not converge.
+    fn stages<O: Ode>(
+        &mut self,
+        ode: &O,
+        t: f64,
+        y: &[f64],
+        h: f64,
+        w: &mut Stages,
+    ) -> Option<usize> {
+        let n = self.n;
+        let dh = D * h;
+        // Stage 2 (trapezoid to t + γh).
+        for i in 0..n {
+            w.tmp[i] = y[i] + dh * w.f0[i];
+            w.z[i] = y[i] + GAMMA * h * w.f0[i];
+        }
+        let it2 = self.newton(ode, t + GAMMA * h, h, &w.tmp, &mut w.z, &mut w.k2)?;
+        // Stage 3 (BDF2 to t + h); k2 = f(z) from the stage equation.
+        for i in 0..n {
+            w.k2[i] = (w.z[i] - w.tmp[i]) / dh;
+            w.tmp[i] = y[i] + W * h * (w.f0[i] + w.k2[i]);
+            w.y1[i] = y[i] + (w.z[i] - y[i]) / GAMMA;
+        }
+        let it3 = self.newton(ode, t + h, h, &w.tmp, &mut w.y1, &mut w.k3)?;
+        // k3 = f(y1) from the stage equation.
+        for i in 0..n {
+            w.k3[i] = (w.y1[i] - w.tmp[i]) / dh;
+        }
+        Some(it2 + it3)
+    }
+
+    /// The weighted norm of the embedded error estimate `(I − d h J)⁻¹ h Σ (b_i − b̂_i) k_i`,
+    /// with the weights of the larger of `y` and `y1`.
+    fn error_estimate(&mut self, y: &[f64], h: f64, w: &Stages) -> f64 {
+        for i in 0..self.n {
+            self.res[i] = h
+                * ((WEIGHTS[0] - BHAT[0]) * w.f0[i]
+                    + (WEIGHTS[1] - BHAT[1]) * w.k2[i]
+                    + (WEIGHTS[2] - BHAT[2]) * w.k3[i]);
+        }
+        let mut est = std::mem::take(&mut self.res);
+        self.solve(&mut est);
+        for i in 0..self.n {
+            self.weight[i] = self.atol[i] + self.rtol * y[i].abs().max(w.y1[i].abs());
+        }
+        let err = self.wnorm(&est);
+        self.res = est;
+        err
+    }
+
+    /// The next step size after an accepted step `h`: `h · factor`, unless the change is
+    /// small enough to keep the factorisation.
+    fn propose(&mut self, h: f64, factor: f64, last: bool) {
+        let proposed = h * factor;
+        if !((0.9..=1.3).contains(&(proposed / h)) || (last && proposed >= self.h)) {
+            self.h = proposed;
+        } else if !last {
+            self.h = h;
+        }
+    }
+}
+
+/// The stage buffers of a step, taken out of the integrator while it runs.
+struct Stages {
+    f0: Vec<f64>,
+    z: Vec<f64>,
+    y1: Vec<f64>,
+    k2: Vec<f64>,
+    k3: Vec<f64>,
+    tmp: Vec<f64>,
 }
 
 #[cfg(test)]
