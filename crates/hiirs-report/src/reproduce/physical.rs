@@ -11,7 +11,7 @@ use crate::chart::grouped_bars;
 use crate::doc::{Block, Cell, Figure, Section, Table};
 use crate::format::number as num;
 
-use super::evidence;
+use super::sections::verdict_row;
 
 /// The section, or `None` when the run has no physical checks.
 pub fn section(r: &Results) -> Result<Option<Section>, StudyError> {
@@ -133,15 +133,7 @@ fn claims_table(r: &Results) -> Table {
         &["claim", "ours", "verdict"],
     );
     for c in physical_claims(r) {
-        t.rows.push(vec![
-            Cell::new(c.statement.clone()),
-            Cell::new(evidence(&c.ours)),
-            if c.agrees {
-                Cell::new("confirmed")
-            } else {
-                Cell::flagged("not confirmed")
-            },
-        ]);
+        t.rows.push(verdict_row(&c));
     }
     t
 }

@@ -1034,6 +1034,20 @@ pub fn evidence(parts: &[Part]) -> String {
         .collect()
 }
 
+/// A claim as a row of a verdict table: the statement, our evidence, "confirmed" or a
+/// flagged "not confirmed".
+pub fn verdict_row(c: &Claim) -> Vec<Cell> {
+    vec![
+        Cell::new(c.statement.clone()),
+        Cell::new(evidence(&c.ours)),
+        if c.agrees {
+            Cell::new("confirmed")
+        } else {
+            Cell::flagged("not confirmed")
+        },
+    ]
+}
+
 fn conclusions_section(claims: &Claims) -> Section {
     let mut t = Table::new(
         "conclusions",
@@ -1043,15 +1057,7 @@ fn conclusions_section(claims: &Claims) -> Section {
     let mut confirmed = Vec::new();
     let mut refuted = Vec::new();
     for c in &claims.conclusions {
-        t.rows.push(vec![
-            Cell::new(c.statement.clone()),
-            Cell::new(evidence(&c.ours)),
-            if c.agrees {
-                Cell::new("confirmed")
-            } else {
-                Cell::flagged("not confirmed")
-            },
-        ]);
+        t.rows.push(verdict_row(c));
         if c.agrees {
             confirmed.push(c.statement.clone());
         } else {

@@ -227,18 +227,20 @@ fn sensitivity_claims(r: &Results) -> Vec<Claim> {
 }
 
 /// `name1 v1, name2 v2, name3 v3 unit` as evidence parts.
-fn values(prefix: &str, items: &[(&str, f64)], unit: &str) -> Vec<Part> {
+/// `prefix name1 v1 each, name2 v2 each … last` as evidence parts (`each`: the unit after
+/// every value, `last`: a unit written once at the end; either may be empty).
+fn values(prefix: &str, items: &[(&str, f64)], each: &str, last: &str) -> Vec<Part> {
     let mut out = vec![text(prefix)];
     for (k, (name, v)) in items.iter().enumerate() {
         let sep = if k == 0 { "" } else { ", " };
         out.push(text(format!("{sep}{name} ")));
         out.push(Part::Number(*v));
-        if !unit.is_empty() && unit != "rad/s²" {
-            out.push(text(format!(" {unit}")));
+        if !each.is_empty() {
+            out.push(text(format!(" {each}")));
         }
     }
-    if unit == "rad/s²" {
-        out.push(text(format!(" {unit}")));
+    if !last.is_empty() {
+        out.push(text(format!(" {last}")));
     }
     out
 }
@@ -264,6 +266,7 @@ fn optimum_claims(r: &Results) -> Vec<Claim> {
                 "J1: ",
                 &[("HIIRS", j1(&ride.hiirs)), ("TS", j1(&ride.ts)), ("ARB", j1(&ride.arb))],
                 "",
+                "",
             ),
             j1(&ride.hiirs) < j1(&ride.ts).min(j1(&ride.arb)),
         ),
@@ -274,6 +277,7 @@ fn optimum_claims(r: &Results) -> Vec<Claim> {
                 "J2: ",
                 &[("HIIRS", j2(&road.hiirs)), ("TS", j2(&road.ts)), ("ARB", j2(&road.arb))],
                 "N",
+                "",
             ),
             j2(&road.hiirs) < j2(&road.ts).min(j2(&road.arb)),
         ),
@@ -283,6 +287,7 @@ fn optimum_claims(r: &Results) -> Vec<Claim> {
             values(
                 "roll RMS: ",
                 &[("HIIRS", roll(&r.roll[0])), ("ARB", roll(&r.roll[1]))],
+                "",
                 "rad/s²",
             ),
             roll(&r.roll[0]) < roll(&r.roll[1]),
@@ -450,6 +455,7 @@ fn values_parts(index: Index, v: &[f64], unit: &str) -> Vec<Part> {
         &format!("{} (nonlinear): ", index.symbol()),
         &[("HIIRS", v[0]), ("TS", v[1]), ("ARB", v[2])],
         unit,
+        "",
     )
 }
 
