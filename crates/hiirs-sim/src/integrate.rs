@@ -37,6 +37,12 @@ pub const WEIGHTS: [f64; 3] = [W, W, D];
 pub const NODES: [f64; 3] = [0.0, GAMMA, 1.0];
 const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 
+/// Step-size changes inside this band keep the step (and so the factorisation of
+/// `I − d h J`): a slightly stale `h` only slows Newton, while a new LU costs as much as five
+/// solves. (An accepted step never asks for less than 0.9.) Measured on the HIIRS road:
+/// up to 2.0 rather than 1.3 (docs/nonlinear.md, Speed).
+const KEEP_FACTORISATION: std::ops::RangeInclusive<f64> = 0.9..=2.0;
+
 /// Jacobians taken densely at the start, while the sparsity is learnt.
 const LEARN: usize = 4;
 /// One Jacobian in this many is taken densely to learn couplings not seen yet.
@@ -421,7 +427,7 @@ impl TrBdf2 {
                 h *= 0.25;
                 continue;
             }
-            let factor = (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 4.0);
+            let factor = self.step_factor(err);
             if err > 1.0 {
                 self.stats.rejected += 1;
                 h *= factor.min(0.9);
@@ -508,11 +514,18 @@ impl TrBdf2 {
         err
     }
 
+    /// The factor on the step size for a step of weighted error `err` (order-3 estimate):
+    /// the elementary controller. (A PI controller, Söderlind's `β = (0.7, 0.4)/3`, was
+    /// measured: a fifth of the rejections but 1.6–2× the steps on the HIIRS road.)
+    fn step_factor(&self, err: f64) -> f64 {
+        (0.9 * err.max(1e-10).powf(-1.0 / 3.0)).clamp(0.2, 4.0)
+    }
+
     /// The next step size after an accepted step `h`: `h · factor`, unless the change is
     /// small enough to keep the factorisation.
     fn propose(&mut self, h: f64, factor: f64, last: bool) {
         let proposed = h * factor;
-        if !((0.9..=1.3).contains(&(proposed / h)) || (last && proposed >= self.h)) {
+        if !(KEEP_FACTORISATION.contains(&(proposed / h)) || (last && proposed >= self.h)) {
             self.h = proposed;
         } else if !last {
             self.h = h;
