@@ -43,6 +43,13 @@ const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 /// up to 2.0 rather than 1.3 (docs/nonlinear.md, Speed).
 const KEEP_FACTORISATION: std::ops::RangeInclusive<f64> = 0.9..=2.0;
 
+/// Accepted steps after which the Jacobian is retaken even though Newton converges fast.
+/// Newton's first iteration is judged by the last contraction rate, so it rarely runs slowly,
+/// and the slow-Newton refresh alone left the Jacobian hundreds of steps old: the error
+/// estimate filtered through the stale `(I − d h J)⁻¹` then let the energy balance drift
+/// (1.1e-2 of the road work over the 5 cm bump). Every 20 steps: 4.2e-4 (docs/nonlinear.md).
+const JACOBIAN_EVERY: usize = 20;
+
 /// Jacobians taken densely at the start, while the sparsity is learnt.
 const LEARN: usize = 4;
 /// One Jacobian in this many is taken densely to learn couplings not seen yet.
@@ -132,6 +139,10 @@ pub struct TrBdf2 {
     have_jac: bool,
     lu: Option<LU<f64, Dyn, Dyn>>,
     lu_h: f64,
+    /// The last Newton contraction rate (judges the first iteration of the next solve).
+    newton_rate: f64,
+    /// Accepted steps since the Jacobian was taken (it is retaken after [`JACOBIAN_EVERY`]).
+    steps_since_jacobian: usize,
     f0: Vec<f64>,
     z: Vec<f64>,
     y1: Vec<f64>,
@@ -195,6 +206,8 @@ impl TrBdf2 {
             have_jac: false,
             lu: None,
             lu_h: f64::NAN,
+            newton_rate: 1.0,
+            steps_since_jacobian: 0,
             f0: vec![0.0; n],
             z: vec![0.0; n],
             y1: vec![0.0; n],
@@ -254,6 +267,7 @@ impl TrBdf2 {
             self.stats.rhs_evaluations += self.sparsity.groups.len();
         }
         self.stats.jacobians += 1;
+        self.steps_since_jacobian = 0;
         self.jac_fresh = true;
         self.jac_dense = dense;
         self.have_jac = true;
@@ -332,10 +346,19 @@ impl TrBdf2 {
             for i in 0..self.n {
                 y[i] += self.res[i];
             }
-            let rate = norm / previous;
+            // The first iteration is judged by the last solve's contraction rate (Hairer &
+            // Wanner, *Solving ODEs II*, §IV.8), the later ones by their own.
+            let rate = if iter == 1 {
+                self.newton_rate
+            } else {
+                norm / previous
+            };
+            if iter > 1 {
+                self.newton_rate = rate;
+            }
             // Converged. No final evaluation: the caller recovers the stage derivative from
             // the stage equation itself.
-            if norm < 1e-3 || (iter > 1 && rate < 0.9 && rate / (1.0 - rate) * norm < 0.03) {
+            if norm < 1e-3 || (rate < 0.9 && rate / (1.0 - rate) * norm < 0.03) {
                 return Some(iter);
             }
             if iter > 2 && rate > 0.9 {
@@ -451,7 +474,8 @@ impl TrBdf2 {
             self.stats.steps += 1;
             // Slow Newton: refresh the Jacobian for the next step.
             self.jac_fresh = false;
-            if iterations > 6 {
+            self.steps_since_jacobian += 1;
+            if iterations > 6 || self.steps_since_jacobian >= JACOBIAN_EVERY {
                 self.have_jac = false;
             }
             self.propose(h, factor, last);
