@@ -34,6 +34,6 @@ pub use fluid::{Fluid, FluidParams};
 pub use model::{Excitation, System};
 pub use params::NonlinearParams;
 pub use simulate::{
-    cavitation_share, indices_of, rig_impedance, simulate, EnergyBalance, InputSpec, Record,
-    Scenario, SimIndices, SimResult, Weighting,
+    cavitation_share, indices_of, rig_impedance, setup, simulate, EnergyBalance, InputSpec, Record,
+    Scenario, Setup, SimIndices, SimResult, Weighting,
 };

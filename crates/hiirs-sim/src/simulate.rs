@@ -463,11 +463,28 @@ pub(crate) fn integrate_system(
     ))
 }
 
-/// Runs one simulation. `progress`, when given, is called with the completed fraction.
-pub fn simulate(
-    s: &Scenario,
-    progress: Option<&(dyn Fn(f64) + Sync)>,
-) -> Result<SimResult, SimError> {
+/// The model of a scenario and the time grid `simulate` integrates it on: the warm-up of
+/// `warm_steps` output intervals from `t0`, then `samples` recorded outputs at `dt`, all from
+/// the static equilibrium [`System::equilibrium`]. For driving the same problem with another
+/// integrator (the diffsol comparison, `docs/nonlinear.md`).
+#[derive(Debug, Clone)]
+pub struct Setup {
+    /// The model with its excitation (the synthesised road, or the deterministic input).
+    pub system: System,
+    /// Start time of the integration (the warm-up's start), s.
+    pub t0: f64,
+    /// Output interval, s.
+    pub dt: f64,
+    /// Output intervals of warm-up before the record.
+    pub warm_steps: usize,
+    /// Recorded outputs.
+    pub samples: usize,
+    /// Analysed record length, s.
+    pub length: f64,
+}
+
+/// Validates a scenario and builds its model and time grid, as [`simulate`] does.
+pub fn setup(s: &Scenario) -> Result<Setup, SimError> {
     check_input(s)?;
     s.nonlinear.validate()?;
     s.band.validate()?;
@@ -485,7 +502,57 @@ pub fn simulate(
     let t0 = -(warm_steps as f64) * dt;
     // Periodic record: exactly one period; otherwise include the end point.
     let samples = if periodic { samples } else { samples + 1 };
-    let pressure = system.system_pressure().unwrap_or(0.0);
+    Ok(Setup {
+        system,
+        t0,
+        dt,
+        warm_steps,
+        samples,
+        length,
+    })
+}
+
+impl Record {
+    /// Appends the outputs of `system` at state `y`, time `t`.
+    pub fn push(&mut self, system: &System, t: f64, y: &[f64]) {
+        let a = system.aux(t, y);
+        self.time.push(t);
+        for j in 0..2 {
+            self.road[j].push(a.road[j]);
+            self.tire_load[j].push(a.tire_load[j]);
+            self.compression[j].push(a.compression[j]);
+            self.strut_force[j].push(a.strut_force[j]);
+        }
+        self.bounce.push(y[2]);
+        self.roll.push(y[3]);
+        self.bounce_acceleration.push(a.acceleration[2]);
+        self.roll_acceleration.push(a.acceleration[3]);
+        if let Some(pressure) = system.system_pressure() {
+            for j in 0..4 {
+                self.chamber_pressure[j].push(a.chamber_pressure[j] + pressure);
+            }
+            for j in 0..2 {
+                self.manifold_pressure[j].push(a.manifold_pressure[j] + pressure);
+            }
+            self.motor_speed.push(a.motor_speed);
+            self.harvested_power.push(a.harvested_power);
+        }
+    }
+}
+
+/// Runs one simulation. `progress`, when given, is called with the completed fraction.
+pub fn simulate(
+    s: &Scenario,
+    progress: Option<&(dyn Fn(f64) + Sync)>,
+) -> Result<SimResult, SimError> {
+    let Setup {
+        system,
+        t0,
+        dt,
+        warm_steps,
+        samples,
+        length,
+    } = setup(s)?;
     let mut rec = Record::default();
     let (energy, stats) = integrate_system(
         &system,
@@ -494,30 +561,7 @@ pub fn simulate(
         dt,
         warm_steps,
         samples,
-        |t, y| {
-            let a = system.aux(t, y);
-            rec.time.push(t);
-            for j in 0..2 {
-                rec.road[j].push(a.road[j]);
-                rec.tire_load[j].push(a.tire_load[j]);
-                rec.compression[j].push(a.compression[j]);
-                rec.strut_force[j].push(a.strut_force[j]);
-            }
-            rec.bounce.push(y[2]);
-            rec.roll.push(y[3]);
-            rec.bounce_acceleration.push(a.acceleration[2]);
-            rec.roll_acceleration.push(a.acceleration[3]);
-            if system.system_pressure().is_some() {
-                for j in 0..4 {
-                    rec.chamber_pressure[j].push(a.chamber_pressure[j] + pressure);
-                }
-                for j in 0..2 {
-                    rec.manifold_pressure[j].push(a.manifold_pressure[j] + pressure);
-                }
-                rec.motor_speed.push(a.motor_speed);
-                rec.harvested_power.push(a.harvested_power);
-            }
-        },
+        |t, y| rec.push(&system, t, y),
         progress,
     )?;
     let mut indices = indices_of(&rec, 1.0 / dt, &s.band, s.weighting);
