@@ -706,6 +706,45 @@ pub fn rig_impedance(
 mod tests {
     use super::*;
 
+    /// `setup` gives the grid and the model `simulate` integrates: the record of another
+    /// integrator driven on it (here the own one, stepping exactly as `simulate` does)
+    /// lines up sample by sample.
+    #[test]
+    fn setup_is_the_grid_and_model_simulate_integrates() {
+        let mut s = Scenario::new(
+            VehicleParams::default(),
+            Suspension::Traditional(hiirs_model::TraditionalParams::default()),
+            InputSpec::Road,
+        );
+        s.duration = 2.0;
+        s.nonlinear.warmup = 0.5;
+        let r = simulate(&s, None).unwrap();
+        let g = setup(&s).unwrap();
+        // One road period at the output rate, recorded from t = 0 after a warm-up of at
+        // least `nonlinear.warmup`.
+        assert_eq!(
+            g.samples,
+            (g.length * s.nonlinear.output_rate).round() as usize
+        );
+        assert!((g.length - s.duration).abs() < 0.01 * s.duration);
+        assert!((g.t0 + g.warm_steps as f64 * g.dt).abs() < 1e-12);
+        assert!(-g.t0 >= s.nonlinear.warmup && -g.t0 < s.nonlinear.warmup + g.dt);
+        assert_eq!(g.samples, r.record.time.len());
+        let mut rec = Record::default();
+        integrate_system(
+            &g.system,
+            &s.nonlinear,
+            g.t0,
+            g.dt,
+            g.warm_steps,
+            g.samples,
+            |t, y| rec.push(&g.system, t, y),
+            None,
+        )
+        .unwrap();
+        assert_eq!(rec, r.record);
+    }
+
     /// ISO 2631-1 Table 3 values: W_k(1 Hz) = 0.482, W_k(16 Hz) = 0.768, W_k peaks near 1.04
     /// between 4 and 8 Hz; W_e(0.5 Hz) = 0.86 (band-limiting high-pass at 0.4 Hz) and falls as 1/f above 1 Hz.
     #[test]
