@@ -58,9 +58,21 @@ struct Run {
     jacobians: usize,
     lu: usize,
     wall: f64,
+    cpu: f64,
     indices: SimIndices,
     energy: f64,
     record: Record,
+}
+
+/// CPU time of this process (user + system), s, from `/proc/self/stat` (Linux; 0 elsewhere).
+fn cpu_seconds() -> f64 {
+    let stat = std::fs::read_to_string("/proc/self/stat").unwrap_or_default();
+    // After the command name (in parentheses) come the state (field 3), …, utime (14) and
+    // stime (15), in clock ticks (100 per second).
+    let rest = stat.rsplit_once(')').map(|(_, r)| r).unwrap_or("");
+    let f: Vec<&str> = rest.split_whitespace().collect();
+    let tick = |i: usize| f.get(i).and_then(|x| x.parse::<f64>().ok()).unwrap_or(0.0);
+    (tick(11) + tick(12)) / 100.0
 }
 
 fn scenario(kind: &str, seed: u64, duration: f64, warmup: f64, rtol: f64) -> Scenario {
@@ -77,9 +89,10 @@ fn scenario(kind: &str, seed: u64, duration: f64, warmup: f64, rtol: f64) -> Sce
 }
 
 fn own(s: &Scenario) -> Run {
-    let start = Instant::now();
+    let (start, cpu0) = (Instant::now(), cpu_seconds());
     let r = simulate(s, None).expect("own integrator");
     let wall = start.elapsed().as_secs_f64();
+    let cpu = cpu_seconds() - cpu0;
     Run {
         method: Method::Own,
         rtol: s.nonlinear.relative_tolerance,
@@ -89,6 +102,7 @@ fn own(s: &Scenario) -> Run {
         jacobians: r.stats.jacobians,
         lu: r.stats.factorisations,
         wall,
+        cpu,
         indices: r.indices,
         energy: r.energy.relative_residual,
         record: r.record,
@@ -143,6 +157,8 @@ impl FdJacobian<'_> {
 }
 
 fn diffsol_run(s: &Scenario, method: Method) -> Result<Run, String> {
+    // Timed like the own run: road synthesis, integration, records and indices.
+    let (start, cpu0) = (Instant::now(), cpu_seconds());
     let Setup {
         system,
         t0,
@@ -165,7 +181,6 @@ fn diffsol_run(s: &Scenario, method: Method) -> Result<Run, String> {
         xp: RefCell::new((vec![0.0; n], vec![0.0; n])),
     };
     let aux = RefCell::new((Aux::default(), vec![0.0; n]));
-    let start = Instant::now();
     let mut problem = OdeBuilder::<M>::new()
         .t0(t0)
         .h0(1e-4)
@@ -243,11 +258,12 @@ fn diffsol_run(s: &Scenario, method: Method) -> Result<Run, String> {
         Method::Esdirk34 => drive!(problem.esdirk34::<LS>()),
         Method::Own => unreachable!(),
     };
-    let wall = start.elapsed().as_secs_f64();
-    let jacobians = problem.eqn.rhs().statistics().number_of_matrix_evals;
     let stored = system.aux(t_end, &y_end).stored_energy - system.aux(t0, &y0).stored_energy;
     let residual = g[0] - g[1] - g[2] - stored;
     let indices = indices_of(&record, 1.0 / dt, &s.band, s.weighting);
+    let wall = start.elapsed().as_secs_f64();
+    let cpu = cpu_seconds() - cpu0;
+    let jacobians = problem.eqn.rhs().statistics().number_of_matrix_evals;
     Ok(Run {
         method,
         rtol,
@@ -257,6 +273,7 @@ fn diffsol_run(s: &Scenario, method: Method) -> Result<Run, String> {
         jacobians,
         lu: stats.number_of_linear_solver_setups,
         wall,
+        cpu,
         indices,
         energy: residual / g[0],
         record,
@@ -283,10 +300,10 @@ fn rel(a: f64, b: f64) -> f64 {
 
 fn print_header() {
     println!(
-        "| solver | rtol | steps | rejected | RHS | Jacobians | LU | wall, s | J1 | J2 | J3 | \
+        "| solver | rtol | steps | rejected | RHS | Jacobians | LU | wall, s | CPU, s | J1 | J2 | J3 | \
          ΔJ1 | ΔJ2 | ΔJ3 | record error | energy residual |"
     );
-    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
 }
 
 fn print_row(r: &Run, reference: &Run) {
@@ -302,7 +319,7 @@ fn print_row(r: &Run, reference: &Run) {
         &reference.record.tire_load[0],
     ));
     println!(
-        "| {} | {:.0e} | {} | {} | {} | {} | {} | {:.2} | {:.5} | {:.2} | {:.3} | {:+.1e} | {:+.1e} | {:+.1e} | {:.1e} | {:+.1e} |",
+        "| {} | {:.0e} | {} | {} | {} | {} | {} | {:.2} | {:.2} | {:.5} | {:.2} | {:.3} | {:+.1e} | {:+.1e} | {:+.1e} | {:.1e} | {:+.1e} |",
         r.method.name(),
         r.rtol,
         r.steps,
@@ -311,6 +328,7 @@ fn print_row(r: &Run, reference: &Run) {
         r.jacobians,
         r.lu,
         r.wall,
+        r.cpu,
         i.ride_comfort,
         i.road_holding,
         i.harvested_power,
