@@ -271,7 +271,9 @@ impl HalfCar {
         }
     }
 
-    /// The full response at angular frequency `omega` (rad/s, > 0).
+    /// The full response at angular frequency `omega` (rad/s, > 0). Inlined across crates so
+    /// the quadrature's integrand builds the (large) response in place instead of copying it.
+    #[inline]
     pub fn frequency_response(&self, omega: f64) -> Result<FrequencyResponse, ModelError> {
         let frequency_hz = omega / (2.0 * PI);
         let (z, q, pressure) = self.strut(omega)?;

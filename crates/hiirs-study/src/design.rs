@@ -2,6 +2,7 @@
 //! validated, evaluated on the road of the base config — or on the design's own road when a
 //! varied key changes the road, the band or the integration.
 
+use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 use hiirs_config::Config;
@@ -81,14 +82,31 @@ impl DesignEvaluator {
         Ok(config)
     }
 
+    /// Whether a config evaluates on the base road: the evaluator depends only on the road,
+    /// the band and the tolerance, so a design whose varied road keys keep the base's values
+    /// (e.g. a batch row repeating the base speed) shares it.
+    pub fn same_road(&self, config: &Config) -> bool {
+        !self.own_road
+            || (config.road == self.base.road
+                && config.band == self.base.band
+                && config.tolerance.to_bits() == self.base.tolerance.to_bits())
+    }
+
+    /// The evaluator of a config made by [`Self::config_of`]: the shared one when
+    /// [`Self::same_road`], else one built for the config's own road (its road spectrum and
+    /// coherence table cost several evaluations, so only those rows pay for them).
+    pub fn evaluator_for(&self, config: &Config) -> Result<Cow<'_, Evaluator>, StudyError> {
+        if self.same_road(config) {
+            Ok(Cow::Borrowed(&self.shared))
+        } else {
+            Ok(Cow::Owned(config.evaluator()?))
+        }
+    }
+
     /// The indices of a suspension of a config made by [`Self::config_of`].
     pub fn evaluate(&self, config: &Config, kind: SuspensionKind) -> Result<Indices, StudyError> {
         let car = config.half_car(kind)?;
-        if self.own_road {
-            Ok(config.evaluator()?.evaluate(&car)?)
-        } else {
-            Ok(self.shared.evaluate(&car)?)
-        }
+        Ok(self.evaluator_for(config)?.evaluate(&car)?)
     }
 
     /// The indices of a design of one suspension; errors name the design.
@@ -180,9 +198,11 @@ fn batch_row(
         )));
     }
     let config = evaluator.config_of_text(keys, values)?;
+    // One evaluator for every suspension of the row (a row with its own road builds it once).
+    let road = evaluator.evaluator_for(&config)?;
     kinds
         .iter()
-        .map(|&kind| Ok((kind, evaluator.evaluate(&config, kind)?)))
+        .map(|&kind| Ok((kind, road.evaluate(&config.half_car(kind)?)?)))
         .collect()
 }
 
@@ -284,4 +304,38 @@ fn without(items: &[String], index: usize) -> Vec<String> {
         .filter(|(k, _)| *k != index)
         .map(|(_, v)| v.clone())
         .collect()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::progress::Silent;
+
+    /// A design that varies a road key but keeps the base's value shares the base road's
+    /// evaluator; another value gets its own, and both give the single evaluation's numbers.
+    #[test]
+    fn rows_on_the_base_road_share_its_evaluator() {
+        let base = Config::default();
+        let keys = vec!["road.speed".to_string()];
+        let designs = DesignEvaluator::new(&base, &keys).unwrap();
+        let kind = SuspensionKind::Hiirs;
+        for (speed, shared) in [(base.road.speed_kmh, true), (60.0, false)] {
+            let config = designs.config_of(&[(keys[0].clone(), speed)]).unwrap();
+            assert_eq!(designs.same_road(&config), shared, "{speed} km/h");
+            let borrowed = matches!(designs.evaluator_for(&config).unwrap(), Cow::Borrowed(_));
+            assert_eq!(borrowed, shared);
+            let got = designs.evaluate(&config, kind).unwrap();
+            assert_eq!(got, evaluate(&config, kind).unwrap(), "{speed} km/h");
+        }
+        // The same through a text batch of every suspension.
+        let rows = vec![vec!["36".to_string()], vec!["60".to_string()]];
+        let batch = evaluate_batch(&base, &keys, &rows, &SuspensionKind::ALL, &Silent).unwrap();
+        for (row, speed) in batch.iter().zip([36.0, 60.0]) {
+            let mut config = base.clone();
+            config.set_value("road.speed", speed).unwrap();
+            for (kind, indices) in row.as_ref().unwrap() {
+                assert_eq!(*indices, evaluate(&config, *kind).unwrap(), "{speed} km/h");
+            }
+        }
+    }
 }
