@@ -255,6 +255,10 @@ pub struct SimulateArgs {
     /// Output directory for time histories (CSV), summary (JSON) and plots (SVG).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Length of the record's start the plots show beside the distributions over the whole
+    /// record, s (default 4 s, or the record when shorter; at most the record).
+    #[arg(long, value_name = "SECONDS")]
+    pub window: Option<f64>,
     /// Print JSON instead of a table.
     #[arg(long)]
     pub json: bool,

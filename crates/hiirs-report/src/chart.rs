@@ -1,8 +1,12 @@
 //! SVG charts (plotters), the one chart module of the commands and the report: line and
 //! point charts ([`Chart`], e.g. spectra), grouped bars with optional lines on a secondary
 //! axis ([`BarChart`], e.g. sensitivity shares, power), 2-D and 3-D scatters of fronts with
-//! highlighted points ([`scatter2d`], [`scatter3d`]). Every chart is rendered to a string,
-//! then written atomically.
+//! highlighted points ([`scatter2d`], [`scatter3d`]), and a short window of time histories
+//! beside their distribution over the whole record ([`distribution`]). Line charts take
+//! dashed horizontal reference lines ([`Chart::reference`], e.g. limit pressures). Every
+//! chart is rendered to a string, then written atomically.
+
+pub mod distribution;
 
 use plotters::coord::types::RangedCoordf64;
 use plotters::coord::Shift;
@@ -60,7 +64,27 @@ pub struct Chart {
     pub style: Style,
     /// The data.
     pub series: Vec<Series>,
+    /// Horizontal reference lines, dashed, each with its legend entry.
+    pub references: Vec<Reference>,
 }
+
+/// A horizontal reference line of a [`Chart`]: a level such as a limit or a static value.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Reference {
+    /// Legend text.
+    pub name: String,
+    /// The level, in the units of the y axis.
+    pub y: f64,
+}
+
+/// Colours of the reference lines (none of them a [`PALETTE`] colour, so that
+/// [`data_marks`] does not count them as data,
+/// and none black like the axes).
+pub const REFERENCE_COLOURS: [RGBColor; 3] = [
+    RGBColor(64, 64, 64),
+    RGBColor(188, 189, 34),
+    RGBColor(127, 127, 127),
+];
 
 /// Distinct colours for up to eight series.
 pub const PALETTE: [RGBColor; 8] = [
@@ -120,7 +144,24 @@ impl Chart {
             log_y: false,
             style: Style::Lines,
             series: Vec::new(),
+            references: Vec::new(),
         }
+    }
+
+    /// Adds a dashed horizontal reference line at `y` (non-finite levels are not drawn).
+    pub fn reference(mut self, name: impl Into<String>, y: f64) -> Self {
+        self.references.push(Reference {
+            name: name.into(),
+            y,
+        });
+        self
+    }
+
+    /// The levels of the reference lines that can be drawn (finite, and > 0 on a log y axis).
+    fn drawable_references(&self) -> impl Iterator<Item = &Reference> {
+        self.references
+            .iter()
+            .filter(move |r| r.y.is_finite() && (!self.log_y || r.y > 0.0))
     }
 
     /// Sets logarithmic axes.
@@ -162,7 +203,10 @@ impl Chart {
             self.log_x,
         );
         let (mut y0, y1) = range(
-            series.iter().flat_map(|s| s.points.iter().map(|p| p.1)),
+            series
+                .iter()
+                .flat_map(|s| s.points.iter().map(|p| p.1))
+                .chain(self.drawable_references().map(|r| r.y)),
             self.log_y,
         );
         if self.log_y && y1 / y0 > 1e14 {
@@ -173,22 +217,31 @@ impl Chart {
         }
         render_svg((820, 520), |root| {
             match (self.log_x, self.log_y) {
-                (false, false) => self.draw(root, (x0..x1, y0..y1), &series)?,
-                (true, false) => self.draw(root, ((x0..x1).log_scale(), y0..y1), &series)?,
-                (false, true) => self.draw(root, (x0..x1, (y0..y1).log_scale()), &series)?,
-                (true, true) => {
-                    self.draw(root, ((x0..x1).log_scale(), (y0..y1).log_scale()), &series)?
+                (false, false) => self.draw(root, (x0..x1, y0..y1), &series, (x0, x1))?,
+                (true, false) => {
+                    self.draw(root, ((x0..x1).log_scale(), y0..y1), &series, (x0, x1))?
                 }
+                (false, true) => {
+                    self.draw(root, (x0..x1, (y0..y1).log_scale()), &series, (x0, x1))?
+                }
+                (true, true) => self.draw(
+                    root,
+                    ((x0..x1).log_scale(), (y0..y1).log_scale()),
+                    &series,
+                    (x0, x1),
+                )?,
             }
             Ok(())
         })
     }
 
+    /// Draws the axes, `series` and the reference lines (across `x_span`) on `root`.
     fn draw<X, Y>(
         &self,
         root: &DrawingArea<SVGBackend, Shift>,
         (x, y): (X, Y),
         series: &[Series],
+        x_span: (f64, f64),
     ) -> Result<(), StudyError>
     where
         X: plotters::coord::ranged1d::AsRangedCoord<Value = f64>,
@@ -240,7 +293,22 @@ impl Chart {
                 });
             }
         }
-        if series.iter().any(|s| !s.name.is_empty()) {
+        for (k, r) in self.drawable_references().enumerate() {
+            let color = REFERENCE_COLOURS[k % REFERENCE_COLOURS.len()];
+            chart
+                .draw_series(DashedLineSeries::new(
+                    [(x_span.0, r.y), (x_span.1, r.y)],
+                    9,
+                    6,
+                    color.stroke_width(2),
+                ))
+                .map_err(plot_error)?
+                .label(r.name.clone())
+                .legend(move |(x, y)| {
+                    PathElement::new(vec![(x, y), (x + 18, y)], color.stroke_width(2))
+                });
+        }
+        if series.iter().any(|s| !s.name.is_empty()) || !self.references.is_empty() {
             draw_legend(&mut chart, SeriesLabelPosition::UpperRight, 14)?;
         }
         Ok(())
@@ -776,6 +844,57 @@ mod tests {
             .unwrap();
         // 49 markers; the legend's swatch is a short line.
         assert_eq!(data_marks(&points)[0].markers, 49);
+    }
+
+    /// The pixel `y` of every segment of the polylines stroked in `colour`.
+    fn polyline_levels(svg: &str, colour: RGBColor) -> Vec<Vec<String>> {
+        let hex = format!("#{:02X}{:02X}{:02X}", colour.0, colour.1, colour.2);
+        svg.split("<polyline")
+            .skip(1)
+            .filter(|e| attribute(e, "stroke") == Some(hex.as_str()))
+            .map(|e| {
+                attribute(e, "points")
+                    .unwrap_or("")
+                    .split_whitespace()
+                    .map(|p| p.split(',').nth(1).unwrap_or("").to_string())
+                    .collect()
+            })
+            .collect()
+    }
+
+    #[test]
+    fn reference_lines_are_dashed_at_their_level_and_widen_the_axis() {
+        let x: Vec<f64> = (0..20).map(f64::from).collect();
+        let level = vec![0.75; 20];
+        let svg = Chart::lines("t", "time, s", "p")
+            .with(Series::new("flat", &x, &level))
+            .reference("static pressure", 0.75)
+            .reference("vapour pressure", -3.0)
+            .reference("never", f64::NAN)
+            .to_svg()
+            .unwrap();
+        // The data line is horizontal at one pixel row; the first reference's dashes lie on
+        // the same row, each dash a two-point line that does not count as data.
+        let data = polyline_levels(&svg, PALETTE[0]);
+        let row = data.iter().find(|p| p.len() == 20).expect("data line")[0].clone();
+        let dashes = polyline_levels(&svg, REFERENCE_COLOURS[0]);
+        assert!(dashes.len() > 10, "{} dashes", dashes.len());
+        let on_row = dashes
+            .iter()
+            .filter(|d| d.iter().all(|y| *y == row))
+            .count();
+        // All dashes but the legend swatch.
+        assert_eq!(on_row, dashes.len() - 1, "dashes off the line's row");
+        assert_eq!(data_marks(&svg)[0].line_points, 20);
+        // The second reference widens the axis below the data and is drawn too.
+        let low = polyline_levels(&svg, REFERENCE_COLOURS[1]);
+        assert!(low.len() > 10);
+        assert!(low.iter().all(|d| d.iter().all(|y| *y != row)));
+        assert!(texts(&svg).contains(&"-3"), "{:?}", texts(&svg));
+        for name in ["static pressure", "vapour pressure"] {
+            assert!(texts(&svg).contains(&name), "legend lacks {name}");
+        }
+        assert!(!texts(&svg).contains(&"never"));
     }
 
     #[test]

@@ -96,17 +96,60 @@ pub fn charts(spectra: &[(String, ResponseSpectra)]) -> Result<Vec<(String, Stri
             .to_svg()?,
         ));
     }
+    for (file, chart) in chamber_pressure_charts(spectra) {
+        out.push((file, chart.to_svg()?));
+    }
     Ok(out)
+}
+
+/// Names of the four chambers, in [`ResponseSpectra::chamber_pressure`]'s order.
+pub const CHAMBER_NAMES: [&str; 4] = ["left 1", "left 2", "right 1", "right 2"];
+
+/// Whether a design has a fluid circuit (the HIIRS): its chamber pressures respond.
+fn has_chambers(s: &ResponseSpectra) -> bool {
+    s.chamber_pressure.iter().flatten().any(|&v| v > 0.0)
+}
+
+/// The four chamber-pressure PSDs (piston side 1, rod side 2) of each design with a fluid
+/// circuit, by file name: `chamber_pressure_psd.svg` for a single one, else one file per
+/// design named by its slug; none without a fluid circuit.
+fn chamber_pressure_charts(spectra: &[(String, ResponseSpectra)]) -> Vec<(String, Chart)> {
+    let hiirs: Vec<&(String, ResponseSpectra)> =
+        spectra.iter().filter(|(_, s)| has_chambers(s)).collect();
+    hiirs
+        .iter()
+        .map(|(name, s)| {
+            let file = if hiirs.len() == 1 {
+                "chamber_pressure_psd.svg".to_string()
+            } else {
+                format!("chamber_pressure_psd_{}.svg", slug(name))
+            };
+            let chart = CHAMBER_NAMES.iter().zip(&s.chamber_pressure).fold(
+                Chart::lines(
+                    &format!("{name}: chamber pressure PSD (linear model; 1 piston, 2 rod side)"),
+                    "frequency, Hz",
+                    "PSD, Pa²/Hz",
+                )
+                .log(true, true),
+                |c, (chamber, psd)| {
+                    c.with(Series::new(format!("chamber {chamber}"), &s.frequency, psd))
+                },
+            );
+            (file, chart)
+        })
+        .collect()
 }
 
 fn csv_failure(e: impl std::fmt::Display) -> StudyError {
     StudyError::Numerical(format!("cannot write CSV: {e}"))
 }
 
-/// The PSD table of one design.
+/// The PSD table of one design; a design with a fluid circuit (the HIIRS) has the four
+/// chamber pressures' PSDs too (`chamber_pressure_left_1` … `_right_2`, Pa²/Hz).
 pub fn psd_csv(s: &ResponseSpectra) -> Result<String, StudyError> {
+    let chambers = has_chambers(s);
     let mut w = csv::Writer::from_writer(Vec::new());
-    w.write_record([
+    let mut header: Vec<String> = [
         "frequency_hz",
         "bounce_acceleration",
         "bounce_acceleration_weighted",
@@ -116,10 +159,15 @@ pub fn psd_csv(s: &ResponseSpectra) -> Result<String, StudyError> {
         "tire_load_right",
         "motor_flow_left",
         "motor_flow_right",
-    ])
-    .map_err(csv_failure)?;
+    ]
+    .map(String::from)
+    .to_vec();
+    if chambers {
+        header.extend(CHAMBER_NAMES.map(|c| format!("chamber_pressure_{}", c.replace(' ', "_"))));
+    }
+    w.write_record(&header).map_err(csv_failure)?;
     for k in 0..s.frequency.len() {
-        let row = [
+        let mut row = vec![
             s.frequency[k],
             s.bounce_acceleration[k],
             s.bounce_acceleration_weighted[k],
@@ -130,6 +178,9 @@ pub fn psd_csv(s: &ResponseSpectra) -> Result<String, StudyError> {
             s.motor_flow_left[k],
             s.motor_flow_right[k],
         ];
+        if chambers {
+            row.extend(s.chamber_pressure.iter().map(|p| p[k]));
+        }
         w.write_record(row.iter().map(|v| v.to_string()))
             .map_err(csv_failure)?;
     }

@@ -1,11 +1,12 @@
 //! The rendering of a nonlinear simulation and of the linear-vs-nonlinear comparison.
 
-use hiirs_model::SuspensionKind;
-use hiirs_sim::{Comparison, SimResult};
+use hiirs_model::{Suspension, SuspensionKind};
+use hiirs_sim::{Comparison, Scenario, SimResult};
 use hiirs_study::simulate::SimulationSummary;
 use hiirs_study::StudyError;
 
-use crate::chart::{Chart, Series};
+use crate::chart::distribution::window_and_distribution;
+use crate::chart::{format_tick, Chart, Series};
 use crate::output::OutputDir;
 use crate::table::text_table;
 
@@ -101,15 +102,44 @@ pub fn summary_text(r: &SimResult) -> String {
     out
 }
 
-/// Writes `timeseries.csv`, `summary.json` and the plots of one simulation.
+/// Writes `timeseries.csv`, `summary.json` and the plots of one simulation of `scenario`
+/// (each a `window`-second start of the record beside the distributions over all of it;
+/// [`plot_window`](hiirs_study::simulate::plot_window) checks the window).
 pub fn write_outputs(
     out: &mut OutputDir,
     r: &SimResult,
     summary: &SimulationSummary,
+    scenario: &Scenario,
+    window: f64,
 ) -> Result<(), StudyError> {
     out.write("timeseries.csv", timeseries_csv(r).as_bytes())?;
     out.write("summary.json", crate::json_text(summary)?.as_bytes())?;
-    write_plots(out, r)
+    write_plots(out, r, &pressure_references(scenario), window)
+}
+
+/// The levels drawn on the pressure plot, as (legend, absolute pressure in Pa): the vapour
+/// pressure, below which no chamber can fall (`simulation.vapour_pressure`), and the static
+/// pressure of the circuit at rest (`hiirs.system_pressure`); none without a fluid circuit.
+pub fn pressure_references(scenario: &Scenario) -> Vec<(String, f64)> {
+    match &scenario.suspension {
+        Suspension::Hiirs(h) => vec![
+            (
+                format!(
+                    "vapour pressure {} kPa",
+                    format_tick(scenario.nonlinear.vapour_pressure / 1e3)
+                ),
+                scenario.nonlinear.vapour_pressure,
+            ),
+            (
+                format!(
+                    "static pressure {} MPa",
+                    format_tick(h.system_pressure / 1e6)
+                ),
+                h.system_pressure,
+            ),
+        ],
+        _ => Vec::new(),
+    }
 }
 
 /// `timeseries.csv`: every recorded signal, one row per time step (the HIIRS's pressures,
@@ -179,17 +209,21 @@ fn timeseries_csv(r: &SimResult) -> String {
     text
 }
 
-/// The plots of one simulation.
-fn write_plots(out: &mut OutputDir, r: &SimResult) -> Result<(), StudyError> {
+/// The plots of one simulation: each chart's first `window` seconds beside the
+/// distribution of its signals over the whole record; the pressures with `references` (Pa).
+fn write_plots(
+    out: &mut OutputDir,
+    r: &SimResult,
+    references: &[(String, f64)],
+    window: f64,
+) -> Result<(), StudyError> {
     let rec = &r.record;
-    let hiirs = !rec.motor_speed.is_empty();
-    // Plots, decimated to at most ~4000 points per curve.
-    let step = (rec.time.len() / 4000).max(1);
-    let pick = |x: &[f64]| x.iter().step_by(step).copied().collect::<Vec<_>>();
-    let t = pick(&rec.time);
+    let t = &rec.time;
+    let start = t.first().copied().unwrap_or(0.0);
+    let span = (start, start + window);
     let label = r.suspension.label();
     let title = |what: &str| format!("{label} {what}, seed {}", r.seed);
-    let charts = [
+    let mut charts = vec![
         (
             "acceleration.svg",
             Chart::lines(
@@ -197,59 +231,63 @@ fn write_plots(out: &mut OutputDir, r: &SimResult) -> Result<(), StudyError> {
                 "time, s",
                 "acceleration, m/s² or rad/s²",
             )
-            .with(Series::new("bounce", &t, &pick(&rec.bounce_acceleration)))
-            .with(Series::new("roll", &t, &pick(&rec.roll_acceleration))),
+            .with(Series::new("bounce", t, &rec.bounce_acceleration))
+            .with(Series::new("roll", t, &rec.roll_acceleration)),
         ),
         (
             "tire_load.svg",
             Chart::lines(&title("dynamic tire loads"), "time, s", "load, N")
-                .with(Series::new("left", &t, &pick(&rec.tire_load[0])))
-                .with(Series::new("right", &t, &pick(&rec.tire_load[1]))),
+                .with(Series::new("left", t, &rec.tire_load[0]))
+                .with(Series::new("right", t, &rec.tire_load[1])),
         ),
         (
             "road.svg",
             Chart::lines(&title("road input"), "time, s", "elevation, m")
-                .with(Series::new("left", &t, &pick(&rec.road[0])))
-                .with(Series::new("right", &t, &pick(&rec.road[1]))),
+                .with(Series::new("left", t, &rec.road[0]))
+                .with(Series::new("right", t, &rec.road[1])),
         ),
     ];
-    for (name, chart) in charts {
-        out.write(name, chart.to_svg()?.as_bytes())?;
+    if !rec.motor_speed.is_empty() {
+        charts.push((
+            "pressures.svg",
+            pressure_chart(r, &title("pressures"), references),
+        ));
+        charts.push((
+            "motor.svg",
+            Chart::lines(&title("motor"), "time, s", "speed, rad/s; power, W")
+                .with(Series::new("motor speed", t, &rec.motor_speed))
+                .with(Series::new("harvested power", t, &rec.harvested_power)),
+        ));
     }
-    if hiirs {
-        let mpa = |x: &[f64]| pick(x).iter().map(|p| p / 1e6).collect::<Vec<_>>();
-        let pressures = Chart::lines(&title("pressures"), "time, s", "absolute pressure, MPa")
-            .with(Series::new(
-                "chamber 1 left",
-                &t,
-                &mpa(&rec.chamber_pressure[0]),
-            ))
-            .with(Series::new(
-                "chamber 2 left",
-                &t,
-                &mpa(&rec.chamber_pressure[1]),
-            ))
-            .with(Series::new(
-                "HP manifold",
-                &t,
-                &mpa(&rec.manifold_pressure[0]),
-            ))
-            .with(Series::new(
-                "LP manifold",
-                &t,
-                &mpa(&rec.manifold_pressure[1]),
-            ));
-        out.write("pressures.svg", pressures.to_svg()?.as_bytes())?;
-        let motor = Chart::lines(&title("motor"), "time, s", "speed, rad/s; power, W")
-            .with(Series::new("motor speed", &t, &pick(&rec.motor_speed)))
-            .with(Series::new(
-                "harvested power",
-                &t,
-                &pick(&rec.harvested_power),
-            ));
-        out.write("motor.svg", motor.to_svg()?.as_bytes())?;
+    for (name, chart) in charts {
+        out.write(name, window_and_distribution(&chart, span)?.as_bytes())?;
     }
     Ok(())
+}
+
+/// The chamber and manifold pressures in MPa, with the reference levels.
+fn pressure_chart(r: &SimResult, title: &str, references: &[(String, f64)]) -> Chart {
+    let rec = &r.record;
+    let mpa = |x: &[f64]| x.iter().map(|p| p / 1e6).collect::<Vec<_>>();
+    let names = [
+        "chamber 1 left",
+        "chamber 2 left",
+        "chamber 1 right",
+        "chamber 2 right",
+    ];
+    let mut chart = Chart::lines(title, "time, s", "absolute pressure, MPa");
+    for (name, p) in names.iter().zip(&rec.chamber_pressure) {
+        chart = chart.with(Series::new(*name, &rec.time, &mpa(p)));
+    }
+    for (name, p) in ["HP manifold", "LP manifold"]
+        .iter()
+        .zip(&rec.manifold_pressure)
+    {
+        chart = chart.with(Series::new(*name, &rec.time, &mpa(p)));
+    }
+    references
+        .iter()
+        .fold(chart, |c, (name, p)| c.reference(name.clone(), p / 1e6))
 }
 
 /// A readable table of a comparison.
@@ -321,4 +359,35 @@ pub fn comparison_table(c: &Comparison) -> String {
         &rows,
     ));
     out
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hiirs_model::{HiirsParams, TraditionalParams, VehicleParams};
+    use hiirs_sim::InputSpec;
+
+    #[test]
+    fn the_pressure_plot_marks_the_vapour_and_the_static_pressure() {
+        let hiirs = HiirsParams {
+            system_pressure: 2.5e6,
+            ..HiirsParams::default()
+        };
+        let mut s = Scenario::new(
+            VehicleParams::default(),
+            Suspension::Hiirs(hiirs),
+            InputSpec::Road,
+        );
+        s.nonlinear.vapour_pressure = 3e3;
+        let lines = pressure_references(&s);
+        assert_eq!(
+            lines,
+            vec![
+                ("vapour pressure 3 kPa".to_string(), 3e3),
+                ("static pressure 2.5 MPa".to_string(), 2.5e6),
+            ]
+        );
+        s.suspension = Suspension::Traditional(TraditionalParams::default());
+        assert!(pressure_references(&s).is_empty());
+    }
 }

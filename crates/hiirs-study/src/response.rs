@@ -48,7 +48,7 @@ fn check_finite(name: &str, s: &ResponseSpectra) -> Result<(), StudyError> {
         &s.motor_flow_left,
         &s.motor_flow_right,
     ];
-    let magnitudes = s.magnitude.iter().flatten();
+    let magnitudes = s.magnitude.iter().flatten().chain(&s.chamber_pressure);
     let bad = series
         .into_iter()
         .chain(magnitudes)

@@ -3,7 +3,8 @@
 use hiirs_config::Config;
 use hiirs_report::output::OutputDir;
 use hiirs_study::simulate::{
-    compare_config, scenario, simulate, ComparisonSummary, SimulationRequest, SimulationSummary,
+    compare_config, plot_window, scenario, simulate, ComparisonSummary, SimulationRequest,
+    SimulationSummary,
 };
 
 use crate::cli::{GlobalArgs, SimulateArgs};
@@ -17,6 +18,7 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
         return run_compare(&config, global, args);
     }
     let scenario = scenario(&config, &request(args))?;
+    let window = plot_window(args.window, scenario.duration)?;
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let result = {
         let bar = Bar::new(global.quiet);
@@ -24,7 +26,7 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
     };
     let summary = SimulationSummary::new(&result, &scenario, &config);
     if let Some(out) = &mut out {
-        hiirs_report::simulate::write_outputs(out, &result, &summary)?;
+        hiirs_report::simulate::write_outputs(out, &result, &summary, &scenario, window)?;
     }
     if args.json {
         print_json(&summary)

@@ -255,3 +255,70 @@ fn response_writes_csv_and_svg_for_every_suspension() {
         assert!(draws_series(&dir.path().join(svg), series, 200), "{svg}");
     }
 }
+
+/// The trapezoidal integral of column `name` of a PSD table over its frequencies.
+fn band_integral(table: &csv::StringRecord, rows: &[csv::StringRecord], name: &str) -> f64 {
+    let col = table
+        .iter()
+        .position(|h| h == name)
+        .unwrap_or_else(|| panic!("no column {name}"));
+    let value = |r: &csv::StringRecord, k: usize| r[k].parse::<f64>().unwrap();
+    rows.windows(2)
+        .map(|w| {
+            0.5 * (value(&w[0], col) + value(&w[1], col)) * (value(&w[1], 0) - value(&w[0], 0))
+        })
+        .sum()
+}
+
+/// The linear model's chamber-pressure PSDs in `hiirs response` integrate over the band to
+/// the squares of the RMS that `hiirs evaluate` reports; the TS and ARB have no chambers.
+#[test]
+fn response_chamber_pressure_psds_integrate_to_the_evaluated_rms() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = hiirs(&[
+        "response",
+        "--out",
+        dir.path().to_str().unwrap(),
+        "--points",
+        "4000",
+        "-q",
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v = super::helpers::json(&hiirs(&["evaluate", "--suspension", "hiirs", "--json"]));
+    let sigma: Vec<f64> = v["chamber_pressure_rms"]
+        .as_array()
+        .expect("chamber_pressure_rms")
+        .iter()
+        .map(|x| x.as_f64().unwrap())
+        .collect();
+    let mut r = csv::Reader::from_path(dir.path().join("psd_hiirs.csv")).unwrap();
+    let header = r.headers().unwrap().clone();
+    let rows: Vec<csv::StringRecord> = r.records().map(Result::unwrap).collect();
+    for (k, chamber) in ["left_1", "left_2", "right_1", "right_2"]
+        .iter()
+        .enumerate()
+    {
+        let integral = band_integral(&header, &rows, &format!("chamber_pressure_{chamber}"));
+        let expected = sigma[k] * sigma[k];
+        assert!(expected > 0.0);
+        assert!(
+            (integral / expected - 1.0).abs() < 0.01,
+            "chamber {chamber}: ∫PSD = {integral:.4e} Pa², σ² = {expected:.4e} Pa²"
+        );
+    }
+    for name in ["ts", "arb"] {
+        let mut r = csv::Reader::from_path(dir.path().join(format!("psd_{name}.csv"))).unwrap();
+        assert!(
+            !r.headers()
+                .unwrap()
+                .iter()
+                .any(|h| h.starts_with("chamber")),
+            "{name}"
+        );
+    }
+    assert!(draws_series(
+        &dir.path().join("chamber_pressure_psd.svg"),
+        &[0, 1, 2, 3],
+        3000
+    ));
+}

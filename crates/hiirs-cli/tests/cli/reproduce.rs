@@ -305,6 +305,36 @@ fn quick_report_is_complete_self_contained_and_deterministic() {
         serde_json::from_str(&read(&a.path().join("results.json"))).unwrap();
     assert_eq!(results["seed"], 2023);
 
+    // The anti-roll bar's optima with the paper's and a physical bar, in the report and in
+    // results.json alike.
+    let bars = html_table(&html, "arb-geometry");
+    assert!(md.contains("<a id=\"arb-geometry\"></a>"));
+    for (label, bar) in [
+        ("ARB (J1)", "paper&#39;s (Eq. 14)"),
+        ("ARB, physical bar (J1)", "physical"),
+        ("ARB (roll)", "paper&#39;s (Eq. 14)"),
+        ("ARB, physical bar (roll)", "physical"),
+        ("TS (J1)", "none"),
+    ] {
+        assert!(row_with(bars, &[label, bar]).is_some(), "{label}: {bars}");
+    }
+    let arb = &results["physical"]["anti_roll_bar"];
+    let physical = &arb["ride_comfort"][1];
+    assert_eq!(physical["geometry"], "physical");
+    assert_eq!(arb["ride_comfort"][0]["geometry"], "paper");
+    let j1 = physical["ride_comfort"].as_f64().unwrap();
+    // The physical bar cannot beat the TS by much (docs/nonlinear.md: 1.012 against 1.002);
+    // the paper's bar does (0.952).
+    let ts = arb["ts_ride_comfort"].as_f64().unwrap();
+    let paper = arb["ride_comfort"][0]["ride_comfort"].as_f64().unwrap();
+    assert!(
+        j1 > 0.99 * ts && paper < j1,
+        "physical {j1}, paper {paper}, TS {ts}"
+    );
+    for key in ["damping", "stiffness", "roll_acceleration"] {
+        assert!(physical[key].as_f64().unwrap() > 0.0, "{key}");
+    }
+
     // Determinism.
     let again = reproduce(b.path(), 2023);
     assert!(again.status.success());

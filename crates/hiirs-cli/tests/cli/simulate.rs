@@ -223,3 +223,58 @@ fn iso_weighting_changes_only_the_weighted_index() {
     assert_ne!(a, b);
     assert!((a - b).abs() / a < 0.2, "{a} vs {b}");
 }
+
+#[test]
+fn a_bad_plot_window_is_a_one_line_exit_2() {
+    for bad in [
+        "--window=0",
+        "--window=-1",
+        "--window=nan",
+        "--window=inf",
+        "--window=100",
+        "--window=x",
+    ] {
+        assert_input_error(&["simulate", "--duration", "20", bad], "--window");
+    }
+}
+
+/// The plots show a window of the record beside the distributions: every series draws its
+/// curve and its histogram, the pressure plot has the vapour and static pressure lines.
+#[test]
+fn simulate_plots_a_window_beside_the_distributions() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("run");
+    let o = hiirs(&[
+        "simulate",
+        "--duration",
+        "3",
+        "--window",
+        "1.5",
+        "--set",
+        "simulation.warmup=0.5",
+        "-q",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let read = |f: &str| std::fs::read_to_string(out.join(f)).unwrap();
+    let pressures = read("pressures.svg");
+    // 1.5 s at the output rate (512 Hz) is about 770 points, plus the 82 of the outline.
+    hiirs_report::chart::check_draws_data(&pressures, 6, 700).unwrap();
+    for label in [
+        "vapour pressure 1 kPa",
+        "static pressure 1.5 MPa",
+        "first 1.5 s",
+        "distribution, whole record",
+    ] {
+        assert!(pressures.contains(&format!("\n{label}\n")), "{label}");
+    }
+    for (f, series) in [
+        ("acceleration.svg", 2),
+        ("tire_load.svg", 2),
+        ("motor.svg", 2),
+    ] {
+        hiirs_report::chart::check_draws_data(&read(f), series, 700)
+            .unwrap_or_else(|e| panic!("{f}: {e}"));
+    }
+}

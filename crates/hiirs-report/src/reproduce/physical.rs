@@ -1,11 +1,13 @@
 //! The section "Physical validity": the chambers' pressure margin of the HIIRS designs (ours
 //! and the paper's), the front constrained to a positive margin, and the optima judged by the
-//! nonlinear model (issue 13).
+//! nonlinear model, and the anti-roll bar's optima with the paper's and a physical bar
+//! (issue 13).
 
+use hiirs_model::BarGeometry;
 use hiirs_study::reproduce::claims::physical_claims;
-use hiirs_study::reproduce::physical::{Judged, PhysicalChecks};
+use hiirs_study::reproduce::physical::{BarGeometries, BarOptimum, Judged, PhysicalChecks};
 use hiirs_study::reproduce::Results;
-use hiirs_study::StudyError;
+use hiirs_study::{Index, StudyError};
 
 use crate::chart::grouped_bars;
 use crate::doc::{Block, Cell, Figure, Section, Table};
@@ -27,6 +29,8 @@ pub fn section(r: &Results) -> Result<Option<Section>, StudyError> {
         blocks.push(Block::Table(nonlinear_table(&p.nonlinear)));
         blocks.push(Block::Figure(nonlinear_figure(&p.nonlinear)?));
     }
+    blocks.push(Block::Paragraph(BAR_TEXT.into()));
+    blocks.push(Block::Table(bar_table(&p.anti_roll_bar)));
     blocks.push(Block::Table(claims_table(r)));
     Ok(Some(Section {
         id: "physical".into(),
@@ -124,6 +128,52 @@ fn nonlinear_figure(judged: &[Judged]) -> Result<Figure, StudyError> {
         caption: "J1 of every optimum by the linear (frequency-domain) and the nonlinear (time-domain) model.".into(),
         svg,
     })
+}
+
+/// What the bar table compares (docs/nonlinear.md, "The anti-roll bar's geometry").
+const BAR_TEXT: &str = "Eq. 14 as printed twists the anti-roll bar by (y_wl − y_wr)/l_a − θ, so a rigid roll of the whole car, which deflects no spring, twists it: the printed bar acts partly as a roll spring to the ground. A physical bar, mounted on the body, twists by the difference of the two strut deflections (anti_roll_bar.geometry = \"physical\"). Below, the ARB's optima with each bar, found by the same GA and polish with the same budget and seed, beside the TS's ride-comfort optimum.";
+
+fn bar_table(b: &BarGeometries) -> Table {
+    let mut t = Table::new(
+        "arb-geometry",
+        "ARB: the paper's bar and a physical bar (optima of C_e and k_a; the TS's ride-comfort optimum for reference)",
+        &["design", "bar", "minimised", "C_e (N·s/m)", "k_a (N·m/rad)", "J1 (m/s²)", "roll RMS (rad/s²)"],
+    );
+    for o in b.ride_comfort.iter().chain(&b.roll_acceleration) {
+        t.rows.push(bar_row(o));
+    }
+    t.row(vec![
+        "TS (J1)".into(),
+        "none".into(),
+        "J1".into(),
+        num(b.ts_damping),
+        "–".into(),
+        num(b.ts_ride_comfort),
+        num(b.ts_roll_acceleration),
+    ]);
+    t
+}
+
+fn bar_row(o: &BarOptimum) -> Vec<Cell> {
+    let bar = match o.geometry {
+        BarGeometry::Paper => "paper's (Eq. 14)",
+        BarGeometry::Physical => "physical",
+    };
+    [
+        o.label.clone(),
+        bar.into(),
+        match o.objective {
+            Index::RideComfort => "J1".into(),
+            _ => "roll acceleration".into(),
+        },
+        num(o.damping),
+        num(o.stiffness),
+        num(o.ride_comfort),
+        num(o.roll_acceleration),
+    ]
+    .into_iter()
+    .map(Cell::new)
+    .collect()
 }
 
 fn claims_table(r: &Results) -> Table {

@@ -1,10 +1,12 @@
 //! The study's designs judged against physics (issue 13): the chambers' pressure margin of
 //! every HIIRS design (ours and the paper's), the three-objective front constrained to a
 //! positive margin beside the unconstrained one, and the optima simulated by the nonlinear
-//! model, with the paper's ranking TS / ARB / HIIRS checked on them.
+//! model, with the paper's ranking TS / ARB / HIIRS checked on them; and the anti-roll bar's
+//! optima with the paper's bar (Eq. 14 as printed) beside those of a physical bar
+//! (`anti_roll_bar.geometry = "physical"`, docs/nonlinear.md).
 
 use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
+use hiirs_model::{BarGeometry, SuspensionKind};
 use hiirs_sim::{compare_one, CompareOptions, KindComparison};
 use serde::Serialize;
 
@@ -55,6 +57,98 @@ pub struct PhysicalChecks {
     /// The ride-comfort optima TS, ARB, HIIRS, the road-holding optima, and X1–X3, each
     /// simulated nonlinearly (empty when the budget skips the simulations).
     pub nonlinear: Vec<Judged>,
+    /// The anti-roll bar's optima with the paper's and with a physical bar.
+    pub anti_roll_bar: BarGeometries,
+}
+
+/// One optimum of the ARB car's `C_e` and `k_a`.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BarOptimum {
+    /// The design's name.
+    pub label: String,
+    /// The bar's geometry: the paper's (Eq. 14 as printed) or physical.
+    pub geometry: BarGeometry,
+    /// The index minimised.
+    pub objective: Index,
+    /// Damping `C_e`, N·s/m.
+    pub damping: f64,
+    /// Bar stiffness `k_a`, N·m/rad.
+    pub stiffness: f64,
+    /// `J1`, m/s².
+    pub ride_comfort: f64,
+    /// Weighted roll acceleration RMS, rad/s².
+    pub roll_acceleration: f64,
+    /// Model evaluations spent finding it.
+    pub evaluations: usize,
+}
+
+impl BarOptimum {
+    fn of(d: &Design, geometry: BarGeometry, objective: Index) -> Self {
+        BarOptimum {
+            label: d.label.clone(),
+            geometry,
+            objective,
+            damping: d.value(super::ARB_KEYS[1]),
+            stiffness: d.value(super::ARB_KEYS[0]),
+            ride_comfort: d.indices.ride_comfort,
+            roll_acceleration: d.indices.roll_acceleration,
+            evaluations: d.evaluations,
+        }
+    }
+}
+
+/// The ARB's ride-comfort and roll-acceleration optima with the paper's bar (the study's)
+/// and with a physical bar (the same GA and polish, budget and seed), and the TS's
+/// ride-comfort optimum for reference.
+#[derive(Debug, Clone, PartialEq, Serialize)]
+pub struct BarGeometries {
+    /// J1 optima: the paper's bar, the physical bar.
+    pub ride_comfort: [BarOptimum; 2],
+    /// Roll-acceleration optima: the paper's bar, the physical bar.
+    pub roll_acceleration: [BarOptimum; 2],
+    /// `J1` of the TS's J1 optimum, m/s².
+    pub ts_ride_comfort: f64,
+    /// Damping `C_e` of the TS's J1 optimum, N·s/m.
+    pub ts_damping: f64,
+    /// Weighted roll acceleration RMS of the TS's J1 optimum, rad/s².
+    pub ts_roll_acceleration: f64,
+}
+
+/// The ARB's optima with a physical bar on `config`, beside the study's with the paper's.
+fn bar_geometries(
+    config: &Config,
+    budget: &Budget,
+    r: &Results,
+) -> Result<BarGeometries, StudyError> {
+    let mut physical = config.clone();
+    physical.anti_roll_bar.geometry = BarGeometry::Physical;
+    let designs = DesignEvaluator::new(&physical, &[])?;
+    let optimum = |objective: Index, what: &str| {
+        super::optimise(
+            &designs,
+            SuspensionKind::Arb,
+            objective,
+            &format!("ARB, physical bar ({what})"),
+            budget,
+            r.seed,
+        )
+        .map(|d| BarOptimum::of(&d, BarGeometry::Physical, objective))
+    };
+    let paper = |d: &Design, objective| BarOptimum::of(d, config.anti_roll_bar.geometry, objective);
+    let ts = &r.ride.ts;
+    Ok(BarGeometries {
+        ride_comfort: [
+            paper(&r.ride.arb, Index::RideComfort),
+            optimum(Index::RideComfort, "J1")?,
+        ],
+        roll_acceleration: [
+            paper(&r.roll[1], Index::RollAcceleration),
+            optimum(Index::RollAcceleration, "roll")?,
+        ],
+        ts_ride_comfort: ts.indices.ride_comfort,
+        ts_damping: ts.value(super::TS_KEY),
+        ts_roll_acceleration: ts.indices.roll_acceleration,
+    })
 }
 
 /// The margin bound of the constrained front: a positive margin (docs/nonlinear.md: every
@@ -82,6 +176,7 @@ pub fn compute(
         constrained_feasible: feasible,
         constrained_extremes: extremes,
         nonlinear: judged(config, budget, r)?,
+        anti_roll_bar: bar_geometries(config, budget, r)?,
     })
 }
 
