@@ -5,9 +5,9 @@
 //! `c = [0, γ, 1]`, `A = [[0], [d, d], [w, w, d]]`, `d = γ/2`, `w = √2/4`, with the embedded
 //! third-order weights `b̂ = [(1−w)/3, (3w+1)/3, d/3]`. Each implicit stage is solved by a
 //! simplified Newton iteration on `(I − d h J)` with a finite-difference Jacobian `J`, reused
-//! across steps while Newton converges fast. The Jacobian's sparsity is learnt from the
-//! system itself (the union of the non-zeros of occasional dense finite-difference
-//! Jacobians) and the other Jacobians are taken by column groups that share no row (Curtis,
+//! across steps while Newton converges fast (for at most 20 accepted steps). The Jacobian's
+//! sparsity is learnt from the system itself (the union of the non-zeros of occasional dense
+//! finite-difference Jacobians) and the other Jacobians are taken by column groups that share no row (Curtis,
 //! Powell & Reid 1974): the integrator knows nothing of the model's structure, and a
 //! coupling it has not yet seen only slows Newton down, which triggers a dense Jacobian that
 //! adds it. The local error estimate
