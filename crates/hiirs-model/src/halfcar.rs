@@ -29,6 +29,17 @@ pub enum SolverPath {
     General,
 }
 
+impl SolverPath {
+    /// The split path for a symmetric car, the general one otherwise.
+    fn for_vehicle(vehicle: &VehicleParams) -> Self {
+        if vehicle.is_symmetric() {
+            SolverPath::Symmetric
+        } else {
+            SolverPath::General
+        }
+    }
+}
+
 /// Response of the half-car at one angular frequency to unit road inputs on each track.
 /// Index `[..][j]` is the response to `ξ_j = 1` (j = 0 left, 1 right) with the other zero.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -108,11 +119,7 @@ fn project(m: &[[f64; 4]; 4], p: &[[f64; 4]; 2]) -> [[f64; 2]; 2] {
 impl HalfCar {
     /// Builds the car, validating every parameter. A symmetric car takes the split path.
     pub fn new(vehicle: VehicleParams, suspension: Suspension) -> Result<Self, ModelError> {
-        let path = if vehicle.is_symmetric() {
-            SolverPath::Symmetric
-        } else {
-            SolverPath::General
-        };
+        let path = SolverPath::for_vehicle(&vehicle);
         Self::with_path(vehicle, suspension, path)
     }
 
@@ -129,11 +136,7 @@ impl HalfCar {
     /// springs). Its [`HalfCar::suspension`] is the bare springs (a TS with no damper); the
     /// network is [`HalfCar::passive`]. A symmetric car takes the split path.
     pub fn with_passive(vehicle: VehicleParams, strut: PassiveStrut) -> Result<Self, ModelError> {
-        let path = if vehicle.is_symmetric() {
-            SolverPath::Symmetric
-        } else {
-            SolverPath::General
-        };
+        let path = SolverPath::for_vehicle(&vehicle);
         Self::with_passive_path(vehicle, strut, path)
     }
 
