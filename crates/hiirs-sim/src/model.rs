@@ -234,13 +234,13 @@ impl Hydraulics {
 
     /// The two struts' chambers, nodes and pipes: their derivatives, the strut forces
     /// `A1π1 − A2π2`, and the check-valve flows into the HP and out of the LP manifold of each
-    /// circuit (with, when `want`, their dissipation and storage).
+    /// circuit (with, as `detail` asks, their dissipation and storage).
     fn sides(
         &self,
         y: &[f64],
         dy: &mut [f64],
         k: &Kinematics,
-        want: bool,
+        detail: Detail,
         a: &mut Aux,
     ) -> ([f64; 2], [f64; 2], [f64; 2]) {
         let mut strut = [0.0; 2];
@@ -270,7 +270,7 @@ impl Hydraulics {
             into_hp[c] += f1h + f2h;
             out_of_lp[c] += fl1 + fl2;
             strut[j] = self.a1 * p1 - self.a2 * p2;
-            if want {
+            if detail >= Detail::Powers {
                 a.chamber_pressure[2 * j] = p1;
                 a.chamber_pressure[2 * j + 1] = p2;
                 a.dissipated_power += self.pipe_resistance * (q1 * q1 + q2 * q2)
@@ -278,6 +278,8 @@ impl Hydraulics {
                     + fl1 * (pm[1] - n1)
                     + f2h * (n2 - pm[0])
                     + fl2 * (pm[1] - n2);
+            }
+            if detail == Detail::All {
                 a.stored_energy += vol1 * fl.energy_density(p1)
                     + vol2 * fl.energy_density(p2)
                     + self.node_volume * (fl.energy_density(n1) + fl.energy_density(n2))
@@ -288,14 +290,14 @@ impl Hydraulics {
     }
 
     /// Each circuit's manifolds, accumulators and motor–generator: their derivatives and, when
-    /// `want`, the harvested power, dissipation and storage.
+    /// `detail` asks, the harvested power, dissipation and storage.
     fn circuits(
         &self,
         y: &[f64],
         dy: &mut [f64],
         into_hp: [f64; 2],
         out_of_lp: [f64; 2],
-        want: bool,
+        detail: Detail,
         a: &mut Aux,
     ) {
         let h = self;
@@ -317,7 +319,7 @@ impl Hydraulics {
             let current = h.ke * omega / (h.load + h.internal);
             let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
             dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
-            if want {
+            if detail >= Detail::Powers {
                 let harvested = current * current * h.load;
                 if c == 0 {
                     a.manifold_pressure = pm;
@@ -330,6 +332,8 @@ impl Hydraulics {
                     + q_al * (pm[1] + h.system_pressure - pg_l)
                     + (dp * motor_flow - shaft * omega)
                     + (h.kt * current * omega - harvested);
+            }
+            if detail == Detail::All {
                 a.stored_energy += vm * (fl.energy_density(pm[0]) + fl.energy_density(pm[1]))
                     + h.gas_energy(&h.hp, y[k + GAS_HP])
                     + h.gas_energy(&h.lp, y[k + GAS_LP])
@@ -337,6 +341,16 @@ impl Hydraulics {
             }
         }
     }
+}
+
+/// How much of [`Aux`] an evaluation fills: the right-hand side alone is what the integrator
+/// asks for most; the powers are integrated at every step; the stored energy (one gas law per
+/// node) is needed only where the energy balance starts and ends, and for the records.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+enum Detail {
+    Derivatives,
+    Powers,
+    All,
 }
 
 /// The road under the tires and the strut compressions, with their velocities.
@@ -529,22 +543,38 @@ impl System {
 
     /// Derivatives and, when `aux` is given, every derived quantity of the state.
     pub fn eval(&self, t: f64, y: &[f64], dy: &mut [f64], aux: Option<&mut Aux>) {
-        let want = aux.is_some();
+        match aux {
+            Some(out) => *out = self.evaluate(t, y, dy, Detail::All),
+            None => {
+                self.evaluate(t, y, dy, Detail::Derivatives);
+            }
+        }
+    }
+
+    /// Derivatives and the three powers of the energy balance at `(t, y)`: road input,
+    /// dissipated, harvested, W (what [`System::eval`] gives without the stored energy, which
+    /// the balance needs only at its two ends).
+    pub fn powers(&self, t: f64, y: &[f64], dy: &mut [f64]) -> [f64; 3] {
+        let a = self.evaluate(t, y, dy, Detail::Powers);
+        [a.input_power, a.dissipated_power, a.harvested_power]
+    }
+
+    fn evaluate(&self, t: f64, y: &[f64], dy: &mut [f64], detail: Detail) -> Aux {
         let mut a = Aux::default();
         let k = self.kinematics(t, y);
         let strut = if let Some(h) = &self.hyd {
-            let (strut, into_hp, out_of_lp) = h.sides(y, dy, &k, want, &mut a);
-            h.circuits(y, dy, into_hp, out_of_lp, want, &mut a);
+            let (strut, into_hp, out_of_lp) = h.sides(y, dy, &k, detail, &mut a);
+            h.circuits(y, dy, into_hp, out_of_lp, detail, &mut a);
             strut
         } else {
             let comp_v = k.comp_v;
-            if want {
+            if detail >= Detail::Powers {
                 a.dissipated_power += self.damper * (comp_v[0] * comp_v[0] + comp_v[1] * comp_v[1]);
             }
             [self.damper * comp_v[0], self.damper * comp_v[1]]
         };
-        let tire = self.mechanics(y, &k, strut, dy, want, &mut a);
-        if let Some(out) = aux {
+        let tire = self.mechanics(y, &k, strut, dy, detail, &mut a);
+        if detail == Detail::All {
             a.road = k.road;
             a.road_velocity = k.road_v;
             a.tire_load = tire;
@@ -552,8 +582,8 @@ impl System {
             a.compression_velocity = k.comp_v;
             a.strut_force = strut;
             a.acceleration = [dy[4], dy[5], dy[6], dy[7]];
-            *out = a;
         }
+        a
     }
 
     /// The road under the tires and the strut compressions (prescribed on the rig, `g·y` on
@@ -587,14 +617,14 @@ impl System {
     }
 
     /// The mechanical derivatives (zero on the rig) from the strut forces, the tire loads, and
-    /// (when `want`) the power put in and the mechanical dissipation and storage.
+    /// (as `detail` asks) the power put in and the mechanical dissipation and storage.
     fn mechanics(
         &self,
         y: &[f64],
         k: &Kinematics,
         strut: [f64; 2],
         dy: &mut [f64],
-        want: bool,
+        detail: Detail,
         a: &mut Aux,
     ) -> [f64; 2] {
         let (x, v) = (&y[0..4], &y[4..8]);
@@ -624,13 +654,17 @@ impl System {
             dy[i] = v[i];
             dy[4 + i] = f / self.mass[i];
         }
-        if want {
+        if detail >= Detail::Powers {
             for j in 0..2 {
                 // The road pushes the tire up with force −tire (tire load is compressive
                 // when positive deflection y_w − ξ < 0).
                 a.input_power += -tire[j] * road_v[j];
                 let slip = v[j] - road_v[j];
                 a.dissipated_power += self.tire_c[j] * slip * slip;
+            }
+        }
+        if detail == Detail::All {
+            for j in 0..2 {
                 a.stored_energy += 0.5 * self.tire_k[j] * (x[j] - road[j]).powi(2);
             }
             for i in 0..4 {

@@ -392,7 +392,6 @@ pub(crate) fn integrate_system(
     let total = warm_steps + samples;
     let t_end = t0 + total as f64 * dt;
     let mut dy = vec![0.0; n];
-    let mut aux = crate::model::Aux::default();
     let mut state = vec![0.0; n];
     // The next output index; outputs are read off the steps' interpolants.
     let mut next = warm_steps;
@@ -408,10 +407,7 @@ pub(crate) fn integrate_system(
                 let ts = step.t + crate::integrate::NODES[i] * step.h;
                 let powers = match carried {
                     Some((tc, p)) if i == 0 && tc == ts => p,
-                    _ => {
-                        system.eval(ts, stage, &mut dy, Some(&mut aux));
-                        [aux.input_power, aux.dissipated_power, aux.harvested_power]
-                    }
+                    _ => system.powers(ts, stage, &mut dy),
                 };
                 let w = step.h * WEIGHTS[i];
                 input += w * powers[0];
