@@ -24,6 +24,7 @@ pub mod compare;
 pub mod error;
 pub mod fluid;
 pub mod integrate;
+pub mod jacobian;
 pub mod model;
 pub mod params;
 pub mod simulate;

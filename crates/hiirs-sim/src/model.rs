@@ -531,6 +531,67 @@ impl System {
         s
     }
 
+    /// Which states each derivative reads: `pattern[i]` lists the `j` with `∂f_i/∂y_j`
+    /// possibly non-zero, read off the equations above (a superset where a coupling depends
+    /// on the design, e.g. the anti-roll bar's stiffness row). The Jacobian by finite
+    /// differences uses it to perturb several states at once ([`crate::jacobian`]).
+    pub fn jacobian_pattern(&self) -> Vec<Vec<usize>> {
+        let n = self.dim();
+        let mut rows: Vec<Vec<usize>> = vec![Vec::new(); n];
+        // The displacements and velocities a strut's stroke `g_j · y` reads.
+        let stroke = |j: usize| -> Vec<usize> {
+            let g = &self.geometry[j];
+            (0..4)
+                .filter(|&k| g[k] != 0.0)
+                .flat_map(|k| [k, 4 + k])
+                .collect()
+        };
+        for i in 0..4 {
+            rows[i].push(4 + i);
+            rows[4 + i].extend((0..4).filter(|&k| self.stiffness[i][k] != 0.0));
+            if i < 2 {
+                rows[4 + i].extend([i, 4 + i]); // the tire
+            }
+            for j in (0..2).filter(|&j| self.geometry[j][i] != 0.0) {
+                // The strut's force: the damper's (its stroke velocity), or A1π1 − A2π2.
+                match &self.hyd {
+                    None => rows[4 + i].extend(stroke(j)),
+                    Some(_) => rows[4 + i].extend([side_offset(j), side_offset(j) + 1]),
+                }
+            }
+        }
+        if let Some(h) = &self.hyd {
+            for j in 0..2 {
+                let o = side_offset(j);
+                let c = circuit_offset(if h.circuits == 1 { 0 } else { j });
+                // Chambers: own pressure, pipe flow, stroke and stroke velocity.
+                rows[o].extend(stroke(j).iter().chain(&[o, o + 4]));
+                rows[o + 1].extend(stroke(j).iter().chain(&[o + 1, o + 5]));
+                // Rectifier nodes: own pressure, pipe flow, the two manifolds (valves).
+                rows[o + 2].extend([o + 2, o + 4, c + HP, c + LP]);
+                rows[o + 3].extend([o + 3, o + 5, c + HP, c + LP]);
+                // Pipes: the pressures at their two ends and their own flow.
+                rows[o + 4].extend([o, o + 2, o + 4]);
+                rows[o + 5].extend([o + 1, o + 3, o + 5]);
+                // Manifolds: the valves of this side's nodes.
+                rows[c + HP].extend([o + 2, o + 3]);
+                rows[c + LP].extend([o + 2, o + 3]);
+            }
+            for c in (0..h.circuits).map(circuit_offset) {
+                rows[c + HP].extend([c + HP, c + GAS_HP, c + OMEGA]);
+                rows[c + LP].extend([c + LP, c + GAS_LP, c + OMEGA]);
+                rows[c + GAS_HP].extend([c + HP, c + GAS_HP]);
+                rows[c + GAS_LP].extend([c + LP, c + GAS_LP]);
+                rows[c + OMEGA].extend([c + HP, c + LP, c + OMEGA]);
+            }
+        }
+        for row in &mut rows {
+            row.sort_unstable();
+            row.dedup();
+        }
+        rows
+    }
+
     /// Vapour pressure of the fluid (HIIRS), Pa absolute.
     pub fn vapour_pressure(&self) -> Option<f64> {
         self.hyd.map(|h| h.fluid.vapour_pressure())

@@ -411,3 +411,76 @@ mod resource_bounds {
         );
     }
 }
+
+/// The Jacobian pattern the model declares holds every coupling a dense finite-difference
+/// Jacobian finds, at states with valves open and shut, for every suspension and both
+/// motor topologies and on the rig; the grouped Jacobian equals the dense one there, for
+/// fewer right-hand sides.
+#[test]
+fn declared_jacobian_pattern_holds_every_coupling() {
+    use hiirs_model::AntiRollBarParams;
+    use hiirs_sim::integrate::Ode;
+    use hiirs_sim::jacobian::GroupedJacobian;
+    use hiirs_sim::Excitation;
+    use rand::{Rng, SeedableRng};
+    let arb = Suspension::AntiRollBar(TraditionalParams::default(), AntiRollBarParams::default());
+    let rig = Excitation::Rig {
+        frequency: 3.0,
+        amplitude: 0.01,
+        sides: [1.0, -1.0],
+    };
+    let mut systems = Vec::new();
+    for (suspension, shared) in [(ts(), 1.0), (arb, 1.0), (hiirs(), 1.0), (hiirs(), 0.0)] {
+        let mut s = Scenario::new(VehicleParams::default(), suspension, InputSpec::Road);
+        s.duration = 2.0;
+        s.nonlinear.warmup = 0.5;
+        s.nonlinear.shared_motor = shared;
+        systems.push(hiirs_sim::setup(&s).unwrap().system);
+    }
+    let nl = NonlinearParams::default();
+    systems.push(hiirs_sim::System::new(&VehicleParams::default(), &hiirs(), &nl, rig).unwrap());
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+    for system in &systems {
+        let n = system.dim();
+        let pattern = system.jacobian_pattern();
+        let scales = system.scales();
+        let mut grouped = GroupedJacobian::new(&pattern, scales.clone());
+        println!("{n} states: {} groups", grouped.evaluations());
+        if system.system_pressure().is_some() {
+            assert!(grouped.evaluations() <= 10, "{}", grouped.evaluations());
+        }
+        for trial in 0..40 {
+            // Up to ±5 scales off equilibrium (chamber and node pressures ±0.5 MPa: valves
+            // open and shut), at a time on the road.
+            let y: Vec<f64> = system
+                .equilibrium()
+                .iter()
+                .zip(&scales)
+                .map(|(y0, s)| y0 + s * rng.random_range(-5.0..5.0))
+                .collect();
+            let t = 0.37 * trial as f64;
+            let mut f0 = vec![0.0; n];
+            system.rhs(t, &y, &mut f0);
+            let mut dense = vec![0.0; n * n];
+            let mut yp = y.clone();
+            let mut fp = vec![0.0; n];
+            for j in 0..n {
+                let delta = 1e-7 * y[j].abs().max(scales[j]);
+                yp[j] = y[j] + delta;
+                system.rhs(t, &yp, &mut fp);
+                yp[j] = y[j];
+                for i in 0..n {
+                    dense[i * n + j] = (fp[i] - f0[i]) / (y[j] + delta - y[j]);
+                    if dense[i * n + j] != 0.0 {
+                        assert!(pattern[i].contains(&j), "∂f{i}/∂y{j} not declared");
+                    }
+                }
+            }
+            let mut jac = vec![0.0; n * n];
+            grouped.compute(system, t, &y, &f0, &mut jac);
+            for (g, d) in jac.iter().zip(&dense) {
+                assert!((g - d).abs() <= 1e-9 * d.abs().max(1e-300), "{g} vs {d}");
+            }
+        }
+    }
+}
