@@ -152,11 +152,19 @@ impl TwoTrackProfile {
     /// Elevation and vertical velocity of both tracks at time `t` (periodic in `t`).
     pub fn sample(&self, t: f64) -> ([f64; 2], [f64; 2]) {
         let n = self.left.len();
-        let x = (t / self.dt).rem_euclid(n as f64);
-        let i = (x.floor() as usize).min(n - 1);
+        let mut x = t / self.dt;
+        // Inside the first period (the whole record) no wrap is needed.
+        if !(0.0..n as f64).contains(&x) {
+            x = x.rem_euclid(n as f64);
+        }
+        let i = (x as usize).min(n - 1);
         let s = x - i as f64;
-        let idx = |k: isize| ((i as isize + k).rem_euclid(n as isize)) as usize;
-        let (im, i0, i1, i2) = (idx(-1), i, idx(1), idx(2));
+        let (im, i0, i1, i2) = if (1..n.saturating_sub(2)).contains(&i) {
+            (i - 1, i, i + 1, i + 2)
+        } else {
+            let idx = |k: isize| ((i as isize + k).rem_euclid(n as isize)) as usize;
+            (idx(-1), i, idx(1), idx(2))
+        };
         let mut pos = [0.0; 2];
         let mut vel = [0.0; 2];
         for (side, track) in [&self.left, &self.right].into_iter().enumerate() {
