@@ -44,6 +44,15 @@ pub enum SimError {
         /// Step size, s.
         step: f64,
     },
+    /// The integrator could not continue for another reason: the implicit solve of a step
+    /// kept failing, or every shorter step failed the error test.
+    #[error("the integrator failed at t = {time} s: {reason}")]
+    NoConvergence {
+        /// Simulated time, s.
+        time: f64,
+        /// What failed.
+        reason: String,
+    },
     /// The state became non-finite.
     #[error("the state became non-finite at t = {time} s")]
     NonFinite {

@@ -2,6 +2,7 @@
 //! computed from them (MODEL.md §3 weighting applied to the spectra of the simulated
 //! accelerations) and the energy balance.
 
+use std::cell::RefCell;
 use std::f64::consts::PI;
 
 use hiirs_model::{Suspension, SuspensionKind, VehicleParams};
@@ -10,7 +11,7 @@ use hiirs_spectra::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, 
 use hiirs_spectra::{Band, RoadParams, RoadSpectrum};
 use serde::Serialize;
 
-use crate::integrate::{Ode, Stats, TrBdf2, WEIGHTS};
+use crate::integrate::{integrate, Ode, Quadrature, Settings, Stats};
 use crate::model::{Excitation, System};
 use crate::{NonlinearParams, SimError};
 
@@ -364,8 +365,15 @@ fn check_input(s: &Scenario) -> Result<(), SimError> {
 }
 
 /// Integrates `system` from `t0` over `[t0, t0 + n_warm·dt]` unrecorded, then records
-/// `samples` outputs at `dt`, calling `record` with each `(t, state)`; returns the energy
-/// balance and the integrator statistics.
+/// `samples` outputs at `dt`, calling `record` with each `(t, state)` read off the
+/// integrator's interpolant; returns the energy balance and the integrator statistics.
+///
+/// The integrator is diffsol's BDF ([`crate::integrate`]) with the relative tolerance
+/// `simulation.relative_tolerance`, the absolute tolerances [`System::scales`] × that, and
+/// steps of at most the output interval `dt` (so that no input feature shorter than the
+/// records resolve — a step's rise, a bump — can fall between two steps). The powers of the
+/// energy balance (road input, dissipated, harvested) are integrated by the same BDF as
+/// output equations of the solution.
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn integrate_system(
     system: &System,
@@ -377,54 +385,46 @@ pub(crate) fn integrate_system(
     mut record: impl FnMut(f64, &[f64]),
     progress: Option<&(dyn Fn(f64) + Sync)>,
 ) -> Result<(EnergyBalance, Stats), SimError> {
-    let n = system.dim();
-    let atol: Vec<f64> = system
-        .scales()
-        .iter()
-        .map(|s| s * nonlinear.relative_tolerance)
-        .collect();
-    let mut integ = TrBdf2::new(n, nonlinear.relative_tolerance, atol, dt);
-    integ.h_min = dt * 1e-9;
-    let mut y = system.equilibrium();
-    let mut t = t0;
-    let stored0 = system.aux(t, &y).stored_energy;
-    let (mut input, mut dissipated, mut harvested) = (0.0, 0.0, 0.0);
+    let rtol = nonlinear.relative_tolerance;
+    let settings = Settings {
+        rtol,
+        atol: system.scales().iter().map(|s| s * rtol).collect(),
+        h0: 1e-4,
+        h_max: dt,
+        h_min: dt * 1e-9,
+    };
+    let y0 = system.equilibrium();
+    let stored0 = system.aux(t0, &y0).stored_energy;
     let total = warm_steps + samples;
     let t_end = t0 + total as f64 * dt;
-    let mut dy = vec![0.0; n];
-    let mut aux = crate::model::Aux::default();
-    let mut state = vec![0.0; n];
+    let aux = RefCell::new((crate::model::Aux::default(), vec![0.0; system.dim()]));
+    let powers = |t: f64, y: &[f64], q: &mut [f64]| {
+        let mut a = aux.borrow_mut();
+        let (aux, dy) = &mut *a;
+        system.eval(t, y, dy, Some(aux));
+        q.copy_from_slice(&[aux.input_power, aux.dissipated_power, aux.harvested_power]);
+    };
+    let mut state = vec![0.0; y0.len()];
     // The next output index; outputs are read off the steps' interpolants.
     let mut next = warm_steps;
     if next == 0 {
-        record(t0, &y);
+        record(t0, &y0);
         next = 1;
     }
-    // Powers at the end of the previous step: the start of this one (stiffly accurate).
-    let mut carried: Option<(f64, [f64; 3])> = None;
-    integ
-        .advance(system, &mut t, &mut y, t_end, |step| {
-            for (i, stage) in step.stages.iter().enumerate() {
-                let ts = step.t + crate::integrate::NODES[i] * step.h;
-                let powers = match carried {
-                    Some((tc, p)) if i == 0 && tc == ts => p,
-                    _ => {
-                        system.eval(ts, stage, &mut dy, Some(&mut aux));
-                        [aux.input_power, aux.dissipated_power, aux.harvested_power]
-                    }
-                };
-                let w = step.h * WEIGHTS[i];
-                input += w * powers[0];
-                dissipated += w * powers[1];
-                harvested += w * powers[2];
-                if i == 2 {
-                    carried = Some((step.t + step.h, powers));
-                }
-            }
-            let end = step.t + step.h;
+    let outcome = integrate(
+        system,
+        t0,
+        &y0,
+        t_end,
+        &settings,
+        Some(Quadrature {
+            dim: 3,
+            integrand: &powers,
+        }),
+        |step| {
             while next < total {
                 let tau = t0 + next as f64 * dt;
-                if tau > end + 1e-9 * dt {
+                if tau > step.t + 1e-9 * dt {
                     break;
                 }
                 step.interpolate(tau, &mut state);
@@ -436,19 +436,13 @@ pub(crate) fn integrate_system(
                     }
                 }
             }
-        })
-        .map_err(|(time, step)| {
-            if y.iter().all(|v| v.is_finite()) {
-                SimError::StepTooSmall { time, step }
-            } else {
-                SimError::NonFinite { time }
-            }
-        })?;
+        },
+    )?;
     if let Some(p) = progress {
         p(1.0);
     }
-    let stored1 = system.aux(t, &y).stored_energy;
-    let stored_change = stored1 - stored0;
+    let [input, dissipated, harvested] = [0, 1, 2].map(|i| outcome.integrals[i]);
+    let stored_change = system.aux(t_end, &outcome.y).stored_energy - stored0;
     let residual = input - dissipated - harvested - stored_change;
     Ok((
         EnergyBalance {
@@ -459,7 +453,7 @@ pub(crate) fn integrate_system(
             residual,
             relative_residual: if input != 0.0 { residual / input } else { 0.0 },
         },
-        integ.stats,
+        outcome.stats,
     ))
 }
 
