@@ -1,7 +1,9 @@
-//! diffsol (BDF, TR-BDF2 and ESDIRK34) beside hiirs-sim's own TR-BDF2 on the same HIIRS and
-//! TS road problems (class C, 36 km/h, seed 2023): work counters, wall time, the indices and
-//! the energy residual, each run's error measured against the own integrator at a tight
-//! tolerance (`docs/nonlinear.md`, section diffsol).
+//! diffsol (BDF, TR-BDF2 and ESDIRK34) driven directly on the HIIRS and TS road problems
+//! (class C, 36 km/h, seed 2023) beside `hiirs_sim::simulate` — since it adopted diffsol's
+//! BDF itself, the same BDF through hiirs-sim's adapter, with steps of at most the output
+//! interval (it was an own TR-BDF2 when the comparison was made): work counters, wall time,
+//! the indices and the energy residual, each run's error measured against `simulate` at a
+//! tight tolerance (`docs/nonlinear.md`, section diffsol).
 //!
 //! ```sh
 //! cargo run --release --manifest-path bench/diffsol-compare/Cargo.toml -- \
@@ -40,7 +42,7 @@ enum Method {
 impl Method {
     fn name(self) -> &'static str {
         match self {
-            Method::Own => "own TR-BDF2",
+            Method::Own => "hiirs-sim (BDF)",
             Method::Bdf => "diffsol BDF",
             Method::TrBdf2 => "diffsol TR-BDF2",
             Method::Esdirk34 => "diffsol ESDIRK34",
@@ -90,7 +92,7 @@ fn scenario(kind: &str, seed: u64, duration: f64, warmup: f64, rtol: f64) -> Sce
 
 fn own(s: &Scenario) -> Run {
     let (start, cpu0) = (Instant::now(), cpu_seconds());
-    let r = simulate(s, None).expect("own integrator");
+    let r = simulate(s, None).expect("hiirs-sim integrator");
     let wall = start.elapsed().as_secs_f64();
     let cpu = cpu_seconds() - cpu0;
     Run {
@@ -110,7 +112,7 @@ fn own(s: &Scenario) -> Run {
 }
 
 /// The finite-difference Jacobian–vector product `(f(x + δv) − f(x))/δ`, with `f(x)` cached
-/// for the columns of one Jacobian and `δ` as the own integrator's (`1e-7 max(|x_j|, scale_j)`
+/// for the columns of one Jacobian and `δ` as hiirs-sim's adapter's (`1e-7 max(|x_j|, scale_j)`
 /// for a unit vector `e_j`).
 struct FdJacobian<'a> {
     system: &'a hiirs_sim::System,
@@ -395,7 +397,7 @@ fn main() {
     for kind in kinds {
         println!(
             "\n{} — class C, 36 km/h, seed {seed}, {warmup} s warm-up + {duration} s record; \
-             reference: own TR-BDF2 at rtol {reference:.0e}\n",
+             reference: hiirs-sim at rtol {reference:.0e}\n",
             kind.to_uppercase()
         );
         let r = own(&scenario(kind, seed, duration, warmup, reference));

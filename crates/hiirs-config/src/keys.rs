@@ -343,7 +343,7 @@ pub fn keys() -> &'static [KeySpec] {
             key!(
                 "simulation.relative_tolerance",
                 "–",
-                "relative tolerance of the adaptive TR-BDF2 time integration",
+                "relative tolerance of the adaptive BDF time integration",
                 simulation.relative_tolerance
             ),
             key!(

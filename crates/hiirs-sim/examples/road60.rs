@@ -1,9 +1,13 @@
 //! Runs what `hiirs simulate --suspension hiirs|ts --duration 60` runs (class C road, 36 km/h,
 //! 6 s warm-up, seed 2023) and prints the work counters, time, indices and energy residual.
 //! `cargo run --release -p hiirs-sim --example road60 -- hiirs [seed] [key=value ...]`
+//! (keys `rtol`, `eps`, `out`, `warmup`, `duration`, `bulk` (the HIIRS fluid's bulk modulus,
+//! Pa), and `bump=<height, m>`: instead of the road, the criterion benchmark's single-side
+//! bump of 1 m length over 2 s.)
 
 use hiirs_model::{HiirsParams, Suspension, TraditionalParams, VehicleParams};
 use hiirs_sim::{simulate, InputSpec, Scenario};
+use hiirs_spectra::synthesis::Tracks;
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
@@ -25,6 +29,19 @@ fn main() {
             "out" => s.nonlinear.output_rate = v,
             "warmup" => s.nonlinear.warmup = v,
             "duration" => s.duration = v,
+            "bulk" => {
+                if let Suspension::Hiirs(h) = &mut s.suspension {
+                    h.bulk_modulus = v;
+                }
+            }
+            "bump" => {
+                s.input = InputSpec::Bump {
+                    height: v,
+                    length: 1.0,
+                    tracks: Tracks::Left,
+                };
+                s.duration = 2.0;
+            }
             _ => panic!("unknown key {k}"),
         }
     }

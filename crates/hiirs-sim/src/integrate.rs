@@ -1,6 +1,7 @@
 //! The stiff integrator of the time-domain model: diffsol's adaptive variable-order BDF
-//! (orders 1–5, the NDF formulas of Shampine & Reichelt 1997 in backward-difference form,
-//! simplified Newton on a reused iteration matrix), driven here on any [`Ode`].
+//! (orders 1–5, the NDF formulas of Shampine & Reichelt 1997 in the backward-difference
+//! form of Byrne & Hindmarsh 1975, simplified Newton on a reused iteration matrix), driven
+//! here on any [`Ode`].
 //!
 //! This module is only the adapter between the model and diffsol: the right-hand side, a
 //! finite-difference Jacobian, the tolerances, a largest step, side quantities integrated

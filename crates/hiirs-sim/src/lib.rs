@@ -4,8 +4,9 @@
 //! chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
 //! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
 //! and one shared motor–generator — driven by a synthesised two-track road (MODEL.md §2) or
-//! deterministic inputs, integrated by an adaptive L-stable TR-BDF2 scheme with an energy
-//! balance, and the indices of MODEL.md §3 computed from the simulated records.
+//! deterministic inputs, integrated by diffsol's adaptive variable-order BDF
+//! ([`integrate`]) with an energy balance, and the indices of MODEL.md §3 computed from the
+//! simulated records.
 //!
 //! ```
 //! use hiirs_model::{Suspension, TraditionalParams, VehicleParams};

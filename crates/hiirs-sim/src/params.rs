@@ -18,9 +18,9 @@ pub struct NonlinearParams {
     pub valve_transition: f64,
     /// Fluid volume of each of the shared high- and low-pressure manifolds, m³ (default 5e-5).
     pub manifold_volume: f64,
-    /// Relative tolerance of the adaptive TR-BDF2 integrator (default 1e-4: the indices move
-    /// by less than 2e-4 relative against 1e-5, far inside their seed-to-seed intervals;
-    /// see docs/nonlinear.md).
+    /// Relative tolerance of the adaptive BDF integrator (diffsol; default 1e-4: the indices
+    /// move by less than 1e-4 relative against 1e-5, far inside their seed-to-seed
+    /// intervals; see docs/nonlinear.md).
     pub relative_tolerance: f64,
     /// Output (recording) sample rate, Hz (default 512); also the largest step.
     pub output_rate: f64,

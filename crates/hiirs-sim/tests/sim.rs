@@ -63,6 +63,28 @@ fn energy_balance_closes_within_one_percent() {
     }
 }
 
+/// A bump shorter than the steps the integrator would take on its own (10 cm at 36 km/h:
+/// 10 ms; from rest the steps grow to 8 ms before it) is not stepped over: the largest step
+/// (the output interval) makes the car feel it. Without the limit the TS body stays at rest.
+#[test]
+fn a_short_bump_is_not_stepped_over() {
+    for suspension in [ts(), hiirs()] {
+        let input = InputSpec::Bump {
+            height: 0.05,
+            length: 0.1,
+            tracks: Tracks::Left,
+        };
+        let mut s = Scenario::new(VehicleParams::default(), suspension, input);
+        s.duration = 1.0;
+        let r = simulate(&s, None).unwrap();
+        let peak = r.record.bounce.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+        println!("{:?}: bounce {peak:.2e} m", r.suspension);
+        // (The tire-load record alone would not show it: it is computed from the road at
+        // the output times, bump or not under the integrator's steps.)
+        assert!(peak > 5e-4, "{peak}");
+    }
+}
+
 /// Work done on the two struts, `Σ_j ∫ F_j dx_j` (trapezoid in the compression, so no
 /// differentiated velocity is needed), and the harvested energy `∫ I²R dt` of a record.
 fn strut_work_and_harvested_energy(rec: &hiirs_sim::Record) -> (f64, f64) {
