@@ -4,8 +4,9 @@
 //!
 //! Limits (documented in `docs/nonlinear.md`): [`MAX_MEMORY_BYTES`] of time histories and
 //! road profile held at once, and [`MAX_STEPS`] integrator steps in one request. The
-//! paper's study (60 s records at 512 Hz) needs about 10⁵ steps and 30 MB; an hour of
-//! simulation at 512 Hz needs about 3·10⁷ steps (some 15 minutes on one core) and 1 GB.
+//! paper's study (60 s records at 512 Hz) needs about 3·10⁵ steps and 30 MB; an hour of
+//! simulation at 512 Hz is estimated at 3·10⁷ steps (at most some 5 minutes on one core)
+//! and 1 GB.
 
 use crate::{InputSpec, Scenario, SimError};
 use hiirs_model::Suspension;
@@ -13,15 +14,17 @@ use std::f64::consts::PI;
 
 /// Largest memory one simulation may hold, bytes (2 GiB).
 pub const MAX_MEMORY_BYTES: f64 = 2.0 * 1024.0 * 1024.0 * 1024.0;
-/// Largest number of integrator steps one request may need (10⁸: about an hour of
-/// computing at the integrator's measured 3·10⁴ steps per second).
+/// Largest number of integrator steps one request may need (10⁸: some 20 minutes of
+/// computing at the measured 10⁵ attempted steps per second of the BDF on the HIIRS road).
 pub const MAX_STEPS: f64 = 1e8;
 
-/// Steps per output sample at the defaults (measured: 5600 steps/s at 512 Hz is 11; rounded
-/// up so that the estimate is an upper bound).
+/// Steps per output sample at the defaults, an upper bound. Measured with the BDF on the
+/// 66 s road at 512 Hz, attempted steps (accepted + rejected): 8.1 per sample for the HIIRS,
+/// 2.5 for the TS (the own TR-BDF2 it replaced took 11 for the HIIRS).
 const STEPS_PER_SAMPLE: f64 = 12.0;
-/// Steps per period of the fastest hydraulic mode once it dominates (measured 51–63 at
-/// β = 3e10 and 1e12 Pa).
+/// Steps per period of the fastest hydraulic mode once it dominates, an upper bound (the
+/// own TR-BDF2 took 51–63 at β = 3e10 and 1e12 Pa; the BDF, L-stable on the stiff fluid,
+/// 31 and 6.5 attempted steps per period on the 5 s road).
 const STEPS_PER_HYDRAULIC_PERIOD: f64 = 60.0;
 /// Steps per period of a harmonic input faster than the output rate (the error control
 /// resolves it like any smooth oscillation).
@@ -151,7 +154,7 @@ pub fn check(s: &Scenario, runs: usize, concurrent: usize) -> Result<Estimate, S
                 "with this {rate_key} the simulation needs about {steps:.1e} integrator \
                  steps{runs_text}"
             ),
-            limit: format!("{MAX_STEPS:.0e} steps (about an hour)"),
+            limit: format!("{MAX_STEPS:.0e} steps (some 20 minutes of computing)"),
         });
     }
     Ok(e)

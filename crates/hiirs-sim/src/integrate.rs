@@ -200,7 +200,7 @@ fn failure(error: &DiffsolError, time: f64, step: f64, finite: bool) -> SimError
 /// after each accepted step with its interpolant (outputs need not be stepped onto), and
 /// integrating the `quadrature` along. Never panics on a diverging or non-finite solution:
 /// those are [`SimError::NonFinite`], [`SimError::StepTooSmall`] or
-/// [`SimError::NoConvergence`].
+/// [`SimError::NoConvergence`]. (`y0` and `settings.atol` must have the system's dimension.)
 pub fn integrate<O: Ode>(
     ode: &O,
     t0: f64,
@@ -211,8 +211,19 @@ pub fn integrate<O: Ode>(
     mut on_step: impl FnMut(&StepView<'_>),
 ) -> Result<Outcome, SimError> {
     let n = ode.dim();
-    if y0.len() != n || settings.atol.len() != n || !y0.iter().all(|v| v.is_finite()) {
+    assert!(
+        y0.len() == n && settings.atol.len() == n,
+        "a state and tolerances of the system's dimension"
+    );
+    if !y0.iter().all(|v| v.is_finite()) {
         return Err(SimError::NonFinite { time: t0 });
+    }
+    if t_end <= t0 {
+        return Ok(Outcome {
+            y: y0.to_vec(),
+            integrals: quadrature.map_or_else(Vec::new, |q| vec![0.0; q.dim]),
+            stats: Stats::default(),
+        });
     }
     let rhs = Rhs {
         ode,
