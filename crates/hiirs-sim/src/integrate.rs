@@ -63,13 +63,16 @@ pub struct Settings {
     pub h_min: f64,
 }
 
+/// A function `q(t, y)` written into its last argument.
+pub type Integrand<'a> = &'a dyn Fn(f64, &[f64], &mut [f64]);
+
 /// Side quantities `q(t, y)` of dimension `dim` integrated along the solution (the
 /// integrals are outside the error control).
 pub struct Quadrature<'a> {
     /// Number of integrated quantities.
     pub dim: usize,
     /// Writes `q(t, y)` into its last argument.
-    pub integrand: &'a dyn Fn(f64, &[f64], &mut [f64]),
+    pub integrand: Integrand<'a>,
 }
 
 /// An accepted step `[t_start, t]`, with the solver's interpolant over it.
@@ -238,7 +241,7 @@ pub fn integrate<O: Ode>(
     };
     // Without a quadrature, one zero integral (diffsol's problem type has output equations).
     let zero = |_t: f64, _y: &[f64], q: &mut [f64]| q.fill(0.0);
-    let (nq, integrand): (usize, &dyn Fn(f64, &[f64], &mut [f64])) = match &quadrature {
+    let (nq, integrand): (usize, Integrand<'_>) = match &quadrature {
         Some(q) => (q.dim, q.integrand),
         None => (1, &zero),
     };
