@@ -1,7 +1,7 @@
 //! The Jacobian of a system by finite differences over column groups (Curtis, Powell & Reid,
 //! *J. Inst. Math. Appl.* 13, 1974): columns that share no non-zero row are perturbed
 //! together, so one right-hand side gives a whole group. The pattern comes from the system
-//! ([`crate::System::jacobian_pattern`]); a dense Jacobian costs `n` right-hand sides, the
+//! ([`crate::integrate::Ode::jacobian_pattern`]); a dense Jacobian costs `n` right-hand sides, the
 //! HIIRS's 25 (or 30) states need 10.
 
 use crate::integrate::Ode;

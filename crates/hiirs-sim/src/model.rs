@@ -531,11 +531,10 @@ impl System {
         s
     }
 
-    /// Which states each derivative reads: `pattern[i]` lists the `j` with `∂f_i/∂y_j`
-    /// possibly non-zero, read off the equations above (a superset where a coupling depends
-    /// on the design, e.g. the anti-roll bar's stiffness row). The Jacobian by finite
-    /// differences uses it to perturb several states at once ([`crate::jacobian`]).
-    pub fn jacobian_pattern(&self) -> Vec<Vec<usize>> {
+    /// Which states each derivative reads (for [`Ode::jacobian_pattern`]), read off the
+    /// equations: a superset where a coupling may vanish (a shut valve, the rig's prescribed
+    /// strokes).
+    fn pattern(&self) -> Vec<Vec<usize>> {
         let n = self.dim();
         let mut rows: Vec<Vec<usize>> = vec![Vec::new(); n];
         // The displacements and velocities a strut's stroke `g_j · y` reads.
@@ -758,5 +757,9 @@ impl Ode for System {
 
     fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
         self.eval(t, y, dy, None);
+    }
+
+    fn jacobian_pattern(&self) -> Option<Vec<Vec<usize>>> {
+        Some(self.pattern())
     }
 }
