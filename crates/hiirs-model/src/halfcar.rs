@@ -92,6 +92,27 @@ struct Reduced {
     strut: [[f64; 2]; 2],
 }
 
+/// `s² m + s c + k` at `s = jω` for real `m, k` and complex damping `c`: the complex
+/// products with the purely imaginary `s` written out (bit for bit the same values as the
+/// complex arithmetic, up to the sign of zero).
+#[inline]
+fn dynamic_stiffness(omega: f64, m: f64, c: C64, k: f64) -> C64 {
+    C64::new((-(omega * omega) * m - omega * c.im) + k, omega * c.re)
+}
+
+/// The error of a singular dynamic stiffness at `omega`.
+fn singular(omega: f64) -> ModelError {
+    ModelError::Singular {
+        frequency_hz: omega / (2.0 * PI),
+    }
+}
+
+/// `jω x`, written out.
+#[inline]
+fn times_jw(omega: f64, x: C64) -> C64 {
+    C64::new(-(omega * x.im), omega * x.re)
+}
+
 fn outer_add(m: &mut [[f64; 4]; 4], g: &[f64; 4], k: f64) {
     for i in 0..4 {
         for j in 0..4 {
@@ -278,9 +299,7 @@ impl HalfCar {
     /// the quadrature's integrand builds the (large) response in place instead of copying it.
     #[inline]
     pub fn frequency_response(&self, omega: f64) -> Result<FrequencyResponse, ModelError> {
-        let frequency_hz = omega / (2.0 * PI);
         let (z, q, pressure) = self.strut(omega)?;
-        let s = C64::new(0.0, omega);
         let tire = [
             C64::new(
                 self.vehicle.left.tire_stiffness,
@@ -292,8 +311,8 @@ impl HalfCar {
             ),
         ];
         let displacement = match self.path {
-            SolverPath::Symmetric => self.solve_symmetric(s, z, tire[0], frequency_hz)?,
-            SolverPath::General => self.solve_general(s, z, tire, frequency_hz)?,
+            SolverPath::Symmetric => self.solve_symmetric(omega, z, tire[0])?,
+            SolverPath::General => self.solve_general(omega, z, tire)?,
         };
         let mut tire_load = [[C64::new(0.0, 0.0); 2]; 2];
         let mut strut_velocity = [[C64::new(0.0, 0.0); 2]; 2];
@@ -305,8 +324,8 @@ impl HalfCar {
             tire_load[0][input] = tire[0] * (h(0) - if input == 0 { 1.0 } else { 0.0 });
             tire_load[1][input] = tire[1] * (h(1) - if input == 1 { 1.0 } else { 0.0 });
             // Compression g·y: g_l = [1, 0, −1, b_l], g_r = [0, 1, −1, −b_r].
-            strut_velocity[0][input] = s * (h(0) - h(2) + b_l * h(3));
-            strut_velocity[1][input] = s * (h(1) - h(2) - b_r * h(3));
+            strut_velocity[0][input] = times_jw(omega, h(0) - h(2) + b_l * h(3));
+            strut_velocity[1][input] = times_jw(omega, h(1) - h(2) - b_r * h(3));
             if q != C64::new(0.0, 0.0) {
                 motor_flow[0][input] = q * strut_velocity[0][input];
                 motor_flow[1][input] = q * strut_velocity[1][input];
@@ -325,7 +344,7 @@ impl HalfCar {
         if !finite {
             return Err(ModelError::NonFinite {
                 what: "displacement response",
-                frequency_hz,
+                frequency_hz: omega / (2.0 * PI),
             });
         }
         Ok(FrequencyResponse {
@@ -342,26 +361,24 @@ impl HalfCar {
 
     fn solve_symmetric(
         &self,
-        s: C64,
+        omega: f64,
         z: [C64; 2],
         tire: C64,
-        frequency_hz: f64,
     ) -> Result<[[C64; 2]; 4], ModelError> {
-        let s2 = s * s;
         let mut modal = [[C64::new(0.0, 0.0); 2]; 2];
         for (k, red) in self.reduced.iter().enumerate() {
             let z = z[k];
             let mut b = [[C64::new(0.0, 0.0); 2]; 2];
             for i in 0..2 {
                 for j in 0..2 {
-                    b[i][j] = s2 * red.mass[i][j]
-                        + s * (red.tire_damping[i][j] + z * red.strut[i][j])
-                        + red.stiffness[i][j];
+                    let damping = red.tire_damping[i][j] + z * red.strut[i][j];
+                    b[i][j] =
+                        dynamic_stiffness(omega, red.mass[i][j], damping, red.stiffness[i][j]);
                 }
             }
             // Pᵀ F̄ ξ for ξ = (1, ±1): twice the tire force on the wheel coordinate.
             let rhs = [2.0 * tire, C64::new(0.0, 0.0)];
-            modal[k] = solve2(&b, rhs).ok_or(ModelError::Singular { frequency_hz })?;
+            modal[k] = solve2(&b, rhs).ok_or_else(|| singular(omega))?;
         }
         let [w, yb] = modal[0];
         let [a, th] = modal[1];
@@ -377,12 +394,10 @@ impl HalfCar {
 
     fn solve_general(
         &self,
-        s: C64,
+        omega: f64,
         z: [C64; 2],
         tire: [C64; 2],
-        frequency_hz: f64,
     ) -> Result<[[C64; 2]; 4], ModelError> {
-        let s2 = s * s;
         let (direct, cross) = ((z[0] + z[1]) * 0.5, (z[0] - z[1]) * 0.5);
         let g = &self.geometry;
         let mut b = [[C64::new(0.0, 0.0); 4]; 4];
@@ -390,15 +405,14 @@ impl HalfCar {
             for j in 0..4 {
                 let struts = g[0][i] * g[0][j] + g[1][i] * g[1][j];
                 let coupled = g[0][i] * g[1][j] + g[1][i] * g[0][j];
-                b[i][j] = s2 * self.mass[i][j]
-                    + s * (self.tire_damping[i][j] + direct * struts + cross * coupled)
-                    + self.stiffness[i][j];
+                let damping = self.tire_damping[i][j] + direct * struts + cross * coupled;
+                b[i][j] = dynamic_stiffness(omega, self.mass[i][j], damping, self.stiffness[i][j]);
             }
         }
         let mut rhs = [[C64::new(0.0, 0.0); 2]; 4];
         rhs[0][0] = tire[0];
         rhs[1][1] = tire[1];
-        solve_dense(b, rhs).ok_or(ModelError::Singular { frequency_hz })
+        solve_dense(b, rhs).ok_or_else(|| singular(omega))
     }
 }
 

@@ -79,11 +79,71 @@ impl LineElement {
         let (sh, ch) = sinh_cosh(gamma);
         Mat2::new(ch, -zc * sh, -sh * (1.0 / zc), ch)
     }
+
+    /// [`LineElement::transfer`] on the imaginary axis, `s = jω`: the same formulas with the
+    /// real part of `s` dropped. `1 + ρ_f/s = 1 − j a` with `a = ρ_f ω/ω²` (as the complex
+    /// division rounds it), whose modulus `sqrt(1 + a²)` needs no `hypot`.
+    #[inline]
+    fn transfer_jw(&self, omega: f64) -> Mat2 {
+        if self.delay == 0.0 {
+            return Mat2::IDENTITY;
+        }
+        let a = self.friction_rate * omega / (omega * omega);
+        let root = sqrt_one_minus_ja(a);
+        // s τ root with s = jω.
+        let wt = omega * self.delay;
+        let gamma = C64::new(-(wt * root.im), wt * root.re);
+        let zc = root * self.surge_impedance;
+        let (sh, ch) = sinh_cosh(gamma);
+        Mat2::new(ch, -zc * sh, -sh * (1.0 / zc), ch)
+    }
 }
 
-/// `(sinh z, cosh z)` sharing one `expm1` and one `sin_cos` (accurate for small `z` too).
+/// Principal `sqrt(1 − j a)` for real `a`, by the algebraic formula of
+/// [`crate::complex2::sqrt`] with `|1 − j a| = sqrt(1 + a²)` (no `hypot` while `a²` cannot
+/// overflow).
+#[inline]
+fn sqrt_one_minus_ja(a: f64) -> C64 {
+    if a.abs() > 1e150 {
+        return crate::complex2::sqrt(C64::new(1.0, -a));
+    }
+    let t = ((1.0 + (1.0 + a * a).sqrt()) * 0.5).sqrt();
+    C64::new(t, -a / (2.0 * t))
+}
+
+/// `(sinh z, cosh z)`: by their Taylor series for `|z| ≤ 0.1` (the chamber lines over the
+/// band), otherwise sharing one `expm1` and one `sin_cos` (accurate for small `z` too).
 #[inline]
 fn sinh_cosh(z: C64) -> (C64, C64) {
+    let w = z * z;
+    if w.norm_sqr() <= 1e-4 {
+        // Truncated after z^11 / 11! and z^10 / 10!: the remainders are below 1e-20
+        // relative for |z| ≤ 0.1.
+        let w2 = w * w;
+        let w3 = w2 * w;
+        let w4 = w2 * w2;
+        let w5 = w4 * w;
+        // Smallest terms first.
+        let sh = w5 * (1.0 / 39_916_800.0)
+            + w4 * (1.0 / 362_880.0)
+            + w3 * (1.0 / 5040.0)
+            + w2 * (1.0 / 120.0)
+            + w * (1.0 / 6.0)
+            + 1.0;
+        let ch = w5 * (1.0 / 3_628_800.0)
+            + w4 * (1.0 / 40_320.0)
+            + w3 * (1.0 / 720.0)
+            + w2 * (1.0 / 24.0)
+            + w * 0.5
+            + 1.0;
+        return (z * sh, ch);
+    }
+    sinh_cosh_exp(z)
+}
+
+/// `(sinh z, cosh z)` sharing one `expm1` and one `sin_cos`.
+#[inline]
+fn sinh_cosh_exp(z: C64) -> (C64, C64) {
     let em = z.re.exp_m1();
     let e = em + 1.0;
     let sx = em * (em + 2.0) / (2.0 * e);
@@ -109,6 +169,26 @@ impl Accumulator {
         let sc = s * self.compliance;
         sc / (1.0 + sc * self.valve_resistance)
     }
+
+    /// [`Accumulator::admittance`] at `s = jω`: `jx / (1 + j x R)` with `x = ωC`, the complex
+    /// division written out (bit for bit the same).
+    #[inline]
+    fn admittance_jw(&self, omega: f64) -> C64 {
+        let x = omega * self.compliance;
+        let xr = x * self.valve_resistance;
+        let norm_sqr = 1.0 + xr * xr;
+        C64::new(x * xr / norm_sqr, x / norm_sqr)
+    }
+}
+
+/// The frequency-dependent elements of one side's chain at one frequency.
+struct Elements {
+    pipe: Mat2,
+    piston_line: Mat2,
+    annulus_line: Mat2,
+    hp_admittance: C64,
+    lp_admittance: C64,
+    motor_impedance: C64,
 }
 
 impl HydraulicChain {
@@ -163,29 +243,54 @@ impl HydraulicChain {
     /// whole chain (`T11,12 ⋯ T1,2`). The lumped elements are triangular, so they are applied
     /// by their few non-trivial entries rather than by full products.
     #[inline]
-    fn halves(&self, s: C64) -> (Mat2, Mat2) {
+    fn halves(&self, e: &Elements) -> (Mat2, Mat2) {
         let rv = self.check_valve_resistance;
-        let pipe = self.pipe.transfer(s);
+        let pipe = e.pipe;
         // T1,2, then T2,3.
-        let mut x = pipe.mul(&self.piston_line.transfer(s));
+        let mut x = pipe.mul(&e.piston_line);
         // T3,4: P −= R_v1 Q.
         x = Mat2::new(x.a - rv * x.c, x.b - rv * x.d, x.c, x.d);
         // T4,5: Q −= Y_h P.
-        let y = self.hp_accumulator.admittance(s);
+        let y = e.hp_admittance;
         x = Mat2::new(x.a, x.b, x.c - y * x.a, x.d - y * x.b);
         let to_motor = x;
         // T6,7: P −= Z_M Q, Q *= η_v.
-        let zm = self.motor_impedance(s);
+        let zm = e.motor_impedance;
         let eta = self.volumetric_efficiency;
         x = Mat2::new(x.a - zm * x.c, x.b - zm * x.d, x.c * eta, x.d * eta);
         // T8,9: Q −= Y_l P.
-        let y = self.lp_accumulator.admittance(s);
+        let y = e.lp_admittance;
         x = Mat2::new(x.a, x.b, x.c - y * x.a, x.d - y * x.b);
         // T9,10.
         x = Mat2::new(x.a - rv * x.c, x.b - rv * x.d, x.c, x.d);
         // T10,11 and T11,12.
-        let whole = self.annulus_line.transfer(s).mul(&pipe.mul(&x));
+        let whole = e.annulus_line.mul(&pipe.mul(&x));
         (to_motor, whole)
+    }
+
+    /// The elements at a general `s`.
+    fn elements(&self, s: C64) -> Elements {
+        Elements {
+            pipe: self.pipe.transfer(s),
+            piston_line: self.piston_line.transfer(s),
+            annulus_line: self.annulus_line.transfer(s),
+            hp_admittance: self.hp_accumulator.admittance(s),
+            lp_admittance: self.lp_accumulator.admittance(s),
+            motor_impedance: self.motor_impedance(s),
+        }
+    }
+
+    /// The elements at `s = jω`, by the imaginary-axis forms (the same formulas).
+    #[inline]
+    fn elements_jw(&self, omega: f64) -> Elements {
+        Elements {
+            pipe: self.pipe.transfer_jw(omega),
+            piston_line: self.piston_line.transfer_jw(omega),
+            annulus_line: self.annulus_line.transfer_jw(omega),
+            hp_admittance: self.hp_accumulator.admittance_jw(omega),
+            lp_admittance: self.lp_accumulator.admittance_jw(omega),
+            motor_impedance: C64::new(self.motor_resistance, omega * self.motor_inertance),
+        }
     }
 
     /// The chain as the product of Table 2's element matrices, one by one (the reference
@@ -222,31 +327,30 @@ impl HydraulicChain {
 
     /// The whole chain's transfer matrix `T = T11,12 ⋯ T1,2` (Eq. 5) at `s`.
     pub fn transfer(&self, s: C64) -> Mat2 {
-        self.halves(s).1
+        self.halves(&self.elements(s)).1
     }
 
     /// Closes the chain with `Q1 = A1 v`, `Q12 = A2 v` and returns the strut's impedance and
     /// motor flow per unit compression velocity at `s = jω` (MODEL.md §4, boundary).
     pub fn strut(&self, omega: f64) -> Result<StrutResponse, ModelError> {
-        let s = C64::new(0.0, omega);
-        let (to_motor, t) = self.halves(s);
+        let (to_motor, t) = self.halves(&self.elements_jw(omega));
         let (a1, a2) = (self.piston_area, self.annulus_area);
         // P1 = (Q12 − T22 Q1) / T21, P12 = T11 P1 + T12 Q1, per unit v.
         let p1 = (a2 - t.d * a1) / t.c;
         let p12 = t.a * p1 + t.b * a1;
         let impedance = a1 * p1 - a2 * p12;
         let motor_flow = to_motor.c * p1 + to_motor.d * a1;
-        let frequency_hz = omega / (2.0 * PI);
+        let frequency_hz = || omega / (2.0 * PI);
         if !(impedance.re.is_finite() && impedance.im.is_finite()) {
             return Err(ModelError::NonFinite {
                 what: "strut impedance",
-                frequency_hz,
+                frequency_hz: frequency_hz(),
             });
         }
         if !(motor_flow.re.is_finite() && motor_flow.im.is_finite()) {
             return Err(ModelError::NonFinite {
                 what: "motor flow",
-                frequency_hz,
+                frequency_hz: frequency_hz(),
             });
         }
         Ok(StrutResponse {
@@ -314,6 +418,57 @@ mod tests {
             for (x, y) in [(a.a, b.a), (a.b, b.b), (a.c, b.c), (a.d, b.d)] {
                 assert!((x - y).norm() <= 1e-12 * (1.0 + y.norm()), "{x} vs {y}");
             }
+        }
+    }
+
+    /// The imaginary-axis forms used per frequency agree with the general ones at `s = jω`:
+    /// the accumulators bit for bit, the lines to rounding (the modulus without `hypot`),
+    /// also for a line so short or so viscous that `a = ρ_f/ω` is huge.
+    #[test]
+    fn imaginary_axis_elements_equal_the_general_ones() {
+        let mut cases = vec![HiirsParams::default()];
+        for bore in [0.01, 0.07] {
+            cases.push(HiirsParams {
+                cylinder_bore: bore,
+                kinematic_viscosity: 1e-3,
+                ..HiirsParams::default()
+            });
+        }
+        for p in cases {
+            let chain = HydraulicChain::new(&p).unwrap();
+            for f in [1e-152, 1e-6, 0.5, 3.0, 17.0, 80.0, 1e5] {
+                let omega = 2.0 * PI * f;
+                let s = C64::new(0.0, omega);
+                let (a, b) = (chain.elements_jw(omega), chain.elements(s));
+                assert_eq!(a.hp_admittance, b.hp_admittance);
+                assert_eq!(a.lp_admittance, b.lp_admittance);
+                assert_eq!(a.motor_impedance, b.motor_impedance);
+                for (x, y) in [
+                    (a.pipe, b.pipe),
+                    (a.piston_line, b.piston_line),
+                    (a.annulus_line, b.annulus_line),
+                ] {
+                    for (u, v) in [(x.a, y.a), (x.b, y.b), (x.c, y.c), (x.d, y.d)] {
+                        let close = (u - v).norm() <= 1e-14 * v.norm();
+                        assert!(close || u == v, "{f} Hz: {u} vs {v}");
+                    }
+                }
+            }
+        }
+    }
+
+    /// The series of `sinh`, `cosh` for small arguments agrees with the exponential form to
+    /// rounding, over the whole disc where it is used and at its edge.
+    #[test]
+    fn series_sinh_cosh_equals_the_exponential_form() {
+        for k in 0..400 {
+            let angle = k as f64 * 0.0157;
+            let radius = 1e-9 + 0.1 * (k % 20) as f64 / 19.0;
+            let z = C64::from_polar(radius, angle);
+            let (s1, c1) = sinh_cosh(z);
+            let (s2, c2) = sinh_cosh_exp(z);
+            assert!((s1 - s2).norm() <= 4e-16 * s2.norm(), "{z}: {s1} vs {s2}");
+            assert!((c1 - c2).norm() <= 4e-16 * c2.norm(), "{z}: {c1} vs {c2}");
         }
     }
 
