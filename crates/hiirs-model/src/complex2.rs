@@ -73,15 +73,16 @@ pub fn solve_dense<const N: usize, const K: usize>(
     mut a: [[C64; N]; N],
     mut b: [[C64; K]; N],
 ) -> Option<[[C64; K]; N]> {
-    let scale = a
+    // Squared moduli throughout (no `hypot`): the same pivots and the same test.
+    let scale_sq = a
         .iter()
         .flat_map(|row| row.iter())
-        .fold(0.0f64, |m, z| m.max(z.norm()));
+        .fold(0.0f64, |m, z| m.max(z.norm_sqr()));
     for col in 0..N {
         let pivot = (col..N)
-            .max_by(|&i, &j| a[i][col].norm().total_cmp(&a[j][col].norm()))
+            .max_by(|&i, &j| a[i][col].norm_sqr().total_cmp(&a[j][col].norm_sqr()))
             .unwrap_or(col);
-        let regular = a[pivot][col].norm() > 1e-14 * scale;
+        let regular = a[pivot][col].norm_sqr() > 1e-28 * scale_sq;
         if !regular {
             return None;
         }

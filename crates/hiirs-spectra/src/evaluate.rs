@@ -3,7 +3,9 @@
 
 use std::f64::consts::PI;
 
-use hiirs_model::{FrequencyResponse, HalfCar, PassiveStrut, Suspension, VehicleParams, C64};
+use hiirs_model::{
+    FrequencyResponse, HalfCar, PassiveStrut, SolverPath, Suspension, VehicleParams, C64,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::quadrature::LogGrid;
@@ -134,6 +136,9 @@ impl Evaluator {
 
     /// The indices of `car` on this road.
     pub fn evaluate(&self, car: &HalfCar) -> Result<Indices, SpectraError> {
+        // The split solve of a symmetric car gives the right side's responses as the left
+        // side's with the two road inputs swapped, bit for bit: their densities are copied.
+        let mirrored = car.path() == SolverPath::Symmetric;
         let result = self.grid.integrate(
             self.tolerance,
             self.max_evaluations,
@@ -147,7 +152,7 @@ impl Evaluator {
                     }
                 };
                 let r = car.frequency_response(2.0 * PI * f)?;
-                Ok::<_, SpectraError>(densities(&r, f, sd, sx))
+                Ok::<_, SpectraError>(densities(&r, f, sd, sx, mirrored))
             },
         )?;
         if !result.converged {
@@ -246,8 +251,10 @@ pub fn cross_psd_re(a: [C64; 2], b: [C64; 2], sd: f64, sx: f64) -> f64 {
         .re
 }
 
-/// The integrated spectral densities at `f`.
-fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {
+/// The integrated spectral densities at `f`. With `mirrored`, the right side's responses
+/// are the left side's with the inputs swapped, and their densities are not recomputed.
+#[inline]
+fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) -> [f64; COMPONENTS] {
     let w2 = r.omega * r.omega;
     let bounce = output_psd(r.displacement[2], sd, sx) * w2 * w2;
     let roll = output_psd(r.displacement[3], sd, sx) * w2 * w2;
@@ -261,20 +268,80 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENT
     let [z_b, z_r] = r.modal_strut_impedance;
     let dissipated =
         2.0 * (z_b.re * output_psd(in_phase, sd, sx) + z_r.re * output_psd(anti_phase, sd, sx));
+    let tire_left = output_psd(r.tire_load[0], sd, sx);
+    let flow_left = output_psd(r.motor_flow[0], sd, sx);
+    let piston_left = output_psd(r.chamber_pressure[0], sd, sx);
+    let annulus_left = output_psd(r.chamber_pressure[1], sd, sx);
+    let [tire_right, flow_right, piston_right, annulus_right] = if mirrored {
+        [tire_left, flow_left, piston_left, annulus_left]
+    } else {
+        [
+            output_psd(r.tire_load[1], sd, sx),
+            output_psd(r.motor_flow[1], sd, sx),
+            output_psd(r.chamber_pressure[2], sd, sx),
+            output_psd(r.chamber_pressure[3], sd, sx),
+        ]
+    };
     [
         wk * wk * bounce,
         we * we * roll,
         bounce,
         roll,
-        output_psd(r.tire_load[0], sd, sx),
-        output_psd(r.tire_load[1], sd, sx),
-        output_psd(r.motor_flow[0], sd, sx),
-        output_psd(r.motor_flow[1], sd, sx),
+        tire_left,
+        tire_right,
+        flow_left,
+        flow_right,
         cross_psd_re(r.motor_flow[0], r.motor_flow[1], sd, sx),
         dissipated,
-        output_psd(r.chamber_pressure[0], sd, sx),
-        output_psd(r.chamber_pressure[1], sd, sx),
-        output_psd(r.chamber_pressure[2], sd, sx),
-        output_psd(r.chamber_pressure[3], sd, sx),
+        piston_left,
+        annulus_left,
+        piston_right,
+        annulus_right,
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hiirs_model::{HiirsParams, PassiveNetwork, TraditionalParams};
+
+    /// The mirrored densities of a symmetric car are bit for bit the computed ones, for the
+    /// HIIRS, a passive modal strut and the TS.
+    #[test]
+    fn mirrored_densities_are_the_computed_ones() {
+        let v = VehicleParams::default();
+        let cars = [
+            HalfCar::new(v, Suspension::Hiirs(HiirsParams::default())).unwrap(),
+            HalfCar::new(
+                v,
+                Suspension::Hiirs(HiirsParams {
+                    cylinder_bore: 0.012,
+                    ..HiirsParams::default()
+                }),
+            )
+            .unwrap(),
+            HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).unwrap(),
+            HalfCar::with_passive(
+                v,
+                PassiveStrut::modal(
+                    PassiveNetwork::damper(1500.0),
+                    PassiveNetwork::damper(4000.0),
+                    2e4,
+                ),
+            )
+            .unwrap(),
+        ];
+        for car in &cars {
+            assert_eq!(car.path(), SolverPath::Symmetric);
+            let mut f = 0.5;
+            while f < 80.0 {
+                let r = car.frequency_response(2.0 * PI * f).unwrap();
+                let (sd, sx) = (1e-4 / f, 0.3e-4 / f);
+                let direct = densities(&r, f, sd, sx, false);
+                assert_eq!(densities(&r, f, sd, sx, true), direct, "{f} Hz");
+                assert!(direct[5] > 0.0);
+                f *= 1.37;
+            }
+        }
+    }
 }
