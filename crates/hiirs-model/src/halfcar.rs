@@ -14,7 +14,7 @@
 use std::f64::consts::PI;
 
 use crate::complex2::{solve2, solve_dense};
-use crate::hydraulic::HydraulicChain;
+use crate::hydraulic::{HydraulicChain, SharedElements};
 use crate::params::{SideParams, Suspension, TraditionalParams, VehicleParams};
 use crate::passive::PassiveStrut;
 use crate::{ModelError, C64};
@@ -267,7 +267,11 @@ impl HalfCar {
 
     /// Modal strut impedances `[z_b, z_r]`, motor flow and the two chamber pressures per
     /// unit velocity at `ω` (the flow and pressures are identical on both sides).
-    fn strut(&self, omega: f64) -> Result<([C64; 2], C64, [C64; 2]), ModelError> {
+    fn strut(
+        &self,
+        omega: f64,
+        shared: Option<&SharedElements>,
+    ) -> Result<([C64; 2], C64, [C64; 2]), ModelError> {
         let zero = C64::new(0.0, 0.0);
         if let Some(p) = &self.passive {
             let z = p.modal_impedance(omega);
@@ -281,7 +285,7 @@ impl HalfCar {
         }
         match (&self.suspension, &self.chain) {
             (Suspension::Hiirs(_), Some(chain)) => {
-                let s = chain.strut(omega)?;
+                let s = chain.strut_with(omega, shared)?;
                 Ok((
                     [s.impedance; 2],
                     s.motor_flow,
@@ -299,7 +303,19 @@ impl HalfCar {
     /// the quadrature's integrand builds the (large) response in place instead of copying it.
     #[inline]
     pub fn frequency_response(&self, omega: f64) -> Result<FrequencyResponse, ModelError> {
-        let (z, q, pressure) = self.strut(omega)?;
+        self.frequency_response_with(omega, None)
+    }
+
+    /// [`HalfCar::frequency_response`] with the HIIRS chain's [`SharedElements`] at `omega`
+    /// given (bit for bit the same response; ignored by other suspensions). They must come
+    /// from a chain that [`HydraulicChain::shares_elements_with`] this car's, at this `omega`.
+    #[inline]
+    pub fn frequency_response_with(
+        &self,
+        omega: f64,
+        shared: Option<&SharedElements>,
+    ) -> Result<FrequencyResponse, ModelError> {
+        let (z, q, pressure) = self.strut(omega, shared)?;
         let tire = [
             C64::new(
                 self.vehicle.left.tire_stiffness,

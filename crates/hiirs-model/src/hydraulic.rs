@@ -46,7 +46,7 @@ pub struct HydraulicChain {
 
 /// A fluid line (pipe or chamber) with the linear-friction model of MODEL.md §4:
 /// `Γ = (s l / c0) sqrt(1 + 8ν/(r² s))`, `Z_C = (ρ c0 / A) sqrt(1 + 8ν/(r² s))`.
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct LineElement {
     /// `l / c0`, s.
     delay: f64,
@@ -154,7 +154,7 @@ fn sinh_cosh_exp(z: C64) -> (C64, C64) {
 
 /// A gas accumulator behind its damper valve, a shunt admittance `1/(Z_gas + R_v2)` with
 /// `Z_gas = γ P̄² / (s P_p V_p)` (MODEL.md §4).
-#[derive(Debug, Clone, Copy)]
+#[derive(Debug, Clone, Copy, PartialEq)]
 struct Accumulator {
     /// Gas compliance `P_p V_p / (γ P̄²)`, m³/Pa.
     compliance: f64,
@@ -179,6 +179,18 @@ impl Accumulator {
         let norm_sqr = 1.0 + xr * xr;
         C64::new(x * xr / norm_sqr, x / norm_sqr)
     }
+}
+
+/// The elements of a chain at one frequency that do not depend on the cylinder, the motor
+/// or the check valves: the pipe's transfer matrix and the two accumulators' admittances.
+/// Designs that share them (an optimisation over the bore, the motor and the load, say)
+/// can share these values at frequencies known in advance
+/// ([`HydraulicChain::shared_elements`], [`crate::HalfCar::frequency_response_with`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SharedElements {
+    pipe: Mat2,
+    hp_admittance: C64,
+    lp_admittance: C64,
 }
 
 /// The frequency-dependent elements of one side's chain at one frequency.
@@ -280,17 +292,41 @@ impl HydraulicChain {
         }
     }
 
-    /// The elements at `s = jω`, by the imaginary-axis forms (the same formulas).
+    /// The elements at `s = jω`, by the imaginary-axis forms (the same formulas); `shared`,
+    /// when given, must be [`HydraulicChain::shared_elements`] at this `omega` of a chain
+    /// with the same [`HydraulicChain::shares_elements_with`].
     #[inline]
-    fn elements_jw(&self, omega: f64) -> Elements {
+    fn elements_jw(&self, omega: f64, shared: Option<&SharedElements>) -> Elements {
+        let shared = match shared {
+            Some(shared) => *shared,
+            None => self.shared_elements(omega),
+        };
         Elements {
-            pipe: self.pipe.transfer_jw(omega),
+            pipe: shared.pipe,
             piston_line: self.piston_line.transfer_jw(omega),
             annulus_line: self.annulus_line.transfer_jw(omega),
-            hp_admittance: self.hp_accumulator.admittance_jw(omega),
-            lp_admittance: self.lp_accumulator.admittance_jw(omega),
+            hp_admittance: shared.hp_admittance,
+            lp_admittance: shared.lp_admittance,
             motor_impedance: C64::new(self.motor_resistance, omega * self.motor_inertance),
         }
+    }
+
+    /// The pipe's transfer matrix and the accumulators' admittances at `s = jω`.
+    #[inline]
+    pub fn shared_elements(&self, omega: f64) -> SharedElements {
+        SharedElements {
+            pipe: self.pipe.transfer_jw(omega),
+            hp_admittance: self.hp_accumulator.admittance_jw(omega),
+            lp_admittance: self.lp_accumulator.admittance_jw(omega),
+        }
+    }
+
+    /// Whether `other` has the same pipe, fluid and accumulators, so that its
+    /// [`HydraulicChain::shared_elements`] are this chain's.
+    pub fn shares_elements_with(&self, other: &HydraulicChain) -> bool {
+        self.pipe == other.pipe
+            && self.hp_accumulator == other.hp_accumulator
+            && self.lp_accumulator == other.lp_accumulator
     }
 
     /// The chain as the product of Table 2's element matrices, one by one (the reference
@@ -333,7 +369,18 @@ impl HydraulicChain {
     /// Closes the chain with `Q1 = A1 v`, `Q12 = A2 v` and returns the strut's impedance and
     /// motor flow per unit compression velocity at `s = jω` (MODEL.md §4, boundary).
     pub fn strut(&self, omega: f64) -> Result<StrutResponse, ModelError> {
-        let (to_motor, t) = self.halves(&self.elements_jw(omega));
+        self.strut_with(omega, None)
+    }
+
+    /// [`HydraulicChain::strut`] with the [`SharedElements`] at `omega` given (bit for bit
+    /// the same result). `shared` must come from a chain that
+    /// [`HydraulicChain::shares_elements_with`] this one, at the same `omega`.
+    pub fn strut_with(
+        &self,
+        omega: f64,
+        shared: Option<&SharedElements>,
+    ) -> Result<StrutResponse, ModelError> {
+        let (to_motor, t) = self.halves(&self.elements_jw(omega, shared));
         let (a1, a2) = (self.piston_area, self.annulus_area);
         // P1 = (Q12 − T22 Q1) / T21, P12 = T11 P1 + T12 Q1, per unit v.
         let p1 = (a2 - t.d * a1) / t.c;
@@ -439,7 +486,7 @@ mod tests {
             for f in [1e-152, 1e-6, 0.5, 3.0, 17.0, 80.0, 1e5] {
                 let omega = 2.0 * PI * f;
                 let s = C64::new(0.0, omega);
-                let (a, b) = (chain.elements_jw(omega), chain.elements(s));
+                let (a, b) = (chain.elements_jw(omega, None), chain.elements(s));
                 assert_eq!(a.hp_admittance, b.hp_admittance);
                 assert_eq!(a.lp_admittance, b.lp_admittance);
                 assert_eq!(a.motor_impedance, b.motor_impedance);

@@ -29,7 +29,7 @@ pub mod passive;
 
 pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, SolverPath};
-pub use hydraulic::{HydraulicChain, StrutResponse};
+pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};
 pub use params::{
     AntiRollBarParams, BarGeometry, HiirsParams, SideParams, Suspension, SuspensionKind,
     TraditionalParams, VehicleParams,

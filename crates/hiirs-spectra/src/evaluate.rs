@@ -2,9 +2,11 @@
 //! integrated by the adaptive quadrature of [`crate::quadrature`].
 
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
 use hiirs_model::{
-    FrequencyResponse, HalfCar, PassiveStrut, SolverPath, Suspension, VehicleParams, C64,
+    FrequencyResponse, HalfCar, HydraulicChain, PassiveStrut, SharedElements, SolverPath,
+    Suspension, VehicleParams, C64,
 };
 use serde::{Deserialize, Serialize};
 
@@ -77,6 +79,30 @@ pub struct Evaluator {
     grid: LogGrid,
     cached_road: Vec<(f64, f64)>,
     coherence: CoherenceTable,
+    /// The pipe and accumulators of the first HIIRS car evaluated, at the initial nodes:
+    /// the cars that share them (all the designs of a search over bore, motor and load)
+    /// do not recompute them there.
+    shared: OnceLock<SharedAtNodes>,
+}
+
+/// A chain's [`SharedElements`] at the quadrature's initial nodes.
+#[derive(Debug, Clone)]
+struct SharedAtNodes {
+    chain: HydraulicChain,
+    elements: Vec<SharedElements>,
+}
+
+impl SharedAtNodes {
+    fn new(chain: &HydraulicChain, nodes: &[f64]) -> Self {
+        SharedAtNodes {
+            chain: chain.clone(),
+            // The same ω as the integrand's at these nodes.
+            elements: nodes
+                .iter()
+                .map(|&f| chain.shared_elements(2.0 * PI * f))
+                .collect(),
+        }
+    }
 }
 
 impl Evaluator {
@@ -104,6 +130,7 @@ impl Evaluator {
             grid,
             cached_road,
             coherence,
+            shared: OnceLock::new(),
         })
     }
 
@@ -139,6 +166,15 @@ impl Evaluator {
         // The split solve of a symmetric car gives the right side's responses as the left
         // side's with the two road inputs swapped, bit for bit: their densities are copied.
         let mirrored = car.path() == SolverPath::Symmetric;
+        let shared = car.chain().and_then(|chain| {
+            let cache = self
+                .shared
+                .get_or_init(|| SharedAtNodes::new(chain, &self.grid.initial_nodes()));
+            cache
+                .chain
+                .shares_elements_with(chain)
+                .then_some(&cache.elements)
+        });
         let result = self.grid.integrate(
             self.tolerance,
             self.max_evaluations,
@@ -151,7 +187,11 @@ impl Evaluator {
                         (sd, sd * self.coherence.coherence(f))
                     }
                 };
-                let r = car.frequency_response(2.0 * PI * f)?;
+                let at_node = match (cached, shared) {
+                    (Some(k), Some(elements)) => Some(&elements[k]),
+                    _ => None,
+                };
+                let r = car.frequency_response_with(2.0 * PI * f, at_node)?;
                 Ok::<_, SpectraError>(densities(&r, f, sd, sx, mirrored))
             },
         )?;
@@ -304,6 +344,49 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) ->
 mod tests {
     use super::*;
     use hiirs_model::{HiirsParams, PassiveNetwork, TraditionalParams};
+
+    /// An evaluator that has cached the first chain's pipe and accumulators gives every
+    /// later car — sharing them or not — bit for bit the indices of a fresh evaluator.
+    #[test]
+    fn shared_chain_elements_change_no_index() {
+        use crate::{Band, RoadParams};
+        let fresh = || Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap();
+        let v = VehicleParams::default();
+        let designs = [
+            HiirsParams::default(),
+            HiirsParams {
+                cylinder_bore: 0.02,
+                external_resistance: 40.0,
+                motor_displacement: 3e-5,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                pipe_length: 2.0,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                lp_precharge_volume: 2.0 * HiirsParams::default().lp_precharge_volume,
+                ..HiirsParams::default()
+            },
+        ];
+        let reused = fresh();
+        for h in designs {
+            let car = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
+            assert_eq!(
+                reused.evaluate(&car).unwrap(),
+                fresh().evaluate(&car).unwrap()
+            );
+        }
+        let first = reused.shared.get().unwrap();
+        let other_pipe = HydraulicChain::new(&designs[2]).unwrap();
+        assert!(first
+            .chain
+            .shares_elements_with(&HydraulicChain::new(&designs[1]).unwrap()));
+        assert!(!first.chain.shares_elements_with(&other_pipe));
+        assert!(!first
+            .chain
+            .shares_elements_with(&HydraulicChain::new(&designs[3]).unwrap()));
+    }
 
     /// The mirrored densities of a symmetric car are bit for bit the computed ones, for the
     /// HIIRS, a passive modal strut and the TS.
