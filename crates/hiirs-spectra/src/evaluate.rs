@@ -377,6 +377,18 @@ mod tests {
                 fresh().evaluate(&car).unwrap()
             );
         }
+        // Cached (a fresh evaluator caches its first car's chain) against computed at every
+        // node (an evaluator that cached another pipe first).
+        let primed = fresh();
+        let other = HalfCar::new(v, Suspension::Hiirs(designs[2])).unwrap();
+        primed.evaluate(&other).unwrap();
+        for h in &designs[..2] {
+            let car = HalfCar::new(v, Suspension::Hiirs(*h)).unwrap();
+            assert_eq!(
+                primed.evaluate(&car).unwrap(),
+                fresh().evaluate(&car).unwrap()
+            );
+        }
         let first = reused.shared.get().unwrap();
         let other_pipe = HydraulicChain::new(&designs[2]).unwrap();
         assert!(first
