@@ -2,8 +2,12 @@
 //! integrated by the adaptive quadrature of [`crate::quadrature`].
 
 use std::f64::consts::PI;
+use std::sync::OnceLock;
 
-use hiirs_model::{FrequencyResponse, HalfCar, PassiveStrut, Suspension, VehicleParams, C64};
+use hiirs_model::{
+    FrequencyResponse, HalfCar, HydraulicChain, PassiveStrut, SharedElements, SolverPath,
+    Suspension, VehicleParams, C64,
+};
 use serde::{Deserialize, Serialize};
 
 use crate::quadrature::LogGrid;
@@ -75,6 +79,30 @@ pub struct Evaluator {
     grid: LogGrid,
     cached_road: Vec<(f64, f64)>,
     coherence: CoherenceTable,
+    /// The pipe and accumulators of the first HIIRS car evaluated, at the initial nodes:
+    /// the cars that share them (all the designs of a search over bore, motor and load)
+    /// do not recompute them there.
+    shared: OnceLock<SharedAtNodes>,
+}
+
+/// A chain's [`SharedElements`] at the quadrature's initial nodes.
+#[derive(Debug, Clone)]
+struct SharedAtNodes {
+    chain: HydraulicChain,
+    elements: Vec<SharedElements>,
+}
+
+impl SharedAtNodes {
+    fn new(chain: &HydraulicChain, nodes: &[f64]) -> Self {
+        SharedAtNodes {
+            chain: chain.clone(),
+            // The same ω as the integrand's at these nodes.
+            elements: nodes
+                .iter()
+                .map(|&f| chain.shared_elements(2.0 * PI * f))
+                .collect(),
+        }
+    }
 }
 
 impl Evaluator {
@@ -102,6 +130,7 @@ impl Evaluator {
             grid,
             cached_road,
             coherence,
+            shared: OnceLock::new(),
         })
     }
 
@@ -134,6 +163,18 @@ impl Evaluator {
 
     /// The indices of `car` on this road.
     pub fn evaluate(&self, car: &HalfCar) -> Result<Indices, SpectraError> {
+        // The split solve of a symmetric car gives the right side's responses as the left
+        // side's with the two road inputs swapped, bit for bit: their densities are copied.
+        let mirrored = car.path() == SolverPath::Symmetric;
+        let shared = car.chain().and_then(|chain| {
+            let cache = self
+                .shared
+                .get_or_init(|| SharedAtNodes::new(chain, &self.grid.initial_nodes()));
+            cache
+                .chain
+                .shares_elements_with(chain)
+                .then_some(&cache.elements)
+        });
         let result = self.grid.integrate(
             self.tolerance,
             self.max_evaluations,
@@ -146,8 +187,12 @@ impl Evaluator {
                         (sd, sd * self.coherence.coherence(f))
                     }
                 };
-                let r = car.frequency_response(2.0 * PI * f)?;
-                Ok::<_, SpectraError>(densities(&r, f, sd, sx))
+                let at_node = match (cached, shared) {
+                    (Some(k), Some(elements)) => Some(&elements[k]),
+                    _ => None,
+                };
+                let r = car.frequency_response_with(2.0 * PI * f, at_node)?;
+                Ok::<_, SpectraError>(densities(&r, f, sd, sx, mirrored))
             },
         )?;
         if !result.converged {
@@ -246,8 +291,10 @@ pub fn cross_psd_re(a: [C64; 2], b: [C64; 2], sd: f64, sx: f64) -> f64 {
         .re
 }
 
-/// The integrated spectral densities at `f`.
-fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {
+/// The integrated spectral densities at `f`. With `mirrored`, the right side's responses
+/// are the left side's with the inputs swapped, and their densities are not recomputed.
+#[inline]
+fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) -> [f64; COMPONENTS] {
     let w2 = r.omega * r.omega;
     let bounce = output_psd(r.displacement[2], sd, sx) * w2 * w2;
     let roll = output_psd(r.displacement[3], sd, sx) * w2 * w2;
@@ -261,20 +308,135 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENT
     let [z_b, z_r] = r.modal_strut_impedance;
     let dissipated =
         2.0 * (z_b.re * output_psd(in_phase, sd, sx) + z_r.re * output_psd(anti_phase, sd, sx));
+    let tire_left = output_psd(r.tire_load[0], sd, sx);
+    let flow_left = output_psd(r.motor_flow[0], sd, sx);
+    let piston_left = output_psd(r.chamber_pressure[0], sd, sx);
+    let annulus_left = output_psd(r.chamber_pressure[1], sd, sx);
+    let [tire_right, flow_right, piston_right, annulus_right] = if mirrored {
+        [tire_left, flow_left, piston_left, annulus_left]
+    } else {
+        [
+            output_psd(r.tire_load[1], sd, sx),
+            output_psd(r.motor_flow[1], sd, sx),
+            output_psd(r.chamber_pressure[2], sd, sx),
+            output_psd(r.chamber_pressure[3], sd, sx),
+        ]
+    };
     [
         wk * wk * bounce,
         we * we * roll,
         bounce,
         roll,
-        output_psd(r.tire_load[0], sd, sx),
-        output_psd(r.tire_load[1], sd, sx),
-        output_psd(r.motor_flow[0], sd, sx),
-        output_psd(r.motor_flow[1], sd, sx),
+        tire_left,
+        tire_right,
+        flow_left,
+        flow_right,
         cross_psd_re(r.motor_flow[0], r.motor_flow[1], sd, sx),
         dissipated,
-        output_psd(r.chamber_pressure[0], sd, sx),
-        output_psd(r.chamber_pressure[1], sd, sx),
-        output_psd(r.chamber_pressure[2], sd, sx),
-        output_psd(r.chamber_pressure[3], sd, sx),
+        piston_left,
+        annulus_left,
+        piston_right,
+        annulus_right,
     ]
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use hiirs_model::{HiirsParams, PassiveNetwork, TraditionalParams};
+
+    /// An evaluator that has cached the first chain's pipe and accumulators gives every
+    /// later car — sharing them or not — bit for bit the indices of a fresh evaluator.
+    #[test]
+    fn shared_chain_elements_change_no_index() {
+        use crate::{Band, RoadParams};
+        let fresh = || Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap();
+        let v = VehicleParams::default();
+        let designs = [
+            HiirsParams::default(),
+            HiirsParams {
+                cylinder_bore: 0.02,
+                external_resistance: 40.0,
+                motor_displacement: 3e-5,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                pipe_length: 2.0,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                lp_precharge_volume: 2.0 * HiirsParams::default().lp_precharge_volume,
+                ..HiirsParams::default()
+            },
+        ];
+        let reused = fresh();
+        for h in designs {
+            let car = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
+            assert_eq!(
+                reused.evaluate(&car).unwrap(),
+                fresh().evaluate(&car).unwrap()
+            );
+        }
+        // Cached (a fresh evaluator caches its first car's chain) against computed at every
+        // node (an evaluator that cached another pipe first).
+        let primed = fresh();
+        let other = HalfCar::new(v, Suspension::Hiirs(designs[2])).unwrap();
+        primed.evaluate(&other).unwrap();
+        for h in &designs[..2] {
+            let car = HalfCar::new(v, Suspension::Hiirs(*h)).unwrap();
+            assert_eq!(
+                primed.evaluate(&car).unwrap(),
+                fresh().evaluate(&car).unwrap()
+            );
+        }
+        let first = reused.shared.get().unwrap();
+        let other_pipe = HydraulicChain::new(&designs[2]).unwrap();
+        assert!(first
+            .chain
+            .shares_elements_with(&HydraulicChain::new(&designs[1]).unwrap()));
+        assert!(!first.chain.shares_elements_with(&other_pipe));
+        assert!(!first
+            .chain
+            .shares_elements_with(&HydraulicChain::new(&designs[3]).unwrap()));
+    }
+
+    /// The mirrored densities of a symmetric car are bit for bit the computed ones, for the
+    /// HIIRS, a passive modal strut and the TS.
+    #[test]
+    fn mirrored_densities_are_the_computed_ones() {
+        let v = VehicleParams::default();
+        let cars = [
+            HalfCar::new(v, Suspension::Hiirs(HiirsParams::default())).unwrap(),
+            HalfCar::new(
+                v,
+                Suspension::Hiirs(HiirsParams {
+                    cylinder_bore: 0.012,
+                    ..HiirsParams::default()
+                }),
+            )
+            .unwrap(),
+            HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).unwrap(),
+            HalfCar::with_passive(
+                v,
+                PassiveStrut::modal(
+                    PassiveNetwork::damper(1500.0),
+                    PassiveNetwork::damper(4000.0),
+                    2e4,
+                ),
+            )
+            .unwrap(),
+        ];
+        for car in &cars {
+            assert_eq!(car.path(), SolverPath::Symmetric);
+            let mut f = 0.5;
+            while f < 80.0 {
+                let r = car.frequency_response(2.0 * PI * f).unwrap();
+                let (sd, sx) = (1e-4 / f, 0.3e-4 / f);
+                let direct = densities(&r, f, sd, sx, false);
+                assert_eq!(densities(&r, f, sd, sx, true), direct, "{f} Hz");
+                assert!(direct[5] > 0.0);
+                f *= 1.37;
+            }
+        }
+    }
 }
