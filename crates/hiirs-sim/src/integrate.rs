@@ -112,6 +112,13 @@ pub struct Outcome {
     pub stats: Stats,
 }
 
+/// Newton's convergence test, as a fraction of the error test's weights (diffsol's default
+/// is 0.2). At 0.2 the energy balance scattered up to 1.3e-3 of the road work over the 5 cm,
+/// 0.5 m bump and 9.3e-4 over 8 s of TS road between runs that differed only in the
+/// Jacobian's rounding; at 0.05 at most 6.6e-4 and 3.1e-4, for 18 % more right-hand sides on
+/// the HIIRS road (docs/nonlinear.md, Speed).
+const NEWTON_TOLERANCE: f64 = 0.05;
+
 type M = NalgebraMat<f64>;
 type V = NalgebraVec<f64>;
 type LS = NalgebraLU<f64>;
@@ -301,7 +308,7 @@ pub fn integrate<O: Ode>(
         evaluations: Cell::new(0),
         cache: RefCell::new((f64::NAN, vec![0.0; n], vec![0.0; n], false)),
         perturbed: RefCell::new((vec![0.0; n], vec![0.0; n])),
-        grouped: ode.jacobian_pattern().filter(|_| std::env::var("NOGROUP").is_err()).map(|pattern| {
+        grouped: ode.jacobian_pattern().map(|pattern| {
             let groups = GroupedJacobian::new(&pattern, scales.clone());
             RefCell::new((groups, vec![0.0; n * n]))
         }),
@@ -340,6 +347,7 @@ pub fn integrate<O: Ode>(
         .map_err(|e| failure(&e, t0, settings.h0, true))?;
     problem.ode_options.max_number_timesteps = usize::MAX;
     problem.ode_options.min_timestep = settings.h_min.max(f64::EPSILON);
+    problem.ode_options.nonlinear_solver_tolerance = NEWTON_TOLERANCE;
     let mut solver = problem
         .bdf::<LS>()
         .map_err(|e| failure(&e, t0, settings.h0, true))?;
