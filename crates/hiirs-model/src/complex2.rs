@@ -1,6 +1,8 @@
 //! Tiny fixed-size complex linear algebra: 2×2 transfer matrices of the hydraulic chain and
-//! the small dense solves of the half-car. Hand-rolled because the sizes are fixed and the
-//! hot loop runs a few hundred times per design evaluation.
+//! the small solves of the half-car (2×2 by Cramer's rule in the hot loop; the general 4×4 by
+//! nalgebra's LU).
+
+use nalgebra::DMatrix;
 
 use crate::C64;
 
@@ -67,54 +69,24 @@ pub fn solve2(m: &[[C64; 2]; 2], r: [C64; 2]) -> Option<[C64; 2]> {
     ])
 }
 
-/// Solves the complex `N×N` system `A X = B` with `K` right-hand sides by Gaussian
-/// elimination with partial pivoting, in place. `None` for a (numerically) singular `A`.
+/// Solves the complex `N×N` system `A X = B` with `K` right-hand sides (nalgebra's LU with
+/// partial pivoting). `None` for a (numerically) singular `A`: a pivot below 1e-14 of the
+/// largest entry.
 pub fn solve_dense<const N: usize, const K: usize>(
-    mut a: [[C64; N]; N],
-    mut b: [[C64; K]; N],
+    a: [[C64; N]; N],
+    b: [[C64; K]; N],
 ) -> Option<[[C64; K]; N]> {
-    // Squared moduli throughout (no `hypot`): the same pivots and the same test.
-    let scale_sq = a
+    let scale = a
         .iter()
         .flat_map(|row| row.iter())
-        .fold(0.0f64, |m, z| m.max(z.norm_sqr()));
-    for col in 0..N {
-        let pivot = (col..N)
-            .max_by(|&i, &j| a[i][col].norm_sqr().total_cmp(&a[j][col].norm_sqr()))
-            .unwrap_or(col);
-        let regular = a[pivot][col].norm_sqr() > 1e-28 * scale_sq;
-        if !regular {
-            return None;
-        }
-        a.swap(col, pivot);
-        b.swap(col, pivot);
-        let inv = 1.0 / a[col][col];
-        for row in col + 1..N {
-            let factor = a[row][col] * inv;
-            if factor == C64::new(0.0, 0.0) {
-                continue;
-            }
-            for k in col..N {
-                let v = a[col][k];
-                a[row][k] -= factor * v;
-            }
-            for k in 0..K {
-                let v = b[col][k];
-                b[row][k] -= factor * v;
-            }
-        }
+        .fold(0.0f64, |m, z| m.max(z.norm_sqr()))
+        .sqrt();
+    let lu = DMatrix::from_fn(N, N, |i, j| a[i][j]).lu();
+    if !lu.u().diagonal().iter().all(|d| d.norm() > 1e-14 * scale) {
+        return None;
     }
-    let mut x = [[C64::new(0.0, 0.0); K]; N];
-    for row in (0..N).rev() {
-        for k in 0..K {
-            let mut acc = b[row][k];
-            for j in row + 1..N {
-                acc -= a[row][j] * x[j][k];
-            }
-            x[row][k] = acc / a[row][row];
-        }
-    }
-    Some(x)
+    let x = lu.solve(&DMatrix::from_fn(N, K, |i, k| b[i][k]))?;
+    Some(std::array::from_fn(|i| std::array::from_fn(|k| x[(i, k)])))
 }
 
 #[cfg(test)]
