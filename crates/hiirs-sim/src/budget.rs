@@ -23,7 +23,7 @@ pub const MAX_STEPS: f64 = 1e8;
 /// 2.5 for the TS (the own TR-BDF2 it replaced took 11 for the HIIRS).
 const STEPS_PER_SAMPLE: f64 = 12.0;
 /// Steps per period of the fastest hydraulic mode once it dominates, an upper bound (the
-/// own TR-BDF2 took 51–63 at β = 3e10 and 1e12 Pa; the BDF, L-stable on the stiff fluid,
+/// own TR-BDF2 took 51–63 at β = 3e10 and 1e12 Pa; the BDF, stiffly stable on the fluid,
 /// 31 and 6.5 attempted steps per period on the 5 s road).
 const STEPS_PER_HYDRAULIC_PERIOD: f64 = 60.0;
 /// Steps per period of a harmonic input faster than the output rate (the error control
