@@ -20,21 +20,34 @@
 //! ```
 #![warn(missing_docs)]
 
-pub mod budget;
-pub mod compare;
+// Always built: the `[simulation]` parameters, the fluid law and the error type, which
+// hiirs-config needs. The model, the integrator and what runs it need the `integrator`
+// feature (diffsol), on by default and enabled by every crate that simulates.
 pub mod error;
 pub mod fluid;
-pub mod integrate;
-pub mod jacobian;
-pub mod model;
 pub mod params;
+
+#[cfg(feature = "integrator")]
+pub mod budget;
+#[cfg(feature = "integrator")]
+pub mod compare;
+#[cfg(feature = "integrator")]
+pub mod integrate;
+#[cfg(feature = "integrator")]
+pub mod jacobian;
+#[cfg(feature = "integrator")]
+pub mod model;
+#[cfg(feature = "integrator")]
 pub mod simulate;
 
+#[cfg(feature = "integrator")]
 pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
 pub use error::SimError;
 pub use fluid::{Fluid, FluidParams};
+#[cfg(feature = "integrator")]
 pub use model::{Excitation, System};
 pub use params::NonlinearParams;
+#[cfg(feature = "integrator")]
 pub use simulate::{
     cavitation_share, indices_of, rig_impedance, setup, simulate, EnergyBalance, InputSpec, Record,
     Scenario, Setup, SimIndices, SimResult, Weighting,
