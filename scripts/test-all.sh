@@ -10,10 +10,14 @@ target=$(cargo metadata --format-version 1 --no-deps | python3 -c 'import json, 
 
 echo "== Rust tests"
 cargo test --workspace --release --locked
+# The steps below run what `cargo test` built: the binary and the examples, with the
+# workspace's features. (`cargo run -p X` or `cargo build -p X` would resolve the features of
+# X alone and compile most dependencies and every hiirs crate a second time.)
+cargo build --workspace --release --locked --bins --examples
 
 echo "== library examples"
 for example in evaluate front calibrate study; do
-  cargo run -p hiirs-study --release --locked --quiet --example "$example" > "$target/example-$example.out"
+  "$target/release/examples/$example" > "$target/example-$example.out"
   echo "example $example: $(wc -l < "$target/example-$example.out") lines"
 done
 
@@ -25,11 +29,10 @@ if ! [ -x /usr/bin/chromium ] || ! [ -x /usr/bin/chromedriver ]; then
   apt-get update -qq
   DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium chromium-driver >/dev/null
 fi
-cargo build --release --locked -p hiirs
 "$target/release/hiirs" reproduce --quick --quiet --out "$target/test-report"
 python3 scripts/check-report.py "$target/test-report" --screenshot "$target/test-report/screenshot.png"
 python3 scripts/check-explorer.py --hiirs "$target/release/hiirs" --screenshot "$target/explorer.png"
 
 echo "== the explorer under load (loopback, bounded: 32 clients, 5000 requests)"
-cargo run --release --locked --quiet -p hiirs-serve --example load -- "$target/release/hiirs" 32 5000
+"$target/release/examples/load" "$target/release/hiirs" 32 5000
 echo "all tests passed"
