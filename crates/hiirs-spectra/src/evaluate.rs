@@ -1,8 +1,9 @@
 //! The performance indices of a half-car on the random road (Eqs. 18–27, MODEL.md §3, §5),
 //! integrated by the adaptive quadrature of [`crate::quadrature`].
 
+use std::collections::HashMap;
 use std::f64::consts::PI;
-use std::sync::OnceLock;
+use std::sync::{Arc, OnceLock, PoisonError, RwLock};
 
 use hiirs_model::{
     FrequencyResponse, HalfCar, HydraulicChain, PassiveStrut, SharedElements, SolverPath,
@@ -10,7 +11,7 @@ use hiirs_model::{
 };
 use serde::{Deserialize, Serialize};
 
-use crate::quadrature::LogGrid;
+use crate::quadrature::{LogGrid, PanelId, NODES_PER_PANEL};
 use crate::road::{Band, CoherenceTable, RoadParams, RoadSpectrum};
 use crate::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, BREAKPOINTS, ROLL_FACTOR};
 use crate::SpectraError;
@@ -83,6 +84,55 @@ pub struct Evaluator {
     /// the cars that share them (all the designs of a search over bore, motor and load)
     /// do not recompute them there.
     shared: OnceLock<SharedAtNodes>,
+    /// The same for the refined panels, filled as the integrations first reach them.
+    refined: RefinedPanels,
+}
+
+/// At most this many refined panels are kept (about 1.7 kB each); the panels reached after
+/// that are computed without the cache.
+const MAX_REFINED_PANELS: usize = 8192;
+
+/// The design-independent values at the nodes of the quadrature's refined panels: the road
+/// densities, and the pipe and accumulators of the [`SharedAtNodes`] chain. The same panel
+/// has the same nodes in every integration ([`LogGrid::panel_frequencies`]), and the designs
+/// of a search mostly refine the same panels (near their resonances), so each is computed
+/// once, not once per design. A clone starts empty.
+#[derive(Default)]
+struct RefinedPanels {
+    panels: RwLock<HashMap<PanelId, Arc<RefinedPanel>>>,
+}
+
+impl Clone for RefinedPanels {
+    fn clone(&self) -> Self {
+        RefinedPanels::default()
+    }
+}
+
+impl std::fmt::Debug for RefinedPanels {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let n = self.panels.read().map_or(0, |p| p.len());
+        write!(f, "RefinedPanels({n} panels)")
+    }
+}
+
+/// One refined panel's nodes (Hz), the road `(S_D, S_X)` there and, once a sharing car
+/// asks, the [`SharedAtNodes`] chain's elements there.
+struct RefinedPanel {
+    frequencies: [f64; NODES_PER_PANEL],
+    road: [(f64, f64); NODES_PER_PANEL],
+    elements: OnceLock<Box<[SharedElements; NODES_PER_PANEL]>>,
+}
+
+impl RefinedPanel {
+    fn elements(&self, chain: &HydraulicChain) -> &[SharedElements; NODES_PER_PANEL] {
+        self.elements.get_or_init(|| {
+            // The same ω as the integrand's at these nodes.
+            Box::new(
+                self.frequencies
+                    .map(|f| chain.shared_elements(2.0 * PI * f)),
+            )
+        })
+    }
 }
 
 /// A chain's [`SharedElements`] at the quadrature's initial nodes.
@@ -131,7 +181,44 @@ impl Evaluator {
             cached_road,
             coherence,
             shared: OnceLock::new(),
+            refined: RefinedPanels::default(),
         })
+    }
+
+    /// The road density and coherence at `f` off the initial nodes.
+    fn road_at(&self, f: f64) -> (f64, f64) {
+        let sd = self.road.auto_psd(f);
+        (sd, sd * self.coherence.coherence(f))
+    }
+
+    /// The cached values of a refined panel, computed on first use; `None` when the panel is
+    /// untracked or the cache is full.
+    fn refined_panel(&self, id: PanelId) -> Option<Arc<RefinedPanel>> {
+        let read = |p: &HashMap<PanelId, Arc<RefinedPanel>>| p.get(&id).cloned();
+        if let Some(panel) = read(
+            &self
+                .refined
+                .panels
+                .read()
+                .unwrap_or_else(PoisonError::into_inner),
+        ) {
+            return Some(panel);
+        }
+        let frequencies = self.grid.panel_frequencies(id)?;
+        let panel = Arc::new(RefinedPanel {
+            frequencies,
+            road: frequencies.map(|f| self.road_at(f)),
+            elements: OnceLock::new(),
+        });
+        let mut panels = self
+            .refined
+            .panels
+            .write()
+            .unwrap_or_else(PoisonError::into_inner);
+        if panels.len() >= MAX_REFINED_PANELS {
+            return None;
+        }
+        Some(panels.entry(id).or_insert(panel).clone())
     }
 
     /// The road spectrum.
@@ -161,40 +248,54 @@ impl Evaluator {
         self.evaluate(&car)
     }
 
-    /// The indices of `car` on this road.
-    pub fn evaluate(&self, car: &HalfCar) -> Result<Indices, SpectraError> {
+    /// The quadrature of `car`'s densities; with `cached`, the design-independent values at
+    /// the nodes come from the evaluator's caches (bit for bit the same integrals).
+    fn integrate(
+        &self,
+        car: &HalfCar,
+        cached: bool,
+    ) -> Result<crate::quadrature::Quadrature<COMPONENTS>, SpectraError> {
         // The split solve of a symmetric car gives the right side's responses as the left
         // side's with the two road inputs swapped, bit for bit: their densities are copied.
         let mirrored = car.path() == SolverPath::Symmetric;
-        let shared = car.chain().and_then(|chain| {
+        let shared = car.chain().filter(|_| cached).and_then(|chain| {
             let cache = self
                 .shared
                 .get_or_init(|| SharedAtNodes::new(chain, &self.grid.initial_nodes()));
-            cache
-                .chain
-                .shares_elements_with(chain)
-                .then_some(&cache.elements)
+            cache.chain.shares_elements_with(chain).then_some(cache)
         });
-        let result = self.grid.integrate(
+        // The refined panel whose nodes are being evaluated.
+        let mut refined: Option<(PanelId, Arc<RefinedPanel>)> = None;
+        self.grid.integrate(
             self.tolerance,
             self.max_evaluations,
             &SCALE_OF,
-            |f, cached| {
-                let (sd, sx) = match cached {
-                    Some(k) => self.cached_road[k],
+            |f, node| {
+                let ((sd, sx), at_node) = match node.initial_index() {
+                    Some(k) => (self.cached_road[k], shared.map(|s| &s.elements[k])),
+                    None if !cached => (self.road_at(f), None),
                     None => {
-                        let sd = self.road.auto_psd(f);
-                        (sd, sd * self.coherence.coherence(f))
+                        if refined.as_ref().map(|r| r.0) != Some(node.panel) {
+                            refined = self.refined_panel(node.panel).map(|p| (node.panel, p));
+                        }
+                        match &refined {
+                            Some((_, panel)) => (
+                                panel.road[node.index],
+                                shared.map(|s| &panel.elements(&s.chain)[node.index]),
+                            ),
+                            None => (self.road_at(f), None),
+                        }
                     }
-                };
-                let at_node = match (cached, shared) {
-                    (Some(k), Some(elements)) => Some(&elements[k]),
-                    _ => None,
                 };
                 let r = car.frequency_response_with(2.0 * PI * f, at_node)?;
                 Ok::<_, SpectraError>(densities(&r, f, sd, sx, mirrored))
             },
-        )?;
+        )
+    }
+
+    /// The indices of `car` on this road.
+    pub fn evaluate(&self, car: &HalfCar) -> Result<Indices, SpectraError> {
+        let result = self.integrate(car, true)?;
         if !result.converged {
             return Err(SpectraError::NotConverged {
                 tolerance: self.tolerance,
@@ -398,6 +499,42 @@ mod tests {
         assert!(!first
             .chain
             .shares_elements_with(&HydraulicChain::new(&designs[3]).unwrap()));
+    }
+
+    /// The refined panels' cached road and chain elements change no integral: small bores
+    /// (which refine deep), a car with another pipe and a TS, on an evaluator whose caches
+    /// earlier cars filled, integrate bit for bit as when every node is computed.
+    #[test]
+    fn refined_panel_cache_changes_no_integral() {
+        use crate::{Band, RoadParams};
+        let e = Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap();
+        let v = VehicleParams::default();
+        let hiirs = |cylinder_bore, pipe_length| {
+            let h = HiirsParams {
+                cylinder_bore,
+                pipe_length,
+                ..HiirsParams::default()
+            };
+            HalfCar::new(v, Suspension::Hiirs(h)).unwrap()
+        };
+        let pipe = HiirsParams::default().pipe_length;
+        let cars = [
+            hiirs(0.01, pipe),
+            hiirs(0.012, pipe),
+            hiirs(0.01, 2.0 * pipe),
+            hiirs(0.02, pipe),
+            HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).unwrap(),
+        ];
+        for round in 0..2 {
+            for car in &cars {
+                let computed = e.integrate(car, false).unwrap();
+                assert!(computed.evaluations > e.grid.initial_nodes().len());
+                assert_eq!(e.integrate(car, true).unwrap(), computed, "round {round}");
+            }
+        }
+        let panels = e.refined.panels.read().unwrap();
+        assert!(!panels.is_empty());
+        assert!(panels.values().any(|p| p.elements.get().is_some()));
     }
 
     /// The mirrored densities of a symmetric car are bit for bit the computed ones, for the

@@ -56,10 +56,65 @@ pub struct Quadrature<const N: usize> {
 
 #[derive(Debug, Clone, Copy)]
 struct Panel<const N: usize> {
+    id: PanelId,
     lo: f64,
     hi: f64,
     value: [f64; N],
     error: [f64; N],
+}
+
+/// Which panel of a [`LogGrid`] a node lies in: an initial panel, or one reached from it by
+/// bisections. The same panel of the same grid has the same nodes, bit for bit, in every
+/// integration, so callers may cache whatever is integrand-independent at a refined panel's
+/// nodes too ([`LogGrid::panel_frequencies`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub struct PanelId {
+    /// Index of the initial panel it lies in.
+    initial: u32,
+    /// The bisections from the initial panel, heap-numbered: 1 is the initial panel, the
+    /// halves of `p` are `2p` (lower) and `2p + 1` (upper); 0 once deeper than 62 halvings.
+    path: u64,
+}
+
+impl PanelId {
+    /// Whether the panel is known (not deeper than 62 halvings of an initial panel).
+    pub fn is_tracked(&self) -> bool {
+        self.path != 0
+    }
+
+    /// Number of halvings from its initial panel.
+    pub fn depth(&self) -> u32 {
+        63 - self.path.leading_zeros()
+    }
+
+    fn half(&self, upper: bool) -> PanelId {
+        let path = if self.path >> 62 != 0 {
+            0
+        } else {
+            2 * self.path + upper as u64
+        };
+        PanelId {
+            initial: self.initial,
+            path,
+        }
+    }
+}
+
+/// A node of the integration: its panel and its place among the panel's
+/// [`NODES_PER_PANEL`] nodes (the order of [`LogGrid::panel_frequencies`]).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Node {
+    /// The panel.
+    pub panel: PanelId,
+    /// The node's index in the panel.
+    pub index: usize,
+}
+
+impl Node {
+    /// The node's index into [`LogGrid::initial_nodes`] when it is one of them.
+    pub fn initial_index(&self) -> Option<usize> {
+        (self.panel.path == 1).then_some(self.panel.initial as usize * NODES_PER_PANEL + self.index)
+    }
 }
 
 /// The initial partition of `[ln f_min, ln f_max]` and its nodes: it does not depend on the
@@ -107,9 +162,30 @@ impl LogGrid {
         out
     }
 
-    /// Integrates `∫ g(f) df` over the band, where `g(f, cached)` returns `N` spectral
-    /// densities at `f`; `cached` is the index into [`LogGrid::initial_nodes`] when `f` is one
-    /// of them. `scale_of[i]` names the component whose magnitude also scales component `i`'s
+    /// The frequencies (Hz) of a panel's nodes, bit for bit those the integration passes with
+    /// [`Node`]s of that panel; `None` for an untracked panel or one not of this grid.
+    pub fn panel_frequencies(&self, id: PanelId) -> Option<[f64; NODES_PER_PANEL]> {
+        let p = id.initial as usize;
+        if !id.is_tracked() || p + 1 >= self.edges.len() {
+            return None;
+        }
+        let (mut lo, mut hi) = (self.edges[p], self.edges[p + 1]);
+        // The halvings from the root, most significant first, as `integrate` made them.
+        for bit in (0..id.depth()).rev() {
+            let mid = 0.5 * (lo + hi);
+            if (id.path >> bit) & 1 == 1 {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        Some(panel_nodes(lo, hi).map(f64::exp))
+    }
+
+    /// Integrates `∫ g(f) df` over the band, where `g(f, node)` returns `N` spectral
+    /// densities at `f`; `node` says where `f` lies ([`Node::initial_index`] is its index into
+    /// [`LogGrid::initial_nodes`] when it is one of them); a panel's nodes are evaluated one
+    /// after the other, in order. `scale_of[i]` names the component whose magnitude also scales component `i`'s
     /// tolerance (for quantities that may cancel, such as a cross-spectrum); use `i` itself
     /// otherwise. Stops when every component's error is below `tolerance` times its scale, or
     /// when `max_evaluations` is reached (then `converged` is false).
@@ -118,12 +194,16 @@ impl LogGrid {
         tolerance: f64,
         max_evaluations: usize,
         scale_of: &[usize; N],
-        mut g: impl FnMut(f64, Option<usize>) -> Result<[f64; N], E>,
+        mut g: impl FnMut(f64, Node) -> Result<[f64; N], E>,
     ) -> Result<Quadrature<N>, E> {
         let mut panels: Vec<Panel<N>> = Vec::with_capacity(self.panels() * 4);
         let mut evaluations = 0;
         for (p, w) in self.edges.windows(2).enumerate() {
-            let panel = eval_panel(w[0], w[1], |k, f| g(f, Some(p * NODES_PER_PANEL + k)))?;
+            let id = PanelId {
+                initial: p as u32,
+                path: 1,
+            };
+            let panel = eval_panel(id, w[0], w[1], &mut g)?;
             evaluations += NODES_PER_PANEL;
             panels.push(panel);
         }
@@ -162,10 +242,10 @@ impl LogGrid {
                 })
                 .max_by(|a, b| a.1.total_cmp(&b.1))
                 .expect("at least one panel");
-            let Panel { lo, hi, .. } = panels.swap_remove(worst);
+            let Panel { id, lo, hi, .. } = panels.swap_remove(worst);
             let mid = 0.5 * (lo + hi);
-            panels.push(eval_panel(lo, mid, |_, f| g(f, None))?);
-            panels.push(eval_panel(mid, hi, |_, f| g(f, None))?);
+            panels.push(eval_panel(id.half(false), lo, mid, &mut g)?);
+            panels.push(eval_panel(id.half(true), mid, hi, &mut g)?);
             evaluations += 2 * NODES_PER_PANEL;
         }
     }
@@ -185,9 +265,10 @@ fn panel_nodes(lo: f64, hi: f64) -> [f64; NODES_PER_PANEL] {
 }
 
 fn eval_panel<const N: usize, E>(
+    id: PanelId,
     lo: f64,
     hi: f64,
-    mut g: impl FnMut(usize, f64) -> Result<[f64; N], E>,
+    g: &mut impl FnMut(f64, Node) -> Result<[f64; N], E>,
 ) -> Result<Panel<N>, E> {
     let half = 0.5 * (hi - lo);
     let nodes = panel_nodes(lo, hi);
@@ -195,7 +276,13 @@ fn eval_panel<const N: usize, E>(
     let mut gauss = [0.0; N];
     for (k, &x) in nodes.iter().enumerate() {
         let f = x.exp();
-        let v = g(k, f)?;
+        let v = g(
+            f,
+            Node {
+                panel: id,
+                index: k,
+            },
+        )?;
         // Node k pairs with XGK[k / 2]; Gauss nodes are the odd XGK indices and the centre.
         let j = if k == 14 { 7 } else { k / 2 };
         let (wk, wg) = (WGK[j], if j % 2 == 1 { WG[j / 2] } else { 0.0 });
@@ -213,6 +300,7 @@ fn eval_panel<const N: usize, E>(
         error[i] = ((kronrod[i] - gauss[i]) * half).abs();
     }
     Ok(Panel {
+        id,
         lo,
         hi,
         value,
@@ -254,8 +342,8 @@ mod tests {
         let mut seen = vec![0usize; nodes.len()];
         let mut refined = 0;
         let r = grid
-            .integrate::<1, ()>(1e-8, 100_000, &[0], |f, cached| {
-                match cached {
+            .integrate::<1, ()>(1e-8, 100_000, &[0], |f, node| {
+                match node.initial_index() {
                     Some(k) => {
                         assert_eq!(nodes[k], f);
                         seen[k] += 1;
@@ -269,6 +357,39 @@ mod tests {
         assert!(seen.iter().all(|&n| n == 1), "{seen:?}");
         assert!(refined > 0);
         assert_eq!(r.evaluations, nodes.len() + refined);
+    }
+
+    /// Every node passed to the integrand is its panel's [`LogGrid::panel_frequencies`] node,
+    /// bit for bit, a panel's nodes come one after the other in order, and no panel is
+    /// evaluated twice.
+    #[test]
+    fn refined_panels_have_their_frequencies() {
+        let grid = LogGrid::new(0.5, 80.0, &[1.0, 12.5], 0.7);
+        let mut panels = Vec::new();
+        let r = grid
+            .integrate::<1, ()>(1e-10, 100_000, &[0], |f, node| {
+                let nodes = grid.panel_frequencies(node.panel).unwrap();
+                assert_eq!(nodes[node.index], f, "{node:?}");
+                if node.index == 0 {
+                    panels.push(node.panel);
+                } else {
+                    assert_eq!(panels.last(), Some(&node.panel));
+                }
+                Ok([1.0 / ((f - 17.0f64).powi(2) + 1e-4)])
+            })
+            .unwrap();
+        assert!(r.converged);
+        assert_eq!(panels.len() * NODES_PER_PANEL, r.evaluations);
+        assert!(panels.iter().any(|p| p.depth() >= 5), "{panels:?}");
+        let mut distinct = panels.clone();
+        distinct.sort_by_key(|p| (p.initial, p.path));
+        distinct.dedup();
+        assert_eq!(distinct.len(), panels.len());
+        let outside = PanelId {
+            initial: grid.panels() as u32,
+            path: 1,
+        };
+        assert_eq!(grid.panel_frequencies(outside), None);
     }
 
     #[test]
