@@ -32,6 +32,32 @@ pub fn constrained_dominates(a: &Individual, b: &Individual) -> bool {
     }
 }
 
+/// Which of `a`, `b` constrained-dominates the other, in one pass over the objectives:
+/// `Less` when `a` dominates `b`, `Greater` when `b` dominates `a`, `None` when neither
+/// (the same answers as [`constrained_dominates`] both ways).
+pub fn constrained_domination(a: &Individual, b: &Individual) -> Option<Ordering> {
+    match (a.is_feasible(), b.is_feasible()) {
+        (true, false) => Some(Ordering::Less),
+        (false, true) => Some(Ordering::Greater),
+        (false, false) => match a.violation.partial_cmp(&b.violation) {
+            Some(Ordering::Equal) | None => None,
+            o => o,
+        },
+        (true, true) => {
+            let (mut a_better, mut b_better) = (false, false);
+            for (&x, &y) in a.objectives.iter().zip(&b.objectives) {
+                a_better |= x < y;
+                b_better |= y < x;
+            }
+            match (a_better, b_better) {
+                (true, false) => Some(Ordering::Less),
+                (false, true) => Some(Ordering::Greater),
+                _ => None,
+            }
+        }
+    }
+}
+
 /// Deb's (2000) feasibility rules for a single objective (the first one): a feasible solution
 /// beats an infeasible one, of two infeasible ones the smaller violation wins, of two
 /// feasible ones the smaller objective wins. `Ordering::Less` means `a` is better.

@@ -1,10 +1,11 @@
 //! Property tests of the sorting and indicator routines on random point sets.
 
-use hiirs_optim::dominance::dominates;
+use hiirs_optim::dominance::{constrained_dominates, constrained_domination, dominates};
 use hiirs_optim::indicators::hypervolume;
 use hiirs_optim::survival::{crowding_distance, fast_non_dominated_sort};
 use hiirs_optim::Individual;
 use proptest::prelude::*;
+use std::cmp::Ordering;
 
 fn points(dim: usize) -> impl Strategy<Value = Vec<Vec<f64>>> {
     prop::collection::vec(prop::collection::vec(0.0f64..1.0, dim), 1..40)
@@ -37,6 +38,29 @@ proptest! {
             prop_assert!(d.iter().all(|v| *v >= 0.0));
             prop_assert!(d.iter().filter(|v| v.is_infinite()).count() >= front.len().min(2));
         }
+    }
+
+    /// The one-pass comparison gives constrained domination both ways, on coarse (tied)
+    /// objectives, NaN, feasible and infeasible individuals.
+    #[test]
+    fn one_pass_domination_is_both_directions(
+        a in prop::collection::vec(0u8..4, 3),
+        b in prop::collection::vec(0u8..4, 3),
+        ga in -1i8..3,
+        gb in -1i8..3,
+    ) {
+        let value = |k: u8| if k == 3 { f64::NAN } else { f64::from(k) };
+        let make = |o: &[u8], g: i8| {
+            Individual::new(vec![], o.iter().map(|&k| value(k)).collect(), vec![f64::from(g)])
+        };
+        let (a, b) = (make(&a, ga), make(&b, gb));
+        let expected = match (constrained_dominates(&a, &b), constrained_dominates(&b, &a)) {
+            (true, false) => Some(Ordering::Less),
+            (false, true) => Some(Ordering::Greater),
+            (false, false) => None,
+            (true, true) => unreachable!("domination is asymmetric"),
+        };
+        prop_assert_eq!(constrained_domination(&a, &b), expected);
     }
 
     /// The hypervolume does not change when the points are reversed or when dominated

@@ -1,4 +1,6 @@
-use crate::dominance::constrained_dominates;
+use std::cmp::Ordering;
+
+use crate::dominance::constrained_domination;
 use crate::Individual;
 
 /// Fast non-dominated sort (Deb et al. 2002, §III-A), `O(M N²)`, under constrained
@@ -13,12 +15,16 @@ pub fn fast_non_dominated_sort(population: &[Individual]) -> Vec<Vec<usize>> {
     let mut domination_count = vec![0usize; n];
     for p in 0..n {
         for q in (p + 1)..n {
-            if constrained_dominates(&population[p], &population[q]) {
-                dominated_by[p].push(q);
-                domination_count[q] += 1;
-            } else if constrained_dominates(&population[q], &population[p]) {
-                dominated_by[q].push(p);
-                domination_count[p] += 1;
+            match constrained_domination(&population[p], &population[q]) {
+                Some(Ordering::Less) => {
+                    dominated_by[p].push(q);
+                    domination_count[q] += 1;
+                }
+                Some(Ordering::Greater) => {
+                    dominated_by[q].push(p);
+                    domination_count[p] += 1;
+                }
+                _ => {}
             }
         }
     }
