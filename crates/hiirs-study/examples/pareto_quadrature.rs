@@ -14,6 +14,7 @@ use hiirs_model::{HalfCar, HiirsParams, Suspension, SuspensionKind};
 use hiirs_optim::{Evaluation, Executor, Nsga2, Problem, Termination};
 use hiirs_spectra::{Evaluator, Indices};
 use hiirs_study::front::{ParetoSettings, OBJECTIVES};
+use hiirs_study::paper::TABLE3;
 use hiirs_study::problem::DesignProblem;
 use hiirs_study::StudyError;
 use rand::{Rng, SeedableRng};
@@ -48,28 +49,30 @@ fn log_uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
     (lo.ln() + rng.random::<f64>() * (hi.ln() - lo.ln())).exp()
 }
 
-/// Random designs across Table 3, every fourth one at D_c 0.01–0.02.
+/// Random designs across Table 3 ([`TABLE3`]), every fourth one at D_c 0.01–0.02: the bore
+/// drawn first, then the other parameters in the table's order, log-uniform over ranges of a
+/// decade or more, uniform otherwise.
 fn table3_designs(n: usize) -> Vec<HiirsParams> {
+    const BORE: &str = "hiirs.cylinder_bore";
+    let (_, bore_lower, bore_upper) = TABLE3
+        .into_iter()
+        .find(|entry| entry.0 == BORE)
+        .expect("Table 3 lists the bore");
     let mut rng = ChaCha8Rng::seed_from_u64(41);
     (0..n)
         .map(|k| {
-            let bore = if k % 4 == 0 {
-                rng.random_range(0.01..0.02)
-            } else {
-                rng.random_range(0.01..0.07)
-            };
-            HiirsParams {
-                hp_precharge_pressure: log_uniform(&mut rng, 1e5, 3e6),
-                hp_precharge_volume: log_uniform(&mut rng, 1e-4, 1e-3),
-                lp_precharge_pressure: log_uniform(&mut rng, 1e5, 3e6),
-                lp_precharge_volume: log_uniform(&mut rng, 1e-4, 1e-3),
-                external_resistance: log_uniform(&mut rng, 0.5, 300.0),
-                cylinder_bore: bore,
-                motor_displacement: log_uniform(&mut rng, 5e-6, 1e-4),
-                pipe_diameter: rng.random_range(0.01..0.03),
-                system_pressure: log_uniform(&mut rng, 1e5, 3e6),
-                ..HiirsParams::default()
+            let upper = if k % 4 == 0 { 0.02 } else { bore_upper };
+            let bore = rng.random_range(bore_lower..upper);
+            let mut config = Config::default();
+            for (key, lower, upper) in TABLE3 {
+                let value = match key {
+                    BORE => bore,
+                    _ if upper / lower >= 10.0 => log_uniform(&mut rng, lower, upper),
+                    _ => rng.random_range(lower..upper),
+                };
+                config.set_value(key, value).expect("a Table 3 key");
             }
+            config.hiirs
         })
         .collect()
 }
