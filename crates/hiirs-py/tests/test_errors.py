@@ -66,13 +66,19 @@ def test_numerical_error_is_its_own_class():
 
 def test_ctrl_c_interrupts_a_long_call():
     # Forty nonlinear runs take tens of seconds; SIGINT after 0.5 s must end the call soon.
+    # Python's own handler for the test's duration: a shell that starts the tests in the
+    # background (`cmd &` without job control) hands them SIGINT ignored.
+    previous = signal.signal(signal.SIGINT, signal.default_int_handler)
     timer = threading.Timer(0.5, lambda: os.kill(os.getpid(), signal.SIGINT))
     start = time.perf_counter()
     timer.start()
-    with pytest.raises(KeyboardInterrupt):
-        hiirs.simulate_designs({"hiirs.cylinder_bore": np.linspace(0.02, 0.06, 20)}, seeds=2, duration=5.0)
+    try:
+        with pytest.raises(KeyboardInterrupt):
+            hiirs.simulate_designs({"hiirs.cylinder_bore": np.linspace(0.02, 0.06, 20)}, seeds=2, duration=5.0)
+    finally:
+        timer.cancel()
+        signal.signal(signal.SIGINT, previous)
     elapsed = time.perf_counter() - start
-    timer.cancel()
     assert elapsed < 10.0, elapsed
     # The engine is usable again afterwards.
     assert hiirs.evaluate()["ride_comfort"] > 0
