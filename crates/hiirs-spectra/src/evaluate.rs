@@ -194,15 +194,19 @@ impl Evaluator {
     /// The cached values of a refined panel, computed on first use; `None` when the panel is
     /// untracked or the cache is full.
     fn refined_panel(&self, id: PanelId) -> Option<Arc<RefinedPanel>> {
-        let read = |p: &HashMap<PanelId, Arc<RefinedPanel>>| p.get(&id).cloned();
-        if let Some(panel) = read(
-            &self
+        {
+            let panels = self
                 .refined
                 .panels
                 .read()
-                .unwrap_or_else(PoisonError::into_inner),
-        ) {
-            return Some(panel);
+                .unwrap_or_else(PoisonError::into_inner);
+            if let Some(panel) = panels.get(&id) {
+                return Some(panel.clone());
+            }
+            // Full: the caller computes the nodes itself (building the panel would be wasted).
+            if panels.len() >= MAX_REFINED_PANELS {
+                return None;
+            }
         }
         let frequencies = self.grid.panel_frequencies(id)?;
         let panel = Arc::new(RefinedPanel {
