@@ -2,8 +2,8 @@
 # Checks the feature pins of crates/hiirs-py/Cargo.toml: every unit that maturin's build of the
 # Python package compiles (`cargo rustc` on hiirs-py alone) must be one the workspace build of
 # .ci/run compiles, with the same features and profile, so that the wheel build reuses it
-# (pyo3 and hiirs-py's other own dependencies included; only hiirs-py itself, with maturin's
-# extra flags, is compiled again). Compares cargo's unit graphs; builds nothing (a second or two).
+# (hiirs-py itself and pyo3 included: the wheel build then compiles nothing, given .ci/run's
+# PYO3_PYTHON). Compares cargo's unit graphs; builds nothing (a few seconds).
 # On failure it names each differing unit: enable the missing features in hiirs-py's pins.
 #   scripts/check-feature-pins.sh
 set -euo pipefail
@@ -33,13 +33,12 @@ missing = sorted(u for u in wheel - workspace if not u[0].startswith("path+"))
 for pkg, target, mode, features, _ in missing:
     have = sorted(set(u[3] for u in workspace if u[0] == pkg and u[1] == target and u[2] == mode))
     print(f"{pkg} ({target}, {mode}): wheel build {list(features)}, workspace {[list(f) for f in have]}")
-local = sorted(u[0] for u in wheel - workspace if u[0].startswith("path+") and "hiirs-py" not in u[0])
+local = sorted(u[0] for u in wheel - workspace if u[0].startswith("path+"))
 for pkg in local:
     print(f"{pkg}: the wheel build resolves other features or profile than the workspace build")
 if missing or local:
     print(f"check-feature-pins: {len(missing) + len(local)} unit(s) of the wheel build differ from "
           "the workspace build's; pin their features in crates/hiirs-py/Cargo.toml", file=sys.stderr)
     sys.exit(1)
-print(f"check-feature-pins: all {len(wheel)} units of the wheel build are the workspace build's "
-      "(hiirs-py's own aside)")
+print(f"check-feature-pins: all {len(wheel)} units of the wheel build are the workspace build's")
 PY
