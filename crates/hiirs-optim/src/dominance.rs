@@ -36,16 +36,24 @@ pub fn constrained_dominates(a: &Individual, b: &Individual) -> bool {
 /// `Less` when `a` dominates `b`, `Greater` when `b` dominates `a`, `None` when neither
 /// (the same answers as [`constrained_dominates`] both ways).
 pub fn constrained_domination(a: &Individual, b: &Individual) -> Option<Ordering> {
-    match (a.is_feasible(), b.is_feasible()) {
+    domination_of((a.violation, &a.objectives), (b.violation, &b.objectives))
+}
+
+/// [`constrained_domination`] of two individuals given by their total violation and their
+/// objectives (for callers that keep the objectives in one flat array).
+#[inline]
+pub(crate) fn domination_of(a: (f64, &[f64]), b: (f64, &[f64])) -> Option<Ordering> {
+    // `Individual::is_feasible`.
+    match (a.0 <= 0.0, b.0 <= 0.0) {
         (true, false) => Some(Ordering::Less),
         (false, true) => Some(Ordering::Greater),
-        (false, false) => match a.violation.partial_cmp(&b.violation) {
+        (false, false) => match a.0.partial_cmp(&b.0) {
             Some(Ordering::Equal) | None => None,
             o => o,
         },
         (true, true) => {
             let (mut a_better, mut b_better) = (false, false);
-            for (&x, &y) in a.objectives.iter().zip(&b.objectives) {
+            for (&x, &y) in a.1.iter().zip(b.1) {
                 a_better |= x < y;
                 b_better |= y < x;
             }

@@ -1,6 +1,6 @@
 use std::cmp::Ordering;
 
-use crate::dominance::constrained_domination;
+use crate::dominance::{constrained_domination, domination_of};
 use crate::Individual;
 
 /// Fast non-dominated sort (Deb et al. 2002, §III-A), `O(M N²)`, under constrained
@@ -11,11 +11,30 @@ use crate::Individual;
 /// inside a front are ascending.
 pub fn fast_non_dominated_sort(population: &[Individual]) -> Vec<Vec<usize>> {
     let n = population.len();
+    let m = population.first().map_or(0, |i| i.objectives.len());
+    if population.iter().any(|i| i.objectives.len() != m) {
+        return sort_by(n, |p, q| {
+            constrained_domination(&population[p], &population[q])
+        });
+    }
+    // The objectives side by side in one array: the N² comparisons read no scattered
+    // vectors.
+    let objectives: Vec<f64> = population
+        .iter()
+        .flat_map(|i| i.objectives.iter().copied())
+        .collect();
+    let violation: Vec<f64> = population.iter().map(|i| i.violation).collect();
+    let of = |p: usize| (violation[p], &objectives[p * m..(p + 1) * m]);
+    sort_by(n, |p, q| domination_of(of(p), of(q)))
+}
+
+/// The fronts of `n` individuals under `domination(p, q)` (`Less`: `p` dominates `q`).
+fn sort_by(n: usize, domination: impl Fn(usize, usize) -> Option<Ordering>) -> Vec<Vec<usize>> {
     let mut dominated_by: Vec<Vec<usize>> = vec![Vec::new(); n];
     let mut domination_count = vec![0usize; n];
     for p in 0..n {
         for q in (p + 1)..n {
-            match constrained_domination(&population[p], &population[q]) {
+            match domination(p, q) {
                 Some(Ordering::Less) => {
                     dominated_by[p].push(q);
                     domination_count[q] += 1;
@@ -56,4 +75,40 @@ pub fn ranks_from_fronts(fronts: &[Vec<usize>], n: usize) -> Vec<usize> {
         }
     }
     rank
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+
+    /// The sort over the flat objective array gives the fronts of the sort comparing the
+    /// individuals themselves, with ties, duplicates and infeasible members.
+    #[test]
+    fn flat_sort_equals_the_sort_over_individuals() {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut deep = false;
+        for case in 0..200 {
+            let (n, m) = (1 + case % 70, 1 + case % 4);
+            let population: Vec<Individual> = (0..n)
+                .map(|_| {
+                    let objectives = (0..m)
+                        .map(|_| (rng.random::<f64>() * 5.0).floor())
+                        .collect();
+                    let g = if case % 2 == 0 {
+                        vec![rng.random::<f64>() - 0.8]
+                    } else {
+                        Vec::new()
+                    };
+                    Individual::new(Vec::new(), objectives, g)
+                })
+                .collect();
+            let direct = sort_by(n, |p, q| {
+                constrained_domination(&population[p], &population[q])
+            });
+            deep |= direct.len() > 3;
+            assert_eq!(fast_non_dominated_sort(&population), direct, "case {case}");
+        }
+        assert!(deep, "no case with more than three fronts");
+    }
 }
