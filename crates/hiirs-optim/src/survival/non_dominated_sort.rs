@@ -12,20 +12,36 @@ use crate::Individual;
 pub fn fast_non_dominated_sort(population: &[Individual]) -> Vec<Vec<usize>> {
     let n = population.len();
     let m = population.first().map_or(0, |i| i.objectives.len());
-    if population.iter().any(|i| i.objectives.len() != m) {
-        return sort_by(n, |p, q| {
+    let general = || {
+        sort_by(n, |p, q| {
             constrained_domination(&population[p], &population[q])
-        });
+        })
+    };
+    if population.iter().any(|i| i.objectives.len() != m) {
+        return general();
     }
-    // The objectives side by side in one array: the N² comparisons read no scattered
-    // vectors.
-    let objectives: Vec<f64> = population
+    match m {
+        2 => flat_sort::<2>(population),
+        3 => flat_sort::<3>(population),
+        4 => flat_sort::<4>(population),
+        _ => general(),
+    }
+}
+
+/// The sort of `M`-objective individuals, their objectives side by side in one array: the
+/// N² comparisons read no scattered vectors, and each is unrolled over the objectives.
+fn flat_sort<const M: usize>(population: &[Individual]) -> Vec<Vec<usize>> {
+    let objectives: Vec<[f64; M]> = population
         .iter()
-        .flat_map(|i| i.objectives.iter().copied())
+        .map(|i| std::array::from_fn(|k| i.objectives[k]))
         .collect();
     let violation: Vec<f64> = population.iter().map(|i| i.violation).collect();
-    let of = |p: usize| (violation[p], &objectives[p * m..(p + 1) * m]);
-    sort_by(n, |p, q| domination_of(of(p), of(q)))
+    sort_by(population.len(), |p, q| {
+        domination_of(
+            (violation[p], &objectives[p]),
+            (violation[q], &objectives[q]),
+        )
+    })
 }
 
 /// The fronts of `n` individuals under `domination(p, q)` (`Less`: `p` dominates `q`).
