@@ -98,6 +98,39 @@ mod tests {
     use super::*;
     use rand::{Rng, SeedableRng};
 
+    /// Deb's procedure as printed: lists of the dominated, comparing the individuals.
+    fn reference_sort(population: &[Individual]) -> Vec<Vec<usize>> {
+        let n = population.len();
+        let mut dominated_by: Vec<Vec<usize>> = vec![Vec::new(); n];
+        let mut count = vec![0usize; n];
+        for p in 0..n {
+            for q in 0..n {
+                if p != q && crate::dominance::constrained_dominates(&population[p], &population[q])
+                {
+                    dominated_by[p].push(q);
+                    count[q] += 1;
+                }
+            }
+        }
+        let mut fronts = Vec::new();
+        let mut current: Vec<usize> = (0..n).filter(|&i| count[i] == 0).collect();
+        while !current.is_empty() {
+            let mut next = Vec::new();
+            for &p in &current {
+                for &q in &dominated_by[p] {
+                    count[q] -= 1;
+                    if count[q] == 0 {
+                        next.push(q);
+                    }
+                }
+            }
+            next.sort_unstable();
+            fronts.push(current);
+            current = next;
+        }
+        fronts
+    }
+
     /// The sort over the flat objective array gives the fronts of the sort comparing the
     /// individuals themselves, with ties, duplicates and infeasible members.
     #[test]
@@ -105,7 +138,7 @@ mod tests {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
         let mut deep = false;
         for case in 0..200 {
-            let (n, m) = (1 + case % 70, 1 + case % 4);
+            let (n, m) = (1 + case % 150, 1 + case % 5);
             let population: Vec<Individual> = (0..n)
                 .map(|_| {
                     let objectives = (0..m)
@@ -119,9 +152,7 @@ mod tests {
                     Individual::new(Vec::new(), objectives, g)
                 })
                 .collect();
-            let direct = sort_by(n, |p, q| {
-                constrained_domination(&population[p], &population[q])
-            });
+            let direct = reference_sort(&population);
             deep |= direct.len() > 3;
             assert_eq!(fast_non_dominated_sort(&population), direct, "case {case}");
         }
