@@ -63,6 +63,7 @@ fn main() {
         h0: 1e-4,
         h_max: setup.dt,
         h_min: setup.dt * 1e-9,
+        explicit_step_floor: hiirs_sim::simulate::EXPLICIT_STEP_FLOOR,
     };
     let end = times.iter().copied().fold(0.0, f64::max);
     let mut pending = times.clone();

@@ -21,7 +21,7 @@ use std::cell::{Cell, RefCell};
 use diffsol::{
     error::{DiffsolError, OdeSolverError},
     NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverMethod,
-    OdeSolverStopReason, Op, Vector, VectorCommon,
+    OdeSolverStopReason, Op, Tableau, TableauMat, TableauVec, Vector, VectorCommon,
 };
 
 use crate::jacobian::GroupedJacobian;
@@ -54,6 +54,9 @@ pub struct Stats {
     pub jacobians: usize,
     /// LU factorisations (diffsol's linear-solver setups: each a new iteration matrix).
     pub factorisations: usize,
+    /// Accepted steps of the implicit BDF (the rest are the explicit method's; all of them when
+    /// the explicit method proved stiff at once or was not used).
+    pub implicit_steps: usize,
 }
 
 /// How closely and with which steps to integrate.
@@ -70,10 +73,15 @@ pub struct Settings {
     pub h_max: f64,
     /// Smallest step before giving up, s.
     pub h_min: f64,
+    /// The run begins on the explicit method and goes on with the BDF once the explicit
+    /// steps average less than this over [`STIFFNESS_WINDOW`] accepted steps, s
+    /// (`f64::INFINITY`: the BDF from the start; 0: explicit unless it cannot step on).
+    pub explicit_step_floor: f64,
 }
 
-/// A function `q(t, y)` written into its last argument.
-pub type Integrand<'a> = &'a dyn Fn(f64, &[f64], &mut [f64]);
+/// A function `q(t, y)` written into its last argument; the third is scratch of the system's
+/// dimension, where a [`Quadrature::with_derivatives`] integrand leaves `f(t, y)`.
+pub type Integrand<'a> = &'a dyn Fn(f64, &[f64], &mut [f64], &mut [f64]);
 
 /// Side quantities `q(t, y)` of dimension `dim` integrated along the solution (the
 /// integrals are outside the error control).
@@ -82,6 +90,10 @@ pub struct Quadrature<'a> {
     pub dim: usize,
     /// Writes `q(t, y)` into its last argument.
     pub integrand: Integrand<'a>,
+    /// The integrand also leaves the right-hand side `f(t, y)`, bit for bit [`Ode::rhs`], in
+    /// its third argument, so the two are evaluated at once (an explicit method asks for both
+    /// at every stage).
+    pub with_derivatives: bool,
 }
 
 /// An accepted step `[t_start, t]`, with the solver's interpolant over it.
@@ -119,6 +131,122 @@ pub struct Outcome {
 /// the HIIRS road (docs/nonlinear.md, Speed).
 const NEWTON_TOLERANCE: f64 = 0.05;
 
+/// The explicit method's step-size controller, diffsol's `(integral, proportional)` gains
+/// over the order + 1: Gustafsson's PI controller (ACM TOMS 17, 1991), made for explicit
+/// methods whose steps sit at their stability limit, where the plain controller oscillates
+/// (on the HIIRS road it halves the rejected steps, 44,189 to 24,138; `docs/nonlinear.md`).
+const EXPLICIT_PI: (f64, f64) = (0.3, 0.4);
+
+/// Accepted steps over which the explicit method's mean step is judged against
+/// [`Settings::explicit_step_floor`].
+pub const STIFFNESS_WINDOW: usize = 1000;
+
+/// The Bogacki–Shampine 3(2) pair (Appl. Math. Lett. 2(4), 1989; MATLAB's `ode23`), first
+/// same as last, with its second-order embedded weights for the error estimate; dense output
+/// by diffsol's cubic Hermite interpolant.
+pub fn bogacki_shampine() -> Tableau<f64> {
+    const A: [[f64; 4]; 4] = [
+        [0.0, 0.0, 0.0, 0.0],
+        [0.5, 0.0, 0.0, 0.0],
+        [0.0, 0.75, 0.0, 0.0],
+        [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
+    ];
+    const B: [f64; 4] = [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0];
+    const EMBEDDED: [f64; 4] = [7.0 / 24.0, 0.25, 1.0 / 3.0, 0.125];
+    // diffsol takes `a` column-major.
+    let a: Vec<f64> = (0..4)
+        .flat_map(|k| A.iter().map(move |row| row[k]))
+        .collect();
+    let d: Vec<f64> = B.iter().zip(EMBEDDED).map(|(b, e)| b - e).collect();
+    Tableau::new(
+        TableauMat::from_slice(4, 4, &a),
+        TableauVec::from_slice(&B),
+        TableauVec::from_slice(&[0.0, 0.5, 0.75, 1.0]),
+        TableauVec::from_slice(&d),
+        3,
+        None,
+    )
+}
+
+/// The share of the stability region's radius the explicit steps are held to.
+const STABILITY_MARGIN: f64 = 0.9;
+
+/// Accepted explicit steps between two estimates of the stable step (each a Jacobian, about
+/// 10 right-hand sides for the HIIRS, and the eigenvalues of a 25 × 25 matrix). Between two,
+/// a mode that stiffens (a valve opening) is met by the error control as before; every 50
+/// steps cost the HIIRS road 1.8× the time of every 200, every 500 no less.
+const STABLE_STEP_EVERY: usize = 200;
+
+/// Relative tolerance of the eigenvalues' QR iteration: the step needs them to about 1 %.
+const EIGENVALUE_TOLERANCE: f64 = 1e-6;
+
+/// Radius `r` of the Bogacki–Shampine stability region `|1 + z + z²/2 + z³/6| ≤ 1` along
+/// `z = r e^{iθ}`, θ = 90°, 95°, …, 180° (the first crossing; 1.732 = √3 on the imaginary
+/// axis, 2.513 on the negative real axis), each rounded down.
+const STABILITY_RADII: [f64; 19] = [
+    1.732, 2.116, 2.323, 2.449, 2.517, 2.538, 2.521, 2.479, 2.424, 2.374, 2.341, 2.331, 2.343,
+    2.372, 2.410, 2.449, 2.482, 2.505, 2.512,
+];
+
+/// The stability region's radius at angle `theta` (radians, from the positive real axis) in
+/// the left half-plane: the smaller of the two tabulated neighbours.
+fn stability_radius(theta: f64) -> f64 {
+    let k = ((theta.to_degrees() - 90.0) / 5.0).clamp(0.0, 18.0);
+    STABILITY_RADII[k.floor() as usize].min(STABILITY_RADII[k.ceil() as usize])
+}
+
+/// `f(t, y)`'s longest stable explicit step at `(t, y)`, given `f(t, y)`.
+type StableStep<'r> = &'r dyn Fn(f64, &[f64], &[f64]) -> f64;
+
+/// Watches an explicit method's accepted steps: holds them inside its stability region by
+/// the spectral radius (so that the error control does not find the limit by overshooting
+/// it, which leaves noise at the tolerance's size in the stiff states), and finds it stiff
+/// for the problem once the last [`STIFFNESS_WINDOW`] steps average less than `floor` (its
+/// steps are then held by its stability, not by the accuracy asked, and the BDF does the same
+/// work for less).
+struct Stiffness<'r> {
+    floor: f64,
+    ends: std::collections::VecDeque<f64>,
+    stable: StableStep<'r>,
+    cap: f64,
+    since: usize,
+}
+
+impl<'r> Stiffness<'r> {
+    /// Watches steps from `t0` on, of a system of `n` states.
+    fn new(floor: f64, t0: f64, stable: StableStep<'r>) -> Self {
+        let mut ends = std::collections::VecDeque::with_capacity(STIFFNESS_WINDOW + 1);
+        ends.push_back(t0);
+        Stiffness {
+            floor,
+            ends,
+            stable,
+            cap: f64::INFINITY,
+            since: 0,
+        }
+    }
+
+    /// The longest stable step from `(t, y)` (`dy = f(t, y)`), re-estimated every
+    /// [`STABLE_STEP_EVERY`] steps.
+    fn stable_step(&mut self, t: f64, y: &[f64], dy: &[f64]) -> f64 {
+        if self.since == 0 {
+            self.cap = (self.stable)(t, y, dy);
+        }
+        self.since = (self.since + 1) % STABLE_STEP_EVERY;
+        self.cap
+    }
+
+    /// Records the step ending at `t`; whether the window's mean step is below the floor.
+    fn is_stiff_after(&mut self, t: f64) -> bool {
+        self.ends.push_back(t);
+        if self.ends.len() <= STIFFNESS_WINDOW {
+            return false;
+        }
+        let first = self.ends.pop_front().unwrap_or(t);
+        (t - first) / (STIFFNESS_WINDOW as f64) < self.floor
+    }
+}
+
 type M = NalgebraMat<f64>;
 type V = NalgebraVec<f64>;
 type LS = NalgebraLU<f64>;
@@ -139,12 +267,22 @@ struct Rhs<'a, O: Ode> {
     /// With a known pattern: the column groups and the Jacobian at the cached point
     /// (row-major), valid with the cache.
     grouped: Option<RefCell<(GroupedJacobian, Vec<f64>)>>,
+    /// The integrand that also gives the derivatives, and its last value `(t, y, q, valid)`.
+    joint: Option<(Integrand<'a>, RefCell<(f64, Vec<f64>, Vec<f64>, bool)>)>,
 }
 
 impl<O: Ode> Rhs<'_, O> {
     fn eval(&self, t: f64, x: &[f64], dy: &mut [f64]) {
         if t.is_finite() && x.iter().all(|v| v.is_finite()) {
-            self.ode.rhs(t, x, dy);
+            match &self.joint {
+                Some((integrand, last)) => {
+                    let (lt, lx, lq, valid) = &mut *last.borrow_mut();
+                    integrand(t, x, dy, lq);
+                    (*lt, *valid) = (t, true);
+                    lx.copy_from_slice(x);
+                }
+                None => self.ode.rhs(t, x, dy),
+            }
         } else {
             dy.fill(f64::NAN);
         }
@@ -196,6 +334,79 @@ impl<O: Ode> Rhs<'_, O> {
 }
 
 impl<O: Ode> Rhs<'_, O> {
+    /// The finite-difference Jacobian at `(t, x)` (`f0 = f(t, x)`) in the states' scales,
+    /// `D⁻¹ J D` (the same eigenvalues, far better balanced).
+    fn scaled_jacobian(&self, t: f64, x: &[f64], f0: &[f64]) -> nalgebra::DMatrix<f64> {
+        let n = x.len();
+        let mut jac = vec![0.0; n * n];
+        match &self.grouped {
+            Some(grouped) => {
+                let (groups, _) = &mut *grouped.borrow_mut();
+                self.grouped_jacobian(groups, t, x, f0, &mut jac);
+            }
+            None => {
+                let mut scratch = self.perturbed.borrow_mut();
+                let (xp, fp) = &mut *scratch;
+                for j in 0..n {
+                    xp.copy_from_slice(x);
+                    let delta = 1e-7 * x[j].abs().max(self.scales[j]);
+                    xp[j] += delta;
+                    self.eval(t, xp, fp);
+                    for i in 0..n {
+                        jac[i * n + j] = (fp[i] - f0[i]) / delta;
+                    }
+                }
+            }
+        }
+        let s = &self.scales;
+        nalgebra::DMatrix::from_fn(n, n, |i, j| jac[i * n + j] * s[j] / s[i])
+    }
+
+    /// The longest step at `(t, x)` that keeps every decaying mode of the linearised system
+    /// inside the explicit method's stability region, with a margin ([`STABILITY_MARGIN`]):
+    /// from the Jacobian's eigenvalues, or, should they not converge, from its Gershgorin
+    /// bound against the smallest radius of the region (on the imaginary axis).
+    fn stable_step(&self, t: f64, x: &[f64], f0: &[f64]) -> f64 {
+        let jac = self.scaled_jacobian(t, x, f0);
+        if !jac.iter().all(|v| v.is_finite()) {
+            return f64::INFINITY;
+        }
+        let limit = |radius: f64, modulus: f64| {
+            if modulus > 0.0 {
+                STABILITY_MARGIN * radius / modulus
+            } else {
+                f64::INFINITY
+            }
+        };
+        match nalgebra::Schur::try_new(jac.clone(), EIGENVALUE_TOLERANCE, 1000) {
+            Some(schur) => schur
+                .complex_eigenvalues()
+                .iter()
+                .filter(|l| l.re < 0.0)
+                .map(|l| limit(stability_radius(l.im.abs().atan2(l.re)), l.norm()))
+                .fold(f64::INFINITY, f64::min),
+            None => {
+                let rows = jac
+                    .row_iter()
+                    .map(|r| r.iter().map(|v| v.abs()).sum::<f64>());
+                limit(STABILITY_RADII[0], rows.fold(0.0, f64::max))
+            }
+        }
+    }
+
+    /// `q(t, y)`: the joint evaluation's if it was at this `(t, y)`, else a new one.
+    fn integrand_at(&self, integrand: Integrand<'_>, t: f64, x: &[f64], q: &mut [f64]) {
+        if let Some((_, last)) = &self.joint {
+            let (lt, lx, lq, valid) = &*last.borrow();
+            if *valid && *lt == t && lx.as_slice() == x {
+                q.copy_from_slice(lq);
+                return;
+            }
+        }
+        let mut scratch = self.perturbed.borrow_mut();
+        integrand(t, x, &mut scratch.1, q);
+    }
+
     /// The Jacobian at `(t, x)` by column groups (`f0 = f(t, x)`); NaN where `x` is not
     /// finite, without calling the model.
     fn grouped_jacobian(
@@ -268,11 +479,13 @@ fn failure(error: &DiffsolError, time: f64, step: f64, finite: bool) -> SimError
     }
 }
 
-/// Integrates `ode` from `(t0, y0)` to exactly `t_end` with diffsol's BDF, calling `on_step`
-/// after each accepted step with its interpolant (outputs need not be stepped onto), and
-/// integrating the `quadrature` along. Never panics on a diverging or non-finite solution:
-/// those are [`SimError::NonFinite`], [`SimError::StepTooSmall`] or
-/// [`SimError::NoConvergence`]. (`y0` and `settings.atol` must have the system's dimension.)
+/// Integrates `ode` from `(t0, y0)` to exactly `t_end`, calling `on_step` after each accepted
+/// step with its interpolant (outputs need not be stepped onto), and integrating the
+/// `quadrature` along. The run starts on the explicit Bogacki–Shampine 3(2) and goes on with
+/// diffsol's BDF from the first point where it proves stiff ([`Stiffness`]). Never panics on
+/// a diverging or non-finite solution: those are [`SimError::NonFinite`],
+/// [`SimError::StepTooSmall`] or [`SimError::NoConvergence`]. (`y0` and `settings.atol` must
+/// have the system's dimension.)
 pub fn integrate<O: Ode>(
     ode: &O,
     t0: f64,
@@ -297,73 +510,182 @@ pub fn integrate<O: Ode>(
             stats: Stats::default(),
         });
     }
-    let scales: Vec<f64> = settings
-        .atol
-        .iter()
-        .map(|a| a / settings.rtol.max(1e-12))
-        .collect();
-    let rhs = Rhs {
-        ode,
-        scales: scales.clone(),
-        evaluations: Cell::new(0),
-        cache: RefCell::new((f64::NAN, vec![0.0; n], vec![0.0; n], false)),
-        perturbed: RefCell::new((vec![0.0; n], vec![0.0; n])),
-        grouped: ode.jacobian_pattern().map(|pattern| {
-            let groups = GroupedJacobian::new(&pattern, scales.clone());
-            RefCell::new((groups, vec![0.0; n * n]))
-        }),
+    let rhs = Rhs::new(ode, settings, quadrature.as_ref());
+    let job = Job {
+        rhs: &rhs,
+        settings,
+        quadrature: quadrature.as_ref(),
+        t_end,
     };
-    // Without a quadrature, one zero integral (diffsol's problem type has output equations).
-    let zero = |_t: f64, _y: &[f64], q: &mut [f64]| q.fill(0.0);
-    let (nq, integrand): (usize, Integrand<'_>) = match &quadrature {
-        Some(q) => (q.dim, q.integrand),
-        None => (1, &zero),
+    let first = if settings.explicit_step_floor == f64::INFINITY {
+        Method::Implicit
+    } else {
+        Method::Explicit
     };
-    let mut problem = OdeBuilder::<M>::new()
-        .t0(t0)
-        .h0(settings.h0.min(settings.h_max))
-        .rtol(settings.rtol)
-        .atol(settings.atol.clone())
-        .use_coloring(false)
-        .integrate_out(true)
-        .rhs_implicit(
-            |x, _p, t, y| rhs.eval(t, x, y),
-            |x, _p, t, v, y| rhs.jac_mul(x, t, v, y),
-        )
-        .init(|_p, _t, y| y.copy_from_slice(y0), n)
-        .out_implicit(
-            |x, _p, t, q| {
-                if t.is_finite() && x.iter().all(|v| v.is_finite()) {
-                    integrand(t, x, q);
-                } else {
-                    q.fill(f64::NAN);
-                }
+    let mut end = job.run(first, t0, y0, &mut on_step)?;
+    if let Some(t) = end.stiff_at {
+        let implicit = job.run(Method::Implicit, t, &end.y.clone(), &mut on_step)?;
+        end = Segment {
+            integrals: end
+                .integrals
+                .iter()
+                .zip(&implicit.integrals)
+                .map(|(a, b)| a + b)
+                .collect(),
+            stats: Stats {
+                steps: end.stats.steps + implicit.stats.steps,
+                rejected: end.stats.rejected + implicit.stats.rejected,
+                jacobians: implicit.stats.jacobians,
+                factorisations: implicit.stats.factorisations,
+                implicit_steps: implicit.stats.steps,
+                rhs_evaluations: 0,
             },
-            |_x, _p, _t, _v, q| q.fill(0.0),
-            nq,
-        )
-        .turn_off_output_error_control()
-        .build()
-        .map_err(|e| failure(&e, t0, settings.h0, true))?;
-    problem.ode_options.max_number_timesteps = usize::MAX;
-    problem.ode_options.min_timestep = settings.h_min.max(f64::EPSILON);
-    problem.ode_options.nonlinear_solver_tolerance = NEWTON_TOLERANCE;
-    let mut solver = problem
-        .bdf::<LS>()
-        .map_err(|e| failure(&e, t0, settings.h0, true))?;
-    let (y, integrals, mut stats) = drive(&mut solver, t0, t_end, settings.h_max, &mut on_step)?;
-    drop(solver);
-    stats.rhs_evaluations = rhs.evaluations.get();
-    stats.jacobians = problem.eqn.rhs().statistics().number_of_matrix_evals;
+            ..implicit
+        };
+    }
+    end.stats.rhs_evaluations = rhs.evaluations.get();
     Ok(Outcome {
-        y,
+        y: end.y,
         integrals: if quadrature.is_some() {
-            integrals
+            end.integrals
         } else {
             Vec::new()
         },
-        stats,
+        stats: end.stats,
     })
+}
+
+/// The two methods of a run.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Method {
+    /// Bogacki–Shampine 3(2), watched for stiffness.
+    Explicit,
+    /// diffsol's BDF.
+    Implicit,
+}
+
+/// What one method integrated: to `t_end`, or to `stiff_at` where the explicit method stopped.
+struct Segment {
+    y: Vec<f64>,
+    integrals: Vec<f64>,
+    stats: Stats,
+    stiff_at: Option<f64>,
+}
+
+/// One integration's fixed parts, shared by its explicit and implicit segments.
+struct Job<'j, 'q, O: Ode> {
+    rhs: &'j Rhs<'q, O>,
+    settings: &'j Settings,
+    quadrature: Option<&'j Quadrature<'q>>,
+    t_end: f64,
+}
+
+impl<O: Ode> Job<'_, '_, O> {
+    /// Integrates from `(t0, y0)` with `method` until `t_end` (or, explicitly, until stiff).
+    fn run(
+        &self,
+        method: Method,
+        t0: f64,
+        y0: &[f64],
+        on_step: &mut impl FnMut(&StepView<'_>),
+    ) -> Result<Segment, SimError> {
+        let (settings, rhs) = (self.settings, self.rhs);
+        // Without a quadrature, one zero integral (diffsol's problem type has output equations).
+        let zero = |_t: f64, _y: &[f64], _dy: &mut [f64], q: &mut [f64]| q.fill(0.0);
+        let (nq, integrand): (usize, Integrand<'_>) = match self.quadrature {
+            Some(q) => (q.dim, q.integrand),
+            None => (1, &zero),
+        };
+        let fail = |e: DiffsolError| failure(&e, t0, settings.h0, true);
+        let mut problem = OdeBuilder::<M>::new()
+            .t0(t0)
+            .h0(settings.h0.min(settings.h_max))
+            .rtol(settings.rtol)
+            .atol(settings.atol.clone())
+            .use_coloring(false)
+            .integrate_out(true)
+            .rhs_implicit(
+                |x, _p, t, y| rhs.eval(t, x, y),
+                |x, _p, t, v, y| rhs.jac_mul(x, t, v, y),
+            )
+            .init(|_p, _t, y| y.copy_from_slice(y0), y0.len())
+            .out_implicit(
+                |x, _p, t, q| {
+                    if t.is_finite() && x.iter().all(|v| v.is_finite()) {
+                        rhs.integrand_at(integrand, t, x, q);
+                    } else {
+                        q.fill(f64::NAN);
+                    }
+                },
+                |_x, _p, _t, _v, q| q.fill(0.0),
+                nq,
+            )
+            .turn_off_output_error_control()
+            .build()
+            .map_err(fail)?;
+        problem.ode_options.max_number_timesteps = usize::MAX;
+        problem.ode_options.min_timestep = settings.h_min.max(f64::EPSILON);
+        problem.ode_options.nonlinear_solver_tolerance = NEWTON_TOLERANCE;
+        let mut segment = match method {
+            Method::Explicit => {
+                (
+                    problem.ode_options.pi_control_integral,
+                    problem.ode_options.pi_control_proportional,
+                ) = EXPLICIT_PI;
+                let tableau = bogacki_shampine();
+                let state = problem.rk_state(&tableau).map_err(fail)?;
+                let mut solver = problem
+                    .explicit_rk_solver::<M>(state, tableau)
+                    .map_err(fail)?;
+                let stable = |t: f64, y: &[f64], f0: &[f64]| rhs.stable_step(t, y, f0);
+                let stiffness = Stiffness::new(settings.explicit_step_floor, t0, &stable);
+                drive(
+                    &mut solver,
+                    t0,
+                    self.t_end,
+                    settings.h_max,
+                    Some(stiffness),
+                    on_step,
+                )?
+            }
+            Method::Implicit => {
+                let mut solver = problem.bdf::<LS>().map_err(fail)?;
+                let mut segment =
+                    drive(&mut solver, t0, self.t_end, settings.h_max, None, on_step)?;
+                segment.stats.implicit_steps = segment.stats.steps;
+                segment
+            }
+        };
+        segment.stats.jacobians = problem.eqn.rhs().statistics().number_of_matrix_evals;
+        Ok(segment)
+    }
+}
+
+impl<'a, O: Ode> Rhs<'a, O> {
+    /// The adapter of `ode` at these tolerances (their `atol/rtol` are the states' scales).
+    fn new(ode: &'a O, settings: &Settings, quadrature: Option<&Quadrature<'a>>) -> Self {
+        let n = ode.dim();
+        let scales: Vec<f64> = settings
+            .atol
+            .iter()
+            .map(|a| a / settings.rtol.max(1e-12))
+            .collect();
+        Rhs {
+            ode,
+            scales: scales.clone(),
+            evaluations: Cell::new(0),
+            cache: RefCell::new((f64::NAN, vec![0.0; n], vec![0.0; n], false)),
+            perturbed: RefCell::new((vec![0.0; n], vec![0.0; n])),
+            grouped: ode.jacobian_pattern().map(|pattern| {
+                let groups = GroupedJacobian::new(&pattern, scales);
+                RefCell::new((groups, vec![0.0; n * n]))
+            }),
+            joint: quadrature.filter(|q| q.with_derivatives).map(|q| {
+                let last = (f64::NAN, vec![0.0; n], vec![0.0; q.dim], false);
+                (q.integrand, RefCell::new(last))
+            }),
+        }
+    }
 }
 
 fn slice(v: &V) -> &[f64] {
@@ -371,14 +693,16 @@ fn slice(v: &V) -> &[f64] {
 }
 
 /// Steps `solver` from `t0` to `t_end` with steps of at most `h_max`, handing each accepted
-/// step to `on_step`; returns the final state, the integrals and the step counters.
+/// step to `on_step`; returns the final state, the integrals and the step counters. Watched
+/// by `stiffness`, it stops early where the method proves stiff, or fails.
 fn drive<'a, Eqn, S>(
     solver: &mut S,
     t0: f64,
     t_end: f64,
     h_max: f64,
+    mut stiffness: Option<Stiffness<'_>>,
     on_step: &mut impl FnMut(&StepView<'_>),
-) -> Result<(Vec<f64>, Vec<f64>, Stats), SimError>
+) -> Result<Segment, SimError>
 where
     Eqn: OdeEquations<T = f64, V = V> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
@@ -391,6 +715,13 @@ where
     let mut scratch = V::zeros(solver.state().y.len(), *solver.state().y.context());
     loop {
         let (t, h) = (solver.state().t, solver.state().h);
+        let h_max = match stiffness.as_mut() {
+            Some(s) => {
+                let state = solver.state();
+                h_max.min(s.stable_step(t, slice(state.y), slice(state.dy)))
+            }
+            None => h_max,
+        };
         let target = if h > h_max && t + h_max < t_end - end_slack {
             t + h_max
         } else {
@@ -407,6 +738,8 @@ where
         let finite = slice(state.y).iter().all(|v| v.is_finite());
         let reason = match reason {
             Ok(r) if finite => r,
+            // An explicit method that cannot step on hands over to the implicit one.
+            Err(_) if stiffness.is_some() && finite => return Ok(segment(solver, true)),
             Ok(_) => return Err(SimError::NonFinite { time: state.t }),
             Err(e) => return Err(failure(&e, state.t, state.h, finite)),
         };
@@ -432,20 +765,34 @@ where
                 break;
             }
         }
+        if stiffness.as_mut().is_some_and(|s| s.is_stiff_after(t)) {
+            return Ok(segment(solver, true));
+        }
     }
+    Ok(segment(solver, false))
+}
+
+/// Where `solver` stands: its state, integrals and counters (`stiff`: it stopped early).
+fn segment<'a, Eqn, S>(solver: &S, stiff: bool) -> Segment
+where
+    Eqn: OdeEquations<T = f64, V = V> + 'a,
+    S: OdeSolverMethod<'a, Eqn>,
+{
     let state = solver.state();
     let s = solver.get_statistics();
-    Ok((
-        slice(state.y).to_vec(),
-        slice(state.g).to_vec(),
-        Stats {
+    Segment {
+        y: slice(state.y).to_vec(),
+        integrals: slice(state.g).to_vec(),
+        stats: Stats {
             steps: s.number_of_steps,
             rejected: s.number_of_error_test_failures + s.number_of_nonlinear_solver_fails,
             rhs_evaluations: 0,
             jacobians: 0,
             factorisations: s.number_of_linear_solver_setups,
+            implicit_steps: 0,
         },
-    ))
+        stiff_at: stiff.then_some(state.t),
+    }
 }
 
 #[cfg(test)]
@@ -475,6 +822,8 @@ mod tests {
         }
     }
 
+    /// Settings of the tests: the explicit method first, the BDF once the steps average
+    /// below 1 ms (the test problems' time scale is 1 s).
     fn settings(rtol: f64, atol: f64, n: usize, h_max: f64) -> Settings {
         Settings {
             rtol,
@@ -482,7 +831,93 @@ mod tests {
             h0: 1e-4,
             h_max,
             h_min: 1e-12,
+            explicit_step_floor: 1e-3,
         }
+    }
+
+    /// The same settings on one method: the explicit throughout, or the BDF throughout.
+    fn on(method: Method, s: Settings) -> Settings {
+        let floor = match method {
+            Method::Explicit => 0.0,
+            Method::Implicit => f64::INFINITY,
+        };
+        Settings {
+            explicit_step_floor: floor,
+            ..s
+        }
+    }
+
+    /// The tableau is the Bogacki–Shampine pair: consistent, first same as last, third order
+    /// (the four conditions), its embedded weights second order and not third, and its
+    /// stability polynomial `1 + z + z²/2 + z³/6`, whose real interval is [−2.51, 0].
+    #[test]
+    fn the_explicit_tableau_is_third_order_with_a_second_order_estimate() {
+        let t = bogacki_shampine();
+        let s = t.s();
+        let a = |i: usize, j: usize| t.a(i, j);
+        let (b, c, d) = (t.b(), t.c(), t.d());
+        let dot = |u: &dyn Fn(usize) -> f64, v: &dyn Fn(usize) -> f64| -> f64 {
+            (0..s).map(|i| u(i) * v(i)).sum()
+        };
+        let ac = |i: usize| (0..s).map(|j| a(i, j) * c[j]).sum::<f64>();
+        let close = |x: f64, y: f64| (x - y).abs() < 1e-15;
+        for i in 0..s {
+            assert!(close((0..s).map(|j| a(i, j)).sum(), c[i]), "row {i}");
+            assert!(close(a(s - 1, i), b[i]), "first same as last");
+        }
+        assert!(close(dot(&|i| b[i], &|_| 1.0), 1.0));
+        assert!(close(dot(&|i| b[i], &|i| c[i]), 0.5));
+        assert!(close(dot(&|i| b[i], &|i| c[i] * c[i]), 1.0 / 3.0));
+        assert!(close(dot(&|i| b[i], &ac), 1.0 / 6.0));
+        let embedded = |i: usize| b[i] - d[i];
+        assert!(close(dot(&embedded, &|_| 1.0), 1.0));
+        assert!(close(dot(&embedded, &|i| c[i]), 0.5));
+        assert!((dot(&embedded, &|i| c[i] * c[i]) - 1.0 / 3.0).abs() > 1e-3);
+        // R(z) = Σ z^k b·A^{k−1}·1: coefficients 1, 1/2, 1/6, 0.
+        let mut v = vec![1.0; s];
+        for want in [1.0, 0.5, 1.0 / 6.0, 0.0] {
+            assert!(close(dot(&|i| b[i], &|i| v[i]), want), "{want}");
+            v = (0..s)
+                .map(|i| (0..s).map(|j| a(i, j) * v[j]).sum())
+                .collect();
+        }
+        let r = |z: f64| 1.0 + z + z * z / 2.0 + z * z * z / 6.0;
+        assert!(r(-2.51).abs() <= 1.0 && r(-2.52).abs() > 1.0);
+    }
+
+    /// A problem stiff for the explicit method goes on with the BDF after one window of
+    /// short steps, and is solved as accurately as by the BDF alone.
+    #[test]
+    fn a_stiff_problem_goes_on_with_the_bdf() {
+        let run =
+            |s: Settings| integrate(&Prothero(1e6), 0.0, &[0.0], 10.0, &s, None, |_| {}).unwrap();
+        let both = run(settings(1e-6, 1e-8, 1, f64::INFINITY));
+        let bdf = run(on(Method::Implicit, settings(1e-6, 1e-8, 1, f64::INFINITY)));
+        for out in [&both, &bdf] {
+            assert!((out.y[0] - 10f64.sin()).abs() < 1e-6, "{}", out.y[0]);
+        }
+        assert!(both.stats.implicit_steps > 0, "{:?}", both.stats);
+        let explicit = both.stats.steps - both.stats.implicit_steps;
+        assert_eq!(explicit, STIFFNESS_WINDOW, "{:?}", both.stats);
+        assert_eq!(bdf.stats.implicit_steps, bdf.stats.steps);
+    }
+
+    /// A problem the explicit method steps through at the floor's pace never leaves it.
+    #[test]
+    fn a_non_stiff_problem_stays_explicit() {
+        let out = integrate(
+            &Oscillator,
+            0.0,
+            &[1.0, 0.0],
+            20.0,
+            &settings(1e-6, 1e-8, 2, f64::INFINITY),
+            None,
+            |_| {},
+        )
+        .unwrap();
+        assert_eq!(out.stats.implicit_steps, 0, "{:?}", out.stats);
+        assert_eq!(out.stats.factorisations, 0, "{:?}", out.stats);
+        assert!((out.y[0] - 20f64.cos()).abs() < 1e-4, "{:?}", out.y);
     }
 
     #[test]
@@ -492,7 +927,7 @@ mod tests {
             0.0,
             &[0.0],
             10.0,
-            &settings(1e-6, 1e-8, 1, f64::INFINITY),
+            &on(Method::Implicit, settings(1e-6, 1e-8, 1, f64::INFINITY)),
             None,
             |_| {},
         )
@@ -504,53 +939,68 @@ mod tests {
 
     #[test]
     fn oscillator_meets_the_tolerance_and_integrates_a_quadrature() {
-        // ∫ y0² dt over a period = π.
-        let square = |_t: f64, y: &[f64], q: &mut [f64]| q[0] = y[0] * y[0];
-        let out = integrate(
-            &Oscillator,
-            0.0,
-            &[1.0, 0.0],
-            2.0 * std::f64::consts::PI,
-            &settings(1e-7, 1e-9, 2, 0.1),
-            Some(Quadrature {
-                dim: 1,
-                integrand: &square,
-            }),
-            |_| {},
-        )
-        .unwrap();
-        let y = &out.y;
-        assert!((y[0] - 1.0).abs() < 1e-4 && y[1].abs() < 1e-4, "{y:?}");
-        let quad = out.integrals[0];
-        assert!((quad - std::f64::consts::PI).abs() < 1e-4, "{quad}");
+        // ∫ y0² dt over a period = π; the joint integrand also gives the derivatives.
+        let square = |_t: f64, y: &[f64], _dy: &mut [f64], q: &mut [f64]| q[0] = y[0] * y[0];
+        let joint = |t: f64, y: &[f64], dy: &mut [f64], q: &mut [f64]| {
+            Oscillator.rhs(t, y, dy);
+            q[0] = y[0] * y[0];
+        };
+        for method in [Method::Explicit, Method::Implicit] {
+            for with_derivatives in [false, true] {
+                let integrand: Integrand<'_> = if with_derivatives { &joint } else { &square };
+                let out = integrate(
+                    &Oscillator,
+                    0.0,
+                    &[1.0, 0.0],
+                    2.0 * std::f64::consts::PI,
+                    &on(method, settings(1e-7, 1e-9, 2, 0.1)),
+                    Some(Quadrature {
+                        dim: 1,
+                        integrand,
+                        with_derivatives,
+                    }),
+                    |_| {},
+                )
+                .unwrap();
+                let y = &out.y;
+                assert!((y[0] - 1.0).abs() < 1e-4 && y[1].abs() < 1e-4, "{y:?}");
+                let quad = out.integrals[0];
+                assert!(
+                    (quad - std::f64::consts::PI).abs() < 1e-4,
+                    "{method:?} {quad}"
+                );
+            }
+        }
     }
 
     /// The interpolant between steps is as accurate as the steps: the oscillator's
     /// interpolated states match `cos t` at points that are not step ends.
     #[test]
     fn interpolated_output_meets_the_tolerance_between_steps() {
-        let mut worst: f64 = 0.0;
-        let mut out = [0.0; 2];
-        let mut inside = 0;
-        integrate(
-            &Oscillator,
-            0.0,
-            &[1.0, 0.0],
-            6.0,
-            &settings(1e-8, 1e-10, 2, 0.05),
-            None,
-            |s| {
-                for k in 1..4 {
-                    let tau = s.t_start + (s.t - s.t_start) * k as f64 / 4.0;
-                    s.interpolate(tau, &mut out);
-                    worst = worst.max((out[0] - tau.cos()).abs());
-                    inside += 1;
-                }
-            },
-        )
-        .unwrap();
-        assert!(inside > 30);
-        assert!(worst < 1e-5, "{worst}");
+        for method in [Method::Explicit, Method::Implicit] {
+            let mut worst: f64 = 0.0;
+            let mut out = [0.0; 2];
+            let mut inside = 0;
+            integrate(
+                &Oscillator,
+                0.0,
+                &[1.0, 0.0],
+                6.0,
+                &on(method, settings(1e-8, 1e-10, 2, 0.05)),
+                None,
+                |s| {
+                    for k in 1..4 {
+                        let tau = s.t_start + (s.t - s.t_start) * k as f64 / 4.0;
+                        s.interpolate(tau, &mut out);
+                        worst = worst.max((out[0] - tau.cos()).abs());
+                        inside += 1;
+                    }
+                },
+            )
+            .unwrap();
+            assert!(inside > 30);
+            assert!(worst < 1e-5, "{method:?} {worst}");
+        }
     }
 
     /// No step is longer than `h_max`, and the end time is met exactly.

@@ -2,7 +2,6 @@
 //! computed from them (MODEL.md §3 weighting applied to the spectra of the simulated
 //! accelerations) and the energy balance.
 
-use std::cell::RefCell;
 use std::f64::consts::PI;
 
 use hiirs_model::{Suspension, SuspensionKind, VehicleParams};
@@ -11,7 +10,7 @@ use hiirs_spectra::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, 
 use hiirs_spectra::{Band, RoadParams, RoadSpectrum};
 use serde::Serialize;
 
-use crate::integrate::{integrate, Ode, Quadrature, Settings, Stats};
+use crate::integrate::{integrate, Quadrature, Settings, Stats};
 use crate::model::{Excitation, System};
 use crate::{NonlinearParams, SimError};
 
@@ -368,12 +367,20 @@ fn check_input(s: &Scenario) -> Result<(), SimError> {
 /// `samples` outputs at `dt`, calling `record` with each `(t, state)` read off the
 /// integrator's interpolant; returns the energy balance and the integrator statistics.
 ///
-/// The integrator is diffsol's BDF ([`crate::integrate`]) with the relative tolerance
-/// `simulation.relative_tolerance`, the absolute tolerances [`System::scales`] × that, and
-/// steps of at most the output interval `dt` (so that no input feature shorter than the
-/// records resolve — a step's rise, a bump — can fall between two steps). The powers of the
-/// energy balance (road input, dissipated, harvested) are integrated by the same BDF as
-/// output equations of the solution.
+/// The integrator ([`crate::integrate`]) is the explicit Bogacki–Shampine 3(2), which goes on
+/// with diffsol's BDF where its steps fall below [`EXPLICIT_STEP_FLOOR`], with the relative
+/// tolerance `simulation.relative_tolerance`, the absolute tolerances [`System::scales`] ×
+/// that, and steps of at most the output interval `dt` (so that no input feature shorter than
+/// the records resolve — a step's rise, a bump — can fall between two steps). The powers of
+/// the energy balance (road input, dissipated, harvested) are integrated by the same method
+/// as output equations of the solution.
+/// The explicit method's mean step below which a simulation goes on with the BDF, s. On the
+/// HIIRS road an explicit step costs about a third of a BDF step (3.3 against 11 right-hand
+/// sides, no factorisation; `docs/nonlinear.md`, Speed), and the BDF's steps there average
+/// 290 µs: below about 100 µs the explicit method would cost more. (The explicit steps of the
+/// paper's HIIRS, held by stability, never average less than 190 µs over the window.)
+pub const EXPLICIT_STEP_FLOOR: f64 = 1e-4;
+
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn integrate_system(
     system: &System,
@@ -392,14 +399,14 @@ pub(crate) fn integrate_system(
         h0: 1e-4,
         h_max: dt,
         h_min: dt * 1e-9,
+        explicit_step_floor: EXPLICIT_STEP_FLOOR,
     };
     let y0 = system.equilibrium();
     let stored0 = system.aux(t0, &y0).stored_energy;
     let total = warm_steps + samples;
     let t_end = t0 + total as f64 * dt;
-    let dy = RefCell::new(vec![0.0; system.dim()]);
-    let powers = |t: f64, y: &[f64], q: &mut [f64]| {
-        q.copy_from_slice(&system.powers(t, y, &mut dy.borrow_mut()));
+    let powers = |t: f64, y: &[f64], dy: &mut [f64], q: &mut [f64]| {
+        q.copy_from_slice(&system.powers(t, y, dy));
     };
     let mut state = vec![0.0; y0.len()];
     // The next output index; outputs are read off the steps' interpolants.
@@ -417,6 +424,7 @@ pub(crate) fn integrate_system(
         Some(Quadrature {
             dim: 3,
             integrand: &powers,
+            with_derivatives: true,
         }),
         |step| {
             while next < total {
