@@ -153,6 +153,39 @@ impl Fluid {
         liquid + self.c0 * self.q0 * self.gas_energy_over_x(x)
     }
 
+    /// `(1/β_e(π), e(π)/π)` at once, as [`Self::compliance`] and
+    /// [`Self::energy_over_pressure`] give them, from one logarithm and one exponential
+    /// (`r = (1+x)^{−1/n}`: the gas compliance is `r/(1+x)` and the closed form of the gas
+    /// energy `[(1+x) r − 1]/(1 − 1/n) + (r − 1)/(1/n)`), for the chambers, whose volume
+    /// changes and which need both at every evaluation.
+    #[inline]
+    pub fn compliance_and_energy(&self, pi: f64) -> (f64, f64) {
+        let liquid = pi / (2.0 * self.beta);
+        if self.gas == 0.0 {
+            return (1.0 / self.beta, liquid);
+        }
+        let x = pi / self.q0;
+        if x <= -1.0 {
+            return (f64::NAN, f64::NAN);
+        }
+        let (m, u) = (self.m, 1.0 + x);
+        let l = x.ln_1p();
+        let r = if m == 1.0 { 1.0 / u } else { (-m * l).exp() };
+        let energy = if x.abs() < SERIES_LIMIT {
+            x * self.series.iter().rev().fold(0.0, |acc, c| acc * x + c)
+        } else if m == 1.0 {
+            (l - x / u) / x
+        } else if (1.0 - m).abs() < 1e-12 {
+            (l + (r - 1.0) / m) / x
+        } else {
+            ((u * r - 1.0) / (1.0 - m) + (r - 1.0) / m) / x
+        };
+        (
+            1.0 / self.beta + self.c0 * r / u,
+            liquid + self.c0 * self.q0 * energy,
+        )
+    }
+
     /// Stored energy per unit volume `e(π)`, J/m³.
     pub fn energy_density(&self, pi: f64) -> f64 {
         pi * self.energy_over_pressure(pi)
@@ -167,12 +200,11 @@ impl Fluid {
             return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / (2.0 * volume);
         }
         // Fixed volumes (nodes, manifolds) skip the volume-change term.
-        let effective = if volume_rate == 0.0 {
-            inflow
-        } else {
-            inflow - volume_rate * (1.0 + self.energy_over_pressure(pi))
-        };
-        effective / (volume * self.compliance(pi))
+        if volume_rate == 0.0 {
+            return inflow / (volume * self.compliance(pi));
+        }
+        let (compliance, energy) = self.compliance_and_energy(pi);
+        (inflow - volume_rate * (1.0 + energy)) / (volume * compliance)
     }
 }
 
@@ -235,6 +267,29 @@ mod tests {
             let old = beta / v * (q - dv) - pi * dv / (2.0 * v);
             assert_eq!(f.pressure_rate(pi, v, dv, q), old);
         }
+    }
+
+    /// The joint evaluation is the two separate ones, to rounding, on both sides of the
+    /// series/closed-form switch, for isothermal and polytropic air, and NaN below the floor.
+    #[test]
+    fn compliance_and_energy_are_the_two_laws() {
+        for n in [1.0, 1.0 + 1e-13, 1.2, 1.4] {
+            let f = air(0.005, n);
+            for pi in [
+                -1.49e6f64, -1.2e6, -8e4, -7.4e4, -1e3, 0.0, 0.5, 7.4e4, 7.6e4, 2e6,
+            ] {
+                let (c, e) = f.compliance_and_energy(pi);
+                let (wc, we) = (f.compliance(pi), f.energy_over_pressure(pi));
+                assert!((c / wc - 1.0).abs() < 1e-13, "n {n} π {pi}: {c} vs {wc}");
+                assert!(
+                    (e - we).abs() <= 1e-12 * we.abs() + 1e-20,
+                    "n {n} π {pi}: {e} vs {we}"
+                );
+            }
+            assert!(f.compliance_and_energy(-1.5e6).0.is_nan());
+        }
+        let liquid = air(0.0, 1.0);
+        assert_eq!(liquid.compliance_and_energy(3e5), (1.0 / 3e8, 3e5 / 6e8));
     }
 
     /// Pulled towards the vapour pressure the mixture's bulk modulus vanishes (the floor), and

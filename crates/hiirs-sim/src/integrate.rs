@@ -1,13 +1,22 @@
-//! The stiff integrator of the time-domain model: diffsol's adaptive variable-order BDF
-//! (orders 1–5, the NDF formulas of Shampine & Reichelt 1997 in the backward-difference
-//! form of Byrne & Hindmarsh 1975, simplified Newton on a reused iteration matrix), driven
-//! here on any [`Ode`].
+//! The integrator of the time-domain model, driven here on any [`Ode`]: the explicit
+//! Bogacki–Shampine 3(2) pair run by diffsol's explicit Runge–Kutta solver, and diffsol's
+//! adaptive variable-order BDF (orders 1–5, the NDF formulas of Shampine & Reichelt 1997 in
+//! the backward-difference form of Byrne & Hindmarsh 1975, simplified Newton on a reused
+//! iteration matrix) where the explicit method proves stiff.
+//!
+//! The explicit method's steps are held inside its stability region by the eigenvalues of the
+//! Jacobian (re-estimated every [`STABLE_STEP_EVERY`] steps), so that a state at rest stays at
+//! rest; once they average less than [`Settings::explicit_step_floor`] over
+//! [`STIFFNESS_WINDOW`] steps, or the explicit method cannot step on, the run goes on with the
+//! BDF from the last accepted step. (On the HIIRS road the explicit steps are held by the
+//! stability of the fast node pressures, 0.2 ms, about what the BDF's error control asks there,
+//! and cost a third as much: `docs/nonlinear.md`, Speed.)
 //!
 //! This module is only the adapter between the model and diffsol: the right-hand side, a
 //! finite-difference Jacobian, the tolerances, a largest step, side quantities integrated
 //! along (diffsol's output equations, outside the error control), the accepted steps handed to
 //! the caller with diffsol's interpolant, diffsol's counters as [`Stats`] and its failures as
-//! [`SimError`]. How it was chosen over the own TR-BDF2 it replaced: `docs/nonlinear.md`,
+//! [`SimError`]. How the BDF was chosen over the own TR-BDF2 it replaced: `docs/nonlinear.md`,
 //! "diffsol".
 //!
 //! The Jacobian is taken by finite differences, over column groups when the system declares
@@ -173,9 +182,10 @@ const STABILITY_MARGIN: f64 = 0.9;
 
 /// Accepted explicit steps between two estimates of the stable step (each a Jacobian, about
 /// 10 right-hand sides for the HIIRS, and the eigenvalues of a 25 × 25 matrix). Between two,
-/// a mode that stiffens (a valve opening) is met by the error control as before; every 50
-/// steps cost the HIIRS road 1.8× the time of every 200, every 500 no less.
-const STABLE_STEP_EVERY: usize = 200;
+/// a mode that stiffens (a valve opening) is met by the error control as before. On the
+/// HIIRS road every 50 steps cost 1.8× the time of every 200; 200, 500 and 1000 take the same
+/// steps (345k–349k) within the timing's noise.
+const STABLE_STEP_EVERY: usize = 500;
 
 /// Relative tolerance of the eigenvalues' QR iteration: the step needs them to about 1 %.
 const EIGENVALUE_TOLERANCE: f64 = 1e-6;
@@ -251,6 +261,9 @@ type M = NalgebraMat<f64>;
 type V = NalgebraVec<f64>;
 type LS = NalgebraLU<f64>;
 
+/// A function's last value `(t, y, q, valid)`.
+type LastValue = (f64, Vec<f64>, Vec<f64>, bool);
+
 /// The right-hand side as diffsol calls it: counted, guarded against non-finite arguments
 /// (which are answered with NaN without calling the model, so that a diverging trial step
 /// is rejected rather than handed to the model), and its finite-difference Jacobian–vector
@@ -267,8 +280,8 @@ struct Rhs<'a, O: Ode> {
     /// With a known pattern: the column groups and the Jacobian at the cached point
     /// (row-major), valid with the cache.
     grouped: Option<RefCell<(GroupedJacobian, Vec<f64>)>>,
-    /// The integrand that also gives the derivatives, and its last value `(t, y, q, valid)`.
-    joint: Option<(Integrand<'a>, RefCell<(f64, Vec<f64>, Vec<f64>, bool)>)>,
+    /// The integrand that also gives the derivatives, and its last value.
+    joint: Option<(Integrand<'a>, RefCell<LastValue>)>,
 }
 
 impl<O: Ode> Rhs<'_, O> {
@@ -900,6 +913,34 @@ mod tests {
         let explicit = both.stats.steps - both.stats.implicit_steps;
         assert_eq!(explicit, STIFFNESS_WINDOW, "{:?}", both.stats);
         assert_eq!(bdf.stats.implicit_steps, bdf.stats.steps);
+    }
+
+    /// The integrand evaluated with the right-hand side is reused only at the same `(t, y)`:
+    /// elsewhere it is evaluated anew.
+    #[test]
+    fn the_joint_integrand_is_reused_only_where_it_was_evaluated() {
+        let calls = Cell::new(0);
+        let joint = |t: f64, y: &[f64], dy: &mut [f64], q: &mut [f64]| {
+            calls.set(calls.get() + 1);
+            Oscillator.rhs(t, y, dy);
+            q[0] = y[0];
+        };
+        let quadrature = Quadrature {
+            dim: 1,
+            integrand: &joint,
+            with_derivatives: true,
+        };
+        let s = settings(1e-6, 1e-8, 2, 1.0);
+        let rhs = Rhs::new(&Oscillator, &s, Some(&quadrature));
+        let (mut dy, mut q) = ([0.0; 2], [0.0]);
+        rhs.eval(0.0, &[1.0, 0.0], &mut dy);
+        assert_eq!((dy, calls.get()), ([0.0, -1.0], 1));
+        rhs.integrand_at(&joint, 0.0, &[1.0, 0.0], &mut q);
+        assert_eq!((q[0], calls.get()), (1.0, 1));
+        rhs.integrand_at(&joint, 0.0, &[2.0, 0.0], &mut q);
+        assert_eq!((q[0], calls.get()), (2.0, 2));
+        rhs.integrand_at(&joint, 0.5, &[1.0, 0.0], &mut q);
+        assert_eq!((q[0], calls.get()), (1.0, 3));
     }
 
     /// A problem the explicit method steps through at the floor's pace never leaves it.

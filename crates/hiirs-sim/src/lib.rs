@@ -4,8 +4,9 @@
 //! chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
 //! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
 //! and one shared motor–generator — driven by a synthesised two-track road (MODEL.md §2) or
-//! deterministic inputs, integrated by diffsol's adaptive variable-order BDF
-//! ([`integrate`]) with an energy balance, and the indices of MODEL.md §3 computed from the
+//! deterministic inputs, integrated by an explicit Runge–Kutta pair held inside its
+//! stability region, and by diffsol's adaptive variable-order BDF where that proves stiff
+//! ([`integrate`]), with an energy balance, and the indices of MODEL.md §3 computed from the
 //! simulated records.
 //!
 //! ```
