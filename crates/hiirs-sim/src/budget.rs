@@ -18,9 +18,10 @@ pub const MAX_MEMORY_BYTES: f64 = 2.0 * 1024.0 * 1024.0 * 1024.0;
 /// computing at the measured 10⁵ attempted steps per second of the BDF on the HIIRS road).
 pub const MAX_STEPS: f64 = 1e8;
 
-/// Steps per output sample at the defaults, an upper bound. Measured with the BDF on the
-/// 66 s road at 512 Hz, attempted steps (accepted + rejected): 8.1 per sample for the HIIRS,
-/// 2.5 for the TS (the own TR-BDF2 it replaced took 11 for the HIIRS).
+/// Steps per output sample at the defaults, an upper bound. Measured on the 66 s road at
+/// 512 Hz, attempted steps (accepted + rejected): with the explicit method 10.6 per sample
+/// for the HIIRS and 2.6 for the TS (with the BDF alone 8.1 and 2.5; the own TR-BDF2 took 11
+/// for the HIIRS).
 const STEPS_PER_SAMPLE: f64 = 12.0;
 /// Steps per period of the fastest hydraulic mode once it dominates, an upper bound (the
 /// own TR-BDF2 took 51–63 at β = 3e10 and 1e12 Pa; the BDF, stiffly stable on the fluid,
