@@ -185,7 +185,7 @@ const STABILITY_MARGIN: f64 = 0.9;
 /// a mode that stiffens (a valve opening) is met by the error control as before. On the
 /// HIIRS road every 50 steps cost 1.8× the time of every 200; 200, 500 and 1000 take the same
 /// steps (345k–349k) within the timing's noise.
-const STABLE_STEP_EVERY: usize = 500;
+pub const STABLE_STEP_EVERY: usize = 500;
 
 /// Relative tolerance of the eigenvalues' QR iteration: the step needs them to about 1 %.
 const EIGENVALUE_TOLERANCE: f64 = 1e-6;
@@ -495,8 +495,8 @@ fn failure(error: &DiffsolError, time: f64, step: f64, finite: bool) -> SimError
 /// Integrates `ode` from `(t0, y0)` to exactly `t_end`, calling `on_step` after each accepted
 /// step with its interpolant (outputs need not be stepped onto), and integrating the
 /// `quadrature` along. The run starts on the explicit Bogacki–Shampine 3(2) and goes on with
-/// diffsol's BDF from the first point where it proves stiff ([`Stiffness`]). Never panics on
-/// a diverging or non-finite solution: those are [`SimError::NonFinite`],
+/// diffsol's BDF from the first point where it proves stiff (the module's documentation).
+/// Never panics on a diverging or non-finite solution: those are [`SimError::NonFinite`],
 /// [`SimError::StepTooSmall`] or [`SimError::NoConvergence`]. (`y0` and `settings.atol` must
 /// have the system's dimension.)
 pub fn integrate<O: Ode>(
