@@ -205,11 +205,11 @@ fn stability_radius(theta: f64) -> f64 {
     STABILITY_RADII[k.floor() as usize].min(STABILITY_RADII[k.ceil() as usize])
 }
 
-/// `f(t, y)`'s longest stable explicit step at `(t, y)`, given `f(t, y)`.
+/// The longest stable explicit step at `(t, y)`, given `f(t, y)`.
 type StableStep<'r> = &'r dyn Fn(f64, &[f64], &[f64]) -> f64;
 
 /// Watches an explicit method's accepted steps: holds them inside its stability region by
-/// the spectral radius (so that the error control does not find the limit by overshooting
+/// the Jacobian's eigenvalues (so that the error control does not find the limit by overshooting
 /// it, which leaves noise at the tolerance's size in the stiff states), and finds it stiff
 /// for the problem once the last [`STIFFNESS_WINDOW`] steps average less than `floor` (its
 /// steps are then held by its stability, not by the accuracy asked, and the BDF does the same
@@ -223,7 +223,7 @@ struct Stiffness<'r> {
 }
 
 impl<'r> Stiffness<'r> {
-    /// Watches steps from `t0` on, of a system of `n` states.
+    /// Watches steps from `t0` on, held by the longest stable step `stable` gives.
     fn new(floor: f64, t0: f64, stable: StableStep<'r>) -> Self {
         let mut ends = std::collections::VecDeque::with_capacity(STIFFNESS_WINDOW + 1);
         ends.push_back(t0);
