@@ -375,10 +375,11 @@ fn check_input(s: &Scenario) -> Result<(), SimError> {
 /// the energy balance (road input, dissipated, harvested) are integrated by the same method
 /// as output equations of the solution.
 /// The explicit method's mean step below which a simulation goes on with the BDF, s. On the
-/// HIIRS road an explicit step costs about a third of a BDF step (3.3 against 11 right-hand
-/// sides, no factorisation; `docs/nonlinear.md`, Speed), and the BDF's steps there average
-/// 290 µs: below about 100 µs the explicit method would cost more. (The explicit steps of the
-/// paper's HIIRS, held by stability, never average less than 190 µs over the window.)
+/// HIIRS road an explicit step costs about a third of a BDF step (5–6 µs against 15–17 µs
+/// measured back to back: 3.1 right-hand sides and no factorisation, against 3.6 right-hand
+/// sides, a third of a factorisation and three LU solves; `docs/nonlinear.md`, Speed), and the
+/// BDF's steps there average 290 µs: below about 100 µs the explicit method would cost more.
+/// (The paper's HIIRS road never reaches the floor: its explicit steps average 190 µs.)
 pub const EXPLICIT_STEP_FLOOR: f64 = 1e-4;
 
 #[allow(clippy::too_many_arguments)]
