@@ -363,6 +363,14 @@ fn check_input(s: &Scenario) -> Result<(), SimError> {
     Ok(())
 }
 
+/// The explicit method's mean step below which a simulation goes on with the BDF, s. On the
+/// HIIRS road an explicit step costs about a third of a BDF step (5–6 µs against 15–17 µs
+/// measured back to back: 3.1 right-hand sides and no factorisation, against 3.6 right-hand
+/// sides, a third of a factorisation and three LU solves; `docs/nonlinear.md`, Speed), and the
+/// BDF's steps there average 290 µs: below about 100 µs the explicit method would cost more.
+/// (The paper's HIIRS road never reaches the floor: its explicit steps average 190 µs.)
+pub const EXPLICIT_STEP_FLOOR: f64 = 1e-4;
+
 /// Integrates `system` from `t0` over `[t0, t0 + n_warm·dt]` unrecorded, then records
 /// `samples` outputs at `dt`, calling `record` with each `(t, state)` read off the
 /// integrator's interpolant; returns the energy balance and the integrator statistics.
@@ -374,14 +382,6 @@ fn check_input(s: &Scenario) -> Result<(), SimError> {
 /// the records resolve — a step's rise, a bump — can fall between two steps). The powers of
 /// the energy balance (road input, dissipated, harvested) are integrated by the same method
 /// as output equations of the solution.
-/// The explicit method's mean step below which a simulation goes on with the BDF, s. On the
-/// HIIRS road an explicit step costs about a third of a BDF step (5–6 µs against 15–17 µs
-/// measured back to back: 3.1 right-hand sides and no factorisation, against 3.6 right-hand
-/// sides, a third of a factorisation and three LU solves; `docs/nonlinear.md`, Speed), and the
-/// BDF's steps there average 290 µs: below about 100 µs the explicit method would cost more.
-/// (The paper's HIIRS road never reaches the floor: its explicit steps average 190 µs.)
-pub const EXPLICIT_STEP_FLOOR: f64 = 1e-4;
-
 #[allow(clippy::too_many_arguments)]
 pub(crate) fn integrate_system(
     system: &System,
