@@ -53,7 +53,7 @@ pub struct Fluid {
     /// `gas · Q0^{−1−1/n}`: the gas compliance at `π = 0`, 1/Pa.
     c0: f64,
     vapour: f64,
-    /// Coefficients `c_j/(j+2)` of the series of `f(x)` (see `gas_energy_over_x`).
+    /// Coefficients `c_j/(j+2)` of the series of `f(x)` (see `compliance_and_energy`).
     series: [f64; SERIES_TERMS],
 }
 
@@ -103,28 +103,6 @@ impl Fluid {
         }
     }
 
-    /// `f(x) = ∫₀^x t (1+t)^{−1−m} dt / x` (so that the gas energy is `gas Q0^{1−m} x f`).
-    fn gas_energy_over_x(&self, x: f64) -> f64 {
-        let m = self.m;
-        if x.abs() < SERIES_LIMIT {
-            // Horner on the precomputed coefficients.
-            return x * self.series.iter().rev().fold(0.0, |acc, c| acc * x + c);
-        }
-        let l = x.ln_1p();
-        if m == 1.0 {
-            // Isothermal air: [ln(1+x) − x/(1+x)]/x.
-            return (l - x / (1.0 + x)) / x;
-        }
-        // ∫ t(1+t)^{−1−m} dt = [(1+t)^{1−m} − 1]/(1−m) + [(1+t)^{−m} − 1]/m.
-        let first = if (1.0 - m).abs() < 1e-12 {
-            l
-        } else {
-            ((1.0 - m) * l).exp_m1() / (1.0 - m)
-        };
-        let second = (-m * l).exp_m1() / m;
-        (first + second) / x
-    }
-
     /// Compliance `1/β_e` at gauge pressure `π`, 1/Pa (NaN at or below the vapour pressure
     /// when there is air: the state is outside the fluid's domain).
     #[inline]
@@ -142,22 +120,15 @@ impl Fluid {
     /// `e(π)/π`, with `e(π) = ∫₀^π s/β_e ds` the stored energy per unit volume, Pa/Pa.
     #[inline]
     pub fn energy_over_pressure(&self, pi: f64) -> f64 {
-        let liquid = pi / (2.0 * self.beta);
-        if self.gas == 0.0 {
-            return liquid;
-        }
-        let x = pi / self.q0;
-        if x <= -1.0 {
-            return f64::NAN;
-        }
-        liquid + self.c0 * self.q0 * self.gas_energy_over_x(x)
+        self.compliance_and_energy(pi).1
     }
 
-    /// `(1/β_e(π), e(π)/π)` at once, as [`Self::compliance`] and
-    /// [`Self::energy_over_pressure`] give them, from one logarithm and one exponential
-    /// (`r = (1+x)^{−1/n}`: the gas compliance is `r/(1+x)` and the closed form of the gas
-    /// energy `[(1+x) r − 1]/(1 − 1/n) + (r − 1)/(1/n)`), for the chambers, whose volume
-    /// changes and which need both at every evaluation.
+    /// `(1/β_e(π), e(π)/π)` at once, from one logarithm and one exponential, for the chambers,
+    /// whose volume changes and which need both at every evaluation. With `x = π/Q0` and
+    /// `r = (1+x)^{−1/n}` the gas compliance is `r/(1+x)` relative to its value at `π = 0`,
+    /// and the gas energy `gas Q0^{1−1/n} x f(x)` with `f(x) = ∫₀^x t (1+t)^{−1−1/n} dt / x`:
+    /// in closed form `{[(1+x) r − 1]/(1 − 1/n) + (r − 1)/(1/n)}/x`, or, below
+    /// `|x| = 0.05` where that cancels, its series.
     #[inline]
     pub fn compliance_and_energy(&self, pi: f64) -> (f64, f64) {
         let liquid = pi / (2.0 * self.beta);
@@ -269,21 +240,22 @@ mod tests {
         }
     }
 
-    /// The joint evaluation is the two separate ones, to rounding, on both sides of the
-    /// series/closed-form switch, for isothermal and polytropic air, and NaN below the floor.
+    /// The joint evaluation's compliance is [`Fluid::compliance`]'s (a `pow` there, `r/(1+x)`
+    /// here), to rounding, on both sides of the series/closed-form switch, for isothermal and
+    /// polytropic air, and NaN below the floor. (Its energy is checked against the
+    /// compliance by `energy_is_the_integral_of_the_compliance`.)
     #[test]
-    fn compliance_and_energy_are_the_two_laws() {
+    fn the_joint_compliance_is_the_compliance() {
         for n in [1.0, 1.0 + 1e-13, 1.2, 1.4] {
             let f = air(0.005, n);
             for pi in [
                 -1.49e6f64, -1.2e6, -8e4, -7.4e4, -1e3, 0.0, 0.5, 7.4e4, 7.6e4, 2e6,
             ] {
-                let (c, e) = f.compliance_and_energy(pi);
-                let (wc, we) = (f.compliance(pi), f.energy_over_pressure(pi));
-                assert!((c / wc - 1.0).abs() < 1e-13, "n {n} π {pi}: {c} vs {wc}");
+                let (c, _) = f.compliance_and_energy(pi);
+                let want = f.compliance(pi);
                 assert!(
-                    (e - we).abs() <= 1e-12 * we.abs() + 1e-20,
-                    "n {n} π {pi}: {e} vs {we}"
+                    (c / want - 1.0).abs() < 1e-13,
+                    "n {n} π {pi}: {c} vs {want}"
                 );
             }
             assert!(f.compliance_and_energy(-1.5e6).0.is_nan());

@@ -357,16 +357,15 @@ impl<O: Ode> Rhs<'_, O> {
                 let (groups, _) = &mut *grouped.borrow_mut();
                 self.grouped_jacobian(groups, t, x, f0, &mut jac);
             }
+            // Column by column, by the products diffsol asks for.
             None => {
-                let mut scratch = self.perturbed.borrow_mut();
-                let (xp, fp) = &mut *scratch;
+                let (mut unit, mut column) = (vec![0.0; n], vec![0.0; n]);
                 for j in 0..n {
-                    xp.copy_from_slice(x);
-                    let delta = 1e-7 * x[j].abs().max(self.scales[j]);
-                    xp[j] += delta;
-                    self.eval(t, xp, fp);
+                    unit[j] = 1.0;
+                    self.jac_mul(x, t, &unit, &mut column);
+                    unit[j] = 0.0;
                     for i in 0..n {
-                        jac[i * n + j] = (fp[i] - f0[i]) / delta;
+                        jac[i * n + j] = column[i];
                     }
                 }
             }
