@@ -195,7 +195,7 @@ const EIGENVALUE_TOLERANCE: f64 = 1e-6;
 /// axis, 2.513 on the negative real axis), each rounded down.
 const STABILITY_RADII: [f64; 19] = [
     1.732, 2.116, 2.323, 2.449, 2.517, 2.538, 2.521, 2.479, 2.424, 2.374, 2.341, 2.331, 2.343,
-    2.372, 2.410, 2.449, 2.482, 2.505, 2.512,
+    2.372, 2.410, 2.449, 2.482, 2.504, 2.512,
 ];
 
 /// The stability region's radius at angle `theta` (radians, from the positive real axis) in
@@ -895,6 +895,31 @@ mod tests {
         }
         let r = |z: f64| 1.0 + z + z * z / 2.0 + z * z * z / 6.0;
         assert!(r(-2.51).abs() <= 1.0 && r(-2.52).abs() > 1.0);
+    }
+
+    /// Each tabulated radius of the stability region is its first crossing along its ray,
+    /// rounded down to 0.001: `|R| ≤ 1` from 0 up to it, `|R| > 1` 0.001 beyond.
+    #[test]
+    fn the_tabulated_stability_radii_are_the_region_s() {
+        use num_complex::Complex64;
+        let r = |z: Complex64| (1.0 + z + z * z / 2.0 + z * z * z / 6.0).norm();
+        for (k, &radius) in STABILITY_RADII.iter().enumerate() {
+            let ray = Complex64::from_polar(1.0, (90.0 + 5.0 * k as f64).to_radians());
+            for i in 0..=1000 {
+                let z = ray * (radius * i as f64 / 1000.0);
+                assert!(
+                    r(z) <= 1.0 + 1e-12,
+                    "{}°: |R| > 1 at {}",
+                    90 + 5 * k,
+                    z.norm()
+                );
+            }
+            assert!(
+                r(ray * (radius + 1e-3)) > 1.0,
+                "{}°: {radius} too small",
+                90 + 5 * k
+            );
+        }
     }
 
     /// A problem stiff for the explicit method goes on with the BDF after one window of
