@@ -1,5 +1,6 @@
 //! The integrator of the time-domain model, driven here on any [`Ode`]: the explicit
-//! Bogacki–Shampine 3(2) pair run by diffsol's explicit Runge–Kutta solver, and diffsol's
+//! Bogacki–Shampine 3(2) pair, stepped as diffsol's explicit Runge–Kutta solver steps it but
+//! on plain slices (`explicit`: a test holds the two to the same steps), and diffsol's
 //! adaptive variable-order BDF (orders 1–5, the NDF formulas of Shampine & Reichelt 1997 in
 //! the backward-difference form of Byrne & Hindmarsh 1975, simplified Newton on a reused
 //! iteration matrix) where the explicit method proves stiff.
@@ -12,11 +13,11 @@
 //! stability of the fast node pressures, 0.2 ms, about what the BDF's error control asks there,
 //! and cost a third as much: `docs/nonlinear.md`, Speed.)
 //!
-//! This module is only the adapter between the model and diffsol: the right-hand side, a
-//! finite-difference Jacobian, the tolerances, a largest step, side quantities integrated
-//! along (diffsol's output equations, outside the error control), the accepted steps handed to
-//! the caller with diffsol's interpolant, diffsol's counters as [`Stats`] and its failures as
-//! [`SimError`]. How the BDF was chosen over the own TR-BDF2 it replaced: `docs/nonlinear.md`,
+//! Besides the explicit steps, this module is the adapter between the model and diffsol's
+//! BDF: the right-hand side, a finite-difference Jacobian, the tolerances, a largest step,
+//! side quantities integrated along (diffsol's output equations, outside the error control),
+//! the accepted steps handed to the caller with diffsol's interpolant, diffsol's counters as
+//! [`Stats`] and its failures as [`SimError`]. How the BDF was chosen over the own TR-BDF2 it replaced: `docs/nonlinear.md`,
 //! "diffsol".
 //!
 //! The Jacobian is taken by finite differences, over column groups when the system declares
@@ -30,10 +31,13 @@ use std::cell::{Cell, RefCell};
 use diffsol::{
     error::{DiffsolError, OdeSolverError},
     NalgebraLU, NalgebraMat, NalgebraVec, OdeBuilder, OdeEquations, OdeSolverMethod,
-    OdeSolverStopReason, Op, Tableau, TableauMat, TableauVec, Vector, VectorCommon,
+    OdeSolverStopReason, Op, Vector, VectorCommon,
 };
 
 use crate::jacobian::GroupedJacobian;
+use explicit::Explicit;
+
+mod explicit;
 use crate::SimError;
 
 /// A system `ẏ = f(t, y)`.
@@ -115,8 +119,8 @@ pub struct StepView<'a> {
 }
 
 impl StepView<'_> {
-    /// The state at `tau` (clamped to the step) from the BDF interpolating polynomial, of
-    /// the step's order, into `out`.
+    /// The state at `tau` (clamped to the step) into `out`, from the method's interpolant:
+    /// the explicit steps' cubic Hermite, or the BDF's polynomial of the step's order.
     pub fn interpolate(&self, tau: f64, out: &mut [f64]) {
         (self.interpolant)(tau.clamp(self.t_start, self.t), out);
     }
@@ -149,33 +153,6 @@ const EXPLICIT_PI: (f64, f64) = (0.3, 0.4);
 /// Accepted steps over which the explicit method's mean step is judged against
 /// [`Settings::explicit_step_floor`].
 pub const STIFFNESS_WINDOW: usize = 1000;
-
-/// The Bogacki–Shampine 3(2) pair (Appl. Math. Lett. 2(4), 1989; MATLAB's `ode23`), first
-/// same as last, with its second-order embedded weights for the error estimate; dense output
-/// by diffsol's cubic Hermite interpolant.
-pub fn bogacki_shampine() -> Tableau<f64> {
-    const A: [[f64; 4]; 4] = [
-        [0.0, 0.0, 0.0, 0.0],
-        [0.5, 0.0, 0.0, 0.0],
-        [0.0, 0.75, 0.0, 0.0],
-        [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0],
-    ];
-    const B: [f64; 4] = [2.0 / 9.0, 1.0 / 3.0, 4.0 / 9.0, 0.0];
-    const EMBEDDED: [f64; 4] = [7.0 / 24.0, 0.25, 1.0 / 3.0, 0.125];
-    // diffsol takes `a` column-major.
-    let a: Vec<f64> = (0..4)
-        .flat_map(|k| A.iter().map(move |row| row[k]))
-        .collect();
-    let d: Vec<f64> = B.iter().zip(EMBEDDED).map(|(b, e)| b - e).collect();
-    Tableau::new(
-        TableauMat::from_slice(4, 4, &a),
-        TableauVec::from_slice(&B),
-        TableauVec::from_slice(&[0.0, 0.5, 0.75, 1.0]),
-        TableauVec::from_slice(&d),
-        3,
-        None,
-    )
-}
 
 /// The share of the stability region's radius the explicit steps are held to.
 const STABILITY_MARGIN: f64 = 0.9;
@@ -298,6 +275,29 @@ impl<O: Ode> Rhs<'_, O> {
             }
         } else {
             dy.fill(f64::NAN);
+        }
+        self.evaluations.set(self.evaluations.get() + 1);
+    }
+
+    /// `f(t, x)` into `dy` and `q(t, x)` into `q` (`joint`: the integrand gives both), guarded
+    /// and counted as [`Rhs::eval`].
+    fn eval_with(
+        &self,
+        integrand: Integrand<'_>,
+        joint: bool,
+        t: f64,
+        x: &[f64],
+        dy: &mut [f64],
+        q: &mut [f64],
+    ) {
+        if !(t.is_finite() && x.iter().all(|v| v.is_finite())) {
+            dy.fill(f64::NAN);
+            q.fill(f64::NAN);
+        } else if joint {
+            integrand(t, x, dy, q);
+        } else {
+            self.ode.rhs(t, x, dy);
+            integrand(t, x, &mut self.perturbed.borrow_mut().1, q);
         }
         self.evaluations.set(self.evaluations.get() + 1);
     }
@@ -602,6 +602,25 @@ impl<O: Ode> Job<'_, '_, O> {
         on_step: &mut impl FnMut(&StepView<'_>),
     ) -> Result<Segment, SimError> {
         let (settings, rhs) = (self.settings, self.rhs);
+        match method {
+            Method::Explicit => {
+                let stable = |t: f64, y: &[f64], f0: &[f64]| rhs.stable_step(t, y, f0);
+                let stiffness = Stiffness::new(settings.explicit_step_floor, t0, &stable);
+                Explicit::new(rhs, self.quadrature, settings)
+                    .run(t0, y0, self.t_end, stiffness, on_step)
+            }
+            Method::Implicit => self.implicit(t0, y0, on_step),
+        }
+    }
+
+    /// Integrates from `(t0, y0)` with diffsol's BDF until `t_end`.
+    fn implicit(
+        &self,
+        t0: f64,
+        y0: &[f64],
+        on_step: &mut impl FnMut(&StepView<'_>),
+    ) -> Result<Segment, SimError> {
+        let (settings, rhs) = (self.settings, self.rhs);
         // Without a quadrature, one zero integral (diffsol's problem type has output equations).
         let zero = |_t: f64, _y: &[f64], _dy: &mut [f64], q: &mut [f64]| q.fill(0.0);
         let (nq, integrand): (usize, Integrand<'_>) = match self.quadrature {
@@ -638,36 +657,9 @@ impl<O: Ode> Job<'_, '_, O> {
         problem.ode_options.max_number_timesteps = usize::MAX;
         problem.ode_options.min_timestep = settings.h_min.max(f64::EPSILON);
         problem.ode_options.nonlinear_solver_tolerance = NEWTON_TOLERANCE;
-        let mut segment = match method {
-            Method::Explicit => {
-                (
-                    problem.ode_options.pi_control_integral,
-                    problem.ode_options.pi_control_proportional,
-                ) = EXPLICIT_PI;
-                let tableau = bogacki_shampine();
-                let state = problem.rk_state(&tableau).map_err(fail)?;
-                let mut solver = problem
-                    .explicit_rk_solver::<M>(state, tableau)
-                    .map_err(fail)?;
-                let stable = |t: f64, y: &[f64], f0: &[f64]| rhs.stable_step(t, y, f0);
-                let stiffness = Stiffness::new(settings.explicit_step_floor, t0, &stable);
-                drive(
-                    &mut solver,
-                    t0,
-                    self.t_end,
-                    settings.h_max,
-                    Some(stiffness),
-                    on_step,
-                )?
-            }
-            Method::Implicit => {
-                let mut solver = problem.bdf::<LS>().map_err(fail)?;
-                let mut segment =
-                    drive(&mut solver, t0, self.t_end, settings.h_max, None, on_step)?;
-                segment.stats.implicit_steps = segment.stats.steps;
-                segment
-            }
-        };
+        let mut solver = problem.bdf::<LS>().map_err(fail)?;
+        let mut segment = drive(&mut solver, t0, self.t_end, settings.h_max, on_step)?;
+        segment.stats.implicit_steps = segment.stats.steps;
         segment.stats.jacobians = problem.eqn.rhs().statistics().number_of_matrix_evals;
         Ok(segment)
     }
@@ -705,14 +697,12 @@ fn slice(v: &V) -> &[f64] {
 }
 
 /// Steps `solver` from `t0` to `t_end` with steps of at most `h_max`, handing each accepted
-/// step to `on_step`; returns the final state, the integrals and the step counters. Watched
-/// by `stiffness`, it stops early where the method proves stiff, or fails.
+/// step to `on_step`; returns the final state, the integrals and the step counters.
 fn drive<'a, Eqn, S>(
     solver: &mut S,
     t0: f64,
     t_end: f64,
     h_max: f64,
-    mut stiffness: Option<Stiffness<'_>>,
     on_step: &mut impl FnMut(&StepView<'_>),
 ) -> Result<Segment, SimError>
 where
@@ -727,13 +717,6 @@ where
     let mut scratch = V::zeros(solver.state().y.len(), *solver.state().y.context());
     loop {
         let (t, h) = (solver.state().t, solver.state().h);
-        let h_max = match stiffness.as_mut() {
-            Some(s) => {
-                let state = solver.state();
-                h_max.min(s.stable_step(t, slice(state.y), slice(state.dy)))
-            }
-            None => h_max,
-        };
         let target = if h > h_max && t + h_max < t_end - end_slack {
             t + h_max
         } else {
@@ -750,8 +733,6 @@ where
         let finite = slice(state.y).iter().all(|v| v.is_finite());
         let reason = match reason {
             Ok(r) if finite => r,
-            // An explicit method that cannot step on hands over to the implicit one.
-            Err(_) if stiffness.is_some() && finite => return Ok(segment(solver, true)),
             Ok(_) => return Err(SimError::NonFinite { time: state.t }),
             Err(e) => return Err(failure(&e, state.t, state.h, finite)),
         };
@@ -777,15 +758,12 @@ where
                 break;
             }
         }
-        if stiffness.as_mut().is_some_and(|s| s.is_stiff_after(t)) {
-            return Ok(segment(solver, true));
-        }
     }
-    Ok(segment(solver, false))
+    Ok(segment(solver))
 }
 
-/// Where `solver` stands: its state, integrals and counters (`stiff`: it stopped early).
-fn segment<'a, Eqn, S>(solver: &S, stiff: bool) -> Segment
+/// Where `solver` stands at the end: its state, integrals and counters.
+fn segment<'a, Eqn, S>(solver: &S) -> Segment
 where
     Eqn: OdeEquations<T = f64, V = V> + 'a,
     S: OdeSolverMethod<'a, Eqn>,
@@ -803,13 +781,14 @@ where
             factorisations: s.number_of_linear_solver_setups,
             implicit_steps: 0,
         },
-        stiff_at: stiff.then_some(state.t),
+        stiff_at: None,
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use diffsol::Tableau;
 
     /// Prothero–Robinson: `y' = −λ(y − sin t) + cos t`, solution `sin t`, very stiff.
     struct Prothero(f64);
@@ -895,6 +874,85 @@ mod tests {
         }
         let r = |z: f64| 1.0 + z + z * z / 2.0 + z * z * z / 6.0;
         assert!(r(-2.51).abs() <= 1.0 && r(-2.52).abs() > 1.0);
+    }
+
+    /// diffsol's tableau of the Bogacki–Shampine pair, from the stepper's coefficients.
+    fn bogacki_shampine() -> Tableau<f64> {
+        use diffsol::{TableauMat, TableauVec};
+        use explicit::{A, B, C, EMBEDDED};
+        // diffsol takes `a` column-major.
+        let a: Vec<f64> = (0..4)
+            .flat_map(|k| A.iter().map(move |row| row[k]))
+            .collect();
+        let d: Vec<f64> = B.iter().zip(EMBEDDED).map(|(b, e)| b - e).collect();
+        Tableau::new(
+            TableauMat::from_slice(4, 4, &a),
+            TableauVec::from_slice(&B),
+            TableauVec::from_slice(&C),
+            TableauVec::from_slice(&d),
+            3,
+            None,
+        )
+    }
+
+    /// Van der Pol's oscillator, whose relaxation makes the error control reject steps.
+    struct VanDerPol(f64);
+    impl Ode for VanDerPol {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, _t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = y[1];
+            dy[1] = self.0 * (1.0 - y[0] * y[0]) * y[1] - y[0];
+        }
+    }
+
+    /// The explicit steps are those of diffsol's explicit Runge–Kutta solver with the same
+    /// tableau and controller: the same steps, rejections and end (here without the
+    /// stability watch, which diffsol does not have).
+    #[test]
+    fn the_explicit_steps_are_diffsol_s() {
+        let (ode, y0, t_end) = (VanDerPol(10.0), [2.0, 0.0], 30.0);
+        let s = settings(1e-6, 1e-8, 2, f64::INFINITY);
+        let rhs = Rhs::new(&ode, &s, None);
+        let unbounded = |_t: f64, _y: &[f64], _f: &[f64]| f64::INFINITY;
+        let watch = Stiffness::new(0.0, 0.0, &unbounded);
+        let own = Explicit::new(&rhs, None, &s)
+            .run(0.0, &y0, t_end, watch, &mut |_| {})
+            .unwrap();
+        let mut problem = OdeBuilder::<M>::new()
+            .h0(s.h0)
+            .rtol(s.rtol)
+            .atol(s.atol.clone())
+            .rhs_implicit(
+                |x, _p, t, y| ode.rhs(t, x, y),
+                |_x, _p, _t, _v, y| y.fill(0.0),
+            )
+            .init(|_p, _t, y| y.copy_from_slice(&y0), 2)
+            .build()
+            .unwrap();
+        (
+            problem.ode_options.pi_control_integral,
+            problem.ode_options.pi_control_proportional,
+        ) = EXPLICIT_PI;
+        problem.ode_options.max_number_timesteps = usize::MAX;
+        let tableau = bogacki_shampine();
+        let mut state = problem.rk_state(&tableau).unwrap();
+        // diffsol picks its own first step; the stepper tries `h0`.
+        use diffsol::OdeSolverState;
+        *state.as_mut().h = s.h0;
+        let mut solver = problem.explicit_rk_solver::<M>(state, tableau).unwrap();
+        solver.set_stop_time(t_end).unwrap();
+        while solver.step().unwrap() != OdeSolverStopReason::TstopReached {}
+        let stats = solver.get_statistics();
+        assert!(own.stats.rejected > 10, "{:?} {stats:?}", own.stats);
+        assert_eq!(
+            (own.stats.steps, own.stats.rejected),
+            (stats.number_of_steps, stats.number_of_error_test_failures)
+        );
+        for (a, b) in own.y.iter().zip(slice(solver.state().y)) {
+            assert!((a - b).abs() < 1e-9, "{:?} against {b}", own.y);
+        }
     }
 
     /// Each tabulated radius of the stability region is its first crossing along its ray,
