@@ -161,8 +161,9 @@ const STABILITY_MARGIN: f64 = 0.9;
 /// 10 right-hand sides for the HIIRS, and the eigenvalues of a 25 × 25 matrix). Between two,
 /// a mode that stiffens (a valve opening) is met by the error control as before. On the
 /// HIIRS road every 50 steps cost 1.8× the time of every 200; 200, 500 and 1000 take the same
-/// steps (345k–349k) within the timing's noise.
-pub const STABLE_STEP_EVERY: usize = 500;
+/// steps (345k–349k), and 1000 runs 4 % fewer instructions than 500 (the eigenvalues were 7 %
+/// of the time at 500).
+pub const STABLE_STEP_EVERY: usize = 1000;
 
 /// Relative tolerance of the eigenvalues' QR iteration: the step needs them to about 1 %.
 const EIGENVALUE_TOLERANCE: f64 = 1e-6;
@@ -263,7 +264,7 @@ struct Rhs<'a, O: Ode> {
 
 impl<O: Ode> Rhs<'_, O> {
     fn eval(&self, t: f64, x: &[f64], dy: &mut [f64]) {
-        if t.is_finite() && x.iter().all(|v| v.is_finite()) {
+        if t.is_finite() && all_finite(x) {
             match &self.joint {
                 Some((integrand, last)) => {
                     let (lt, lx, lq, valid) = &mut *last.borrow_mut();
@@ -290,7 +291,7 @@ impl<O: Ode> Rhs<'_, O> {
         dy: &mut [f64],
         q: &mut [f64],
     ) {
-        if !(t.is_finite() && x.iter().all(|v| v.is_finite())) {
+        if !(t.is_finite() && all_finite(x)) {
             dy.fill(f64::NAN);
             q.fill(f64::NAN);
         } else if joint {
@@ -429,7 +430,7 @@ impl<O: Ode> Rhs<'_, O> {
         f0: &[f64],
         jac: &mut [f64],
     ) {
-        if t.is_finite() && x.iter().all(|v| v.is_finite()) {
+        if t.is_finite() && all_finite(x) {
             groups.compute(self.ode, t, x, f0, jac);
         } else {
             jac.fill(f64::NAN);
@@ -437,6 +438,12 @@ impl<O: Ode> Rhs<'_, O> {
         let n = self.evaluations.get() + groups.evaluations();
         self.evaluations.set(n);
     }
+}
+
+/// Whether every element of `x` is finite (counting those that are not, which unlike a
+/// search for the first runs in vector registers: it is done at every evaluation).
+fn all_finite(x: &[f64]) -> bool {
+    x.iter().filter(|v| !v.is_finite()).count() == 0
 }
 
 /// `out = J v` for the row-major square `J` (a unit vector, as diffsol asks when it builds
@@ -642,7 +649,7 @@ impl<O: Ode> Job<'_, '_, O> {
             .init(|_p, _t, y| y.copy_from_slice(y0), y0.len())
             .out_implicit(
                 |x, _p, t, q| {
-                    if t.is_finite() && x.iter().all(|v| v.is_finite()) {
+                    if t.is_finite() && all_finite(x) {
                         rhs.integrand_at(integrand, t, x, q);
                     } else {
                         q.fill(f64::NAN);

@@ -184,23 +184,19 @@ impl<'j, 'q, O: Ode> Explicit<'j, 'q, O> {
             combine(x, y, h, &A[i][..i], k);
             self.evaluate(t + C[i] * h, x, &mut k[i], &mut q[i]);
         }
-        if !y_new.iter().all(|v| v.is_finite()) {
-            return f64::NAN;
+        // The error estimate h Σ (b_j − b̂_j) k_j in the weighted mean square; `0 · y_new`
+        // makes it NaN where the new state is not finite.
+        let d = [0, 1, 2, 3].map(|j| h * (B[j] - EMBEDDED[j]));
+        let (n, rtol) = (y.len(), self.settings.rtol);
+        let (atol, y_new) = (&self.settings.atol[..n], &y_new[..n]);
+        let [k0, k1, k2, k3] = [0, 1, 2, 3].map(|j| &k[j][..n]);
+        let mut sum = 0.0;
+        for m in 0..n {
+            let e = d[0] * k0[m] + d[1] * k1[m] + d[2] * k2[m] + d[3] * k3[m];
+            let term = e / (y[m].abs() * rtol + atol[m]);
+            sum += term * term + 0.0 * y_new[m];
         }
-        // The error estimate h Σ (b_j − b̂_j) k_j, in the stage's buffer.
-        let d = [0, 1, 2, 3].map(|j| B[j] - EMBEDDED[j]);
-        stage.fill(0.0);
-        combine(stage, &[], h, &d, k);
-        let (atol, rtol) = (&self.settings.atol, self.settings.rtol);
-        let sum: f64 = stage
-            .iter()
-            .zip(y.iter().zip(atol))
-            .map(|(e, (y, atol))| {
-                let term = e / (y.abs() * rtol + atol);
-                term * term
-            })
-            .sum();
-        sum / y.len() as f64
+        sum / n as f64
     }
 
     /// `k = f(t, x)` and, with a quadrature, `q = q(t, x)`: one evaluation where the integrand
@@ -213,12 +209,9 @@ impl<'j, 'q, O: Ode> Explicit<'j, 'q, O> {
     }
 }
 
-/// `out = y + h Σ_j a_j k_j` (`out += …` for an empty `y`), term by term so that each is one
-/// pass over the states.
+/// `out = y + h Σ_j a_j k_j`, term by term so that each is one pass over the states.
 fn combine(out: &mut [f64], y: &[f64], h: f64, a: &[f64], k: &[Vec<f64>; 4]) {
-    if !y.is_empty() {
-        out.copy_from_slice(y);
-    }
+    out.copy_from_slice(y);
     for (&a, k) in a.iter().zip(k).filter(|(a, _)| **a != 0.0) {
         let c = h * a;
         for (o, k) in out.iter_mut().zip(k) {
