@@ -54,16 +54,25 @@ struct LineElement {
     surge_impedance: f64,
     /// `8ν / r²`, 1/s.
     friction_rate: f64,
+    /// `ρ_f τ` (`8ν/r²` times `l / c0`), dimensionless.
+    friction_delay: f64,
+    /// `τ / Z0` (`l / c0` over `ρ c0 / A`), m³/Pa.
+    delay_admittance: f64,
 }
 
 impl LineElement {
     fn new(area: f64, length: f64, p: &HiirsParams) -> Self {
         let wave_speed = (p.bulk_modulus / p.fluid_density).sqrt();
         let radius_sq = area / PI;
+        let delay = length / wave_speed;
+        let surge_impedance = p.fluid_density * wave_speed / area;
+        let friction_rate = 8.0 * p.kinematic_viscosity / radius_sq;
         LineElement {
-            delay: length / wave_speed,
-            surge_impedance: p.fluid_density * wave_speed / area,
-            friction_rate: 8.0 * p.kinematic_viscosity / radius_sq,
+            delay,
+            surge_impedance,
+            friction_rate,
+            friction_delay: friction_rate * delay,
+            delay_admittance: delay / surge_impedance,
         }
     }
 
@@ -80,14 +89,43 @@ impl LineElement {
         Mat2::new(ch, -zc * sh, -sh * (1.0 / zc), ch)
     }
 
-    /// [`LineElement::transfer`] on the imaginary axis, `s = jω`: the same formulas with the
-    /// real part of `s` dropped. `1 + ρ_f/s = 1 − j a` with `a = ρ_f ω/ω²` (as the complex
-    /// division rounds it), whose modulus `sqrt(1 + a²)` needs no `hypot`.
+    /// [`LineElement::transfer`] on the imaginary axis, `s = jω`: the same matrix, the
+    /// short lines by [`LineElement::short_transfer_jw`], the others by
+    /// [`LineElement::long_transfer_jw`].
     #[inline]
     fn transfer_jw(&self, omega: f64) -> Mat2 {
         if self.delay == 0.0 {
             return Mat2::IDENTITY;
         }
+        // Γ² = τ² s (s + ρ_f) is a polynomial in s: on the short lines (|Γ| ≤ 0.1, the
+        // chambers over the band) the matrix follows from it without a root or a division.
+        let wt = omega * self.delay;
+        let gamma_sq = C64::new(-(wt * wt), wt * self.friction_delay);
+        if gamma_sq.norm_sqr() <= SERIES_LIMIT {
+            return self.short_transfer_jw(omega, wt, gamma_sq);
+        }
+        self.long_transfer_jw(omega)
+    }
+
+    /// [`LineElement::transfer_jw`] for `|Γ| ≤ 0.1` from `Γ²` alone (`wt = ωτ`); with
+    /// `S = sinh Γ / Γ` and `cosh Γ`, both series in `Γ²`, and `root = sqrt(1 + ρ_f/s)`,
+    /// `Z_C sinh Γ = Z0 τ (s + ρ_f) S` (as `root · Γ = τ (s + ρ_f)`) and
+    /// `sinh Γ / Z_C = s τ S / Z0` (as `Γ / root = s τ`): the same matrix.
+    #[inline]
+    fn short_transfer_jw(&self, omega: f64, wt: f64, gamma_sq: C64) -> Mat2 {
+        let (sh_over, ch) = sinh_cosh_series(gamma_sq);
+        // −Z_C sinh Γ = −Z0 (ρ_f τ + j ωτ) S; −sinh Γ / Z_C = −j ω (τ / Z0) S.
+        let series = C64::new(self.friction_delay, wt) * sh_over * -self.surge_impedance;
+        let shunt = times_j(sh_over * -(omega * self.delay_admittance));
+        Mat2::new(ch, series, shunt, ch)
+    }
+
+    /// [`LineElement::transfer_jw`] by `sinh`, `cosh` of `Γ` itself (the long lines): the
+    /// formulas of [`LineElement::transfer`] with the real part of `s` dropped.
+    /// `1 + ρ_f/s = 1 − j a` with `a = ρ_f ω/ω²` (as the complex division rounds it), whose
+    /// modulus `sqrt(1 + a²)` needs no `hypot`.
+    #[inline]
+    fn long_transfer_jw(&self, omega: f64) -> Mat2 {
         let a = self.friction_rate * omega / (omega * omega);
         let root = sqrt_one_minus_ja(a);
         // s τ root with s = jω.
@@ -111,34 +149,51 @@ fn sqrt_one_minus_ja(a: f64) -> C64 {
     C64::new(t, -a / (2.0 * t))
 }
 
+/// `|z|⁴` up to which [`sinh_cosh`] (and [`LineElement::transfer_jw`]) use the series:
+/// `|z| ≤ 0.1`.
+const SERIES_LIMIT: f64 = 1e-4;
+
+/// `j x`, written out.
+#[inline]
+fn times_j(x: C64) -> C64 {
+    C64::new(-x.im, x.re)
+}
+
 /// `(sinh z, cosh z)`: by their Taylor series for `|z| ≤ 0.1` (the chamber lines over the
 /// band), otherwise sharing one `expm1` and one `sin_cos` (accurate for small `z` too).
 #[inline]
 fn sinh_cosh(z: C64) -> (C64, C64) {
     let w = z * z;
-    if w.norm_sqr() <= 1e-4 {
-        // Truncated after z^11 / 11! and z^10 / 10!: the remainders are below 1e-20
-        // relative for |z| ≤ 0.1.
-        let w2 = w * w;
-        let w3 = w2 * w;
-        let w4 = w2 * w2;
-        let w5 = w4 * w;
-        // Smallest terms first.
-        let sh = w5 * (1.0 / 39_916_800.0)
-            + w4 * (1.0 / 362_880.0)
-            + w3 * (1.0 / 5040.0)
-            + w2 * (1.0 / 120.0)
-            + w * (1.0 / 6.0)
-            + 1.0;
-        let ch = w5 * (1.0 / 3_628_800.0)
-            + w4 * (1.0 / 40_320.0)
-            + w3 * (1.0 / 720.0)
-            + w2 * (1.0 / 24.0)
-            + w * 0.5
-            + 1.0;
-        return (z * sh, ch);
+    if w.norm_sqr() <= SERIES_LIMIT {
+        let (sh_over, ch) = sinh_cosh_series(w);
+        return (z * sh_over, ch);
     }
     sinh_cosh_exp(z)
+}
+
+/// `(sinh z / z, cosh z)` from `w = z²` by their Taylor series, for `|w| ≤ 0.01`.
+#[inline]
+fn sinh_cosh_series(w: C64) -> (C64, C64) {
+    // Truncated after z^11 / 11! and z^10 / 10!: the remainders are below 1e-20
+    // relative for |z| ≤ 0.1.
+    let w2 = w * w;
+    let w3 = w2 * w;
+    let w4 = w2 * w2;
+    let w5 = w4 * w;
+    // Smallest terms first.
+    let sh = w5 * (1.0 / 39_916_800.0)
+        + w4 * (1.0 / 362_880.0)
+        + w3 * (1.0 / 5040.0)
+        + w2 * (1.0 / 120.0)
+        + w * (1.0 / 6.0)
+        + 1.0;
+    let ch = w5 * (1.0 / 3_628_800.0)
+        + w4 * (1.0 / 40_320.0)
+        + w3 * (1.0 / 720.0)
+        + w2 * (1.0 / 24.0)
+        + w * 0.5
+        + 1.0;
+    (sh, ch)
 }
 
 /// `(sinh z, cosh z)` sharing one `expm1` and one `sin_cos`.
@@ -181,16 +236,18 @@ impl Accumulator {
     }
 }
 
-/// The elements of a chain at one frequency that do not depend on the cylinder, the motor
-/// or the check valves: the pipe's transfer matrix and the two accumulators' admittances.
+/// The elements of a chain at one frequency that do not depend on the cylinder or the
+/// motor — the pipe, the check valves and the two accumulators — as the two products they
+/// enter the chain in: `T4,5 T3,4 T2,3` before the motor and `T10,11 T9,10 T8,9` after it.
 /// Designs that share them (an optimisation over the bore, the motor and the load, say)
 /// can share these values at frequencies known in advance
 /// ([`HydraulicChain::shared_elements`], [`crate::HalfCar::frequency_response_with`]).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SharedElements {
-    pipe: Mat2,
-    hp_admittance: C64,
-    lp_admittance: C64,
+    /// `T4,5 T3,4 T2,3`: the pipe, the check valve and the high-pressure accumulator.
+    inlet: Mat2,
+    /// `T10,11 T9,10 T8,9`: the low-pressure accumulator, the check valve and the pipe.
+    outlet: Mat2,
 }
 
 /// The frequency-dependent elements of one side's chain at one frequency.
@@ -292,39 +349,51 @@ impl HydraulicChain {
         }
     }
 
-    /// The elements at `s = jω`, by the imaginary-axis forms (the same formulas); `shared`,
-    /// when given, must be [`HydraulicChain::shared_elements`] at this `omega` of a chain
-    /// with the same [`HydraulicChain::shares_elements_with`].
+    /// [`HydraulicChain::halves`] at `s = jω` by the imaginary-axis forms, with the
+    /// elements around the motor taken together ([`SharedElements`]); `shared`, when given,
+    /// must be [`HydraulicChain::shared_elements`] at this `omega` of a chain with the same
+    /// [`HydraulicChain::shares_elements_with`].
     #[inline]
-    fn elements_jw(&self, omega: f64, shared: Option<&SharedElements>) -> Elements {
+    fn halves_jw(&self, omega: f64, shared: Option<&SharedElements>) -> (Mat2, Mat2) {
         let shared = match shared {
             Some(shared) => *shared,
             None => self.shared_elements(omega),
         };
-        Elements {
-            pipe: shared.pipe,
-            piston_line: self.piston_line.transfer_jw(omega),
-            annulus_line: self.annulus_line.transfer_jw(omega),
-            hp_admittance: shared.hp_admittance,
-            lp_admittance: shared.lp_admittance,
-            motor_impedance: C64::new(self.motor_resistance, omega * self.motor_inertance),
-        }
+        let to_motor = shared.inlet.mul(&self.piston_line.transfer_jw(omega));
+        // T6,7: P −= Z_M Q, Q *= η_v.
+        let x = to_motor;
+        let zm = C64::new(self.motor_resistance, omega * self.motor_inertance);
+        let eta = self.volumetric_efficiency;
+        let x = Mat2::new(x.a - zm * x.c, x.b - zm * x.d, x.c * eta, x.d * eta);
+        let whole = self
+            .annulus_line
+            .transfer_jw(omega)
+            .mul(&shared.outlet.mul(&x));
+        (to_motor, whole)
     }
 
-    /// The pipe's transfer matrix and the accumulators' admittances at `s = jω`.
+    /// The pipe, check valves and accumulators at `s = jω`, in the two products they enter
+    /// the chain in ([`SharedElements`]).
     #[inline]
     pub fn shared_elements(&self, omega: f64) -> SharedElements {
+        let pipe = self.pipe.transfer_jw(omega);
+        let one = C64::new(1.0, 0.0);
+        let zero = C64::new(0.0, 0.0);
+        let valve = Mat2::new(one, C64::new(-self.check_valve_resistance, 0.0), zero, one);
+        let shunt = |y: C64| Mat2::new(one, zero, -y, one);
+        let hp = shunt(self.hp_accumulator.admittance_jw(omega));
+        let lp = shunt(self.lp_accumulator.admittance_jw(omega));
         SharedElements {
-            pipe: self.pipe.transfer_jw(omega),
-            hp_admittance: self.hp_accumulator.admittance_jw(omega),
-            lp_admittance: self.lp_accumulator.admittance_jw(omega),
+            inlet: hp.mul(&valve.mul(&pipe)),
+            outlet: pipe.mul(&valve.mul(&lp)),
         }
     }
 
-    /// Whether `other` has the same pipe, fluid and accumulators, so that its
+    /// Whether `other` has the same pipe, fluid, check valves and accumulators, so that its
     /// [`HydraulicChain::shared_elements`] are this chain's.
     pub fn shares_elements_with(&self, other: &HydraulicChain) -> bool {
         self.pipe == other.pipe
+            && self.check_valve_resistance == other.check_valve_resistance
             && self.hp_accumulator == other.hp_accumulator
             && self.lp_accumulator == other.lp_accumulator
     }
@@ -380,7 +449,7 @@ impl HydraulicChain {
         omega: f64,
         shared: Option<&SharedElements>,
     ) -> Result<StrutResponse, ModelError> {
-        let (to_motor, t) = self.halves(&self.elements_jw(omega, shared));
+        let (to_motor, t) = self.halves_jw(omega, shared);
         let (a1, a2) = (self.piston_area, self.annulus_area);
         // P1 = (Q12 − T22 Q1) / T21, P12 = T11 P1 + T12 Q1, per unit v.
         let p1 = (a2 - t.d * a1) / t.c;
@@ -486,15 +555,14 @@ mod tests {
             for f in [1e-152, 1e-6, 0.5, 3.0, 17.0, 80.0, 1e5] {
                 let omega = 2.0 * PI * f;
                 let s = C64::new(0.0, omega);
-                let (a, b) = (chain.elements_jw(omega, None), chain.elements(s));
-                assert_eq!(a.hp_admittance, b.hp_admittance);
-                assert_eq!(a.lp_admittance, b.lp_admittance);
-                assert_eq!(a.motor_impedance, b.motor_impedance);
-                for (x, y) in [
-                    (a.pipe, b.pipe),
-                    (a.piston_line, b.piston_line),
-                    (a.annulus_line, b.annulus_line),
-                ] {
+                let accumulators = [chain.hp_accumulator, chain.lp_accumulator];
+                for acc in accumulators {
+                    assert_eq!(acc.admittance_jw(omega), acc.admittance(s));
+                }
+                let motor = C64::new(chain.motor_resistance, omega * chain.motor_inertance);
+                assert_eq!(motor, chain.motor_impedance(s));
+                for line in [chain.pipe, chain.piston_line, chain.annulus_line] {
+                    let (x, y) = (line.transfer_jw(omega), line.transfer(s));
                     for (u, v) in [(x.a, y.a), (x.b, y.b), (x.c, y.c), (x.d, y.d)] {
                         let close = (u - v).norm() <= 1e-14 * v.norm();
                         assert!(close || u == v, "{f} Hz: {u} vs {v}");
@@ -502,6 +570,90 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The chain at `s = jω` with the elements around the motor multiplied first (and shared
+    /// from another design's chain) is the general chain, element by element in Table 2's
+    /// order, to rounding: for small and large bores, motors, loads and check valves.
+    #[test]
+    fn imaginary_axis_chain_equals_the_general_one() {
+        let reference = HydraulicChain::new(&HiirsParams::default()).unwrap();
+        for bore in [0.01, 0.02, 0.05, 0.07] {
+            for (q, r) in [(5e-6, 0.5), (3e-5, 40.0), (1e-4, 300.0)] {
+                for check_valve in [HiirsParams::default().check_valve_resistance, 3e9] {
+                    let p = HiirsParams {
+                        cylinder_bore: bore,
+                        motor_displacement: q,
+                        external_resistance: r,
+                        check_valve_resistance: check_valve,
+                        ..HiirsParams::default()
+                    };
+                    let chain = HydraulicChain::new(&p).unwrap();
+                    let mut f = 0.1;
+                    while f <= 200.0 {
+                        let omega = 2.0 * PI * f;
+                        let own = chain.halves_jw(omega, None);
+                        if chain.shares_elements_with(&reference) {
+                            let shared = reference.shared_elements(omega);
+                            assert_eq!(own, chain.halves_jw(omega, Some(&shared)));
+                        }
+                        let s = C64::new(0.0, omega);
+                        let general = chain.halves(&chain.elements(s));
+                        let by_elements = chain.transfer_by_elements(s);
+                        for (x, y) in [(own.0, general.0), (own.1, general.1), (own.1, by_elements)]
+                        {
+                            for (u, v) in [(x.a, y.a), (x.b, y.b), (x.c, y.c), (x.d, y.d)] {
+                                let close = (u - v).norm() <= 1e-12 * v.norm();
+                                assert!(close, "{f} Hz, bore {bore}, {q}, {r}: {u} vs {v}");
+                            }
+                        }
+                        f *= 1.05;
+                    }
+                }
+            }
+        }
+    }
+
+    /// The short lines' matrix from `Γ²` alone ([`LineElement::short_transfer_jw`]) is the
+    /// matrix of `sinh Γ`, `cosh Γ` and `Z_C` ([`LineElement::long_transfer_jw`]) to rounding,
+    /// on the chambers and the pipe of small and large bores, short and long lines, thin and
+    /// viscous fluids, wherever `|Γ| ≤ 0.1` between 0.01 Hz and 1 kHz.
+    #[test]
+    fn short_line_closed_form_equals_the_root_form() {
+        let mut compared = 0;
+        for bore in [0.01, 0.015, 0.03, 0.05, 0.07] {
+            for viscosity in [1e-6, 4e-5, 1e-3] {
+                for chamber_length in [0.02, 0.2, 1.0] {
+                    let p = HiirsParams {
+                        cylinder_bore: bore,
+                        kinematic_viscosity: viscosity,
+                        chamber_length,
+                        ..HiirsParams::default()
+                    };
+                    let chain = HydraulicChain::new(&p).unwrap();
+                    for line in [chain.piston_line, chain.annulus_line, chain.pipe] {
+                        let mut f = 0.01;
+                        while f <= 1000.0 {
+                            let omega = 2.0 * PI * f;
+                            let wt = omega * line.delay;
+                            let gamma_sq = C64::new(-(wt * wt), wt * line.friction_delay);
+                            if gamma_sq.norm_sqr() <= SERIES_LIMIT {
+                                let x = line.short_transfer_jw(omega, wt, gamma_sq);
+                                let y = line.long_transfer_jw(omega);
+                                for (u, v) in [(x.a, y.a), (x.b, y.b), (x.c, y.c), (x.d, y.d)] {
+                                    let close = (u - v).norm() <= 4e-15 * v.norm();
+                                    assert!(close, "{f} Hz, bore {bore}: {u} vs {v}");
+                                }
+                                assert_eq!(x, line.transfer_jw(omega));
+                                compared += 1;
+                            }
+                            f *= 1.07;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(compared > 5000, "{compared}");
     }
 
     /// The series of `sinh`, `cosh` for small arguments agrees with the exponential form to
