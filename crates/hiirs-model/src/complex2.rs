@@ -54,6 +54,25 @@ impl Mat2 {
 /// determinant vanishes relative to the entries.
 #[inline]
 pub fn solve2(m: &[[C64; 2]; 2], r: [C64; 2]) -> Option<[C64; 2]> {
+    let inv = inverse_determinant(m)?;
+    Some([
+        (r[0] * m[1][1] - m[0][1] * r[1]) * inv,
+        (m[0][0] * r[1] - m[1][0] * r[0]) * inv,
+    ])
+}
+
+/// [`solve2`] for a right side `[r0, 0]` (the terms of the zero dropped): the same solution,
+/// bit for bit up to the sign of a zero.
+#[inline]
+pub fn solve2_first(m: &[[C64; 2]; 2], r0: C64) -> Option<[C64; 2]> {
+    let inv = inverse_determinant(m)?;
+    Some([(r0 * m[1][1]) * inv, -(m[1][0] * r0) * inv])
+}
+
+/// `1 / det m` for Cramer's rule; `None` when the determinant vanishes relative to the
+/// entries.
+#[inline]
+fn inverse_determinant(m: &[[C64; 2]; 2]) -> Option<C64> {
     let det = m[0][0] * m[1][1] - m[0][1] * m[1][0];
     // L1 magnitudes: as good as the modulus for a singularity test, and no `hypot`.
     let l1 = |z: C64| z.re.abs() + z.im.abs();
@@ -62,11 +81,7 @@ pub fn solve2(m: &[[C64; 2]; 2], r: [C64; 2]) -> Option<[C64; 2]> {
     if !regular {
         return None;
     }
-    let inv = 1.0 / det;
-    Some([
-        (r[0] * m[1][1] - m[0][1] * r[1]) * inv,
-        (m[0][0] * r[1] - m[1][0] * r[0]) * inv,
-    ])
+    Some(1.0 / det)
 }
 
 /// Solves the complex `N×N` system `A X = B` with `K` right-hand sides (nalgebra's LU with
@@ -122,6 +137,28 @@ mod tests {
         let a = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
         assert!(solve2(&a, [c(1.0, 0.0), c(0.0, 0.0)]).is_none());
         assert!(solve_dense(a, [[c(1.0, 0.0)], [c(0.0, 0.0)]]).is_none());
+    }
+
+    /// The right side `[r0, 0]` gives [`solve2`]'s solution, bit for bit, on systems with
+    /// entries over many magnitudes, and the same refusals.
+    #[test]
+    fn first_column_solve_equals_the_general_one() {
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let mut next = || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            let mantissa = (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            mantissa * 10f64.powi((seed % 13) as i32 - 6)
+        };
+        for _ in 0..2000 {
+            let mut entry = || c(next(), next());
+            let m = [[entry(), entry()], [entry(), entry()]];
+            let r0 = entry();
+            assert_eq!(solve2_first(&m, r0), solve2(&m, [r0, c(0.0, 0.0)]), "{m:?}");
+        }
+        let singular = [[c(1.0, 0.0), c(2.0, 0.0)], [c(2.0, 0.0), c(4.0, 0.0)]];
+        assert!(solve2_first(&singular, c(1.0, 0.0)).is_none());
     }
 
     #[test]

@@ -13,7 +13,7 @@
 
 use std::f64::consts::PI;
 
-use crate::complex2::{solve2, solve_dense};
+use crate::complex2::{solve2_first, solve_dense};
 use crate::hydraulic::{HydraulicChain, SharedElements};
 use crate::params::{SideParams, Suspension, TraditionalParams, VehicleParams};
 use crate::passive::PassiveStrut;
@@ -393,8 +393,7 @@ impl HalfCar {
                 }
             }
             // Pᵀ F̄ ξ for ξ = (1, ±1): twice the tire force on the wheel coordinate.
-            let rhs = [2.0 * tire, C64::new(0.0, 0.0)];
-            modal[k] = solve2(&b, rhs).ok_or_else(|| singular(omega))?;
+            modal[k] = solve2_first(&b, 2.0 * tire).ok_or_else(|| singular(omega))?;
         }
         let [w, yb] = modal[0];
         let [a, th] = modal[1];
