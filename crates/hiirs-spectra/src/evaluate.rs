@@ -503,6 +503,14 @@ mod tests {
         assert!(!first
             .chain
             .shares_elements_with(&HydraulicChain::new(&designs[3]).unwrap()));
+        // The check valves enter the shared products too.
+        let other_valve = HiirsParams {
+            check_valve_resistance: 2.0 * HiirsParams::default().check_valve_resistance,
+            ..HiirsParams::default()
+        };
+        assert!(!first
+            .chain
+            .shares_elements_with(&HydraulicChain::new(&other_valve).unwrap()));
     }
 
     /// The refined panels' cached road and chain elements change no integral: small bores

@@ -122,6 +122,9 @@ impl Node {
 #[derive(Debug, Clone)]
 pub struct LogGrid {
     edges: Vec<f64>,
+    /// [`LogGrid::initial_nodes`], computed once (each node's `exp` was a few per cent of an
+    /// integration of the half-car's densities).
+    initial: Vec<[f64; NODES_PER_PANEL]>,
 }
 
 impl LogGrid {
@@ -145,7 +148,11 @@ impl LogGrid {
                 edges.push(w[0] + (w[1] - w[0]) * k as f64 / pieces as f64);
             }
         }
-        LogGrid { edges }
+        let initial = edges
+            .windows(2)
+            .map(|w| panel_nodes(w[0], w[1]).map(f64::exp))
+            .collect();
+        LogGrid { edges, initial }
     }
 
     /// Number of initial panels.
@@ -155,11 +162,7 @@ impl LogGrid {
 
     /// Frequencies (Hz) of the initial panels' nodes, panel by panel, `NODES_PER_PANEL` each.
     pub fn initial_nodes(&self) -> Vec<f64> {
-        let mut out = Vec::with_capacity(self.panels() * NODES_PER_PANEL);
-        for w in self.edges.windows(2) {
-            out.extend(panel_nodes(w[0], w[1]).iter().map(|x| x.exp()));
-        }
-        out
+        self.initial.iter().flatten().copied().collect()
     }
 
     /// The frequencies (Hz) of a panel's nodes, bit for bit those the integration passes with
@@ -203,7 +206,7 @@ impl LogGrid {
                 initial: p as u32,
                 path: 1,
             };
-            let panel = eval_panel(id, w[0], w[1], &mut g)?;
+            let panel = eval_panel(id, w[0], w[1], Some(&self.initial[p]), &mut g)?;
             evaluations += NODES_PER_PANEL;
             panels.push(panel);
         }
@@ -244,8 +247,8 @@ impl LogGrid {
                 .expect("at least one panel");
             let Panel { id, lo, hi, .. } = panels.swap_remove(worst);
             let mid = 0.5 * (lo + hi);
-            panels.push(eval_panel(id.half(false), lo, mid, &mut g)?);
-            panels.push(eval_panel(id.half(true), mid, hi, &mut g)?);
+            panels.push(eval_panel(id.half(false), lo, mid, None, &mut g)?);
+            panels.push(eval_panel(id.half(true), mid, hi, None, &mut g)?);
             evaluations += 2 * NODES_PER_PANEL;
         }
     }
@@ -264,18 +267,23 @@ fn panel_nodes(lo: f64, hi: f64) -> [f64; NODES_PER_PANEL] {
     nodes
 }
 
+/// The Kronrod and Gauss sums of panel `[lo, hi]`; `frequencies`, when given, are its
+/// nodes' `exp` (bit for bit those computed here otherwise).
 fn eval_panel<const N: usize, E>(
     id: PanelId,
     lo: f64,
     hi: f64,
+    frequencies: Option<&[f64; NODES_PER_PANEL]>,
     g: &mut impl FnMut(f64, Node) -> Result<[f64; N], E>,
 ) -> Result<Panel<N>, E> {
     let half = 0.5 * (hi - lo);
-    let nodes = panel_nodes(lo, hi);
+    let frequencies = match frequencies {
+        Some(f) => *f,
+        None => panel_nodes(lo, hi).map(f64::exp),
+    };
     let mut kronrod = [0.0; N];
     let mut gauss = [0.0; N];
-    for (k, &x) in nodes.iter().enumerate() {
-        let f = x.exp();
+    for (k, &f) in frequencies.iter().enumerate() {
         let v = g(
             f,
             Node {
