@@ -44,6 +44,10 @@ pub struct FluidParams {
 #[derive(Debug, Clone, Copy)]
 pub struct Fluid {
     beta: f64,
+    /// `1/β`, 1/Pa.
+    liquid: f64,
+    /// `1/Q0`, 1/Pa.
+    inv_q0: f64,
     /// `(α/n) a^{1/n}`, Pa^{1/n}; 0 for a pure liquid.
     gas: f64,
     /// `1/n`.
@@ -60,6 +64,23 @@ pub struct Fluid {
 /// Below this `|x| = |π/Q0|` the gas energy is summed as a series (the closed form cancels).
 const SERIES_LIMIT: f64 = 0.05;
 const SERIES_TERMS: usize = 14;
+
+/// Isothermal air (`n = 1`): below this `|z| = |x/(2 + x)|` (`−1/2 ≤ x ≤ 1`, most of what a
+/// chamber sees on the road) the gas energy is the series in `z` of
+/// [`Fluid::isothermal_energy`], without a logarithm.
+const ATANH_LIMIT: f64 = 1.0 / 3.0;
+/// `1/(2k + 1)`, `k = 1..=16`: the series `S(w) = Σ w^{k−1}/(2k + 1)` of
+/// `atanh z = z + z³ S(z²)`, whose first neglected term is below `1e-17` of the energy for
+/// `|z| ≤ 1/3`.
+const ATANH_SERIES: [f64; 16] = {
+    let mut c = [0.0; 16];
+    let mut k = 0;
+    while k < 16 {
+        c[k] = 1.0 / (2 * k + 3) as f64;
+        k += 1;
+    }
+    c
+};
 
 impl Fluid {
     /// The fluid of liquid bulk modulus `beta` (Pa) about the absolute pressure `reference`
@@ -78,6 +99,8 @@ impl Fluid {
         }
         Fluid {
             beta,
+            liquid: 1.0 / beta,
+            inv_q0: 1.0 / q0,
             gas,
             m,
             q0,
@@ -108,13 +131,13 @@ impl Fluid {
     #[inline]
     pub fn compliance(&self, pi: f64) -> f64 {
         if self.gas == 0.0 {
-            return 1.0 / self.beta;
+            return self.liquid;
         }
-        let x = pi / self.q0;
+        let x = pi * self.inv_q0;
         if x <= -1.0 {
             return f64::NAN;
         }
-        1.0 / self.beta + self.c0 * self.relative_gas_compliance(x)
+        self.liquid + self.c0 * self.relative_gas_compliance(x)
     }
 
     /// `e(π)/π`, with `e(π) = ∫₀^π s/β_e ds` the stored energy per unit volume, Pa/Pa.
@@ -131,28 +154,33 @@ impl Fluid {
     /// `|x| = 0.05` where that cancels, its series.
     #[inline]
     pub fn compliance_and_energy(&self, pi: f64) -> (f64, f64) {
-        let liquid = pi / (2.0 * self.beta);
         if self.gas == 0.0 {
-            return (1.0 / self.beta, liquid);
+            return (self.liquid, pi / (2.0 * self.beta));
         }
-        let x = pi / self.q0;
+        let liquid = pi * (0.5 * self.liquid);
+        let x = pi * self.inv_q0;
         if x <= -1.0 {
             return (f64::NAN, f64::NAN);
         }
+        if self.m == 1.0 {
+            let (r, energy) = isothermal_energy(x);
+            return (
+                self.liquid + self.c0 * (r * r),
+                liquid + self.c0 * self.q0 * energy,
+            );
+        }
         let (m, u) = (self.m, 1.0 + x);
         let l = x.ln_1p();
-        let r = if m == 1.0 { 1.0 / u } else { (-m * l).exp() };
+        let r = (-m * l).exp();
         let energy = if x.abs() < SERIES_LIMIT {
             x * self.series.iter().rev().fold(0.0, |acc, c| acc * x + c)
-        } else if m == 1.0 {
-            (l - x / u) / x
         } else if (1.0 - m).abs() < 1e-12 {
             (l + (r - 1.0) / m) / x
         } else {
             ((u * r - 1.0) / (1.0 - m) + (r - 1.0) / m) / x
         };
         (
-            1.0 / self.beta + self.c0 * r / u,
+            self.liquid + self.c0 * r / u,
             liquid + self.c0 * self.q0 * energy,
         )
     }
@@ -170,13 +198,55 @@ impl Fluid {
             // The pure liquid, as written before the gas term existed.
             return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / (2.0 * volume);
         }
-        // Fixed volumes (nodes, manifolds) skip the volume-change term.
+        // Fixed volumes (nodes, manifolds) skip the volume-change term; with isothermal air
+        // `1/β_e = 1/β + c0/u²`, so `ΣQ/(V/β_e) = ΣQ u²/(V (u²/β + c0))` with one division.
         if volume_rate == 0.0 {
-            return inflow / (volume * self.compliance(pi));
+            let x = pi * self.inv_q0;
+            if self.m != 1.0 || x <= -1.0 {
+                return inflow / (volume * self.compliance(pi));
+            }
+            let u2 = (1.0 + x) * (1.0 + x);
+            return inflow * u2 / (volume * (u2 * self.liquid + self.c0));
         }
         let (compliance, energy) = self.compliance_and_energy(pi);
         (inflow - volume_rate * (1.0 + energy)) / (volume * compliance)
     }
+}
+
+/// `(1/(1+x), f(x))` for isothermal air, `f(x) = ∫₀^x t (1+t)^{−2} dt / x
+/// = [ln(1+x) − x/(1+x)]/x`, from one division. With `z = x/(2+x)` (so `ln(1+x) = 2 atanh z`,
+/// `1 − z = 2/(2+x)`, `1/(1+z) = (1 + 1/(1+x))/2`) the closed form is, without cancellation,
+/// `f = z/(2+x) · [1 + 1/(1+x) + 2z S(z²)]`, `atanh z = z + z³ S(z²)`, summed for
+/// `|z| ≤ 1/3`; beyond, the closed form with `ln(1+x) = ln u + (x − (u − 1))/u`
+/// (`u = fl(1+x)`: the logarithm of the rounded sum corrected to first order, which is exact
+/// to rounding since the correction is below an ulp).
+#[inline]
+fn isothermal_energy(x: f64) -> (f64, f64) {
+    let (u, v) = (1.0 + x, 2.0 + x);
+    let d = 1.0 / (u * v);
+    let (r, h) = (v * d, u * d);
+    let z = x * h;
+    if z.abs() <= ATANH_LIMIT {
+        let w = z * z;
+        (r, h * z * (1.0 + r + 2.0 * z * atanh_series(w)))
+    } else {
+        let l = u.ln() + (x - (u - 1.0)) * r;
+        (r, (l - x * r) / x)
+    }
+}
+
+/// `S(w) = Σ_{k=1}^{16} w^{k−1}/(2k+1)` by Estrin's scheme (four independent pairs, then
+/// their combinations in `w²`, `w⁴`, `w⁸`).
+#[inline]
+fn atanh_series(w: f64) -> f64 {
+    let c = &ATANH_SERIES;
+    let w2 = w * w;
+    let w4 = w2 * w2;
+    let w8 = w4 * w4;
+    let p = |i: usize| c[i] + w * c[i + 1];
+    let q = |i: usize| p(i) + w2 * p(i + 2);
+    let o = |i: usize| q(i) + w4 * q(i + 4);
+    o(0) + w8 * o(8)
 }
 
 #[cfg(test)]
@@ -262,6 +332,52 @@ mod tests {
         }
         let liquid = air(0.0, 1.0);
         assert_eq!(liquid.compliance_and_energy(3e5), (1.0 / 3e8, 3e5 / 6e8));
+    }
+
+    /// `f(x) = [ln(1+x) − x/(1+x)]/x` to ~1 ulp: its Taylor series `Σ (−1)^j (j+1)/(j+2)
+    /// x^{j+1}` for `|x| ≤ 0.85` (400 terms), else the closed form (which cancels by at most
+    /// a factor 4 there).
+    fn reference_energy(x: f64) -> f64 {
+        if x.abs() <= 0.85 {
+            let mut acc = 0.0;
+            for j in (0..400).rev() {
+                let c = if j % 2 == 0 { 1.0 } else { -1.0 } * (j as f64 + 1.0) / (j as f64 + 2.0);
+                acc = acc * x + c;
+            }
+            acc * x
+        } else {
+            (x.ln_1p() - x / (1.0 + x)) / x
+        }
+    }
+
+    /// Isothermal air's energy without a logarithm (the `atanh` series for `−1/2 ≤ x ≤ 1`,
+    /// the corrected `ln` beyond) is the original closed form and series to `1.5e-15`, and its
+    /// `1/(1+x)` squared is the compliance's `1/(1+x)²`, from the floor to `x = 4`, densely
+    /// and a few ulps either side of the switches.
+    #[test]
+    fn isothermal_energy_is_the_closed_form() {
+        let mut xs: Vec<f64> = (1..=5000).map(|i| -1.0 + i as f64 * 1e-3).collect();
+        for edge in [-0.5f64, 1.0] {
+            let (mut up, mut down) = (edge, edge);
+            for _ in 0..4 {
+                up = f64::from_bits(up.to_bits() + 1);
+                down = f64::from_bits(down.to_bits() - 1);
+                xs.extend([up, down]);
+            }
+        }
+        xs.extend([1e-300, -1e-300, 1e-12, -1e-9, 0.049, -0.051, -0.999999]);
+        let mut worst = (0.0f64, 0.0);
+        for x in xs {
+            let (r, f) = isothermal_energy(x);
+            let want = reference_energy(x);
+            let err = (f / want - 1.0).abs();
+            if err > worst.0 {
+                worst = (err, x);
+            }
+            let u = 1.0 + x;
+            assert!((r * r * (u * u) - 1.0).abs() < 1e-15, "x {x}: r {r}");
+        }
+        assert!(worst.0 < 1.5e-15, "worst {:e} at x = {}", worst.0, worst.1);
     }
 
     /// Pulled towards the vapour pressure the mixture's bulk modulus vanishes (the floor), and

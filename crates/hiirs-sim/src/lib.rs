@@ -33,6 +33,8 @@ pub mod budget;
 #[cfg(feature = "integrator")]
 pub mod compare;
 #[cfg(feature = "integrator")]
+mod gas;
+#[cfg(feature = "integrator")]
 pub mod integrate;
 #[cfg(feature = "integrator")]
 pub mod jacobian;

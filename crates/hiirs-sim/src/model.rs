@@ -37,6 +37,7 @@ use hiirs_model::{HiirsParams, Suspension, SuspensionKind, VehicleParams};
 use hiirs_spectra::synthesis::RoadInput;
 
 use crate::fluid::Fluid;
+use crate::gas::GasLaw;
 use crate::integrate::Ode;
 use crate::{NonlinearParams, SimError};
 
@@ -79,9 +80,9 @@ pub enum Excitation {
 
 #[derive(Debug, Clone, Copy)]
 struct Accumulator {
-    precharge_pressure: f64,
-    precharge_volume: f64,
-    valve_resistance: f64,
+    law: GasLaw,
+    /// `1/R`, m³/(s·Pa).
+    valve_conductance: f64,
     equilibrium_volume: f64,
 }
 
@@ -95,22 +96,28 @@ struct Hydraulics {
     manifold_volume: f64,
     fluid: Fluid,
     pipe_inertance: f64,
+    /// `1/L` of a pipe.
+    inv_pipe_inertance: f64,
     pipe_resistance: f64,
-    valve_resistance: f64,
+    /// `1/R_v1`, and `1/(2 ε R_v1)` of the valve's quadratic opening.
+    valve_conductance: f64,
+    valve_quadratic: f64,
     cracking: f64,
     transition: f64,
     system_pressure: f64,
     gamma: f64,
     hp: Accumulator,
     lp: Accumulator,
-    displacement: f64,
-    eta_v: f64,
-    eta_m: f64,
     inertia: f64,
-    ke: f64,
     kt: f64,
     load: f64,
-    internal: f64,
+    /// Products and quotients of the parameters the circuit's equations use, precomputed:
+    /// `q_m/(2π η_v)` (motor flow per rotor speed), `k_e/(R + R_in)` (current per speed),
+    /// `η_m q_m/(2π)` (shaft torque per pressure difference), `1/J`.
+    flow_per_speed: f64,
+    current_per_speed: f64,
+    torque_per_pressure: f64,
+    inv_inertia: f64,
     circuits: usize,
 }
 
@@ -173,11 +180,13 @@ impl Hydraulics {
         let circuits = if nl.shared_motor >= 0.5 { 1 } else { 2 };
         // A shared circuit carries both sides' accumulators in parallel.
         let m = (3 - circuits) as f64;
-        let acc = |pp: f64, vp: f64| Accumulator {
-            precharge_pressure: pp,
-            precharge_volume: m * vp,
-            valve_resistance: h.accumulator_valve_resistance / m,
-            equilibrium_volume: m * vp * (pp / p).powf(1.0 / gamma),
+        let acc = |pp: f64, vp: f64| {
+            let equilibrium_volume = m * vp * (pp / p).powf(1.0 / gamma);
+            Accumulator {
+                law: GasLaw::new(pp, m * vp, gamma, equilibrium_volume),
+                valve_conductance: m / h.accumulator_valve_resistance,
+                equilibrium_volume,
+            }
         };
         Ok(Hydraulics {
             a1,
@@ -188,29 +197,31 @@ impl Hydraulics {
             manifold_volume: nl.manifold_volume,
             fluid: Fluid::new(h.bulk_modulus, p, &nl.fluid()),
             pipe_inertance: h.fluid_density * h.pipe_length / ap,
+            inv_pipe_inertance: ap / (h.fluid_density * h.pipe_length),
             pipe_resistance: 8.0 * h.fluid_density * h.kinematic_viscosity * h.pipe_length
                 / (PI * r.powi(4)),
-            valve_resistance: h.check_valve_resistance,
+            valve_conductance: 1.0 / h.check_valve_resistance,
+            valve_quadratic: 1.0 / (2.0 * nl.valve_transition * h.check_valve_resistance),
             cracking: nl.cracking_pressure,
             transition: nl.valve_transition,
             system_pressure: p,
             gamma,
             hp: acc(h.hp_precharge_pressure, h.hp_precharge_volume),
             lp: acc(h.lp_precharge_pressure, h.lp_precharge_volume),
-            displacement: h.motor_displacement,
-            eta_v: h.volumetric_efficiency,
-            eta_m: h.mechanical_efficiency,
             inertia: h.rotor_inertia,
-            ke: h.emf_constant,
             kt: h.torque_constant,
             load: h.external_resistance,
-            internal: h.internal_resistance,
+            flow_per_speed: h.motor_displacement / (2.0 * PI * h.volumetric_efficiency),
+            current_per_speed: h.emf_constant / (h.external_resistance + h.internal_resistance),
+            torque_per_pressure: h.mechanical_efficiency * h.motor_displacement / (2.0 * PI),
+            inv_inertia: 1.0 / h.rotor_inertia,
             circuits,
         })
     }
 
+    #[inline]
     fn gas_pressure(&self, acc: &Accumulator, volume: f64) -> f64 {
-        acc.precharge_pressure * (acc.precharge_volume / volume.max(1e-12)).powf(self.gamma)
+        acc.law.pressure(volume)
     }
 
     /// Gas energy relative to the system pressure, `pV/(γ−1) + P V` (up to a constant).
@@ -226,9 +237,9 @@ impl Hydraulics {
         if x <= 0.0 {
             0.0
         } else if x < self.transition {
-            x * x / (2.0 * self.transition * self.valve_resistance)
+            x * x * self.valve_quadratic
         } else {
-            (x - 0.5 * self.transition) / self.valve_resistance
+            (x - 0.5 * self.transition) * self.valve_conductance
         }
     }
 
@@ -265,8 +276,8 @@ impl Hydraulics {
             let fl2 = self.valve(pm[1] - n2);
             dy[o + 2] = fl.pressure_rate(n1, self.node_volume, 0.0, q1 - f1h + fl1);
             dy[o + 3] = fl.pressure_rate(n2, self.node_volume, 0.0, q2 - f2h + fl2);
-            dy[o + 4] = (p1 - n1 - self.pipe_resistance * q1) / self.pipe_inertance;
-            dy[o + 5] = (p2 - n2 - self.pipe_resistance * q2) / self.pipe_inertance;
+            dy[o + 4] = (p1 - n1 - self.pipe_resistance * q1) * self.inv_pipe_inertance;
+            dy[o + 5] = (p2 - n2 - self.pipe_resistance * q2) * self.inv_pipe_inertance;
             into_hp[c] += f1h + f2h;
             out_of_lp[c] += fl1 + fl2;
             strut[j] = self.a1 * p1 - self.a2 * p2;
@@ -305,20 +316,20 @@ impl Hydraulics {
             let k = circuit_offset(c);
             let pm = [y[k + HP], y[k + LP]];
             let omega = y[k + OMEGA];
-            let motor_flow = h.displacement * omega / (2.0 * PI * h.eta_v);
+            let motor_flow = h.flow_per_speed * omega;
             let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
             let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
-            let q_ah = (pm[0] + h.system_pressure - pg_h) / h.hp.valve_resistance;
-            let q_al = (pm[1] + h.system_pressure - pg_l) / h.lp.valve_resistance;
+            let q_ah = (pm[0] + h.system_pressure - pg_h) * h.hp.valve_conductance;
+            let q_al = (pm[1] + h.system_pressure - pg_l) * h.lp.valve_conductance;
             let (fl, vm) = (&h.fluid, h.manifold_volume);
             dy[k + HP] = fl.pressure_rate(pm[0], vm, 0.0, into_hp[c] - motor_flow - q_ah);
             dy[k + LP] = fl.pressure_rate(pm[1], vm, 0.0, motor_flow - out_of_lp[c] - q_al);
             dy[k + GAS_HP] = -q_ah;
             dy[k + GAS_LP] = -q_al;
             let dp = pm[0] - pm[1];
-            let current = h.ke * omega / (h.load + h.internal);
-            let shaft = h.eta_m * h.displacement * dp / (2.0 * PI);
-            dy[k + OMEGA] = (shaft - h.kt * current) / h.inertia;
+            let current = h.current_per_speed * omega;
+            let shaft = h.torque_per_pressure * dp;
+            dy[k + OMEGA] = (shaft - h.kt * current) * h.inv_inertia;
             if detail >= Detail::Powers {
                 let harvested = current * current * h.load;
                 if c == 0 {
@@ -404,6 +415,8 @@ pub struct Aux {
 pub struct System {
     kind: SuspensionKind,
     mass: [f64; 4],
+    /// `1/m` of each mechanical degree of freedom.
+    inv_mass: [f64; 4],
     stiffness: [[f64; 4]; 4],
     damper: f64,
     tire_k: [f64; 2],
@@ -474,14 +487,16 @@ impl System {
                 }
             }
         }
+        let mass = [
+            l.unsprung_mass,
+            r.unsprung_mass,
+            vehicle.sprung_mass,
+            vehicle.roll_inertia,
+        ];
         Ok(System {
             kind: suspension.kind(),
-            mass: [
-                l.unsprung_mass,
-                r.unsprung_mass,
-                vehicle.sprung_mass,
-                vehicle.roll_inertia,
-            ],
+            mass,
+            inv_mass: mass.map(|m| 1.0 / m),
             stiffness,
             damper,
             tire_k: [l.tire_stiffness, r.tire_stiffness],
@@ -604,10 +619,11 @@ impl System {
     /// Derivatives and, when `aux` is given, every derived quantity of the state.
     pub fn eval(&self, t: f64, y: &[f64], dy: &mut [f64], aux: Option<&mut Aux>) {
         match aux {
-            Some(out) => *out = self.evaluate(t, y, dy, Detail::All),
-            None => {
-                self.evaluate(t, y, dy, Detail::Derivatives);
+            Some(out) => {
+                *out = Aux::default();
+                self.evaluate(t, y, dy, Detail::All, out);
             }
+            None => self.evaluate(t, y, dy, Detail::Derivatives, &mut Aux::default()),
         }
     }
 
@@ -615,16 +631,17 @@ impl System {
     /// dissipated, harvested, W (what [`System::eval`] gives without the stored energy, which
     /// the balance needs only at its two ends).
     pub fn powers(&self, t: f64, y: &[f64], dy: &mut [f64]) -> [f64; 3] {
-        let a = self.evaluate(t, y, dy, Detail::Powers);
+        let mut a = Aux::default();
+        self.evaluate(t, y, dy, Detail::Powers, &mut a);
         [a.input_power, a.dissipated_power, a.harvested_power]
     }
 
-    fn evaluate(&self, t: f64, y: &[f64], dy: &mut [f64], detail: Detail) -> Aux {
-        let mut a = Aux::default();
+    /// Fills `dy` and, as `detail` asks, `a` (which starts zeroed).
+    fn evaluate(&self, t: f64, y: &[f64], dy: &mut [f64], detail: Detail, a: &mut Aux) {
         let k = self.kinematics(t, y);
         let strut = if let Some(h) = &self.hyd {
-            let (strut, into_hp, out_of_lp) = h.sides(y, dy, &k, detail, &mut a);
-            h.circuits(y, dy, into_hp, out_of_lp, detail, &mut a);
+            let (strut, into_hp, out_of_lp) = h.sides(y, dy, &k, detail, a);
+            h.circuits(y, dy, into_hp, out_of_lp, detail, a);
             strut
         } else {
             let comp_v = k.comp_v;
@@ -633,7 +650,7 @@ impl System {
             }
             [self.damper * comp_v[0], self.damper * comp_v[1]]
         };
-        let tire = self.mechanics(y, &k, strut, dy, detail, &mut a);
+        let tire = self.mechanics(y, &k, strut, dy, detail, a);
         if detail == Detail::All {
             a.road = k.road;
             a.road_velocity = k.road_v;
@@ -643,7 +660,6 @@ impl System {
             a.strut_force = strut;
             a.acceleration = [dy[4], dy[5], dy[6], dy[7]];
         }
-        a
     }
 
     /// The road under the tires and the strut compressions (prescribed on the rig, `g·y` on
@@ -712,7 +728,7 @@ impl System {
                 f -= tire[i];
             }
             dy[i] = v[i];
-            dy[4 + i] = f / self.mass[i];
+            dy[4 + i] = f * self.inv_mass[i];
         }
         if detail >= Detail::Powers {
             for j in 0..2 {

@@ -149,40 +149,54 @@ impl TwoTrackProfile {
         self.left.len() as f64 * self.dt
     }
 
-    /// Elevation and vertical velocity of both tracks at time `t` (periodic in `t`).
+    /// Elevation and vertical velocity of both tracks at time `t` (periodic in `t`): the
+    /// Catmull–Rom cubic through the samples (central-difference tangents).
     pub fn sample(&self, t: f64) -> ([f64; 2], [f64; 2]) {
         let n = self.left.len();
+        let period = n as f64;
         let mut x = t / self.dt;
-        // Inside the first period (the whole record) no wrap is needed.
-        if !(0.0..n as f64).contains(&x) {
-            x = x.rem_euclid(n as f64);
+        // Inside the first period (the whole record) no wrap is needed; in the period before
+        // it (the warm-up) `x + N` is what `rem_euclid` gives, without its `fmod`.
+        if !(0.0..period).contains(&x) {
+            x = if x > -period && x < 0.0 {
+                x + period
+            } else {
+                x.rem_euclid(period)
+            };
         }
         let i = (x as usize).min(n - 1);
         let s = x - i as f64;
-        let (im, i0, i1, i2) = if (1..n.saturating_sub(2)).contains(&i) {
-            (i - 1, i, i + 1, i + 2)
-        } else {
-            let idx = |k: isize| ((i as isize + k).rem_euclid(n as isize)) as usize;
-            (idx(-1), i, idx(1), idx(2))
+        let s2 = s * s;
+        let s3 = s2 * s;
+        let h = [
+            2.0 * s3 - 3.0 * s2 + 1.0,
+            s3 - 2.0 * s2 + s,
+            -2.0 * s3 + 3.0 * s2,
+            s3 - s2,
+        ];
+        let d = [
+            6.0 * s2 - 6.0 * s,
+            3.0 * s2 - 4.0 * s + 1.0,
+            -6.0 * s2 + 6.0 * s,
+            3.0 * s2 - 2.0 * s,
+        ];
+        let points = |track: &[f64]| -> [f64; 4] {
+            if (1..n.saturating_sub(2)).contains(&i) {
+                let w = &track[i - 1..i + 3];
+                [w[0], w[1], w[2], w[3]]
+            } else {
+                let idx = |k: isize| ((i as isize + k).rem_euclid(n as isize)) as usize;
+                [track[idx(-1)], track[i], track[idx(1)], track[idx(2)]]
+            }
         };
         let mut pos = [0.0; 2];
         let mut vel = [0.0; 2];
         for (side, track) in [&self.left, &self.right].into_iter().enumerate() {
-            let (p0, p1) = (track[i0], track[i1]);
-            let m0 = 0.5 * (track[i1] - track[im]);
-            let m1 = 0.5 * (track[i2] - track[i0]);
-            let s2 = s * s;
-            let s3 = s2 * s;
-            let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
-            let h10 = s3 - 2.0 * s2 + s;
-            let h01 = -2.0 * s3 + 3.0 * s2;
-            let h11 = s3 - s2;
-            pos[side] = h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1;
-            let d00 = 6.0 * s2 - 6.0 * s;
-            let d10 = 3.0 * s2 - 4.0 * s + 1.0;
-            let d01 = -6.0 * s2 + 6.0 * s;
-            let d11 = 3.0 * s2 - 2.0 * s;
-            vel[side] = (d00 * p0 + d10 * m0 + d01 * p1 + d11 * m1) / self.dt;
+            let [pm, p0, p1, p2] = points(track);
+            let m0 = 0.5 * (p1 - pm);
+            let m1 = 0.5 * (p2 - p0);
+            pos[side] = h[0] * p0 + h[1] * m0 + h[2] * p1 + h[3] * m1;
+            vel[side] = (d[0] * p0 + d[1] * m0 + d[2] * p1 + d[3] * m1) / self.dt;
         }
         (pos, vel)
     }
@@ -642,6 +656,69 @@ mod tests {
         let (p0, _) = a.sample(t - h);
         let (_, v) = a.sample(t);
         assert!((v[1] - (p1[1] - p0[1]) / (2.0 * h)).abs() < 1e-5 * (1.0 + v[1].abs()));
+    }
+
+    /// The interpolant as first written (per-track basis, `rem_euclid` wrap).
+    fn sample_as_written(p: &TwoTrackProfile, t: f64) -> ([f64; 2], [f64; 2]) {
+        let n = p.left.len();
+        let x = (t / p.dt).rem_euclid(n as f64);
+        let i = (x as usize).min(n - 1);
+        let s = x - i as f64;
+        let idx = |k: isize| ((i as isize + k).rem_euclid(n as isize)) as usize;
+        let (im, i0, i1, i2) = (idx(-1), i, idx(1), idx(2));
+        let mut pos = [0.0; 2];
+        let mut vel = [0.0; 2];
+        for (side, track) in [&p.left, &p.right].into_iter().enumerate() {
+            let (p0, p1) = (track[i0], track[i1]);
+            let m0 = 0.5 * (track[i1] - track[im]);
+            let m1 = 0.5 * (track[i2] - track[i0]);
+            let (s2, s3) = (s * s, s * s * s);
+            let h00 = 2.0 * s3 - 3.0 * s2 + 1.0;
+            let h10 = s3 - 2.0 * s2 + s;
+            let h01 = -2.0 * s3 + 3.0 * s2;
+            let h11 = s3 - s2;
+            pos[side] = h00 * p0 + h10 * m0 + h01 * p1 + h11 * m1;
+            let d00 = 6.0 * s2 - 6.0 * s;
+            let d10 = 3.0 * s2 - 4.0 * s + 1.0;
+            let d01 = -6.0 * s2 + 6.0 * s;
+            let d11 = 3.0 * s2 - 2.0 * s;
+            vel[side] = (d00 * p0 + d10 * m0 + d01 * p1 + d11 * m1) / p.dt;
+        }
+        (pos, vel)
+    }
+
+    /// The sampling's shortcuts (the warm-up period's wrap without `fmod`, one basis for both
+    /// tracks, slices in the interior) give the first interpolant bit for bit, over three
+    /// periods, at the samples, at the record's ends and just inside and outside them.
+    #[test]
+    fn sampling_is_the_interpolant_as_written() {
+        let road = RoadSpectrum::new(RoadParams::default()).unwrap();
+        let opts = SynthesisOptions {
+            dt: 1.0 / 1000.0,
+            duration: 2.0,
+            band: Band::default(),
+            taper_start: None,
+            seed: 7,
+        };
+        let a = synthesize(&road, &opts).unwrap();
+        let period = a.period();
+        let mut ts: Vec<f64> = (0..30_011)
+            .map(|k| -period + k as f64 * 3.0 * period / 30_011.0)
+            .collect();
+        ts.extend((-3..=3).map(|k| k as f64 * a.dt));
+        for edge in [-period, 0.0, period, period - a.dt, -a.dt] {
+            ts.extend([
+                edge,
+                edge + 1e-12,
+                edge - 1e-12,
+                edge * (1.0 + f64::EPSILON),
+            ]);
+        }
+        for t in ts {
+            let (got, want) = (a.sample(t), sample_as_written(&a, t));
+            assert_eq!(got.0.map(f64::to_bits), want.0.map(f64::to_bits), "t {t}");
+            assert_eq!(got.1.map(f64::to_bits), want.1.map(f64::to_bits), "t {t}");
+        }
     }
 
     #[test]
