@@ -67,7 +67,7 @@ const SERIES_TERMS: usize = 14;
 
 /// Isothermal air (`n = 1`): below this `|z| = |x/(2 + x)|` (`−1/2 ≤ x ≤ 1`, most of what a
 /// chamber sees on the road) the gas energy is the series in `z` of
-/// [`Fluid::isothermal_energy`], without a logarithm.
+/// `isothermal_energy`, without a logarithm.
 const ATANH_LIMIT: f64 = 1.0 / 3.0;
 /// `1/(2k + 1)`, `k = 1..=16`: the series `S(w) = Σ w^{k−1}/(2k + 1)` of
 /// `atanh z = z + z³ S(z²)`, whose first neglected term is below `1e-17` of the energy for
@@ -146,8 +146,10 @@ impl Fluid {
         self.compliance_and_energy(pi).1
     }
 
-    /// `(1/β_e(π), e(π)/π)` at once, from one logarithm and one exponential, for the chambers,
-    /// whose volume changes and which need both at every evaluation. With `x = π/Q0` and
+    /// `(1/β_e(π), e(π)/π)` at once, for the chambers, whose volume changes and which need
+    /// both at every evaluation: for isothermal air (`n = 1`, the default) from one division
+    /// and, for `x < −1/2` or `x > 1` only, one logarithm (`isothermal_energy`); else from
+    /// one logarithm and one exponential. With `x = π/Q0` and
     /// `r = (1+x)^{−1/n}` the gas compliance is `r/(1+x)` relative to its value at `π = 0`,
     /// and the gas energy `gas Q0^{1−1/n} x f(x)` with `f(x) = ∫₀^x t (1+t)^{−1−1/n} dt / x`:
     /// in closed form `{[(1+x) r − 1]/(1 − 1/n) + (r − 1)/(1/n)}/x`, or, below
