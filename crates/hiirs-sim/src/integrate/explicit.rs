@@ -187,16 +187,17 @@ impl<'j, 'q, O: Ode> Explicit<'j, 'q, O> {
         // The error estimate h Σ (b_j − b̂_j) k_j in the weighted mean square; `0 · y_new`
         // makes it NaN where the new state is not finite.
         let d = [0, 1, 2, 3].map(|j| h * (B[j] - EMBEDDED[j]));
-        let (n, rtol) = (y.len(), self.settings.rtol);
-        let (atol, y_new) = (&self.settings.atol[..n], &y_new[..n]);
-        let [k0, k1, k2, k3] = [0, 1, 2, 3].map(|j| &k[j][..n]);
-        let mut sum = 0.0;
-        for m in 0..n {
-            let e = d[0] * k0[m] + d[1] * k1[m] + d[2] * k2[m] + d[3] * k3[m];
-            let term = e / (y[m].abs() * rtol + atol[m]);
-            sum += term * term + 0.0 * y_new[m];
-        }
-        sum / n as f64
+        let rtol = self.settings.rtol;
+        let [k0, k1, k2, k3] = k;
+        let sum: f64 = (y.iter().zip(y_new.iter()).zip(&self.settings.atol))
+            .zip(k0.iter().zip(&*k1).zip(k2.iter().zip(&*k3)))
+            .map(|(((y, y_new), atol), ((k0, k1), (k2, k3)))| {
+                let e = d[0] * k0 + d[1] * k1 + d[2] * k2 + d[3] * k3;
+                let term = e / (y.abs() * rtol + atol);
+                term * term + 0.0 * y_new
+            })
+            .sum();
+        sum / y.len() as f64
     }
 
     /// `k = f(t, x)` and, with a quadrature, `q = q(t, x)`: one evaluation where the integrand
