@@ -17,8 +17,8 @@
 //! BDF: the right-hand side, a finite-difference Jacobian, the tolerances, a largest step,
 //! side quantities integrated along (diffsol's output equations, outside the error control),
 //! the accepted steps handed to the caller with diffsol's interpolant, diffsol's counters as
-//! [`Stats`] and its failures as [`SimError`]. How the BDF was chosen over the own TR-BDF2 it replaced: `docs/nonlinear.md`,
-//! "diffsol".
+//! [`Stats`] and its failures as [`SimError`]. How the BDF was chosen over the own TR-BDF2 it
+//! replaced: `docs/nonlinear.md`, "diffsol".
 //!
 //! The Jacobian is taken by finite differences, over column groups when the system declares
 //! which states each derivative reads ([`Ode::jacobian_pattern`], [`crate::jacobian`]: 10
@@ -35,10 +35,10 @@ use diffsol::{
 };
 
 use crate::jacobian::GroupedJacobian;
+use crate::SimError;
 use explicit::Explicit;
 
 mod explicit;
-use crate::SimError;
 
 /// A system `ẏ = f(t, y)`.
 pub trait Ode {
@@ -919,6 +919,7 @@ mod tests {
     /// stability watch, which diffsol does not have).
     #[test]
     fn the_explicit_steps_are_diffsol_s() {
+        use diffsol::OdeSolverState;
         let (ode, y0, t_end) = (VanDerPol(10.0), [2.0, 0.0], 30.0);
         let s = settings(1e-6, 1e-8, 2, f64::INFINITY);
         let rhs = Rhs::new(&ode, &s, None);
@@ -946,7 +947,6 @@ mod tests {
         let tableau = bogacki_shampine();
         let mut state = problem.rk_state(&tableau).unwrap();
         // diffsol picks its own first step; the stepper tries `h0`.
-        use diffsol::OdeSolverState;
         *state.as_mut().h = s.h0;
         let mut solver = problem.explicit_rk_solver::<M>(state, tableau).unwrap();
         solver.set_stop_time(t_end).unwrap();

@@ -4,9 +4,9 @@
 //! error norm (the mean square of the weighted error), PI controller and its bounds, the stop
 //! at the end time, cubic Hermite dense output, and output equations integrated with the
 //! solution's weights; a test holds the two to the same steps. diffsol's generic (batched)
-//! vectors and stage matrices cost about 1.6 µs a step on the HIIRS's 25 states, half again
-//! the step's three right-hand sides (`docs/nonlinear.md`, Speed); here a step's vector work
-//! is a few loops over the states.
+//! vectors and stage matrices cost about 1.6 µs a step on the HIIRS's 25 states, half as much
+//! as the step's three right-hand sides (`docs/nonlinear.md`, Speed); here a step's vector
+//! work is a few loops over the states.
 
 use super::EXPLICIT_PI;
 use super::{Integrand, Ode, Quadrature, Rhs, Segment, Settings, Stats, StepView, Stiffness};
