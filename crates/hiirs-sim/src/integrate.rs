@@ -298,7 +298,7 @@ impl<O: Ode> Rhs<'_, O> {
             integrand(t, x, dy, q);
         } else {
             self.ode.rhs(t, x, dy);
-            integrand(t, x, &mut self.perturbed.borrow_mut().1, q);
+            self.integrand_at(integrand, t, x, q);
         }
         self.evaluations.set(self.evaluations.get() + 1);
     }
