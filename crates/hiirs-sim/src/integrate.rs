@@ -1,6 +1,7 @@
 //! The integrator of the time-domain model, driven here on any [`Ode`]: the explicit
 //! Bogacki–Shampine 3(2) pair, stepped as diffsol's explicit Runge–Kutta solver steps it but
-//! on plain slices (`explicit`: a test holds the two to the same steps), and diffsol's
+//! on plain slices (`explicit`: a test holds the two to the same steps), SSPRK(4,3) where
+//! those steps are held by stability and four stages cost less (`Stiffness`), and diffsol's
 //! adaptive variable-order BDF (orders 1–5, the NDF formulas of Shampine & Reichelt 1997 in
 //! the backward-difference form of Byrne & Hindmarsh 1975, simplified Newton on a reused
 //! iteration matrix) where the explicit method proves stiff.
@@ -36,7 +37,8 @@ use diffsol::{
 
 use crate::jacobian::GroupedJacobian;
 use crate::SimError;
-use explicit::Explicit;
+use explicit::{Explicit, Pair, BOGACKI_SHAMPINE, SSPRK43};
+use num_complex::Complex64;
 
 mod explicit;
 
@@ -168,60 +170,138 @@ pub const STABLE_STEP_EVERY: usize = 1000;
 /// Relative tolerance of the eigenvalues' QR iteration: the step needs them to about 1 %.
 const EIGENVALUE_TOLERANCE: f64 = 1e-6;
 
-/// Radius `r` of the Bogacki–Shampine stability region `|1 + z + z²/2 + z³/6| ≤ 1` along
-/// `z = r e^{iθ}`, θ = 90°, 95°, …, 180° (the first crossing; 1.732 = √3 on the imaginary
-/// axis, 2.513 on the negative real axis), each rounded down.
-const STABILITY_RADII: [f64; 19] = [
-    1.732, 2.116, 2.323, 2.449, 2.517, 2.538, 2.521, 2.479, 2.424, 2.374, 2.341, 2.331, 2.343,
-    2.372, 2.410, 2.449, 2.482, 2.504, 2.512,
-];
-
 /// The stability region's radius at angle `theta` (radians, from the positive real axis) in
-/// the left half-plane: the smaller of the two tabulated neighbours.
-fn stability_radius(theta: f64) -> f64 {
+/// the left half-plane, from `radii` (θ = 90°, 95°, …, 180°): the smaller of the two
+/// tabulated neighbours.
+fn stability_radius(radii: &[f64; 19], theta: f64) -> f64 {
     let k = ((theta.to_degrees() - 90.0) / 5.0).clamp(0.0, 18.0);
-    STABILITY_RADII[k.floor() as usize].min(STABILITY_RADII[k.ceil() as usize])
+    radii[k.floor() as usize].min(radii[k.ceil() as usize])
 }
 
-/// The longest stable explicit step at `(t, y)`, given `f(t, y)`.
-type StableStep<'r> = &'r dyn Fn(f64, &[f64], &[f64]) -> f64;
+/// The longest step of `pair` that keeps each of the decaying `modes` inside its stability
+/// region, with a margin ([`STABILITY_MARGIN`]).
+fn stable_step(pair: &Pair, modes: &[Complex64]) -> f64 {
+    modes
+        .iter()
+        .map(|l| {
+            STABILITY_MARGIN * stability_radius(&pair.radii, l.im.abs().atan2(l.re)) / l.norm()
+        })
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// The decaying modes of the system linearised at `(t, y)`, given `f(t, y)`.
+type Modes<'r> = &'r dyn Fn(f64, &[f64], &[f64]) -> Vec<Complex64>;
+
+/// The last window's mean step at least this share of the three-stage pair's stable step:
+/// its steps are held by its stability, and the four-stage pair is tried for a window.
+const STABILITY_HELD: f64 = 0.8;
+
+/// Windows of [`STABLE_STEP_EVERY`] steps after which a pair's measured cost is stale and
+/// the other pair is tried again.
+const TRIAL_EVERY: usize = 16;
+
+/// What a pair cost in its last window: right-hand sides per unit of time, and the window it
+/// was measured in.
+#[derive(Clone, Copy)]
+struct Cost {
+    rate: f64,
+    window: usize,
+}
 
 /// Watches an explicit method's accepted steps: holds them inside its stability region by
 /// the Jacobian's eigenvalues (so that the error control does not find the limit by overshooting
-/// it, which leaves noise at the tolerance's size in the stiff states), and finds it stiff
-/// for the problem once the last [`STIFFNESS_WINDOW`] steps average less than `floor` (its
-/// steps are then held by its stability, not by the accuracy asked, and the BDF does the same
-/// work for less).
+/// it, which leaves noise at the tolerance's size in the stiff states), picks the pair for
+/// the next window of steps, and finds it stiff for the problem once the last
+/// [`STIFFNESS_WINDOW`] steps average less than `floor` (its steps are then held by its
+/// stability, not by the accuracy asked, and the BDF does the same work for less).
+///
+/// The pair: Bogacki–Shampine, unless its steps are held by its stability; then SSPRK(4,3),
+/// whose stability interval on the negative real axis is twice as long for four right-hand
+/// sides a step instead of three, is tried for a window, and the run goes on with whichever
+/// cost fewer right-hand sides per unit of time in its last window, trying the other again
+/// after [`TRIAL_EVERY`] windows (on the HIIRS road the four stages pay, on a forced fast mode
+/// they do not: their error estimate holds them below their stability limit).
 struct Stiffness<'r> {
     floor: f64,
     ends: std::collections::VecDeque<f64>,
-    stable: StableStep<'r>,
+    modes: Modes<'r>,
+    pair: &'static Pair,
     cap: f64,
     since: usize,
+    /// Windows so far, and where the current one began: time and evaluations.
+    window: usize,
+    start: (f64, usize),
+    /// The last measured cost of the three- and the four-stage pair.
+    costs: [Option<Cost>; 2],
 }
 
 impl<'r> Stiffness<'r> {
-    /// Watches steps from `t0` on, held by the longest stable step `stable` gives.
-    fn new(floor: f64, t0: f64, stable: StableStep<'r>) -> Self {
+    /// Watches steps from `t0` on, held by the stability of the decaying `modes`.
+    fn new(floor: f64, t0: f64, modes: Modes<'r>) -> Self {
         let mut ends = std::collections::VecDeque::with_capacity(STIFFNESS_WINDOW + 1);
         ends.push_back(t0);
         Stiffness {
             floor,
             ends,
-            stable,
+            modes,
+            pair: &BOGACKI_SHAMPINE,
             cap: f64::INFINITY,
             since: 0,
+            window: 0,
+            start: (t0, 0),
+            costs: [None, None],
         }
     }
 
-    /// The longest stable step from `(t, y)` (`dy = f(t, y)`), re-estimated every
-    /// [`STABLE_STEP_EVERY`] steps.
-    fn stable_step(&mut self, t: f64, y: &[f64], dy: &[f64]) -> f64 {
+    /// The pair to step with from `(t, y)` (`dy = f(t, y)`, `evaluations` right-hand sides
+    /// so far) and its longest stable step, both re-estimated every [`STABLE_STEP_EVERY`]
+    /// steps.
+    fn stable_step(
+        &mut self,
+        t: f64,
+        y: &[f64],
+        dy: &[f64],
+        evaluations: usize,
+    ) -> (&'static Pair, f64) {
         if self.since == 0 {
-            self.cap = (self.stable)(t, y, dy);
+            let modes = (self.modes)(t, y, dy);
+            self.pair = self.next_pair(t, evaluations, &modes);
+            self.cap = stable_step(self.pair, &modes);
         }
         self.since = (self.since + 1) % STABLE_STEP_EVERY;
-        self.cap
+        (self.pair, self.cap)
+    }
+
+    /// The pair for the next window, from the one that ends at `t` after `evaluations`.
+    fn next_pair(&mut self, t: f64, evaluations: usize, modes: &[Complex64]) -> &'static Pair {
+        let (t0, e0) = std::mem::replace(&mut self.start, (t, evaluations));
+        if t <= t0 {
+            return self.pair;
+        }
+        let four = usize::from(std::ptr::eq(self.pair, &SSPRK43));
+        let rate = (evaluations - e0) as f64 / (t - t0);
+        self.costs[four] = Some(Cost {
+            rate,
+            window: self.window,
+        });
+        self.window += 1;
+        let other = match self.costs[1 - four] {
+            Some(c) if self.window - c.window <= TRIAL_EVERY => Some(c.rate),
+            _ => None,
+        };
+        let try_other = match other {
+            Some(r) => r < rate,
+            // Four stages are worth a trial only where three are held by stability.
+            None if four == 1 => true,
+            None => {
+                let mean = (t - t0) / STABLE_STEP_EVERY as f64;
+                mean >= STABILITY_HELD * stable_step(&BOGACKI_SHAMPINE, modes)
+            }
+        };
+        match (try_other, four) {
+            (true, 1) | (false, 0) => &BOGACKI_SHAMPINE,
+            _ => &SSPRK43,
+        }
     }
 
     /// Records the step ending at `t`; whether the window's mean step is below the floor.
@@ -375,34 +455,30 @@ impl<O: Ode> Rhs<'_, O> {
         nalgebra::DMatrix::from_fn(n, n, |i, j| jac[i * n + j] * s[j] / s[i])
     }
 
-    /// The longest step at `(t, x)` that keeps every decaying mode of the linearised system
-    /// inside the explicit method's stability region, with a margin ([`STABILITY_MARGIN`]):
-    /// from the Jacobian's eigenvalues, or, should they not converge, from its Gershgorin
-    /// bound against the smallest radius of the region (on the imaginary axis).
-    fn stable_step(&self, t: f64, x: &[f64], f0: &[f64]) -> f64 {
+    /// The decaying modes at `(t, x)`: the eigenvalues of the Jacobian with a negative real
+    /// part, or, should they not converge, its Gershgorin bound as a point on the imaginary
+    /// axis (where the stability regions are narrowest); none where the Jacobian is not finite.
+    fn modes(&self, t: f64, x: &[f64], f0: &[f64]) -> Vec<Complex64> {
         let jac = self.scaled_jacobian(t, x, f0);
         if !jac.iter().all(|v| v.is_finite()) {
-            return f64::INFINITY;
+            return Vec::new();
         }
-        let limit = |radius: f64, modulus: f64| {
-            if modulus > 0.0 {
-                STABILITY_MARGIN * radius / modulus
-            } else {
-                f64::INFINITY
-            }
-        };
         match nalgebra::Schur::try_new(jac.clone(), EIGENVALUE_TOLERANCE, 1000) {
             Some(schur) => schur
                 .complex_eigenvalues()
                 .iter()
                 .filter(|l| l.re < 0.0)
-                .map(|l| limit(stability_radius(l.im.abs().atan2(l.re)), l.norm()))
-                .fold(f64::INFINITY, f64::min),
+                .copied()
+                .collect(),
             None => {
                 let rows = jac
                     .row_iter()
                     .map(|r| r.iter().map(|v| v.abs()).sum::<f64>());
-                limit(STABILITY_RADII[0], rows.fold(0.0, f64::max))
+                let bound = rows.fold(0.0, f64::max);
+                (bound > 0.0)
+                    .then(|| Complex64::new(0.0, bound))
+                    .into_iter()
+                    .collect()
             }
         }
     }
@@ -500,8 +576,8 @@ fn failure(error: &DiffsolError, time: f64, step: f64, finite: bool) -> SimError
 
 /// Integrates `ode` from `(t0, y0)` to exactly `t_end`, calling `on_step` after each accepted
 /// step with its interpolant (outputs need not be stepped onto), and integrating the
-/// `quadrature` along. The run starts on the explicit Bogacki–Shampine 3(2) and goes on with
-/// diffsol's BDF from the first point where it proves stiff (the module's documentation).
+/// `quadrature` along. The run starts on the explicit Bogacki–Shampine 3(2) (SSPRK(4,3) for the
+/// windows of steps where that costs less) and goes on with diffsol's BDF from the first point where it proves stiff (the module's documentation).
 /// Never panics on a diverging or non-finite solution: those are [`SimError::NonFinite`],
 /// [`SimError::StepTooSmall`] or [`SimError::NoConvergence`]. (`y0` and `settings.atol` must
 /// have the system's dimension.)
@@ -577,7 +653,7 @@ pub fn integrate<O: Ode>(
 /// The two methods of a run.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Method {
-    /// Bogacki–Shampine 3(2), watched for stiffness.
+    /// Bogacki–Shampine 3(2) or SSPRK(4,3), watched for stiffness.
     Explicit,
     /// diffsol's BDF.
     Implicit,
@@ -611,8 +687,8 @@ impl<O: Ode> Job<'_, '_, O> {
         let (settings, rhs) = (self.settings, self.rhs);
         match method {
             Method::Explicit => {
-                let stable = |t: f64, y: &[f64], f0: &[f64]| rhs.stable_step(t, y, f0);
-                let stiffness = Stiffness::new(settings.explicit_step_floor, t0, &stable);
+                let modes = |t: f64, y: &[f64], f0: &[f64]| rhs.modes(t, y, f0);
+                let stiffness = Stiffness::new(settings.explicit_step_floor, t0, &modes);
                 Explicit::new(rhs, self.quadrature, settings)
                     .run(t0, y0, self.t_end, stiffness, on_step)
             }
@@ -845,57 +921,99 @@ mod tests {
         }
     }
 
-    /// The tableau is the Bogacki–Shampine pair: consistent, first same as last, third order
-    /// (the four conditions), its embedded weights second order and not third, and its
-    /// stability polynomial `1 + z + z²/2 + z³/6`, whose real interval is [−2.51, 0].
+    /// `R(z) = 1 + z Σ b_i Y_i` and the error estimate `E(z) = z Σ (b_i − b̂_i) Y_i` of `pair`
+    /// on `y' = λy` (`z = hλ`), from its stages `Y_i = 1 + z Σ_j a_ij Y_j`.
+    fn test_equation(pair: &Pair, z: Complex64) -> (Complex64, Complex64) {
+        let n = pair.stages;
+        let mut y = [Complex64::new(0.0, 0.0); explicit::MAX_STAGES];
+        for i in 0..n {
+            y[i] = 1.0 + z * (0..i).map(|j| pair.a[i][j] * y[j]).sum::<Complex64>();
+        }
+        let r = 1.0 + z * (0..n).map(|i| pair.b[i] * y[i]).sum::<Complex64>();
+        let e = z
+            * (0..n)
+                .map(|i| (pair.b[i] - pair.embedded[i]) * y[i])
+                .sum::<Complex64>();
+        (r, e)
+    }
+
+    /// Both pairs are consistent, first same as last, third order (the four conditions), their
+    /// embedded weights second order and not third, and their stability polynomials are
+    /// `1 + z + z²/2 + z³/6` (three stages) and `… + z⁴/48` (SSPRK(4,3)).
     #[test]
-    fn the_explicit_tableau_is_third_order_with_a_second_order_estimate() {
-        let t = bogacki_shampine();
-        let s = t.s();
-        let a = |i: usize, j: usize| t.a(i, j);
-        let (b, c, d) = (t.b(), t.c(), t.d());
-        let dot = |u: &dyn Fn(usize) -> f64, v: &dyn Fn(usize) -> f64| -> f64 {
-            (0..s).map(|i| u(i) * v(i)).sum()
+    fn the_explicit_pairs_are_third_order_with_a_second_order_estimate() {
+        for (pair, quartic) in [(&BOGACKI_SHAMPINE, 0.0), (&SSPRK43, 1.0 / 48.0)] {
+            let (n, a, b, c) = (pair.stages, &pair.a, &pair.b, &pair.c);
+            let dot = |u: &dyn Fn(usize) -> f64, v: &dyn Fn(usize) -> f64| -> f64 {
+                (0..n).map(|i| u(i) * v(i)).sum()
+            };
+            let ac = |i: usize| (0..n).map(|j| a[i][j] * c[j]).sum::<f64>();
+            let close = |x: f64, y: f64| (x - y).abs() < 1e-15;
+            for i in 0..n {
+                assert!(close(a[i].iter().sum(), c[i]), "row {i}");
+                assert!(close(a[n - 1][i], b[i]), "first same as last");
+            }
+            assert!(close(dot(&|i| b[i], &|_| 1.0), 1.0));
+            assert!(close(dot(&|i| b[i], &|i| c[i]), 0.5));
+            assert!(close(dot(&|i| b[i], &|i| c[i] * c[i]), 1.0 / 3.0));
+            assert!(close(dot(&|i| b[i], &ac), 1.0 / 6.0));
+            let embedded = |i: usize| pair.embedded[i];
+            assert!(close(dot(&embedded, &|_| 1.0), 1.0));
+            assert!(close(dot(&embedded, &|i| c[i]), 0.5));
+            let third = (dot(&embedded, &|i| c[i] * c[i]) - 1.0 / 3.0).abs()
+                + (dot(&embedded, &ac) - 1.0 / 6.0).abs();
+            assert!(third > 1e-3, "the estimate is not of second order");
+            // R(z) = Σ z^k b·A^{k−1}·1.
+            let mut v = vec![1.0; n];
+            for want in [1.0, 0.5, 1.0 / 6.0, quartic, 0.0] {
+                assert!(close(dot(&|i| b[i], &|i| v[i]), want), "{want}");
+                v = (0..n)
+                    .map(|i| (0..n).map(|j| a[i][j] * v[j]).sum())
+                    .collect();
+            }
+        }
+    }
+
+    /// SSPRK(4,3)'s error estimate is `z³/24 · (1 − z/z₁)(1 − z/z₂)` with `z₁ = −3`,
+    /// `z₂ = −4.6`: the plain `b̂ = 1/4`'s leading term, and zeros where its fast modes lie.
+    #[test]
+    fn the_four_stage_estimate_vanishes_at_the_fast_modes() {
+        let e = |x: f64| test_equation(&SSPRK43, Complex64::new(x, 0.0)).1.re;
+        for x in [-3.0, -4.6] {
+            assert!(e(x).abs() < 1e-13, "E({x}) = {}", e(x));
+        }
+        for x in [-0.01f64, -1.0, -2.0, -4.0, -5.0] {
+            let want = x.powi(3) / 24.0 * (1.0 - x / -3.0) * (1.0 - x / -4.6);
+            assert!((e(x) - want).abs() < 1e-13 * (1.0 + want.abs()), "E({x})");
+        }
+        let plain = |x: f64| x.powi(3) / 24.0 * (1.0 + x / 4.0);
+        let worst = |f: &dyn Fn(f64) -> f64| {
+            (0..=100)
+                .map(|i| f(-2.0 - 2.7 * i as f64 / 100.0).abs())
+                .fold(0.0, f64::max)
         };
-        let ac = |i: usize| (0..s).map(|j| a(i, j) * c[j]).sum::<f64>();
-        let close = |x: f64, y: f64| (x - y).abs() < 1e-15;
-        for i in 0..s {
-            assert!(close((0..s).map(|j| a(i, j)).sum(), c[i]), "row {i}");
-            assert!(close(a(s - 1, i), b[i]), "first same as last");
-        }
-        assert!(close(dot(&|i| b[i], &|_| 1.0), 1.0));
-        assert!(close(dot(&|i| b[i], &|i| c[i]), 0.5));
-        assert!(close(dot(&|i| b[i], &|i| c[i] * c[i]), 1.0 / 3.0));
-        assert!(close(dot(&|i| b[i], &ac), 1.0 / 6.0));
-        let embedded = |i: usize| b[i] - d[i];
-        assert!(close(dot(&embedded, &|_| 1.0), 1.0));
-        assert!(close(dot(&embedded, &|i| c[i]), 0.5));
-        assert!((dot(&embedded, &|i| c[i] * c[i]) - 1.0 / 3.0).abs() > 1e-3);
-        // R(z) = Σ z^k b·A^{k−1}·1: coefficients 1, 1/2, 1/6, 0.
-        let mut v = vec![1.0; s];
-        for want in [1.0, 0.5, 1.0 / 6.0, 0.0] {
-            assert!(close(dot(&|i| b[i], &|i| v[i]), want), "{want}");
-            v = (0..s)
-                .map(|i| (0..s).map(|j| a(i, j) * v[j]).sum())
-                .collect();
-        }
-        let r = |z: f64| 1.0 + z + z * z / 2.0 + z * z * z / 6.0;
-        assert!(r(-2.51).abs() <= 1.0 && r(-2.52).abs() > 1.0);
+        assert!(
+            worst(&e) < 0.25 * worst(&plain),
+            "{} {}",
+            worst(&e),
+            worst(&plain)
+        );
     }
 
     /// diffsol's tableau of the Bogacki–Shampine pair, from the stepper's coefficients.
     fn bogacki_shampine() -> Tableau<f64> {
         use diffsol::{TableauMat, TableauVec};
-        use explicit::{A, B, C, EMBEDDED};
+        let p = &BOGACKI_SHAMPINE;
+        let n = p.stages;
         // diffsol takes `a` column-major.
-        let a: Vec<f64> = (0..4)
-            .flat_map(|k| A.iter().map(move |row| row[k]))
+        let a: Vec<f64> = (0..n)
+            .flat_map(|k| p.a[..n].iter().map(move |row| row[k]))
             .collect();
-        let d: Vec<f64> = B.iter().zip(EMBEDDED).map(|(b, e)| b - e).collect();
+        let d: Vec<f64> = (0..n).map(|i| p.b[i] - p.embedded[i]).collect();
         Tableau::new(
-            TableauMat::from_slice(4, 4, &a),
-            TableauVec::from_slice(&B),
-            TableauVec::from_slice(&C),
+            TableauMat::from_slice(n, n, &a),
+            TableauVec::from_slice(&p.b[..n]),
+            TableauVec::from_slice(&p.c[..n]),
             TableauVec::from_slice(&d),
             3,
             None,
@@ -923,7 +1041,7 @@ mod tests {
         let (ode, y0, t_end) = (VanDerPol(10.0), [2.0, 0.0], 30.0);
         let s = settings(1e-6, 1e-8, 2, f64::INFINITY);
         let rhs = Rhs::new(&ode, &s, None);
-        let unbounded = |_t: f64, _y: &[f64], _f: &[f64]| f64::INFINITY;
+        let unbounded = |_t: f64, _y: &[f64], _f: &[f64]| Vec::new();
         let watch = Stiffness::new(0.0, 0.0, &unbounded);
         let own = Explicit::new(&rhs, None, &s)
             .run(0.0, &y0, t_end, watch, &mut |_| {})
@@ -962,29 +1080,69 @@ mod tests {
         }
     }
 
-    /// Each tabulated radius of the stability region is its first crossing along its ray,
-    /// rounded down to 0.001: `|R| ≤ 1` from 0 up to it, `|R| > 1` 0.001 beyond.
+    /// Each tabulated radius of each pair's stability region is its first crossing along its
+    /// ray, rounded down to 0.001: `|R| ≤ 1` from 0 up to it, `|R| > 1` 0.001 beyond.
     #[test]
     fn the_tabulated_stability_radii_are_the_region_s() {
-        use num_complex::Complex64;
-        let r = |z: Complex64| (1.0 + z + z * z / 2.0 + z * z * z / 6.0).norm();
-        for (k, &radius) in STABILITY_RADII.iter().enumerate() {
-            let ray = Complex64::from_polar(1.0, (90.0 + 5.0 * k as f64).to_radians());
-            for i in 0..=1000 {
-                let z = ray * (radius * i as f64 / 1000.0);
+        for pair in [&BOGACKI_SHAMPINE, &SSPRK43] {
+            let r = |z: Complex64| test_equation(pair, z).0.norm();
+            for (k, &radius) in pair.radii.iter().enumerate() {
+                let angle = 90 + 5 * k;
+                let ray = Complex64::from_polar(1.0, (angle as f64).to_radians());
+                for i in 0..=1000 {
+                    let z = ray * (radius * i as f64 / 1000.0);
+                    assert!(r(z) <= 1.0 + 1e-12, "{angle}°: |R| > 1 at {}", z.norm());
+                }
                 assert!(
-                    r(z) <= 1.0 + 1e-12,
-                    "{}°: |R| > 1 at {}",
-                    90 + 5 * k,
-                    z.norm()
+                    r(ray * (radius + 1e-3)) > 1.0,
+                    "{angle}°: {radius} too small"
                 );
             }
-            assert!(
-                r(ray * (radius + 1e-3)) > 1.0,
-                "{}°: {radius} too small",
-                90 + 5 * k
-            );
         }
+    }
+
+    /// A slow solution with one fast decaying mode, `y₁' = λ(y₁ − sin t) + cos t`,
+    /// `y₂' = −y₁`: `y₁ = sin t`, `y₂ = cos t − 1`.
+    struct FastMode(f64);
+    impl Ode for FastMode {
+        fn dim(&self) -> usize {
+            2
+        }
+        fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+            dy[0] = self.0 * (y[0] - t.sin()) + t.cos();
+            dy[1] = -y[0];
+        }
+    }
+
+    /// Where the three-stage steps are held by the stability of a fast mode, the four-stage
+    /// pair is tried (four right-hand sides a step); on this forced mode its error estimate
+    /// holds it below its stability limit, so the run goes back to three stages and costs
+    /// about what they cost alone, as accurately. Where accuracy holds the steps, no trial.
+    #[test]
+    fn steps_held_by_stability_try_four_stages_and_keep_the_cheaper() {
+        let run = |lambda: f64| {
+            let s = on(Method::Explicit, settings(1e-6, 1e-9, 2, f64::INFINITY));
+            integrate(&FastMode(lambda), 0.0, &[0.0, 0.0], 20.0, &s, None, |_| {}).unwrap()
+        };
+        let fast = run(-1000.0);
+        let per_step = fast.stats.rhs_evaluations as f64 / fast.stats.steps as f64;
+        assert!(per_step > 3.05, "no four-stage trial: {:?}", fast.stats);
+        // Bogacki–Shampine alone takes its stability-held steps, 0.9 · 2.512 / 1000.
+        let three_stage = 3.0 * 20.0 / (0.9 * 2.512 / 1000.0);
+        assert!(
+            (fast.stats.rhs_evaluations as f64) < 1.1 * three_stage,
+            "{:?}",
+            fast.stats
+        );
+        assert!((fast.y[0] - 20f64.sin()).abs() < 1e-5, "{:?}", fast.y);
+        assert!(
+            (fast.y[1] - (20f64.cos() - 1.0)).abs() < 1e-5,
+            "{:?}",
+            fast.y
+        );
+        let slow = run(-2.0);
+        let per_step = slow.stats.rhs_evaluations as f64 / slow.stats.steps as f64;
+        assert!(per_step < 3.1, "{:?}", slow.stats);
     }
 
     /// A problem stiff for the explicit method goes on with the BDF after one window of

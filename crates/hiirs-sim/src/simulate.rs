@@ -375,7 +375,8 @@ pub const EXPLICIT_STEP_FLOOR: f64 = 1e-4;
 /// `samples` outputs at `dt`, calling `record` with each `(t, state)` read off the
 /// integrator's interpolant; returns the energy balance and the integrator statistics.
 ///
-/// The integrator ([`crate::integrate`]) is the explicit Bogacki–Shampine 3(2), which goes on
+/// The integrator ([`crate::integrate`]) is the explicit Bogacki–Shampine 3(2) (SSPRK(4,3)
+/// where its steps are held by stability and four stages cost less), which goes on
 /// with diffsol's BDF where its steps fall below [`EXPLICIT_STEP_FLOOR`], with the relative
 /// tolerance `simulation.relative_tolerance`, the absolute tolerances [`System::scales`] ×
 /// that, and steps of at most the output interval `dt` (so that no input feature shorter than
