@@ -66,6 +66,36 @@ pub struct FrequencyResponse {
     pub chamber_pressure: [[C64; 2]; 4],
 }
 
+/// Response of a symmetric half-car (the [`SolverPath::Symmetric`] split) at one angular
+/// frequency to the in-phase road input `ξ = (1, 1)` (bounce) and the anti-phase input
+/// `ξ = (1, −1)` (roll): `Y_s = [w, w, y_b, 0]` and `Y_a = [a, −a, 0, θ]`. The responses to
+/// the single tracks are `(Y_s ± Y_a) / 2` ([`FrequencyResponse`]); an output `y` of the
+/// left side has `h = [(m + n)/2, (m − n)/2]` with `m = y(Y_s)`, `n = y(Y_a)`, so its PSD
+/// `hᴴ S h` (Eq. 18, MODEL.md §2) is `(S_D + S_X)/2 |m|² + (S_D − S_X)/2 |n|²`, and the
+/// right side's is the same.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModalResponse {
+    /// Angular frequency, rad/s.
+    pub omega: f64,
+    /// `[w, y_b]`: wheel and body displacement per unit in-phase input.
+    pub bounce: [C64; 2],
+    /// `[a, θ]`: left wheel displacement and roll angle per unit anti-phase input.
+    pub roll: [C64; 2],
+    /// Tire dynamic stiffness `k_t + jω c_t`, N/m: the left tire's load is
+    /// `tire · (y_wl − ξ_l)`, `tire · (w − 1)` and `tire · (a − 1)` in the two modes.
+    pub tire: C64,
+    /// Left strut compression velocity in the two modes, `[jω (w − y_b), jω (a + b_l θ)]`
+    /// (the right strut's is `[jω (w − y_b), −jω (a + b_l θ)]`), (m/s)/m.
+    pub strut_velocity: [C64; 2],
+    /// Impedance `[z_b, z_r]` met by the in-phase and anti-phase strut velocities, N·s/m.
+    pub modal_strut_impedance: [C64; 2],
+    /// Motor inlet flow per unit strut compression velocity, m² (zero for TS and ARB).
+    pub motor_flow_per_velocity: C64,
+    /// Gauge pressure of the piston-side and rod-side chambers per unit strut compression
+    /// velocity, Pa·s/m (zero for TS and ARB).
+    pub chamber_pressure_per_velocity: [C64; 2],
+}
+
 /// A half-car with one suspension, ready to be evaluated at any frequency.
 #[derive(Debug, Clone)]
 pub struct HalfCar {
@@ -375,12 +405,59 @@ impl HalfCar {
         })
     }
 
-    fn solve_symmetric(
+    /// The split's modal responses at `omega`, [`ModalResponse`]: the same values as
+    /// [`HalfCar::frequency_response_with`] builds its response from, bit for bit. Refused
+    /// (an error) for a car on the general path.
+    #[inline]
+    pub fn modal_response_with(
         &self,
         omega: f64,
-        z: [C64; 2],
-        tire: C64,
-    ) -> Result<[[C64; 2]; 4], ModelError> {
+        shared: Option<&SharedElements>,
+    ) -> Result<ModalResponse, ModelError> {
+        if self.path != SolverPath::Symmetric {
+            return Err(ModelError::InvalidParameter {
+                name: "vehicle",
+                value: f64::NAN,
+                expected: "a car on the symmetric solver path for the modal response",
+            });
+        }
+        let (z, q, pressure) = self.strut(omega, shared)?;
+        let tire = C64::new(
+            self.vehicle.left.tire_stiffness,
+            omega * self.vehicle.left.tire_damping,
+        );
+        let [bounce, roll] = self.solve_modes(omega, z, tire)?;
+        // The single-track displacements (Y_s ± Y_a)/2 are finite when these are (short of
+        // their sums overflowing).
+        let finite = [bounce, roll]
+            .iter()
+            .flatten()
+            .all(|z| z.re.is_finite() && z.im.is_finite());
+        if !finite {
+            return Err(ModelError::NonFinite {
+                what: "displacement response",
+                frequency_hz: omega / (2.0 * PI),
+            });
+        }
+        let b_l = self.geometry[0][3];
+        Ok(ModalResponse {
+            omega,
+            bounce,
+            roll,
+            tire,
+            strut_velocity: [
+                times_jw(omega, bounce[0] - bounce[1]),
+                times_jw(omega, roll[0] + b_l * roll[1]),
+            ],
+            modal_strut_impedance: z,
+            motor_flow_per_velocity: q,
+            chamber_pressure_per_velocity: pressure,
+        })
+    }
+
+    /// `[[w, y_b], [a, θ]]` of the split (the bounce and the roll sub-problem).
+    #[inline]
+    fn solve_modes(&self, omega: f64, z: [C64; 2], tire: C64) -> Result<[[C64; 2]; 2], ModelError> {
         let mut modal = [[C64::new(0.0, 0.0); 2]; 2];
         for (k, red) in self.reduced.iter().enumerate() {
             let z = z[k];
@@ -395,6 +472,16 @@ impl HalfCar {
             // Pᵀ F̄ ξ for ξ = (1, ±1): twice the tire force on the wheel coordinate.
             modal[k] = solve2_first(&b, 2.0 * tire).ok_or_else(|| singular(omega))?;
         }
+        Ok(modal)
+    }
+
+    fn solve_symmetric(
+        &self,
+        omega: f64,
+        z: [C64; 2],
+        tire: C64,
+    ) -> Result<[[C64; 2]; 4], ModelError> {
+        let modal = self.solve_modes(omega, z, tire)?;
         let [w, yb] = modal[0];
         let [a, th] = modal[1];
         // Y_s = [w, w, y_b, 0], Y_a = [a, −a, 0, θ]; left input = (Y_s + Y_a)/2, right = (Y_s − Y_a)/2.
@@ -503,6 +590,53 @@ mod tests {
                             "{susp:?} {f} {i}{j}"
                         );
                     }
+                }
+            }
+        }
+    }
+
+    /// The modal response is what the single-track response is built from: its
+    /// displacements are `(Y_s ± Y_a)/2` bit for bit, its strut velocities, motor flows and
+    /// chamber pressures the modal ones combined, to rounding.
+    #[test]
+    fn modal_response_builds_the_single_track_one() {
+        let v = VehicleParams::default();
+        for susp in suspensions() {
+            let car = HalfCar::new(v, susp).unwrap();
+            for f in [0.5, 1.2, 3.6, 11.0, 17.0, 45.0, 80.0] {
+                let omega = 2.0 * PI * f;
+                let m = car.modal_response_with(omega, None).unwrap();
+                let r = car.frequency_response(omega).unwrap();
+                let ([w, yb], [a, th]) = (m.bounce, m.roll);
+                assert_eq!(r.displacement[0], [(w + a) * 0.5, (w - a) * 0.5]);
+                assert_eq!(r.displacement[2], [yb * 0.5, yb * 0.5]);
+                assert_eq!(r.displacement[3], [th * 0.5, -th * 0.5]);
+                assert_eq!(r.modal_strut_impedance, m.modal_strut_impedance);
+                let [v_b, v_r] = m.strut_velocity;
+                // Against the modal velocities' size (a single track's may cancel).
+                let size = v_b.norm() + v_r.norm();
+                let one = C64::new(1.0, 0.0);
+                let close =
+                    |x: C64, y: C64, gain: C64| (x - y).norm() <= 1e-14 * size * gain.norm();
+                let left = [(v_b + v_r) * 0.5, (v_b - v_r) * 0.5];
+                let right = [left[1], left[0]];
+                let q = m.motor_flow_per_velocity;
+                let [p1, p2] = m.chamber_pressure_per_velocity;
+                for input in 0..2 {
+                    assert!(close(left[input], r.strut_velocity[0][input], one), "{f}");
+                    assert!(close(right[input], r.strut_velocity[1][input], one), "{f}");
+                    assert!(close(q * left[input], r.motor_flow[0][input], q), "{f}");
+                    assert!(
+                        close(p1 * left[input], r.chamber_pressure[0][input], p1),
+                        "{f}"
+                    );
+                    assert!(
+                        close(p2 * right[input], r.chamber_pressure[3][input], p2),
+                        "{f}"
+                    );
+                    let xi = if input == 0 { 1.0 } else { 0.0 };
+                    let load = m.tire * (r.displacement[0][input] - xi);
+                    assert_eq!(load, r.tire_load[0][input]);
                 }
             }
         }

@@ -28,7 +28,7 @@ pub mod params;
 pub mod passive;
 
 pub use error::ModelError;
-pub use halfcar::{FrequencyResponse, HalfCar, SolverPath};
+pub use halfcar::{FrequencyResponse, HalfCar, ModalResponse, SolverPath};
 pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};
 pub use params::{
     AntiRollBarParams, BarGeometry, HiirsParams, SideParams, Suspension, SuspensionKind,

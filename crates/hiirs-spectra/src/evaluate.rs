@@ -6,8 +6,8 @@ use std::f64::consts::PI;
 use std::sync::{Arc, OnceLock, PoisonError, RwLock};
 
 use hiirs_model::{
-    FrequencyResponse, HalfCar, HydraulicChain, PassiveStrut, SharedElements, SolverPath,
-    Suspension, VehicleParams, C64,
+    FrequencyResponse, HalfCar, HydraulicChain, ModalResponse, PassiveStrut, SharedElements,
+    SolverPath, Suspension, VehicleParams, C64,
 };
 use serde::{Deserialize, Serialize};
 
@@ -259,8 +259,7 @@ impl Evaluator {
         car: &HalfCar,
         cached: bool,
     ) -> Result<crate::quadrature::Quadrature<COMPONENTS>, SpectraError> {
-        // The split solve of a symmetric car gives the right side's responses as the left
-        // side's with the two road inputs swapped, bit for bit: their densities are copied.
+        // A symmetric car's densities come from its two modes ([`modal_densities`]).
         let mirrored = car.path() == SolverPath::Symmetric;
         let shared = car.chain().filter(|_| cached).and_then(|chain| {
             let cache = self
@@ -291,8 +290,13 @@ impl Evaluator {
                         }
                     }
                 };
-                let r = car.frequency_response_with(2.0 * PI * f, at_node)?;
-                Ok::<_, SpectraError>(densities(&r, f, sd, sx, mirrored))
+                let omega = 2.0 * PI * f;
+                if mirrored {
+                    let r = car.modal_response_with(omega, at_node)?;
+                    return Ok(modal_densities(&r, f, sd, sx));
+                }
+                let r = car.frequency_response_with(omega, at_node)?;
+                Ok::<_, SpectraError>(densities(&r, f, sd, sx, false))
             },
         )
     }
@@ -445,6 +449,51 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) ->
     ]
 }
 
+/// [`densities`] of a symmetric car from its [`ModalResponse`]: with `S₊ = (S_D + S_X)/2`
+/// and `S₋ = (S_D − S_X)/2`, a left output of modal values `m, n` has the PSD
+/// `S₊|m|² + S₋|n|²` (the right one the same), and outputs proportional to the strut
+/// velocity (motor flow, chamber pressures) have `|q|²` times its PSD; the two motor flows'
+/// cross-PSD is `|q|² (S₊|m_v|² − S₋|n_v|²)`, the in-phase strut velocity's PSD `S₊|m_v|²`,
+/// the anti-phase one's `S₋|n_v|²` (Eq. 18, MODEL.md §2). The same densities to rounding,
+/// without forming the single-track responses.
+#[inline]
+fn modal_densities(r: &ModalResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {
+    let (plus, minus) = ((sd + sx) * 0.5, (sd - sx) * 0.5);
+    let w2 = r.omega * r.omega;
+    let ([w, yb], [a, th]) = (r.bounce, r.roll);
+    let bounce = plus * yb.norm_sqr() * (w2 * w2);
+    let roll = minus * th.norm_sqr() * (w2 * w2);
+    let (wk, we) = (bounce_weighting(f), roll_weighting(f));
+    let one = C64::new(1.0, 0.0);
+    let tire = r.tire.norm_sqr() * (plus * (w - one).norm_sqr() + minus * (a - one).norm_sqr());
+    let [v_b, v_r] = r.strut_velocity;
+    let (in_phase, anti_phase) = (plus * v_b.norm_sqr(), minus * v_r.norm_sqr());
+    let velocity = in_phase + anti_phase;
+    let [z_b, z_r] = r.modal_strut_impedance;
+    let dissipated = 2.0 * (z_b.re * in_phase + z_r.re * anti_phase);
+    let q_sq = r.motor_flow_per_velocity.norm_sqr();
+    let flow = q_sq * velocity;
+    let [p_piston, p_annulus] = r.chamber_pressure_per_velocity;
+    let piston = p_piston.norm_sqr() * velocity;
+    let annulus = p_annulus.norm_sqr() * velocity;
+    [
+        wk * wk * bounce,
+        we * we * roll,
+        bounce,
+        roll,
+        tire,
+        tire,
+        flow,
+        flow,
+        q_sq * (in_phase - anti_phase),
+        dissipated,
+        piston,
+        annulus,
+        piston,
+        annulus,
+    ]
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -547,6 +596,80 @@ mod tests {
         let panels = e.refined.panels.read().unwrap();
         assert!(!panels.is_empty());
         assert!(panels.values().any(|p| p.elements.get().is_some()));
+    }
+
+    /// The modal densities of a symmetric car equal the single-track ones (the formulas they
+    /// replace) to rounding, each against its own magnitude (the motor flows' cross-PSD, which
+    /// may cancel, against the flow's): the HIIRS at three bores, the TS, the ARB and a
+    /// passive modal strut, 0.5–200 Hz. (Below the band the tire load `tire · (w − 1)`
+    /// cancels: at 0.3 Hz the two forms differ by 1e-13.)
+    #[test]
+    fn modal_densities_equal_the_single_track_ones() {
+        use hiirs_model::AntiRollBarParams;
+        let v = VehicleParams::default();
+        let hiirs = |cylinder_bore| {
+            let h = HiirsParams {
+                cylinder_bore,
+                ..HiirsParams::default()
+            };
+            HalfCar::new(v, Suspension::Hiirs(h)).unwrap()
+        };
+        let cars = [
+            hiirs(0.05),
+            hiirs(0.012),
+            hiirs(0.07),
+            HalfCar::new(v, Suspension::Traditional(TraditionalParams::default())).unwrap(),
+            HalfCar::new(
+                v,
+                Suspension::AntiRollBar(TraditionalParams::default(), AntiRollBarParams::default()),
+            )
+            .unwrap(),
+            HalfCar::with_passive(
+                v,
+                PassiveStrut::modal(
+                    PassiveNetwork::damper(1500.0),
+                    PassiveNetwork::damper(4000.0),
+                    2e4,
+                ),
+            )
+            .unwrap(),
+        ];
+        let mut worst = 0.0f64;
+        for car in &cars {
+            let mut f = 0.5;
+            while f < 200.0 {
+                let omega = 2.0 * PI * f;
+                let (sd, sx) = (1e-4 / f, 0.7e-4 / (1.0 + f));
+                let modal =
+                    modal_densities(&car.modal_response_with(omega, None).unwrap(), f, sd, sx);
+                let direct = densities(&car.frequency_response(omega).unwrap(), f, sd, sx, false);
+                for i in 0..COMPONENTS {
+                    let scale = direct[i].abs().max(direct[SCALE_OF[i]].abs());
+                    let error = (modal[i] - direct[i]).abs();
+                    assert!(
+                        error <= 1e-13 * scale,
+                        "{f} Hz, density {i}: {} vs {}",
+                        modal[i],
+                        direct[i]
+                    );
+                    if scale > 0.0 {
+                        worst = worst.max(error / scale);
+                    }
+                }
+                f *= 1.11;
+            }
+        }
+        assert!(worst > 0.0, "the two forms round differently somewhere");
+        // The general path has no modal response.
+        let asymmetric = VehicleParams {
+            right: hiirs_model::SideParams {
+                unsprung_mass: 1.1 * v.right.unsprung_mass,
+                ..v.right
+            },
+            ..v
+        };
+        let car = HalfCar::new(asymmetric, Suspension::Hiirs(HiirsParams::default())).unwrap();
+        assert!(car.modal_response_with(10.0, None).is_err());
     }
 
     /// The mirrored densities of a symmetric car are bit for bit the computed ones, for the
