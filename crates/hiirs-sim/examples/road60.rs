@@ -59,4 +59,9 @@ fn main() {
         i.roll_acceleration,
         r.energy.relative_residual
     );
+    // Every digit, to tell a bit-identical run from one whose last bits moved.
+    println!(
+        "  exact: J1 {:?} J2 {:?} J3 {:?} energy {:?}",
+        i.ride_comfort, i.road_holding, i.harvested_power, r.energy.relative_residual
+    );
 }

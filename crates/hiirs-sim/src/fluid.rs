@@ -213,6 +213,71 @@ impl Fluid {
         let (compliance, energy) = self.compliance_and_energy(pi);
         (inflow - volume_rate * (1.0 + energy)) / (volume * compliance)
     }
+
+    /// [`Fluid::pressure_rate`] of `K` nodes of changing volume (the chambers), bit for bit:
+    /// for isothermal air every node is first taken down the common path — the `atanh`
+    /// series of `isothermal_energy`, written without branches so that the nodes are
+    /// computed side by side — and the nodes off it (`|z| > 1/3`, a volume at rest, the
+    /// vapour floor, a pure liquid or polytropic air) are then recomputed one by one.
+    #[inline]
+    pub fn pressure_rates<const K: usize>(
+        &self,
+        pi: [f64; K],
+        volume: [f64; K],
+        volume_rate: [f64; K],
+        inflow: [f64; K],
+    ) -> [f64; K] {
+        let mut out = [0.0; K];
+        let mut slow = [true; K];
+        if self.gas != 0.0 && self.m == 1.0 {
+            for i in 0..K {
+                let x = pi[i] * self.inv_q0;
+                let (u, v) = (1.0 + x, 2.0 + x);
+                let d = 1.0 / (u * v);
+                let (r, h) = (v * d, u * d);
+                let z = x * h;
+                let f = h * z * (1.0 + r + 2.0 * z * atanh_series(z * z));
+                let compliance = self.liquid + self.c0 * (r * r);
+                let energy = pi[i] * (0.5 * self.liquid) + self.c0 * self.q0 * f;
+                out[i] = (inflow[i] - volume_rate[i] * (1.0 + energy)) / (volume[i] * compliance);
+                slow[i] = !(z.abs() <= ATANH_LIMIT) || volume_rate[i] == 0.0 || x <= -1.0;
+            }
+        }
+        for i in 0..K {
+            if slow[i] {
+                out[i] = self.pressure_rate(pi[i], volume[i], volume_rate[i], inflow[i]);
+            }
+        }
+        out
+    }
+
+    /// [`Fluid::pressure_rate`] of `K` nodes of the fixed volume `volume` (rectifier nodes,
+    /// manifolds), bit for bit: isothermal air's one-division law computed side by side, the
+    /// nodes at or below the vapour floor (and other fluids) one by one.
+    #[inline]
+    pub fn fixed_volume_rates<const K: usize>(
+        &self,
+        pi: [f64; K],
+        volume: f64,
+        inflow: [f64; K],
+    ) -> [f64; K] {
+        let mut out = [0.0; K];
+        let mut slow = [true; K];
+        if self.gas != 0.0 && self.m == 1.0 {
+            for i in 0..K {
+                let x = pi[i] * self.inv_q0;
+                let u2 = (1.0 + x) * (1.0 + x);
+                out[i] = inflow[i] * u2 / (volume * (u2 * self.liquid + self.c0));
+                slow[i] = x <= -1.0;
+            }
+        }
+        for i in 0..K {
+            if slow[i] {
+                out[i] = self.pressure_rate(pi[i], volume, 0.0, inflow[i]);
+            }
+        }
+        out
+    }
 }
 
 /// `(1/(1+x), f(x))` for isothermal air, `f(x) = ∫₀^x t (1+t)^{−2} dt / x
@@ -380,6 +445,45 @@ mod tests {
             assert!((r * r * (u * u) - 1.0).abs() < 1e-15, "x {x}: r {r}");
         }
         assert!(worst.0 < 1.5e-15, "worst {:e} at x = {}", worst.0, worst.1);
+    }
+
+    /// The nodes side by side are [`Fluid::pressure_rate`] node by node, bit for bit: across
+    /// the `atanh` series' switch at `|z| = 1/3` (`x = −1/2`, `x = 1`), at rest (`V̇ = ±0`),
+    /// at and below the vapour floor, for a pure liquid and for polytropic air.
+    #[test]
+    fn nodes_side_by_side_are_the_node_law() {
+        let q0 = 1.5e6 - 1e3;
+        let mut xs: Vec<f64> = (0..200).map(|i| -1.2 + i as f64 * 0.027).collect();
+        xs.extend([-1.0, -0.9999, 0.0, 1e-9]);
+        for edge in [-0.5f64, 1.0] {
+            let (mut up, mut down) = (edge, edge);
+            for _ in 0..3 {
+                up = f64::from_bits(up.to_bits() + 1);
+                down = f64::from_bits(down.to_bits() - 1);
+                xs.extend([up, down]);
+            }
+        }
+        let pis: Vec<f64> = xs.iter().map(|x| x * q0).collect();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for f in [air(0.005, 1.0), air(0.0, 1.0), air(0.005, 1.4)] {
+            for (n, pi) in pis.chunks(4).filter(|c| c.len() == 4).enumerate() {
+                let pi = [pi[0], pi[1], pi[2], pi[3]];
+                let volume = [7.3e-4, 7.1e-4, 6.9e-4, 7.5e-4];
+                let mut rate = [-2e-5, 3e-5, 1e-6, 0.0];
+                rate.rotate_left(n % 4);
+                let inflow = [1e-4, -3e-4, 2e-5, 0.0];
+                let got = f.pressure_rates(pi, volume, rate, inflow);
+                let want: Vec<f64> = (0..4)
+                    .map(|i| f.pressure_rate(pi[i], volume[i], rate[i], inflow[i]))
+                    .collect();
+                assert_eq!(bits(&got), bits(&want), "π {pi:?}");
+                let got = f.fixed_volume_rates(pi, 2e-5, inflow);
+                let want: Vec<f64> = (0..4)
+                    .map(|i| f.pressure_rate(pi[i], 2e-5, 0.0, inflow[i]))
+                    .collect();
+                assert_eq!(bits(&got), bits(&want), "π {pi:?}");
+            }
+        }
     }
 
     /// Pulled towards the vapour pressure the mixture's bulk modulus vanishes (the floor), and

@@ -245,7 +245,8 @@ impl Hydraulics {
 
     /// The two struts' chambers, nodes and pipes: their derivatives, the strut forces
     /// `A1π1 − A2π2`, and the check-valve flows into the HP and out of the LP manifold of each
-    /// circuit (with, as `detail` asks, their dissipation and storage).
+    /// circuit (with, as `detail` asks, their dissipation and storage). The four chambers and
+    /// the four rectifier nodes go through the fluid's law side by side.
     fn sides(
         &self,
         y: &[f64],
@@ -254,36 +255,68 @@ impl Hydraulics {
         detail: Detail,
         a: &mut Aux,
     ) -> ([f64; 2], [f64; 2], [f64; 2]) {
+        let (o, fl) = ([side_offset(0), side_offset(1)], &self.fluid);
+        let circuit = |j: usize| if self.circuits == 1 { 0 } else { j };
+        let state = |j: usize, i: usize| y[o[j] + i];
+        // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
+        let mut chamber = [[0.0; 4]; 4];
+        for j in 0..2 {
+            for (c, (volume, rate)) in [
+                (self.v1 - self.a1 * k.comp[j], -self.a1 * k.comp_v[j]),
+                (self.v2 + self.a2 * k.comp[j], self.a2 * k.comp_v[j]),
+            ]
+            .into_iter()
+            .enumerate()
+            {
+                let i = 2 * j + c;
+                chamber[0][i] = state(j, c);
+                (chamber[1][i], chamber[2][i]) = (volume, rate);
+                chamber[3][i] = -state(j, 4 + c);
+            }
+        }
+        let rates = fl.pressure_rates(chamber[0], chamber[1], chamber[2], chamber[3]);
+        // Valves of node c of side j: into HP, out of LP.
+        let mut valves = [[0.0; 2]; 4];
+        let mut node = [[0.0; 4]; 2];
+        for j in 0..2 {
+            let cj = circuit_offset(circuit(j));
+            let pm = [y[cj + HP], y[cj + LP]];
+            for c in 0..2 {
+                let n = state(j, 2 + c);
+                let i = 2 * j + c;
+                valves[i] = [self.valve(n - pm[0]), self.valve(pm[1] - n)];
+                node[0][i] = n;
+                node[1][i] = state(j, 4 + c) - valves[i][0] + valves[i][1];
+            }
+        }
+        let node_rates = fl.fixed_volume_rates(node[0], self.node_volume, node[1]);
         let mut strut = [0.0; 2];
         let mut into_hp = [0.0; 2];
         let mut out_of_lp = [0.0; 2];
         for j in 0..2 {
-            let c = if self.circuits == 1 { 0 } else { j };
-            let pm = [y[circuit_offset(c) + HP], y[circuit_offset(c) + LP]];
-            let o = side_offset(j);
-            let (p1, p2, n1, n2, q1, q2) = (y[o], y[o + 1], y[o + 2], y[o + 3], y[o + 4], y[o + 5]);
-            // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
-            let vol1 = self.v1 - self.a1 * k.comp[j];
-            let vol2 = self.v2 + self.a2 * k.comp[j];
-            let dv1 = -self.a1 * k.comp_v[j];
-            let dv2 = self.a2 * k.comp_v[j];
-            let fl = &self.fluid;
-            dy[o] = fl.pressure_rate(p1, vol1, dv1, -q1);
-            dy[o + 1] = fl.pressure_rate(p2, vol2, dv2, -q2);
-            let f1h = self.valve(n1 - pm[0]);
-            let fl1 = self.valve(pm[1] - n1);
-            let f2h = self.valve(n2 - pm[0]);
-            let fl2 = self.valve(pm[1] - n2);
-            dy[o + 2] = fl.pressure_rate(n1, self.node_volume, 0.0, q1 - f1h + fl1);
-            dy[o + 3] = fl.pressure_rate(n2, self.node_volume, 0.0, q2 - f2h + fl2);
-            dy[o + 4] = (p1 - n1 - self.pipe_resistance * q1) * self.inv_pipe_inertance;
-            dy[o + 5] = (p2 - n2 - self.pipe_resistance * q2) * self.inv_pipe_inertance;
+            let (p1, p2, n1, n2, q1, q2) = (
+                state(j, 0),
+                state(j, 1),
+                state(j, 2),
+                state(j, 3),
+                state(j, 4),
+                state(j, 5),
+            );
+            let [[f1h, fl1], [f2h, fl2]] = [valves[2 * j], valves[2 * j + 1]];
+            let oj = o[j];
+            dy[oj] = rates[2 * j];
+            dy[oj + 1] = rates[2 * j + 1];
+            dy[oj + 2] = node_rates[2 * j];
+            dy[oj + 3] = node_rates[2 * j + 1];
+            dy[oj + 4] = (p1 - n1 - self.pipe_resistance * q1) * self.inv_pipe_inertance;
+            dy[oj + 5] = (p2 - n2 - self.pipe_resistance * q2) * self.inv_pipe_inertance;
+            let c = circuit(j);
             into_hp[c] += f1h + f2h;
             out_of_lp[c] += fl1 + fl2;
             strut[j] = self.a1 * p1 - self.a2 * p2;
             if detail >= Detail::Powers {
-                a.chamber_pressure[2 * j] = p1;
-                a.chamber_pressure[2 * j + 1] = p2;
+                let cj = circuit_offset(c);
+                let pm = [y[cj + HP], y[cj + LP]];
                 a.dissipated_power += self.pipe_resistance * (q1 * q1 + q2 * q2)
                     + f1h * (n1 - pm[0])
                     + fl1 * (pm[1] - n1)
@@ -291,6 +324,9 @@ impl Hydraulics {
                     + fl2 * (pm[1] - n2);
             }
             if detail == Detail::All {
+                a.chamber_pressure[2 * j] = p1;
+                a.chamber_pressure[2 * j + 1] = p2;
+                let (vol1, vol2) = (chamber[1][2 * j], chamber[1][2 * j + 1]);
                 a.stored_energy += vol1 * fl.energy_density(p1)
                     + vol2 * fl.energy_density(p2)
                     + self.node_volume * (fl.energy_density(n1) + fl.energy_density(n2))
@@ -322,22 +358,25 @@ impl Hydraulics {
             let q_ah = (pm[0] + h.system_pressure - pg_h) * h.hp.valve_conductance;
             let q_al = (pm[1] + h.system_pressure - pg_l) * h.lp.valve_conductance;
             let (fl, vm) = (&h.fluid, h.manifold_volume);
-            dy[k + HP] = fl.pressure_rate(pm[0], vm, 0.0, into_hp[c] - motor_flow - q_ah);
-            dy[k + LP] = fl.pressure_rate(pm[1], vm, 0.0, motor_flow - out_of_lp[c] - q_al);
+            let inflow = [
+                into_hp[c] - motor_flow - q_ah,
+                motor_flow - out_of_lp[c] - q_al,
+            ];
+            [dy[k + HP], dy[k + LP]] = fl.fixed_volume_rates(pm, vm, inflow);
             dy[k + GAS_HP] = -q_ah;
             dy[k + GAS_LP] = -q_al;
             let dp = pm[0] - pm[1];
             let current = h.current_per_speed * omega;
             let shaft = h.torque_per_pressure * dp;
             dy[k + OMEGA] = (shaft - h.kt * current) * h.inv_inertia;
+            if detail == Detail::All && c == 0 {
+                a.manifold_pressure = pm;
+                a.motor_flow = motor_flow;
+                a.motor_speed = omega;
+                a.current = current;
+            }
             if detail >= Detail::Powers {
                 let harvested = current * current * h.load;
-                if c == 0 {
-                    a.manifold_pressure = pm;
-                    a.motor_flow = motor_flow;
-                    a.motor_speed = omega;
-                    a.current = current;
-                }
                 a.harvested_power += harvested;
                 a.dissipated_power += q_ah * (pm[0] + h.system_pressure - pg_h)
                     + q_al * (pm[1] + h.system_pressure - pg_l)
