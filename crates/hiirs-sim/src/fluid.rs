@@ -214,6 +214,24 @@ impl Fluid {
         (inflow - volume_rate * (1.0 + energy)) / (volume * compliance)
     }
 
+    /// A changing volume's `dπ/dt` for isothermal air down the `atanh` series of
+    /// `isothermal_energy` (the operations of `compliance_and_energy` and `pressure_rate` in
+    /// their order), and `z`: valid where `|z| ≤ 1/3` (which also excludes `x ≤ −1`).
+    #[inline(always)]
+    fn isothermal_rate<T: Lanes>(&self, pi: T, volume: T, volume_rate: T, inflow: T) -> (T, T) {
+        let one = T::from(1.0);
+        let x = pi * T::from(self.inv_q0);
+        let (u, v) = (one + x, T::from(2.0) + x);
+        let d = one / (u * v);
+        let (r, h) = (v * d, u * d);
+        let z = x * h;
+        let f = h * z * (one + r + T::from(2.0) * z * atanh_series(z * z));
+        let compliance = T::from(self.liquid) + T::from(self.c0) * (r * r);
+        let energy = pi * T::from(0.5 * self.liquid) + T::from(self.c0 * self.q0) * f;
+        let rate = (inflow - volume_rate * (one + energy)) / (volume * compliance);
+        (rate, z)
+    }
+
     /// [`Fluid::pressure_rate`] of `K` nodes of changing volume (the chambers), bit for bit:
     /// for isothermal air every node is first taken down the common path — the `atanh`
     /// series of `isothermal_energy`, written without branches so that the nodes are
@@ -230,17 +248,14 @@ impl Fluid {
         let mut out = [0.0; K];
         let mut slow = [true; K];
         if self.gas != 0.0 && self.m == 1.0 {
-            for i in 0..K {
-                let x = pi[i] * self.inv_q0;
-                let (u, v) = (1.0 + x, 2.0 + x);
-                let d = 1.0 / (u * v);
-                let (r, h) = (v * d, u * d);
-                let z = x * h;
-                let f = h * z * (1.0 + r + 2.0 * z * atanh_series(z * z));
-                let compliance = self.liquid + self.c0 * (r * r);
-                let energy = pi[i] * (0.5 * self.liquid) + self.c0 * self.q0 * f;
-                out[i] = (inflow[i] - volume_rate[i] * (1.0 + energy)) / (volume[i] * compliance);
-                slow[i] = !(z.abs() <= ATANH_LIMIT) || volume_rate[i] == 0.0 || x <= -1.0;
+            for i in (0..K - K % 2).step_by(2) {
+                let two = |a: &[f64; K]| F2([a[i], a[i + 1]]);
+                let (rate, z) =
+                    self.isothermal_rate(two(&pi), two(&volume), two(&volume_rate), two(&inflow));
+                for l in 0..2 {
+                    out[i + l] = rate.0[l];
+                    slow[i + l] = !(z.0[l].abs() <= ATANH_LIMIT) || volume_rate[i + l] == 0.0;
+                }
             }
         }
         for i in 0..K {
@@ -305,8 +320,8 @@ fn isothermal_energy(x: f64) -> (f64, f64) {
 /// `S(w) = Σ_{k=1}^{16} w^{k−1}/(2k+1)` by Estrin's scheme (four independent pairs, then
 /// their combinations in `w²`, `w⁴`, `w⁸`).
 #[inline]
-fn atanh_series(w: f64) -> f64 {
-    let c = &ATANH_SERIES;
+fn atanh_series<T: Lanes>(w: T) -> T {
+    let c = ATANH_SERIES.map(T::from);
     let w2 = w * w;
     let w4 = w2 * w2;
     let w8 = w4 * w4;
@@ -315,6 +330,50 @@ fn atanh_series(w: f64) -> f64 {
     let o = |i: usize| q(i) + w4 * q(i + 4);
     o(0) + w8 * o(8)
 }
+
+/// What the side-by-side kernels compute with: `f64`, or [`F2`].
+trait Lanes:
+    Copy
+    + From<f64>
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
+{
+}
+
+impl Lanes for f64 {}
+
+/// Two `f64` side by side: element-wise IEEE arithmetic (on x86-64 SSE2's packed
+/// instructions), so each lane is bit for bit its scalar computation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(align(16))]
+struct F2([f64; 2]);
+
+impl From<f64> for F2 {
+    #[inline(always)]
+    fn from(v: f64) -> Self {
+        F2([v, v])
+    }
+}
+
+macro_rules! lane_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl std::ops::$tr for F2 {
+            type Output = F2;
+            #[inline(always)]
+            fn $f(self, o: F2) -> F2 {
+                F2([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
+            }
+        }
+    };
+}
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
+
+impl Lanes for F2 {}
 
 #[cfg(test)]
 mod tests {

@@ -255,9 +255,19 @@ impl Hydraulics {
         detail: Detail,
         a: &mut Aux,
     ) -> ([f64; 2], [f64; 2], [f64; 2]) {
-        let (o, fl) = ([side_offset(0), side_offset(1)], &self.fluid);
+        // The sides' twelve states and derivatives as slices of known length: indexed by
+        // constants below, without bounds checks.
+        let (ys, dys) = (
+            &y[side_offset(0)..side_offset(2)],
+            &mut dy[side_offset(0)..side_offset(2)],
+        );
+        let (o, fl) = ([0, side_offset(1) - side_offset(0)], &self.fluid);
         let circuit = |j: usize| if self.circuits == 1 { 0 } else { j };
-        let state = |j: usize, i: usize| y[o[j] + i];
+        let state = |j: usize, i: usize| ys[o[j] + i];
+        let manifolds = |c: usize| {
+            let yc = &y[circuit_offset(c)..circuit_offset(c) + 5];
+            [yc[HP], yc[LP]]
+        };
         // Chamber volumes with stroke: V1 = V1₀ − A1 x, V2 = V2₀ + A2 x.
         let mut chamber = [[0.0; 4]; 4];
         for j in 0..2 {
@@ -279,8 +289,7 @@ impl Hydraulics {
         let mut valves = [[0.0; 2]; 4];
         let mut node = [[0.0; 4]; 2];
         for j in 0..2 {
-            let cj = circuit_offset(circuit(j));
-            let pm = [y[cj + HP], y[cj + LP]];
+            let pm = manifolds(circuit(j));
             for c in 0..2 {
                 let n = state(j, 2 + c);
                 let i = 2 * j + c;
@@ -304,19 +313,18 @@ impl Hydraulics {
             );
             let [[f1h, fl1], [f2h, fl2]] = [valves[2 * j], valves[2 * j + 1]];
             let oj = o[j];
-            dy[oj] = rates[2 * j];
-            dy[oj + 1] = rates[2 * j + 1];
-            dy[oj + 2] = node_rates[2 * j];
-            dy[oj + 3] = node_rates[2 * j + 1];
-            dy[oj + 4] = (p1 - n1 - self.pipe_resistance * q1) * self.inv_pipe_inertance;
-            dy[oj + 5] = (p2 - n2 - self.pipe_resistance * q2) * self.inv_pipe_inertance;
+            dys[oj] = rates[2 * j];
+            dys[oj + 1] = rates[2 * j + 1];
+            dys[oj + 2] = node_rates[2 * j];
+            dys[oj + 3] = node_rates[2 * j + 1];
+            dys[oj + 4] = (p1 - n1 - self.pipe_resistance * q1) * self.inv_pipe_inertance;
+            dys[oj + 5] = (p2 - n2 - self.pipe_resistance * q2) * self.inv_pipe_inertance;
             let c = circuit(j);
             into_hp[c] += f1h + f2h;
             out_of_lp[c] += fl1 + fl2;
             strut[j] = self.a1 * p1 - self.a2 * p2;
             if detail >= Detail::Powers {
-                let cj = circuit_offset(c);
-                let pm = [y[cj + HP], y[cj + LP]];
+                let pm = manifolds(c);
                 a.dissipated_power += self.pipe_resistance * (q1 * q1 + q2 * q2)
                     + f1h * (n1 - pm[0])
                     + fl1 * (pm[1] - n1)
@@ -350,11 +358,13 @@ impl Hydraulics {
         let h = self;
         for c in 0..h.circuits {
             let k = circuit_offset(c);
-            let pm = [y[k + HP], y[k + LP]];
-            let omega = y[k + OMEGA];
+            // The circuit's five states and derivatives, indexed without bounds checks.
+            let (y, dy) = (&y[k..k + 5], &mut dy[k..k + 5]);
+            let pm = [y[HP], y[LP]];
+            let omega = y[OMEGA];
             let motor_flow = h.flow_per_speed * omega;
-            let pg_h = h.gas_pressure(&h.hp, y[k + GAS_HP]);
-            let pg_l = h.gas_pressure(&h.lp, y[k + GAS_LP]);
+            let pg_h = h.gas_pressure(&h.hp, y[GAS_HP]);
+            let pg_l = h.gas_pressure(&h.lp, y[GAS_LP]);
             let q_ah = (pm[0] + h.system_pressure - pg_h) * h.hp.valve_conductance;
             let q_al = (pm[1] + h.system_pressure - pg_l) * h.lp.valve_conductance;
             let (fl, vm) = (&h.fluid, h.manifold_volume);
@@ -362,13 +372,13 @@ impl Hydraulics {
                 into_hp[c] - motor_flow - q_ah,
                 motor_flow - out_of_lp[c] - q_al,
             ];
-            [dy[k + HP], dy[k + LP]] = fl.fixed_volume_rates(pm, vm, inflow);
-            dy[k + GAS_HP] = -q_ah;
-            dy[k + GAS_LP] = -q_al;
+            [dy[HP], dy[LP]] = fl.fixed_volume_rates(pm, vm, inflow);
+            dy[GAS_HP] = -q_ah;
+            dy[GAS_LP] = -q_al;
             let dp = pm[0] - pm[1];
             let current = h.current_per_speed * omega;
             let shaft = h.torque_per_pressure * dp;
-            dy[k + OMEGA] = (shaft - h.kt * current) * h.inv_inertia;
+            dy[OMEGA] = (shaft - h.kt * current) * h.inv_inertia;
             if detail == Detail::All && c == 0 {
                 a.manifold_pressure = pm;
                 a.motor_flow = motor_flow;
@@ -385,8 +395,8 @@ impl Hydraulics {
             }
             if detail == Detail::All {
                 a.stored_energy += vm * (fl.energy_density(pm[0]) + fl.energy_density(pm[1]))
-                    + h.gas_energy(&h.hp, y[k + GAS_HP])
-                    + h.gas_energy(&h.lp, y[k + GAS_LP])
+                    + h.gas_energy(&h.hp, y[GAS_HP])
+                    + h.gas_energy(&h.lp, y[GAS_LP])
                     + 0.5 * h.inertia * omega * omega;
             }
         }
@@ -755,6 +765,7 @@ impl System {
             a.input_power = strut[0] * k.comp_v[0] + strut[1] * k.comp_v[1];
             return tire;
         }
+        let dy = &mut dy[..MECHANICAL_STATES];
         for i in 0..4 {
             let mut f = 0.0;
             for k in 0..4 {
