@@ -217,8 +217,9 @@ impl Fluid {
     /// A changing volume's `dπ/dt` for isothermal air down the `atanh` series of
     /// `isothermal_energy` (the operations of `compliance_and_energy` and `pressure_rate` in
     /// their order), and `z`: valid where `|z| ≤ 1/3` (which also excludes `x ≤ −1`).
+    /// Also `x` and `r = 1/(1+x)`, for `isothermal_rate_from` where the series does not hold.
     #[inline(always)]
-    fn isothermal_rate<T: Lanes>(&self, pi: T, volume: T, volume_rate: T, inflow: T) -> (T, T) {
+    fn isothermal_rate<T: Lanes>(&self, pi: T, volume: T, volume_rate: T, inflow: T) -> [T; 4] {
         let one = T::from(1.0);
         let x = pi * T::from(self.inv_q0);
         let (u, v) = (one + x, T::from(2.0) + x);
@@ -226,10 +227,24 @@ impl Fluid {
         let (r, h) = (v * d, u * d);
         let z = x * h;
         let f = h * z * (one + r + T::from(2.0) * z * atanh_series(z * z));
+        let rate = self.isothermal_rate_from(pi, volume, volume_rate, inflow, r, f);
+        [rate, z, x, r]
+    }
+
+    /// The changing volume's `dπ/dt` from isothermal air's `r = 1/(1+x)` and energy `f(x)`.
+    #[inline(always)]
+    fn isothermal_rate_from<T: Lanes>(
+        &self,
+        pi: T,
+        volume: T,
+        volume_rate: T,
+        inflow: T,
+        r: T,
+        f: T,
+    ) -> T {
         let compliance = T::from(self.liquid) + T::from(self.c0) * (r * r);
         let energy = pi * T::from(0.5 * self.liquid) + T::from(self.c0 * self.q0) * f;
-        let rate = (inflow - volume_rate * (one + energy)) / (volume * compliance);
-        (rate, z)
+        (inflow - volume_rate * (T::from(1.0) + energy)) / (volume * compliance)
     }
 
     /// [`Fluid::pressure_rate`] of `K` nodes of changing volume (the chambers), bit for bit:
@@ -246,21 +261,34 @@ impl Fluid {
         inflow: [f64; K],
     ) -> [f64; K] {
         let mut out = [0.0; K];
-        let mut slow = [true; K];
+        // Per node: 0 the series, 1 the logarithm (from the same `x` and `r`), 2 apart.
+        let mut path = [2u8; K];
+        let (mut xs, mut rs) = ([0.0; K], [0.0; K]);
         if self.gas != 0.0 && self.m == 1.0 {
             for i in (0..K - K % 2).step_by(2) {
                 let two = |a: &[f64; K]| F2([a[i], a[i + 1]]);
-                let (rate, z) =
+                let [rate, z, x, r] =
                     self.isothermal_rate(two(&pi), two(&volume), two(&volume_rate), two(&inflow));
                 for l in 0..2 {
-                    out[i + l] = rate.0[l];
-                    slow[i + l] = !(z.0[l].abs() <= ATANH_LIMIT) || volume_rate[i + l] == 0.0;
+                    let n = i + l;
+                    (out[n], xs[n], rs[n]) = (rate.0[l], x.0[l], r.0[l]);
+                    path[n] = if volume_rate[n] == 0.0 || !(x.0[l] > -1.0) {
+                        2
+                    } else {
+                        u8::from(!(z.0[l].abs() <= ATANH_LIMIT))
+                    };
                 }
             }
         }
-        for i in 0..K {
-            if slow[i] {
-                out[i] = self.pressure_rate(pi[i], volume[i], volume_rate[i], inflow[i]);
+        for n in 0..K {
+            match path[n] {
+                0 => {}
+                1 => {
+                    let f = logarithmic_energy(xs[n], rs[n]);
+                    let (p, v, vr, q) = (pi[n], volume[n], volume_rate[n], inflow[n]);
+                    out[n] = self.isothermal_rate_from(p, v, vr, q, rs[n], f);
+                }
+                _ => out[n] = self.pressure_rate(pi[n], volume[n], volume_rate[n], inflow[n]),
             }
         }
         out
@@ -312,9 +340,17 @@ fn isothermal_energy(x: f64) -> (f64, f64) {
         let w = z * z;
         (r, h * z * (1.0 + r + 2.0 * z * atanh_series(w)))
     } else {
-        let l = u.ln() + (x - (u - 1.0)) * r;
-        (r, (l - x * r) / x)
+        (r, logarithmic_energy(x, r))
     }
+}
+
+/// `f(x)` of `isothermal_energy` beyond the series (`r = 1/(1+x)` as computed there): the
+/// closed form with `ln(1+x) = ln u + (x − (u − 1))/u`, `u = fl(1+x)`.
+#[inline]
+fn logarithmic_energy(x: f64, r: f64) -> f64 {
+    let u = 1.0 + x;
+    let l = u.ln() + (x - (u - 1.0)) * r;
+    (l - x * r) / x
 }
 
 /// `S(w) = Σ_{k=1}^{16} w^{k−1}/(2k+1)` by Estrin's scheme (four independent pairs, then
@@ -514,6 +550,7 @@ mod tests {
         let q0 = 1.5e6 - 1e3;
         let mut xs: Vec<f64> = (0..200).map(|i| -1.2 + i as f64 * 0.027).collect();
         xs.extend([-1.0, -0.9999, 0.0, 1e-9]);
+        xs.extend((1..=64).flat_map(|k| [1.0 + k as f64 * 1e-3, -0.5 - k as f64 * 1e-3]));
         for edge in [-0.5f64, 1.0] {
             let (mut up, mut down) = (edge, edge);
             for _ in 0..3 {
