@@ -272,11 +272,12 @@ impl Fluid {
                 for l in 0..2 {
                     let n = i + l;
                     (out[n], xs[n], rs[n]) = (rate.0[l], x.0[l], r.0[l]);
-                    path[n] = if volume_rate[n] == 0.0 || !(x.0[l] > -1.0) {
-                        2
-                    } else {
-                        u8::from(!(z.0[l].abs() <= ATANH_LIMIT))
-                    };
+                    // Negated comparisons: a NaN goes apart (the node law answers it).
+                    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                    let apart = volume_rate[n] == 0.0 || !(x.0[l] > -1.0);
+                    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                    let beyond = !(z.0[l].abs() <= ATANH_LIMIT);
+                    path[n] = if apart { 2 } else { u8::from(beyond) };
                 }
             }
         }
