@@ -213,6 +213,115 @@ impl Fluid {
         let (compliance, energy) = self.compliance_and_energy(pi);
         (inflow - volume_rate * (1.0 + energy)) / (volume * compliance)
     }
+
+    /// A changing volume's `dπ/dt` for isothermal air down the `atanh` series of
+    /// `isothermal_energy` (the operations of `compliance_and_energy` and `pressure_rate` in
+    /// their order), and `z`: valid where `|z| ≤ 1/3` (which also excludes `x ≤ −1`).
+    /// Also `x` and `r = 1/(1+x)`, for `isothermal_rate_from` where the series does not hold.
+    #[inline(always)]
+    fn isothermal_rate<T: Lanes>(&self, pi: T, volume: T, volume_rate: T, inflow: T) -> [T; 4] {
+        let one = T::from(1.0);
+        let x = pi * T::from(self.inv_q0);
+        let (u, v) = (one + x, T::from(2.0) + x);
+        let d = one / (u * v);
+        let (r, h) = (v * d, u * d);
+        let z = x * h;
+        let f = h * z * (one + r + T::from(2.0) * z * atanh_series(z * z));
+        let rate = self.isothermal_rate_from(pi, volume, volume_rate, inflow, r, f);
+        [rate, z, x, r]
+    }
+
+    /// The changing volume's `dπ/dt` from isothermal air's `r = 1/(1+x)` and energy `f(x)`.
+    #[inline(always)]
+    fn isothermal_rate_from<T: Lanes>(
+        &self,
+        pi: T,
+        volume: T,
+        volume_rate: T,
+        inflow: T,
+        r: T,
+        f: T,
+    ) -> T {
+        let compliance = T::from(self.liquid) + T::from(self.c0) * (r * r);
+        let energy = pi * T::from(0.5 * self.liquid) + T::from(self.c0 * self.q0) * f;
+        (inflow - volume_rate * (T::from(1.0) + energy)) / (volume * compliance)
+    }
+
+    /// [`Fluid::pressure_rate`] of `K` nodes of changing volume (the chambers), bit for bit:
+    /// for isothermal air every node is first taken down the common path — the `atanh`
+    /// series of `isothermal_energy`, written without branches so that the nodes are
+    /// computed side by side — and the nodes off it (`|z| > 1/3`, a volume at rest, the
+    /// vapour floor, a pure liquid or polytropic air) are then recomputed one by one.
+    #[inline]
+    pub fn pressure_rates<const K: usize>(
+        &self,
+        pi: [f64; K],
+        volume: [f64; K],
+        volume_rate: [f64; K],
+        inflow: [f64; K],
+    ) -> [f64; K] {
+        let mut out = [0.0; K];
+        // Per node: 0 the series, 1 the logarithm (from the same `x` and `r`), 2 apart.
+        let mut path = [2u8; K];
+        let (mut xs, mut rs) = ([0.0; K], [0.0; K]);
+        if self.gas != 0.0 && self.m == 1.0 {
+            for i in (0..K - K % 2).step_by(2) {
+                let two = |a: &[f64; K]| F2([a[i], a[i + 1]]);
+                let [rate, z, x, r] =
+                    self.isothermal_rate(two(&pi), two(&volume), two(&volume_rate), two(&inflow));
+                for l in 0..2 {
+                    let n = i + l;
+                    (out[n], xs[n], rs[n]) = (rate.0[l], x.0[l], r.0[l]);
+                    // Negated comparisons: a NaN goes apart (the node law answers it).
+                    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                    let apart = volume_rate[n] == 0.0 || !(x.0[l] > -1.0);
+                    #[allow(clippy::neg_cmp_op_on_partial_ord)]
+                    let beyond = !(z.0[l].abs() <= ATANH_LIMIT);
+                    path[n] = if apart { 2 } else { u8::from(beyond) };
+                }
+            }
+        }
+        for n in 0..K {
+            match path[n] {
+                0 => {}
+                1 => {
+                    let f = logarithmic_energy(xs[n], rs[n]);
+                    let (p, v, vr, q) = (pi[n], volume[n], volume_rate[n], inflow[n]);
+                    out[n] = self.isothermal_rate_from(p, v, vr, q, rs[n], f);
+                }
+                _ => out[n] = self.pressure_rate(pi[n], volume[n], volume_rate[n], inflow[n]),
+            }
+        }
+        out
+    }
+
+    /// [`Fluid::pressure_rate`] of `K` nodes of the fixed volume `volume` (rectifier nodes,
+    /// manifolds), bit for bit: isothermal air's one-division law computed side by side, the
+    /// nodes at or below the vapour floor (and other fluids) one by one.
+    #[inline]
+    pub fn fixed_volume_rates<const K: usize>(
+        &self,
+        pi: [f64; K],
+        volume: f64,
+        inflow: [f64; K],
+    ) -> [f64; K] {
+        let mut out = [0.0; K];
+        let mut slow = [true; K];
+        if self.gas != 0.0 && self.m == 1.0 {
+            for i in 0..K {
+                let x = pi[i] * self.inv_q0;
+                let u2 = (1.0 + x) * (1.0 + x);
+                out[i] = inflow[i] * u2 / (volume * (u2 * self.liquid + self.c0));
+                slow[i] = x <= -1.0;
+            }
+        }
+        for i in 0..K {
+            if slow[i] {
+                out[i] = self.pressure_rate(pi[i], volume, 0.0, inflow[i]);
+            }
+        }
+        out
+    }
 }
 
 /// `(1/(1+x), f(x))` for isothermal air, `f(x) = ∫₀^x t (1+t)^{−2} dt / x
@@ -232,16 +341,24 @@ fn isothermal_energy(x: f64) -> (f64, f64) {
         let w = z * z;
         (r, h * z * (1.0 + r + 2.0 * z * atanh_series(w)))
     } else {
-        let l = u.ln() + (x - (u - 1.0)) * r;
-        (r, (l - x * r) / x)
+        (r, logarithmic_energy(x, r))
     }
+}
+
+/// `f(x)` of `isothermal_energy` beyond the series (`r = 1/(1+x)` as computed there): the
+/// closed form with `ln(1+x) = ln u + (x − (u − 1))/u`, `u = fl(1+x)`.
+#[inline]
+fn logarithmic_energy(x: f64, r: f64) -> f64 {
+    let u = 1.0 + x;
+    let l = u.ln() + (x - (u - 1.0)) * r;
+    (l - x * r) / x
 }
 
 /// `S(w) = Σ_{k=1}^{16} w^{k−1}/(2k+1)` by Estrin's scheme (four independent pairs, then
 /// their combinations in `w²`, `w⁴`, `w⁸`).
 #[inline]
-fn atanh_series(w: f64) -> f64 {
-    let c = &ATANH_SERIES;
+fn atanh_series<T: Lanes>(w: T) -> T {
+    let c = ATANH_SERIES.map(T::from);
     let w2 = w * w;
     let w4 = w2 * w2;
     let w8 = w4 * w4;
@@ -250,6 +367,50 @@ fn atanh_series(w: f64) -> f64 {
     let o = |i: usize| q(i) + w4 * q(i + 4);
     o(0) + w8 * o(8)
 }
+
+/// What the side-by-side kernels compute with: `f64`, or [`F2`].
+trait Lanes:
+    Copy
+    + From<f64>
+    + std::ops::Add<Output = Self>
+    + std::ops::Sub<Output = Self>
+    + std::ops::Mul<Output = Self>
+    + std::ops::Div<Output = Self>
+{
+}
+
+impl Lanes for f64 {}
+
+/// Two `f64` side by side: element-wise IEEE arithmetic (on x86-64 SSE2's packed
+/// instructions), so each lane is bit for bit its scalar computation.
+#[derive(Debug, Clone, Copy, PartialEq)]
+#[repr(align(16))]
+struct F2([f64; 2]);
+
+impl From<f64> for F2 {
+    #[inline(always)]
+    fn from(v: f64) -> Self {
+        F2([v, v])
+    }
+}
+
+macro_rules! lane_op {
+    ($tr:ident, $f:ident, $op:tt) => {
+        impl std::ops::$tr for F2 {
+            type Output = F2;
+            #[inline(always)]
+            fn $f(self, o: F2) -> F2 {
+                F2([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
+            }
+        }
+    };
+}
+lane_op!(Add, add, +);
+lane_op!(Sub, sub, -);
+lane_op!(Mul, mul, *);
+lane_op!(Div, div, /);
+
+impl Lanes for F2 {}
 
 #[cfg(test)]
 mod tests {
@@ -380,6 +541,46 @@ mod tests {
             assert!((r * r * (u * u) - 1.0).abs() < 1e-15, "x {x}: r {r}");
         }
         assert!(worst.0 < 1.5e-15, "worst {:e} at x = {}", worst.0, worst.1);
+    }
+
+    /// The nodes side by side are [`Fluid::pressure_rate`] node by node, bit for bit: across
+    /// the `atanh` series' switch at `|z| = 1/3` (`x = −1/2`, `x = 1`), at rest (`V̇ = ±0`),
+    /// at and below the vapour floor, for a pure liquid and for polytropic air.
+    #[test]
+    fn nodes_side_by_side_are_the_node_law() {
+        let q0 = 1.5e6 - 1e3;
+        let mut xs: Vec<f64> = (0..200).map(|i| -1.2 + i as f64 * 0.027).collect();
+        xs.extend([-1.0, -0.9999, 0.0, 1e-9]);
+        xs.extend((1..=64).flat_map(|k| [1.0 + k as f64 * 1e-3, -0.5 - k as f64 * 1e-3]));
+        for edge in [-0.5f64, 1.0] {
+            let (mut up, mut down) = (edge, edge);
+            for _ in 0..3 {
+                up = f64::from_bits(up.to_bits() + 1);
+                down = f64::from_bits(down.to_bits() - 1);
+                xs.extend([up, down]);
+            }
+        }
+        let pis: Vec<f64> = xs.iter().map(|x| x * q0).collect();
+        let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+        for f in [air(0.005, 1.0), air(0.0, 1.0), air(0.005, 1.4)] {
+            for (n, pi) in pis.chunks(4).filter(|c| c.len() == 4).enumerate() {
+                let pi = [pi[0], pi[1], pi[2], pi[3]];
+                let volume = [7.3e-4, 7.1e-4, 6.9e-4, 7.5e-4];
+                let mut rate = [-2e-5, 3e-5, 1e-6, 0.0];
+                rate.rotate_left(n % 4);
+                let inflow = [1e-4, -3e-4, 2e-5, 0.0];
+                let got = f.pressure_rates(pi, volume, rate, inflow);
+                let want: Vec<f64> = (0..4)
+                    .map(|i| f.pressure_rate(pi[i], volume[i], rate[i], inflow[i]))
+                    .collect();
+                assert_eq!(bits(&got), bits(&want), "π {pi:?}");
+                let got = f.fixed_volume_rates(pi, 2e-5, inflow);
+                let want: Vec<f64> = (0..4)
+                    .map(|i| f.pressure_rate(pi[i], 2e-5, 0.0, inflow[i]))
+                    .collect();
+                assert_eq!(bits(&got), bits(&want), "π {pi:?}");
+            }
+        }
     }
 
     /// Pulled towards the vapour pressure the mixture's bulk modulus vanishes (the floor), and
