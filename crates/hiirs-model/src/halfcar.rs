@@ -383,16 +383,7 @@ impl HalfCar {
                 }
             }
         }
-        let finite = displacement
-            .iter()
-            .flatten()
-            .all(|z| z.re.is_finite() && z.im.is_finite());
-        if !finite {
-            return Err(ModelError::NonFinite {
-                what: "displacement response",
-                frequency_hz: omega / (2.0 * PI),
-            });
-        }
+        finite_displacements(displacement.iter().flatten(), omega)?;
         Ok(FrequencyResponse {
             omega,
             displacement,
@@ -429,16 +420,7 @@ impl HalfCar {
         let [bounce, roll] = self.solve_modes(omega, z, tire)?;
         // The single-track displacements (Y_s ± Y_a)/2 are finite when these are (short of
         // their sums overflowing).
-        let finite = [bounce, roll]
-            .iter()
-            .flatten()
-            .all(|z| z.re.is_finite() && z.im.is_finite());
-        if !finite {
-            return Err(ModelError::NonFinite {
-                what: "displacement response",
-                frequency_hz: omega / (2.0 * PI),
-            });
-        }
+        finite_displacements([bounce, roll].iter().flatten(), omega)?;
         let b_l = self.geometry[0][3];
         Ok(ModalResponse {
             omega,
@@ -516,6 +498,20 @@ impl HalfCar {
         rhs[1][1] = tire[1];
         solve_dense(b, rhs).ok_or_else(|| singular(omega))
     }
+}
+
+/// `Ok` where every displacement of a response at `omega` is finite, else the model's error.
+fn finite_displacements<'a>(
+    mut displacements: impl Iterator<Item = &'a C64>,
+    omega: f64,
+) -> Result<(), ModelError> {
+    if displacements.all(|z| z.re.is_finite() && z.im.is_finite()) {
+        return Ok(());
+    }
+    Err(ModelError::NonFinite {
+        what: "displacement response",
+        frequency_hz: omega / (2.0 * PI),
+    })
 }
 
 #[cfg(test)]
