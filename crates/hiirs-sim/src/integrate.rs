@@ -576,8 +576,9 @@ fn failure(error: &DiffsolError, time: f64, step: f64, finite: bool) -> SimError
 
 /// Integrates `ode` from `(t0, y0)` to exactly `t_end`, calling `on_step` after each accepted
 /// step with its interpolant (outputs need not be stepped onto), and integrating the
-/// `quadrature` along. The run starts on the explicit Bogacki–Shampine 3(2) (SSPRK(4,3) for the
-/// windows of steps where that costs less) and goes on with diffsol's BDF from the first point where it proves stiff (the module's documentation).
+/// `quadrature` along. The run starts on the explicit Bogacki–Shampine 3(2) (SSPRK(4,3) for
+/// the windows of steps where that costs less) and goes on with diffsol's BDF from the first
+/// point where it proves stiff (the module's documentation).
 /// Never panics on a diverging or non-finite solution: those are [`SimError::NonFinite`],
 /// [`SimError::StepTooSmall`] or [`SimError::NoConvergence`]. (`y0` and `settings.atol` must
 /// have the system's dimension.)
