@@ -220,13 +220,9 @@ impl Fluid {
     /// Also `x` and `r = 1/(1+x)`, for `isothermal_rate_from` where the series does not hold.
     #[inline(always)]
     fn isothermal_rate<T: Lanes>(&self, pi: T, volume: T, volume_rate: T, inflow: T) -> [T; 4] {
-        let one = T::from(1.0);
         let x = pi * T::from(self.inv_q0);
-        let (u, v) = (one + x, T::from(2.0) + x);
-        let d = one / (u * v);
-        let (r, h) = (v * d, u * d);
-        let z = x * h;
-        let f = h * z * (one + r + T::from(2.0) * z * atanh_series(z * z));
+        let (r, h, z) = isothermal_parts(x);
+        let f = series_energy(r, h, z);
         let rate = self.isothermal_rate_from(pi, volume, volume_rate, inflow, r, f);
         [rate, z, x, r]
     }
@@ -333,16 +329,28 @@ impl Fluid {
 /// to rounding since the correction is below an ulp).
 #[inline]
 fn isothermal_energy(x: f64) -> (f64, f64) {
-    let (u, v) = (1.0 + x, 2.0 + x);
-    let d = 1.0 / (u * v);
-    let (r, h) = (v * d, u * d);
-    let z = x * h;
+    let (r, h, z) = isothermal_parts(x);
     if z.abs() <= ATANH_LIMIT {
-        let w = z * z;
-        (r, h * z * (1.0 + r + 2.0 * z * atanh_series(w)))
+        (r, series_energy(r, h, z))
     } else {
         (r, logarithmic_energy(x, r))
     }
+}
+
+/// `r = 1/(1+x)`, `h = 1/(2+x)` and `z = x/(2+x)` of `isothermal_energy`, from one division.
+#[inline(always)]
+fn isothermal_parts<T: Lanes>(x: T) -> (T, T, T) {
+    let one = T::from(1.0);
+    let (u, v) = (one + x, T::from(2.0) + x);
+    let d = one / (u * v);
+    let (r, h) = (v * d, u * d);
+    (r, h, x * h)
+}
+
+/// `f(x)` of `isothermal_energy` down the `atanh` series, `|z| ≤ 1/3`.
+#[inline(always)]
+fn series_energy<T: Lanes>(r: T, h: T, z: T) -> T {
+    h * z * (T::from(1.0) + r + T::from(2.0) * z * atanh_series(z * z))
 }
 
 /// `f(x)` of `isothermal_energy` beyond the series (`r = 1/(1+x)` as computed there): the
