@@ -312,7 +312,7 @@ pub struct CalibrateArgs {
     /// (docs/calibration.md).
     #[arg(long, value_name = "FILE")]
     pub targets: PathBuf,
-    /// Config keys to fit, comma-separated (default: the identifiable MODEL.md §6
+    /// Config keys to fit, comma-separated (default: the identifiable docs/model.md §6
     /// assumptions for the suspension).
     #[arg(long, value_delimiter = ',', value_name = "KEY,...")]
     pub parameters: Vec<String>,

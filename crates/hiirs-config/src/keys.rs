@@ -169,7 +169,7 @@ pub fn keys() -> &'static [KeySpec] {
             key!(
                 "anti_roll_bar.mount_distance",
                 "m",
-                "distance l_a between the bar's mounting points (Eq. 14; assumed, MODEL.md §1)",
+                "distance l_a between the bar's mounting points (Eq. 14; assumed, docs/model.md §1)",
                 anti_roll_bar.mount_distance
             ),
             key!(
@@ -181,7 +181,7 @@ pub fn keys() -> &'static [KeySpec] {
             key!(
                 "hiirs.rod_diameter_ratio",
                 "–",
-                "rod diameter over bore φ (assumed, MODEL.md §6)",
+                "rod diameter over bore φ (assumed, docs/model.md §6)",
                 hiirs.rod_diameter_ratio
             ),
             key!(
@@ -477,7 +477,7 @@ pub fn default_toml() -> String {
 /// `--config`.
 pub fn config_toml(config: &Config) -> String {
     let mut out = String::from(
-        "# hiirs configuration. Every key is optional; the defaults are MODEL.md's.\n\
+        "# hiirs configuration. Every key is optional; the defaults are those of docs/model.md.\n\
          # Override any key on the command line with --set key=value.\n",
     );
     let mut tables: Vec<&str> = Vec::new();

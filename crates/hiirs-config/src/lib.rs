@@ -1,6 +1,6 @@
 //! The hiirs configuration: one flat set of dotted keys (`vehicle.*`, `road.*`,
 //! `traditional.*`, `anti_roll_bar.*`, `hiirs.*`, `integration.*`), every one optional and
-//! defaulting to MODEL.md's value, read from TOML and overridden by `key=value` strings.
+//! defaulting to the value in docs/model.md, read from TOML and overridden by `key=value` strings.
 //!
 //! Every failure is a [`ConfigError`] whose message is one line naming the key, row or file
 //! and what was expected.

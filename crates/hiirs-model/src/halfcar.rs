@@ -1,9 +1,9 @@
-//! The four-degree-of-freedom roll-plane half-car (Eqs. 6–14, MODEL.md §1).
+//! The four-degree-of-freedom roll-plane half-car (Eqs. 6–14, docs/model.md §1).
 //!
 //! DOFs `y = [y_wl, y_wr, y_b, θ]`. The body point above the left strut is `y_b − b_l θ`,
 //! above the right one `y_b + b_r θ`, so the strut compressions are `g_j · y` with
 //! `g_l = [1, 0, −1, b_l]`, `g_r = [0, 1, −1, −b_r]`. Stiffness and damping are assembled
-//! from that geometry (`Σ k g gᵀ`), not copied from the printed matrices (MODEL.md §1: the
+//! from that geometry (`Σ k g gᵀ`), not copied from the printed matrices (docs/model.md §1: the
 //! printed `K[2,2]` has a typo). A strut of mechanical impedance `z(s)` adds `s z g gᵀ` to
 //! the dynamic stiffness `B(s) = s²M + sC̃(s) + K` of Eq. 8. A pair of struts coupled by a
 //! symmetric two-port (a [`PassiveStrut`]) has the impedance matrix
@@ -62,7 +62,7 @@ pub struct FrequencyResponse {
     pub motor_flow: [[C64; 2]; 2],
     /// Gauge pressure fluctuation of the chambers `[left 1, left 2, right 1, right 2]`
     /// (piston side 1, rod side 2), Pa/m: the chain's pressure per unit compression velocity
-    /// (MODEL.md §4) times the strut velocity; zero for TS and ARB.
+    /// (docs/model.md §4) times the strut velocity; zero for TS and ARB.
     pub chamber_pressure: [[C64; 2]; 4],
 }
 
@@ -71,7 +71,7 @@ pub struct FrequencyResponse {
 /// `ξ = (1, −1)` (roll): `Y_s = [w, w, y_b, 0]` and `Y_a = [a, −a, 0, θ]`. The responses to
 /// the single tracks are `(Y_s ± Y_a) / 2` ([`FrequencyResponse`]); an output `y` of the
 /// left side has `h = [(m + n)/2, (m − n)/2]` with `m = y(Y_s)`, `n = y(Y_a)`, so its PSD
-/// `hᴴ S h` (Eq. 18, MODEL.md §2) is `(S_D + S_X)/2 |m|² + (S_D − S_X)/2 |n|²`, and the
+/// `hᴴ S h` (Eq. 18, docs/model.md §2) is `(S_D + S_X)/2 |m|² + (S_D − S_X)/2 |n|²`, and the
 /// right side's is the same.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct ModalResponse {
@@ -231,7 +231,7 @@ impl HalfCar {
         outer_add(&mut stiffness, &g_l, l.spring_stiffness);
         outer_add(&mut stiffness, &g_r, r.spring_stiffness);
         if let Suspension::AntiRollBar(_, bar) = &suspension {
-            // Eq. 14 (MODEL.md §1): K_a = k_a g_a g_aᵀ, g_a as printed or the physical bar's.
+            // Eq. 14 (docs/model.md §1): K_a = k_a g_a g_aᵀ, g_a as printed or the physical bar's.
             let g_a = bar.twist_vector(l.strut_distance, r.strut_distance);
             outer_add(&mut stiffness, &g_a, bar.stiffness);
         }

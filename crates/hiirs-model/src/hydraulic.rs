@@ -1,5 +1,5 @@
 //! The HIIRS hydraulic chain by the impedance (transfer-matrix) method: Table 2 of the
-//! paper, pinned down by MODEL.md §4.
+//! paper, pinned down by docs/model.md §4.
 //!
 //! Each side is a two-port chain from chamber 1 (piston side) to chamber 2 (rod side),
 //! `[P12; Q12] = T11,12 · T10,11 · … · T1,2 · [P1; Q1]`. The boundary conditions
@@ -19,7 +19,7 @@ pub struct StrutResponse {
     /// velocity. Its real part is the effective damping, its imaginary part over `ω` a
     /// (negative) stiffness-like term from the accumulators and fluid compliance.
     pub impedance: C64,
-    /// Motor inlet flow per unit compression velocity, m² (state after `T4,5`, MODEL.md §5).
+    /// Motor inlet flow per unit compression velocity, m² (state after `T4,5`, docs/model.md §5).
     pub motor_flow: C64,
     /// Chamber-1 pressure per unit compression velocity, Pa·s/m.
     pub piston_pressure: C64,
@@ -27,7 +27,7 @@ pub struct StrutResponse {
     pub annulus_pressure: C64,
 }
 
-/// Precomputed constants of one side's chain (both sides are identical, MODEL.md §4), so
+/// Precomputed constants of one side's chain (both sides are identical, docs/model.md §4), so
 /// that evaluating it at a frequency is only the frequency-dependent arithmetic.
 #[derive(Debug, Clone)]
 pub struct HydraulicChain {
@@ -44,7 +44,7 @@ pub struct HydraulicChain {
     volumetric_efficiency: f64,
 }
 
-/// A fluid line (pipe or chamber) with the linear-friction model of MODEL.md §4:
+/// A fluid line (pipe or chamber) with the linear-friction model of docs/model.md §4:
 /// `Γ = (s l / c0) sqrt(1 + 8ν/(r² s))`, `Z_C = (ρ c0 / A) sqrt(1 + 8ν/(r² s))`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct LineElement {
@@ -208,7 +208,7 @@ fn sinh_cosh_exp(z: C64) -> (C64, C64) {
 }
 
 /// A gas accumulator behind its damper valve, a shunt admittance `1/(Z_gas + R_v2)` with
-/// `Z_gas = γ P̄² / (s P_p V_p)` (MODEL.md §4).
+/// `Z_gas = γ P̄² / (s P_p V_p)` (docs/model.md §4).
 #[derive(Debug, Clone, Copy, PartialEq)]
 struct Accumulator {
     /// Gas compliance `P_p V_p / (γ P̄²)`, m³/Pa.
@@ -270,7 +270,7 @@ impl HydraulicChain {
         let two_pi_sq = 4.0 * PI * PI;
         let q_sq = p.motor_displacement * p.motor_displacement;
         let gain = p.volumetric_efficiency / (q_sq * p.mechanical_efficiency);
-        // Z_M of Table 2 with the square of q_m (MODEL.md §4; the printed formula drops it).
+        // Z_M of Table 2 with the square of q_m (docs/model.md §4; the printed formula drops it).
         let motor_resistance = two_pi_sq * p.emf_constant * p.torque_constant * gain
             / (p.external_resistance + p.internal_resistance);
         let motor_inertance = two_pi_sq * p.rotor_inertia * gain;
@@ -436,7 +436,7 @@ impl HydraulicChain {
     }
 
     /// Closes the chain with `Q1 = A1 v`, `Q12 = A2 v` and returns the strut's impedance and
-    /// motor flow per unit compression velocity at `s = jω` (MODEL.md §4, boundary).
+    /// motor flow per unit compression velocity at `s = jω` (docs/model.md §4, boundary).
     pub fn strut(&self, omega: f64) -> Result<StrutResponse, ModelError> {
         self.strut_with(omega, None)
     }
@@ -482,7 +482,7 @@ impl HydraulicChain {
 mod tests {
     use super::*;
 
-    /// MODEL.md §4 check (a): the strut is passive (Re z > 0) over the band, at the defaults
+    /// docs/model.md §4 check (a): the strut is passive (Re z > 0) over the band, at the defaults
     /// and at the corners of the paper's Table 3 ranges.
     #[test]
     fn strut_is_passive_over_the_band() {

@@ -7,7 +7,7 @@
 //!
 //! Everything here is a linear, frequency-domain model evaluated at `s = jω`; the road,
 //! the spectra and the indices live in `hiirs-spectra`. Where the paper is ambiguous the
-//! project's `MODEL.md` decides; each item cites the section it implements.
+//! project's model specification (`docs/model.md`) decides; each item cites the section it implements.
 //!
 //! ```
 //! use hiirs_model::{HalfCar, Suspension, VehicleParams, HiirsParams};

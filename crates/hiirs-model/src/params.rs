@@ -1,5 +1,5 @@
 //! Parameters of the half-car and its suspensions, with the defaults of the paper's Table 1
-//! and of MODEL.md §1 and §6. SI units throughout (the config layer converts nothing: it
+//! and of docs/model.md §1 and §6. SI units throughout (the config layer converts nothing: it
 //! uses the same units).
 
 use serde::{Deserialize, Serialize};
@@ -114,7 +114,7 @@ impl Default for TraditionalParams {
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Default, Serialize, Deserialize)]
 #[serde(rename_all = "lowercase")]
 pub enum BarGeometry {
-    /// Eq. 14 as printed (MODEL.md §1): twist `(y_wl − y_wr)/l_a − θ`. A rigid roll of the
+    /// Eq. 14 as printed (docs/model.md §1): twist `(y_wl − y_wr)/l_a − θ`. A rigid roll of the
     /// whole car twists it.
     #[default]
     Paper,
@@ -144,12 +144,12 @@ impl BarGeometry {
     }
 }
 
-/// The anti-roll bar added to the traditional suspension (Eq. 14, MODEL.md §1).
+/// The anti-roll bar added to the traditional suspension (Eq. 14, docs/model.md §1).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct AntiRollBarParams {
     /// Bar stiffness `k_a`, N·m/rad (Table 5 initial: 3.5e4).
     pub stiffness: f64,
-    /// Distance `l_a` between the bar's mounting points, m (not in the paper; MODEL.md §1: 1.25).
+    /// Distance `l_a` between the bar's mounting points, m (not in the paper; docs/model.md §1: 1.25).
     pub mount_distance: f64,
     /// Twist kinematics: the paper's Eq. 14 (default) or the physical bar.
     #[serde(default)]
@@ -179,13 +179,13 @@ impl AntiRollBarParams {
     }
 }
 
-/// The hydraulic circuit of the HIIRS (Fig. 3, Table 2, MODEL.md §4 and §6). The two sides
+/// The hydraulic circuit of the HIIRS (Fig. 3, Table 2, docs/model.md §4 and §6). The two sides
 /// carry identical hardware.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct HiirsParams {
     /// Cylinder bore `D_c`, m (Table 3: 0.05).
     pub cylinder_bore: f64,
-    /// Rod diameter over bore `φ`, – (MODEL.md §6: 0.4).
+    /// Rod diameter over bore `φ`, – (docs/model.md §6: 0.4).
     pub rod_diameter_ratio: f64,
     /// Length of each cylinder chamber treated as a line element, m (0.075).
     pub chamber_length: f64,
@@ -281,7 +281,7 @@ impl HiirsParams {
     }
 
     /// Power gain `k_P = 4π² η_v² k_e² R / ((R + R_in)² q_m²)` (W per (m³/s)²) turning the
-    /// mean-square motor flow into mean electrical power (Eqs. 25, 27, 30; MODEL.md §5).
+    /// mean-square motor flow into mean electrical power (Eqs. 25, 27, 30; docs/model.md §5).
     pub fn power_gain(&self) -> f64 {
         let two_pi = 2.0 * std::f64::consts::PI;
         let r = self.external_resistance;

@@ -73,7 +73,7 @@ pub fn render_table(report: &OptimizeReport) -> String {
     out.push_str(&text_table(&header, &rows));
     if let Some(p) = paper {
         out.push_str(&format!(
-            "paper: Guo et al. 2023, {}; MODEL.md §7 lists the expected gaps (the paper's \
+            "paper: Guo et al. 2023, {}; docs/model.md §7 lists the expected gaps (the paper's \
              initial column is not reproducible)\n",
             p.source
         ));

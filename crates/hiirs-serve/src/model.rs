@@ -136,7 +136,7 @@ impl Evaluator {
 pub struct IndicesJson(#[serde(with = "hiirs_study::indices_json")] pub Indices);
 
 /// The strut seen from the car: `|z|` of its mechanical impedance F/v and its real part (the
-/// effective damping), N·s/m, per frequency (MODEL.md §4 for the HIIRS; a damper `C_e` for
+/// effective damping), N·s/m, per frequency (docs/model.md §4 for the HIIRS; a damper `C_e` for
 /// TS and ARB, whose bar acts on roll only).
 #[derive(Debug, Clone, Serialize)]
 pub struct Impedance {

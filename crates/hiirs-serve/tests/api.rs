@@ -145,7 +145,7 @@ fn an_evaluation_is_the_studys_and_the_strut_is_passive() {
             .len(),
         64
     );
-    // MODEL.md §4: the strut is a passive one-port, its effective damping Re z ≥ 0.
+    // docs/model.md §4: the strut is a passive one-port, its effective damping Re z ≥ 0.
     for d in current["impedance"]["damping"].as_array().unwrap() {
         assert!(d.as_f64().unwrap() >= 0.0, "Re z = {d}");
     }

@@ -1,5 +1,5 @@
 //! The linear frequency-domain indices beside the nonlinear time-domain ones over several
-//! seeds, with Student-t confidence intervals (MODEL.md §3–§5 against the model of
+//! seeds, with Student-t confidence intervals (docs/model.md §3–§5 against the model of
 //! `docs/nonlinear.md`).
 
 use hiirs_model::{HalfCar, Suspension, SuspensionKind, VehicleParams};
@@ -63,7 +63,7 @@ pub struct KindComparison {
     /// The suspension.
     pub suspension: SuspensionKind,
     /// Linear frequency-domain indices (the `Evaluator`; `J3` with the shared-motor
-    /// rectified mean square of MODEL.md §5).
+    /// rectified mean square of docs/model.md §5).
     pub linear: Figures,
     /// Mean of the nonlinear time-domain indices over the seeds.
     pub nonlinear: Figures,

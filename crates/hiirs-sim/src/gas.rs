@@ -1,5 +1,5 @@
 //! The accumulators' polytropic gas law `p(V) = P_p (V_p/V)^γ` (module docs of
-//! [`crate::model`]; MODEL.md §4), evaluated without a `pow` where the gas volume stays: a
+//! [`crate::model`]; docs/model.md §4), evaluated without a `pow` where the gas volume stays: a
 //! table of `p` at nodes `v_i` a 32nd of the equilibrium volume `V_e` apart over
 //! `[V_e/2, 5V_e/2]`, and about the nearest node `p(V) = p(v_i) (1 + e)^{−γ}`,
 //! `e = (V − v_i)/v_i`, `|e| ≤ 1/32`, by its binomial series to degree 11 (the first

@@ -1,12 +1,12 @@
 //! The nonlinear time-domain half-car of the HIIRS project (`docs/nonlinear.md`): the same
-//! mechanics as the linear model (MODEL.md §1) with the HIIRS as a lumped hydraulic network
+//! mechanics as the linear model (docs/model.md §1) with the HIIRS as a lumped hydraulic network
 //! — liquid with entrained air whose pressure is floored at the vapour pressure (cavitation),
 //! chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
 //! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
-//! and one shared motor–generator — driven by a synthesised two-track road (MODEL.md §2) or
+//! and one shared motor–generator — driven by a synthesised two-track road (docs/model.md §2) or
 //! deterministic inputs, integrated by an explicit Runge–Kutta pair held inside its
 //! stability region, and by diffsol's adaptive variable-order BDF where that proves stiff
-//! ([`integrate`]), with an energy balance, and the indices of MODEL.md §3 computed from the
+//! ([`integrate`]), with an energy balance, and the indices of docs/model.md §3 computed from the
 //! simulated records.
 //!
 //! ```

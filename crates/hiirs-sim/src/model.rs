@@ -1,4 +1,4 @@
-//! The nonlinear time-domain half-car (MODEL.md §1 mechanics; the HIIRS hydraulics of §4
+//! The nonlinear time-domain half-car (docs/model.md §1 mechanics; the HIIRS hydraulics of §4
 //! and §6 as a lumped network instead of the linear impedance chain).
 //!
 //! States (all relative to static equilibrium):
@@ -484,7 +484,7 @@ fn outer_add(m: &mut [[f64; 4]; 4], g: &[f64; 4], k: f64) {
 }
 
 impl System {
-    /// Builds the model of `vehicle` with `suspension` (MODEL.md §1), driven by `excitation`.
+    /// Builds the model of `vehicle` with `suspension` (docs/model.md §1), driven by `excitation`.
     pub fn new(
         vehicle: &VehicleParams,
         suspension: &Suspension,

@@ -31,7 +31,7 @@ pub struct NonlinearParams {
     /// Length of the analysed random-road record, s (default 60).
     pub duration: f64,
     /// 1: one motor–generator shared by both rectifiers (the HIIRS, default); 0: one motor
-    /// circuit per side, as the linear model assumes (MODEL.md §5), for comparison.
+    /// circuit per side, as the linear model assumes (docs/model.md §5), for comparison.
     pub shared_motor: f64,
     /// Free (entrained) air per unit fluid volume at atmospheric pressure, `α` (default
     /// 0.005, the default of Simscape's isothermal-liquid domain). 0: the pure liquid of

@@ -1,5 +1,5 @@
 //! Running one simulation: road input, integration, recorded time histories, the indices
-//! computed from them (MODEL.md §3 weighting applied to the spectra of the simulated
+//! computed from them (docs/model.md §3 weighting applied to the spectra of the simulated
 //! accelerations) and the energy balance.
 
 use std::f64::consts::PI;
@@ -18,7 +18,7 @@ use crate::{NonlinearParams, SimError};
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Serialize, Default)]
 #[serde(rename_all = "lowercase")]
 pub enum Weighting {
-    /// The paper's piecewise `w_k`, `w_e` (MODEL.md §3), as the linear indices use.
+    /// The paper's piecewise `w_k`, `w_e` (docs/model.md §3), as the linear indices use.
     #[default]
     Paper,
     /// The exact ISO 2631-1 `W_k` and `W_e` filters (band limiting, a–v transition and, for
@@ -59,7 +59,7 @@ pub fn iso_we(f: f64) -> f64 {
 #[derive(Debug, Clone, Copy, PartialEq, Serialize)]
 #[serde(rename_all = "lowercase", tag = "kind")]
 pub enum InputSpec {
-    /// The seeded random two-track road of MODEL.md §2.
+    /// The seeded random two-track road of docs/model.md §2.
     Road,
     /// A harmonic input.
     Sine {
@@ -581,7 +581,7 @@ pub fn simulate(
     })
 }
 
-/// The indices of a record sampled at `fs` (MODEL.md §3 with the chosen weighting).
+/// The indices of a record sampled at `fs` (docs/model.md §3 with the chosen weighting).
 pub fn indices_of(rec: &Record, fs: f64, band: &Band, weighting: Weighting) -> SimIndices {
     type Weight = fn(f64) -> f64;
     let (wb, wr): (Weight, Weight) = match weighting {
@@ -646,7 +646,7 @@ pub fn cavitation_share(rec: &Record, threshold: f64) -> [f64; 4] {
 /// `x_j = s_j a sin(2πft)`: simulates `periods` periods after `settle` periods and returns
 /// the first-harmonic mechanical impedance `F̂_j / v̂_j` of each moving strut (N·s/m, complex
 /// as `[re, im]`) and the energy balance. Used to compare with the linear strut impedance of
-/// MODEL.md §4.
+/// docs/model.md §4.
 pub fn rig_impedance(
     hiirs: &hiirs_model::HiirsParams,
     nonlinear: &NonlinearParams,

@@ -45,7 +45,7 @@ fn energy_balance_closes_within_one_percent() {
         let r = simulate(&s, None).unwrap();
         let e = r.energy;
         println!("{:?} {:?}: {e:?}", r.suspension, input);
-        // Harvested energy stays below the work the struts take from the car (MODEL.md §4
+        // Harvested energy stays below the work the struts take from the car (docs/model.md §4
         // check (c), here for the nonlinear model), both from the recorded histories.
         let (strut, harvested) = strut_work_and_harvested_energy(&r.record);
         println!("strut work {strut:.3} J, harvested {harvested:.3} J");
@@ -173,7 +173,7 @@ fn ts_nonlinear_agrees_with_linear_within_confidence() {
 
 /// Rig: one strut stroked harmonically (2 mm), valves' cracking pressure removed; the
 /// first-harmonic impedance's real part (effective damping) against the linear strut impedance
-/// of MODEL.md §4 at 1, 3 and 8 Hz.
+/// of docs/model.md §4 at 1, 3 and 8 Hz.
 fn damping_ratios(h: &HiirsParams, nl: &NonlinearParams) -> Vec<f64> {
     let chain = HydraulicChain::new(h).unwrap();
     [1.0f64, 3.0, 8.0]

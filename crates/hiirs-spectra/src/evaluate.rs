@@ -1,4 +1,4 @@
-//! The performance indices of a half-car on the random road (Eqs. 18–27, MODEL.md §3, §5),
+//! The performance indices of a half-car on the random road (Eqs. 18–27, docs/model.md §3, §5),
 //! integrated by the adaptive quadrature of [`crate::quadrature`].
 
 use std::collections::HashMap;
@@ -26,7 +26,7 @@ pub struct Indices {
     /// RMS dynamic load of the right tire, N (equal to `road_holding` for a symmetric car).
     pub road_holding_right: f64,
     /// `J3`, mean harvested electrical power with the shared motor fed by the rectified flows
-    /// `|Q_l| + |Q_r|` (MODEL.md §5), W; 0 for TS and ARB.
+    /// `|Q_l| + |Q_r|` (docs/model.md §5), W; 0 for TS and ARB.
     pub harvested_power: f64,
     /// Harvested power if each side had its own motor, `k_P (σ_l² + σ_r²)`, W.
     pub harvested_power_separate: f64,
@@ -66,7 +66,7 @@ const COMPONENTS: usize = 14;
 const SCALE_OF: [usize; COMPONENTS] = [0, 1, 2, 3, 4, 5, 6, 7, 6, 9, 10, 11, 12, 13];
 
 /// Default relative tolerance of the frequency integration (each integral's estimated error
-/// is below this fraction of it; MODEL.md §3 asks 1e-4 on the indices).
+/// is below this fraction of it; docs/model.md §3 asks 1e-4 on the indices).
 pub const DEFAULT_TOLERANCE: f64 = 1e-4;
 
 /// Evaluates designs on one road and band. Built once, shared by threads (it is `Sync`):
@@ -361,7 +361,7 @@ pub fn pressure_margin(system_pressure: Option<f64>, chamber_pressure_rms: &[f64
 }
 
 /// `E[(|X| + |Y|)²]` for zero-mean jointly Gaussian `X, Y`:
-/// `σx² + σy² + 2E|X||Y|`, `E|X||Y| = (2σxσy/π)(sqrt(1 − ρ²) + ρ asin ρ)` (MODEL.md §5).
+/// `σx² + σy² + 2E|X||Y|`, `E|X||Y| = (2σxσy/π)(sqrt(1 − ρ²) + ρ asin ρ)` (docs/model.md §5).
 pub fn rectified_mean_square(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
     let rho = rho.clamp(-1.0, 1.0);
     let abs_product = 2.0 * sigma_x * sigma_y / PI * ((1.0 - rho * rho).sqrt() + rho * rho.asin());
@@ -454,7 +454,7 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) ->
 /// `S₊|m|² + S₋|n|²` (the right one the same), and outputs proportional to the strut
 /// velocity (motor flow, chamber pressures) have `|q|²` times its PSD; the two motor flows'
 /// cross-PSD is `|q|² (S₊|m_v|² − S₋|n_v|²)`, the in-phase strut velocity's PSD `S₊|m_v|²`,
-/// the anti-phase one's `S₋|n_v|²` (Eq. 18, MODEL.md §2). The same densities to rounding,
+/// the anti-phase one's `S₋|n_v|²` (Eq. 18, docs/model.md §2). The same densities to rounding,
 /// without forming the single-track responses.
 #[inline]
 fn modal_densities(r: &ModalResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {

@@ -1,7 +1,7 @@
 //! The two-track random road, the response spectra of the half-car on it, and the three
 //! performance indices of Guo et al. (2023): the ISO 2631 weighted ride comfort `J1`
 //! (Eq. 21), the dynamic tire load `J2` (Eq. 24) and the harvested power `J3` (Eqs. 25–27,
-//! MODEL.md §5).
+//! docs/model.md §5).
 //!
 //! ```
 //! use hiirs_model::{HalfCar, Suspension, TraditionalParams, VehicleParams};

@@ -1,7 +1,7 @@
 //! Vector-valued adaptive Gauss–Kronrod (G7/K15) quadrature in `ln f`.
 //!
 //! The response PSDs span decades in frequency with sharp resonance peaks, and the
-//! weightings have kinks (MODEL.md §3). Integrating in `x = ln f` makes the peaks of
+//! weightings have kinks (docs/model.md §3). Integrating in `x = ln f` makes the peaks of
 //! similar width, panel boundaries sit on the weighting breakpoints, and panels are bisected
 //! where the Kronrod–Gauss difference is largest until every component of the integral
 //! meets the relative tolerance. The raw `|K15 − G7|` difference is used as the error

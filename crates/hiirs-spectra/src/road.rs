@@ -1,4 +1,4 @@
-//! Two-track random road excitation (Eqs. 15–16, MODEL.md §2).
+//! Two-track random road excitation (Eqs. 15–16, docs/model.md §2).
 //!
 //! Each track has the displacement PSD `S_D(f) = c n^(−2w) / u` with `n = f / u` the
 //! spatial frequency; the cross-PSD of the two tracks of an isotropic road (Dodds & Robson
@@ -70,7 +70,7 @@ impl RoadClass {
     }
 }
 
-/// Road and driving parameters (MODEL.md §2 defaults: class C, `w = 1`, 36 km/h, `L = 1.65 m`).
+/// Road and driving parameters (docs/model.md §2 defaults: class C, `w = 1`, 36 km/h, `L = 1.65 m`).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct RoadParams {
     /// Roughness coefficient `c` of `S_q(n) = c n^(−2w)` (2.56e-6 for class C, w = 1).
@@ -125,7 +125,7 @@ impl RoadParams {
     }
 }
 
-/// The frequency band over which every index is integrated (MODEL.md §2: 0.5–80 Hz).
+/// The frequency band over which every index is integrated (docs/model.md §2: 0.5–80 Hz).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct Band {
     /// Lower limit, Hz.
@@ -335,7 +335,7 @@ mod tests {
         }
     }
 
-    /// MODEL.md §2: full coherence at low frequency, `S_X → S_D` as `f → 0`.
+    /// docs/model.md §2: full coherence at low frequency, `S_X → S_D` as `f → 0`.
     #[test]
     fn cross_spectrum_tends_to_auto_spectrum_at_low_frequency() {
         for w in [1.0, 1.125, 1.25] {

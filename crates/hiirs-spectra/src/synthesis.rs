@@ -1,11 +1,11 @@
 //! Time-domain road inputs for the nonlinear simulation: a seeded two-track random profile
-//! synthesised from the road spectral matrix of MODEL.md §2, and deterministic inputs
+//! synthesised from the road spectral matrix of docs/model.md §2, and deterministic inputs
 //! (harmonic, smoothed step, single-side half-cosine bump).
 //!
 //! The random profile is a stationary Gaussian process built in the frequency domain: on
 //! the FFT grid `f_k = k/T` of the record length `T`, each bin inside the band gets
 //! `[X_l, X_r]ᵀ = L_k [Z_1, Z_2]ᵀ` with `L_k` the Cholesky factor of the 2×2 spectral matrix
-//! `[[S_D, S_X], [S_X, S_D]]` (`S_X/S_D` the isotropic coherence of Heath, MODEL.md §2) and
+//! `[[S_D, S_X], [S_X, S_D]]` (`S_X/S_D` the isotropic coherence of Heath, docs/model.md §2) and
 //! `Z_i` independent standard complex normals; the inverse FFT gives a profile whose one-sided
 //! PSD is `S_D` and whose cross-PSD is `S_X` in expectation. The record is periodic with
 //! period `T`, which lets the simulation run a warm-up on the record's tail and then analyse
@@ -52,7 +52,7 @@ fn real_ifft_unscaled(half: &mut [C64], n: usize) -> Vec<f64> {
     out
 }
 
-/// Settings of the random two-track synthesis (MODEL.md §2).
+/// Settings of the random two-track synthesis (docs/model.md §2).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SynthesisOptions {
     /// Sample interval, s.
@@ -210,7 +210,7 @@ fn complex_normal(rng: &mut ChaCha20Rng) -> C64 {
     C64::new(a, b) * std::f64::consts::FRAC_1_SQRT_2
 }
 
-/// Synthesises a seeded two-track profile from `spectrum` (MODEL.md §2): `N = round(T/dt)`
+/// Synthesises a seeded two-track profile from `spectrum` (docs/model.md §2): `N = round(T/dt)`
 /// samples; bin `k` (frequency `k/T`) inside the band gets the Cholesky factor of the
 /// spectral matrix times two independent standard complex normals, scaled by
 /// `sqrt(S df / 2)·N` so that the one-sided PSD of the real profile is `S`.
@@ -570,7 +570,7 @@ mod tests {
     }
 
     /// The synthesised profile's Welch PSD and left/right coherency follow `S_D` and
-    /// `S_X/S_D` (MODEL.md §2): averaged over octave bands and four seeds, the PSD is within
+    /// `S_X/S_D` (docs/model.md §2): averaged over octave bands and four seeds, the PSD is within
     /// 10 % of the target and the coherency within 0.05.
     #[test]
     fn welch_psd_and_coherence_match_the_targets() {

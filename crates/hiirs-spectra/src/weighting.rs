@@ -1,6 +1,6 @@
 //! Frequency weightings of ride comfort, as printed with Eq. 21 of the paper: `w_k` for the
 //! vertical (bounce) acceleration and `w_e` for the roll acceleration, with the axis factors
-//! `k_b = 1`, `k_r = 0.63` (MODEL.md §3).
+//! `k_b = 1`, `k_r = 0.63` (docs/model.md §3).
 
 /// Bounce weighting factor `k_b`.
 pub const BOUNCE_FACTOR: f64 = 1.0;

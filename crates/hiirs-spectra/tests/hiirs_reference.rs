@@ -1,5 +1,5 @@
 //! The engine's indices against the independent slow reference of `reference/mod.rs`
-//! (MODEL.md §1–5 written again from the text: explicit 4×4 complex solve per frequency, its
+//! (docs/model.md §1–5 written again from the text: explicit 4×4 complex solve per frequency, its
 //! own transfer-matrix chain, road and weightings, dense trapezoid on a fine log grid) over
 //! random HIIRS designs across the paper's Table 3 ranges, the small-bore corner among them.
 
@@ -154,7 +154,7 @@ fn engine_matches_the_independent_reference_on_random_table_3_designs() {
     eprintln!("worst over 20 designs: {worst:.2e}");
 }
 
-/// MODEL.md §3: at the default integration tolerance every index is within 1e-4 of the
+/// docs/model.md §3: at the default integration tolerance every index is within 1e-4 of the
 /// converged value; the converged value here is the independent reference, not the engine.
 #[test]
 fn default_tolerance_is_within_1e_4_of_the_reference() {
@@ -261,7 +261,7 @@ fn reference_road_is_right() {
     assert!(relative(sd, sx) < 1e-3, "{sd} vs {sx}");
 }
 
-/// One level down: the engine's strut impedance and motor-flow transfer (MODEL.md §4) against
+/// One level down: the engine's strut impedance and motor-flow transfer (docs/model.md §4) against
 /// the reference's own Table 2 chain, at 400 frequencies across the band for every design, to
 /// 1e-11 relative (both are double-precision products of eleven 2×2 matrices; the engine's is
 /// fused and reordered, so they differ by rounding only: measured 4e-14; 1e-11 leaves room for

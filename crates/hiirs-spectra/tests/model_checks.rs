@@ -1,4 +1,4 @@
-//! MODEL.md §4 checks, symmetry, the two solver paths and the integration's convergence.
+//! docs/model.md §4 checks, symmetry, the two solver paths and the integration's convergence.
 
 use std::f64::consts::PI;
 
@@ -74,7 +74,7 @@ fn all_indices(i: &Indices) -> [f64; 7] {
     ]
 }
 
-/// MODEL.md §3: the default integration gives every index within 1e-4 of its converged value.
+/// docs/model.md §3: the default integration gives every index within 1e-4 of its converged value.
 #[test]
 fn default_integration_is_within_1e_4_of_the_converged_value() {
     let default = evaluator(hiirs_spectra::evaluate::DEFAULT_TOLERANCE);
@@ -92,7 +92,7 @@ fn default_integration_is_within_1e_4_of_the_converged_value() {
     }
 }
 
-/// MODEL.md §4 check (b): in the damper limit the HIIRS car is the TS car with
+/// docs/model.md §4 check (b): in the damper limit the HIIRS car is the TS car with
 /// `C_e = A1² (2 R_v1 + Z_M)`.
 #[test]
 fn damper_limit_of_the_hiirs_is_the_traditional_suspension() {
@@ -133,7 +133,7 @@ fn damper_limit_of_the_hiirs_is_the_traditional_suspension() {
         // And the mechanical power into the struts is the TS damper's.
         assert!(relative(a.strut_dissipated_power, b.strut_dissipated_power) < 1e-4);
         // The motor flow is then A1·v, so the separate-motor power is the generator load's
-        // share of the strut power: k_P / (2 R_v1 + Z_M) (Eq. 25 over MODEL.md §4's damper),
+        // share of the strut power: k_P / (2 R_v1 + Z_M) (Eq. 25 over docs/model.md §4's damper),
         // from the parameters alone; the engine gets it from two different integrals (motor
         // flow variances and Re z·velocity spectra).
         let rin = h.internal_resistance;
@@ -147,7 +147,7 @@ fn damper_limit_of_the_hiirs_is_the_traditional_suspension() {
     }
 }
 
-/// MODEL.md §4 check (c): harvested power (shared motor, and separate motors) is below the
+/// docs/model.md §4 check (c): harvested power (shared motor, and separate motors) is below the
 /// mechanical power dissipated in the struts.
 #[test]
 fn harvested_power_is_below_strut_dissipation() {

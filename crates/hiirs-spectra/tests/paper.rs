@@ -1,4 +1,4 @@
-//! The paper's traditional-suspension results (Tables 5 and 6) and MODEL.md §7's
+//! The paper's traditional-suspension results (Tables 5 and 6) and docs/model.md §7's
 //! reproduction targets.
 
 mod reference;
@@ -47,7 +47,7 @@ fn within(ours: f64, paper: f64, tolerance: f64) -> bool {
 fn ts_ride_comfort_optimum_is_near_the_papers_2438() {
     let best = golden_min(|c| ts(c).ride_comfort, 1000.0, 10000.0, 0.5);
     assert!((2400.0..=2460.0).contains(&best), "J1-optimal C_e = {best}");
-    // MODEL.md §7: 2428 N·s/m with J1 = 1.002.
+    // docs/model.md §7: 2428 N·s/m with J1 = 1.002.
     assert!((best - 2428.0).abs() < 10.0, "{best}");
     assert!((ts(best).ride_comfort - 1.002).abs() < 0.002);
 }
@@ -55,7 +55,7 @@ fn ts_ride_comfort_optimum_is_near_the_papers_2438() {
 #[test]
 fn ts_road_holding_optimum_is_near_the_papers_8541() {
     let best = golden_min(|c| ts(c).road_holding, 1000.0, 10000.0, 1.0);
-    // MODEL.md §7: minimal near 8320 (paper GA 8541); the minimum is flat.
+    // docs/model.md §7: minimal near 8320 (paper GA 8541); the minimum is flat.
     assert!((best - 8320.0).abs() < 150.0, "J2-optimal C_e = {best}");
 }
 
@@ -85,7 +85,7 @@ fn table_5_and_6_optimised_ts_and_arb_within_3_percent() {
     );
     assert!(
         (t6.road_holding - 2633.0).abs() < 2.0,
-        "MODEL.md §7: 2633 N"
+        "docs/model.md §7: 2633 N"
     );
     let arb = evaluate(Suspension::AntiRollBar(
         TraditionalParams { damping: 2282.3 },
@@ -105,7 +105,7 @@ fn table_5_and_6_optimised_ts_and_arb_within_3_percent() {
         "ARB bounce {}",
         arb.bounce_acceleration
     );
-    // MODEL.md §1: with l_a = 1.25 m the roll RMS is 0.340 (paper 0.3416).
+    // docs/model.md §1: with l_a = 1.25 m the roll RMS is 0.340 (paper 0.3416).
     assert!(
         (arb.roll_acceleration - 0.340).abs() < 0.001,
         "ARB roll {}",
@@ -134,10 +134,10 @@ fn table_5_and_6_optimised_ts_and_arb_within_3_percent() {
     }
 }
 
-/// MODEL.md §3: the tables' "bounce/roll acceleration RMS" are the weighted RMS values, so
+/// docs/model.md §3: the tables' "bounce/roll acceleration RMS" are the weighted RMS values, so
 /// each optimised column's total is `sqrt(b² + 0.63² r²)` of its two printed values — checked
 /// on the paper's own numbers (Table 5), to their 4-decimal rounding. The "initial" column does
-/// not follow (MODEL.md §7), which this reading must also show.
+/// not follow (docs/model.md §7), which this reading must also show.
 #[test]
 fn table_5_totals_are_the_weighted_combination_of_the_printed_rms_values() {
     let total = |bounce: f64, roll: f64| (bounce * bounce + (0.63 * roll).powi(2)).sqrt();
@@ -157,7 +157,7 @@ fn table_5_totals_are_the_weighted_combination_of_the_printed_rms_values() {
     assert!((total(1.5155, 0.5762) - 1.6628).abs() > 0.05);
 }
 
-/// MODEL.md §7: Table 5's "initial" TS column is inconsistent with the optimised ones; the
+/// docs/model.md §7: Table 5's "initial" TS column is inconsistent with the optimised ones; the
 /// model gives J1 = 1.057 at 3800 N·s/m (the paper prints 1.6866).
 #[test]
 fn ts_initial_design_matches_model_md_not_the_printed_initial_column() {

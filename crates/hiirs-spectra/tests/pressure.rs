@@ -15,7 +15,7 @@ fn hiirs_car() -> HalfCar {
 }
 
 /// The chamber pressures are the ones that make the strut force: `A1 p1 − A2 p2 = z v` on
-/// each side, for each road input, at every frequency (MODEL.md §4: the strut force on the
+/// each side, for each road input, at every frequency (docs/model.md §4: the strut force on the
 /// body), so the four transfers are assigned to the right chambers and sides.
 #[test]
 fn chamber_pressures_make_the_strut_force() {

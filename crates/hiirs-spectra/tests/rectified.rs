@@ -1,5 +1,5 @@
 //! J3's rectified mean square `E[(|X| + |Y|)²]` of two zero-mean jointly Gaussian motor
-//! flows (MODEL.md §5): closed forms at ρ = 0 and ρ = ±1, and Monte Carlo elsewhere.
+//! flows (docs/model.md §5): closed forms at ρ = 0 and ρ = ±1, and Monte Carlo elsewhere.
 
 use std::f64::consts::PI;
 

@@ -1,4 +1,4 @@
-//! Calibrates the HIIRS model's unmeasured parameters (MODEL.md §6) to the results Guo et al.
+//! Calibrates the HIIRS model's unmeasured parameters (docs/model.md §6) to the results Guo et al.
 //! (Electronics 2023, 12, 891) publish for their optimised designs
 //! (`examples/paper-targets.toml`) and prints the fitted parameters.
 //!

@@ -1,4 +1,4 @@
-//! Calibration: fit the model's unmeasured parameters (MODEL.md §6) to measured or published
+//! Calibration: fit the model's unmeasured parameters (docs/model.md §6) to measured or published
 //! indices by least squares on log errors, and tell how well the targets determine each
 //! parameter.
 //!

@@ -16,7 +16,7 @@ pub enum Index {
     RideComfort,
     /// J2, RMS dynamic tire load (Eq. 24), N; minimised.
     RoadHolding,
-    /// J3, harvested power (Eq. 27, MODEL.md §5), W; maximised (HIIRS only).
+    /// J3, harvested power (Eq. 27, docs/model.md §5), W; maximised (HIIRS only).
     HarvestedPower,
     /// Weighted RMS roll acceleration, rad/s²; minimised.
     RollAcceleration,

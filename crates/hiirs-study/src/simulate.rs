@@ -1,4 +1,4 @@
-//! The nonlinear time-domain model (`docs/nonlinear.md`) on a seeded random road (MODEL.md
+//! The nonlinear time-domain model (`docs/nonlinear.md`) on a seeded random road (docs/model.md
 //! §2) or a deterministic input, and the linear-vs-nonlinear comparison over several seeds
 //! with 95 % confidence intervals: the settings of a run as plain data, turned into the
 //! simulator's [`Scenario`].

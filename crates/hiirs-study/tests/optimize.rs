@@ -1,6 +1,6 @@
 //! The GA (`optimize`) and NSGA-II (`pareto`) of the study: the GA against independent
 //! searches (Brent in 1-D, a grid plus a compass polish in 2-D and 3-D), bit-identical resume,
-//! MODEL.md §7's TS/ARB numbers, the paper's comparisons and the front's invariants.
+//! docs/model.md §7's TS/ARB numbers, the paper's comparisons and the front's invariants.
 
 use hiirs_config::Config;
 use hiirs_optim::minimize_scalar;
@@ -106,7 +106,7 @@ fn ga_finds_the_ts_ride_optimum_of_a_bounded_1d_search() {
     let report = run(Suspension::Ts, Index::RideComfort);
     let ga = report.best.design[0].1;
     eprintln!(
-        "TS J1 optimum: GA C_e {ga:.1} (J1 {:.5}), Brent C_e {:.1} (J1 {:.5}); MODEL.md §7 2428, paper 2438",
+        "TS J1 optimum: GA C_e {ga:.1} (J1 {:.5}), Brent C_e {:.1} (J1 {:.5}); docs/model.md §7 2428, paper 2438",
         report.best.indices.ride_comfort, brent.x, brent.fx
     );
     assert!(
@@ -176,7 +176,7 @@ fn pct(ours: f64, theirs: f64) -> f64 {
 /// The nine single-objective optimisations of §5.1. Asserted: the GA stays in bounds, ends no
 /// worse than the initial design and reaches the optimum of an independent search (Brent for
 /// the TS; a grid and a compass polish for ARB and HIIRS) to within 1 %; the TS/ARB optima are
-/// within MODEL.md §7's stated 3 % of the paper; and the direction of each of the paper's
+/// within docs/model.md §7's stated 3 % of the paper; and the direction of each of the paper's
 /// comparisons (HIIRS vs TS/ARB in J1, J2; HIIRS vs ARB in roll) is the same for the GA's
 /// optima as for the independent search's.
 #[test]
@@ -219,7 +219,7 @@ fn the_paper_comparison_of_optimised_suspensions() {
                 ours <= second * 1.01,
                 "{kind:?} {objective:?}: GA {ours} vs second method {second}"
             );
-            // MODEL.md §7: TS and ARB reproduce the paper to 2–3 % (its ARB road-holding
+            // docs/model.md §7: TS and ARB reproduce the paper to 2–3 % (its ARB road-holding
             // optimum lies outside its own k_a range, and roll is not tabulated).
             if kind != Suspension::Hiirs && objective != Index::RollAcceleration {
                 let skip = kind == Suspension::Arb && objective == Index::RoadHolding;

@@ -10,7 +10,7 @@ use hiirs_study::{Silent, DEFAULT_SEED};
 ///
 /// Why the rankings below are pins of our model's results and not a reference: no
 /// independent Morris ranking of this model exists, and the paper's Table 4 is exactly what
-/// MODEL.md §7 says the model need not reproduce. The pins are seed-robust properties (they
+/// docs/model.md §7 says the model need not reproduce. The pins are seed-robust properties (they
 /// held for seeds 1–12), not one sample's numbers; the first rank of J1 and J2 is also
 /// checked by a second, independent estimator in `one_at_a_time_sweeps_agree_on_the_first_rank`.
 /// The distribution checks (shares sum to 1, ranks a permutation, cumulative monotone) are

@@ -1,4 +1,4 @@
-//! `hiirs calibrate`: fit the model's unmeasured parameters (MODEL.md §6) to measured or
+//! `hiirs calibrate`: fit the model's unmeasured parameters (docs/model.md §6) to measured or
 //! published indices and show how well the targets determine each parameter.
 
 use hiirs_report::output::OutputDir;

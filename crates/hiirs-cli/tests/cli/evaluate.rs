@@ -41,7 +41,7 @@ fn evaluate_json_has_the_documented_keys() {
     let v: serde_json::Value = serde_json::from_slice(&one.stdout).unwrap();
     assert!(v.is_object());
     // The command prints the library's value for the config with --set applied, and that
-    // value is the paper's Table 5 TS optimum (1.0254 at C_e = 2438) within MODEL.md §7's
+    // value is the paper's Table 5 TS optimum (1.0254 at C_e = 2438) within docs/model.md §7's
     // stated 3 % gap.
     let mut config = hiirs_config::Config::default();
     config.set("traditional.damping", "2438").unwrap();

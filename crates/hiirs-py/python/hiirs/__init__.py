@@ -392,7 +392,7 @@ def calibrate(
     generations: int = 30,
     config: Config = None,
 ) -> Dict[str, Any]:
-    """Fits the model's unmeasured parameters (MODEL.md §6) to measured or published indices
+    """Fits the model's unmeasured parameters (docs/model.md §6) to measured or published indices
     and tells what the targets cannot determine (as ``hiirs calibrate``).
 
     ``targets`` is the path of a targets TOML file (``[[case]]`` tables with a ``design`` and

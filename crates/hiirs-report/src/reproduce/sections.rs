@@ -23,7 +23,7 @@ use crate::format::{number as num, paper_number as paper_num};
 
 type Named = (String, ResponseSpectra);
 
-/// MODEL.md §6: the parameters the paper does not give, with their pinned defaults.
+/// docs/model.md §6: the parameters the paper does not give, with their pinned defaults.
 pub const MODEL_DEFAULTS: [(&str, f64); 15] = [
     ("hiirs.rod_diameter_ratio", 0.4),
     ("hiirs.chamber_length", 0.075),
@@ -42,16 +42,16 @@ pub const MODEL_DEFAULTS: [(&str, f64); 15] = [
     ("hiirs.internal_resistance", 0.28),
 ];
 
-/// The decisions of MODEL.md where it departs from, or fills in, the paper.
+/// The decisions of the model specification (docs/model.md) where it departs from, or fills in, the paper.
 pub const DECISIONS: [&str; 10] = [
-    "M, K, C are built from the strut geometry: the paper's K[2,2] reads k_sr + k_sl, it must be k_sr + k_tr (MODEL.md §1).",
-    "The anti-roll bar mount distance l_a, which the paper never gives, is 1.25 m (MODEL.md §1).",
-    "The road cross-spectrum uses the modified Bessel function of the second kind K_w; the road class C roughness is c = 2.56e-6 (MODEL.md §2).",
-    "The tables' bounce and roll acceleration RMS values are the frequency-weighted RMS values (MODEL.md §3).",
-    "The matrix printed as Eq. 4 is the admittance; the impedance Z of Eq. 8 is its inverse; the paper's Z_A is −Z_gas in its own sign convention (MODEL.md §4).",
-    "J3 is k_P times the mean-square motor flow of the shared, rectified motor (E[(|Q_l| + |Q_r|)^2] for jointly Gaussian flows); the printed \"average flow\" is dimensionally wrong (MODEL.md §5).",
-    "Hydraulic parameters the paper does not give are the MODEL.md §6 defaults listed below, fitted to the paper's HIIRS results; they are assumptions.",
-    "Table 5's \"Initial\" column is inconsistent with its optimised columns; the model is not tuned to it (MODEL.md §7).",
+    "M, K, C are built from the strut geometry: the paper's K[2,2] reads k_sr + k_sl, it must be k_sr + k_tr (docs/model.md §1).",
+    "The anti-roll bar mount distance l_a, which the paper never gives, is 1.25 m (docs/model.md §1).",
+    "The road cross-spectrum uses the modified Bessel function of the second kind K_w; the road class C roughness is c = 2.56e-6 (docs/model.md §2).",
+    "The tables' bounce and roll acceleration RMS values are the frequency-weighted RMS values (docs/model.md §3).",
+    "The matrix printed as Eq. 4 is the admittance; the impedance Z of Eq. 8 is its inverse; the paper's Z_A is −Z_gas in its own sign convention (docs/model.md §4).",
+    "J3 is k_P times the mean-square motor flow of the shared, rectified motor (E[(|Q_l| + |Q_r|)^2] for jointly Gaussian flows); the printed \"average flow\" is dimensionally wrong (docs/model.md §5).",
+    "Hydraulic parameters the paper does not give are the docs/model.md §6 defaults listed below, fitted to the paper's HIIRS results; they are assumptions.",
+    "Table 5's \"Initial\" column is inconsistent with its optimised columns; the model is not tuned to it (docs/model.md §7).",
     "Table 6's optimal k_a = 7.59e4 lies outside its own range [1e4, 5e4]; our ARB searches keep to the range.",
     "Single-objective optima: the paper's GA (hiirs optimize, seeded), its best design polished by a compass search; the front: NSGA-II (hiirs pareto, seeded). The resistance R, whose range spans decades, is searched in log space.",
 ];
@@ -145,7 +145,7 @@ pub fn document(r: &Results) -> Result<Document, StudyError> {
                 if r.quick { "quick" } else { "full" },
                 r.seed
             ),
-            "The model is pinned by MODEL.md: where it departs from the paper, it wins (see Model assumptions). MODEL.md §7 expects the HIIRS absolute J1 values, the Morris ranking and the HIIRS-vs-TS margins to differ from the paper's; those differences are findings, not tuning targets.".into(),
+            "The model is pinned down by its specification, docs/model.md: where it departs from the paper, it wins (see Model assumptions). docs/model.md §7 expects the HIIRS absolute J1 values, the Morris ranking and the HIIRS-vs-TS margins to differ from the paper's; those differences are findings, not tuning targets.".into(),
         ],
         sections,
     })
@@ -203,7 +203,7 @@ fn initial_section(r: &Results) -> Section {
         id: "initial".into(),
         title: "Initial designs".into(),
         blocks: vec![
-            para("The three suspensions at the config's values. MODEL.md §7: Table 5's \"Initial\" column is inconsistent with its optimised columns (TS at 3800 N·s/m gives J1 ≈ 1.06, the paper prints 1.6866), so large differences in the J1 rows are expected."),
+            para("The three suspensions at the config's values. docs/model.md §7: Table 5's \"Initial\" column is inconsistent with its optimised columns (TS at 3800 N·s/m gives J1 ≈ 1.06, the paper prints 1.6866), so large differences in the J1 rows are expected."),
             Block::Table(t),
         ],
     }
@@ -951,7 +951,7 @@ fn fig_11(r: &Results, claims: &Claims) -> Result<Vec<Block>, StudyError> {
 fn nonlinear_section(r: &Results) -> Section {
     let blocks = match &r.nonlinear {
         None => vec![para(
-            "Skipped by this budget: the linear model's shared-motor simplification (MODEL.md §5) is not checked in this run.",
+            "Skipped by this budget: the linear model's shared-motor simplification (docs/model.md §5) is not checked in this run.",
         )],
         Some(Err(e)) => vec![para(format!(
             "The time-domain simulation failed, so the linear model is not checked in this run: {e}"
@@ -993,7 +993,7 @@ fn nonlinear_section(r: &Results) -> Section {
                 .collect();
             vec![
                 para(format!(
-                    "The initial TS and HIIRS simulated in the time domain (crates/hiirs-sim: check-valve rectifiers, gas accumulators, one shared motor–generator) on {} seeded road realisations of {} s each (seeds {}–{}), against the linear model's indices. The linear model gives each side its own motor impedance (MODEL.md §5); the nonlinear model is the judge of that simplification. Worst energy-balance residual: TS {}, HIIRS {}.",
+                    "The initial TS and HIIRS simulated in the time domain (crates/hiirs-sim: check-valve rectifiers, gas accumulators, one shared motor–generator) on {} seeded road realisations of {} s each (seeds {}–{}), against the linear model's indices. The linear model gives each side its own motor impedance (docs/model.md §5); the nonlinear model is the judge of that simplification. Worst energy-balance residual: TS {}, HIIRS {}.",
                     c.seeds.len(),
                     num(c.duration),
                     c.seeds.first().copied().unwrap_or(0),
@@ -1098,8 +1098,8 @@ fn conclusions_section(claims: &Claims) -> Section {
 fn assumptions_section(r: &Results) -> Section {
     let mut model = Table::new(
         "model-assumptions",
-        "MODEL.md §6: parameters the paper does not give (assumptions, fitted to Tables 5–8)",
-        &["key", "value used", "MODEL.md default", "unit", "meaning"],
+        "docs/model.md §6: parameters the paper does not give (assumptions, fitted to Tables 5–8)",
+        &["key", "value used", "default", "unit", "meaning"],
     );
     for (key, default) in MODEL_DEFAULTS {
         let used = r.config.get(key).unwrap_or(f64::NAN);
@@ -1189,7 +1189,7 @@ fn assumptions_section(r: &Results) -> Section {
         id: "assumptions".into(),
         title: "Model assumptions, parameters and seeds".into(),
         blocks: vec![
-            para("Decisions of MODEL.md where the paper is ambiguous, inconsistent or silent (MODEL.md wins):"),
+            para("Decisions of the model specification (docs/model.md) where the paper is ambiguous, inconsistent or silent:"),
             Block::List(DECISIONS.iter().map(|d| d.to_string()).collect()),
             Block::Table(model),
             Block::Table(run),

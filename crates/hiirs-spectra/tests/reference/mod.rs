@@ -1,5 +1,5 @@
-//! An independent, slow reference for the indices of MODEL.md §1–5, written from MODEL.md and
-//! the paper only. It shares no code with the engine: its own transfer-matrix chain
+//! An independent, slow reference for the indices of docs/model.md §1–5, written from the
+//! specification and the paper only. It shares no code with the engine: its own transfer-matrix chain
 //! (Table 2), its own 4×4 complex Gaussian elimination per frequency (Eqs. 8–10), its own
 //! road spectra (Eqs. 15–16, with `K_w` from its integral representation, not from a Bessel
 //! library), its own weightings (Eq. 21) and a dense trapezoid rule on a fine log grid. Only
@@ -51,7 +51,7 @@ fn mul(a: &M2, b: &M2) -> M2 {
     c
 }
 
-/// Table 2 line element (chamber or pipe), MODEL.md §4 linear-friction model.
+/// Table 2 line element (chamber or pipe), docs/model.md §4 linear-friction model.
 fn line(h: &HiirsParams, area: f64, length: f64, s: C) -> M2 {
     let c0 = (h.bulk_modulus / h.fluid_density).sqrt();
     let r2 = area / PI;
@@ -186,7 +186,7 @@ fn point(v: &VehicleParams, s_: &Suspension, f: f64) -> Point {
     let w = 2.0 * PI * f;
     let s = C::new(0.0, w);
     let sides = [v.left, v.right];
-    // Strut geometry vectors: v_l = ẏ_wl − ẏ_b + b_l θ̇, v_r = ẏ_wr − ẏ_b − b_r θ̇ (MODEL.md §1).
+    // Strut geometry vectors: v_l = ẏ_wl − ẏ_b + b_l θ̇, v_r = ẏ_wr − ẏ_b − b_r θ̇ (docs/model.md §1).
     let g = [
         [1.0, 0.0, -1.0, v.left.strut_distance],
         [0.0, 1.0, -1.0, -v.right.strut_distance],
@@ -287,7 +287,7 @@ pub fn bessel_k(nu: f64, x: f64) -> f64 {
     sum * h * (-x).exp()
 }
 
-/// The road at frequency `f`: `(S_D, S_X)` of Eq. 16 (MODEL.md §2).
+/// The road at frequency `f`: `(S_D, S_X)` of Eq. 16 (docs/model.md §2).
 pub fn road(r: &RoadParams, f: f64) -> (f64, f64) {
     let u = r.speed_kmh / 3.6;
     let n = f / u;
@@ -449,7 +449,7 @@ fn indices(
             let gain =
                 4.0 * PI * PI * hp.volumetric_efficiency.powi(2) * hp.emf_constant.powi(2) * r
                     / ((r + hp.internal_resistance).powi(2) * hp.motor_displacement.powi(2));
-            // E[(|X|+|Y|)²] with E|X||Y| = (2σxσy/π)(√(1−ρ²) + ρ asin ρ) (MODEL.md §5).
+            // E[(|X|+|Y|)²] with E|X||Y| = (2σxσy/π)(√(1−ρ²) + ρ asin ρ) (docs/model.md §5).
             let abs_xy =
                 2.0 * sl * sr / PI * ((1.0 - rho * rho).max(0.0).sqrt() + rho * rho.asin());
             (gain, var_l + var_r + 2.0 * abs_xy)
