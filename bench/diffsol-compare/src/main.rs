@@ -1,9 +1,9 @@
 //! diffsol (BDF, TR-BDF2 and ESDIRK34) driven directly on the HIIRS and TS road problems
-//! (class C, 36 km/h, seed 2023) beside `hiirs_sim::simulate` — since it adopted diffsol's
-//! BDF itself, the same BDF through hiirs-sim's adapter, with steps of at most the output
-//! interval (it was an own TR-BDF2 when the comparison was made): work counters, wall time,
-//! the indices and the energy residual, each run's error measured against `simulate` at a
-//! tight tolerance (`docs/nonlinear.md`, section diffsol).
+//! (class C, 36 km/h, seed 2023) beside `hiirs_sim::simulate` (`own`: its explicit method
+//! and, where that proves stiff, diffsol's BDF through hiirs-sim's adapter, with steps of at
+//! most the output interval): work counters, wall time, the indices and the energy residual,
+//! each run's error measured against `simulate` at a tight tolerance (`docs/nonlinear.md`,
+//! section diffsol).
 //!
 //! ```sh
 //! cargo run --release --manifest-path bench/diffsol-compare/Cargo.toml -- \

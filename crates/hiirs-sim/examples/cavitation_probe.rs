@@ -1,6 +1,7 @@
 //! The default HIIRS on the default road (seed 2023) with a given entrained-air fraction,
 //! record length and system pressure: indices, per-chamber minimum pressure and cavitation
-//! share, energy residual and integrator work (the before/after table of `docs/nonlinear.md`).
+//! share, energy residual and integrator work (the table of the pure liquid against the
+//! liquid with air in `docs/nonlinear.md`, "Cavitation and aeration").
 //!
 //! `cargo run --release -p hiirs-sim --example cavitation_probe -- AIR_FRACTION SECONDS [P]`
 use hiirs_model::{HiirsParams, Suspension, VehicleParams};

@@ -20,8 +20,8 @@
 //!
 //! A node of volume `V` (changing at `V̇`) with net inflow `ΣQ` obeys the energy-consistent
 //! law `π̇ = [ΣQ − V̇ (1 + e(π)/π)] β_e / V` (`π = p − P` gauge), whose stored energy is
-//! exactly `V e(π)`, `e(π) = ∫₀^π s/β_e ds`: for `α = 0` it is the model's earlier
-//! `π̇ = (β/V)(ΣQ − V̇) − πV̇/(2V)`.
+//! exactly `V e(π)`, `e(π) = ∫₀^π s/β_e ds`: for `α = 0` it is the pure liquid's
+//! `π̇ = (β/V)(ΣQ − V̇) − πV̇/(2V)`, the energy-consistent form of the linear compliance.
 
 use serde::{Deserialize, Serialize};
 
@@ -197,7 +197,8 @@ impl Fluid {
     #[inline]
     pub fn pressure_rate(&self, pi: f64, volume: f64, volume_rate: f64, inflow: f64) -> f64 {
         if self.gas == 0.0 {
-            // The pure liquid, as written before the gas term existed.
+            // The pure liquid: constant `β`, no floor (the law written without the gas term,
+            // so that `α = 0` is that law bit for bit).
             return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / (2.0 * volume);
         }
         // Fixed volumes (nodes, manifolds) skip the volume-change term; with isothermal air
@@ -470,7 +471,7 @@ mod tests {
         assert_eq!(liquid.energy_density(1e6), 1e12 / 6e8);
     }
 
-    /// Without air the node law is the earlier pure-liquid one, bit for bit.
+    /// Without air the node law is the pure liquid's `(β/V)(ΣQ − V̇) − πV̇/(2V)`, bit for bit.
     #[test]
     fn pure_liquid_is_the_earlier_law() {
         let f = air(0.0, 1.0);

@@ -35,7 +35,7 @@ pub struct NonlinearParams {
     pub shared_motor: f64,
     /// Free (entrained) air per unit fluid volume at atmospheric pressure, `α` (default
     /// 0.005, the default of Simscape's isothermal-liquid domain). 0: the pure liquid of
-    /// constant bulk modulus, with no cavitation floor (the model before the gas term).
+    /// constant bulk modulus, with no cavitation floor.
     pub air_fraction: f64,
     /// Vapour pressure of the fluid `p_v`, Pa absolute: the floor the chamber pressures
     /// approach when pulled (default 1e3, assumed; see `docs/nonlinear.md`).

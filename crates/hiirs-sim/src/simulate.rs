@@ -708,8 +708,8 @@ mod tests {
     use super::*;
 
     /// `setup` gives the grid and the model `simulate` integrates: the record of another
-    /// integrator driven on it (here the own one, stepping exactly as `simulate` does)
-    /// lines up sample by sample.
+    /// integrator driven on it directly (`integrate_system`, stepping exactly as `simulate`
+    /// does) lines up sample by sample.
     #[test]
     fn setup_is_the_grid_and_model_simulate_integrates() {
         let mut s = Scenario::new(

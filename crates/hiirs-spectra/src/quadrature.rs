@@ -122,8 +122,8 @@ impl Node {
 #[derive(Debug, Clone)]
 pub struct LogGrid {
     edges: Vec<f64>,
-    /// [`LogGrid::initial_nodes`], computed once (each node's `exp` was a few per cent of an
-    /// integration of the half-car's densities).
+    /// [`LogGrid::initial_nodes`], computed once (an `exp` per node and integration costs a
+    /// few per cent of an integration of the half-car's densities).
     initial: Vec<[f64; NODES_PER_PANEL]>,
 }
 

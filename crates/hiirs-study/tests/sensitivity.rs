@@ -5,8 +5,8 @@ use hiirs_study::sensitivity::{screen, Method, SensitivitySettings, PAPER_PARAME
 use hiirs_study::{Silent, DEFAULT_SEED};
 
 /// The paper's screening (nine Table 3 parameters, r = 100, p = 4, seed 2023) with our model,
-/// printed beside Table 4. Asserted: what holds for our model over seeds 1–12 (checked when
-/// this test was written), not the paper's ranking, which our model only partly reproduces.
+/// printed beside Table 4. Asserted: what holds for our model over seeds 1–12, not the
+/// paper's ranking, which our model only partly reproduces.
 ///
 /// Why the rankings below are pins of our model's results and not a reference: no
 /// independent Morris ranking of this model exists, and the paper's Table 4 is exactly what

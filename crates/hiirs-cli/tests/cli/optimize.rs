@@ -235,7 +235,8 @@ fn bad_input_exits_with_code_2_and_one_line() {
 }
 
 /// Issue 15 item 6: one rule for bounds in every command, checked before the search starts
-/// (the range used to start and then fail with exit 1 at the first negative bore).
+/// (unchecked, a range reaching below zero would start the search and then fail with exit 1
+/// at the first negative bore).
 #[test]
 fn bounds_the_config_refuses_are_refused_up_front() {
     let o = hiirs(&[
