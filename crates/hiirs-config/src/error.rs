@@ -63,7 +63,7 @@ pub fn shorten(text: &str) -> String {
 
 /// Folds a multi-line message (such as the TOML parser's) to one line, each line cut to a
 /// readable length (the parser quotes the offending input line).
-pub(crate) fn one_line(text: &str) -> String {
+pub fn one_line(text: &str) -> String {
     text.lines()
         .map(|l| shorten(l.trim()))
         .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))

@@ -2,7 +2,9 @@
 //! The table is the single source of truth for parsing, `--set`, `hiirs config` and the
 //! `parameters` of every output.
 
-use crate::config::Config;
+use std::collections::BTreeMap;
+
+use crate::config::{Config, ParamValue};
 
 /// One numeric configuration key.
 #[derive(Debug, Clone, Copy)]
@@ -526,8 +528,41 @@ pub fn config_toml(config: &Config) -> String {
     out
 }
 
+/// A configuration as bare TOML tables, loadable with `--config`: every value of
+/// [`Config::values`] without units or meanings (`road.roughness` left out when `road.class`
+/// chooses the road), tables and keys in alphabetical order, after `header` as `#` comment
+/// lines. The compact form of a configuration a program derived (`hiirs calibrate`'s fitted
+/// config); [`config_toml`] is the commented form for a reader to edit.
+pub fn values_toml(config: &Config, header: &str) -> String {
+    let values = config.values();
+    let has_class = values.contains_key(ROAD_CLASS_KEY);
+    let mut tables: BTreeMap<&str, Vec<(&str, String)>> = BTreeMap::new();
+    for (key, value) in &values {
+        if has_class && key == "road.roughness" {
+            continue;
+        }
+        let (table, name) = key.rsplit_once('.').expect("config keys are dotted");
+        let text = match value {
+            ParamValue::Number(x) => format_value(*x),
+            ParamValue::Text(s) => format!("{s:?}"),
+        };
+        tables.entry(table).or_default().push((name, text));
+    }
+    let mut out = String::new();
+    for line in header.lines() {
+        out.push_str(&format!("# {line}\n"));
+    }
+    for (table, entries) in tables {
+        out.push_str(&format!("\n[{table}]\n"));
+        for (name, text) in entries {
+            out.push_str(&format!("{name} = {text}\n"));
+        }
+    }
+    out
+}
+
 /// A value as TOML prints it: always with a decimal point or exponent, shortest round-trip.
-pub(crate) fn format_value(v: f64) -> String {
+pub fn format_value(v: f64) -> String {
     let text = format!("{v:?}");
     if text.contains('.') || text.contains('e') || text.contains("inf") || text.contains("NaN") {
         text
@@ -552,6 +587,18 @@ mod tests {
             (spec.set)(&mut c, 1.0 + i as f64);
             assert_eq!((spec.get)(&c), 1.0 + i as f64, "{}", spec.key);
         }
+    }
+
+    #[test]
+    fn values_toml_loads_back_to_the_same_config_after_its_header() {
+        let mut config = Config::default();
+        config.apply_override("hiirs.pipe_length=3.5").unwrap();
+        config.apply_override("road.class=D").unwrap();
+        let text = values_toml(&config, "fitted\nby a test");
+        assert!(text.starts_with("# fitted\n# by a test\n\n["), "{text}");
+        assert!(!text.contains("roughness"), "{text}");
+        let back = Config::from_toml_str(&text, "values.toml").unwrap();
+        assert_eq!(back.values(), config.values());
     }
 
     #[test]

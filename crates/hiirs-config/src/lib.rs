@@ -19,5 +19,7 @@ mod error;
 mod keys;
 
 pub use config::{flatten_toml, Config, ParamValue};
-pub use error::{shorten, ConfigError};
-pub use keys::{config_toml, default_toml, key_spec, keys, nearest, suggest, KeySpec};
+pub use error::{one_line, shorten, ConfigError};
+pub use keys::{
+    config_toml, default_toml, format_value, key_spec, keys, nearest, suggest, values_toml, KeySpec,
+};
