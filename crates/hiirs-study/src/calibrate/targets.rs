@@ -17,9 +17,9 @@ pub const DEFAULT_UNCERTAINTY: f64 = 0.05;
 ///
 /// Not [`Index::ALL`]: that order lists roll before bounce, and the order of the residuals
 /// is part of the fit (the floating-point sums of the cost and of `JᵀJ`) and of every
-/// calibration output (`calibration.json`'s `residuals`, the report's residual table); the
-/// pressure margin is left out because it is the linear model's cavitation guard, not a
-/// quantity a paper or a test rig reports.
+/// calibration output (`calibration.json`'s `residuals`, the report's residual table). The
+/// pressure margin is left out: it is the linear model's guard against cavitation, not a
+/// measured index, and it may be negative, where a log error is undefined.
 pub const MEASUREMENT_ORDER: [Index; 5] = [
     Index::RideComfort,
     Index::RoadHolding,
