@@ -143,7 +143,11 @@ fn times_jw(omega: f64, x: C64) -> C64 {
     C64::new(-(omega * x.im), omega * x.re)
 }
 
-fn outer_add(m: &mut [[f64; 4]; 4], g: &[f64; 4], k: f64) {
+/// Adds `k g gᵀ` to `m`: the stiffness matrix of a spring `k` across the compression `g · y`
+/// of the degrees of freedom `y = [y_wl, y_wr, y_b, θ]` (a strut's `g_l` or `g_r`, or the
+/// anti-roll bar's twist `g_a` of Eq. 14; docs/model.md §1), or with `k = 1` the strut's
+/// geometry `g gᵀ` that its impedance multiplies.
+pub fn outer_add(m: &mut [[f64; 4]; 4], g: &[f64; 4], k: f64) {
     for i in 0..4 {
         for j in 0..4 {
             m[i][j] += k * g[i] * g[j];

@@ -20,12 +20,11 @@ pub const MAX_STEPS: f64 = 1e8;
 
 /// Steps per output sample at the defaults, an upper bound. Measured on the 66 s road at
 /// 512 Hz, attempted steps (accepted + rejected): with the explicit method 10.6 per sample
-/// for the HIIRS and 2.6 for the TS (with the BDF alone 8.1 and 2.5; the own TR-BDF2 took 11
-/// for the HIIRS).
+/// for the HIIRS and 2.6 for the TS (with the BDF alone 8.1 and 2.5).
 const STEPS_PER_SAMPLE: f64 = 12.0;
-/// Steps per period of the fastest hydraulic mode once it dominates, an upper bound (the
-/// own TR-BDF2 took 51–63 at β = 3e10 and 1e12 Pa; the BDF, stiffly stable on the fluid,
-/// 31 and 6.5 attempted steps per period on the 5 s road).
+/// Steps per period of the fastest hydraulic mode once it dominates, an upper bound (the BDF,
+/// stiffly stable on the fluid, takes 31 and 6.5 attempted steps per period at β = 3e10 and
+/// 1e12 Pa on the 5 s road).
 const STEPS_PER_HYDRAULIC_PERIOD: f64 = 60.0;
 /// Steps per period of a harmonic input faster than the output rate (the error control
 /// resolves it like any smooth oscillation).

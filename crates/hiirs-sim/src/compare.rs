@@ -96,8 +96,8 @@ pub struct Comparison {
 
 /// Two-sided 97.5 % quantile of Student's t with `df` degrees of freedom: the published
 /// 3-decimal table up to 30, above it the Cornish–Fisher expansion in `1/df` about the normal
-/// quantile (Abramowitz & Stegun 26.7.5, three terms: error about 1e-6 for df > 30; the
-/// former `1.96 + 2.37/df` was 0.002 low at df = 40).
+/// quantile (Abramowitz & Stegun 26.7.5, three terms: error about 1e-6 for df > 30, where the
+/// first correction alone, `1.96 + 2.37/df`, is 0.002 low at df = 40).
 pub fn student_t975(df: usize) -> f64 {
     const T: [f64; 30] = [
         12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365, 2.306, 2.262, 2.228, 2.201, 2.179, 2.160,

@@ -9,8 +9,9 @@
 //! as the step's three right-hand sides (`docs/nonlinear.md`, Speed); here a step's vector
 //! work is a few loops over the states.
 
-use super::EXPLICIT_PI;
-use super::{Integrand, Ode, Quadrature, Rhs, Segment, Settings, Stats, StepView, Stiffness};
+use super::rhs::Rhs;
+use super::stiffness::Stiffness;
+use super::{Integrand, Ode, Quadrature, Segment, Settings, Stats, StepView};
 use crate::SimError;
 
 /// Most stages of a [`Pair`].
@@ -96,6 +97,13 @@ const SSPRK43_EMBEDDED: [f64; MAX_STAGES] = {
     let b = [1.0 / 6.0, 1.0 / 6.0, 1.0 / 6.0, 0.5, 0.0];
     [b[0] - d0, b[1] - d1, b[2] - d2, b[3] - d3, b[4] - d4]
 };
+
+/// The explicit method's step-size controller, diffsol's `(integral, proportional)` gains
+/// over the order + 1: Gustafsson's PI controller (ACM TOMS 17, 1991), made for explicit
+/// methods whose steps sit at their stability limit, where the plain controller oscillates
+/// (on the HIIRS road it has half the plain controller's rejected steps, 24,138 against
+/// 44,189; `docs/nonlinear.md`).
+pub(super) const EXPLICIT_PI: (f64, f64) = (0.3, 0.4);
 
 /// What the controller's gains are divided by: diffsol's `order + 1`.
 const CONTROLLER_ORDER: f64 = 4.0;
