@@ -243,7 +243,9 @@ struct Job<'j, 'q, O: Ode> {
 }
 
 impl<O: Ode> Job<'_, '_, O> {
-    /// Integrates from `(t0, y0)` with `method` until `t_end` (or, explicitly, until stiff).
+    /// Integrates from `(t0, y0)` with `method` until `t_end` (or, explicitly, until stiff):
+    /// the explicit steps (`explicit`) under the stability watch (`stiffness`), or diffsol's
+    /// BDF ([`Job::implicit`], in `bdf`).
     fn run(
         &self,
         method: Method,

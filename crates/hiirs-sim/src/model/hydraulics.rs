@@ -196,7 +196,9 @@ impl Hydraulics {
     /// The two struts' chambers, nodes and pipes: their derivatives, the strut forces
     /// `A1π1 − A2π2`, and the check-valve flows into the HP and out of the LP manifold of each
     /// circuit (with, as `detail` asks, their dissipation and storage). The four chambers and
-    /// the four rectifier nodes go through the fluid's law side by side.
+    /// the four rectifier nodes go through the fluid's law side by side. Inlined into the
+    /// system's evaluation (another module), where `detail` is known at each call.
+    #[inline]
     pub(super) fn sides(
         &self,
         y: &[f64],
@@ -295,7 +297,8 @@ impl Hydraulics {
     }
 
     /// Each circuit's manifolds, accumulators and motor–generator: their derivatives and, when
-    /// `detail` asks, the harvested power, dissipation and storage.
+    /// `detail` asks, the harvested power, dissipation and storage. Inlined as [`Self::sides`].
+    #[inline]
     pub(super) fn circuits(
         &self,
         y: &[f64],
