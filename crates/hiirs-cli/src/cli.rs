@@ -375,20 +375,28 @@ where
     PossibleValuesParser::new(names).map(|s| s.parse::<T>().expect("a possible value"))
 }
 
-/// A suspension name: ts, arb or hiirs.
+/// A suspension name (the help lists them).
 fn suspension() -> impl TypedValueParser<Value = Suspension> {
-    PossibleValuesParser::new(["ts", "arb", "hiirs"])
-        .map(|s| hiirs_study::parse_suspension(&s).expect("a possible value"))
+    PossibleValuesParser::new(Suspension::ALL.map(|k| k.name()))
+        .map(|s| s.parse::<Suspension>().expect("a possible value"))
 }
 
-/// Suspensions chosen by `ts`, `arb`, `hiirs` or `all`.
+/// Suspensions chosen by one name or `all`.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub struct Suspensions(pub Vec<Suspension>);
 
-/// ts, arb, hiirs or all.
+/// The name that chooses every suspension.
+const ALL_SUSPENSIONS: &str = "all";
+
+/// One suspension name or `all` (the help lists them).
 fn suspensions() -> impl TypedValueParser<Value = Suspensions> {
-    PossibleValuesParser::new(["ts", "arb", "hiirs", "all"])
-        .map(|s| Suspensions(hiirs_study::parse_suspensions(&s).expect("a possible value")))
+    let names = Suspension::ALL.map(|k| k.name()).into_iter();
+    PossibleValuesParser::new(names.chain([ALL_SUSPENSIONS])).map(|s| {
+        Suspensions(match s.as_str() {
+            ALL_SUSPENSIONS => Suspension::ALL.to_vec(),
+            name => vec![name.parse().expect("a possible value")],
+        })
+    })
 }
 
 /// An index name.

@@ -13,6 +13,7 @@ pub mod progress;
 pub mod stdout;
 
 use clap::Parser;
+use hiirs_study::StudyError;
 
 use crate::stdout::{note, Stop};
 
@@ -25,7 +26,7 @@ where
     let cli = match cli::Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
-            note(&format!("hiirs: {}", one_line(&e.render().to_string())));
+            note(&format!("hiirs: {}", usage_error_line(&e.render().to_string())));
             return 2;
         }
         Err(e) => {
@@ -39,14 +40,25 @@ where
     match commands::dispatch(&cli) {
         Ok(()) | Err(Stop::ClosedPipe) => 0,
         Err(Stop::Error(e)) => {
-            note(&format!("hiirs: {}", shorten(&e.to_string())));
-            e.exit_code()
+            note(&format!("hiirs: {}", capped_line(&e.to_string())));
+            exit_code(&e)
         }
     }
 }
 
-/// clap's usage errors span several lines; keep to the one-line convention.
-fn one_line(text: &str) -> String {
+/// The process exit code of a command that fails with `e`: 2 for bad input, 1 for a
+/// failure during the run.
+pub fn exit_code(e: &StudyError) -> i32 {
+    if e.is_input() {
+        2
+    } else {
+        1
+    }
+}
+
+/// clap's usage errors span several lines (the error, a tip, the usage, a pointer to
+/// `--help`): the error and its tip on one line, without clap's `error: ` prefix.
+fn usage_error_line(text: &str) -> String {
     let line = text
         .lines()
         .map(str::trim)
@@ -55,11 +67,13 @@ fn one_line(text: &str) -> String {
         })
         .collect::<Vec<_>>()
         .join(" ");
-    shorten(line.trim_start_matches("error: "))
+    capped_line(line.trim_start_matches("error: "))
 }
 
-/// An error line of at most about 400 characters (a value echoed whole could be megabytes).
-fn shorten(text: &str) -> String {
+/// A whole error line of at most 400 characters, ending in how long it was when cut. The
+/// values a message echoes are already cut to 60 characters ([`hiirs_config::shorten`]);
+/// this caps what is left, such as a long path or a long list.
+fn capped_line(text: &str) -> String {
     const MAX: usize = 400;
     if text.chars().count() <= MAX {
         return text.to_string();

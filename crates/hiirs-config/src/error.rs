@@ -53,6 +53,12 @@ const MAX_ECHO: usize = 60;
 
 /// Cuts a text to at most 60 characters, ending in an ellipsis when cut, so that an error
 /// never echoes a huge value (a 50 MB `--set` value must not become a 50 MB stderr line).
+///
+/// ```
+/// assert_eq!(hiirs_config::shorten("0.05"), "0.05");
+/// let cut = hiirs_config::shorten(&"x".repeat(1000));
+/// assert_eq!((cut.chars().count(), cut.ends_with('…')), (60, true));
+/// ```
 pub fn shorten(text: &str) -> String {
     if text.chars().count() <= MAX_ECHO {
         return text.to_string();
@@ -61,9 +67,18 @@ pub fn shorten(text: &str) -> String {
     format!("{cut}…")
 }
 
-/// Folds a multi-line message (such as the TOML parser's) to one line, each line cut to a
-/// readable length (the parser quotes the offending input line).
-pub(crate) fn one_line(text: &str) -> String {
+/// Folds a multi-line message (such as the TOML parser's) to one line: its first eight
+/// non-empty lines, each cut by [`shorten`] (the parser quotes the offending input line),
+/// without the parser's caret drawing, joined by `; `.
+///
+/// ```
+/// let message = "TOML parse error at line 1, column 3\n  |\n1 | a =\n  |   ^\nexpected a value\n";
+/// assert_eq!(
+///     hiirs_config::one_line(message),
+///     "TOML parse error at line 1, column 3; 1 | a =; expected a value"
+/// );
+/// ```
+pub fn one_line(text: &str) -> String {
     text.lines()
         .map(|l| shorten(l.trim()))
         .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))

@@ -19,5 +19,5 @@ mod error;
 mod keys;
 
 pub use config::{flatten_toml, Config, ParamValue};
-pub use error::{shorten, ConfigError};
+pub use error::{one_line, shorten, ConfigError};
 pub use keys::{config_toml, default_toml, key_spec, keys, nearest, suggest, KeySpec};

@@ -32,7 +32,7 @@ pub use halfcar::{FrequencyResponse, HalfCar, ModalResponse, SolverPath};
 pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};
 pub use params::{
     AntiRollBarParams, BarGeometry, HiirsParams, SideParams, Suspension, SuspensionKind,
-    TraditionalParams, VehicleParams,
+    TraditionalParams, UnknownSuspension, VehicleParams,
 };
 pub use passive::{
     InerterDamper, MaxwellBranch, PassiveFamily, PassiveNetwork, PassiveStrut, MAX_MAXWELL_BRANCHES,

@@ -2,7 +2,10 @@
 //! and of docs/model.md §1 and §6. SI units throughout (the config layer converts nothing: it
 //! uses the same units).
 
+use std::str::FromStr;
+
 use serde::{Deserialize, Serialize};
+use thiserror::Error;
 
 use crate::ModelError;
 
@@ -366,7 +369,40 @@ impl SuspensionKind {
             SuspensionKind::Hiirs => "HIIRS",
         }
     }
+
+    /// The names of all three for a message: `ts, arb or hiirs`.
+    pub fn names_listed() -> String {
+        let names = Self::ALL.map(|k| k.name());
+        let (last, rest) = names.split_last().expect("three suspensions");
+        format!("{} or {last}", rest.join(", "))
+    }
 }
+
+/// Parses a suspension's [`name`](SuspensionKind::name), ignoring case and surrounding
+/// blanks.
+///
+/// ```
+/// use hiirs_model::SuspensionKind;
+/// assert_eq!(" HIIRS ".parse::<SuspensionKind>(), Ok(SuspensionKind::Hiirs));
+/// let e = "tss".parse::<SuspensionKind>().unwrap_err();
+/// assert_eq!(e.to_string(), "unknown suspension 'tss' (expected ts, arb or hiirs)");
+/// ```
+impl FromStr for SuspensionKind {
+    type Err = UnknownSuspension;
+
+    fn from_str(text: &str) -> Result<Self, Self::Err> {
+        let name = text.trim().to_ascii_lowercase();
+        Self::ALL
+            .into_iter()
+            .find(|k| k.name() == name)
+            .ok_or_else(|| UnknownSuspension(text.to_string()))
+    }
+}
+
+/// A text that names none of the suspensions; the message lists the names expected.
+#[derive(Debug, Clone, PartialEq, Eq, Error)]
+#[error("unknown suspension '{0}' (expected {names})", names = SuspensionKind::names_listed())]
+pub struct UnknownSuspension(pub String);
 
 /// A suspension with its parameters.
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]

@@ -56,7 +56,9 @@ fn mismatch(reason: impl Into<String>) -> OptimError {
 }
 
 /// Cuts a text to at most 60 characters with an ellipsis, so that an error never echoes a
-/// huge value.
+/// huge value. The same rule as `hiirs_config::shorten`, written here because the
+/// optimiser is generic and depends on no crate of the study's domain (and the config crate
+/// must not depend on the optimiser); the two agree character for character.
 pub(crate) fn shorten(text: &str) -> String {
     const MAX: usize = 60;
     if text.chars().count() <= MAX {

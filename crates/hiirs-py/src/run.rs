@@ -8,7 +8,7 @@ use std::sync::mpsc::{channel, RecvTimeoutError};
 use std::sync::{Mutex, Once};
 use std::time::Duration;
 
-use hiirs_study::{Progress, ProgressEvent, Silent, StudyError};
+use hiirs_study::{ErrorKind, Progress, ProgressEvent, Silent, StudyError};
 use pyo3::exceptions::{PyOSError, PyRuntimeError, PyValueError};
 use pyo3::prelude::*;
 
@@ -46,10 +46,10 @@ pub fn install_panic_hook() {
 /// keyword names of the Python call (`bounds`).
 pub fn to_py(e: StudyError) -> PyErr {
     let text = e.to_string().replace("--", "");
-    match e {
-        StudyError::Input(_) => PyValueError::new_err(text),
-        StudyError::Numerical(_) => NumericalError::new_err(text),
-        StudyError::Io(_) => PyOSError::new_err(text),
+    match e.kind() {
+        ErrorKind::Input => PyValueError::new_err(text),
+        ErrorKind::Numerical => NumericalError::new_err(text),
+        ErrorKind::Io => PyOSError::new_err(text),
     }
 }
 

@@ -4,7 +4,7 @@
 use axum::http::StatusCode;
 use axum::response::{IntoResponse, Response};
 use hiirs_config::ConfigError;
-use hiirs_study::StudyError;
+use hiirs_study::{ErrorKind, StudyError};
 use serde::Serialize;
 
 /// An API failure: 4xx for bad requests, 5xx only for failures of the server itself or of
@@ -56,10 +56,11 @@ impl ApiError {
     /// A study error: bad input is 422 (naming the key the message starts with, if any), a
     /// numerical failure 500 with its message, an I/O failure 500.
     pub fn study(e: &StudyError) -> Self {
-        match e {
-            StudyError::Input(m) => Self::with(422, key_in(m), m.clone()),
-            StudyError::Numerical(m) => Self::with(500, None, format!("numerical failure: {m}")),
-            StudyError::Io(m) => Self::with(500, None, m.clone()),
+        let m = e.to_string();
+        match e.kind() {
+            ErrorKind::Input => Self::with(422, key_in(&m), m),
+            ErrorKind::Numerical => Self::with(500, None, format!("numerical failure: {m}")),
+            ErrorKind::Io => Self::with(500, None, m),
         }
     }
 }

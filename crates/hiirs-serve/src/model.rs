@@ -61,7 +61,7 @@ pub fn parse_design(
     };
     let kind = match &request.suspension {
         None => Suspension::Hiirs,
-        Some(name) => hiirs_study::parse_suspension(name).map_err(|e| {
+        Some(name) => name.parse::<Suspension>().map_err(|e| {
             prefix(ApiError::with(
                 422,
                 Some("suspension".to_string()),

@@ -259,7 +259,8 @@ pub fn evaluate_kinds_batch(
 ) -> Result<Vec<KindRow>, StudyError> {
     let Some(column) = header.iter().position(|h| h == SUSPENSION_COLUMN) else {
         return Err(StudyError::Input(format!(
-            "the header needs a '{SUSPENSION_COLUMN}' column (ts, arb or hiirs per row)"
+            "the header needs a '{SUSPENSION_COLUMN}' column ({} per row)",
+            SuspensionKind::names_listed()
         )));
     };
     let keys: Vec<String> = without(header, column);
@@ -275,12 +276,15 @@ pub fn evaluate_kinds_batch(
             ))));
             continue;
         };
-        match crate::parse_suspension(name) {
+        match name.parse::<SuspensionKind>() {
             Ok(kind) => match groups.iter_mut().find(|(k, _)| *k == kind) {
                 Some((_, members)) => members.push(n),
                 None => groups.push((kind, vec![n])),
             },
-            Err(e) => results[n] = Some(Err(e.context(&format!("column '{SUSPENSION_COLUMN}'")))),
+            Err(e) => {
+                let e = StudyError::from(e).context(&format!("column '{SUSPENSION_COLUMN}'"));
+                results[n] = Some(Err(e));
+            }
         }
     }
     for (kind, members) in groups {

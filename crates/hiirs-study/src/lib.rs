@@ -34,7 +34,7 @@ pub mod stats;
 pub mod variable;
 
 pub use design::{Design, DesignEvaluator, DesignPoint};
-pub use error::StudyError;
+pub use error::{ErrorKind, StudyError};
 pub use hiirs_model::SuspensionKind as Suspension;
 pub use index::Index;
 pub use progress::{Progress, ProgressEvent, Silent};
@@ -42,25 +42,3 @@ pub use variable::{DesignVariable, KeyRule};
 
 /// The seed of every random draw unless one is given.
 pub const DEFAULT_SEED: u64 = 2023;
-
-/// Parses a suspension name (`ts`, `arb`, `hiirs`) or `all`.
-pub fn parse_suspensions(text: &str) -> Result<Vec<Suspension>, StudyError> {
-    let t = text.trim().to_ascii_lowercase();
-    if t == "all" {
-        return Ok(Suspension::ALL.to_vec());
-    }
-    parse_suspension(&t).map(|k| vec![k])
-}
-
-/// Parses a suspension name (`ts`, `arb`, `hiirs`).
-pub fn parse_suspension(text: &str) -> Result<Suspension, StudyError> {
-    let t = text.trim().to_ascii_lowercase();
-    Suspension::ALL
-        .into_iter()
-        .find(|k| k.name() == t)
-        .ok_or_else(|| {
-            StudyError::Input(format!(
-                "unknown suspension '{text}' (expected ts, arb or hiirs)"
-            ))
-        })
-}

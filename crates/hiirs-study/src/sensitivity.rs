@@ -329,7 +329,7 @@ impl SensitivitySettings {
 
     /// The parameter space.
     pub fn space(&self) -> Result<ParameterSpace, StudyError> {
-        ParameterSpace::new(self.parameters.clone()).map_err(|e| StudyError::Input(e.to_string()))
+        Ok(ParameterSpace::new(self.parameters.clone())?)
     }
 
     /// Config keys varied, in order.
@@ -495,7 +495,7 @@ pub fn screen(
     let tick = |_: usize| progress.advance(1);
     let progress = Some(&tick as &(dyn Fn(usize) + Sync));
     let bootstrap = BootstrapOptions::with_seed(settings.seed);
-    let sampling = |e: SensitivityError| StudyError::Input(e.to_string());
+    let sampling = StudyError::Sensitivity;
     let analysing = |e: SensitivityError| StudyError::Numerical(format!("analysis failed: {e}"));
     let (outputs, analysis) = match settings.method {
         Method::Morris => {

@@ -311,7 +311,7 @@ fn a_fitted_key_set_by_a_design_is_refused() {
         &Silent,
     )
     .unwrap_err();
-    assert_eq!(e.exit_code(), 2);
+    assert!(e.is_input(), "{e}");
     assert!(e.to_string().contains("being fitted"), "{e}");
     let t = Targets::from_toml_str(
         "[[case]]\nname = \"a\"\nmeasured = { harvested_power = 1 }\n",

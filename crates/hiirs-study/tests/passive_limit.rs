@@ -319,7 +319,7 @@ fn bad_settings_are_one_line_errors() {
     ] {
         let e = passive_limit(&config, &settings, &Silent).unwrap_err();
         assert!(matches!(e, StudyError::Input(_)), "{e}");
-        assert_eq!(e.exit_code(), 2);
+        assert!(e.is_input(), "{e}");
         let text = e.to_string();
         assert!(text.contains(key) && !text.contains('\n'), "{text}");
     }
