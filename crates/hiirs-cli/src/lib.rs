@@ -26,7 +26,10 @@ where
     let cli = match cli::Cli::try_parse_from(args) {
         Ok(cli) => cli,
         Err(e) if e.use_stderr() => {
-            note(&format!("hiirs: {}", usage_error_line(&e.render().to_string())));
+            note(&format!(
+                "hiirs: {}",
+                usage_error_line(&e.render().to_string())
+            ));
             return 2;
         }
         Err(e) => {
@@ -48,7 +51,7 @@ where
 
 /// The process exit code of a command that fails with `e`: 2 for bad input, 1 for a
 /// failure during the run.
-pub fn exit_code(e: &StudyError) -> i32 {
+fn exit_code(e: &StudyError) -> i32 {
     if e.is_input() {
         2
     } else {

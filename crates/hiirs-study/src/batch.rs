@@ -189,6 +189,13 @@ pub fn evaluate_population(
 
 /// The roads of a nonlinear evaluation: each design is simulated on the seeded random road of
 /// every seed, and its indices are the mean over the seeds.
+///
+/// ```
+/// use hiirs_study::batch::NonlinearSettings;
+/// let settings = NonlinearSettings::seeds(7, 3);
+/// assert_eq!(settings.seeds, [7, 8, 9]);
+/// assert_eq!(settings.duration, None); // the config's simulation.duration
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct NonlinearSettings {
     /// Seeds of the roads (at least one); the same seeds give the same numbers on any

@@ -20,6 +20,14 @@ pub enum Relation {
 }
 
 /// `index >= value` or `index <= value`.
+///
+/// ```
+/// use hiirs_study::constraint::{IndexConstraint, Relation};
+/// let c: IndexConstraint = "pressure_margin>=2e5".parse().unwrap();
+/// assert_eq!(c.relation, Relation::AtLeast);
+/// assert_eq!(c.to_string(), "pressure_margin>=200000");
+/// assert!("pressure_margin=2e5".parse::<IndexConstraint>().unwrap_err().is_input());
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
 pub struct IndexConstraint {
     /// The constrained index.

@@ -147,8 +147,13 @@ mod tests {
             e.to_string(),
             "design 3: the state became non-finite at t = 1.5 s"
         );
-        let e = StudyError::Io("cannot write x".into()).context("a").context("b");
-        assert_eq!((e.kind(), e.to_string()), (ErrorKind::Io, "b: a: cannot write x".into()));
+        let e = StudyError::Io("cannot write x".into())
+            .context("a")
+            .context("b");
+        assert_eq!(
+            (e.kind(), e.to_string()),
+            (ErrorKind::Io, "b: a: cannot write x".into())
+        );
     }
 
     #[test]

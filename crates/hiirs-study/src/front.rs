@@ -40,6 +40,12 @@ pub const OBJECTIVES: [Index; 3] = [
 ];
 
 /// Fixed normalisation bounds of the hypervolume.
+///
+/// ```
+/// use hiirs_study::front::HYPERVOLUME_BOUNDS;
+/// assert_eq!(HYPERVOLUME_BOUNDS.volume(), 2.5 * 3000.0 * 400.0);
+/// assert_eq!(HYPERVOLUME_BOUNDS.reference(), [3.0, 4500.0, -0.0]); // J3 maximised
+/// ```
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct HypervolumeBounds {
     /// Best (ideal side) value of J1, J2, J3.
@@ -70,6 +76,15 @@ impl HypervolumeBounds {
 }
 
 /// Everything that defines a Pareto run besides the base config.
+///
+/// ```
+/// use hiirs_study::front::{is_paper_case, ParetoSettings, HYPERVOLUME_BOUNDS};
+/// let settings = ParetoSettings::default();
+/// assert!(is_paper_case(&settings));
+/// let nsga2 = settings.nsga2_settings();
+/// assert_eq!(nsga2.population_size, settings.population);
+/// assert_eq!(nsga2.hypervolume_reference, Some(HYPERVOLUME_BOUNDS.reference()));
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct ParetoSettings {
     /// HIIRS design variables (default: R, D_c, q_m on the paper's ranges).
@@ -127,6 +142,17 @@ pub struct HypervolumePoint {
 }
 
 /// The result of [`pareto`].
+///
+/// ```
+/// use hiirs_study::front::{pareto, ParetoSettings};
+/// let settings = ParetoSettings { population: 4, generations: 1, ..ParetoSettings::default() };
+/// let report = pareto(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
+/// assert!(!report.front.is_empty());
+/// let (x1, x2) = (report.extreme(0), report.extreme(1));
+/// assert!(x1.indices.ride_comfort <= x2.indices.ride_comfort);
+/// assert!(x2.indices.road_holding <= x1.indices.road_holding);
+/// assert!((0.0..=1.0).contains(&report.hypervolume));
+/// ```
 #[derive(Debug, Clone)]
 pub struct ParetoReport {
     /// Settings (with the seed actually used).

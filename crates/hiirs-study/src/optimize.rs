@@ -94,6 +94,17 @@ pub fn variables_from_lists(
 }
 
 /// Everything that defines a single-objective run besides the base config.
+///
+/// ```
+/// use hiirs_study::optimize::OptimizeSettings;
+/// use hiirs_study::{Index, Suspension};
+/// let settings = OptimizeSettings::paper(Suspension::Hiirs, Index::RideComfort);
+/// assert!(settings.is_paper_case());
+/// assert_eq!(settings.variables.len(), 3); // R, D_c, q_m
+/// assert_eq!(settings.ga_settings().population_size, settings.population);
+/// let too_small = OptimizeSettings { population: 2, ..settings };
+/// assert!(too_small.check().unwrap_err().is_input());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct OptimizeSettings {
     /// The suspension.
@@ -174,6 +185,23 @@ pub fn check_sizes(population: usize, generations: usize) -> Result<(), StudyErr
 }
 
 /// The result of [`optimize`].
+///
+/// ```
+/// use hiirs_study::optimize::{optimize, OptimizeSettings};
+/// use hiirs_study::{Index, Silent, Suspension};
+/// let settings = OptimizeSettings {
+///     population: 4,
+///     generations: 1,
+///     ..OptimizeSettings::paper(Suspension::Ts, Index::RideComfort)
+/// };
+/// let report = optimize(&hiirs_config::Config::default(), &settings, &Silent).unwrap();
+/// assert_eq!(report.generations, 1);
+/// assert_eq!(report.history.len(), 2); // generations 0 and 1
+/// let (key, damping) = &report.best.design[0];
+/// assert_eq!(key, "traditional.damping");
+/// assert!((1000.0..=10000.0).contains(damping));
+/// assert!(report.paper.is_some()); // the paper's variables: Table 5 compares
+/// ```
 #[derive(Debug, Clone)]
 pub struct OptimizeReport {
     /// The settings of the run (with the seed actually used).
@@ -272,6 +300,14 @@ pub fn optimize(
 }
 
 /// The paper's values of one optimisation case (Tables 5, 6, 7 and §5.1.1).
+///
+/// ```
+/// use hiirs_study::optimize::paper_case;
+/// use hiirs_study::{Index, Suspension};
+/// let case = paper_case(Suspension::Hiirs, Index::RideComfort).unwrap();
+/// assert_eq!(case.best_value("ride_comfort"), Some(0.7938)); // Table 5
+/// assert!(case.initial_value("ride_comfort").unwrap() > 0.7938);
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct PaperCase {
     /// Where the values come from.

@@ -51,6 +51,18 @@ const POLISH_STEPS: [f64; 2] = [0.2, 0.005];
 const CAP_PENALTY: f64 = 20.0;
 
 /// How the limit is computed.
+///
+/// ```
+/// use hiirs_study::passive_limit::PassiveLimitSettings;
+/// assert!(PassiveLimitSettings::default().validate().is_ok());
+/// let settings = PassiveLimitSettings { branches: 4, ..Default::default() };
+/// let e = settings.validate().unwrap_err();
+/// assert!(e.is_input());
+/// assert_eq!(
+///     e.to_string(),
+///     "passive limit: branches = 4 is invalid: expected 1, 2 or 3 Maxwell branches"
+/// );
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PassiveLimitSettings {
     /// Per-side or modal networks.
@@ -147,6 +159,26 @@ pub struct CapPoint {
 }
 
 /// The passive-limit front of a family on one car and road.
+///
+/// A small search (one short NSGA-II run, no polishing), and a design placed against it:
+///
+/// ```
+/// use hiirs_study::passive_limit::{passive_limit, LimitPosition, PassiveLimitSettings};
+/// let settings = PassiveLimitSettings {
+///     population: 8,
+///     generations: 2,
+///     restarts: 1,
+///     polish_evaluations: 0,
+///     road_holding_caps: Some(vec![3000.0]),
+///     ..Default::default()
+/// };
+/// let config = hiirs_config::Config::default();
+/// let limit = passive_limit(&config, &settings, &hiirs_study::Silent).unwrap();
+/// assert!(limit.front.windows(2).all(|w| w[0].indices.road_holding <= w[1].indices.road_holding));
+/// assert_eq!(limit.best_ride_comfort_at.len(), 1);
+/// let place = limit.place(0.5, 1.0); // a road holding no passive strut reaches
+/// assert_eq!(place.position, LimitPosition::OutOfReach);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct PassiveLimit {
     /// The family searched.
@@ -575,6 +607,22 @@ pub struct PlacedDesign {
 
 /// What `hiirs bound` reports: the limit (its keys at the top level) and the designs placed
 /// against it (left out when there are none).
+///
+/// ```
+/// use hiirs_study::passive_limit::{passive_limit, BoundReport, PassiveLimitSettings};
+/// let settings = PassiveLimitSettings {
+///     population: 4,
+///     generations: 1,
+///     restarts: 1,
+///     polish_evaluations: 0,
+///     ..Default::default()
+/// };
+/// let config = hiirs_config::Config::default();
+/// let limit = passive_limit(&config, &settings, &hiirs_study::Silent).unwrap();
+/// let report = BoundReport { limit, designs: Vec::new() };
+/// let json = serde_json::to_value(&report).unwrap();
+/// assert!(json["front"].is_array() && json.get("designs").is_none());
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize)]
 pub struct BoundReport {
     /// The limit.

@@ -13,6 +13,19 @@ pub type NamedDesign = (String, Config, SuspensionKind);
 
 /// The spectra of several named designs on their config's road over `points` log-spaced
 /// frequencies of the band, in parallel, in the order given.
+///
+/// ```
+/// use hiirs_study::{response, Suspension};
+/// let config = hiirs_config::Config::default();
+/// let designs = [
+///     ("TS".to_string(), config.clone(), Suspension::Ts),
+///     ("HIIRS".to_string(), config, Suspension::Hiirs),
+/// ];
+/// let spectra = response::compute(&designs, 16).unwrap();
+/// assert_eq!(spectra[1].0, "HIIRS");
+/// assert_eq!(spectra[1].1.frequency.len(), 16);
+/// assert!(response::compute(&designs, 1).unwrap_err().is_input());
+/// ```
 pub fn compute(
     designs: &[NamedDesign],
     points: usize,

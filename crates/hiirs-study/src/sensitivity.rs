@@ -106,6 +106,21 @@ impl std::str::FromStr for Method {
 
 /// What a user asks of a sensitivity run, before defaults and checks: the fields of
 /// `hiirs sensitivity`'s options (`None`/empty: the default).
+///
+/// ```
+/// use hiirs_study::sensitivity::{Method, SensitivityRequest, SensitivitySettings};
+/// let request = SensitivityRequest {
+///     parameters: vec!["hiirs.cylinder_bore".into()],
+///     trajectories: Some(10),
+///     ..SensitivityRequest::default()
+/// };
+/// let settings = SensitivitySettings::from_request(&request).unwrap();
+/// assert_eq!(settings.keys(), ["hiirs.cylinder_bore"]);
+/// assert_eq!(settings.evaluations(), 10 * 2); // r (k + 1)
+/// let sobol_with_trajectories = SensitivityRequest { method: Method::Sobol, ..request };
+/// let e = SensitivitySettings::from_request(&sobol_with_trajectories).unwrap_err();
+/// assert!(e.is_input() && e.to_string().contains("--trajectories"), "{e}");
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SensitivityRequest {
     /// Morris or Sobol'.
@@ -148,6 +163,16 @@ impl Default for SensitivityRequest {
 }
 
 /// Everything that defines a sensitivity run (besides the base config).
+///
+/// ```
+/// use hiirs_study::sensitivity::{Method, SensitivitySettings};
+/// let paper = SensitivitySettings::default();
+/// assert!(paper.is_paper_table());
+/// assert_eq!(paper.evaluations(), 100 * (9 + 1)); // Morris, r = 100, nine parameters
+/// let sobol = SensitivitySettings { method: Method::Sobol, samples: 64, ..paper };
+/// assert_eq!(sobol.evaluations(), 64 * (9 + 2));
+/// assert!(sobol.check().is_ok());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SensitivitySettings {
     /// Morris or Sobol'.
@@ -192,7 +217,8 @@ impl Default for SensitivitySettings {
 }
 
 impl SensitivitySettings {
-    /// Settings from the command line; every bad value is a one-line [`StudyError::Input`].
+    /// Settings from the command line; every bad value is a one-line input error
+    /// ([`StudyError::is_input`]).
     pub fn from_request(args: &SensitivityRequest) -> Result<Self, StudyError> {
         let input = |m: String| Err(StudyError::Input(m));
         let morris = args.method == Method::Morris;
@@ -259,7 +285,8 @@ impl SensitivitySettings {
         Ok(settings)
     }
 
-    /// Checks the method's settings and the parameters (one-line [`StudyError::Input`]).
+    /// Checks the method's settings and the parameters (one-line input errors,
+    /// [`StudyError::is_input`]).
     pub fn check(&self) -> Result<(), StudyError> {
         let input = |m: String| Err(StudyError::Input(m));
         match self.method {
@@ -307,7 +334,8 @@ impl SensitivitySettings {
     }
 
     /// Checks the settings ([`SensitivitySettings::check`]), the base config, and that each
-    /// bound is a valid value of its key on the base design (one-line [`StudyError::Input`]).
+    /// bound is a valid value of its key on the base design (one-line input errors,
+    /// [`StudyError::is_input`]).
     pub fn check_base(&self, config: &Config) -> Result<(), StudyError> {
         self.check()?;
         config.validate()?;
@@ -380,6 +408,26 @@ pub enum Analysis {
 
 /// Result of [`screen`]: plain data, rendered by `hiirs_report::sensitivity` (its table,
 /// JSON and files).
+///
+/// ```
+/// use hiirs_study::sensitivity::{screen, Method, SensitivitySettings};
+/// use hiirs_sensitivity::Parameter;
+/// let settings = SensitivitySettings {
+///     parameters: vec![
+///         Parameter::uniform("hiirs.cylinder_bore", 0.03, 0.05),
+///         Parameter::uniform("hiirs.external_resistance", 1.0, 20.0),
+///     ],
+///     trajectories: 2,
+///     ..SensitivitySettings::default()
+/// };
+/// let report = screen(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
+/// assert_eq!(report.points().len(), settings.evaluations());
+/// assert_eq!(report.outputs.len(), settings.evaluations());
+/// let rows = report.morris_rows(0).unwrap();
+/// let shares: f64 = rows.iter().map(|r| r.share).sum();
+/// assert!((shares - 1.0).abs() < 1e-12);
+/// assert!(report.paper_shares(0).is_none()); // not the nine of Table 3
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SensitivityReport {
     /// The settings of the run.

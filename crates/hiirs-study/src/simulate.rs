@@ -67,6 +67,20 @@ pub fn parse_weighting(s: &str) -> Result<Weighting, String> {
 }
 
 /// What a user asks of one simulation (the options of `hiirs simulate`).
+///
+/// ```
+/// use hiirs_sim::InputSpec;
+/// use hiirs_study::simulate::{scenario, InputKind, SimulationRequest};
+/// let config = hiirs_config::Config::default();
+/// let request = SimulationRequest { input: InputKind::Sine, frequency: 1.5, ..Default::default() };
+/// let sine = scenario(&config, &request).unwrap();
+/// assert!(matches!(sine.input, InputSpec::Sine { frequency, .. } if frequency == 1.5));
+/// assert_eq!(sine.duration, 5.0); // a deterministic input's default
+/// let road = scenario(&config, &SimulationRequest::default()).unwrap();
+/// assert_eq!(road.duration, config.simulation.duration);
+/// let bad = SimulationRequest { frequency: -1.0, ..request };
+/// assert!(scenario(&config, &bad).unwrap_err().is_input());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct SimulationRequest {
     /// Suspension simulated.
@@ -234,6 +248,23 @@ pub fn compare_config(
 }
 
 /// The summary of one simulation (`hiirs simulate --json`, `summary.json`).
+///
+/// ```
+/// use hiirs_study::simulate::{scenario, simulate, InputKind, SimulationRequest, SimulationSummary};
+/// let config = hiirs_config::Config::default();
+/// let request = SimulationRequest {
+///     suspension: hiirs_study::Suspension::Ts,
+///     input: InputKind::Sine,
+///     duration: Some(0.5),
+///     ..Default::default()
+/// };
+/// let s = scenario(&config, &request).unwrap();
+/// let result = simulate(&s, &hiirs_study::Silent).unwrap();
+/// let summary = SimulationSummary::new(&result, &s, &config);
+/// assert_eq!(summary.duration, 0.5);
+/// assert!(summary.indices.ride_comfort > 0.0);
+/// assert_eq!(summary.parameters.len(), config.values().len());
+/// ```
 #[derive(Debug, Clone, Serialize)]
 pub struct SimulationSummary<'a> {
     /// Suspension simulated.
@@ -280,6 +311,16 @@ impl<'a> SimulationSummary<'a> {
 }
 
 /// A comparison with the config it ran on (`hiirs simulate --compare --json`).
+///
+/// ```
+/// use hiirs_study::simulate::{compare_config, ComparisonSummary};
+/// let config = hiirs_config::Config::default();
+/// let duration = 1.0 / config.band.f_min; // the shortest record the band allows
+/// let comparison = compare_config(&config, 2, 7, duration, &hiirs_study::Silent).unwrap();
+/// let summary = ComparisonSummary::new(&comparison, &config);
+/// assert_eq!((summary.seeds, summary.duration), (&[7, 8][..], duration));
+/// assert!(summary.hiirs.nonlinear.ride_comfort > 0.0);
+/// ```
 #[derive(Debug, Clone, Serialize)]
 pub struct ComparisonSummary<'a> {
     /// TS: linear, nonlinear mean, intervals.

@@ -1,5 +1,6 @@
 //! The one design-variable type, and the parsing of key lists and `KEY=LO:HI` ranges that
-//! every front end shares. Every bad value is a one-line [`StudyError::Input`].
+//! every front end shares. Every bad value is a one-line input error
+//! ([`StudyError::is_input`]).
 //!
 //! **Log space, one rule.** A variable whose range is positive and spans more than a decade
 //! (`lower > 0`, `upper / lower > 10`) may be searched in `ln x`
@@ -145,6 +146,15 @@ pub fn check_log_range(key: &str, lower: f64, what: &str) -> Result<(), StudyErr
 
 /// One design variable: a numeric config key searched on `[lower, upper]`, linearly or in
 /// `ln x`.
+///
+/// ```
+/// use hiirs_study::DesignVariable;
+/// let resistance = DesignVariable::scaled("hiirs.external_resistance", 0.5, 300.0);
+/// assert!(resistance.log); // 600× range: searched in ln R
+/// let (lo, hi) = resistance.search_bounds();
+/// assert!((lo - 0.5f64.ln()).abs() < 1e-15 && (hi - 300f64.ln()).abs() < 1e-15);
+/// assert!(!DesignVariable::scaled("hiirs.cylinder_bore", 0.01, 0.07).log);
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct DesignVariable {
     /// Config key, e.g. `hiirs.cylinder_bore`.

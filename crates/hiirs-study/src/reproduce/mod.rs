@@ -24,6 +24,13 @@ use crate::sensitivity::{self, SensitivityReport, SensitivitySettings};
 use crate::{response, simulate, Index, StudyError};
 
 /// The computational budget of a run.
+///
+/// ```
+/// use hiirs_study::reproduce::Budget;
+/// let (quick, full) = (Budget::quick(), Budget::full());
+/// assert!(quick.population < full.population && quick.nsga_generations < full.nsga_generations);
+/// assert_eq!(full.morris_trajectories, 100); // the paper's screening
+/// ```
 #[derive(Debug, Clone, PartialEq, Serialize, serde::Deserialize)]
 pub struct Budget {
     /// Morris trajectories `r`.
