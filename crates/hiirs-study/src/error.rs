@@ -19,7 +19,8 @@ pub enum StudyError {
     /// Bad user input the study itself finds: a key, a value, a setting, a file's content.
     #[error("{0}")]
     Input(String),
-    /// A numerical failure the study itself finds: a missing result, an empty front.
+    /// A failure during the run the study itself reports: a design that does not evaluate,
+    /// an analysis that fails, a missing result, an empty front.
     #[error("{0}")]
     Numerical(String),
     /// A file could not be read or written.
