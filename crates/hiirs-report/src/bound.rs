@@ -7,8 +7,8 @@ use hiirs_study::passive_limit::{BoundReport, LimitPosition, PassiveLimit, Place
 use hiirs_study::StudyError;
 
 use crate::chart::{Chart, Series, Style};
-use crate::csv_out::{csv_text, data_number};
-use crate::format::{fixed, number, percent};
+use crate::csv_out::csv_text;
+use crate::format::{data_number, fixed, number, percent};
 use crate::output::OutputDir;
 use crate::table::text_table;
 

@@ -3,14 +3,8 @@
 
 use hiirs_study::calibrate::{CalibrationReport, WEAK_DIRECTION};
 
-use crate::format::{percent, significant_padded};
+use crate::format::{calibration_value as num, percent};
 use crate::table::text_table;
-
-/// A number with four significant digits (trailing zeros kept), in exponent form outside
-/// `[1e-3, 1e5)`: the calibration tables' format.
-fn num(v: f64) -> String {
-    significant_padded(v, 4, 1e-3)
-}
 
 /// The readable report of a calibration: the fit, the parameters, the residuals and the
 /// identifiability of the parameters.

@@ -1,32 +1,10 @@
 //! CSV text of every output (the csv crate's quoting): a header and rows of cells, or of
-//! numbers written with every digit (shortest round-trip form, so a CSV reads back as the
-//! same `f64`). Data files never go through [`crate::format`], which rounds for reading.
+//! numbers written with every digit ([`data_number`]: shortest round-trip form, so a CSV
+//! reads back as the same `f64`), never with the rounding of the readable formatters.
 
-use hiirs_spectra::Indices;
 use hiirs_study::StudyError;
 
-/// Names of the index columns in CSV outputs (the indices' names in JSON), in the order of
-/// [`index_values`].
-pub const INDEX_COLUMNS: [&str; 6] = [
-    "ride_comfort",
-    "road_holding",
-    "harvested_power",
-    "harvested_power_separate",
-    "bounce_acceleration",
-    "roll_acceleration",
-];
-
-/// The values of [`INDEX_COLUMNS`] of one design.
-pub fn index_values(i: &Indices) -> [f64; 6] {
-    [
-        i.ride_comfort,
-        i.road_holding,
-        i.harvested_power,
-        i.harvested_power_separate,
-        i.bounce_acceleration,
-        i.roll_acceleration,
-    ]
-}
+use crate::format::data_number;
 
 fn failure(e: impl std::fmt::Display) -> StudyError {
     StudyError::Io(format!("cannot format CSV: {e}"))
@@ -81,12 +59,6 @@ where
     )
 }
 
-/// A number in a data file: the shortest text that reads back as the same `f64` (Rust's
-/// `Display`: `0.1`, `1e-7` as `0.0000001`, `NaN`, `inf`), as the outputs have always written.
-pub fn data_number(v: f64) -> String {
-    v.to_string()
-}
-
 fn finish(w: csv::Writer<Vec<u8>>) -> Result<String, StudyError> {
     let bytes = w.into_inner().map_err(failure)?;
     String::from_utf8(bytes).map_err(failure)
@@ -112,31 +84,6 @@ mod tests {
         assert!(matches!(e, StudyError::Io(_)), "{e}");
         assert!(e.to_string().contains("CSV"), "{e}");
         assert!(csv_rows([vec!["a", "b"], vec!["1", "2", "3"]]).is_err());
-    }
-
-    #[test]
-    fn index_columns_name_the_values_beside_them() {
-        let i = Indices {
-            ride_comfort: 1.0,
-            road_holding: 2.0,
-            road_holding_right: 3.0,
-            harvested_power: 4.0,
-            harvested_power_separate: 5.0,
-            bounce_acceleration: 6.0,
-            roll_acceleration: 7.0,
-            bounce_acceleration_unweighted: 8.0,
-            roll_acceleration_unweighted: 9.0,
-            motor_flow_rms: [10.0, 11.0],
-            motor_flow_correlation: 12.0,
-            strut_dissipated_power: 13.0,
-            chamber_pressure_rms: [0.0; 4],
-            pressure_margin: 0.0,
-            evaluations: 14,
-        };
-        let json = serde_json::to_value(i).unwrap();
-        for (name, value) in INDEX_COLUMNS.iter().zip(index_values(&i)) {
-            assert_eq!(json[name].as_f64(), Some(value), "{name}");
-        }
     }
 
     #[test]

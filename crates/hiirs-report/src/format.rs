@@ -1,6 +1,6 @@
-//! The one number formatter of every human-readable output (reports, tables, charts, the
-//! commands' text). Each function is the former formatter of one output, kept byte-identical
-//! for the numbers those outputs print, with two rules added for all of them:
+//! The one home of number formatting: every human-readable output (reports, tables, charts,
+//! the commands' text) and the numbers of the data files. The readable formatters share two
+//! rules:
 //!
 //! - a non-finite value is written [`NOT_AVAILABLE`] ("n/a"), never `NaN` or `inf`;
 //! - no number is written with more than [`MAX_DIGITS`] significant digits: a fixed-decimal
@@ -8,23 +8,25 @@
 //!   falls back to exponent form, and shortest round-trip forms are rounded to
 //!   [`MAX_DIGITS`] digits first.
 //!
-//! Data files (CSV, JSON, TOML) keep every digit and do not use this module: see
-//! [`crate::csv_out`].
+//! Data files (CSV, JSON, TOML) keep every digit instead, so that they read back as the
+//! same `f64`: [`data_number`].
 //!
-//! | former function | here |
+//! | output | function |
 //! |---|---|
-//! | report `doc::num` | [`number`] (= [`significant`]`(v, 4)`) |
-//! | report `doc::paper_num` | [`paper_number`] |
-//! | report `doc::percent`, calibrate `percent` | [`percent`] |
-//! | report `doc::pct` | [`percent_value`] |
-//! | report `sections::hz` | [`frequency_hz`] |
-//! | optimize `fmt_value` | [`significant_padded`]`(v, 4, 1e-2)` |
-//! | calibrate `num` | [`significant_padded`]`(v, 4, 1e-3)` |
-//! | optimize `fmt_bound` | [`bound`] |
-//! | chart `format_tick` | [`tick`] |
+//! | the report's numbers | [`number`] (= [`significant`]`(v, 4)`) |
+//! | the paper's values, the report's ranges | [`paper_number`] |
+//! | relative differences, calibration errors | [`percent`] |
+//! | values already in percent | [`percent_value`] |
+//! | frequencies | [`frequency_hz`] |
+//! | rank correlations | [`correlation`] |
+//! | designs and indices of `hiirs optimize` and `hiirs pareto` | [`table_value`] |
+//! | the tables of `hiirs calibrate` | [`calibration_value`] |
+//! | bounds of design variables | [`bound`] |
+//! | chart axis ticks | [`tick`] |
 //! | `format!("{:.4}", v)`, `{:.1}`, `{:.0}` … | [`fixed`]`(v, 4)` … |
 //! | `format!("{:+.3}", v)` … | [`signed`]`(v, 3)` … |
 //! | `format!("{:.4e}", v)` … | [`scientific`]`(v, 4)` … |
+//! | numbers in CSV files | [`data_number`] |
 
 /// The text of a value that cannot be shown: NaN or infinite.
 pub const NOT_AVAILABLE: &str = "n/a";
@@ -225,97 +227,84 @@ pub fn tick(v: f64) -> String {
     }
 }
 
+/// A design's value or an index in the tables of `hiirs optimize` and `hiirs pareto`: four
+/// significant digits with their trailing zeros, plain in `[1e-2, 1e5)`
+/// ([`significant_padded`]).
+pub fn table_value(v: f64) -> String {
+    significant_padded(v, 4, 1e-2)
+}
+
+/// A number in the tables of `hiirs calibrate`: four significant digits with their trailing
+/// zeros, plain in `[1e-3, 1e5)` ([`significant_padded`]).
+pub fn calibration_value(v: f64) -> String {
+    significant_padded(v, 4, 1e-3)
+}
+
+/// A rank correlation with its sign and three decimals (+0.512), [`NOT_AVAILABLE`] when it
+/// is undefined (`None`: a constant sample or too few points).
+pub fn correlation(rho: Option<f64>) -> String {
+    rho.map_or_else(|| NOT_AVAILABLE.into(), |r| signed(r, 3))
+}
+
+/// A number in a data file: the shortest text that reads back as the same `f64` (Rust's
+/// `Display`: `0.1`, `1e-7` as `0.0000001`, `NaN`, `inf`). Unlike the readable formatters
+/// it keeps every digit and writes non-finite values as Rust does, so that a file reads back
+/// exactly.
+pub fn data_number(v: f64) -> String {
+    v.to_string()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
 
-    /// The former `doc::num`, kept here verbatim as the reference the new one must match.
-    fn old_num(v: f64) -> String {
-        if !v.is_finite() {
-            return "n/a".into();
-        }
-        let a = v.abs();
-        if a == 0.0 {
-            return "0".into();
-        }
-        let exact = |short: String, full: String| {
-            if short.parse::<f64>().ok() == Some(v) {
-                short
-            } else {
-                full
-            }
-        };
-        if !(1e-3..1e5).contains(&a) {
-            let s = format!("{v:.3e}");
-            if let Some((mantissa, exp)) = s.split_once('e') {
-                let m = mantissa.trim_end_matches('0').trim_end_matches('.');
-                return exact(format!("{m}e{exp}"), s.clone());
-            }
-            return s;
-        }
-        let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-        let s = format!("{v:.digits$}");
-        if s.contains('.') {
-            exact(
-                s.trim_end_matches('0').trim_end_matches('.').to_string(),
-                s.clone(),
-            )
-        } else {
-            s
-        }
+    /// The decade of a finite non-zero `v`: the exponent Rust's `{:e}` writes (exact, where
+    /// `log10` may round a value just below a power of ten onto it).
+    fn decade(v: f64) -> i32 {
+        let text = format!("{v:e}");
+        text.split_once('e').unwrap().1.parse().unwrap()
     }
 
-    /// The former `optimize::fmt_value`.
-    fn old_fmt_value(v: f64) -> String {
+    /// Whether `log10(|v|)` is a whole number: `v` is a power of ten or so close to one that
+    /// `log10` rounds onto it. The formatters' decimals there are pinned by
+    /// [`written_cases_of_every_formatter`] instead of [`four_digits`].
+    fn on_a_power_of_ten(v: f64) -> bool {
+        v.abs().log10().fract() == 0.0
+    }
+
+    /// `v` with four significant digits as Rust writes it: `{:.3e}` outside `[plain_from,
+    /// 1e5)`, else `{:.d}` with the decimals of four digits in `v`'s decade (one more
+    /// digit when the rounding reaches the next decade, 9.99951 → 10.000); 0 is "0".
+    fn four_digits(v: f64, plain_from: f64) -> String {
         if v == 0.0 {
-            return "0".into();
-        }
-        let a = v.abs();
-        if (1e-2..1e5).contains(&a) {
-            let decimals = (3 - a.log10().floor() as i32).max(0) as usize;
+            "0".into()
+        } else if (plain_from..1e5).contains(&v.abs()) {
+            let decimals = (3 - decade(v)).max(0) as usize;
             format!("{v:.decimals$}")
         } else {
             format!("{v:.3e}")
         }
     }
 
-    /// The former `calibrate::num`.
-    fn old_calibrate_num(v: f64) -> String {
-        let a = v.abs();
-        if v == 0.0 {
-            "0".into()
-        } else if !(1e-3..1e5).contains(&a) {
-            format!("{v:.3e}")
-        } else {
-            let digits = (3 - a.log10().floor() as i32).max(0) as usize;
-            format!("{v:.digits$}")
+    /// `text` without the trailing zeros of its mantissa (and without a bare point).
+    fn without_trailing_zeros(text: &str) -> String {
+        let (mantissa, exponent) = match text.split_once('e') {
+            Some((m, e)) => (m, format!("e{e}")),
+            None => (text, String::new()),
+        };
+        if !mantissa.contains('.') {
+            return text.into();
         }
+        format!(
+            "{}{exponent}",
+            mantissa.trim_end_matches('0').trim_end_matches('.')
+        )
     }
 
-    /// The former `doc::paper_num` (and, with 1e6, `optimize::fmt_bound`).
-    fn old_shortest(v: f64, below: f64) -> String {
-        if !v.is_finite() {
-            return "n/a".into();
-        }
-        let a = v.abs();
-        if a != 0.0 && !(1e-3..below).contains(&a) {
-            format!("{v:e}")
-        } else {
-            format!("{v}")
-        }
-    }
-
-    /// The former `chart::format_tick`.
-    fn old_tick(v: f64) -> String {
-        let a = v.abs();
-        if a == 0.0 {
-            "0".into()
-        } else if (1e-2..1e5).contains(&a) {
-            let s = format!("{v:.3}");
-            s.trim_end_matches('0').trim_end_matches('.').to_string()
-        } else {
-            format!("{v:.1e}")
-        }
+    /// The value a text reads back as.
+    fn read(text: &str) -> f64 {
+        text.parse()
+            .unwrap_or_else(|_| panic!("{text} is not a number"))
     }
 
     /// Finite values across every magnitude a report prints, with signs, powers of ten and
@@ -380,54 +369,160 @@ mod tests {
     }
 
     #[test]
-    fn number_matches_the_former_report_formatter() {
+    fn number_reads_back_as_four_significant_digits_and_drops_only_exact_zeros() {
         for v in samples() {
-            assert_eq!(number(v), old_num(v), "{v:e}");
+            let text = number(v);
+            // The value of Rust's rounding to four significant digits.
+            assert_eq!(read(&text), read(&format!("{v:.3e}")), "{v:e}: {text}");
+            // Exponent form exactly outside [1e-3, 1e5).
+            let plain = v == 0.0 || (1e-3..1e5).contains(&v.abs());
+            assert_eq!(!text.contains('e'), plain, "{v:e}: {text}");
+            if on_a_power_of_ten(v) {
+                continue;
+            }
+            // Trailing zeros dropped exactly when the shorter text is the value itself.
+            let full = four_digits(v, 1e-3);
+            let short = without_trailing_zeros(&full);
+            let expected = if read(&short) == v { short } else { full };
+            assert_eq!(text, expected, "{v:e}");
         }
-        assert_eq!(number(1.0254), "1.025");
-        assert_eq!(number(2696.9), "2697");
-        assert_eq!(number(7.3e-5), "7.3e-5");
-        assert_eq!(number(47441.0), "47441");
-        assert_eq!(number(1.0004), "1.000");
-        assert_eq!(number(0.05), "0.05");
-        assert_eq!(number(0.0), "0");
-        assert_eq!(number(f64::NAN), "n/a");
     }
 
     #[test]
-    fn padded_numbers_match_the_former_command_formatters() {
+    fn padded_numbers_keep_four_significant_digits_and_their_zeros() {
         for v in samples() {
-            assert_eq!(significant_padded(v, 4, 1e-2), old_fmt_value(v), "{v:e}");
-            assert_eq!(
-                significant_padded(v, 4, 1e-3),
-                old_calibrate_num(v),
-                "{v:e}"
-            );
+            for plain_from in [1e-2, 1e-3] {
+                let text = significant_padded(v, 4, plain_from);
+                assert_eq!(read(&text), read(&format!("{v:.3e}")), "{v:e}: {text}");
+                let plain = v == 0.0 || (plain_from..1e5).contains(&v.abs());
+                assert_eq!(!text.contains('e'), plain, "{v:e}: {text}");
+                if !plain {
+                    assert_eq!(text, format!("{v:.3e}"), "{v:e}");
+                } else if !on_a_power_of_ten(v) {
+                    assert_eq!(text, four_digits(v, plain_from), "{v:e}");
+                }
+            }
+            assert_eq!(table_value(v), significant_padded(v, 4, 1e-2));
+            assert_eq!(calibration_value(v), significant_padded(v, 4, 1e-3));
         }
-        assert_eq!(significant_padded(1.0, 4, 1e-2), "1.000");
-        assert_eq!(significant_padded(0.005, 4, 1e-2), "5.000e-3");
-        assert_eq!(significant_padded(0.005, 4, 1e-3), "0.005000");
         assert_eq!(significant_padded(f64::INFINITY, 4, 1e-3), "n/a");
     }
 
     #[test]
-    fn shortest_forms_match_the_former_paper_and_bound_formatters() {
+    fn shortest_forms_are_rusts_round_trip_text_of_typed_values() {
         // Values typed with at most MAX_DIGITS digits, as a paper's table or a user's bound.
         let typed = [
             0.0, 1.0254, 2696.9, 7.3e-5, 47441.0, 0.7338, -7.35, 3.6, 5e-6, 300.0, 0.5, 1e6, 2.5e6,
             1.2e7, 123456.789, 0.000999, 1e-3, -11.25,
         ];
         for v in typed {
-            assert_eq!(paper_number(v), old_shortest(v, 1e7), "{v:e}");
-            assert_eq!(bound(v), old_shortest(v, 1e6), "{v:e}");
+            for (text, plain_below) in [(paper_number(v), 1e7), (bound(v), 1e6)] {
+                assert_eq!(read(&text), v, "{v:e} reads back");
+                let plain = v == 0.0 || (1e-3..plain_below).contains(&v.abs());
+                let rust = if plain {
+                    format!("{v}")
+                } else {
+                    format!("{v:e}")
+                };
+                assert_eq!(text, rust, "{v:e}");
+            }
         }
-        assert_eq!(paper_number(7.3e-5), "7.3e-5");
-        assert_eq!(paper_number(2.5e6), "2500000");
-        assert_eq!(bound(2.5e6), "2.5e6");
-        assert_eq!(bound(5e-6), "5e-6");
         // Computed values are rounded to MAX_DIGITS digits instead of 17.
         assert_eq!(paper_number(0.1 + 0.2), "0.3");
         assert_eq!(paper_number(1.0 / 3.0), "0.333333333333");
+    }
+
+    #[test]
+    fn tick_labels_round_to_three_decimals_or_one_in_exponent_form() {
+        for v in samples() {
+            let text = tick(v);
+            if v == 0.0 {
+                assert_eq!(text, "0");
+            } else if (1e-2..1e5).contains(&v.abs()) {
+                let three = format!("{v:.3}");
+                assert_eq!(read(&text), read(&three), "{v:e}: {text}");
+                assert!(three.starts_with(&text), "{v:e}: {text} of {three}");
+                assert!(!text.contains('e'), "{v:e}: {text}");
+                let decimals = text.split_once('.').map(|(_, d)| d);
+                assert!(
+                    decimals.is_none_or(|d| !d.is_empty() && !d.ends_with('0')),
+                    "{v:e}: {text}"
+                );
+            } else {
+                assert_eq!(text, format!("{v:.1e}"), "{v:e}");
+            }
+        }
+    }
+
+    #[test]
+    fn written_cases_of_every_formatter() {
+        // value, number, table_value, calibration_value, tick, paper_number, bound
+        #[rustfmt::skip]
+        let cases: [(f64, [&str; 6]); 26] = [
+            (0.0, ["0", "0", "0", "0", "0", "0"]),
+            (-0.0, ["0", "0", "0", "0", "-0", "-0"]),
+            (1.0, ["1", "1.000", "1.000", "1", "1", "1"]),
+            (1.0254, ["1.025", "1.025", "1.025", "1.025", "1.0254", "1.0254"]),
+            (1.0004, ["1.000", "1.000", "1.000", "1", "1.0004", "1.0004"]),
+            (2696.9, ["2697", "2697", "2697", "2696.9", "2696.9", "2696.9"]),
+            (47441.0, ["47441", "47441", "47441", "47441", "47441", "47441"]),
+            (7.3e-5, ["7.3e-5", "7.300e-5", "7.300e-5", "7.3e-5", "7.3e-5", "7.3e-5"]),
+            (0.05, ["0.05", "0.05000", "0.05000", "0.05", "0.05", "0.05"]),
+            (0.005, ["0.005", "5.000e-3", "0.005000", "5.0e-3", "0.005", "0.005"]),
+            (-0.1125, ["-0.1125", "-0.1125", "-0.1125", "-0.113", "-0.1125", "-0.1125"]),
+            (1.0 / 3.0, ["0.3333", "0.3333", "0.3333", "0.333", "0.333333333333", "0.333333333333"]),
+            (0.1 + 0.2, ["0.3000", "0.3000", "0.3000", "0.3", "0.3", "0.3"]),
+            (9.99951, ["10.000", "10.000", "10.000", "10", "9.99951", "9.99951"]),
+            (0.99996, ["1.0000", "1.0000", "1.0000", "1", "0.99996", "0.99996"]),
+            (99999.5, ["100000", "100000", "100000", "99999.5", "99999.5", "99999.5"]),
+            (0.00099999, ["1.000e-3", "1.000e-3", "1.000e-3", "1.0e-3", "9.9999e-4", "9.9999e-4"]),
+            (1e-3, ["0.001", "1.000e-3", "0.001000", "1.0e-3", "0.001", "0.001"]),
+            (1e3, ["1000", "1000", "1000", "1000", "1000", "1000"]),
+            (999.9999999999999, ["1000", "1000", "1000", "1000", "1000", "1000"]),
+            (1000.0000000000001, ["1000", "1000", "1000", "1000", "1000", "1000"]),
+            (1e5, ["1e5", "1.000e5", "1.000e5", "1.0e5", "100000", "100000"]),
+            (1e6, ["1e6", "1.000e6", "1.000e6", "1.0e6", "1000000", "1e6"]),
+            (123456.789, ["1.235e5", "1.235e5", "1.235e5", "1.2e5", "123456.789", "123456.789"]),
+            (5e-324, ["4.941e-324", "4.941e-324", "4.941e-324", "4.9e-324", "5e-324", "5e-324"]),
+            (1e300, ["1e300", "1.000e300", "1.000e300", "1.0e300", "1e300", "1e300"]),
+        ];
+        for (v, expected) in cases {
+            let written = [
+                number(v),
+                table_value(v),
+                calibration_value(v),
+                tick(v),
+                paper_number(v),
+                bound(v),
+            ];
+            assert_eq!(written, expected.map(String::from), "{v:e}");
+        }
+        assert_eq!(number(f64::NAN), "n/a");
+        assert_eq!(tick(2.5e-3), "2.5e-3");
+        assert_eq!(tick(12.5), "12.5");
+    }
+
+    #[test]
+    fn correlations_are_signed_with_three_decimals() {
+        assert_eq!(correlation(Some(0.5)), "+0.500");
+        assert_eq!(correlation(Some(-1.0)), "-1.000");
+        assert_eq!(correlation(Some(0.0)), "+0.000");
+        assert_eq!(correlation(None), "n/a");
+        for k in -1000..=1000 {
+            let r = f64::from(k) / 1000.0;
+            assert_eq!(correlation(Some(r)), format!("{r:+.3}"));
+        }
+    }
+
+    #[test]
+    fn data_numbers_keep_every_digit() {
+        for v in samples() {
+            assert_eq!(read(&data_number(v)), v, "{v:e}");
+        }
+        assert_eq!(data_number(1e-7), "0.0000001");
+        assert_eq!(data_number(0.1 + 0.2), "0.30000000000000004");
+        assert_eq!(data_number(f64::NAN), "NaN");
+        assert_eq!(data_number(f64::INFINITY), "inf");
     }
 
     #[test]
@@ -445,16 +540,11 @@ mod tests {
                 "{v:e}"
             );
         }
-        for v in samples() {
-            assert_eq!(tick(v), old_tick(v), "{v:e}");
-        }
         assert_eq!(percent(-0.0735), "-7.3 %");
         assert_eq!(percent(0.1), "+10.0 %");
         assert_eq!(percent_value(7.35), "7.35 %");
         assert_eq!(frequency_hz(3.6), "3.60 Hz");
         assert_eq!(signed(0.5, 2), "+0.50");
-        assert_eq!(tick(2.5e-3), "2.5e-3");
-        assert_eq!(tick(12.5), "12.5");
     }
 
     #[test]

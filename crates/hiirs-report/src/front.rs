@@ -4,14 +4,12 @@
 use hiirs_spectra::ResponseSpectra;
 use hiirs_study::design::DesignPoint;
 use hiirs_study::front::{is_paper_case, ParetoReport, PAPER_TABLE8};
-use hiirs_study::{paper, StudyError};
-
-use crate::optimize::fmt_value;
+use hiirs_study::{paper, Index, StudyError};
 
 use crate::chart::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
 use crate::csv_out::csv_rows;
-
-use crate::indices::{index_values, INDEX_COLUMNS};
+use crate::format::{correlation, data_number, table_value};
+use crate::indices::{index_column_names, index_values, IndexColumn};
 use crate::output::OutputDir;
 use crate::response;
 use crate::table::text_table;
@@ -28,23 +26,15 @@ fn conflict_word(conflict: Option<bool>) -> &'static str {
     }
 }
 
-const TABLE_ROWS: [&str; 6] = [
-    "bounce_acceleration",
-    "roll_acceleration",
-    "ride_comfort",
-    "road_holding",
-    "harvested_power",
-    "harvested_power_separate",
+/// The index rows of Table 8, in the paper's order.
+const TABLE_ROWS: [IndexColumn; 6] = [
+    IndexColumn::Index(Index::BounceAcceleration),
+    IndexColumn::Index(Index::RollAcceleration),
+    IndexColumn::Index(Index::RideComfort),
+    IndexColumn::Index(Index::RoadHolding),
+    IndexColumn::Index(Index::HarvestedPower),
+    IndexColumn::HarvestedPowerSeparate,
 ];
-
-fn index_value(p: &DesignPoint, key: &str) -> f64 {
-    let values = index_values(&p.indices);
-    INDEX_COLUMNS
-        .iter()
-        .position(|c| *c == key)
-        .map(|k| values[k])
-        .expect("known index")
-}
 
 fn paper_value(k: usize, key: &str) -> Option<f64> {
     PAPER_TABLE8[k]
@@ -64,20 +54,20 @@ pub fn table8_rows(report: &ParetoReport) -> (Vec<String>, Vec<Vec<String>>) {
         header.extend(["paper X1", "paper X2", "paper X3"].map(String::from));
     }
     let mut rows = Vec::new();
-    let cell = |v: Option<f64>| v.map(fmt_value).unwrap_or_else(|| "—".into());
+    let cell = |v: Option<f64>| v.map(table_value).unwrap_or_else(|| "—".into());
     for (i, v) in report.settings.variables.iter().enumerate() {
         let mut row = vec![format!("{} ({})", v.symbol(), v.key)];
-        row.extend((0..3).map(|k| fmt_value(report.extreme(k).design[i].1)));
+        row.extend((0..3).map(|k| table_value(report.extreme(k).design[i].1)));
         if paper {
             row.extend((0..3).map(|k| cell(paper_value(k, &v.key))));
         }
         rows.push(row);
     }
-    for key in TABLE_ROWS {
-        let mut row = vec![key.to_string()];
-        row.extend((0..3).map(|k| fmt_value(index_value(report.extreme(k), key))));
+    for column in TABLE_ROWS {
+        let mut row = vec![column.key().to_string()];
+        row.extend((0..3).map(|k| table_value(column.value(&report.extreme(k).indices))));
         if paper {
-            row.extend((0..3).map(|k| cell(paper_value(k, key))));
+            row.extend((0..3).map(|k| cell(paper_value(k, column.key()))));
         }
         rows.push(row);
     }
@@ -108,9 +98,7 @@ pub fn render_table(report: &ParetoReport) -> String {
             "  {} vs {}: ρ = {} ({}; paper: {})\n",
             c.a.key(),
             c.b.key(),
-            c.spearman
-                .map(|r| format!("{r:+.3}"))
-                .unwrap_or_else(|| "n/a".into()),
+            correlation(c.spearman),
             conflict_word(c.conflict),
             conflict_word(paper::conflict(c.a, c.b)),
         ));
@@ -166,13 +154,13 @@ fn write_front(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyEr
         .collect();
     let mut rows = vec![{
         let mut h = keys.clone();
-        h.extend(INDEX_COLUMNS.iter().map(|c| c.to_string()));
+        h.extend(index_column_names().map(String::from));
         h.push("seed".into());
         h
     }];
     for p in &report.front {
-        let mut row: Vec<String> = p.design.iter().map(|(_, v)| v.to_string()).collect();
-        row.extend(index_values(&p.indices).iter().map(|v| v.to_string()));
+        let mut row: Vec<String> = p.design.iter().map(|&(_, v)| data_number(v)).collect();
+        row.extend(index_values(&p.indices).map(data_number));
         row.push(seed.clone());
         rows.push(row);
     }
@@ -255,8 +243,8 @@ fn write_power(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyEr
     for k in 0..3 {
         rows.push(vec![
             format!("X{}", k + 1),
-            ours[k].to_string(),
-            theirs[k].to_string(),
+            data_number(ours[k]),
+            data_number(theirs[k]),
             seed.clone(),
         ]);
     }
@@ -290,7 +278,7 @@ fn write_hypervolume(out: &mut OutputDir, report: &ParetoReport) -> Result<(), S
         rows.push(vec![
             h.generation.to_string(),
             h.evaluations.to_string(),
-            h.hypervolume.to_string(),
+            data_number(h.hypervolume),
             seed.clone(),
         ]);
     }

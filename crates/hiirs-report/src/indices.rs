@@ -2,10 +2,59 @@
 
 use hiirs_model::SuspensionKind;
 use hiirs_spectra::Indices;
+use hiirs_study::Index;
 
+use crate::format::data_number;
 use crate::table::text_table;
 
-pub use crate::csv_out::{index_values, INDEX_COLUMNS};
+/// A column of the index outputs (CSV files): one of the study's [`Index`]es, or the
+/// harvested power with one motor per side (docs/model.md §5), which no study optimises and
+/// [`Index`] does not list.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum IndexColumn {
+    /// An index of the study.
+    Index(Index),
+    /// J3 with a motor on each side instead of the shared one, W.
+    HarvestedPowerSeparate,
+}
+
+impl IndexColumn {
+    /// The column's name: the index's key, its name in JSON.
+    pub fn key(self) -> &'static str {
+        match self {
+            IndexColumn::Index(index) => index.key(),
+            IndexColumn::HarvestedPowerSeparate => "harvested_power_separate",
+        }
+    }
+
+    /// The column's value in a design's indices.
+    pub fn value(self, i: &Indices) -> f64 {
+        match self {
+            IndexColumn::Index(index) => index.value(i),
+            IndexColumn::HarvestedPowerSeparate => i.harvested_power_separate,
+        }
+    }
+}
+
+/// The index columns of the CSV outputs, in their order.
+pub const INDEX_COLUMNS: [IndexColumn; 6] = [
+    IndexColumn::Index(Index::RideComfort),
+    IndexColumn::Index(Index::RoadHolding),
+    IndexColumn::Index(Index::HarvestedPower),
+    IndexColumn::HarvestedPowerSeparate,
+    IndexColumn::Index(Index::BounceAcceleration),
+    IndexColumn::Index(Index::RollAcceleration),
+];
+
+/// The names of [`INDEX_COLUMNS`] (the header of the index columns).
+pub fn index_column_names() -> [&'static str; 6] {
+    INDEX_COLUMNS.map(IndexColumn::key)
+}
+
+/// The values of [`INDEX_COLUMNS`] of one design.
+pub fn index_values(i: &Indices) -> [f64; 6] {
+    INDEX_COLUMNS.map(|column| column.value(i))
+}
 
 /// The readable table of `hiirs evaluate`.
 pub fn indices_table(results: &[(SuspensionKind, Indices)]) -> String {
@@ -69,7 +118,7 @@ pub fn batch_csv(
 ) -> Result<Vec<u8>, hiirs_study::StudyError> {
     let mut columns = header.to_vec();
     columns.push("suspension".into());
-    columns.extend(INDEX_COLUMNS.iter().map(|c| c.to_string()));
+    columns.extend(index_column_names().map(String::from));
     columns.push("error".into());
     let mut out = vec![columns];
     for ((values, result), message) in rows.iter().zip(results).zip(messages) {
@@ -78,7 +127,7 @@ pub fn batch_csv(
                 for (kind, indices) in per_kind {
                     let mut record = values.clone();
                     record.push(kind.name().into());
-                    record.extend(index_values(indices).iter().map(|v| v.to_string()));
+                    record.extend(index_values(indices).map(data_number));
                     record.push(String::new());
                     out.push(record);
                 }
@@ -94,4 +143,34 @@ pub fn batch_csv(
         }
     }
     Ok(crate::csv_out::csv_rows(&out)?.into_bytes())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn index_columns_name_the_values_beside_them() {
+        let i = Indices {
+            ride_comfort: 1.0,
+            road_holding: 2.0,
+            road_holding_right: 3.0,
+            harvested_power: 4.0,
+            harvested_power_separate: 5.0,
+            bounce_acceleration: 6.0,
+            roll_acceleration: 7.0,
+            bounce_acceleration_unweighted: 8.0,
+            roll_acceleration_unweighted: 9.0,
+            motor_flow_rms: [10.0, 11.0],
+            motor_flow_correlation: 12.0,
+            strut_dissipated_power: 13.0,
+            chamber_pressure_rms: [0.0; 4],
+            pressure_margin: 0.0,
+            evaluations: 14,
+        };
+        let json = serde_json::to_value(i).unwrap();
+        for (name, value) in index_column_names().iter().zip(index_values(&i)) {
+            assert_eq!(json[name].as_f64(), Some(value), "{name}");
+        }
+    }
 }

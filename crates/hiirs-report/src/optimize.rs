@@ -5,12 +5,7 @@ use hiirs_model::SuspensionKind;
 use hiirs_study::optimize::OptimizeReport;
 use hiirs_study::Index;
 
-use crate::format::{bound as fmt_bound, significant_padded};
-
-/// A value of a design or an index in the commands' tables: four significant digits.
-pub fn fmt_value(v: f64) -> String {
-    significant_padded(v, 4, 1e-2)
-}
+use crate::format::{bound as fmt_bound, table_value};
 use crate::table::text_table;
 
 /// The readable report of `hiirs optimize`: the initial and the optimised design with their
@@ -33,7 +28,7 @@ pub fn render_table(report: &OptimizeReport) -> String {
     if paper.is_some() {
         header.extend(["paper initial", "paper optimised"]);
     }
-    let cell = |v: Option<f64>| v.map(fmt_value).unwrap_or_else(|| "—".into());
+    let cell = |v: Option<f64>| v.map(table_value).unwrap_or_else(|| "—".into());
     let mut rows: Vec<Vec<String>> = Vec::new();
     for (k, v) in s.variables.iter().enumerate() {
         let mut row = vec![
@@ -44,8 +39,8 @@ pub fn render_table(report: &OptimizeReport) -> String {
                 fmt_bound(v.upper),
                 if v.log { " log" } else { "" }
             ),
-            fmt_value(report.initial.design[k].1),
-            fmt_value(report.best.design[k].1),
+            table_value(report.initial.design[k].1),
+            table_value(report.best.design[k].1),
         ];
         if let Some(p) = paper {
             row.push(cell(p.initial_value(&v.key)));
@@ -61,8 +56,8 @@ pub fn render_table(report: &OptimizeReport) -> String {
         let mut row = vec![
             format!("{}{}", o.label(), if o == s.objective { " *" } else { "" }),
             String::new(),
-            fmt_value(o.value(&report.initial.indices)),
-            fmt_value(o.value(&report.best.indices)),
+            table_value(o.value(&report.initial.indices)),
+            table_value(o.value(&report.best.indices)),
         ];
         if let Some(p) = paper {
             row.push(cell(p.initial_value(o.key())));

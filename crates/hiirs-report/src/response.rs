@@ -6,6 +6,7 @@ use hiirs_spectra::ResponseSpectra;
 use hiirs_study::StudyError;
 
 use crate::chart::{Chart, Series};
+use crate::format::data_number;
 use crate::output::OutputDir;
 
 /// File-name-safe form of a design name.
@@ -198,10 +199,10 @@ pub fn frf_csv(s: &ResponseSpectra) -> Result<String, StudyError> {
     }
     w.write_record(&header).map_err(csv_failure)?;
     for k in 0..s.frequency.len() {
-        let mut row = vec![s.frequency[k].to_string()];
+        let mut row = vec![data_number(s.frequency[k])];
         for dof in 0..4 {
             for input in 0..2 {
-                row.push(s.magnitude[dof][input][k].to_string());
+                row.push(data_number(s.magnitude[dof][input][k]));
             }
         }
         w.write_record(&row).map_err(csv_failure)?;

@@ -2,22 +2,15 @@
 //! Table 4, and the files of `--out` (Fig. 4).
 
 use hiirs_study::sensitivity::{
-    design_json, paper_parameter, scale_name, Analysis, Method, SensitivityReport,
+    design_json, scale_name, short_name, Analysis, Method, SensitivityReport,
 };
 use hiirs_study::StudyError;
 
 use crate::chart::{bar_with_cumulative, BarChart};
 use crate::csv_out::csv_rows;
+use crate::format::data_number;
 use crate::output::OutputDir;
 use crate::table::text_table;
-
-/// Short label of a key for tables and charts: the paper's symbol, else the last segment.
-pub fn short_name(key: &str) -> String {
-    match paper_parameter(key) {
-        Some(p) => p.symbol.to_string(),
-        None => key.rsplit('.').next().unwrap_or(key).to_string(),
-    }
-}
 
 /// The readable tables: one per objective, parameters sorted by rank (Morris) or by ST
 /// (Sobol'), with the paper's Table 4 share beside ours for the paper's screening.
@@ -170,8 +163,8 @@ fn sample_rows(report: &SensitivityReport) -> Vec<Vec<String>> {
     }];
     for (i, (point, output)) in report.points().iter().zip(&report.outputs).enumerate() {
         let mut row = vec![i.to_string(), (i / group_len).to_string(), seed.clone()];
-        row.extend(point.iter().map(|v| v.to_string()));
-        row.extend(output.iter().map(|v| v.to_string()));
+        row.extend(point.iter().map(|&v| data_number(v)));
+        row.extend(output.iter().map(|&v| data_number(v)));
         rows.push(row);
     }
     rows
@@ -215,17 +208,17 @@ fn morris_rows(report: &SensitivityReport) -> Vec<Vec<String>> {
                 objective.key().to_string(),
                 r.key.clone(),
                 short_name(&r.key),
-                r.mu.to_string(),
-                r.mu_star.to_string(),
-                r.sigma.to_string(),
-                r.mu_star_conf.to_string(),
-                r.share.to_string(),
+                data_number(r.mu),
+                data_number(r.mu_star),
+                data_number(r.sigma),
+                data_number(r.mu_star_conf),
+                data_number(r.share),
                 r.rank.to_string(),
-                r.cumulative_share.to_string(),
+                data_number(r.cumulative_share),
                 seed.clone(),
             ];
             if let Some(p) = &paper_shares {
-                row.push(p[i].to_string());
+                row.push(data_number(p[i]));
             }
             rows.push(row);
         }
@@ -260,10 +253,10 @@ fn sobol_rows(
                 objective.key().to_string(),
                 key.clone(),
                 short_name(key),
-                idx.first_order[i].to_string(),
-                idx.first_order_conf[i].to_string(),
-                idx.total_order[i].to_string(),
-                idx.total_order_conf[i].to_string(),
+                data_number(idx.first_order[i]),
+                data_number(idx.first_order_conf[i]),
+                data_number(idx.total_order[i]),
+                data_number(idx.total_order_conf[i]),
                 seed.clone(),
             ]);
         }

@@ -1,4 +1,4 @@
-//! The rendering of the passive limit (issue 16): the JSON of `hiirs bound --json`, its
+//! The rendering of the passive limit: the JSON of `hiirs bound --json`, its
 //! text and files, and the report's section "The passive limit" with a figure that draws its
 //! data, its placement table and its scorecard line.
 

@@ -2,8 +2,6 @@
 //! study's results and claims ([`build_document`]), and every file of the report folder
 //! ([`write_report`]), among them `claims.json`, every claim of the report as data.
 
-mod passive;
-mod physical;
 mod sections;
 
 pub use hiirs_study::reproduce::claims::peaks;
@@ -16,7 +14,8 @@ use hiirs_study::StudyError;
 
 use crate::csv_out::csv_text;
 use crate::doc::{self, Document};
-use crate::indices::{index_values, INDEX_COLUMNS};
+use crate::format::data_number;
+use crate::indices::{index_column_names, index_values};
 use crate::output::OutputDir;
 use crate::{html, markdown, response, sensitivity};
 
@@ -65,15 +64,15 @@ pub fn write_report(
     ];
     for d in &designs {
         let mut row = vec![d.label.clone(), d.kind.name().to_string()];
-        row.extend(keys.iter().map(|k| d.value(k).to_string()));
-        row.extend(index_values(&d.indices).iter().map(|v| v.to_string()));
+        row.extend(keys.iter().map(|k| data_number(d.value(k))));
+        row.extend(index_values(&d.indices).map(data_number));
         row.push(d.evaluations.to_string());
         row.push(results.seed.to_string());
         rows.push(row);
     }
     let mut header = vec!["design", "suspension"];
     header.extend(keys);
-    header.extend(INDEX_COLUMNS);
+    header.extend(index_column_names());
     header.extend(["evaluations", "seed"]);
     out.write("designs.csv", csv_text(&header, &rows)?.as_bytes())?;
     // The front.
@@ -85,8 +84,8 @@ pub fn write_report(
         .enumerate()
         .map(|(n, (p, i))| {
             let mut row = vec![n.to_string()];
-            row.extend(p.iter().map(|v| v.to_string()));
-            row.extend(index_values(i).iter().map(|v| v.to_string()));
+            row.extend(p.iter().map(|&v| data_number(v)));
+            row.extend(index_values(i).map(data_number));
             row.push(
                 results
                     .front
@@ -101,7 +100,7 @@ pub fn write_report(
         .collect();
     let mut header = vec!["point"];
     header.extend(paper::HIIRS_KEYS);
-    header.extend(INDEX_COLUMNS);
+    header.extend(index_column_names());
     header.push("pick");
     out.write("pareto_front.csv", csv_text(&header, &rows)?.as_bytes())?;
     // Spectra.

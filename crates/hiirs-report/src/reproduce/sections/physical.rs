@@ -1,7 +1,6 @@
 //! The section "Physical validity": the chambers' pressure margin of the HIIRS designs (ours
 //! and the paper's), the front constrained to a positive margin, and the optima judged by the
-//! nonlinear model, and the anti-roll bar's optima with the paper's and a physical bar
-//! (issue 13).
+//! nonlinear model, and the anti-roll bar's optima with the paper's and a physical bar.
 
 use hiirs_model::BarGeometry;
 use hiirs_study::reproduce::claims::physical_claims;
@@ -13,7 +12,7 @@ use crate::chart::grouped_bars;
 use crate::doc::{Block, Cell, Figure, Section, Table};
 use crate::format::number as num;
 
-use super::sections::verdict_row;
+use super::verdict_row;
 
 /// The section, or `None` when the run has no physical checks.
 pub fn section(r: &Results) -> Result<Option<Section>, StudyError> {

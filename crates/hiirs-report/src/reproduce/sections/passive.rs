@@ -1,4 +1,4 @@
-//! The report's section "The passive limit" (issue 16): the best ride comfort any passive
+//! The report's section "The passive limit": the best ride comfort any passive
 //! strut network reaches at each road holding, per side and modal, against our optima and
 //! front and the paper's HIIRS results.
 
