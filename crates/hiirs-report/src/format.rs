@@ -301,6 +301,16 @@ mod tests {
         )
     }
 
+    /// `v` rounded as Rust rounds it to four significant digits (`{:.3e}`), or to a whole
+    /// number (`{:.0}`) when a `plain` form has more integer digits than four.
+    fn rounded(v: f64, plain: bool) -> f64 {
+        if plain && v.abs() >= 1e4 {
+            read(&format!("{v:.0}"))
+        } else {
+            read(&format!("{v:.3e}"))
+        }
+    }
+
     /// The value a text reads back as.
     fn read(text: &str) -> f64 {
         text.parse()
@@ -372,11 +382,10 @@ mod tests {
     fn number_reads_back_as_four_significant_digits_and_drops_only_exact_zeros() {
         for v in samples() {
             let text = number(v);
-            // The value of Rust's rounding to four significant digits.
-            assert_eq!(read(&text), read(&format!("{v:.3e}")), "{v:e}: {text}");
             // Exponent form exactly outside [1e-3, 1e5).
             let plain = v == 0.0 || (1e-3..1e5).contains(&v.abs());
             assert_eq!(!text.contains('e'), plain, "{v:e}: {text}");
+            assert_eq!(read(&text), rounded(v, plain), "{v:e}: {text}");
             if on_a_power_of_ten(v) {
                 continue;
             }
@@ -393,9 +402,9 @@ mod tests {
         for v in samples() {
             for plain_from in [1e-2, 1e-3] {
                 let text = significant_padded(v, 4, plain_from);
-                assert_eq!(read(&text), read(&format!("{v:.3e}")), "{v:e}: {text}");
                 let plain = v == 0.0 || (plain_from..1e5).contains(&v.abs());
                 assert_eq!(!text.contains('e'), plain, "{v:e}: {text}");
+                assert_eq!(read(&text), rounded(v, plain), "{v:e}: {text}");
                 if !plain {
                     assert_eq!(text, format!("{v:.3e}"), "{v:e}");
                 } else if !on_a_power_of_ten(v) {
