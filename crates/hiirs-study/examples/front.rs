@@ -6,7 +6,7 @@
 //! `cargo run -p hiirs-study --release --example front`
 
 use hiirs_config::Config;
-use hiirs_study::front::{pareto, ParetoSettings};
+use hiirs_study::front::{pareto, Extreme, ParetoSettings};
 use hiirs_study::{Index, Silent, StudyError};
 
 fn main() -> Result<(), StudyError> {
@@ -22,8 +22,8 @@ fn main() -> Result<(), StudyError> {
         report.evaluations,
         settings.seed
     );
-    for k in 0..3 {
-        let x = report.extreme(k);
+    for which in Extreme::ALL {
+        let x = report.extreme(which);
         let design: Vec<String> = x
             .design
             .iter()
@@ -33,7 +33,12 @@ fn main() -> Result<(), StudyError> {
             .iter()
             .map(|i| format!("{} {:.4} {}", i.symbol(), i.value(&x.indices), i.unit()))
             .collect();
-        println!("X{}: {}; {}", k + 1, design.join(", "), indices.join(", "));
+        println!(
+            "{}: {}; {}",
+            which.name(),
+            design.join(", "),
+            indices.join(", ")
+        );
     }
     for c in &report.correlations {
         let rho = c

@@ -151,9 +151,46 @@ pub struct ParetoReport {
 }
 
 impl ParetoReport {
+    /// The front's design best in one objective (the paper's X1, X2 or X3).
+    pub fn extreme(&self, which: Extreme) -> &DesignPoint {
+        &self.front[self.extremes[which as usize]]
+    }
+}
+
+/// The three extremes of the front that the paper's Table 8 reports, in its order.
+///
+/// ```
+/// use hiirs_study::front::Extreme;
+/// use hiirs_study::Index;
+/// assert_eq!(Extreme::MostPower.name(), "X3");
+/// assert_eq!(Extreme::BestRoadHolding.objective(), Index::RoadHolding);
+/// ```
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Extreme {
+    /// X1, the design with the best ride comfort J1.
+    BestRideComfort = 0,
+    /// X2, the design with the best road holding J2.
+    BestRoadHolding = 1,
+    /// X3, the design that harvests the most power J3.
+    MostPower = 2,
+}
+
+impl Extreme {
     /// X1, X2, X3.
-    pub fn extreme(&self, k: usize) -> &DesignPoint {
-        &self.front[self.extremes[k]]
+    pub const ALL: [Extreme; 3] = [
+        Extreme::BestRideComfort,
+        Extreme::BestRoadHolding,
+        Extreme::MostPower,
+    ];
+
+    /// The paper's name, `X1`, `X2` or `X3`.
+    pub fn name(self) -> &'static str {
+        ["X1", "X2", "X3"][self as usize]
+    }
+
+    /// The objective this design is best in.
+    pub fn objective(self) -> Index {
+        Index::PAPER[self as usize]
     }
 }
 
@@ -344,9 +381,9 @@ pub fn extreme_spectra(
 ) -> Result<Vec<(String, hiirs_spectra::ResponseSpectra)>, StudyError> {
     let designs = crate::design::DesignEvaluator::new(config, &[])?;
     let mut named = Vec::new();
-    for k in 0..3 {
-        let c = designs.config_of(&report.extreme(k).design)?;
-        named.push((format!("X{}", k + 1), c, SuspensionKind::Hiirs));
+    for x in Extreme::ALL {
+        let c = designs.config_of(&report.extreme(x).design)?;
+        named.push((x.name().to_string(), c, SuspensionKind::Hiirs));
     }
     let c = designs.config_of(&report.ts_optima[0].design)?;
     named.push(("optimised TS".to_string(), c, SuspensionKind::Ts));
@@ -404,9 +441,9 @@ impl Serialize for ParetoReport {
             variables: &st.variables,
             front: &self.front,
             extremes: Extremes {
-                ride_comfort: self.extreme(0),
-                road_holding: self.extreme(1),
-                harvested_power: self.extreme(2),
+                ride_comfort: self.extreme(Extreme::BestRideComfort),
+                road_holding: self.extreme(Extreme::BestRoadHolding),
+                harvested_power: self.extreme(Extreme::MostPower),
             },
             hypervolume: self.hypervolume,
             hypervolume_bounds: Bounds {

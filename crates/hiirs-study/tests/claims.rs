@@ -8,7 +8,7 @@ use hiirs_config::Config;
 use hiirs_spectra::Indices;
 use hiirs_study::reproduce::claims::{conclusions, Claim};
 use hiirs_study::reproduce::{compute, Budget, Results};
-use hiirs_study::Silent;
+use hiirs_study::{DesignPoint, Silent};
 
 /// One `--quick` run, shared: the cases below only change its indices.
 fn base() -> &'static Results {
@@ -69,7 +69,7 @@ fn the_damping_trade_off_follows_the_optimised_dampings() {
     let mut r = base().clone();
     let c0 = 3800.0;
     assert_eq!(r.initial[0].value("traditional.damping"), c0);
-    let set = |d: &mut hiirs_study::reproduce::Design, c: f64| {
+    let set = |d: &mut hiirs_study::reproduce::EvaluatedDesign, c: f64| {
         let i = d
             .keys
             .iter()
@@ -93,16 +93,23 @@ fn the_damping_trade_off_follows_the_optimised_dampings() {
 #[test]
 fn the_front_claims_follow_the_rank_correlations() {
     let mut r = base().clone();
-    let template = r.front.indices[0];
-    let design = |j1: f64, j2: f64, j3: f64| Indices {
-        ride_comfort: j1,
-        road_holding: j2,
-        harvested_power: j3,
-        ..template
+    let template = r.front.front[0].clone();
+    let design = |j1: f64, j2: f64, j3: f64| DesignPoint {
+        design: vec![
+            ("hiirs.external_resistance".into(), 10.0),
+            ("hiirs.cylinder_bore".into(), 0.04),
+            ("hiirs.motor_displacement".into(), 2e-5),
+        ],
+        indices: Indices {
+            ride_comfort: j1,
+            road_holding: j2,
+            harvested_power: j3,
+            ..template.indices
+        },
     };
     let ts_j1 = r.ride.ts.indices.ride_comfort;
     let ts_j2 = r.road.ts.indices.road_holding;
-    let front = |power: [f64; 5]| -> Vec<Indices> {
+    let front = |power: [f64; 5]| -> Vec<DesignPoint> {
         (0..5)
             .map(|k| {
                 let k = k as f64;
@@ -114,33 +121,32 @@ fn the_front_claims_follow_the_rank_correlations() {
             })
             .collect()
     };
-    r.front.indices = front([100.0, 150.0, 200.0, 250.0, 300.0]);
-    r.front.params = vec![[10.0, 0.04, 2e-5]; 5];
-    r.front.picks = [0, 4, 4];
+    r.front.front = front([100.0, 150.0, 200.0, 250.0, 300.0]);
+    r.front.extremes = [0, 4, 4];
     assert!(verdict(&r, "j1-j2-conflict"));
     assert!(verdict(&r, "j1-j3-conflict"));
     assert!(verdict(&r, "j2-j3-conflict"));
     // X1 → X2 → X3 must rise strictly: X2 = X3 does not.
     assert!(!verdict(&r, "power-rises-x1-x3"));
-    r.front.picks = [0, 2, 4];
+    r.front.extremes = [0, 2, 4];
     assert!(verdict(&r, "power-rises-x1-x3"));
     // No design beats the optimised TS in both J1 and J2 ...
     assert!(!verdict(&r, "front-beats-ts"));
     // ... until one does (and harvests energy).
-    r.front.indices[2].ride_comfort = 0.99 * ts_j1;
-    r.front.indices[2].road_holding = 0.99 * ts_j2;
+    r.front.front[2].indices.ride_comfort = 0.99 * ts_j1;
+    r.front.front[2].indices.road_holding = 0.99 * ts_j2;
     assert!(verdict(&r, "front-beats-ts"));
-    r.front.indices[2].harvested_power = 0.0;
+    r.front.front[2].indices.harvested_power = 0.0;
     assert!(!verdict(&r, "front-beats-ts"));
 
-    r.front.indices = front([300.0, 250.0, 200.0, 150.0, 100.0]);
+    r.front.front = front([300.0, 250.0, 200.0, 150.0, 100.0]);
     assert!(verdict(&r, "j1-j2-conflict"));
     assert!(!verdict(&r, "j1-j3-conflict"));
     assert!(!verdict(&r, "j2-j3-conflict"));
     assert!(!verdict(&r, "power-rises-x1-x3"));
     // J1 and J2 rising together do not conflict: the paper's claim is refuted.
-    for (k, i) in r.front.indices.iter_mut().enumerate() {
-        i.road_holding = ts_j2 * (1.0 + 0.1 * k as f64);
+    for (k, d) in r.front.front.iter_mut().enumerate() {
+        d.indices.road_holding = ts_j2 * (1.0 + 0.1 * k as f64);
     }
     assert!(!verdict(&r, "j1-j2-conflict"));
 }

@@ -4,7 +4,7 @@
 
 use hiirs_config::Config;
 use hiirs_optim::minimize_scalar;
-use hiirs_study::front::{pareto, ParetoSettings, PAPER_TABLE8};
+use hiirs_study::front::{pareto, Extreme, ParetoSettings, PAPER_TABLE8};
 use hiirs_study::optimize::{
     default_variables, optimize, paper_case, OptimizeReport, OptimizeSettings,
 };
@@ -314,8 +314,8 @@ fn the_pareto_front_is_non_dominated_and_its_extremes_are_the_best() {
         report.hypervolume
     );
     let names = ["X1 (best J1)", "X2 (best J2)", "X3 (best J3)"];
-    for k in 0..3 {
-        let p = report.extreme(k);
+    for (k, which) in Extreme::ALL.into_iter().enumerate() {
+        let p = report.extreme(which);
         let paper = &PAPER_TABLE8[k];
         eprintln!(
             "{}: {:?} J1 {:.4} (paper {}) J2 {:.1} (paper {}) J3 {:.2} (paper {})",
@@ -348,7 +348,7 @@ fn the_pareto_front_is_non_dominated_and_its_extremes_are_the_best() {
     assert_eq!(report.correlations[1].conflict, Some(true));
     assert!(report.correlations[1].spearman.unwrap() > 0.0);
     let [ride, road] = &report.ts_optima;
-    let x3 = report.extreme(2);
+    let x3 = report.extreme(Extreme::MostPower);
     eprintln!(
         "X3 improvement over the optimised TS: J1 {:+.1} %, J2 {:+.1} % (paper +7.35 %, +11.25 %)",
         pct(x3.indices.ride_comfort, ride.indices.ride_comfort),

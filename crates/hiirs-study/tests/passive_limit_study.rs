@@ -71,8 +71,8 @@ fn our_optima_and_front_lie_inside_the_modal_limit() {
             i.road_holding,
         );
     }
-    assert!(r.front.indices.len() >= 3);
-    for (k, i) in r.front.indices.iter().enumerate() {
+    assert!(r.front.front.len() >= 3);
+    for (k, i) in r.front.front.iter().map(|d| &d.indices).enumerate() {
         assert_within(
             modal,
             &format!("front design {k}"),

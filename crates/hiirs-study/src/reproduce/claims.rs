@@ -22,7 +22,8 @@ pub mod peaks;
 use hiirs_model::SuspensionKind;
 use serde::{Deserialize, Serialize};
 
-use super::{Design, Results, ARB_KEYS, TS_KEY};
+use super::{EvaluatedDesign, Results, ARB_KEYS, TS_KEY};
+use crate::front::Extreme;
 use crate::passive_limit::LimitPosition;
 use crate::stats::Correlation;
 use crate::{paper, Index, StudyError};
@@ -102,7 +103,7 @@ impl Claims {
             figures: figure_claims(r)?,
             tables: table_claims(r),
             conclusions: conclusions(r),
-            correlations: Correlation::paper_pairs(&r.front.indices),
+            correlations: Correlation::paper_pairs(&front_indices(r)),
         })
     }
 
@@ -154,10 +155,22 @@ fn claim(id: &str, statement: &str, ours: Vec<Part>, agrees: bool) -> Claim {
     }
 }
 
-/// Our three most influential parameters (symbols) and their cumulative share for the
-/// paper objective `o` of the run's screening.
-pub fn top3(r: &Results, o: usize) -> (Vec<String>, f64) {
-    let mut rows = r.sensitivity.morris_rows(o).unwrap_or_default();
+/// The indices of the designs on the run's front, in its order.
+pub fn front_indices(r: &Results) -> Vec<hiirs_spectra::Indices> {
+    r.front.front.iter().map(|d| d.indices).collect()
+}
+
+/// Our three most influential parameters (symbols) and their cumulative share for one
+/// objective of the run's screening (none if the screening did not rank it).
+pub fn top3(r: &Results, objective: Index) -> (Vec<String>, f64) {
+    let position = r
+        .sensitivity
+        .objectives
+        .iter()
+        .position(|&o| o == objective);
+    let mut rows = position
+        .and_then(|o| r.sensitivity.morris_rows(o))
+        .unwrap_or_default();
     rows.sort_by_key(|row| row.rank);
     let top: Vec<String> = rows
         .iter()
@@ -183,8 +196,11 @@ fn joined<T>(items: &[T], each: impl Fn(&str, &T) -> Vec<Part>) -> Vec<Part> {
 }
 
 fn sensitivity_claims(r: &Results) -> Vec<Claim> {
-    let tops: Vec<(Vec<String>, f64)> = (0..r.sensitivity.objectives.len())
-        .map(|o| top3(r, o))
+    let tops: Vec<(Vec<String>, f64)> = r
+        .sensitivity
+        .objectives
+        .iter()
+        .map(|&o| top3(r, o))
         .collect();
     let key3 = ["D_c", "q_m", "R"];
     let all_key = tops
@@ -247,9 +263,9 @@ fn values(prefix: &str, items: &[(&str, f64)], each: &str, last: &str) -> Vec<Pa
 
 fn optimum_claims(r: &Results) -> Vec<Claim> {
     let (ride, road) = (&r.ride, &r.road);
-    let j1 = |d: &Design| d.indices.ride_comfort;
-    let j2 = |d: &Design| d.indices.road_holding;
-    let roll = |d: &Design| d.indices.roll_acceleration;
+    let j1 = |d: &EvaluatedDesign| d.indices.ride_comfort;
+    let j2 = |d: &EvaluatedDesign| d.indices.road_holding;
+    let roll = |d: &EvaluatedDesign| d.indices.roll_acceleration;
     let c_ride = [ride.ts.value(TS_KEY), ride.arb.value(ARB_KEYS[1])];
     let c_road = [road.ts.value(TS_KEY), road.arb.value(ARB_KEYS[1])];
     let c0 = r
@@ -314,7 +330,7 @@ fn optimum_claims(r: &Results) -> Vec<Claim> {
 
 fn front_claims(r: &Results) -> Vec<Claim> {
     let mut claims = Vec::new();
-    for c in Correlation::paper_pairs(&r.front.indices) {
+    for c in Correlation::paper_pairs(&front_indices(r)) {
         let Some(paper_conflict) = paper::conflict(c.a, c.b) else {
             continue;
         };
@@ -338,15 +354,16 @@ fn front_claims(r: &Results) -> Vec<Claim> {
     let ts_j2 = r.road.ts.indices.road_holding;
     let better = r
         .front
-        .indices
+        .front
         .iter()
+        .map(|d| &d.indices)
         .filter(|i| i.ride_comfort < ts_j1 && i.road_holding < ts_j2 && i.harvested_power > 0.0)
         .count();
     claims.push(claim(
         "front-beats-ts",
         "The front has HIIRS designs better than the optimised TS in both ride comfort and road holding that also harvest energy.",
         vec![
-            text(format!("{better} of {} front designs have J1 < ", r.front.indices.len())),
+            text(format!("{better} of {} front designs have J1 < ", r.front.front.len())),
             Part::Number(ts_j1),
             text(" and J2 < "),
             Part::Number(ts_j2),
@@ -354,9 +371,9 @@ fn front_claims(r: &Results) -> Vec<Claim> {
         ],
         better > 0,
     ));
-    let p: Vec<f64> = (0..3)
-        .map(|k| Index::HarvestedPower.value(&r.front.pick(k).1))
-        .collect();
+    let p: Vec<f64> = Extreme::ALL
+        .map(|x| Index::HarvestedPower.value(&r.front.extreme(x).indices))
+        .to_vec();
     claims.push(claim(
         "power-rises-x1-x3",
         "The harvested power rises from X1 to X2 to X3.",
@@ -533,10 +550,10 @@ fn initial(r: &Results, kind: SuspensionKind) -> f64 {
 /// roll advantage of §5.1.1 and the front's claims of §5.2 (`claims-front`).
 pub fn table_claims(r: &Results) -> Vec<Claim> {
     let (ride, road) = (&r.ride, &r.road);
-    let j1 = |d: &Design| d.indices.ride_comfort;
-    let j2 = |d: &Design| d.indices.road_holding;
-    let roll = |d: &Design| d.indices.roll_acceleration;
-    let x3 = r.front.pick(2).1;
+    let j1 = |d: &EvaluatedDesign| d.indices.ride_comfort;
+    let j2 = |d: &EvaluatedDesign| d.indices.road_holding;
+    let roll = |d: &EvaluatedDesign| d.indices.roll_acceleration;
+    let x3 = r.front.extreme(Extreme::MostPower).indices;
     vec![
         number_claim(
             "ride-comfort-hiirs-vs-ts",

@@ -15,7 +15,8 @@ use hiirs_spectra::{Indices, ResponseSpectra};
 use serde::Serialize;
 
 use crate::design::DesignEvaluator;
-use crate::front::{self, ParetoSettings};
+use crate::design::DesignPoint;
+use crate::front::{self, Extreme, ParetoReport, ParetoSettings};
 use crate::optimize::{self, OptimizeSettings};
 use crate::paper;
 use crate::passive_limit::{passive_limit, PassiveLimit, PassiveLimitSettings};
@@ -166,7 +167,7 @@ fn passive_limits(
 
 /// One evaluated design.
 #[derive(Debug, Clone)]
-pub struct Design {
+pub struct EvaluatedDesign {
     /// Name in tables, figures and file names.
     pub label: String,
     /// The suspension.
@@ -183,7 +184,7 @@ pub struct Design {
     pub evaluations: usize,
 }
 
-impl Design {
+impl EvaluatedDesign {
     /// The value of an optimised key, or the config's value.
     pub fn value(&self, key: &str) -> f64 {
         self.keys
@@ -198,36 +199,11 @@ impl Design {
 #[derive(Debug, Clone)]
 pub struct Optima {
     /// Traditional suspension.
-    pub ts: Design,
+    pub ts: EvaluatedDesign,
     /// Anti-roll bar.
-    pub arb: Design,
+    pub arb: EvaluatedDesign,
     /// HIIRS.
-    pub hiirs: Design,
-}
-
-/// The three-objective NSGA-II front (J1, J2 minimised, J3 maximised) over (R, D_c, q_m).
-#[derive(Debug, Clone)]
-pub struct Front {
-    /// Non-dominated designs: (R, D_c, q_m).
-    pub params: Vec<[f64; 3]>,
-    /// Their indices.
-    pub indices: Vec<Indices>,
-    /// Evaluations made by NSGA-II.
-    pub evaluated: usize,
-    /// Generations made.
-    pub generations: usize,
-    /// Normalised hypervolume of the front.
-    pub hypervolume: f64,
-    /// Positions in the front of X1 (best J1), X2 (best J2), X3 (most power).
-    pub picks: [usize; 3],
-}
-
-impl Front {
-    /// Design `X{k+1}` as (parameters, indices).
-    pub fn pick(&self, k: usize) -> ([f64; 3], Indices) {
-        let i = self.picks[k];
-        (self.params[i], self.indices[i])
-    }
+    pub hiirs: EvaluatedDesign,
 }
 
 /// Spectra of the designs in the figures.
@@ -255,7 +231,7 @@ pub struct Results {
     /// The base configuration.
     pub config: Config,
     /// Initial TS, ARB, HIIRS (the config's values).
-    pub initial: Vec<Design>,
+    pub initial: Vec<EvaluatedDesign>,
     /// Morris screening of the nine Table 3 parameters.
     pub sensitivity: SensitivityReport,
     /// Ride-comfort (J1) optima.
@@ -263,9 +239,9 @@ pub struct Results {
     /// Road-holding (J2) optima.
     pub road: Optima,
     /// Roll-acceleration optima: HIIRS, ARB.
-    pub roll: [Design; 2],
-    /// The front.
-    pub front: Front,
+    pub roll: [EvaluatedDesign; 2],
+    /// The three-objective NSGA-II front (J1, J2 minimised, J3 maximised) over (R, D_c, q_m).
+    pub front: ParetoReport,
     /// Spectra for the figures.
     pub spectra: Spectra,
     /// The linear-vs-nonlinear comparison of the initial TS and HIIRS (`None` when the
@@ -305,7 +281,7 @@ fn optimise(
     label: &str,
     budget: &Budget,
     seed: u64,
-) -> Result<Design, StudyError> {
+) -> Result<EvaluatedDesign, StudyError> {
     let mut settings = OptimizeSettings::paper(kind, objective);
     for v in &mut settings.variables {
         v.log = v.spans_decades();
@@ -338,7 +314,7 @@ fn optimise(
         x0
     };
     let (config, indices) = design_at(designs, kind, &keys, &x)?;
-    Ok(Design {
+    Ok(EvaluatedDesign {
         label: label.into(),
         kind,
         keys,
@@ -373,8 +349,8 @@ fn optima(
     })
 }
 
-/// The NSGA-II front of [`pareto::pareto`] (seeded; R searched in log space).
-fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, StudyError> {
+/// The NSGA-II front of [`front::pareto`] (seeded; R searched in log space).
+fn front(base: &Config, budget: &Budget, seed: u64) -> Result<ParetoReport, StudyError> {
     let mut settings = ParetoSettings {
         population: budget.nsga_population,
         generations: budget.nsga_generations,
@@ -385,35 +361,22 @@ fn front(base: &Config, budget: &Budget, seed: u64) -> Result<Front, StudyError>
         v.log = v.spans_decades();
     }
     let report = front::pareto(base, &settings, &Silent)?;
-    let value = |d: &crate::design::DesignPoint, key: &str| {
-        d.design
-            .iter()
-            .find(|(k, _)| k == key)
-            .map(|(_, v)| *v)
-            .unwrap_or(f64::NAN)
-    };
     if report.front.is_empty() {
         return Err(StudyError::Numerical(
             "NSGA-II returned an empty front".into(),
         ));
     }
-    Ok(Front {
-        params: report
-            .front
+    Ok(report)
+}
+
+/// The paper's HIIRS parameters (R, D_c, q_m) of a design on the front (NaN where absent).
+pub fn front_params(d: &DesignPoint) -> [f64; 3] {
+    paper::HIIRS_KEYS.map(|key| {
+        d.design
             .iter()
-            .map(|d| {
-                [
-                    value(d, paper::HIIRS_KEYS[0]),
-                    value(d, paper::HIIRS_KEYS[1]),
-                    value(d, paper::HIIRS_KEYS[2]),
-                ]
-            })
-            .collect(),
-        indices: report.front.iter().map(|d| d.indices).collect(),
-        evaluated: report.evaluations,
-        generations: report.generations,
-        hypervolume: report.hypervolume,
-        picks: report.extremes,
+            .find(|(k, _)| k == key)
+            .map(|(_, v)| *v)
+            .unwrap_or(f64::NAN)
     })
 }
 
@@ -459,7 +422,7 @@ pub fn compute(
     let initial = SuspensionKind::ALL
         .iter()
         .map(|&kind| {
-            Ok(Design {
+            Ok(EvaluatedDesign {
                 label: format!("{} (initial)", kind.label()),
                 kind,
                 keys: Vec::new(),
@@ -537,12 +500,12 @@ pub fn compute(
 fn spectra(
     config: &Config,
     budget: &Budget,
-    initial: &[Design],
+    initial: &[EvaluatedDesign],
     ride: &Optima,
     road: &Optima,
-    front: &Front,
+    front: &ParetoReport,
 ) -> Result<Spectra, StudyError> {
-    let named = |d: &Design, name: &str| (name.to_string(), d.config.clone(), d.kind);
+    let named = |d: &EvaluatedDesign, name: &str| (name.to_string(), d.config.clone(), d.kind);
     let points = budget.spectra_points;
     let initial_spectra = response::compute(
         &initial
@@ -559,10 +522,10 @@ fn spectra(
         ]
     };
     let mut front_designs = vec![named(&ride.ts, "optimised TS")];
-    for k in 0..3 {
+    for x in Extreme::ALL {
         front_designs.push((
-            format!("X{}", k + 1),
-            hiirs_config(config, front.pick(k).0)?,
+            x.name().to_string(),
+            hiirs_config(config, front_params(front.extreme(x)))?,
             SuspensionKind::Hiirs,
         ));
     }
@@ -576,7 +539,7 @@ fn spectra(
 
 /// A design as `results.json` writes it: `label`, `suspension`, the `optimised` keys with
 /// their values, the `indices` and the `evaluations` spent.
-impl Serialize for Design {
+impl Serialize for EvaluatedDesign {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         #[derive(Serialize)]
         struct Json<'a> {
@@ -608,15 +571,19 @@ impl Serialize for Results {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
         use serde_json::json;
         let f = &self.front;
-        let picks: Vec<serde_json::Value> = (0..3)
-            .map(|k| {
-                let (p, i) = f.pick(k);
-                let parameters: std::collections::BTreeMap<&str, f64> =
-                    paper::HIIRS_KEYS.iter().copied().zip(p).collect();
+        let picks: Vec<serde_json::Value> = Extreme::ALL
+            .into_iter()
+            .map(|x| {
+                let d = f.extreme(x);
+                let parameters: std::collections::BTreeMap<&str, f64> = paper::HIIRS_KEYS
+                    .iter()
+                    .copied()
+                    .zip(front_params(d))
+                    .collect();
                 json!({
-                    "name": format!("X{}", k + 1),
+                    "name": x.name(),
                     "parameters": parameters,
-                    "indices": crate::indices_json::to_value(&i),
+                    "indices": crate::indices_json::to_value(&d.indices),
                 })
             })
             .collect();
@@ -643,11 +610,11 @@ impl Serialize for Results {
             budget: &'a Budget,
             optimiser: &'static str,
             parameters: std::collections::BTreeMap<String, hiirs_config::ParamValue>,
-            initial: &'a [Design],
+            initial: &'a [EvaluatedDesign],
             sensitivity: &'a SensitivityReport,
-            ride_comfort_optima: [&'a Design; 3],
-            road_holding_optima: [&'a Design; 3],
-            roll_optima: &'a [Design; 2],
+            ride_comfort_optima: [&'a EvaluatedDesign; 3],
+            road_holding_optima: [&'a EvaluatedDesign; 3],
+            roll_optima: &'a [EvaluatedDesign; 2],
             nonlinear: serde_json::Value,
             front: FrontJson,
             #[serde(skip_serializing_if = "Option::is_none")]
@@ -667,10 +634,10 @@ impl Serialize for Results {
             roll_optima: &self.roll,
             nonlinear,
             front: FrontJson {
-                evaluated: f.evaluated,
+                evaluated: f.evaluations,
                 generations: f.generations,
                 hypervolume: f.hypervolume,
-                size: f.params.len(),
+                size: f.front.len(),
                 picks,
             },
             physical: self.physical.as_ref(),

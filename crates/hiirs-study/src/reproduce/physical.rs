@@ -10,10 +10,10 @@ use hiirs_model::{BarGeometry, SuspensionKind};
 use hiirs_sim::{compare_one, CompareOptions, KindComparison};
 use serde::Serialize;
 
-use super::{Budget, Design, Results};
+use super::{front_params, Budget, EvaluatedDesign, Results};
 use crate::constraint::{IndexConstraint, Relation};
 use crate::design::DesignEvaluator;
-use crate::front::{self, ParetoSettings};
+use crate::front::{self, Extreme, ParetoSettings};
 use crate::progress::Silent;
 use crate::{paper, Index, StudyError};
 
@@ -83,7 +83,7 @@ pub struct BarOptimum {
 }
 
 impl BarOptimum {
-    fn of(d: &Design, geometry: BarGeometry, objective: Index) -> Self {
+    fn of(d: &EvaluatedDesign, geometry: BarGeometry, objective: Index) -> Self {
         BarOptimum {
             label: d.label.clone(),
             geometry,
@@ -134,7 +134,9 @@ fn bar_geometries(
         )
         .map(|d| BarOptimum::of(&d, BarGeometry::Physical, objective))
     };
-    let paper = |d: &Design, objective| BarOptimum::of(d, config.anti_roll_bar.geometry, objective);
+    let paper = |d: &EvaluatedDesign, objective| {
+        BarOptimum::of(d, config.anti_roll_bar.geometry, objective)
+    };
     let ts = &r.ride.ts;
     Ok(BarGeometries {
         ride_comfort: [
@@ -180,7 +182,7 @@ pub fn compute(
     })
 }
 
-fn hiirs_params(d: &Design) -> [f64; 3] {
+fn hiirs_params(d: &EvaluatedDesign) -> [f64; 3] {
     paper::HIIRS_KEYS.map(|k| d.value(k))
 }
 
@@ -194,12 +196,12 @@ fn margins(config: &Config, r: &Results) -> Result<Vec<Margin>, StudyError> {
             margin: d.indices.pressure_margin,
         });
     }
-    for k in 0..3 {
-        let (p, i) = r.front.pick(k);
+    for x in Extreme::ALL {
+        let d = r.front.extreme(x);
         out.push(Margin {
-            label: format!("X{} (front)", k + 1),
-            parameters: p,
-            margin: i.pressure_margin,
+            label: format!("{} (front)", x.name()),
+            parameters: front_params(d),
+            margin: d.indices.pressure_margin,
         });
     }
     let designs = DesignEvaluator::new(config, &[])?;
@@ -248,16 +250,11 @@ fn constrained_front(
         v.log = v.spans_decades();
     }
     let report = front::pareto(config, &settings, &Silent)?;
-    let extremes = (0..3)
-        .map(|k| {
-            let p = report.extreme(k);
-            let params = paper::HIIRS_KEYS.map(|key| {
-                p.design
-                    .iter()
-                    .find(|(k, _)| k == key)
-                    .map(|(_, v)| *v)
-                    .unwrap_or(f64::NAN)
-            });
+    let extremes = Extreme::ALL
+        .into_iter()
+        .map(|x| {
+            let p = report.extreme(x);
+            let params = front_params(p);
             let i = &p.indices;
             (
                 params,
@@ -289,12 +286,15 @@ fn judged(config: &Config, budget: &Budget, r: &Results) -> Result<Vec<Judged>, 
             designs.push((d.label.clone(), d.config.clone(), d.kind));
         }
     }
-    for k in 0..3 {
+    for x in Extreme::ALL {
         let mut c = config.clone();
-        for (key, v) in paper::HIIRS_KEYS.iter().zip(r.front.pick(k).0) {
+        for (key, v) in paper::HIIRS_KEYS
+            .iter()
+            .zip(front_params(r.front.extreme(x)))
+        {
             c.set_value(key, v)?;
         }
-        designs.push((format!("X{}", k + 1), c, SuspensionKind::Hiirs));
+        designs.push((x.name().to_string(), c, SuspensionKind::Hiirs));
     }
     use rayon::prelude::*;
     designs

@@ -6,8 +6,9 @@ use hiirs_model::SuspensionKind;
 use hiirs_spectra::ResponseSpectra;
 
 use super::peaks::{first_peak, peaks};
-use super::{claim, joined_with, text, top3, Claim, Part};
-use crate::reproduce::{Design, Results, ARB_KEYS, TS_KEY};
+use super::{claim, front_indices, joined_with, text, top3, Claim, Part};
+use crate::front::Extreme;
+use crate::reproduce::{EvaluatedDesign, Results, ARB_KEYS, TS_KEY};
 use crate::stats::Correlation;
 use crate::{paper, Index, StudyError};
 
@@ -43,7 +44,7 @@ fn spectrum<'a>(spectra: &'a [Named], name: &str) -> Result<&'a ResponseSpectra,
 fn sensitivity_figures(r: &Results) -> Vec<Claim> {
     let mut claims = Vec::new();
     for (o, objective) in r.sensitivity.objectives.iter().enumerate() {
-        let (top, cumulative) = top3(r, o);
+        let (top, cumulative) = top3(r, *objective);
         let paper_top: &[&str] = if objective.paper_row().unwrap_or(o) == 2 {
             &paper::TOP3_J3
         } else {
@@ -88,7 +89,7 @@ fn sensitivity_figures(r: &Results) -> Vec<Claim> {
     claims
 }
 
-fn initial_of(r: &Results, kind: SuspensionKind) -> &Design {
+fn initial_of(r: &Results, kind: SuspensionKind) -> &EvaluatedDesign {
     r.initial
         .iter()
         .find(|d| d.kind == kind)
@@ -99,7 +100,7 @@ fn initial_of(r: &Results, kind: SuspensionKind) -> &Design {
 fn fig_5a(r: &Results) -> Claim {
     let o = &r.ride;
     let trio = [(&o.ts, "TS"), (&o.arb, "ARB"), (&o.hiirs, "HIIRS")];
-    let j1 = |d: &Design| d.indices.ride_comfort;
+    let j1 = |d: &EvaluatedDesign| d.indices.ride_comfort;
     let mut ours = vec![text("J1 falls from ")];
     for (k, (d, name)) in trio.iter().enumerate() {
         if k > 0 {
@@ -400,7 +401,7 @@ fn fig_9(r: &Results) -> Claim {
     let units = ["m/s²", "N", "W"];
     let ours_spans: Vec<(f64, f64)> = Index::PAPER
         .iter()
-        .map(|j| span(f.indices.iter().map(|i| j.value(i))))
+        .map(|j| span(f.front.iter().map(|d| j.value(&d.indices))))
         .collect();
     let pick: [fn(&paper::ParetoPoint) -> f64; 3] = [|p| p.j1, |p| p.j2, |p| p.j3];
     let paper_spans: Vec<(f64, f64)> = pick
@@ -414,8 +415,8 @@ fn fig_9(r: &Results) -> Claim {
         .collect();
     let mut ours = vec![text(format!(
         "{} front designs from {} evaluations; ",
-        f.indices.len(),
-        f.evaluated
+        f.front.len(),
+        f.evaluations
     ))];
     ours.extend(joined_with(&[0, 1, 2], ", ", |&k| {
         let (lo, hi) = ours_spans[k];
@@ -427,10 +428,14 @@ fn fig_9(r: &Results) -> Claim {
             text(format!(" {}", units[k])),
         ]
     }));
-    for k in 0..3 {
-        let i = f.pick(k).1;
-        ours.push(text(if k == 0 { "; " } else { ", " }));
-        ours.push(text(format!("X{} = (", k + 1)));
+    for x in Extreme::ALL {
+        let i = f.extreme(x).indices;
+        ours.push(text(if x == Extreme::BestRideComfort {
+            "; "
+        } else {
+            ", "
+        }));
+        ours.push(text(format!("{} = (", x.name())));
         ours.extend(joined_with(&Index::PAPER, ", ", |j| {
             vec![Part::Number(j.value(&i))]
         }));
@@ -457,7 +462,7 @@ fn fig_10(r: &Results) -> Vec<Claim> {
     let mut claims = Vec::new();
     for (letter, c) in ['a', 'b', 'c']
         .into_iter()
-        .zip(Correlation::paper_pairs(&r.front.indices))
+        .zip(Correlation::paper_pairs(&front_indices(r)))
     {
         let (a, b) = (c.a.symbol(), c.b.symbol());
         let paper_conflict = paper::conflict(c.a, c.b).unwrap_or(false);
@@ -580,7 +585,9 @@ fn fig_11c(r: &Results) -> Claim {
 
 /// Fig. 11d: the harvested power rises from X1 to X2 to X3.
 fn fig_11d(r: &Results) -> Claim {
-    let p: Vec<f64> = (0..3).map(|k| r.front.pick(k).1.harvested_power).collect();
+    let p: Vec<f64> = Extreme::ALL
+        .map(|x| r.front.extreme(x).indices.harvested_power)
+        .to_vec();
     let [x1, x2, x3] = paper::TABLE8.map(|p| p.j3);
     claim(
         "fig-11d",
