@@ -3,7 +3,7 @@
 
 use hiirs_spectra::ResponseSpectra;
 use hiirs_study::design::DesignPoint;
-use hiirs_study::front::{is_paper_case, ParetoReport, PAPER_TABLE8};
+use hiirs_study::front::{is_paper_case, Extreme, ParetoReport, PAPER_TABLE8};
 use hiirs_study::{paper, Index, StudyError};
 
 use crate::chart::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
@@ -57,7 +57,7 @@ pub fn table8_rows(report: &ParetoReport) -> (Vec<String>, Vec<Vec<String>>) {
     let cell = |v: Option<f64>| v.map(table_value).unwrap_or_else(|| "—".into());
     for (i, v) in report.settings.variables.iter().enumerate() {
         let mut row = vec![format!("{} ({})", v.symbol(), v.key)];
-        row.extend((0..3).map(|k| table_value(report.extreme(k).design[i].1)));
+        row.extend(Extreme::ALL.map(|x| table_value(report.extreme(x).design[i].1)));
         if paper {
             row.extend((0..3).map(|k| cell(paper_value(k, &v.key))));
         }
@@ -65,7 +65,7 @@ pub fn table8_rows(report: &ParetoReport) -> (Vec<String>, Vec<Vec<String>>) {
     }
     for column in TABLE_ROWS {
         let mut row = vec![column.key().to_string()];
-        row.extend((0..3).map(|k| table_value(column.value(&report.extreme(k).indices))));
+        row.extend(Extreme::ALL.map(|x| table_value(column.value(&report.extreme(x).indices))));
         if paper {
             row.extend((0..3).map(|k| cell(paper_value(k, column.key()))));
         }
@@ -104,7 +104,7 @@ pub fn render_table(report: &ParetoReport) -> String {
         ));
     }
     let [ride, road] = &report.ts_optima;
-    let x3 = report.extreme(2);
+    let x3 = report.extreme(Extreme::MostPower);
     out.push_str(&format!(
         "X3 vs optimised TS (C_e {:.0} for J1, {:.0} for J2): J1 {:+.2} %, J2 {:+.2} % \
          (paper: J1 −{:.2} %, J2 −{:.2} %)\n",
@@ -185,9 +185,9 @@ fn write_projections(out: &mut OutputDir, report: &ParetoReport) -> Result<(), S
         ]
     };
     let points: Vec<[f64; 3]> = report.front.iter().map(triple).collect();
-    let highlighted: Vec<(String, [f64; 3])> = (0..3)
-        .map(|k| (format!("X{}", k + 1), triple(report.extreme(k))))
-        .collect();
+    let highlighted: Vec<(String, [f64; 3])> = Extreme::ALL
+        .map(|x| (x.name().to_string(), triple(report.extreme(x))))
+        .to_vec();
     write(
         "pareto_3d.svg",
         scatter3d(
@@ -229,9 +229,9 @@ fn write_projections(out: &mut OutputDir, report: &ParetoReport) -> Result<(), S
 fn write_power(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyError> {
     let seed = report.settings.seed.to_string();
     let mut write = |name: &str, bytes: &[u8]| out.write(name, bytes);
-    let ours: Vec<f64> = (0..3)
-        .map(|k| report.extreme(k).indices.harvested_power)
-        .collect();
+    let ours: Vec<f64> = Extreme::ALL
+        .map(|x| report.extreme(x).indices.harvested_power)
+        .to_vec();
     let theirs: Vec<f64> = (0..3)
         .map(|k| paper_value(k, "harvested_power").expect("in Table 8"))
         .collect();

@@ -9,7 +9,8 @@ pub use sections::{evidence, DECISIONS, MODEL_DEFAULTS};
 
 use hiirs_study::paper;
 use hiirs_study::reproduce::claims::Claims;
-use hiirs_study::reproduce::{Design, Results, ARB_KEYS, TS_KEY};
+use hiirs_study::front::Extreme;
+use hiirs_study::reproduce::{front_params, EvaluatedDesign, Results, ARB_KEYS, TS_KEY};
 use hiirs_study::StudyError;
 
 use crate::csv_out::csv_text;
@@ -50,7 +51,7 @@ pub fn write_report(
     sensitivity::write_outputs(out, "sensitivity/", &results.sensitivity)?;
     // All designs.
     let mut rows = Vec::new();
-    let mut designs: Vec<&Design> = results.initial.iter().collect();
+    let mut designs: Vec<&EvaluatedDesign> = results.initial.iter().collect();
     for o in [&results.ride, &results.road] {
         designs.extend([&o.ts, &o.arb, &o.hiirs]);
     }
@@ -78,21 +79,18 @@ pub fn write_report(
     // The front.
     let rows: Vec<Vec<String>> = results
         .front
-        .params
+        .front
         .iter()
-        .zip(&results.front.indices)
         .enumerate()
-        .map(|(n, (p, i))| {
+        .map(|(n, d)| {
             let mut row = vec![n.to_string()];
-            row.extend(p.iter().map(|&v| data_number(v)));
-            row.extend(index_values(i).map(data_number));
+            row.extend(front_params(d).map(data_number));
+            row.extend(index_values(&d.indices).map(data_number));
             row.push(
-                results
-                    .front
-                    .picks
-                    .iter()
-                    .position(|&k| k == n)
-                    .map(|k| format!("X{}", k + 1))
+                Extreme::ALL
+                    .into_iter()
+                    .find(|&x| results.front.extremes[x as usize] == n)
+                    .map(|x| x.name().to_string())
                     .unwrap_or_default(),
             );
             row

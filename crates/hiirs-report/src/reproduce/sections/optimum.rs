@@ -4,7 +4,7 @@
 
 use hiirs_model::SuspensionKind;
 use hiirs_spectra::Indices;
-use hiirs_study::reproduce::{Design, Results, ARB_KEYS, TS_KEY};
+use hiirs_study::reproduce::{EvaluatedDesign, Results, ARB_KEYS, TS_KEY};
 use hiirs_study::{paper, Index};
 
 use super::num;
@@ -45,7 +45,7 @@ pub(super) struct Optimum {
 
 impl Optimum {
     /// An optimised design of the study, labelled `label`, with the paper's values.
-    pub fn of(label: &str, design: &Design, paper_values: &[f64], paper_indices: Vec<f64>) -> Self {
+    pub fn of(label: &str, design: &EvaluatedDesign, paper_values: &[f64], paper_indices: Vec<f64>) -> Self {
         Optimum {
             label: label.into(),
             kind: design.kind,
@@ -171,7 +171,7 @@ fn range_text(lo: f64, hi: f64) -> String {
 }
 
 /// The initial design of a suspension.
-pub(super) fn initial_of(r: &Results, kind: SuspensionKind) -> &Design {
+pub(super) fn initial_of(r: &Results, kind: SuspensionKind) -> &EvaluatedDesign {
     r.initial
         .iter()
         .find(|d| d.kind == kind)

@@ -4,7 +4,8 @@
 use hiirs_model::SuspensionKind;
 use hiirs_study::paper;
 use hiirs_study::reproduce::claims::{Claims, Part};
-use hiirs_study::reproduce::Results;
+use hiirs_study::front::Extreme;
+use hiirs_study::reproduce::{front_params, Results};
 use hiirs_study::{Index, StudyError};
 
 use super::optimum::{optimum_table, IndexRow, Layout, Optimum};
@@ -41,8 +42,8 @@ pub(super) fn section(r: &Results, claims: &Claims) -> Result<Section, StudyErro
             r.budget.nsga_population,
             f.generations,
             r.seed,
-            f.evaluated,
-            f.params.len(),
+            f.evaluations,
+            f.front.len(),
             num(f.hypervolume),
         )),
         Block::Table(table_8(r)),
@@ -63,14 +64,14 @@ pub(super) fn section(r: &Results, claims: &Claims) -> Result<Section, StudyErro
 fn table_8(r: &Results) -> Table {
     let optima = paper::TABLE8
         .iter()
-        .enumerate()
-        .map(|(k, pp)| {
-            let (values, indices) = r.front.pick(k);
+        .zip(Extreme::ALL)
+        .map(|(pp, x)| {
+            let design = r.front.extreme(x);
             Optimum {
-                label: format!("X{}", k + 1),
+                label: x.name().to_string(),
                 kind: SuspensionKind::Hiirs,
-                values: values.to_vec(),
-                indices,
+                values: front_params(design).to_vec(),
+                indices: design.indices,
                 paper_values: pp.params.to_vec(),
                 paper_indices: vec![pp.bounce, pp.roll, pp.j1, pp.j2, pp.j3],
             }
@@ -140,8 +141,9 @@ fn conflicts_table(claims: &Claims) -> Result<Table, StudyError> {
 /// The front's designs as (J1, J2, J3).
 fn front_points(r: &Results) -> Vec<[f64; 3]> {
     r.front
-        .indices
+        .front
         .iter()
+        .map(|d| &d.indices)
         .map(|i| [i.ride_comfort, i.road_holding, i.harvested_power])
         .collect()
 }
@@ -149,9 +151,9 @@ fn front_points(r: &Results) -> Vec<[f64; 3]> {
 /// X1, X2, X3 as named (J1, J2, J3).
 fn picks(r: &Results) -> Vec<(String, [f64; 3])> {
     let points = front_points(r);
-    (0..3)
-        .map(|k| (format!("X{}", k + 1), points[r.front.picks[k]]))
-        .collect()
+    Extreme::ALL
+        .map(|x| (x.name().to_string(), points[r.front.extremes[x as usize]]))
+        .to_vec()
 }
 
 /// Fig. 10a–c: the front projected on J1–J2, J1–J3 and J2–J3.
@@ -211,7 +213,9 @@ fn fig_11(r: &Results, claims: &Claims) -> Result<Vec<Block>, StudyError> {
         &[
             (
                 "ours".into(),
-                (0..3).map(|k| r.front.pick(k).1.harvested_power).collect(),
+                Extreme::ALL
+                    .map(|x| r.front.extreme(x).indices.harvested_power)
+                    .to_vec(),
             ),
             ("paper".into(), paper::TABLE8.iter().map(|p| p.j3).collect()),
         ],

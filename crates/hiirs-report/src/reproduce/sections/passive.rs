@@ -4,7 +4,7 @@
 
 use hiirs_study::passive_limit::{LimitPosition, PassiveLimit, PAPER_TABLE5_ROAD_HOLDING};
 use hiirs_study::reproduce::claims::passive_claim;
-use hiirs_study::reproduce::{paper_hiirs_points, Design, Results};
+use hiirs_study::reproduce::{paper_hiirs_points, EvaluatedDesign, Results};
 use hiirs_study::StudyError;
 
 use crate::bound::{distance_text, limit_chart, position_text, PointSet};
@@ -14,7 +14,7 @@ use crate::format::number;
 /// The id of the section's figure.
 pub const FIGURE_ID: &str = "passive-limit";
 
-fn j1_j2(d: &Design) -> (f64, f64) {
+fn j1_j2(d: &EvaluatedDesign) -> (f64, f64) {
     (d.indices.ride_comfort, d.indices.road_holding)
 }
 
@@ -36,9 +36,9 @@ pub fn point_sets(r: &Results) -> Vec<PointSet> {
         (
             "our HIIRS front".into(),
             r.front
-                .indices
+                .front
                 .iter()
-                .map(|i| (i.ride_comfort, i.road_holding))
+                .map(|d| (d.indices.ride_comfort, d.indices.road_holding))
                 .collect(),
         ),
         (
@@ -116,9 +116,9 @@ fn ours_within(r: &Results) -> bool {
     let mut points = vec![j1_j2(&r.ride.hiirs), j1_j2(&r.road.hiirs)];
     points.extend(
         r.front
-            .indices
+            .front
             .iter()
-            .map(|i| (i.ride_comfort, i.road_holding)),
+            .map(|d| (d.indices.ride_comfort, d.indices.road_holding)),
     );
     points
         .iter()
