@@ -11,7 +11,7 @@ use hiirs_sim::Weighting;
 use hiirs_spectra::synthesis::Tracks;
 use hiirs_study::sensitivity::{Method, DEFAULT_LEVELS, DEFAULT_SAMPLES, DEFAULT_TRAJECTORIES};
 use hiirs_study::simulate::InputKind;
-use hiirs_study::{front, optimize, Index, Suspension, DEFAULT_SEED};
+use hiirs_study::{front, optimize, Index, SuspensionKind, DEFAULT_SEED};
 
 /// Design hydraulically interconnected regenerative suspensions: evaluate, analyse and
 /// optimise a roll-plane half-car with TS, ARB or HIIRS on a two-track random road.
@@ -154,7 +154,7 @@ pub struct SensitivityArgs {
     /// Suspension whose indices are analysed: hiirs, ts or arb (J3 is 0 and skipped for TS
     /// and ARB).
     #[arg(long, default_value = "hiirs", value_parser = suspension())]
-    pub suspension: Suspension,
+    pub suspension: SuspensionKind,
     /// Directory for CSV, JSON and SVG results (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
@@ -203,7 +203,7 @@ pub struct SearchArgs {
 pub struct OptimizeArgs {
     /// Suspension whose parameters are optimised: ts, arb or hiirs.
     #[arg(long, value_parser = suspension())]
-    pub suspension: Suspension,
+    pub suspension: SuspensionKind,
     /// Index to optimise (minimised; harvested_power is maximised).
     #[arg(long, value_parser = index())]
     pub objective: Index,
@@ -242,7 +242,7 @@ pub struct ParetoArgs {
 pub struct SimulateArgs {
     /// Suspension to simulate: ts, arb or hiirs.
     #[arg(long, default_value = "hiirs", value_parser = suspension())]
-    pub suspension: Suspension,
+    pub suspension: SuspensionKind,
     /// Input: road (seeded random two-track road), sine, step or bump.
     #[arg(long, default_value = "road", value_parser = choice::<InputKind>(&["road", "sine", "step", "bump"]))]
     pub input: InputKind,
@@ -321,7 +321,7 @@ pub struct CalibrateArgs {
     pub bounds: Vec<String>,
     /// Suspension whose model is fitted: hiirs, ts or arb.
     #[arg(long, default_value = "hiirs", value_parser = suspension())]
-    pub suspension: Suspension,
+    pub suspension: SuspensionKind,
     /// Seed of the global (GA) stage.
     #[arg(long, default_value_t = DEFAULT_SEED)]
     pub seed: u64,
@@ -376,24 +376,24 @@ where
 }
 
 /// A suspension name (the help lists them).
-fn suspension() -> impl TypedValueParser<Value = Suspension> {
-    PossibleValuesParser::new(Suspension::ALL.map(|k| k.name()))
-        .map(|s| s.parse::<Suspension>().expect("a possible value"))
+fn suspension() -> impl TypedValueParser<Value = SuspensionKind> {
+    PossibleValuesParser::new(SuspensionKind::ALL.map(|k| k.name()))
+        .map(|s| s.parse::<SuspensionKind>().expect("a possible value"))
 }
 
 /// Suspensions chosen by one name or `all`.
 #[derive(Debug, Clone, PartialEq, Eq)]
-pub struct Suspensions(pub Vec<Suspension>);
+pub struct Suspensions(pub Vec<SuspensionKind>);
 
 /// The name that chooses every suspension.
 const ALL_SUSPENSIONS: &str = "all";
 
 /// One suspension name or `all` (the help lists them).
 fn suspensions() -> impl TypedValueParser<Value = Suspensions> {
-    let names = Suspension::ALL.map(|k| k.name()).into_iter();
+    let names = SuspensionKind::ALL.map(|k| k.name()).into_iter();
     PossibleValuesParser::new(names.chain([ALL_SUSPENSIONS])).map(|s| {
         Suspensions(match s.as_str() {
-            ALL_SUSPENSIONS => Suspension::ALL.to_vec(),
+            ALL_SUSPENSIONS => SuspensionKind::ALL.to_vec(),
             name => vec![name.parse().expect("a possible value")],
         })
     })

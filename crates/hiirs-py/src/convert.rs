@@ -6,7 +6,7 @@ use std::path::PathBuf;
 use hiirs_config::Config;
 use hiirs_sim::SimIndices;
 use hiirs_spectra::Indices;
-use hiirs_study::{Index, StudyError, Suspension};
+use hiirs_study::{Index, StudyError, SuspensionKind};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
 use pyo3::prelude::*;
@@ -64,7 +64,7 @@ fn apply(config: &mut Config, values: &Bound<'_, PyDict>) -> PyResult<()> {
 }
 
 /// A suspension name, as a `ValueError` when unknown.
-pub fn suspension(name: &str) -> PyResult<Suspension> {
+pub fn suspension(name: &str) -> PyResult<SuspensionKind> {
     name.parse()
         .map_err(|e| crate::run::to_py(StudyError::UnknownSuspension(e)))
 }

@@ -239,7 +239,7 @@ pub fn write_outputs(out: &mut OutputDir, report: &BoundReport) -> Result<(), St
     out.write("passive_limit_front.csv", front_csv(limit)?.as_bytes())?;
     out.write("passive_limit.json", crate::json_text(report)?.as_bytes())?;
     // One point set per suspension, so that any number of designs fits the palette.
-    let designs: Vec<PointSet> = hiirs_study::Suspension::ALL
+    let designs: Vec<PointSet> = hiirs_study::SuspensionKind::ALL
         .iter()
         .map(|&kind| {
             let points: Vec<(f64, f64)> = report

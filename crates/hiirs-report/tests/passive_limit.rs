@@ -13,7 +13,7 @@ use hiirs_study::passive_limit::{
     passive_limit, BoundReport, PassiveLimit, PassiveLimitSettings, PlacedDesign,
 };
 use hiirs_study::reproduce::{compute, paper_hiirs_points, Budget, Results};
-use hiirs_study::{Silent, Suspension};
+use hiirs_study::{Silent, SuspensionKind};
 
 fn small_limit() -> &'static PassiveLimit {
     static LIMIT: OnceLock<PassiveLimit> = OnceLock::new();
@@ -36,7 +36,7 @@ fn report(with_designs: bool) -> BoundReport {
     let designs = if with_designs {
         vec![PlacedDesign {
             row: 1,
-            suspension: Suspension::Hiirs,
+            suspension: SuspensionKind::Hiirs,
             parameters: [("hiirs.cylinder_bore".to_string(), "0.036".to_string())].into(),
             placement: limit.place(0.7938, 2935.3),
         }]

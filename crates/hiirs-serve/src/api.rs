@@ -14,7 +14,7 @@ use hiirs_config::Config;
 use hiirs_study::front::ParetoSettings;
 use hiirs_study::passive_limit::{passive_limit, PassiveLimitSettings};
 use hiirs_study::sensitivity::{SensitivityRequest, SensitivitySettings};
-use hiirs_study::{Index, StudyError, Suspension};
+use hiirs_study::{Index, StudyError, SuspensionKind};
 use serde::de::DeserializeOwned;
 use serde::{Deserialize, Serialize};
 use tokio::sync::Semaphore;
@@ -217,7 +217,7 @@ struct IndexInfo {
 
 #[derive(Serialize)]
 struct BaseDesign {
-    suspension: Suspension,
+    suspension: SuspensionKind,
     values: BTreeMap<&'static str, f64>,
     road_class: Option<String>,
 }
@@ -242,7 +242,7 @@ struct Limits {
 async fn setup(Extract(state): Extract<Shared>) -> Response {
     let setup = Setup {
         fields: &state.fields,
-        suspensions: Suspension::ALL
+        suspensions: SuspensionKind::ALL
             .iter()
             .map(|k| SuspensionInfo {
                 name: k.name(),
@@ -261,7 +261,7 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
             .collect(),
         road_classes: ["A", "B", "C", "D", "E", "F", "G", "H"],
         base: BaseDesign {
-            suspension: Suspension::Hiirs,
+            suspension: SuspensionKind::Hiirs,
             values: state.fields.iter().map(|f| (f.key, f.value)).collect(),
             road_class: state.base.values().get("road.class").map(|v| match v {
                 hiirs_config::ParamValue::Text(t) => t.clone(),

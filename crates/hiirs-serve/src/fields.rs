@@ -7,7 +7,7 @@
 
 use hiirs_config::{key_spec, Config};
 use hiirs_study::sensitivity::PAPER_PARAMETERS;
-use hiirs_study::{paper, DesignVariable, Suspension};
+use hiirs_study::{paper, DesignVariable, SuspensionKind};
 use serde::Serialize;
 
 /// One slider of the design panel.
@@ -24,7 +24,7 @@ pub struct Field {
     /// Panel group.
     pub group: &'static str,
     /// Suspensions the key acts on.
-    pub suspensions: Vec<Suspension>,
+    pub suspensions: Vec<SuspensionKind>,
     /// Lower end of the slider's travel.
     pub lower: f64,
     /// Upper end of the slider's travel.
@@ -57,7 +57,7 @@ pub fn fields(base: &Config) -> Vec<Field> {
             p.symbol,
             "HIIRS (Table 3)",
             (p.lower, p.upper),
-            &[Suspension::Hiirs],
+            &[SuspensionKind::Hiirs],
         ));
     }
     out.push(field(
@@ -66,7 +66,7 @@ pub fn fields(base: &Config) -> Vec<Field> {
         "C_e",
         "Dampers and bar",
         paper::DAMPING_RANGE,
-        &[Suspension::Ts, Suspension::Arb],
+        &[SuspensionKind::Ts, SuspensionKind::Arb],
     ));
     out.push(field(
         base,
@@ -74,7 +74,7 @@ pub fn fields(base: &Config) -> Vec<Field> {
         "k_a",
         "Dampers and bar",
         paper::ARB_STIFFNESS_RANGE,
-        &[Suspension::Arb],
+        &[SuspensionKind::Arb],
     ));
     for (key, symbol) in VEHICLE_KEYS {
         let v = base.get(key).unwrap_or(1.0);
@@ -84,7 +84,7 @@ pub fn fields(base: &Config) -> Vec<Field> {
             symbol,
             "Vehicle",
             (0.5 * v, 2.0 * v),
-            &Suspension::ALL,
+            &SuspensionKind::ALL,
         ));
     }
     out.push(field(
@@ -93,7 +93,7 @@ pub fn fields(base: &Config) -> Vec<Field> {
         "u",
         "Road",
         SPEED_TRAVEL,
-        &Suspension::ALL,
+        &SuspensionKind::ALL,
     ));
     out
 }
@@ -104,7 +104,7 @@ fn field(
     symbol: &str,
     group: &'static str,
     (lower, upper): (f64, f64),
-    suspensions: &[Suspension],
+    suspensions: &[SuspensionKind],
 ) -> Field {
     let spec = key_spec(key).expect("the panel's keys are config keys");
     let value = (spec.get)(base);
@@ -125,7 +125,7 @@ fn field(
 
 /// The keys screened by the explorer's Morris run for a suspension, with their travels:
 /// the suspension's own design parameters and the vehicle's spring.
-pub fn morris_ranges(base: &Config, kind: Suspension) -> Vec<(String, f64, f64)> {
+pub fn morris_ranges(base: &Config, kind: SuspensionKind) -> Vec<(String, f64, f64)> {
     fields(base)
         .into_iter()
         .filter(|f| {
@@ -159,9 +159,9 @@ mod tests {
     #[test]
     fn morris_screens_the_suspensions_own_parameters() {
         let base = Config::default();
-        let hiirs = morris_ranges(&base, Suspension::Hiirs);
+        let hiirs = morris_ranges(&base, SuspensionKind::Hiirs);
         assert_eq!(hiirs.len(), 10, "{hiirs:?}");
-        let ts: Vec<_> = morris_ranges(&base, Suspension::Ts)
+        let ts: Vec<_> = morris_ranges(&base, SuspensionKind::Ts)
             .into_iter()
             .map(|r| r.0)
             .collect();

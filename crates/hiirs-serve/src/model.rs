@@ -8,7 +8,7 @@ use hiirs_config::Config;
 use hiirs_model::HydraulicChain;
 use hiirs_spectra::spectra::log_grid;
 use hiirs_spectra::{Indices, ResponseSpectra};
-use hiirs_study::{design, response, DesignEvaluator, Suspension};
+use hiirs_study::{design, response, DesignEvaluator, SuspensionKind};
 use serde::{Deserialize, Serialize};
 
 use crate::ApiError;
@@ -39,7 +39,7 @@ pub struct DesignRequest {
 #[derive(Debug, Clone)]
 pub struct Design {
     /// Its suspension.
-    pub kind: Suspension,
+    pub kind: SuspensionKind,
     /// The base config with its values, validated.
     pub config: Config,
 }
@@ -60,8 +60,8 @@ pub fn parse_design(
         None => e,
     };
     let kind = match &request.suspension {
-        None => Suspension::Hiirs,
-        Some(name) => name.parse::<Suspension>().map_err(|e| {
+        None => SuspensionKind::Hiirs,
+        Some(name) => name.parse::<SuspensionKind>().map_err(|e| {
             prefix(ApiError::with(
                 422,
                 Some("suspension".to_string()),
@@ -118,7 +118,7 @@ impl Evaluator {
     }
 
     /// The indices of one suspension of a design's config.
-    pub fn indices(&self, config: &Config, kind: Suspension) -> Result<Indices, ApiError> {
+    pub fn indices(&self, config: &Config, kind: SuspensionKind) -> Result<Indices, ApiError> {
         let base = self.shared.base();
         let same_road = config.road == base.road
             && config.band == base.band
@@ -152,7 +152,7 @@ pub struct Impedance {
 #[derive(Debug, Clone, Serialize)]
 pub struct DesignResult {
     /// The design's suspension.
-    pub suspension: Suspension,
+    pub suspension: SuspensionKind,
     /// The indices of TS, ARB and HIIRS at the design's parameters, by suspension name.
     pub indices: BTreeMap<&'static str, IndicesJson>,
     /// Response spectra of the design's suspension.
@@ -168,7 +168,7 @@ pub fn compute(
     points: usize,
 ) -> Result<DesignResult, ApiError> {
     let mut indices = BTreeMap::new();
-    for kind in Suspension::ALL {
+    for kind in SuspensionKind::ALL {
         indices.insert(
             kind.name(),
             IndicesJson(evaluator.indices(&design.config, kind)?),
@@ -191,11 +191,11 @@ pub fn compute(
 /// The strut impedance of a suspension on a frequency grid.
 pub fn impedance(
     config: &Config,
-    kind: Suspension,
+    kind: SuspensionKind,
     frequency: &[f64],
 ) -> Result<Impedance, ApiError> {
     let (magnitude, damping) = match kind {
-        Suspension::Hiirs => {
+        SuspensionKind::Hiirs => {
             let chain = HydraulicChain::new(&config.hiirs)
                 .map_err(|e| ApiError::with(422, None, e.to_string()))?;
             let mut magnitude = Vec::with_capacity(frequency.len());
@@ -210,7 +210,7 @@ pub fn impedance(
             }
             (magnitude, damping)
         }
-        Suspension::Ts | Suspension::Arb => {
+        SuspensionKind::Ts | SuspensionKind::Arb => {
             let c = config.traditional.damping;
             (vec![c; frequency.len()], vec![c; frequency.len()])
         }

@@ -10,7 +10,7 @@ use std::time::{Duration, Instant};
 use common::request;
 use hiirs_config::Config;
 use hiirs_serve::{spawn, Running, ServeOptions};
-use hiirs_study::{design, Suspension};
+use hiirs_study::{design, SuspensionKind};
 use serde_json::{json, Value};
 
 fn server() -> Running {
@@ -108,7 +108,7 @@ fn an_evaluation_is_the_studys_and_the_strut_is_passive() {
     let mut config = Config::default();
     config.set("hiirs.cylinder_bore", "0.05").unwrap();
     config.set("road.class", "D").unwrap();
-    for kind in Suspension::ALL {
+    for kind in SuspensionKind::ALL {
         let direct = design::evaluate(&config, kind).unwrap();
         let served = &r["current"]["indices"][kind.name()];
         assert!(
@@ -157,7 +157,7 @@ fn an_evaluation_is_the_studys_and_the_strut_is_passive() {
     }
     let mut ts = Config::default();
     ts.set("traditional.damping", "2500").unwrap();
-    let direct = design::evaluate(&ts, Suspension::Ts).unwrap();
+    let direct = design::evaluate(&ts, SuspensionKind::Ts).unwrap();
     assert!(close(
         pinned["indices"]["ts"]["ride_comfort"].as_f64().unwrap(),
         direct.ride_comfort
@@ -477,7 +477,7 @@ fn a_front_file_named_on_the_command_line_is_served_and_a_bad_one_refused() {
     let point = |r: f64| {
         let mut c = config.clone();
         c.set_value("hiirs.external_resistance", r).unwrap();
-        let indices = design::evaluate(&c, Suspension::Hiirs).unwrap();
+        let indices = design::evaluate(&c, SuspensionKind::Hiirs).unwrap();
         hiirs_study::DesignPoint {
             design: vec![("hiirs.external_resistance".into(), r)],
             indices,

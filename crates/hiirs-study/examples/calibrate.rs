@@ -8,13 +8,13 @@ use std::path::Path;
 
 use hiirs_config::Config;
 use hiirs_study::calibrate::{calibrate, CalibrationSettings, Targets};
-use hiirs_study::{StudyError, Suspension};
+use hiirs_study::{StudyError, SuspensionKind};
 
 fn main() -> Result<(), StudyError> {
     let targets = Path::new(env!("CARGO_MANIFEST_DIR")).join("../../examples/paper-targets.toml");
     let targets = Targets::load(&targets)?;
     // The default parameters, ranges, seed and stages of `hiirs calibrate`.
-    let settings = CalibrationSettings::new(Suspension::Hiirs);
+    let settings = CalibrationSettings::new(SuspensionKind::Hiirs);
     let report = calibrate(
         &Config::default(),
         &targets,

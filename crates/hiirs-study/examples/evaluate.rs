@@ -5,7 +5,7 @@
 //! `cargo run -p hiirs-study --release --example evaluate`
 
 use hiirs_config::Config;
-use hiirs_study::{design, paper, Index, StudyError, Suspension};
+use hiirs_study::{design, paper, Index, StudyError, SuspensionKind};
 
 fn main() -> Result<(), StudyError> {
     let initial = Config::default();
@@ -13,8 +13,8 @@ fn main() -> Result<(), StudyError> {
     for (key, value) in paper::HIIRS_KEYS.iter().zip(paper::T5_HIIRS_PARAMS) {
         optimum.set_value(key, value)?;
     }
-    let before = design::evaluate(&initial, Suspension::Hiirs)?;
-    let after = design::evaluate(&optimum, Suspension::Hiirs)?;
+    let before = design::evaluate(&initial, SuspensionKind::Hiirs)?;
+    let after = design::evaluate(&optimum, SuspensionKind::Hiirs)?;
     println!(
         "{:<32} {:>12} {:>12}",
         "HIIRS index", "initial", "Table 5 J1"

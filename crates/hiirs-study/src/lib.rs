@@ -6,9 +6,9 @@
 //! `hiirs` command, the Python package, the explorer) render what it returns.
 //!
 //! ```
-//! use hiirs_study::{design, Index, Suspension};
+//! use hiirs_study::{design, Index, SuspensionKind};
 //! let config = hiirs_config::Config::default();
-//! let indices = design::evaluate(&config, Suspension::Hiirs).unwrap();
+//! let indices = design::evaluate(&config, SuspensionKind::Hiirs).unwrap();
 //! assert!(Index::RideComfort.value(&indices) > 0.5);
 //! ```
 #![warn(missing_docs)]
@@ -35,7 +35,7 @@ pub mod variable;
 
 pub use design::{Design, DesignEvaluator, DesignPoint};
 pub use error::{ErrorKind, StudyError};
-pub use hiirs_model::SuspensionKind as Suspension;
+pub use hiirs_model::SuspensionKind;
 pub use index::Index;
 pub use progress::{Progress, ProgressEvent, Silent};
 pub use variable::{DesignVariable, KeyRule};

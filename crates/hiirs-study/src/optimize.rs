@@ -97,8 +97,8 @@ pub fn variables_from_lists(
 ///
 /// ```
 /// use hiirs_study::optimize::OptimizeSettings;
-/// use hiirs_study::{Index, Suspension};
-/// let settings = OptimizeSettings::paper(Suspension::Hiirs, Index::RideComfort);
+/// use hiirs_study::{Index, SuspensionKind};
+/// let settings = OptimizeSettings::paper(SuspensionKind::Hiirs, Index::RideComfort);
 /// assert!(settings.is_paper_case());
 /// assert_eq!(settings.variables.len(), 3); // R, D_c, q_m
 /// assert_eq!(settings.ga_settings().population_size, settings.population);
@@ -188,11 +188,11 @@ pub fn check_sizes(population: usize, generations: usize) -> Result<(), StudyErr
 ///
 /// ```
 /// use hiirs_study::optimize::{optimize, OptimizeSettings};
-/// use hiirs_study::{Index, Silent, Suspension};
+/// use hiirs_study::{Index, Silent, SuspensionKind};
 /// let settings = OptimizeSettings {
 ///     population: 4,
 ///     generations: 1,
-///     ..OptimizeSettings::paper(Suspension::Ts, Index::RideComfort)
+///     ..OptimizeSettings::paper(SuspensionKind::Ts, Index::RideComfort)
 /// };
 /// let report = optimize(&hiirs_config::Config::default(), &settings, &Silent).unwrap();
 /// assert_eq!(report.generations, 1);
@@ -303,8 +303,8 @@ pub fn optimize(
 ///
 /// ```
 /// use hiirs_study::optimize::paper_case;
-/// use hiirs_study::{Index, Suspension};
-/// let case = paper_case(Suspension::Hiirs, Index::RideComfort).unwrap();
+/// use hiirs_study::{Index, SuspensionKind};
+/// let case = paper_case(SuspensionKind::Hiirs, Index::RideComfort).unwrap();
 /// assert_eq!(case.best_value("ride_comfort"), Some(0.7938)); // Table 5
 /// assert!(case.initial_value("ride_comfort").unwrap() > 0.7938);
 /// ```

@@ -15,11 +15,11 @@ pub type NamedDesign = (String, Config, SuspensionKind);
 /// frequencies of the band, in parallel, in the order given.
 ///
 /// ```
-/// use hiirs_study::{response, Suspension};
+/// use hiirs_study::{response, SuspensionKind};
 /// let config = hiirs_config::Config::default();
 /// let designs = [
-///     ("TS".to_string(), config.clone(), Suspension::Ts),
-///     ("HIIRS".to_string(), config, Suspension::Hiirs),
+///     ("TS".to_string(), config.clone(), SuspensionKind::Ts),
+///     ("HIIRS".to_string(), config, SuspensionKind::Hiirs),
 /// ];
 /// let spectra = response::compute(&designs, 16).unwrap();
 /// assert_eq!(spectra[1].0, "HIIRS");

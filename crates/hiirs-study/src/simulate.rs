@@ -253,7 +253,7 @@ pub fn compare_config(
 /// use hiirs_study::simulate::{scenario, simulate, InputKind, SimulationRequest, SimulationSummary};
 /// let config = hiirs_config::Config::default();
 /// let request = SimulationRequest {
-///     suspension: hiirs_study::Suspension::Ts,
+///     suspension: hiirs_study::SuspensionKind::Ts,
 ///     input: InputKind::Sine,
 ///     duration: Some(0.5),
 ///     ..Default::default()

@@ -5,7 +5,7 @@
 use hiirs_config::Config;
 use hiirs_study::constraint::{IndexConstraint, Relation};
 use hiirs_study::optimize::{optimize, OptimizeSettings};
-use hiirs_study::{Index, Silent, Suspension};
+use hiirs_study::{Index, Silent, SuspensionKind};
 
 #[test]
 fn constraints_parse_and_refuse_bad_text() {
@@ -32,7 +32,7 @@ fn constraints_parse_and_refuse_bad_text() {
 #[test]
 fn the_violation_is_positive_exactly_when_the_bound_is_broken() {
     let base = Config::default();
-    let i = hiirs_study::design::evaluate(&base, Suspension::Hiirs).unwrap();
+    let i = hiirs_study::design::evaluate(&base, SuspensionKind::Hiirs).unwrap();
     let margin = i.pressure_margin;
     for (value, holds) in [(margin - 1.0, true), (margin + 1.0, false)] {
         let c = IndexConstraint {
@@ -54,7 +54,7 @@ fn the_violation_is_positive_exactly_when_the_bound_is_broken() {
 #[test]
 fn a_constrained_ga_keeps_the_pressure_margin() {
     let base = Config::default();
-    let mut settings = OptimizeSettings::paper(Suspension::Hiirs, Index::RideComfort);
+    let mut settings = OptimizeSettings::paper(SuspensionKind::Hiirs, Index::RideComfort);
     settings.population = 16;
     settings.generations = 8;
     let free = optimize(&base, &settings, &Silent).unwrap();
@@ -76,7 +76,7 @@ fn a_constrained_ga_keeps_the_pressure_margin() {
 
 #[test]
 fn a_chamber_constraint_on_a_car_without_chambers_is_refused() {
-    let mut settings = OptimizeSettings::paper(Suspension::Ts, Index::RideComfort);
+    let mut settings = OptimizeSettings::paper(SuspensionKind::Ts, Index::RideComfort);
     settings.constraints = vec!["pressure_margin>=0".parse().unwrap()];
     let e = optimize(&Config::default(), &settings, &Silent).unwrap_err();
     assert!(

@@ -10,9 +10,9 @@ use hiirs_study::optimize::{
 };
 use hiirs_study::problem::DesignProblem;
 use hiirs_study::reproduce::search::polish;
-use hiirs_study::{Index, Silent, Suspension};
+use hiirs_study::{Index, Silent, SuspensionKind};
 
-fn run(kind: Suspension, objective: Index) -> OptimizeReport {
+fn run(kind: SuspensionKind, objective: Index) -> OptimizeReport {
     optimize(
         &Config::default(),
         &OptimizeSettings::paper(kind, objective),
@@ -22,7 +22,7 @@ fn run(kind: Suspension, objective: Index) -> OptimizeReport {
 }
 
 /// The problem of one suspension and objective on the paper's variables.
-fn problem(kind: Suspension, objective: Index) -> DesignProblem {
+fn problem(kind: SuspensionKind, objective: Index) -> DesignProblem {
     DesignProblem::new(
         &Config::default(),
         kind,
@@ -48,7 +48,7 @@ fn objective_at(p: &DesignProblem, objective: Index, x: &[f64]) -> f64 {
 
 /// A second, independent optimiser: Brent on one variable; on more, the best point of a
 /// uniform grid (`n` per axis, in unit coordinates) polished by a compass search.
-fn second_method(kind: Suspension, objective: Index, n: usize) -> f64 {
+fn second_method(kind: SuspensionKind, objective: Index, n: usize) -> f64 {
     let p = problem(kind, objective);
     let vars = p.variables().to_vec();
     if vars.len() == 1 {
@@ -90,7 +90,7 @@ fn second_method(kind: Suspension, objective: Index, n: usize) -> f64 {
 
 #[test]
 fn ga_finds_the_ts_ride_optimum_of_a_bounded_1d_search() {
-    let problem = problem(Suspension::Ts, Index::RideComfort);
+    let problem = problem(SuspensionKind::Ts, Index::RideComfort);
     let brent = minimize_scalar(
         |c| {
             problem
@@ -103,7 +103,7 @@ fn ga_finds_the_ts_ride_optimum_of_a_bounded_1d_search() {
         1e-3,
     )
     .unwrap();
-    let report = run(Suspension::Ts, Index::RideComfort);
+    let report = run(SuspensionKind::Ts, Index::RideComfort);
     let ga = report.best.design[0].1;
     eprintln!(
         "TS J1 optimum: GA C_e {ga:.1} (J1 {:.5}), Brent C_e {:.1} (J1 {:.5}); docs/model.md §7 2428, paper 2438",
@@ -125,7 +125,7 @@ fn a_resumed_run_ends_bit_identically_to_an_uninterrupted_one() {
     let config = Config::default();
     let base = OptimizeSettings {
         population: 8,
-        ..OptimizeSettings::paper(Suspension::Hiirs, Index::RideComfort)
+        ..OptimizeSettings::paper(SuspensionKind::Hiirs, Index::RideComfort)
     };
     let whole = optimize(
         &config,
@@ -181,7 +181,11 @@ fn pct(ours: f64, theirs: f64) -> f64 {
 /// optima as for the independent search's.
 #[test]
 fn the_paper_comparison_of_optimised_suspensions() {
-    let kinds = [Suspension::Ts, Suspension::Arb, Suspension::Hiirs];
+    let kinds = [
+        SuspensionKind::Ts,
+        SuspensionKind::Arb,
+        SuspensionKind::Hiirs,
+    ];
     let objectives = [
         Index::RideComfort,
         Index::RoadHolding,
@@ -221,8 +225,8 @@ fn the_paper_comparison_of_optimised_suspensions() {
             );
             // docs/model.md §7: TS and ARB reproduce the paper to 2–3 % (its ARB road-holding
             // optimum lies outside its own k_a range, and roll is not tabulated).
-            if kind != Suspension::Hiirs && objective != Index::RollAcceleration {
-                let skip = kind == Suspension::Arb && objective == Index::RoadHolding;
+            if kind != SuspensionKind::Hiirs && objective != Index::RollAcceleration {
+                let skip = kind == SuspensionKind::Arb && objective == Index::RoadHolding;
                 if let (Some(p), false) = (paper, skip) {
                     assert!(
                         (ours - p).abs() / p < 0.03,

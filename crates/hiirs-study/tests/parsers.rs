@@ -5,7 +5,7 @@
 use hiirs_config::Config;
 use hiirs_study::calibrate::Targets;
 use hiirs_study::design::{check_columns, evaluate_batch};
-use hiirs_study::{Silent, Suspension};
+use hiirs_study::{Silent, SuspensionKind};
 use proptest::prelude::*;
 
 fn one_line(e: &hiirs_study::StudyError) -> bool {
@@ -48,7 +48,7 @@ proptest! {
             Err(e) => prop_assert!(e.is_input(), "{e}"),
             Ok(()) => {
                 let rows = vec![cells.clone()];
-                let out = evaluate_batch(&base, &header, &rows, &[Suspension::Ts], &Silent);
+                let out = evaluate_batch(&base, &header, &rows, &[SuspensionKind::Ts], &Silent);
                 // Checked columns always give a batch, one result per row; a row of the
                 // wrong width is that row's input error.
                 prop_assert!(out.is_ok(), "{:?}", out.err());

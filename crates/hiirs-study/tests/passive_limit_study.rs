@@ -9,7 +9,7 @@ use hiirs_study::design::{self, evaluate_kinds_batch};
 use hiirs_study::passive_limit::{check_design_keys, LimitPosition, PassiveLimit};
 use hiirs_study::reproduce::claims::{conclusions, passive_claim};
 use hiirs_study::reproduce::{compute, paper_hiirs_points, Budget, Results};
-use hiirs_study::{Silent, Suspension};
+use hiirs_study::{Silent, SuspensionKind};
 
 /// A quick reproduction with the full passive-limit budget (the limits must be converged for
 /// "inside" to be a test of the model rather than of the search).
@@ -146,8 +146,8 @@ fn a_mixed_batch_evaluates_each_row_as_its_suspension() {
     let results = evaluate_kinds_batch(&base, &header, &rows, &Silent).unwrap();
     assert_eq!(results.len(), 4);
     let expected = [
-        (Suspension::Hiirs, "2438", "0.036"),
-        (Suspension::Ts, "2438", "0.036"),
+        (SuspensionKind::Hiirs, "2438", "0.036"),
+        (SuspensionKind::Ts, "2438", "0.036"),
     ];
     for (k, (kind, c, bore)) in expected.into_iter().enumerate() {
         let mut c_cfg = base.clone();
@@ -159,7 +159,7 @@ fn a_mixed_batch_evaluates_each_row_as_its_suspension() {
     }
     let e = results[2].as_ref().unwrap_err();
     assert!(e.is_input() && e.to_string().contains("bogus"), "{e}");
-    assert_eq!(results[3].as_ref().unwrap().0, Suspension::Arb);
+    assert_eq!(results[3].as_ref().unwrap().0, SuspensionKind::Arb);
 
     let e =
         evaluate_kinds_batch(&base, &strings(&["traditional.damping"]), &[], &Silent).unwrap_err();

@@ -148,7 +148,7 @@ fn one_at_a_time_sweeps_agree_on_the_first_rank() {
                         }
                         let x = p.lower + (p.upper - p.lower) * k as f64 / 8.0;
                         config.set(p.key, &x.to_string()).unwrap();
-                        let kind = hiirs_study::Suspension::Hiirs;
+                        let kind = hiirs_study::SuspensionKind::Hiirs;
                         index.value(&hiirs_study::design::evaluate(&config, kind).unwrap())
                     })
                     .collect();

@@ -11,7 +11,7 @@ use hiirs_study::design::{evaluate_kinds_batch, SUSPENSION_COLUMN};
 use hiirs_study::passive_limit::{
     check_design_keys, passive_limit, BoundReport, PassiveLimitSettings, PlacedDesign,
 };
-use hiirs_study::{StudyError, Suspension};
+use hiirs_study::{StudyError, SuspensionKind};
 
 use crate::cli::{BoundArgs, GlobalArgs};
 use crate::csv_in::read_csv;
@@ -19,7 +19,7 @@ use crate::progress::Bar;
 use crate::stdout::{print, print_json, Outcome};
 
 /// A design read from the designs file: its suspension, the values it sets, its indices.
-type Design = (Suspension, BTreeMap<String, String>, Indices);
+type Design = (SuspensionKind, BTreeMap<String, String>, Indices);
 
 /// Runs the command.
 pub fn run(global: &GlobalArgs, args: &BoundArgs) -> Outcome {

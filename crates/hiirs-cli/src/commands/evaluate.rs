@@ -4,7 +4,7 @@ use std::path::Path;
 
 use hiirs_config::Config;
 use hiirs_report::indices::{batch_csv, indices_table, IndicesJson};
-use hiirs_study::{design, StudyError, Suspension};
+use hiirs_study::{design, StudyError, SuspensionKind};
 
 use crate::cli::{EvaluateArgs, GlobalArgs};
 use crate::csv_in::read_csv;
@@ -39,7 +39,7 @@ pub fn run(global: &GlobalArgs, args: &EvaluateArgs) -> Outcome {
 /// A batch: the header names config keys, one design per row.
 fn run_batch(
     base: &Config,
-    kinds: &[Suspension],
+    kinds: &[SuspensionKind],
     path: &Path,
     out: Option<&Path>,
     quiet: bool,

@@ -4,7 +4,7 @@ use hiirs_report::output::OutputDir;
 use hiirs_study::constraint::parse_constraints;
 use hiirs_study::front::{extreme_spectra, pareto, ParetoSettings};
 use hiirs_study::optimize::{check_sizes, variables_from_lists};
-use hiirs_study::Suspension;
+use hiirs_study::SuspensionKind;
 
 use crate::cli::{GlobalArgs, ParetoArgs};
 use crate::progress::Bar;
@@ -16,7 +16,12 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
     let s = &args.search;
     check_sizes(args.population, args.generations)?;
     let settings = ParetoSettings {
-        variables: variables_from_lists(Suspension::Hiirs, &s.variables, &s.bounds, s.log_space)?,
+        variables: variables_from_lists(
+            SuspensionKind::Hiirs,
+            &s.variables,
+            &s.bounds,
+            s.log_space,
+        )?,
         population: args.population,
         generations: args.generations,
         seed: s.seed,

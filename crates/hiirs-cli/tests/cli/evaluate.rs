@@ -45,7 +45,7 @@ fn evaluate_json_has_the_documented_keys() {
     // stated 3 % gap.
     let mut config = hiirs_config::Config::default();
     config.set("traditional.damping", "2438").unwrap();
-    let library = hiirs_study::design::evaluate(&config, hiirs_study::Suspension::Ts).unwrap();
+    let library = hiirs_study::design::evaluate(&config, hiirs_study::SuspensionKind::Ts).unwrap();
     let printed = v["ride_comfort"].as_f64().unwrap();
     assert_eq!(printed, library.ride_comfort);
     let paper = hiirs_study::paper::T5_TS.j1[1];

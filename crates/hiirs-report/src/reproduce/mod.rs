@@ -7,9 +7,9 @@ mod sections;
 pub use hiirs_study::reproduce::claims::peaks;
 pub use sections::{evidence, DECISIONS, MODEL_DEFAULTS};
 
+use hiirs_study::front::Extreme;
 use hiirs_study::paper;
 use hiirs_study::reproduce::claims::Claims;
-use hiirs_study::front::Extreme;
 use hiirs_study::reproduce::{front_params, EvaluatedDesign, Results, ARB_KEYS, TS_KEY};
 use hiirs_study::StudyError;
 

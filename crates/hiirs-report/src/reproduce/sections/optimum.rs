@@ -45,7 +45,12 @@ pub(super) struct Optimum {
 
 impl Optimum {
     /// An optimised design of the study, labelled `label`, with the paper's values.
-    pub fn of(label: &str, design: &EvaluatedDesign, paper_values: &[f64], paper_indices: Vec<f64>) -> Self {
+    pub fn of(
+        label: &str,
+        design: &EvaluatedDesign,
+        paper_values: &[f64],
+        paper_indices: Vec<f64>,
+    ) -> Self {
         Optimum {
             label: label.into(),
             kind: design.kind,

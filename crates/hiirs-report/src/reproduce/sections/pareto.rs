@@ -2,9 +2,9 @@
 //! trade-offs and Figs. 9–11.
 
 use hiirs_model::SuspensionKind;
+use hiirs_study::front::Extreme;
 use hiirs_study::paper;
 use hiirs_study::reproduce::claims::{Claims, Part};
-use hiirs_study::front::Extreme;
 use hiirs_study::reproduce::{front_params, Results};
 use hiirs_study::{Index, StudyError};
 
