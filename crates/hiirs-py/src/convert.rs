@@ -5,7 +5,7 @@ use std::path::PathBuf;
 
 use hiirs_config::Config;
 use hiirs_sim::SimIndices;
-use hiirs_spectra::Indices;
+use hiirs_spectra::{FieldShape, Indices, INDEX_FIELDS};
 use hiirs_study::{parse_suspension, Index, StudyError, Suspension};
 use numpy::{PyArray1, PyArrayMethods};
 use pyo3::exceptions::PyValueError;
@@ -111,65 +111,36 @@ fn columns_of<'py, T>(
 }
 
 /// The linear indices of many designs as a dict of arrays, with the names of `hiirs evaluate
-/// --json` (`motor_flow_rms` is `n × 2`, left and right).
+/// --json` in its order (an array quantity is `n × len`: `motor_flow_rms` `n × 2`, left and
+/// right).
 pub fn indices_columns<'py>(py: Python<'py>, rows: &[Indices]) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
-    let fields: [Field<Indices>; 11] = [
-        ("ride_comfort", |i| i.ride_comfort),
-        ("road_holding", |i| i.road_holding),
-        ("road_holding_right", |i| i.road_holding_right),
-        ("harvested_power", |i| i.harvested_power),
-        ("harvested_power_separate", |i| i.harvested_power_separate),
-        ("bounce_acceleration", |i| i.bounce_acceleration),
-        ("roll_acceleration", |i| i.roll_acceleration),
-        ("bounce_acceleration_unweighted", |i| {
-            i.bounce_acceleration_unweighted
-        }),
-        ("roll_acceleration_unweighted", |i| {
-            i.roll_acceleration_unweighted
-        }),
-        ("motor_flow_correlation", |i| i.motor_flow_correlation),
-        ("strut_dissipated_power", |i| i.strut_dissipated_power),
-    ];
-    columns_of(py, &dict, rows, &fields)?;
-    let flows: Vec<f64> = rows.iter().flat_map(|i| i.motor_flow_rms).collect();
-    dict.set_item("motor_flow_rms", matrix(py, flows, rows.len(), 2)?)?;
-    let margins: Vec<f64> = rows.iter().map(|i| i.pressure_margin).collect();
-    dict.set_item("pressure_margin", PyArray1::from_vec(py, margins))?;
-    let sigma: Vec<f64> = rows.iter().flat_map(|i| i.chamber_pressure_rms).collect();
-    dict.set_item("chamber_pressure_rms", matrix(py, sigma, rows.len(), 4)?)?;
+    for field in INDEX_FIELDS {
+        let values: Vec<f64> = rows
+            .iter()
+            .flat_map(|i| (field.values)(i).iter().copied())
+            .collect();
+        let column = match field.shape {
+            FieldShape::Number => array(py, values),
+            FieldShape::Array { len } => matrix(py, values, rows.len(), len)?,
+        };
+        dict.set_item(field.key, column)?;
+    }
     Ok(dict)
 }
 
-/// The linear indices of one design as a dict of floats (`motor_flow_rms` a 2-array).
+/// The linear indices of one design as a dict of floats (an array quantity a 1-D array), in
+/// the order of `hiirs evaluate --json`.
 pub fn indices_dict<'py>(py: Python<'py>, i: &Indices) -> PyResult<Bound<'py, PyDict>> {
     let dict = PyDict::new(py);
-    dict.set_item("ride_comfort", i.ride_comfort)?;
-    dict.set_item("road_holding", i.road_holding)?;
-    dict.set_item("road_holding_right", i.road_holding_right)?;
-    dict.set_item("harvested_power", i.harvested_power)?;
-    dict.set_item("harvested_power_separate", i.harvested_power_separate)?;
-    dict.set_item("bounce_acceleration", i.bounce_acceleration)?;
-    dict.set_item("roll_acceleration", i.roll_acceleration)?;
-    dict.set_item(
-        "bounce_acceleration_unweighted",
-        i.bounce_acceleration_unweighted,
-    )?;
-    dict.set_item(
-        "roll_acceleration_unweighted",
-        i.roll_acceleration_unweighted,
-    )?;
-    dict.set_item("motor_flow_correlation", i.motor_flow_correlation)?;
-    dict.set_item("strut_dissipated_power", i.strut_dissipated_power)?;
-    dict.set_item(
-        "motor_flow_rms",
-        PyArray1::from_slice(py, &i.motor_flow_rms),
-    )?;
-    dict.set_item("pressure_margin", i.pressure_margin)?;
-    dict.set_item(
-        "chamber_pressure_rms",
-        PyArray1::from_slice(py, &i.chamber_pressure_rms),
-    )?;
+    for field in INDEX_FIELDS {
+        match field.shape {
+            FieldShape::Number => dict.set_item(field.key, field.number(i))?,
+            FieldShape::Array { .. } => {
+                dict.set_item(field.key, PyArray1::from_slice(py, (field.values)(i)))?
+            }
+        }
+    }
     Ok(dict)
 }
 

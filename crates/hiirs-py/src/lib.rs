@@ -46,6 +46,17 @@ fn config_keys(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
     PyList::new(py, rows)
 }
 
+/// Every reported quantity of the linear indices as `(key, unit, meaning)`, in the order of
+/// the dicts of `evaluate` (and of `hiirs evaluate --json`).
+#[pyfunction]
+fn index_fields(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
+    let rows: Vec<(&str, &str, &str)> = hiirs_spectra::INDEX_FIELDS
+        .iter()
+        .map(|f| (f.key, f.unit, f.meaning))
+        .collect();
+    PyList::new(py, rows)
+}
+
 /// The default config as `{key: value}` (per-side keys only where the sides differ).
 #[pyfunction]
 fn default_config(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
@@ -672,6 +683,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DEFAULT_SEED", hiirs_study::DEFAULT_SEED)?;
     m.add_class::<Problem>()?;
     m.add_function(wrap_pyfunction!(config_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(index_fields, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_columns, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_design, m)?)?;

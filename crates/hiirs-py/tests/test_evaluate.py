@@ -28,6 +28,9 @@ def test_config_keys_and_defaults_agree():
 def test_every_index_of_the_json_is_returned():
     result = hiirs.evaluate()
     assert sorted(result) == sorted(FIELDS)
+    fields = hiirs.index_fields()
+    assert [f.key for f in fields] == FIELDS == list(result)
+    assert all(f.unit and f.meaning for f in fields)
     assert result["motor_flow_rms"].shape == (2,)
     assert isinstance(result["ride_comfort"], float)
 

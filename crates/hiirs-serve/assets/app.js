@@ -224,7 +224,6 @@ async function evaluate(t0, trial) {
 }
 
 // ---------- indices ----------
-const ROWS = ["ride_comfort", "road_holding", "harvested_power", "bounce_acceleration", "roll_acceleration"];
 function drawIndices() {
   const info = Object.fromEntries(state.setup.indices.map((i) => [i.key, i]));
   const cur = state.last.current;
@@ -236,7 +235,7 @@ function drawIndices() {
   for (const [name] of cols) head += `<th>${name}</th><th>Δ vs ${name.split(" ")[0]}</th>`;
   $("indices").tHead.innerHTML = head + "</tr>";
   let rows = "";
-  for (const key of ROWS) {
+  for (const key of state.setup.index_rows) {
     const i = info[key];
     rows += `<tr data-index="${key}"><td>${i.label}</td><td class="value">${fmt(mine[key])}</td>`;
     for (const [, ref] of cols) {

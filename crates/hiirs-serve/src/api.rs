@@ -194,6 +194,7 @@ struct Setup<'a> {
     fields: &'a [Field],
     suspensions: Vec<SuspensionInfo>,
     indices: Vec<IndexInfo>,
+    index_rows: Vec<&'static str>,
     road_classes: [&'static str; 8],
     base: BaseDesign,
     fronts: Vec<FrontInfo<'a>>,
@@ -205,6 +206,16 @@ struct SuspensionInfo {
     name: &'static str,
     label: &'static str,
 }
+
+/// The rows of the page's table of indices, in its order: the three of the paper and the
+/// weighted accelerations (the pressure margin of TS and ARB is no number to compare).
+const INDEX_ROWS: [Index; 5] = [
+    Index::RideComfort,
+    Index::RoadHolding,
+    Index::HarvestedPower,
+    Index::BounceAcceleration,
+    Index::RollAcceleration,
+];
 
 #[derive(Serialize)]
 struct IndexInfo {
@@ -259,6 +270,7 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
                 maximised: i.maximised(),
             })
             .collect(),
+        index_rows: INDEX_ROWS.iter().map(|i| i.key()).collect(),
         road_classes: ["A", "B", "C", "D", "E", "F", "G", "H"],
         base: BaseDesign {
             suspension: Suspension::Hiirs,

@@ -94,6 +94,18 @@ fn setup_gives_every_slider_a_config_key_unit_and_a_travel_holding_the_base_valu
         (Some(0.01), Some(0.07))
     );
     assert_eq!(setup["suspensions"].as_array().unwrap().len(), 3);
+    // The page's rows of indices are indices the setup describes.
+    let described: Vec<&str> = setup["indices"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|i| i["key"].as_str().unwrap())
+        .collect();
+    let rows = setup["index_rows"].as_array().unwrap();
+    assert_eq!(rows[0], "ride_comfort");
+    assert!(rows
+        .iter()
+        .all(|r| described.contains(&r.as_str().unwrap())));
 }
 
 #[test]

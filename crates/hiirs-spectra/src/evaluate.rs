@@ -11,6 +11,7 @@ use hiirs_model::{
 };
 use serde::{Deserialize, Serialize};
 
+use crate::index_fields::INDEX_FIELDS;
 use crate::quadrature::{LogGrid, PanelId, NODES_PER_PANEL};
 use crate::road::{Band, CoherenceTable, RoadParams, RoadSpectrum};
 use crate::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, BREAKPOINTS, ROLL_FACTOR};
@@ -368,22 +369,17 @@ pub fn rectified_mean_square(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
     sigma_x * sigma_x + sigma_y * sigma_y + 2.0 * abs_product
 }
 
+/// The first reported quantity ([`INDEX_FIELDS`], in order) with a non-finite number.
+/// (Converged integrals are finite, so only the products and sums formed from them — the
+/// ride comfort, the powers, the pressure margin — can overflow.)
 fn check_finite(i: &Indices) -> Result<(), SpectraError> {
-    let named = [
-        ("ride_comfort", i.ride_comfort),
-        ("road_holding", i.road_holding),
-        ("road_holding_right", i.road_holding_right),
-        ("harvested_power", i.harvested_power),
-        ("harvested_power_separate", i.harvested_power_separate),
-        ("strut_dissipated_power", i.strut_dissipated_power),
-        ("pressure_margin", i.pressure_margin),
-    ];
-    for (what, value) in named {
-        if !value.is_finite() {
-            return Err(SpectraError::NonFinite { what });
-        }
+    match INDEX_FIELDS
+        .iter()
+        .find(|field| !(field.values)(i).iter().all(|v| v.is_finite()))
+    {
+        Some(field) => Err(SpectraError::NonFinite { what: field.key }),
+        None => Ok(()),
     }
-    Ok(())
 }
 
 /// PSD `hᴴ S h` of an output with responses `h = (h_l, h_r)` to the two tracks (Eq. 18).

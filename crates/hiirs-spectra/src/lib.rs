@@ -18,6 +18,7 @@
 
 pub mod error;
 pub mod evaluate;
+pub mod index_fields;
 pub mod quadrature;
 pub mod road;
 pub mod spectra;
@@ -26,5 +27,6 @@ pub mod weighting;
 
 pub use error::SpectraError;
 pub use evaluate::{Evaluator, Indices};
+pub use index_fields::{index_field, FieldShape, IndexField, INDEX_FIELDS};
 pub use road::{Band, RoadClass, RoadParams, RoadSpectrum};
 pub use spectra::{response_spectra, ResponseSpectra};

@@ -3,9 +3,10 @@
 
 use std::fmt;
 use std::str::FromStr;
+use std::sync::OnceLock;
 
 use hiirs_model::SuspensionKind;
-use hiirs_spectra::Indices;
+use hiirs_spectra::{index_field, IndexField, Indices};
 use serde::{Deserialize, Serialize};
 
 /// A performance index of a design (the fields of [`Indices`] that studies use).
@@ -53,61 +54,49 @@ impl Index {
         }
     }
 
+    /// What the study says of the index, beside its [`IndexField`].
+    fn studied(self) -> &'static Studied {
+        &STUDIED[self as usize]
+    }
+
+    /// The row of the table of reported quantities.
+    pub fn field(self) -> &'static IndexField {
+        self.studied().field
+    }
+
     /// The name in every output (the field of [`Indices`]).
     pub fn key(self) -> &'static str {
-        match self {
-            Index::RideComfort => "ride_comfort",
-            Index::RoadHolding => "road_holding",
-            Index::HarvestedPower => "harvested_power",
-            Index::RollAcceleration => "roll_acceleration",
-            Index::BounceAcceleration => "bounce_acceleration",
-            Index::PressureMargin => "pressure_margin",
-        }
+        self.field().key
     }
 
     /// The paper's symbol (`J1`…`J3`), or the key for the others.
     pub fn symbol(self) -> &'static str {
-        match self {
-            Index::RideComfort => "J1",
-            Index::RoadHolding => "J2",
-            Index::HarvestedPower => "J3",
-            other => other.key(),
-        }
+        self.studied().symbol.unwrap_or(self.key())
     }
 
     /// The unit.
     pub fn unit(self) -> &'static str {
-        match self {
-            Index::RideComfort | Index::BounceAcceleration => "m/s²",
-            Index::RoadHolding => "N",
-            Index::HarvestedPower => "W",
-            Index::RollAcceleration => "rad/s²",
-            Index::PressureMargin => "Pa",
-        }
+        self.field().unit
     }
 
     /// The readable name, e.g. "ride comfort".
     pub fn name(self) -> &'static str {
-        match self {
-            Index::RideComfort => "ride comfort",
-            Index::RoadHolding => "road holding",
-            Index::HarvestedPower => "harvested power",
-            Index::RollAcceleration => "roll acceleration",
-            Index::BounceAcceleration => "bounce acceleration",
-            Index::PressureMargin => "pressure margin",
-        }
+        self.studied().name
     }
 
     /// Symbol, name and unit, e.g. "J1 ride comfort m/s²" (table headers).
     pub fn label(self) -> &'static str {
-        match self {
-            Index::RideComfort => "J1 ride comfort m/s²",
-            Index::RoadHolding => "J2 road holding N",
-            Index::HarvestedPower => "J3 harvested power W",
-            Index::RollAcceleration => "roll acceleration rad/s²",
-            Index::BounceAcceleration => "bounce acceleration m/s²",
-            Index::PressureMargin => "pressure margin Pa",
-        }
+        static LABELS: OnceLock<Vec<String>> = OnceLock::new();
+        let labels = LABELS.get_or_init(|| {
+            Index::ALL
+                .iter()
+                .map(|i| {
+                    let words = [i.studied().symbol, Some(i.name()), Some(i.unit())];
+                    words.into_iter().flatten().collect::<Vec<_>>().join(" ")
+                })
+                .collect()
+        });
+        &labels[self as usize]
     }
 
     /// Name with the unit in parentheses, e.g. "ride comfort (m/s²)" (chart axes).
@@ -122,25 +111,18 @@ impl Index {
 
     /// Whether a better design has a larger value.
     pub fn maximised(self) -> bool {
-        matches!(self, Index::HarvestedPower | Index::PressureMargin)
+        self.studied().maximised
     }
 
     /// Whether the index has a meaning for the HIIRS only (TS and ARB have no motor and no
     /// chambers).
     pub fn hiirs_only(self) -> bool {
-        matches!(self, Index::HarvestedPower | Index::PressureMargin)
+        self.studied().hiirs_only
     }
 
     /// The index's value in a set of indices (positive for the harvested power).
     pub fn value(self, i: &Indices) -> f64 {
-        match self {
-            Index::RideComfort => i.ride_comfort,
-            Index::RoadHolding => i.road_holding,
-            Index::HarvestedPower => i.harvested_power,
-            Index::RollAcceleration => i.roll_acceleration,
-            Index::BounceAcceleration => i.bounce_acceleration,
-            Index::PressureMargin => i.pressure_margin,
-        }
+        self.field().number(i)
     }
 
     /// The value an optimiser minimises: the index, negated when maximised.
@@ -150,6 +132,49 @@ impl Index {
         } else {
             self.value(i)
         }
+    }
+}
+
+/// What a study says of one index; its key, unit and value are those of its [`IndexField`].
+struct Studied {
+    field: &'static IndexField,
+    /// The paper's symbol, for J1…J3.
+    symbol: Option<&'static str>,
+    /// The readable name.
+    name: &'static str,
+    maximised: bool,
+    hiirs_only: bool,
+}
+
+/// Each index's [`Studied`], in the order of [`Index::ALL`] (the enum's order).
+#[rustfmt::skip]
+static STUDIED: [Studied; 6] = [
+    studied("ride_comfort", Some("J1"), "ride comfort", MINIMISED, ALL_SUSPENSIONS),
+    studied("road_holding", Some("J2"), "road holding", MINIMISED, ALL_SUSPENSIONS),
+    studied("harvested_power", Some("J3"), "harvested power", MAXIMISED, HIIRS_ONLY),
+    studied("roll_acceleration", None, "roll acceleration", MINIMISED, ALL_SUSPENSIONS),
+    studied("bounce_acceleration", None, "bounce acceleration", MINIMISED, ALL_SUSPENSIONS),
+    studied("pressure_margin", None, "pressure margin", MAXIMISED, HIIRS_ONLY),
+];
+
+const MAXIMISED: bool = true;
+const MINIMISED: bool = false;
+const HIIRS_ONLY: bool = true;
+const ALL_SUSPENSIONS: bool = false;
+
+const fn studied(
+    key: &str,
+    symbol: Option<&'static str>,
+    name: &'static str,
+    maximised: bool,
+    hiirs_only: bool,
+) -> Studied {
+    Studied {
+        field: index_field(key),
+        symbol,
+        name,
+        maximised,
+        hiirs_only,
     }
 }
 
@@ -172,5 +197,44 @@ impl FromStr for Index {
                 let names: Vec<&str> = Index::ALL.iter().map(|i| i.key()).collect();
                 format!("unknown index '{s}' (expected one of {})", names.join(", "))
             })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The table of studied indices is in the order of [`Index::ALL`], and the labels and
+    /// values read as the reports print them.
+    #[test]
+    fn each_index_reads_its_own_row() {
+        for (k, index) in Index::ALL.into_iter().enumerate() {
+            assert_eq!(index as usize, k);
+            assert_eq!(index.to_string().parse::<Index>(), Ok(index));
+        }
+        let labels: Vec<&str> = Index::ALL.iter().map(|i| i.label()).collect();
+        assert_eq!(
+            labels,
+            [
+                "J1 ride comfort m/s²",
+                "J2 road holding N",
+                "J3 harvested power W",
+                "roll acceleration rad/s²",
+                "bounce acceleration m/s²",
+                "pressure margin Pa",
+            ]
+        );
+        let symbols: Vec<&str> = Index::ALL.iter().map(|i| i.symbol()).collect();
+        assert_eq!(
+            symbols,
+            [
+                "J1",
+                "J2",
+                "J3",
+                "roll_acceleration",
+                "bounce_acceleration",
+                "pressure_margin"
+            ]
+        );
     }
 }

@@ -39,6 +39,8 @@ __all__ = [
     "NumericalError",
     "KeyInfo",
     "config_keys",
+    "IndexField",
+    "index_fields",
     "default_config",
     "evaluate",
     "response",
@@ -72,6 +74,16 @@ def config_keys() -> List[KeyInfo]:
     ``road.class`` (a letter "A" to "H") is a key too; setting it sets the roughness.
     """
     return [KeyInfo(*row) for row in _hiirs.config_keys()]
+
+
+IndexField = namedtuple("IndexField", ["key", "unit", "meaning"])
+IndexField.__doc__ = "A quantity of the linear indices: its name in the results, unit and meaning."
+
+
+def index_fields() -> List[IndexField]:
+    """Every quantity :func:`evaluate` returns as ``IndexField(key, unit, meaning)``, in the
+    order of its dicts (and of ``hiirs evaluate --json``)."""
+    return [IndexField(*row) for row in _hiirs.index_fields()]
 
 
 def default_config() -> Dict[str, Any]:
@@ -148,12 +160,12 @@ def evaluate(designs: Any = None, suspension: str = "hiirs", config: Config = No
     applies to every design. ``suspension`` is "ts", "arb" or "hiirs"; ``config`` the base
     (None: defaults; a dict of keys; or the path of a TOML file).
 
-    Returns the indices of ``hiirs evaluate --json`` as a dict: ``ride_comfort`` (J1, m/s²),
-    ``road_holding`` (J2, N), ``road_holding_right``, ``harvested_power`` (J3, W, 0 for ts
-    and arb), ``harvested_power_separate``, ``bounce_acceleration``, ``roll_acceleration``,
-    their ``_unweighted`` forms, ``motor_flow_rms`` (left, right), ``motor_flow_correlation``
-    and ``strut_dissipated_power``: floats for one design of scalars, numpy arrays of one
-    value per row otherwise (``motor_flow_rms``: n × 2). Runs on all cores without the GIL.
+    Returns the indices of ``hiirs evaluate --json`` as a dict, one entry per quantity of
+    :func:`index_fields` (``ride_comfort`` J1 in m/s², ``road_holding`` J2 in N,
+    ``harvested_power`` J3 in W and 0 for ts and arb, …): floats for one design of scalars
+    (an array quantity as a 1-D array), numpy arrays of one value per row otherwise (an
+    array quantity n × its length: ``motor_flow_rms`` n × 2, left and right). Runs on all
+    cores without the GIL.
 
     Raises ValueError naming the key (and the row) for bad input, NumericalError when the
     model fails for a design.
