@@ -57,6 +57,17 @@ fn index_fields(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
     PyList::new(py, rows)
 }
 
+/// Every index a study can optimise as `(key, symbol, maximised, paper)`, in the order of
+/// the reports (the paper's J1, J2, J3 first).
+#[pyfunction]
+fn studied_indices(py: Python<'_>) -> PyResult<Bound<'_, PyList>> {
+    let rows: Vec<(&str, &str, bool, bool)> = Index::ALL
+        .iter()
+        .map(|i| (i.key(), i.symbol(), i.maximised(), i.paper_row().is_some()))
+        .collect();
+    PyList::new(py, rows)
+}
+
 /// The default config as `{key: value}` (per-side keys only where the sides differ).
 #[pyfunction]
 fn default_config(py: Python<'_>) -> PyResult<Bound<'_, PyAny>> {
@@ -684,6 +695,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<Problem>()?;
     m.add_function(wrap_pyfunction!(config_keys, m)?)?;
     m.add_function(wrap_pyfunction!(index_fields, m)?)?;
+    m.add_function(wrap_pyfunction!(studied_indices, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_columns, m)?)?;
     m.add_function(wrap_pyfunction!(evaluate_design, m)?)?;

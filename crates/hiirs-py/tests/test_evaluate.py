@@ -31,6 +31,7 @@ def test_every_index_of_the_json_is_returned():
     fields = hiirs.index_fields()
     assert [f.key for f in fields] == FIELDS == list(result)
     assert all(f.unit and f.meaning for f in fields)
+    assert hiirs.PAPER_OBJECTIVES == ("ride_comfort", "road_holding", "harvested_power")
     assert result["motor_flow_rms"].shape == (2,)
     assert isinstance(result["ride_comfort"], float)
 

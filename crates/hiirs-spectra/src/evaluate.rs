@@ -369,9 +369,9 @@ pub fn rectified_mean_square(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
     sigma_x * sigma_x + sigma_y * sigma_y + 2.0 * abs_product
 }
 
-/// The first reported quantity ([`INDEX_FIELDS`], in order) with a non-finite number.
-/// (Converged integrals are finite, so only the products and sums formed from them — the
-/// ride comfort, the powers, the pressure margin — can overflow.)
+/// Checks that every reported quantity ([`INDEX_FIELDS`]) is finite; the error names the
+/// first that is not. (Converged integrals are finite, so only the sums and products formed
+/// from them — the ride comfort, the powers, the pressure margin — can overflow.)
 fn check_finite(i: &Indices) -> Result<(), SpectraError> {
     match INDEX_FIELDS
         .iter()

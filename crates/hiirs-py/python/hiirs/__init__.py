@@ -56,7 +56,7 @@ __all__ = [
 
 #: The paper's three objectives: J1 ride comfort (m/s², minimised), J2 road holding
 #: (N, minimised), J3 harvested power (W, maximised).
-PAPER_OBJECTIVES = ("ride_comfort", "road_holding", "harvested_power")
+PAPER_OBJECTIVES = tuple(key for key, _, _, paper in _hiirs.studied_indices() if paper)
 
 #: The paper's HIIRS design variables and ranges (Tables 5, 6): R, D_c, q_m.
 PAPER_VARIABLES = {k: (lo, hi) for k, lo, hi in _hiirs.default_variables("hiirs")}

@@ -30,8 +30,8 @@ from hiirs import _hiirs
 
 __all__ = ["DesignProblem", "default_variables"]
 
-_MAXIMISED = {"harvested_power"}
-_SYMBOLS = {"J1": "ride_comfort", "J2": "road_holding", "J3": "harvested_power"}
+_MAXIMISED = {key for key, _, maximised, _ in _hiirs.studied_indices() if maximised}
+_SYMBOLS = {symbol: key for key, symbol, _, _ in _hiirs.studied_indices() if symbol != key}
 
 def default_variables(suspension: str = "hiirs") -> Dict[str, Tuple[float, float]]:
     """The paper's design variables and ranges of a suspension (Tables 5 and 6)."""
