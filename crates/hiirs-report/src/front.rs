@@ -1,15 +1,15 @@
 //! The rendering of a three-objective front (`hiirs pareto`): Table 8 beside the paper's,
 //! the conflicts, and the files of `--out`.
 
-use hiirs_spectra::ResponseSpectra;
+use hiirs_spectra::{index_field, IndexField, ResponseSpectra};
 use hiirs_study::design::DesignPoint;
 use hiirs_study::front::{is_paper_case, Extreme, ParetoReport, PAPER_TABLE8};
-use hiirs_study::{paper, Index, StudyError};
+use hiirs_study::{paper, StudyError};
 
 use crate::chart::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
 use crate::csv_out::csv_rows;
 use crate::format::{correlation, data_number, table_value};
-use crate::indices::{index_column_names, index_values, IndexColumn};
+use crate::indices::{index_column_names, index_values};
 use crate::output::OutputDir;
 use crate::response;
 use crate::table::text_table;
@@ -27,13 +27,13 @@ fn conflict_word(conflict: Option<bool>) -> &'static str {
 }
 
 /// The index rows of Table 8, in the paper's order.
-const TABLE_ROWS: [IndexColumn; 6] = [
-    IndexColumn::Index(Index::BounceAcceleration),
-    IndexColumn::Index(Index::RollAcceleration),
-    IndexColumn::Index(Index::RideComfort),
-    IndexColumn::Index(Index::RoadHolding),
-    IndexColumn::Index(Index::HarvestedPower),
-    IndexColumn::HarvestedPowerSeparate,
+const TABLE_ROWS: [&IndexField; 6] = [
+    index_field("bounce_acceleration"),
+    index_field("roll_acceleration"),
+    index_field("ride_comfort"),
+    index_field("road_holding"),
+    index_field("harvested_power"),
+    index_field("harvested_power_separate"),
 ];
 
 fn paper_value(k: usize, key: &str) -> Option<f64> {
@@ -64,10 +64,10 @@ pub fn table8_rows(report: &ParetoReport) -> (Vec<String>, Vec<Vec<String>>) {
         rows.push(row);
     }
     for column in TABLE_ROWS {
-        let mut row = vec![column.key().to_string()];
-        row.extend(Extreme::ALL.map(|x| table_value(column.value(&report.extreme(x).indices))));
+        let mut row = vec![column.key.to_string()];
+        row.extend(Extreme::ALL.map(|x| table_value(column.number(&report.extreme(x).indices))));
         if paper {
-            row.extend((0..3).map(|k| cell(paper_value(k, column.key()))));
+            row.extend((0..3).map(|k| cell(paper_value(k, column.key))));
         }
         rows.push(row);
     }

@@ -1,59 +1,31 @@
 //! The indices as tables and CSV columns.
 
 use hiirs_model::SuspensionKind;
-use hiirs_spectra::Indices;
-use hiirs_study::Index;
+use hiirs_spectra::{index_field, IndexField, Indices};
 
 use crate::format::data_number;
 use crate::table::text_table;
 
-/// A column of the index outputs (CSV files): one of the study's [`Index`]es, or the
-/// harvested power with one motor per side (docs/model.md §5), which no study optimises and
-/// [`Index`] does not list.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum IndexColumn {
-    /// An index of the study.
-    Index(Index),
-    /// J3 with a motor on each side instead of the shared one, W.
-    HarvestedPowerSeparate,
-}
-
-impl IndexColumn {
-    /// The column's name: the index's key, its name in JSON.
-    pub fn key(self) -> &'static str {
-        match self {
-            IndexColumn::Index(index) => index.key(),
-            IndexColumn::HarvestedPowerSeparate => "harvested_power_separate",
-        }
-    }
-
-    /// The column's value in a design's indices.
-    pub fn value(self, i: &Indices) -> f64 {
-        match self {
-            IndexColumn::Index(index) => index.value(i),
-            IndexColumn::HarvestedPowerSeparate => i.harvested_power_separate,
-        }
-    }
-}
-
-/// The index columns of the CSV outputs, in their order.
-pub const INDEX_COLUMNS: [IndexColumn; 6] = [
-    IndexColumn::Index(Index::RideComfort),
-    IndexColumn::Index(Index::RoadHolding),
-    IndexColumn::Index(Index::HarvestedPower),
-    IndexColumn::HarvestedPowerSeparate,
-    IndexColumn::Index(Index::BounceAcceleration),
-    IndexColumn::Index(Index::RollAcceleration),
+/// The index columns of the CSV outputs, in their order: rows of the one table of reported
+/// quantities ([`hiirs_spectra::INDEX_FIELDS`]), the study's indices with the harvested power
+/// of one motor per side (docs/model.md §5) beside the shared motor's.
+pub const INDEX_COLUMNS: [&IndexField; 6] = [
+    index_field("ride_comfort"),
+    index_field("road_holding"),
+    index_field("harvested_power"),
+    index_field("harvested_power_separate"),
+    index_field("bounce_acceleration"),
+    index_field("roll_acceleration"),
 ];
 
 /// The names of [`INDEX_COLUMNS`] (the header of the index columns).
 pub fn index_column_names() -> [&'static str; 6] {
-    INDEX_COLUMNS.map(IndexColumn::key)
+    INDEX_COLUMNS.map(|column| column.key)
 }
 
 /// The values of [`INDEX_COLUMNS`] of one design.
 pub fn index_values(i: &Indices) -> [f64; 6] {
-    INDEX_COLUMNS.map(|column| column.value(i))
+    INDEX_COLUMNS.map(|column| column.number(i))
 }
 
 /// The readable table of `hiirs evaluate`.
