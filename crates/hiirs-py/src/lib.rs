@@ -19,7 +19,7 @@ use hiirs_study::sensitivity::{screen, Analysis, Method, SensitivityRequest, Sen
 use hiirs_study::simulate::{
     parse_tracks, parse_weighting, scenario, InputKind, SimulationRequest,
 };
-use hiirs_study::{DesignEvaluator, DesignVariable, Index, StudyError};
+use hiirs_study::{DesignEvaluator, DesignVariable, Index, KeyRange, StudyError};
 use numpy::{PyArrayMethods, PyReadonlyArray1, PyReadonlyArray2};
 use pyo3::prelude::*;
 use pyo3::types::{PyDict, PyList};
@@ -420,7 +420,7 @@ fn sensitivity<'py>(
     let request = SensitivityRequest {
         method: method.parse::<Method>().map_err(input)?,
         parameters,
-        bounds: bounds_text(&bounds),
+        bounds: key_ranges(&bounds),
         trajectories,
         samples,
         levels,
@@ -489,11 +489,11 @@ fn sensitivity<'py>(
     Ok(dict)
 }
 
-/// `KEY=LO:HI` of each range (exact: Rust prints the shortest round-trip digits).
-fn bounds_text(bounds: &[(String, f64, f64)]) -> Vec<String> {
+/// The ranges of Python's `{key: (lower, upper)}` (as `(key, lower, upper)` tuples).
+fn key_ranges(bounds: &[(String, f64, f64)]) -> Vec<KeyRange> {
     bounds
         .iter()
-        .map(|(k, lo, hi)| format!("{k}={lo:?}:{hi:?}"))
+        .map(|(key, lower, upper)| KeyRange::new(key.clone(), *lower, *upper))
         .collect()
 }
 
@@ -518,7 +518,7 @@ fn optimize<'py>(
     let kind = suspension(suspension_name)?;
     let objective = index(objective)?;
     let settings = OptimizeSettings {
-        variables: variables_from_lists(kind, &variables, &bounds_text(&bounds), log_space)
+        variables: variables_from_lists(kind, &variables, &key_ranges(&bounds), log_space)
             .map_err(to_py)?,
         population,
         generations,
@@ -574,7 +574,7 @@ fn calibrate<'py>(
     let kind = suspension(suspension_name)?;
     let targets = Targets::from_toml_str(targets, origin).map_err(to_py)?;
     let fitted =
-        parameters_from_args(&base, kind, &parameters, &bounds_text(&bounds)).map_err(to_py)?;
+        parameters_from_args(&base, kind, &parameters, &key_ranges(&bounds)).map_err(to_py)?;
     let mut settings = CalibrationSettings::new(kind).with_parameters(fitted);
     settings.seed = seed;
     settings.generations = generations;
@@ -600,7 +600,7 @@ fn pareto<'py>(
     let base = config_from(config, extra)?;
     let kind = SuspensionKind::Hiirs;
     let settings = ParetoSettings {
-        variables: variables_from_lists(kind, &variables, &bounds_text(&bounds), log_space)
+        variables: variables_from_lists(kind, &variables, &key_ranges(&bounds), log_space)
             .map_err(to_py)?,
         population,
         generations,

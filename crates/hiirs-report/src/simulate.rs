@@ -104,7 +104,7 @@ pub fn summary_text(r: &SimResult) -> String {
 
 /// Writes `timeseries.csv`, `summary.json` and the plots of one simulation of `scenario`
 /// (each a `window`-second start of the record beside the distributions over all of it;
-/// [`plot_window`](hiirs_study::simulate::plot_window) checks the window).
+/// [`plot_window`] checks the window).
 pub fn write_outputs(
     out: &mut OutputDir,
     r: &SimResult,
@@ -359,6 +359,23 @@ pub fn comparison_table(c: &Comparison) -> String {
         &rows,
     ));
     out
+}
+
+/// The plotted window of a record by default, s: long enough for a few body periods
+/// (1–1.5 Hz) and short enough to show the 512 Hz signals as curves, not a band.
+pub const DEFAULT_PLOT_WINDOW: f64 = 4.0;
+
+/// The length of the plotted start of a record of `duration` seconds: `window` (`--window`)
+/// when given, which must be positive and no longer than the record; otherwise
+/// [`DEFAULT_PLOT_WINDOW`] or the whole record when shorter.
+pub fn plot_window(window: Option<f64>, duration: f64) -> Result<f64, StudyError> {
+    match window {
+        None => Ok(DEFAULT_PLOT_WINDOW.min(duration)),
+        Some(w) if w.is_finite() && w > 0.0 && w <= duration => Ok(w),
+        Some(w) => Err(StudyError::Input(format!(
+            "--window {w}: expected a window > 0 s and at most the record's {duration} s"
+        ))),
+    }
 }
 
 #[cfg(test)]

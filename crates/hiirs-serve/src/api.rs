@@ -491,7 +491,7 @@ async fn start_morris(
         parameters: ranges.iter().map(|r| r.0.clone()).collect(),
         bounds: ranges
             .iter()
-            .map(|(k, lo, hi)| format!("{k}={lo}:{hi}"))
+            .map(|(k, lo, hi)| hiirs_study::KeyRange::new(k.clone(), *lo, *hi))
             .collect(),
         trajectories: Some(within(
             "trajectories",

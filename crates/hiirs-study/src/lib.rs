@@ -38,7 +38,7 @@ pub use error::{ErrorKind, StudyError};
 pub use hiirs_model::SuspensionKind;
 pub use index::Index;
 pub use progress::{Progress, ProgressEvent, Silent};
-pub use variable::{DesignVariable, KeyRule};
+pub use variable::{DesignVariable, KeyRange, KeyRule};
 
 /// The seed of every random draw unless one is given.
 pub const DEFAULT_SEED: u64 = 2023;

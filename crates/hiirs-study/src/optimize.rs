@@ -13,7 +13,7 @@ use crate::design::DesignPoint;
 use crate::paper;
 use crate::problem::{check_resume, DesignProblem};
 use crate::progress::{GenerationProgress, Progress};
-use crate::variable::{same_ranges, DesignVariable, KeyRule};
+use crate::variable::{same_ranges, DesignVariable, KeyRange, KeyRule};
 use crate::{Index, StudyError};
 
 /// Default GA population size.
@@ -53,7 +53,7 @@ const ARB_STIFFNESS: &str = "anti_roll_bar.stiffness";
 pub fn variables_from_lists(
     kind: SuspensionKind,
     variables: &[String],
-    bounds: &[String],
+    bounds: &[KeyRange],
     log_space: bool,
 ) -> Result<Vec<DesignVariable>, StudyError> {
     let defaults = default_variables(kind);
@@ -62,15 +62,16 @@ pub fn variables_from_lists(
         defaults.iter().map(|v| v.key.clone()).collect()
     })?;
     let mut ranges: Vec<(String, f64, f64)> = Vec::new();
-    for text in bounds {
-        let (key, lo, hi) = rule.parse_bounds(text)?;
+    for range in bounds {
+        rule.check_bounds(range)?;
+        let KeyRange { key, lower, upper } = range.clone();
         if !keys.contains(&key) {
             return Err(StudyError::Input(format!(
-                "--bounds {text}: {key} is not among the design variables (add it to --variables)"
+                "--bounds {range}: {key} is not among the design variables (add it to --variables)"
             )));
         }
         ranges.retain(|r| r.0 != key);
-        ranges.push((key, lo, hi));
+        ranges.push((key, lower, upper));
     }
     let mut out = Vec::with_capacity(keys.len());
     for key in keys {

@@ -14,7 +14,7 @@ use hiirs_sensitivity::{
 use crate::design::DesignEvaluator;
 use crate::paper;
 use crate::progress::Progress;
-use crate::variable::{check_log_range, check_range, KeyRule};
+use crate::variable::{check_log_range, check_range, KeyRange, KeyRule};
 use crate::{Index, StudyError};
 
 /// Default number of Morris trajectories `r`.
@@ -127,8 +127,8 @@ pub struct SensitivityRequest {
     pub method: Method,
     /// Config keys to vary (empty: the nine of Table 3).
     pub parameters: Vec<String>,
-    /// Ranges `KEY=LO:HI` (required for keys outside Table 3).
-    pub bounds: Vec<String>,
+    /// Ranges of the varied keys (required for keys outside Table 3).
+    pub bounds: Vec<KeyRange>,
     /// Morris trajectories `r`.
     pub trajectories: Option<usize>,
     /// Sobol' base samples `N`.
@@ -243,11 +243,12 @@ impl SensitivitySettings {
             PAPER_PARAMETERS.iter().map(|p| p.key.to_string()).collect()
         })?;
         let mut ranges: BTreeMap<String, (f64, f64)> = BTreeMap::new();
-        for text in &args.bounds {
-            let (key, lower, upper) = rule.parse_bounds(text)?;
+        for range in &args.bounds {
+            rule.check_bounds(range)?;
+            let KeyRange { key, lower, upper } = range.clone();
             if !keys.contains(&key) {
                 return input(format!(
-                    "--bounds {text}: {key} is not among the varied parameters (add it to --parameters)"
+                    "--bounds {range}: {key} is not among the varied parameters (add it to --parameters)"
                 ));
             }
             ranges.insert(key, (lower, upper));

@@ -1,5 +1,5 @@
-//! The one design-variable type, and the parsing of key lists and `KEY=LO:HI` ranges that
-//! every front end shares. Every bad value is a one-line input error
+//! The one design-variable type, and the checks of key lists and of the ranges users give
+//! keys ([`KeyRange`]) that every front end shares. Every bad value is a one-line input error
 //! ([`StudyError::is_input`]).
 //!
 //! **Log space, one rule.** A variable whose range is positive and spans more than a decade
@@ -89,37 +89,60 @@ impl KeyRule {
         Ok(keys)
     }
 
-    /// Parses `KEY=LO:HI` with the key checked and both bounds finite numbers, in any
-    /// order ([`check_range`] or [`KeyRule::parse_bounds`] checks it).
-    pub fn split_bounds(self, text: &str) -> Result<(String, f64, f64), StudyError> {
-        let bad = |why: &str| {
-            StudyError::Input(format!(
-                "--bounds {text}: {why} (expected KEY=LO:HI, e.g. hiirs.cylinder_bore=0.02:0.06)"
-            ))
-        };
-        let (key, range) = text.split_once('=').ok_or_else(|| bad("no '='"))?;
-        let key = key.trim();
-        self.check_key(key)?;
-        let (lo, hi) = range.split_once(':').ok_or_else(|| bad("no ':'"))?;
-        let number = |s: &str| {
-            s.trim()
-                .parse::<f64>()
-                .ok()
-                .filter(|v| v.is_finite())
-                .ok_or_else(|| bad(&format!("'{}' is not a finite number", s.trim())))
-        };
-        Ok((key.to_string(), number(lo)?, number(hi)?))
+    /// Checks a range a user gave: a key of this rule and finite bounds, in any order
+    /// ([`check_range`] or [`KeyRule::check_bounds`] checks the order).
+    pub fn check_bounds_keyed(self, range: &KeyRange) -> Result<(), StudyError> {
+        self.check_key(&range.key)?;
+        for bound in [range.lower, range.upper] {
+            if !bound.is_finite() {
+                return Err(StudyError::Input(format!(
+                    "--bounds {range}: '{bound}' is not a finite number"
+                )));
+            }
+        }
+        Ok(())
     }
 
-    /// Parses `KEY=LO:HI` ([`KeyRule::split_bounds`]) with `LO < HI`.
-    pub fn parse_bounds(self, text: &str) -> Result<(String, f64, f64), StudyError> {
-        let (key, lower, upper) = self.split_bounds(text)?;
+    /// Checks a range a user gave ([`KeyRule::check_bounds_keyed`]) with `lower < upper`.
+    pub fn check_bounds(self, range: &KeyRange) -> Result<(), StudyError> {
+        self.check_bounds_keyed(range)?;
+        let KeyRange { lower, upper, .. } = *range;
         if lower >= upper {
             return Err(StudyError::Input(format!(
-                "--bounds {text}: the lower bound {lower} must be less than the upper bound {upper}"
+                "--bounds {range}: the lower bound {lower} must be less than the upper bound {upper}"
             )));
         }
-        Ok((key, lower, upper))
+        Ok(())
+    }
+}
+
+/// The range a user gives one config key: `--bounds KEY=LO:HI` on the command line (parsed
+/// there), a `(lower, upper)` pair in Python, a slider's travel in the explorer.
+#[derive(Debug, Clone, PartialEq)]
+pub struct KeyRange {
+    /// The config key.
+    pub key: String,
+    /// The lower bound, in the key's unit.
+    pub lower: f64,
+    /// The upper bound, in the key's unit.
+    pub upper: f64,
+}
+
+impl KeyRange {
+    /// A range of `key`.
+    pub fn new(key: impl Into<String>, lower: f64, upper: f64) -> Self {
+        Self {
+            key: key.into(),
+            lower,
+            upper,
+        }
+    }
+}
+
+/// `KEY=LO:HI`, the form of the command line's `--bounds` (shortest round-trip digits).
+impl std::fmt::Display for KeyRange {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        write!(f, "{}={}:{}", self.key, self.lower, self.upper)
     }
 }
 

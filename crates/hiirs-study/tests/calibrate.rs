@@ -7,7 +7,7 @@ use hiirs_study::calibrate::{
     calibrate, default_parameters, parameters_from_args, CalibrationSettings, Measurement,
     TargetCase, Targets,
 };
-use hiirs_study::{DesignVariable, Index, Silent};
+use hiirs_study::{DesignVariable, Index, KeyRange, Silent};
 
 /// The designs of the synthetic cases: (R, D_c, q_m).
 const DESIGNS: [(f64, f64, f64); 5] = [
@@ -277,24 +277,27 @@ fn parameter_arguments_are_validated() {
         &base,
         kind,
         &["hiirs.pipe_length".into(), "hiirs.fluid_density".into()],
-        &["hiirs.pipe_length=1:2".into()],
+        &[KeyRange::new("hiirs.pipe_length", 1.0, 2.0)],
     )
     .unwrap();
     assert!(!p[0].log && p[0].lower == 1.0 && p[0].upper == 2.0);
     assert!(p[1].log && (p[1].lower - 87.0).abs() < 1e-9);
-    let err = |keys: &[&str], bounds: &[&str]| {
+    let err = |keys: &[&str], bounds: &[(&str, f64, f64)]| {
         let keys: Vec<String> = keys.iter().map(|s| s.to_string()).collect();
-        let bounds: Vec<String> = bounds.iter().map(|s| s.to_string()).collect();
+        let bounds: Vec<KeyRange> = bounds
+            .iter()
+            .map(|&(key, lower, upper)| KeyRange::new(key, lower, upper))
+            .collect();
         parameters_from_args(&base, kind, &keys, &bounds)
             .unwrap_err()
             .to_string()
     };
     assert!(err(&["hiirs.pipe_lenght"], &[]).contains("did you mean 'hiirs.pipe_length'"));
-    assert!(err(&[], &["hiirs.fluid_density=1:2"]).contains("not fitted"));
-    assert!(err(&[], &["hiirs.pipe_length=2:1"]).contains("lower < upper"));
-    assert!(err(&[], &["hiirs.pipe_length"]).contains("KEY=LO:HI"));
+    assert!(err(&[], &[("hiirs.fluid_density", 1.0, 2.0)]).contains("not fitted"));
+    assert!(err(&[], &[("hiirs.pipe_length", 2.0, 1.0)]).contains("lower < upper"));
+    assert!(err(&[], &[("hiirs.pipe_length", 1.0, f64::NAN)]).contains("not a finite number"));
     assert!(err(&["hiirs.volumetric_efficiency"], &[]).contains("give --bounds"));
-    assert!(err(&[], &["hiirs.rod_diameter_ratio=0.1:1.5"]).contains("narrow --bounds"));
+    assert!(err(&[], &[("hiirs.rod_diameter_ratio", 0.1, 1.5)]).contains("narrow --bounds"));
 }
 
 #[test]
@@ -374,11 +377,12 @@ fn log_space_only_beyond_a_decade() {
     let base = Config::default();
     let kind = SuspensionKind::Hiirs;
     let keys = vec!["hiirs.pipe_length".to_string()];
-    let log_of = |bounds: &str| {
-        parameters_from_args(&base, kind, &keys, &[bounds.to_string()]).unwrap()[0].log
+    let log_of = |upper: f64| {
+        let range = KeyRange::new("hiirs.pipe_length", 1.0, upper);
+        parameters_from_args(&base, kind, &keys, &[range]).unwrap()[0].log
     };
-    assert!(!log_of("hiirs.pipe_length=1:10"));
-    assert!(log_of("hiirs.pipe_length=1:10.5"));
+    assert!(!log_of(10.0));
+    assert!(log_of(10.5));
     for kind in SuspensionKind::ALL {
         for p in default_parameters(kind) {
             assert_ne!(p.upper / p.lower, 10.0, "{}", p.key);

@@ -13,7 +13,12 @@ pub fn run(global: &GlobalArgs, args: &CalibrateArgs) -> Outcome {
     let base = super::load_config(global)?;
     let targets = Targets::load(&args.targets)?;
     let kind = args.suspension;
-    let parameters = parameters_from_args(&base, kind, &args.parameters, &args.bounds)?;
+    let parameters = parameters_from_args(
+        &base,
+        kind,
+        &args.parameters,
+        &super::key_ranges(&args.bounds)?,
+    )?;
     let mut settings = CalibrationSettings::new(kind).with_parameters(parameters);
     settings.seed = args.seed;
     settings.generations = args.generations;

@@ -14,7 +14,7 @@ pub mod simulate;
 
 use hiirs_config::Config;
 use hiirs_report::output::OutputDir;
-use hiirs_study::StudyError;
+use hiirs_study::{KeyRange, StudyError};
 
 use crate::cli::{Cli, Command, GlobalArgs};
 use crate::stdout::{note, Outcome};
@@ -57,4 +57,27 @@ pub fn list_written(out: &OutputDir, quiet: bool) {
             note(&format!("wrote {}", out.path().join(name).display()));
         }
     }
+}
+
+/// The ranges of `--bounds KEY=LO:HI` options (keys and order are checked by the study).
+pub fn key_ranges(texts: &[String]) -> Result<Vec<KeyRange>, StudyError> {
+    texts.iter().map(|text| key_range(text)).collect()
+}
+
+fn key_range(text: &str) -> Result<KeyRange, StudyError> {
+    let bad = |why: &str| {
+        StudyError::Input(format!(
+            "--bounds {text}: {why} (expected KEY=LO:HI, e.g. hiirs.cylinder_bore=0.02:0.06)"
+        ))
+    };
+    let (key, range) = text.split_once('=').ok_or_else(|| bad("no '='"))?;
+    let (lower, upper) = range.split_once(':').ok_or_else(|| bad("no ':'"))?;
+    let number = |s: &str| {
+        s.trim()
+            .parse::<f64>()
+            .ok()
+            .filter(|v| v.is_finite())
+            .ok_or_else(|| bad(&format!("'{}' is not a finite number", s.trim())))
+    };
+    Ok(KeyRange::new(key.trim(), number(lower)?, number(upper)?))
 }

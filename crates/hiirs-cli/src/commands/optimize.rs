@@ -14,7 +14,12 @@ pub fn run(global: &GlobalArgs, args: &OptimizeArgs) -> Outcome {
     let settings = OptimizeSettings {
         suspension: args.suspension,
         objective: args.objective,
-        variables: variables_from_lists(args.suspension, &s.variables, &s.bounds, s.log_space)?,
+        variables: variables_from_lists(
+            args.suspension,
+            &s.variables,
+            &super::key_ranges(&s.bounds)?,
+            s.log_space,
+        )?,
         population: args.population,
         generations: args.generations,
         seed: s.seed,

@@ -19,7 +19,7 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
         variables: variables_from_lists(
             SuspensionKind::Hiirs,
             &s.variables,
-            &s.bounds,
+            &super::key_ranges(&s.bounds)?,
             s.log_space,
         )?,
         population: args.population,

@@ -4,7 +4,7 @@ use hiirs_report::output::OutputDir;
 use hiirs_study::sensitivity::{
     scale_name, screen, Method, SensitivityRequest, SensitivitySettings,
 };
-use hiirs_study::DEFAULT_SEED;
+use hiirs_study::{StudyError, DEFAULT_SEED};
 
 use crate::cli::{GlobalArgs, SensitivityArgs};
 use crate::progress::Bar;
@@ -13,7 +13,7 @@ use crate::stdout::{note, print, print_json, Outcome};
 /// Runs the command.
 pub fn run(global: &GlobalArgs, args: &SensitivityArgs) -> Outcome {
     let config = super::load_config(global)?;
-    let settings = SensitivitySettings::from_request(&request(args))?;
+    let settings = SensitivitySettings::from_request(&request(args)?)?;
     settings.check_base(&config)?;
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     if !global.quiet {
@@ -35,11 +35,11 @@ pub fn run(global: &GlobalArgs, args: &SensitivityArgs) -> Outcome {
     Ok(())
 }
 
-fn request(args: &SensitivityArgs) -> SensitivityRequest {
-    SensitivityRequest {
+fn request(args: &SensitivityArgs) -> Result<SensitivityRequest, StudyError> {
+    Ok(SensitivityRequest {
         method: args.method,
         parameters: args.parameters.clone(),
-        bounds: args.bounds.clone(),
+        bounds: super::key_ranges(&args.bounds)?,
         trajectories: args.trajectories,
         samples: args.samples,
         levels: args.levels,
@@ -47,7 +47,7 @@ fn request(args: &SensitivityArgs) -> SensitivityRequest {
         seed: args.seed,
         scale: args.scale,
         suspension: args.suspension,
-    }
+    })
 }
 
 /// The one-line summary printed before a run, naming defaults as such.

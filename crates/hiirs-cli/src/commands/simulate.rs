@@ -3,8 +3,7 @@
 use hiirs_config::Config;
 use hiirs_report::output::OutputDir;
 use hiirs_study::simulate::{
-    compare_config, plot_window, scenario, simulate, ComparisonSummary, SimulationRequest,
-    SimulationSummary,
+    compare_config, scenario, simulate, ComparisonSummary, SimulationRequest, SimulationSummary,
 };
 
 use crate::cli::{GlobalArgs, SimulateArgs};
@@ -18,7 +17,7 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
         return run_compare(&config, global, args);
     }
     let scenario = scenario(&config, &request(args))?;
-    let window = plot_window(args.window, scenario.duration)?;
+    let window = hiirs_report::simulate::plot_window(args.window, scenario.duration)?;
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let result = {
         let bar = Bar::new(global.quiet);

@@ -109,6 +109,16 @@ fn command_input_errors_exit_2_with_one_line() {
             ],
             "lower < upper",
         ),
+        (
+            vec![
+                "calibrate",
+                "--targets",
+                good.as_str(),
+                "--bounds",
+                "hiirs.pipe_length",
+            ],
+            "KEY=LO:HI",
+        ),
     ] {
         let o = hiirs(&args);
         let err = stderr(&o);

@@ -6,7 +6,7 @@ use hiirs_model::SuspensionKind;
 use hiirs_optim::LeastSquaresSettings;
 use serde::{Deserialize, Serialize};
 
-use crate::variable::{DesignVariable, KeyRule};
+use crate::variable::{DesignVariable, KeyRange, KeyRule};
 use crate::StudyError;
 
 /// Default GA generations of the global stage.
@@ -48,7 +48,7 @@ pub fn parameters_from_args(
     base: &Config,
     kind: SuspensionKind,
     keys: &[String],
-    bounds: &[String],
+    bounds: &[KeyRange],
 ) -> Result<Vec<DesignVariable>, StudyError> {
     let mut params = if keys.is_empty() {
         default_parameters(kind)
@@ -57,8 +57,13 @@ pub fn parameters_from_args(
     };
     let rule = KeyRule::PARAMETERS;
     let mut explicit = vec![false; params.len()];
-    for b in bounds {
-        let (key, lo, hi) = rule.split_bounds(b)?;
+    for range in bounds {
+        rule.check_bounds_keyed(range)?;
+        let KeyRange {
+            key,
+            lower: lo,
+            upper: hi,
+        } = range.clone();
         let Some(k) = params.iter().position(|p| p.key == key) else {
             return Err(StudyError::Input(format!(
                 "--bounds {key}: the key is not fitted (add it to --parameters)"
