@@ -5,7 +5,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hiirs_config::Config;
-use hiirs_study::front::{pareto, ParetoSettings};
+use hiirs_study::front::{self, ParetoSettings};
 use hiirs_study::Silent;
 
 fn nsga2_hiirs(c: &mut Criterion) {
@@ -19,7 +19,7 @@ fn nsga2_hiirs(c: &mut Criterion) {
                 generations: 200,
                 ..ParetoSettings::default()
             };
-            let report = pareto(&config, &settings, &Silent).expect("runs");
+            let report = front::run(&config, &settings, &Silent).expect("runs");
             assert_eq!(report.evaluations, 100 * 201);
             report.hypervolume
         })

@@ -8,7 +8,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hiirs_config::Config;
-use hiirs_study::sensitivity::{screen, Method, SensitivitySettings};
+use hiirs_study::sensitivity::{self, Method, SensitivitySettings};
 use hiirs_study::Silent;
 
 fn bench(c: &mut Criterion) {
@@ -18,7 +18,7 @@ fn bench(c: &mut Criterion) {
 
     let morris = SensitivitySettings::default();
     group.bench_function("morris_r100_k9", |b| {
-        b.iter(|| screen(&config, &morris, &Silent).expect("screening"))
+        b.iter(|| sensitivity::run(&config, &morris, &Silent).expect("screening"))
     });
 
     let sobol = SensitivitySettings {
@@ -27,7 +27,7 @@ fn bench(c: &mut Criterion) {
         ..SensitivitySettings::default()
     };
     group.bench_function("sobol_n512_k9", |b| {
-        b.iter(|| screen(&config, &sobol, &Silent).expect("sobol"))
+        b.iter(|| sensitivity::run(&config, &sobol, &Silent).expect("sobol"))
     });
     group.finish();
 }

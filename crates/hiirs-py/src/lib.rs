@@ -12,10 +12,12 @@ use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_study::batch::{self, NonlinearSettings};
 use hiirs_study::design::changes_road;
-use hiirs_study::front::{pareto as run_pareto, ParetoSettings};
-use hiirs_study::optimize::{optimize as run_optimize, variables_from_lists, OptimizeSettings};
+use hiirs_study::front::{run as run_pareto, ParetoSettings};
+use hiirs_study::optimize::{run as run_optimize, variables_from_lists, OptimizeSettings};
 use hiirs_study::problem::DesignProblem;
-use hiirs_study::sensitivity::{screen, Analysis, Method, SensitivityRequest, SensitivitySettings};
+use hiirs_study::sensitivity::{
+    run as run_sensitivity, Analysis, Method, SensitivityRequest, SensitivitySettings,
+};
 use hiirs_study::simulate::{
     parse_tracks, parse_weighting, scenario, InputKind, SimulationRequest,
 };
@@ -302,7 +304,7 @@ fn response<'py>(
     let base = config_from(config, extra)?;
     let kind = suspension(suspension_name)?;
     let designs = vec![(kind.name().to_string(), base, kind)];
-    let mut out = run_short(py, |_| hiirs_study::response::compute(&designs, points))?;
+    let mut out = run_short(py, |_| hiirs_study::response::run(&designs, points))?;
     let (_, s) = out.pop().ok_or_else(|| input("no design".into()))?;
     let dict = PyDict::new(py);
     let series = [
@@ -364,9 +366,7 @@ fn simulate<'py>(
         weighting: parse_weighting(weighting).map_err(input)?,
     };
     let scenario = scenario(&base, &request).map_err(to_py)?;
-    let result = run_long(py, Some(1), |p| {
-        hiirs_study::simulate::simulate(&scenario, p)
-    })?;
+    let result = run_long(py, Some(1), |p| hiirs_study::simulate::run(&scenario, p))?;
     let dict = to_python(py, &result)?.downcast_into::<PyDict>()?;
     let r = &result.record;
     let series = [
@@ -434,7 +434,7 @@ fn sensitivity<'py>(
         suspension: suspension(suspension_name)?,
     };
     let settings = SensitivitySettings::from_request(&request).map_err(to_py)?;
-    let report = run_long(py, None, |p| screen(&base, &settings, p))?;
+    let report = run_long(py, None, |p| run_sensitivity(&base, &settings, p))?;
     let dict = PyDict::new(py);
     dict.set_item("method", settings.method.name())?;
     dict.set_item("suspension", settings.suspension.name())?;
@@ -569,7 +569,7 @@ fn calibrate<'py>(
     config: Option<&Bound<'py, PyAny>>,
     extra: Option<&Bound<'py, PyDict>>,
 ) -> PyResult<Bound<'py, PyAny>> {
-    use hiirs_study::calibrate::{calibrate, parameters_from_args, CalibrationSettings, Targets};
+    use hiirs_study::calibrate::{self, parameters_from_args, CalibrationSettings, Targets};
     let base = config_from(config, extra)?;
     let kind = suspension(suspension_name)?;
     let targets = Targets::from_toml_str(targets, origin).map_err(to_py)?;
@@ -578,7 +578,7 @@ fn calibrate<'py>(
     let mut settings = CalibrationSettings::new(kind).with_parameters(fitted);
     settings.seed = seed;
     settings.generations = generations;
-    let report = run_long(py, None, |p| calibrate(&base, &targets, &settings, p))?;
+    let report = run_long(py, None, |p| calibrate::run(&base, &targets, &settings, p))?;
     to_python(py, &report)
 }
 

@@ -10,9 +10,9 @@ use hiirs_report::chart::{check_draws_data, data_marks};
 use hiirs_report::doc::{Block, Section};
 use hiirs_report::reproduce::build_document;
 use hiirs_study::passive_limit::{
-    passive_limit, BoundReport, PassiveLimit, PassiveLimitSettings, PlacedDesign,
+    self, BoundReport, PassiveLimit, PassiveLimitSettings, PlacedDesign,
 };
-use hiirs_study::reproduce::{compute, paper_hiirs_points, Budget, Results};
+use hiirs_study::reproduce::{self, paper_hiirs_points, Budget, Results};
 use hiirs_study::{Silent, SuspensionKind};
 
 fn small_limit() -> &'static PassiveLimit {
@@ -27,7 +27,7 @@ fn small_limit() -> &'static PassiveLimit {
             polish_evaluations: 100,
             ..PassiveLimitSettings::default()
         };
-        passive_limit(&Config::default(), &settings, &Silent).unwrap()
+        passive_limit::run(&Config::default(), &settings, &Silent).unwrap()
     })
 }
 
@@ -122,7 +122,7 @@ fn results() -> &'static Results {
             sim_seeds: 0,
             ..Budget::quick()
         };
-        compute(&Config::default(), &budget, 2023, true, &Silent).unwrap()
+        reproduce::run(&Config::default(), &budget, 2023, true, &Silent).unwrap()
     })
 }
 

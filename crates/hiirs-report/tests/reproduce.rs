@@ -8,12 +8,14 @@ use hiirs_config::Config;
 use hiirs_report::doc::{Block, Cell, Document, Table};
 use hiirs_report::reproduce::build_document;
 use hiirs_study::paper;
-use hiirs_study::reproduce::{compute, Budget, Results};
+use hiirs_study::reproduce::{self, Budget, Results};
 use hiirs_study::Silent;
 
 fn base() -> &'static Results {
     static RUN: OnceLock<Results> = OnceLock::new();
-    RUN.get_or_init(|| compute(&Config::default(), &Budget::quick(), 2023, true, &Silent).unwrap())
+    RUN.get_or_init(|| {
+        reproduce::run(&Config::default(), &Budget::quick(), 2023, true, &Silent).unwrap()
+    })
 }
 
 fn table<'a>(doc: &'a Document, id: &str) -> &'a Table {

@@ -12,7 +12,7 @@ use axum::routing::{get, post};
 use axum::{Json, Router};
 use hiirs_config::Config;
 use hiirs_study::front::ParetoSettings;
-use hiirs_study::passive_limit::{passive_limit, PassiveLimitSettings};
+use hiirs_study::passive_limit::{self, PassiveLimitSettings};
 use hiirs_study::sensitivity::{SensitivityRequest, SensitivitySettings};
 use hiirs_study::{Index, StudyError, SuspensionKind};
 use serde::de::DeserializeOwned;
@@ -460,7 +460,7 @@ async fn start_front(
     let status = state.jobs.start(
         "front",
         Box::new(move |progress| {
-            let report = hiirs_study::front::pareto(&config, &settings, progress)?;
+            let report = hiirs_study::front::run(&config, &settings, progress)?;
             to_value(&report)
         }),
     )?;
@@ -508,7 +508,7 @@ async fn start_morris(
     let status = state.jobs.start(
         "morris",
         Box::new(move |progress| {
-            let report = hiirs_study::sensitivity::screen(&config, &settings, progress)?;
+            let report = hiirs_study::sensitivity::run(&config, &settings, progress)?;
             to_value(&report)
         }),
     )?;
@@ -553,7 +553,7 @@ async fn start_passive(
     let status = state.jobs.start(
         "passive",
         Box::new(move |progress| {
-            let limit = passive_limit(&config, &settings, progress)?;
+            let limit = passive_limit::run(&config, &settings, progress)?;
             to_value(&limit)
         }),
     )?;

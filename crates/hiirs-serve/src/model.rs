@@ -175,7 +175,7 @@ pub fn compute(
         );
     }
     let named = [("design".to_string(), design.config.clone(), design.kind)];
-    let spectra = response::compute(&named, points)?
+    let spectra = response::run(&named, points)?
         .pop()
         .map(|(_, s)| s)
         .ok_or_else(|| ApiError::with(500, None, "no spectra computed"))?;
@@ -222,7 +222,7 @@ pub fn impedance(
     })
 }
 
-/// The frequency grid of a config (as [`response::compute`] makes it), for tests.
+/// The frequency grid of a config (as [`response::run`] makes it), for tests.
 pub fn grid(config: &Config, points: usize) -> Vec<f64> {
     log_grid(config.band.f_min, config.band.f_max, points)
 }

@@ -6,7 +6,7 @@
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hiirs_config::Config;
-use hiirs_study::front::{pareto, ParetoSettings};
+use hiirs_study::front::{self, ParetoSettings};
 use hiirs_study::Silent;
 use std::time::Duration;
 
@@ -21,7 +21,7 @@ fn pareto_100_by_200(c: &mut Criterion) {
     group.sample_size(10);
     group.measurement_time(Duration::from_secs(15));
     group.bench_function("hiirs_population_100_generations_200", |b| {
-        b.iter(|| pareto(&config, &settings, &Silent).unwrap().front.len())
+        b.iter(|| front::run(&config, &settings, &Silent).unwrap().front.len())
     });
     group.finish();
 }

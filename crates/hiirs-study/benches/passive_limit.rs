@@ -5,7 +5,7 @@
 use criterion::{criterion_group, criterion_main, Criterion};
 use hiirs_config::Config;
 use hiirs_model::PassiveFamily;
-use hiirs_study::passive_limit::{passive_limit, PassiveLimitSettings};
+use hiirs_study::passive_limit::{self, PassiveLimitSettings};
 
 fn bench(c: &mut Criterion) {
     let config = Config::default();
@@ -29,7 +29,7 @@ fn bench(c: &mut Criterion) {
         ("modal_2_default", default),
     ] {
         group.bench_function(name, |b| {
-            b.iter(|| passive_limit(&config, &settings, &hiirs_study::Silent).unwrap())
+            b.iter(|| passive_limit::run(&config, &settings, &hiirs_study::Silent).unwrap())
         });
     }
     group.finish();

@@ -7,7 +7,7 @@
 use std::path::Path;
 
 use hiirs_config::Config;
-use hiirs_study::calibrate::{calibrate, CalibrationSettings, Targets};
+use hiirs_study::calibrate::{self, CalibrationSettings, Targets};
 use hiirs_study::{StudyError, SuspensionKind};
 
 fn main() -> Result<(), StudyError> {
@@ -15,7 +15,7 @@ fn main() -> Result<(), StudyError> {
     let targets = Targets::load(&targets)?;
     // The default parameters, ranges, seed and stages of `hiirs calibrate`.
     let settings = CalibrationSettings::new(SuspensionKind::Hiirs);
-    let report = calibrate(
+    let report = calibrate::run(
         &Config::default(),
         &targets,
         &settings,

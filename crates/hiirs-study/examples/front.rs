@@ -6,7 +6,7 @@
 //! `cargo run -p hiirs-study --release --example front`
 
 use hiirs_config::Config;
-use hiirs_study::front::{pareto, Extreme, ParetoSettings};
+use hiirs_study::front::{self, Extreme, ParetoSettings};
 use hiirs_study::{Index, Silent, StudyError};
 
 fn main() -> Result<(), StudyError> {
@@ -15,7 +15,7 @@ fn main() -> Result<(), StudyError> {
         generations: 8,
         ..ParetoSettings::default()
     };
-    let report = pareto(&Config::default(), &settings, &Silent)?;
+    let report = front::run(&Config::default(), &settings, &Silent)?;
     println!(
         "{} designs on the front after {} evaluations (seed {})",
         report.front.len(),

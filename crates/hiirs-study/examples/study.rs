@@ -6,11 +6,11 @@
 
 use hiirs_config::Config;
 use hiirs_study::reproduce::claims::Claims;
-use hiirs_study::reproduce::{compute, Budget};
+use hiirs_study::reproduce::{self, Budget};
 use hiirs_study::{Silent, StudyError, DEFAULT_SEED};
 
 fn main() -> Result<(), StudyError> {
-    let results = compute(
+    let results = reproduce::run(
         &Config::default(),
         &Budget::quick(),
         DEFAULT_SEED,

@@ -2,7 +2,7 @@
 //! road holding J2 (minimised) and harvested power J3 (maximised), the paper's §5.2
 //! (Table 8, Figs. 9–11).
 //!
-//! [`pareto`] computes and returns plain data ([`ParetoReport`]).
+//! [`run`] computes and returns plain data ([`ParetoReport`]).
 //!
 //! **Hypervolume.** Reported normalised with the fixed bounds [`HYPERVOLUME_BOUNDS`]
 //! (J1 ∈ [0.5, 3] m/s², J2 ∈ [1500, 4500] N, J3 ∈ [0, 400] W): each objective is mapped to
@@ -141,12 +141,12 @@ pub struct HypervolumePoint {
     pub hypervolume: f64,
 }
 
-/// The result of [`pareto`].
+/// The result of [`run`].
 ///
 /// ```
-/// use hiirs_study::front::{pareto, ParetoSettings};
+/// use hiirs_study::front::{self, ParetoSettings};
 /// let settings = ParetoSettings { population: 4, generations: 1, ..ParetoSettings::default() };
-/// let report = pareto(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
+/// let report = front::run(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
 /// assert!(!report.front.is_empty());
 /// let (x1, x2) = (report.extreme(0), report.extreme(1));
 /// assert!(x1.indices.ride_comfort <= x2.indices.ride_comfort);
@@ -288,7 +288,7 @@ pub fn ts_optima(config: &Config) -> Result<[DesignPoint; 2], StudyError> {
 /// Runs NSGA-II on the HIIRS (J1, J2 minimised, J3 maximised); `observer` is called after
 /// every generation. Checkpoints after every generation when `settings.checkpoint` is set;
 /// continues `settings.resume` when set.
-pub fn pareto(
+pub fn run(
     config: &Config,
     settings: &ParetoSettings,
     progress: &dyn Progress,
@@ -413,7 +413,7 @@ pub fn extreme_spectra(
     }
     let c = designs.config_of(&report.ts_optima[0].design)?;
     named.push(("optimised TS".to_string(), c, SuspensionKind::Ts));
-    crate::response::compute(&named, points)
+    crate::response::run(&named, points)
 }
 
 /// The JSON of a front (`hiirs pareto --json`, `front.json`): `seed`, `evaluations`,

@@ -1,5 +1,5 @@
 //! Single-objective optimisation of TS, ARB or HIIRS design parameters with the real-coded
-//! genetic algorithm of `hiirs-optim` (the paper's §5.1, Tables 5–7): [`optimize`] runs the GA
+//! genetic algorithm of `hiirs-optim` (the paper's §5.1, Tables 5–7): [`run`] runs the GA
 //! on a [`DesignProblem`] and returns plain data ([`OptimizeReport`]).
 
 use std::path::PathBuf;
@@ -185,17 +185,17 @@ pub fn check_sizes(population: usize, generations: usize) -> Result<(), StudyErr
     Ok(())
 }
 
-/// The result of [`optimize`].
+/// The result of [`run`].
 ///
 /// ```
-/// use hiirs_study::optimize::{optimize, OptimizeSettings};
+/// use hiirs_study::optimize::{self, OptimizeSettings};
 /// use hiirs_study::{Index, Silent, SuspensionKind};
 /// let settings = OptimizeSettings {
 ///     population: 4,
 ///     generations: 1,
 ///     ..OptimizeSettings::paper(SuspensionKind::Ts, Index::RideComfort)
 /// };
-/// let report = optimize(&hiirs_config::Config::default(), &settings, &Silent).unwrap();
+/// let report = optimize::run(&hiirs_config::Config::default(), &settings, &Silent).unwrap();
 /// assert_eq!(report.generations, 1);
 /// assert_eq!(report.history.len(), 2); // generations 0 and 1
 /// let (key, damping) = &report.best.design[0];
@@ -225,7 +225,7 @@ pub struct OptimizeReport {
 /// Runs the GA on one objective of one suspension; `observer` (e.g. a progress bar) is
 /// called after every generation. Checkpoints after every generation when
 /// `settings.checkpoint` is set; continues `settings.resume` when set.
-pub fn optimize(
+pub fn run(
     config: &Config,
     settings: &OptimizeSettings,
     progress: &dyn Progress,

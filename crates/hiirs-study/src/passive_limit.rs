@@ -8,10 +8,10 @@
 //! elements then add less than 0.1 % of the car's spring, wheel mass or damping.
 //!
 //! ```no_run
-//! use hiirs_study::passive_limit::{passive_limit, PassiveLimitSettings};
+//! use hiirs_study::passive_limit::{self, PassiveLimitSettings};
 //! let config = hiirs_config::Config::default();
 //! let settings = PassiveLimitSettings::default();
-//! let limit = passive_limit(&config, &settings, &hiirs_study::Silent).unwrap();
+//! let limit = passive_limit::run(&config, &settings, &hiirs_study::Silent).unwrap();
 //! let place = limit.place(0.7938, 2935.3); // the paper's Table 5 HIIRS point
 //! println!("{:?} {:?}", place.position, place.distance);
 //! ```
@@ -163,7 +163,7 @@ pub struct CapPoint {
 /// A small search (one short NSGA-II run, no polishing), and a design placed against it:
 ///
 /// ```
-/// use hiirs_study::passive_limit::{passive_limit, LimitPosition, PassiveLimitSettings};
+/// use hiirs_study::passive_limit::{self, LimitPosition, PassiveLimitSettings};
 /// let settings = PassiveLimitSettings {
 ///     population: 8,
 ///     generations: 2,
@@ -173,7 +173,7 @@ pub struct CapPoint {
 ///     ..Default::default()
 /// };
 /// let config = hiirs_config::Config::default();
-/// let limit = passive_limit(&config, &settings, &hiirs_study::Silent).unwrap();
+/// let limit = passive_limit::run(&config, &settings, &hiirs_study::Silent).unwrap();
 /// assert!(limit.front.windows(2).all(|w| w[0].indices.road_holding <= w[1].indices.road_holding));
 /// assert_eq!(limit.best_ride_comfort_at.len(), 1);
 /// let place = limit.place(0.5, 1.0); // a road holding no passive strut reaches
@@ -326,7 +326,7 @@ impl Problem for LimitProblem<'_> {
 /// Every network on the front is checked passive over the config's band. `progress` gets a
 /// stage per NSGA-II run (a step per generation) and one for the polishing (a step per
 /// target).
-pub fn passive_limit(
+pub fn run(
     config: &Config,
     settings: &PassiveLimitSettings,
     progress: &dyn Progress,
@@ -609,7 +609,7 @@ pub struct PlacedDesign {
 /// against it (left out when there are none).
 ///
 /// ```
-/// use hiirs_study::passive_limit::{passive_limit, BoundReport, PassiveLimitSettings};
+/// use hiirs_study::passive_limit::{self, BoundReport, PassiveLimitSettings};
 /// let settings = PassiveLimitSettings {
 ///     population: 4,
 ///     generations: 1,
@@ -618,7 +618,7 @@ pub struct PlacedDesign {
 ///     ..Default::default()
 /// };
 /// let config = hiirs_config::Config::default();
-/// let limit = passive_limit(&config, &settings, &hiirs_study::Silent).unwrap();
+/// let limit = passive_limit::run(&config, &settings, &hiirs_study::Silent).unwrap();
 /// let report = BoundReport { limit, designs: Vec::new() };
 /// let json = serde_json::to_value(&report).unwrap();
 /// assert!(json["front"].is_array() && json.get("designs").is_none());

@@ -21,12 +21,12 @@ pub type NamedDesign = (String, Config, SuspensionKind);
 ///     ("TS".to_string(), config.clone(), SuspensionKind::Ts),
 ///     ("HIIRS".to_string(), config, SuspensionKind::Hiirs),
 /// ];
-/// let spectra = response::compute(&designs, 16).unwrap();
+/// let spectra = response::run(&designs, 16).unwrap();
 /// assert_eq!(spectra[1].0, "HIIRS");
 /// assert_eq!(spectra[1].1.frequency.len(), 16);
-/// assert!(response::compute(&designs, 1).unwrap_err().is_input());
+/// assert!(response::run(&designs, 1).unwrap_err().is_input());
 /// ```
-pub fn compute(
+pub fn run(
     designs: &[NamedDesign],
     points: usize,
 ) -> Result<Vec<(String, ResponseSpectra)>, StudyError> {

@@ -1,5 +1,5 @@
 //! Morris screening (the paper's §4, Table 4 and Fig. 4) or Sobol' indices of the
-//! objectives J1, J2, J3 over a box of config keys: [`screen`] returns plain data
+//! objectives J1, J2, J3 over a box of config keys: [`run`] returns plain data
 //! ([`SensitivityReport`]).
 
 use std::collections::BTreeMap;
@@ -407,11 +407,11 @@ pub enum Analysis {
     },
 }
 
-/// Result of [`screen`]: plain data, rendered by `hiirs_report::sensitivity` (its table,
+/// Result of [`run`]: plain data, rendered by `hiirs_report::sensitivity` (its table,
 /// JSON and files).
 ///
 /// ```
-/// use hiirs_study::sensitivity::{screen, Method, SensitivitySettings};
+/// use hiirs_study::sensitivity::{self, Method, SensitivitySettings};
 /// use hiirs_sensitivity::Parameter;
 /// let settings = SensitivitySettings {
 ///     parameters: vec![
@@ -421,7 +421,7 @@ pub enum Analysis {
 ///     trajectories: 2,
 ///     ..SensitivitySettings::default()
 /// };
-/// let report = screen(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
+/// let report = sensitivity::run(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
 /// assert_eq!(report.points().len(), settings.evaluations());
 /// assert_eq!(report.outputs.len(), settings.evaluations());
 /// let rows = report.morris_rows(0).unwrap();
@@ -523,7 +523,7 @@ impl SensitivityReport {
 /// Evaluations run in parallel; `progress` advances once per completed evaluation. A
 /// design whose evaluation fails is reported with its index and parameter values; results
 /// are bit-identical for the same seed.
-pub fn screen(
+pub fn run(
     config: &Config,
     settings: &SensitivitySettings,
     progress: &dyn Progress,

@@ -124,7 +124,7 @@ impl Default for SimulationRequest {
 }
 
 /// Runs one simulation; `progress` gets the simulated fraction in thousandths.
-pub fn simulate(scenario: &Scenario, progress: &dyn Progress) -> Result<SimResult, StudyError> {
+pub fn run(scenario: &Scenario, progress: &dyn Progress) -> Result<SimResult, StudyError> {
     progress.stage("simulating", 1000);
     let done = std::sync::atomic::AtomicU64::new(0);
     let report = |fraction: f64| {
@@ -233,7 +233,7 @@ pub fn compare_config(
 /// The summary of one simulation (`hiirs simulate --json`, `summary.json`).
 ///
 /// ```
-/// use hiirs_study::simulate::{scenario, simulate, InputKind, SimulationRequest, SimulationSummary};
+/// use hiirs_study::simulate::{self, scenario, InputKind, SimulationRequest, SimulationSummary};
 /// let config = hiirs_config::Config::default();
 /// let request = SimulationRequest {
 ///     suspension: hiirs_study::SuspensionKind::Ts,
@@ -242,7 +242,7 @@ pub fn compare_config(
 ///     ..Default::default()
 /// };
 /// let s = scenario(&config, &request).unwrap();
-/// let result = simulate(&s, &hiirs_study::Silent).unwrap();
+/// let result = simulate::run(&s, &hiirs_study::Silent).unwrap();
 /// let summary = SimulationSummary::new(&result, &s, &config);
 /// assert_eq!(summary.duration, 0.5);
 /// assert!(summary.indices.ride_comfort > 0.0);

@@ -4,8 +4,8 @@
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_study::calibrate::{
-    calibrate, default_parameters, parameters_from_args, CalibrationSettings, Measurement,
-    TargetCase, Targets,
+    self, default_parameters, parameters_from_args, CalibrationSettings, Measurement, TargetCase,
+    Targets,
 };
 use hiirs_study::{DesignVariable, Index, KeyRange, Silent};
 
@@ -113,7 +113,7 @@ const TRUTH: [(&str, f64); 3] = [
 fn recovers_known_parameters_without_noise_and_flags_the_unidentifiable_one() {
     let targets = synthetic_targets(&TRUTH, 0.0, 0.02);
     let settings = synthetic_settings(0);
-    let report = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    let report = calibrate::run(&Config::default(), &targets, &settings, &Silent).unwrap();
     assert!(report.start_cost > 1.0, "start cost {}", report.start_cost);
     assert!(report.cost < 1e-8, "cost {}", report.cost);
     for (key, truth) in TRUTH {
@@ -159,7 +159,7 @@ fn recovers_known_parameters_without_noise_and_flags_the_unidentifiable_one() {
 fn recovers_within_three_standard_errors_with_two_percent_noise() {
     let targets = synthetic_targets(&TRUTH, 0.02, 0.02);
     let settings = synthetic_settings(8);
-    let report = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    let report = calibrate::run(&Config::default(), &targets, &settings, &Silent).unwrap();
     assert!(report.converged, "{}", report.convergence);
     for (key, truth) in TRUTH {
         let p = report.parameter(key).unwrap();
@@ -183,7 +183,7 @@ fn recovers_within_three_standard_errors_with_two_percent_noise() {
     let s2 = report.residual_variance.unwrap();
     assert!(s2 > 0.2 && s2 < 3.0, "residual variance {s2}");
     // Same seed, same result.
-    let again = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    let again = calibrate::run(&Config::default(), &targets, &settings, &Silent).unwrap();
     assert_eq!(again.parameters, report.parameters);
 }
 
@@ -307,7 +307,7 @@ fn a_fitted_key_set_by_a_design_is_refused() {
         "t.toml",
     )
     .unwrap();
-    let e = calibrate(
+    let e = calibrate::run(
         &Config::default(),
         &t,
         &CalibrationSettings::new(SuspensionKind::Hiirs),
@@ -321,7 +321,7 @@ fn a_fitted_key_set_by_a_design_is_refused() {
         "t.toml",
     )
     .unwrap();
-    let e = calibrate(
+    let e = calibrate::run(
         &Config::default(),
         &t,
         &CalibrationSettings::new(SuspensionKind::Ts),
@@ -364,7 +364,7 @@ fn a_fitted_road_key_is_evaluated_on_its_own_road() {
     let mut settings = CalibrationSettings::new(SuspensionKind::Hiirs)
         .with_parameters(vec![DesignVariable::scaled("road.speed", 20.0, 120.0)]);
     settings.generations = 0;
-    let report = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    let report = calibrate::run(&Config::default(), &targets, &settings, &Silent).unwrap();
     let speed = report.value("road.speed").unwrap();
     assert!((speed / 54.0 - 1.0).abs() < 1e-3, "speed {speed}");
     assert!(report.cost < 1e-8, "cost {}", report.cost);
@@ -396,7 +396,7 @@ fn log_space_only_beyond_a_decade() {
 #[test]
 fn report_json_has_the_command_shape_and_reads_back() {
     let targets = synthetic_targets(&TRUTH, 0.0, 0.02);
-    let report = calibrate(
+    let report = calibrate::run(
         &Config::default(),
         &targets,
         &synthetic_settings(0),
@@ -479,7 +479,7 @@ fn the_paper_targets_example_parses_and_fits() {
         generations: 3,
         ..CalibrationSettings::new(SuspensionKind::Hiirs)
     };
-    let report = calibrate(&Config::default(), &targets, &settings, &Silent).unwrap();
+    let report = calibrate::run(&Config::default(), &targets, &settings, &Silent).unwrap();
     eprintln!(
         "paper targets: RMS log error {:.4} -> {:.4}",
         report.rms_log_error_start, report.rms_log_error

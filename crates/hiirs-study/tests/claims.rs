@@ -7,13 +7,15 @@ use std::sync::OnceLock;
 use hiirs_config::Config;
 use hiirs_spectra::Indices;
 use hiirs_study::reproduce::claims::{conclusions, Claim};
-use hiirs_study::reproduce::{compute, Budget, Results};
+use hiirs_study::reproduce::{self, Budget, Results};
 use hiirs_study::{DesignPoint, Silent};
 
 /// One `--quick` run, shared: the cases below only change its indices.
 fn base() -> &'static Results {
     static RUN: OnceLock<Results> = OnceLock::new();
-    RUN.get_or_init(|| compute(&Config::default(), &Budget::quick(), 2023, true, &Silent).unwrap())
+    RUN.get_or_init(|| {
+        reproduce::run(&Config::default(), &Budget::quick(), 2023, true, &Silent).unwrap()
+    })
 }
 
 fn verdict(r: &Results, id: &str) -> bool {

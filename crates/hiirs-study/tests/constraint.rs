@@ -4,7 +4,7 @@
 
 use hiirs_config::Config;
 use hiirs_study::constraint::{IndexConstraint, Relation};
-use hiirs_study::optimize::{optimize, OptimizeSettings};
+use hiirs_study::optimize::{self, OptimizeSettings};
 use hiirs_study::{Index, Silent, SuspensionKind};
 
 #[test]
@@ -57,7 +57,7 @@ fn a_constrained_ga_keeps_the_pressure_margin() {
     let mut settings = OptimizeSettings::paper(SuspensionKind::Hiirs, Index::RideComfort);
     settings.population = 16;
     settings.generations = 8;
-    let free = optimize(&base, &settings, &Silent).unwrap();
+    let free = optimize::run(&base, &settings, &Silent).unwrap();
     // The J1 optimum loses its margin (docs/nonlinear.md); ask for a positive one.
     assert!(
         free.best.indices.pressure_margin < 0.0,
@@ -65,7 +65,7 @@ fn a_constrained_ga_keeps_the_pressure_margin() {
         free.best.indices.pressure_margin
     );
     settings.constraints = vec!["pressure_margin>=0".parse().unwrap()];
-    let kept = optimize(&base, &settings, &Silent).unwrap();
+    let kept = optimize::run(&base, &settings, &Silent).unwrap();
     assert!(
         kept.best.indices.pressure_margin >= 0.0,
         "{}",
@@ -78,7 +78,7 @@ fn a_constrained_ga_keeps_the_pressure_margin() {
 fn a_chamber_constraint_on_a_car_without_chambers_is_refused() {
     let mut settings = OptimizeSettings::paper(SuspensionKind::Ts, Index::RideComfort);
     settings.constraints = vec!["pressure_margin>=0".parse().unwrap()];
-    let e = optimize(&Config::default(), &settings, &Silent).unwrap_err();
+    let e = optimize::run(&Config::default(), &settings, &Silent).unwrap_err();
     assert!(
         e.is_input() && e.to_string().contains("pressure_margin"),
         "{e}"

@@ -4,16 +4,16 @@
 
 use hiirs_config::Config;
 use hiirs_optim::minimize_scalar;
-use hiirs_study::front::{pareto, Extreme, ParetoSettings, PAPER_TABLE8};
+use hiirs_study::front::{self, Extreme, ParetoSettings, PAPER_TABLE8};
 use hiirs_study::optimize::{
-    default_variables, optimize, paper_case, OptimizeReport, OptimizeSettings,
+    self, default_variables, paper_case, OptimizeReport, OptimizeSettings,
 };
 use hiirs_study::problem::DesignProblem;
 use hiirs_study::reproduce::search::polish;
 use hiirs_study::{Index, Silent, SuspensionKind};
 
 fn run(kind: SuspensionKind, objective: Index) -> OptimizeReport {
-    optimize(
+    optimize::run(
         &Config::default(),
         &OptimizeSettings::paper(kind, objective),
         &Silent,
@@ -127,7 +127,7 @@ fn a_resumed_run_ends_bit_identically_to_an_uninterrupted_one() {
         population: 8,
         ..OptimizeSettings::paper(SuspensionKind::Hiirs, Index::RideComfort)
     };
-    let whole = optimize(
+    let whole = optimize::run(
         &config,
         &OptimizeSettings {
             generations: 10,
@@ -136,7 +136,7 @@ fn a_resumed_run_ends_bit_identically_to_an_uninterrupted_one() {
         &Silent,
     )
     .unwrap();
-    let first = optimize(
+    let first = optimize::run(
         &config,
         &OptimizeSettings {
             generations: 5,
@@ -147,7 +147,7 @@ fn a_resumed_run_ends_bit_identically_to_an_uninterrupted_one() {
     )
     .unwrap();
     assert_eq!(first.generations, 5);
-    let resumed = optimize(
+    let resumed = optimize::run(
         &config,
         &OptimizeSettings {
             generations: 10,
@@ -279,7 +279,7 @@ fn the_pareto_front_is_non_dominated_and_its_extremes_are_the_best() {
         generations: 40,
         ..ParetoSettings::default()
     };
-    let report = pareto(&Config::default(), &settings, &Silent).unwrap();
+    let report = front::run(&Config::default(), &settings, &Silent).unwrap();
     let objectives = |i: &hiirs_spectra::Indices| {
         [
             i.ride_comfort,

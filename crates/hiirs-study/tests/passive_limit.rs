@@ -8,7 +8,7 @@ use hiirs_config::Config;
 use hiirs_model::{PassiveFamily, PassiveNetwork, PassiveStrut, Suspension, SuspensionKind};
 use hiirs_spectra::Indices;
 use hiirs_study::passive_limit::{
-    passive_limit, CapPoint, FrontPoint, LimitPosition, PassiveLimit, PassiveLimitSettings,
+    self, CapPoint, FrontPoint, LimitPosition, PassiveLimit, PassiveLimitSettings,
     PAPER_TABLE5_ROAD_HOLDING,
 };
 use hiirs_study::{Silent, StudyError};
@@ -27,7 +27,7 @@ fn limit(family: PassiveFamily, branches: usize) -> &'static PassiveLimit {
             branches,
             ..PassiveLimitSettings::default()
         };
-        passive_limit(&Config::default(), &settings, &Silent).unwrap()
+        passive_limit::run(&Config::default(), &settings, &Silent).unwrap()
     })
 }
 
@@ -317,7 +317,7 @@ fn bad_settings_are_one_line_errors() {
             "road_holding_caps",
         ),
     ] {
-        let e = passive_limit(&config, &settings, &Silent).unwrap_err();
+        let e = passive_limit::run(&config, &settings, &Silent).unwrap_err();
         assert!(matches!(e, StudyError::Input(_)), "{e}");
         assert!(e.is_input(), "{e}");
         let text = e.to_string();

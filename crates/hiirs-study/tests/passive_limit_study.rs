@@ -8,7 +8,7 @@ use hiirs_config::Config;
 use hiirs_study::design::{self, evaluate_kinds_batch};
 use hiirs_study::passive_limit::{check_design_keys, LimitPosition, PassiveLimit};
 use hiirs_study::reproduce::claims::{conclusions, passive_claim};
-use hiirs_study::reproduce::{compute, paper_hiirs_points, Budget, Results};
+use hiirs_study::reproduce::{self, paper_hiirs_points, Budget, Results};
 use hiirs_study::{Silent, SuspensionKind};
 
 /// A quick reproduction with the full passive-limit budget (the limits must be converged for
@@ -25,7 +25,7 @@ fn results() -> &'static Results {
             sim_seeds: 0,
             ..Budget::quick()
         };
-        compute(&Config::default(), &budget, 2023, true, &Silent).unwrap()
+        reproduce::run(&Config::default(), &budget, 2023, true, &Silent).unwrap()
     })
 }
 

@@ -1,7 +1,7 @@
 //! The paper's Morris screening (Table 4) with our model, and the library's defaults.
 
 use hiirs_config::Config;
-use hiirs_study::sensitivity::{screen, Method, SensitivitySettings, PAPER_PARAMETERS};
+use hiirs_study::sensitivity::{self, Method, SensitivitySettings, PAPER_PARAMETERS};
 use hiirs_study::{Silent, DEFAULT_SEED};
 
 /// The paper's screening (nine Table 3 parameters, r = 100, p = 4, seed 2023) with our model,
@@ -21,7 +21,7 @@ fn paper_screening_vs_table4() {
     // Spec: the default run is the paper's screening, with the one default seed.
     assert_eq!(settings.seed, DEFAULT_SEED);
     assert!(settings.is_paper_table());
-    let report = screen(&Config::default(), &settings, &Silent).expect("screening runs");
+    let report = sensitivity::run(&Config::default(), &settings, &Silent).expect("screening runs");
     assert_eq!(report.outputs.len(), 1000);
     let table4_order = [
         "hiirs.cylinder_bore",

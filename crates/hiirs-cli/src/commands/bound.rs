@@ -9,7 +9,7 @@ use hiirs_report::output::OutputDir;
 use hiirs_spectra::Indices;
 use hiirs_study::design::{evaluate_kinds_batch, SUSPENSION_COLUMN};
 use hiirs_study::passive_limit::{
-    check_design_keys, passive_limit, BoundReport, PassiveLimitSettings, PlacedDesign,
+    self, check_design_keys, BoundReport, PassiveLimitSettings, PlacedDesign,
 };
 use hiirs_study::{StudyError, SuspensionKind};
 
@@ -41,7 +41,7 @@ pub fn run(global: &GlobalArgs, args: &BoundArgs) -> Outcome {
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let limit = {
         let bar = Bar::new(global.quiet);
-        passive_limit(&config, &settings, &bar)?
+        passive_limit::run(&config, &settings, &bar)?
     };
     let designs = designs
         .into_iter()

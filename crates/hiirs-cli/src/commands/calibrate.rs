@@ -2,7 +2,7 @@
 //! published indices and show how well the targets determine each parameter.
 
 use hiirs_report::output::OutputDir;
-use hiirs_study::calibrate::{calibrate, parameters_from_args, CalibrationSettings, Targets};
+use hiirs_study::calibrate::{self, parameters_from_args, CalibrationSettings, Targets};
 
 use crate::cli::{CalibrateArgs, GlobalArgs};
 use crate::progress::Bar;
@@ -25,7 +25,7 @@ pub fn run(global: &GlobalArgs, args: &CalibrateArgs) -> Outcome {
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let report = {
         let bar = Bar::new(global.quiet);
-        calibrate(&base, &targets, &settings, &bar)?
+        calibrate::run(&base, &targets, &settings, &bar)?
     };
     if let Some(out) = &mut out {
         out.write("calibrated.toml", report.config_toml.as_bytes())?;

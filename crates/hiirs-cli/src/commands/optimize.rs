@@ -1,7 +1,7 @@
 //! `hiirs optimize`: single-objective GA optimisation (Tables 5–7).
 
 use hiirs_study::constraint::parse_constraints;
-use hiirs_study::optimize::{optimize, variables_from_lists, OptimizeSettings};
+use hiirs_study::optimize::{self, variables_from_lists, OptimizeSettings};
 
 use crate::cli::{GlobalArgs, OptimizeArgs};
 use crate::progress::Bar;
@@ -30,7 +30,7 @@ pub fn run(global: &GlobalArgs, args: &OptimizeArgs) -> Outcome {
     settings.check()?;
     let report = {
         let bar = Bar::new(global.quiet);
-        optimize(&config, &settings, &bar)?
+        optimize::run(&config, &settings, &bar)?
     };
     if s.json {
         print_json(&report)

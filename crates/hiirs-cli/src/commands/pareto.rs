@@ -2,7 +2,7 @@
 
 use hiirs_report::output::OutputDir;
 use hiirs_study::constraint::parse_constraints;
-use hiirs_study::front::{extreme_spectra, pareto, ParetoSettings};
+use hiirs_study::front::{self, extreme_spectra, ParetoSettings};
 use hiirs_study::optimize::{check_sizes, variables_from_lists};
 use hiirs_study::SuspensionKind;
 
@@ -32,7 +32,7 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let report = {
         let bar = Bar::new(global.quiet);
-        pareto(&config, &settings, &bar)?
+        front::run(&config, &settings, &bar)?
     };
     if let Some(out) = &mut out {
         let spectra = extreme_spectra(&config, &report, 400)?;

@@ -4,7 +4,7 @@ use std::time::Instant;
 
 use hiirs_report::output::OutputDir;
 use hiirs_report::reproduce::{build_document, write_report};
-use hiirs_study::reproduce::{compute, Budget};
+use hiirs_study::reproduce::{self, Budget};
 
 use crate::cli::{GlobalArgs, ReproduceArgs};
 use crate::progress::Bar;
@@ -30,7 +30,7 @@ pub fn run(global: &GlobalArgs, args: &ReproduceArgs) -> Outcome {
     }
     let results = {
         let bar = Bar::new(global.quiet);
-        compute(&config, &budget, args.seed, args.quick, &bar)?
+        reproduce::run(&config, &budget, args.seed, args.quick, &bar)?
     };
     let document = build_document(&results)?;
     write_report(&mut out, &results, &document)?;

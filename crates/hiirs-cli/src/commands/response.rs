@@ -17,7 +17,7 @@ pub fn run(global: &GlobalArgs, args: &ResponseArgs) -> Outcome {
         .iter()
         .map(|&k| (k.label().to_string(), config.clone(), k))
         .collect();
-    let spectra = response::compute(&designs, args.points as usize)?;
+    let spectra = response::run(&designs, args.points as usize)?;
     hiirs_report::response::write_all(&mut out, &spectra)?;
     super::list_written(&out, global.quiet);
     Ok(())

@@ -1,9 +1,7 @@
 //! `hiirs sensitivity`: Morris screening (Table 4, Fig. 4) or Sobol' indices.
 
 use hiirs_report::output::OutputDir;
-use hiirs_study::sensitivity::{
-    scale_name, screen, Method, SensitivityRequest, SensitivitySettings,
-};
+use hiirs_study::sensitivity::{self, scale_name, Method, SensitivityRequest, SensitivitySettings};
 use hiirs_study::{StudyError, DEFAULT_SEED};
 
 use crate::cli::{GlobalArgs, SensitivityArgs};
@@ -21,7 +19,7 @@ pub fn run(global: &GlobalArgs, args: &SensitivityArgs) -> Outcome {
     }
     let report = {
         let bar = Bar::new(global.quiet);
-        screen(&config, &settings, &bar)?
+        sensitivity::run(&config, &settings, &bar)?
     };
     if args.json {
         print_json(&report)?;

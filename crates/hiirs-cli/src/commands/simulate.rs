@@ -3,7 +3,7 @@
 use hiirs_config::Config;
 use hiirs_report::output::OutputDir;
 use hiirs_study::simulate::{
-    compare_config, scenario, simulate, ComparisonSummary, SimulationRequest, SimulationSummary,
+    self, compare_config, scenario, ComparisonSummary, SimulationRequest, SimulationSummary,
 };
 
 use crate::cli::{GlobalArgs, SimulateArgs};
@@ -21,7 +21,7 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
     let result = {
         let bar = Bar::new(global.quiet);
-        simulate(&scenario, &bar)?
+        simulate::run(&scenario, &bar)?
     };
     let summary = SimulationSummary::new(&result, &scenario, &config);
     if let Some(out) = &mut out {

@@ -49,7 +49,7 @@ use parameters::check_parameters;
 /// per refinement. Errors: bad input (a bad parameter range, a design invalid on `base`, an
 /// index that is zero for the suspension, a fitted key set by a design) as
 /// [`StudyError::Input`]; a model failure during the fit as [`StudyError::Numerical`].
-pub fn calibrate(
+pub fn run(
     base: &Config,
     targets: &Targets,
     settings: &CalibrationSettings,

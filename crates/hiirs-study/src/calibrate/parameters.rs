@@ -119,7 +119,7 @@ fn listed_parameters(base: &Config, keys: &[String]) -> Result<Vec<DesignVariabl
     Ok(out)
 }
 
-/// Settings of [`calibrate`](super::calibrate()).
+/// Settings of [`run`](super::run()).
 #[derive(Debug, Clone, PartialEq, Serialize, Deserialize)]
 pub struct CalibrationSettings {
     /// The suspension model fitted.

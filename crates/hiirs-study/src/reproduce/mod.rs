@@ -19,7 +19,7 @@ use crate::design::DesignPoint;
 use crate::front::{self, Extreme, ParetoReport, ParetoSettings};
 use crate::optimize::{self, OptimizeSettings};
 use crate::paper;
-use crate::passive_limit::{passive_limit, PassiveLimit, PassiveLimitSettings};
+use crate::passive_limit::{self, PassiveLimit, PassiveLimitSettings};
 use crate::progress::{Progress, Silent};
 use crate::sensitivity::{self, SensitivityReport, SensitivitySettings};
 use crate::{response, simulate, Index, StudyError};
@@ -167,8 +167,8 @@ fn passive_limits(
         ..LIMIT_DEFAULTS
     };
     Ok(PassiveLimits {
-        per_side: passive_limit(config, &settings(PassiveFamily::PerSide), &Silent)?,
-        modal: passive_limit(config, &settings(PassiveFamily::Modal), &Silent)?,
+        per_side: passive_limit::run(config, &settings(PassiveFamily::PerSide), &Silent)?,
+        modal: passive_limit::run(config, &settings(PassiveFamily::Modal), &Silent)?,
     })
 }
 
@@ -280,7 +280,7 @@ fn design_at(
 }
 
 /// Minimises `objective` of `kind` over its paper's design variables (Tables 5 and 6): the
-/// GA of [`optimize::optimize`] (seeded), then a compass-search polish of its best design.
+/// GA of [`optimize::run`] (seeded), then a compass-search polish of its best design.
 fn optimise(
     designs: &DesignEvaluator,
     kind: SuspensionKind,
@@ -296,7 +296,7 @@ fn optimise(
     settings.population = budget.population;
     settings.generations = budget.generations;
     settings.seed = seed;
-    let ga = optimize::optimize(designs.base(), &settings, &Silent)?;
+    let ga = optimize::run(designs.base(), &settings, &Silent)?;
     let keys: Vec<String> = ga.best.design.iter().map(|(k, _)| k.clone()).collect();
     let x0: Vec<f64> = ga.best.design.iter().map(|(_, v)| *v).collect();
     let vars: Vec<crate::DesignVariable> = settings
@@ -356,7 +356,7 @@ fn optima(
     })
 }
 
-/// The NSGA-II front of [`front::pareto`] (seeded; R searched in log space).
+/// The NSGA-II front of [`front::run`] (seeded; R searched in log space).
 fn front(base: &Config, budget: &Budget, seed: u64) -> Result<ParetoReport, StudyError> {
     let mut settings = ParetoSettings {
         population: budget.nsga_population,
@@ -367,7 +367,7 @@ fn front(base: &Config, budget: &Budget, seed: u64) -> Result<ParetoReport, Stud
     for v in &mut settings.variables {
         v.log = v.spans_decades();
     }
-    let report = front::pareto(base, &settings, &Silent)?;
+    let report = front::run(base, &settings, &Silent)?;
     if report.front.is_empty() {
         return Err(StudyError::Numerical(
             "NSGA-II returned an empty front".into(),
@@ -395,7 +395,7 @@ fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, StudyError> {
     Ok(c)
 }
 
-/// The stages of [`compute`], in order (one progress step each).
+/// The stages of [`run`], in order (one progress step each).
 pub const STAGES: [&str; 10] = [
     "initial designs",
     "Morris screening",
@@ -410,7 +410,7 @@ pub const STAGES: [&str; 10] = [
 ];
 
 /// Runs the whole study; `progress` advances once per stage of [`STAGES`].
-pub fn compute(
+pub fn run(
     config: &Config,
     budget: &Budget,
     seed: u64,
@@ -446,7 +446,7 @@ pub fn compute(
         seed,
         ..SensitivitySettings::default()
     };
-    let sensitivity = sensitivity::screen(config, &settings, &Silent)?;
+    let sensitivity = sensitivity::run(config, &settings, &Silent)?;
     step(2);
     let ride = optima(&designs, Index::RideComfort, "J1", budget, seed)?;
     step(3);
@@ -514,7 +514,7 @@ fn spectra(
 ) -> Result<Spectra, StudyError> {
     let named = |d: &EvaluatedDesign, name: &str| (name.to_string(), d.config.clone(), d.kind);
     let points = budget.spectra_points;
-    let initial_spectra = response::compute(
+    let initial_spectra = response::run(
         &initial
             .iter()
             .map(|d| named(d, d.kind.label()))
@@ -538,9 +538,9 @@ fn spectra(
     }
     Ok(Spectra {
         initial: initial_spectra,
-        ride: response::compute(&trio(ride), points)?,
-        road: response::compute(&trio(road), points)?,
-        front: response::compute(&front_designs, points)?,
+        ride: response::run(&trio(ride), points)?,
+        road: response::run(&trio(road), points)?,
+        front: response::run(&front_designs, points)?,
     })
 }
 

@@ -249,7 +249,7 @@ fn constrained_front(
     for v in &mut settings.variables {
         v.log = v.spans_decades();
     }
-    let report = front::pareto(config, &settings, &Silent)?;
+    let report = front::run(config, &settings, &Silent)?;
     let extremes = Extreme::ALL
         .into_iter()
         .map(|x| {
