@@ -36,8 +36,9 @@ const TABLE_ROWS: [&IndexField; 6] = [
     index_field("harvested_power_separate"),
 ];
 
-fn paper_value(k: usize, key: &str) -> Option<f64> {
-    PAPER_TABLE8[k]
+/// The paper's Table 8 value of a config key or index for one of X1, X2, X3.
+fn paper_value(x: Extreme, key: &str) -> Option<f64> {
+    PAPER_TABLE8[x as usize]
         .iter()
         .find(|(name, _)| *name == key)
         .map(|(_, v)| *v)
@@ -59,7 +60,7 @@ pub fn table8_rows(report: &ParetoReport) -> (Vec<String>, Vec<Vec<String>>) {
         let mut row = vec![format!("{} ({})", v.symbol(), v.key)];
         row.extend(Extreme::ALL.map(|x| table_value(report.extreme(x).design[i].1)));
         if paper {
-            row.extend((0..3).map(|k| cell(paper_value(k, &v.key))));
+            row.extend(Extreme::ALL.map(|x| cell(paper_value(x, &v.key))));
         }
         rows.push(row);
     }
@@ -67,7 +68,7 @@ pub fn table8_rows(report: &ParetoReport) -> (Vec<String>, Vec<Vec<String>>) {
         let mut row = vec![column.key.to_string()];
         row.extend(Extreme::ALL.map(|x| table_value(column.number(&report.extreme(x).indices))));
         if paper {
-            row.extend((0..3).map(|k| cell(paper_value(k, column.key))));
+            row.extend(Extreme::ALL.map(|x| cell(paper_value(x, column.key))));
         }
         rows.push(row);
     }
@@ -232,9 +233,9 @@ fn write_power(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyEr
     let ours: Vec<f64> = Extreme::ALL
         .map(|x| report.extreme(x).indices.harvested_power)
         .to_vec();
-    let theirs: Vec<f64> = (0..3)
-        .map(|k| paper_value(k, "harvested_power").expect("in Table 8"))
-        .collect();
+    let theirs: Vec<f64> = Extreme::ALL
+        .map(|x| paper_value(x, "harvested_power").expect("in Table 8"))
+        .to_vec();
     let mut rows = vec![
         ["design", "harvested_power", "paper_harvested_power", "seed"]
             .map(String::from)
