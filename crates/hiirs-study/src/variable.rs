@@ -91,7 +91,7 @@ impl KeyRule {
 
     /// Checks a range a user gave: a key of this rule and finite bounds, in any order
     /// ([`check_range`] or [`KeyRule::check_bounds`] checks the order).
-    pub fn check_bounds_keyed(self, range: &KeyRange) -> Result<(), StudyError> {
+    pub fn check_bounds_any_order(self, range: &KeyRange) -> Result<(), StudyError> {
         self.check_key(&range.key)?;
         for bound in [range.lower, range.upper] {
             if !bound.is_finite() {
@@ -103,9 +103,9 @@ impl KeyRule {
         Ok(())
     }
 
-    /// Checks a range a user gave ([`KeyRule::check_bounds_keyed`]) with `lower < upper`.
+    /// Checks a range a user gave ([`KeyRule::check_bounds_any_order`]) with `lower < upper`.
     pub fn check_bounds(self, range: &KeyRange) -> Result<(), StudyError> {
-        self.check_bounds_keyed(range)?;
+        self.check_bounds_any_order(range)?;
         let KeyRange { lower, upper, .. } = *range;
         if lower >= upper {
             return Err(StudyError::Input(format!(
@@ -118,6 +118,16 @@ impl KeyRule {
 
 /// The range a user gives one config key: `--bounds KEY=LO:HI` on the command line (parsed
 /// there), a `(lower, upper)` pair in Python, a slider's travel in the explorer.
+///
+/// ```
+/// use hiirs_study::{KeyRange, KeyRule};
+/// let bore = KeyRange::new("hiirs.cylinder_bore", 0.02, 0.06);
+/// assert_eq!(bore.to_string(), "hiirs.cylinder_bore=0.02:0.06");
+/// assert!(KeyRule::VARIABLES.check_bounds(&bore).is_ok());
+/// let reversed = KeyRange::new("hiirs.cylinder_bore", 0.06, 0.02);
+/// assert!(KeyRule::VARIABLES.check_bounds(&reversed).unwrap_err().is_input());
+/// assert!(KeyRule::VARIABLES.check_bounds_any_order(&reversed).is_ok());
+/// ```
 #[derive(Debug, Clone, PartialEq)]
 pub struct KeyRange {
     /// The config key.

@@ -58,7 +58,7 @@ pub fn parameters_from_args(
     let rule = KeyRule::PARAMETERS;
     let mut explicit = vec![false; params.len()];
     for range in bounds {
-        rule.check_bounds_keyed(range)?;
+        rule.check_bounds_any_order(range)?;
         let KeyRange {
             key,
             lower: lo,
