@@ -1,5 +1,6 @@
-//! Issue 15 (items 6, 7): both band keys named, no huge echo, one rule for design ranges,
-//! an accumulator pre-charged above the system pressure accepted (modelled as empty).
+//! Both band keys named, no huge echo, one rule for design ranges, an accumulator
+//! pre-charged above the system pressure accepted (the linear model extrapolates the paper's
+//! compliance there, docs/model.md §4).
 
 use hiirs_config::{shorten, Config};
 

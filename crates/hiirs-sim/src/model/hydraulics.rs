@@ -97,9 +97,9 @@ impl Hydraulics {
         require("hiirs.hp_precharge_volume", h.hp_precharge_volume)?;
         require("hiirs.lp_precharge_volume", h.lp_precharge_volume)?;
         // Pre-charged above the system pressure, an accumulator is empty and its separator
-        // rests on its stop; the linear model treats that (zero gas compliance), but this
-        // model's gas law has no stop, so it refuses rather than give the gas a volume
-        // larger than its shell.
+        // rests on its stop (docs/model.md §4; the linear model extrapolates the paper's
+        // compliance there): this model's gas law has no stop, so it refuses rather than
+        // give the gas a volume larger than its shell.
         for (name, pp) in [
             ("hiirs.hp_precharge_pressure", h.hp_precharge_pressure),
             ("hiirs.lp_precharge_pressure", h.lp_precharge_pressure),
