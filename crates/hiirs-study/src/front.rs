@@ -144,11 +144,12 @@ pub struct HypervolumePoint {
 /// The result of [`run`].
 ///
 /// ```
-/// use hiirs_study::front::{self, ParetoSettings};
+/// use hiirs_study::front::{self, Extreme, ParetoSettings};
 /// let settings = ParetoSettings { population: 4, generations: 1, ..ParetoSettings::default() };
 /// let report = front::run(&hiirs_config::Config::default(), &settings, &hiirs_study::Silent).unwrap();
 /// assert!(!report.front.is_empty());
-/// let (x1, x2) = (report.extreme(0), report.extreme(1));
+/// let x1 = report.extreme(Extreme::BestRideComfort);
+/// let x2 = report.extreme(Extreme::BestRoadHolding);
 /// assert!(x1.indices.ride_comfort <= x2.indices.ride_comfort);
 /// assert!(x2.indices.road_holding <= x1.indices.road_holding);
 /// assert!((0.0..=1.0).contains(&report.hypervolume));
