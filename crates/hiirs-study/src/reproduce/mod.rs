@@ -14,8 +14,7 @@ use hiirs_sim::Comparison;
 use hiirs_spectra::{Indices, ResponseSpectra};
 use serde::Serialize;
 
-use crate::design::DesignEvaluator;
-use crate::design::DesignPoint;
+use crate::design::{DesignEvaluator, DesignPoint};
 use crate::front::{self, Extreme, ParetoReport, ParetoSettings};
 use crate::optimize::{self, OptimizeSettings};
 use crate::paper;
