@@ -17,8 +17,8 @@ use crate::road::{Band, CoherenceTable, RoadParams, RoadSpectrum};
 use crate::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, BREAKPOINTS, ROLL_FACTOR};
 use crate::SpectraError;
 
-/// The indices of one design on one road.
-#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+/// The indices of one design on one road (the default: every quantity 0).
+#[derive(Debug, Clone, Copy, Default, PartialEq, Serialize, Deserialize)]
 pub struct Indices {
     /// `J1`, ISO 2631 weighted ride comfort (Eq. 21), m/s².
     pub ride_comfort: f64,

@@ -54,27 +54,6 @@ pub fn deserialize<'de, D: Deserializer<'de>>(d: D) -> Result<Indices, D::Error>
     d.deserialize_struct(STRUCT, &KEYS, IndicesVisitor)
 }
 
-/// Indices with every reported quantity 0 (what an absent optional field reads as).
-fn zero() -> Indices {
-    Indices {
-        ride_comfort: 0.0,
-        road_holding: 0.0,
-        road_holding_right: 0.0,
-        harvested_power: 0.0,
-        harvested_power_separate: 0.0,
-        bounce_acceleration: 0.0,
-        roll_acceleration: 0.0,
-        bounce_acceleration_unweighted: 0.0,
-        roll_acceleration_unweighted: 0.0,
-        motor_flow_rms: [0.0; 2],
-        motor_flow_correlation: 0.0,
-        strut_dissipated_power: 0.0,
-        chamber_pressure_rms: [0.0; 4],
-        pressure_margin: 0.0,
-        evaluations: 0,
-    }
-}
-
 struct IndicesVisitor;
 
 impl<'de> Visitor<'de> for IndicesVisitor {
@@ -85,7 +64,7 @@ impl<'de> Visitor<'de> for IndicesVisitor {
     }
 
     fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Indices, A::Error> {
-        let mut indices = zero();
+        let mut indices = Indices::default();
         let mut seen = [false; INDEX_FIELDS.len()];
         while let Some(key) = map.next_key::<FieldName>()? {
             let Some(k) = key.0 else {
@@ -110,7 +89,7 @@ impl<'de> Visitor<'de> for IndicesVisitor {
     }
 
     fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Indices, A::Error> {
-        let mut indices = zero();
+        let mut indices = Indices::default();
         for (k, field) in INDEX_FIELDS.iter().enumerate() {
             if seq.next_element_seed(Value(field, &mut indices))?.is_none() && !field.optional {
                 let expected = format!("struct {STRUCT} with {} elements", INDEX_FIELDS.len());
@@ -200,7 +179,7 @@ mod tests {
     use super::*;
 
     fn sample() -> Indices {
-        let mut i = zero();
+        let mut i = Indices::default();
         let mut next = 1.0;
         for field in INDEX_FIELDS {
             for v in (field.values_mut)(&mut i) {
