@@ -14,8 +14,9 @@
 use std::f64::consts::PI;
 
 use crate::complex2::{solve2_first, solve_dense};
+use crate::equivalent::EquivalentStrut;
 use crate::hydraulic::{HydraulicChain, SharedElements};
-use crate::params::{SideParams, Suspension, TraditionalParams, VehicleParams};
+use crate::params::{HiirsParams, SideParams, Suspension, TraditionalParams, VehicleParams};
 use crate::passive::PassiveStrut;
 use crate::{ModelError, C64};
 
@@ -103,6 +104,7 @@ pub struct HalfCar {
     suspension: Suspension,
     chain: Option<HydraulicChain>,
     passive: Option<PassiveStrut>,
+    equivalent: Option<EquivalentStrut>,
     path: SolverPath,
     mass: [[f64; 4]; 4],
     stiffness: [[f64; 4]; 4],
@@ -206,6 +208,32 @@ impl HalfCar {
         Self::build(vehicle, springs_only, Some(strut), path)
     }
 
+    /// A HIIRS car whose struts are the equivalent-linear pair `strut` of the HIIRS `h`
+    /// (docs/model.md §10) instead of the impedance chain: its [`HalfCar::suspension`] is the
+    /// HIIRS, [`HalfCar::chain`] is `None` and [`HalfCar::equivalent`] the pair.
+    pub fn with_equivalent(
+        vehicle: VehicleParams,
+        h: HiirsParams,
+        strut: EquivalentStrut,
+    ) -> Result<Self, ModelError> {
+        let path = SolverPath::for_vehicle(&vehicle);
+        let mut car = Self::build(
+            vehicle,
+            Suspension::Traditional(TraditionalParams { damping: 0.0 }),
+            None,
+            path,
+        )?;
+        h.validate()?;
+        car.suspension = Suspension::Hiirs(h);
+        car.equivalent = Some(strut);
+        Ok(car)
+    }
+
+    /// The equivalent-linear HIIRS struts, if this car has them.
+    pub fn equivalent(&self) -> Option<&EquivalentStrut> {
+        self.equivalent.as_ref()
+    }
+
     fn build(
         vehicle: VehicleParams,
         suspension: Suspension,
@@ -265,6 +293,7 @@ impl HalfCar {
             suspension,
             chain,
             passive,
+            equivalent: None,
             path,
             mass,
             stiffness,
@@ -316,6 +345,19 @@ impl HalfCar {
                 });
             }
             return Ok((z, zero, [zero; 2]));
+        }
+        if let Some(e) = &self.equivalent {
+            let (z, pressure) = e.response(omega);
+            if z.iter()
+                .chain(&pressure)
+                .any(|z| !(z.re.is_finite() && z.im.is_finite()))
+            {
+                return Err(ModelError::NonFinite {
+                    what: "equivalent strut impedance",
+                    frequency_hz: omega / (2.0 * PI),
+                });
+            }
+            return Ok((z, zero, pressure));
         }
         match (&self.suspension, &self.chain) {
             (Suspension::Hiirs(_), Some(chain)) => {
@@ -376,7 +418,7 @@ impl HalfCar {
             // Compression g·y: g_l = [1, 0, −1, b_l], g_r = [0, 1, −1, −b_r].
             strut_velocity[0][input] = times_jw(omega, h(0) - h(2) + b_l * h(3));
             strut_velocity[1][input] = times_jw(omega, h(1) - h(2) - b_r * h(3));
-            if q != C64::new(0.0, 0.0) {
+            if q != C64::new(0.0, 0.0) || pressure != [C64::new(0.0, 0.0); 2] {
                 motor_flow[0][input] = q * strut_velocity[0][input];
                 motor_flow[1][input] = q * strut_velocity[1][input];
                 for side in 0..2 {

@@ -21,12 +21,14 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod complex2;
+pub mod equivalent;
 pub mod error;
 pub mod halfcar;
 pub mod hydraulic;
 pub mod params;
 pub mod passive;
 
+pub use equivalent::{CircuitParams, EquivalentStrut, OperatingPoint, StrutStatistics};
 pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, ModalResponse, SolverPath};
 pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};

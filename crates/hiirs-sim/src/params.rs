@@ -79,6 +79,20 @@ impl NonlinearParams {
         }
     }
 
+    /// The circuit parameters the equivalent-linear model shares with this model
+    /// (docs/model.md §10).
+    pub fn circuit(&self) -> hiirs_model::CircuitParams {
+        hiirs_model::CircuitParams {
+            cracking_pressure: self.cracking_pressure,
+            manifold_volume: self.manifold_volume,
+            shared_motor: self.shared_motor >= 0.5,
+            air_fraction: self.air_fraction,
+            vapour_pressure: self.vapour_pressure,
+            atmospheric_pressure: self.atmospheric_pressure,
+            air_polytropic_index: self.air_polytropic_index,
+        }
+    }
+
     /// Checks every value.
     pub fn validate(&self) -> Result<(), SimError> {
         let check = |name: &'static str, v: f64, ok: bool, expected: &'static str| {

@@ -41,6 +41,17 @@ pub enum SpectraError {
         /// Evaluations spent.
         evaluations: usize,
     },
+    /// The equivalent-linear model's fixed point did not converge (docs/model.md §10).
+    #[error(
+        "the equivalent-linear model did not converge: after {iterations} iterations the strut \
+         velocity statistics still change by {change:e}"
+    )]
+    FixedPointNotConverged {
+        /// Iterations spent.
+        iterations: usize,
+        /// Relative change of the last iteration.
+        change: f64,
+    },
     /// An index came out non-finite.
     #[error("the index {what} is not finite")]
     NonFinite {

@@ -61,10 +61,10 @@ pub struct Indices {
 }
 
 /// Number of integrated spectral densities.
-const COMPONENTS: usize = 14;
+pub(crate) const COMPONENTS: usize = 14;
 /// Component `i`'s tolerance also scales with component `SCALE_OF[i]` (the motor-flow
 /// cross-spectrum may cancel to zero; it is judged against the left flow's variance).
-const SCALE_OF: [usize; COMPONENTS] = [0, 1, 2, 3, 4, 5, 6, 7, 6, 9, 10, 11, 12, 13];
+pub(crate) const SCALE_OF: [usize; COMPONENTS] = [0, 1, 2, 3, 4, 5, 6, 7, 6, 9, 10, 11, 12, 13];
 
 /// Default relative tolerance of the frequency integration (each integral's estimated error
 /// is below this fraction of it; docs/model.md §3 asks 1e-4 on the indices).
@@ -188,7 +188,7 @@ impl Evaluator {
     }
 
     /// The road density and coherence at `f` off the initial nodes.
-    fn road_at(&self, f: f64) -> (f64, f64) {
+    pub(crate) fn road_at(&self, f: f64) -> (f64, f64) {
         let sd = self.road.auto_psd(f);
         (sd, sd * self.coherence.coherence(f))
     }
@@ -240,6 +240,16 @@ impl Evaluator {
     /// The relative tolerance.
     pub fn tolerance(&self) -> f64 {
         self.tolerance
+    }
+
+    /// The quadrature's grid.
+    pub(crate) fn grid(&self) -> &LogGrid {
+        &self.grid
+    }
+
+    /// The quadrature's budget of model evaluations.
+    pub(crate) fn max_evaluations(&self) -> usize {
+        self.max_evaluations
     }
 
     /// The indices of a car whose struts are the passive network `design` (issue 16): the
@@ -312,39 +322,54 @@ impl Evaluator {
                 evaluations: result.evaluations,
             });
         }
-        let v = result.values;
         let (power_gain, system_pressure) = match car.suspension() {
             Suspension::Hiirs(h) => (h.power_gain(), Some(h.system_pressure)),
             _ => (0.0, None),
         };
-        let chamber_pressure_rms = [v[10], v[11], v[12], v[13]].map(|x| x.max(0.0).sqrt());
-        let pressure_margin = pressure_margin(system_pressure, &chamber_pressure_rms);
-        let (var_l, var_r) = (v[6].max(0.0), v[7].max(0.0));
-        let (sigma_l, sigma_r) = (var_l.sqrt(), var_r.sqrt());
-        let correlation = if sigma_l > 0.0 && sigma_r > 0.0 {
-            (v[8] / (sigma_l * sigma_r)).clamp(-1.0, 1.0)
-        } else {
-            0.0
-        };
-        let indices = Indices {
-            ride_comfort: (BOUNCE_FACTOR.powi(2) * v[0] + ROLL_FACTOR.powi(2) * v[1]).sqrt(),
-            road_holding: v[4].sqrt(),
-            road_holding_right: v[5].sqrt(),
-            harvested_power: power_gain * rectified_mean_square(sigma_l, sigma_r, correlation),
-            harvested_power_separate: power_gain * (var_l + var_r),
-            bounce_acceleration: v[0].sqrt(),
-            roll_acceleration: v[1].sqrt(),
-            bounce_acceleration_unweighted: v[2].sqrt(),
-            roll_acceleration_unweighted: v[3].sqrt(),
-            motor_flow_rms: [sigma_l, sigma_r],
-            motor_flow_correlation: correlation,
-            strut_dissipated_power: v[9],
-            chamber_pressure_rms,
-            pressure_margin,
-            evaluations: result.evaluations,
-        };
+        let indices = indices_from_integrals(
+            &result.values,
+            result.evaluations,
+            power_gain,
+            system_pressure,
+        );
         check_finite(&indices)?;
         Ok(indices)
+    }
+}
+
+/// The indices from the fourteen integrals of a car's densities: `power_gain` `k_P` turns the
+/// motor flows into power, `system_pressure` (`None` without a fluid circuit) sets the margin.
+pub(crate) fn indices_from_integrals(
+    v: &[f64; COMPONENTS],
+    evaluations: usize,
+    power_gain: f64,
+    system_pressure: Option<f64>,
+) -> Indices {
+    let chamber_pressure_rms = [v[10], v[11], v[12], v[13]].map(|x| x.max(0.0).sqrt());
+    let pressure_margin = pressure_margin(system_pressure, &chamber_pressure_rms);
+    let (var_l, var_r) = (v[6].max(0.0), v[7].max(0.0));
+    let (sigma_l, sigma_r) = (var_l.sqrt(), var_r.sqrt());
+    let correlation = if sigma_l > 0.0 && sigma_r > 0.0 {
+        (v[8] / (sigma_l * sigma_r)).clamp(-1.0, 1.0)
+    } else {
+        0.0
+    };
+    Indices {
+        ride_comfort: (BOUNCE_FACTOR.powi(2) * v[0] + ROLL_FACTOR.powi(2) * v[1]).sqrt(),
+        road_holding: v[4].sqrt(),
+        road_holding_right: v[5].sqrt(),
+        harvested_power: power_gain * rectified_mean_square(sigma_l, sigma_r, correlation),
+        harvested_power_separate: power_gain * (var_l + var_r),
+        bounce_acceleration: v[0].sqrt(),
+        roll_acceleration: v[1].sqrt(),
+        bounce_acceleration_unweighted: v[2].sqrt(),
+        roll_acceleration_unweighted: v[3].sqrt(),
+        motor_flow_rms: [sigma_l, sigma_r],
+        motor_flow_correlation: correlation,
+        strut_dissipated_power: v[9],
+        chamber_pressure_rms,
+        pressure_margin,
+        evaluations,
     }
 }
 
@@ -373,7 +398,7 @@ pub fn rectified_mean_square(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
 /// Checks that every reported quantity ([`INDEX_FIELDS`]) is finite; the error names the
 /// first that is not. (Converged integrals are finite, so only the sums and products formed
 /// from them — the ride comfort, the powers, the pressure margin — can overflow.)
-fn check_finite(i: &Indices) -> Result<(), SpectraError> {
+pub(crate) fn check_finite(i: &Indices) -> Result<(), SpectraError> {
     match INDEX_FIELDS
         .iter()
         .find(|field| !(field.values)(i).iter().all(|v| v.is_finite()))
@@ -454,7 +479,7 @@ fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) ->
 /// the anti-phase one's `S₋|n_v|²` (Eq. 18, docs/model.md §2). The same densities to rounding,
 /// without forming the single-track responses.
 #[inline]
-fn modal_densities(r: &ModalResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {
+pub(crate) fn modal_densities(r: &ModalResponse, f: f64, sd: f64, sx: f64) -> [f64; COMPONENTS] {
     let (plus, minus) = ((sd + sx) * 0.5, (sd - sx) * 0.5);
     let w2 = r.omega * r.omega;
     let ([w, yb], [a, th]) = (r.bounce, r.roll);

@@ -16,6 +16,7 @@
 #![warn(missing_docs)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod equivalent;
 pub mod error;
 pub mod evaluate;
 pub mod index_fields;
@@ -25,6 +26,7 @@ pub mod spectra;
 pub mod synthesis;
 pub mod weighting;
 
+pub use equivalent::EquivalentEvaluation;
 pub use error::SpectraError;
 pub use evaluate::{Evaluator, Indices};
 pub use index_fields::{index_field, FieldShape, IndexField, INDEX_FIELDS};

@@ -1,0 +1,594 @@
+//! The equivalent-linear HIIRS (docs/model.md §10): the rectified, shared-motor circuit of the
+//! nonlinear model replaced by the linear strut pair that is equivalent in the mean-square
+//! sense for the Gaussian strut velocities it sees (statistical linearisation: Caughey 1963;
+//! Roberts & Spanos, *Random Vibration and Statistical Linearization*, 2003, ch. 5–6, with the
+//! Gaussian expectations by Stein's lemma, Atalik & Utku 1976).
+//!
+//! The circuit is the nonlinear model's lumped network (docs/nonlinear.md, "HIIRS hydraulics"):
+//! each chamber is a compliance, its pipe an inertance and a resistance, the rectifier node a
+//! compliance and the open check valve `R_v1`; the bridges feed the high-pressure (HP) and
+//! low-pressure (LP) manifolds, which carry the accumulators behind their valves and the motor
+//! between them (one motor for both sides, or one per side). Writing the manifold pressures as
+//! a common part `S = (π_H + π_L)/2` and a difference `D = π_H − π_L`, a strut's force is
+//! `A_r S + A_s sgn(v) D` (`A_r = A1 − A2`, `A_s = (A1 + A2)/2`) and the manifolds receive the
+//! rectified flow `A_s |v|` and the rod flow `A_r v/2`. The rectified part is linearised
+//! (docs/model.md §10 has the derivation):
+//!
+//! * the mean of `D`, the motor's resistance times the mean rectified flow, and the check
+//!   valves' cracking pressure act as Coulomb friction, gain `E[sgn v · v]/σ²`;
+//! * the fluctuation of `D` reaches the strut through the sign correlation of the two struts'
+//!   velocities (the arcsine law, `E[sgn a sgn b] = (2/π) asin ρ`), with the memory of the
+//!   manifold network weighted by that correlation's decay;
+//! * the accumulators sit at the mean manifold pressures the rectification pumps them to
+//!   (their gas laws and the fluid volume conserved), empty and rigid below their pre-charge.
+
+use std::f64::consts::{FRAC_2_PI, PI};
+
+use serde::{Deserialize, Serialize};
+
+use crate::complex2::Mat2;
+use crate::{HiirsParams, ModelError, C64};
+
+/// The circuit's parameters beyond [`HiirsParams`]: the nonlinear model's `simulation.*` keys
+/// that the equivalent model also uses (docs/nonlinear.md gives their sources).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct CircuitParams {
+    /// Check-valve cracking pressure `p_c`, Pa.
+    pub cracking_pressure: f64,
+    /// Fluid volume of each manifold, m³.
+    pub manifold_volume: f64,
+    /// One motor for both sides (`true`, the HIIRS) or one per side.
+    pub shared_motor: bool,
+    /// Free air per unit fluid volume at atmospheric pressure, –.
+    pub air_fraction: f64,
+    /// Vapour pressure, Pa absolute.
+    pub vapour_pressure: f64,
+    /// Atmospheric pressure, Pa absolute.
+    pub atmospheric_pressure: f64,
+    /// Polytropic index of the entrained air, –.
+    pub air_polytropic_index: f64,
+}
+
+impl Default for CircuitParams {
+    /// The nonlinear model's defaults (`hiirs_sim::NonlinearParams::default`).
+    fn default() -> Self {
+        CircuitParams {
+            cracking_pressure: 3e4,
+            manifold_volume: 5e-5,
+            shared_motor: true,
+            air_fraction: 0.005,
+            vapour_pressure: 1e3,
+            atmospheric_pressure: 101_325.0,
+            air_polytropic_index: 1.0,
+        }
+    }
+}
+
+impl CircuitParams {
+    /// Checks every value is finite and in range.
+    pub fn validate(&self) -> Result<(), ModelError> {
+        let check = |name: &'static str, v: f64, ok: bool, expected: &'static str| {
+            if v.is_finite() && ok {
+                Ok(())
+            } else {
+                Err(ModelError::InvalidParameter {
+                    name,
+                    value: v,
+                    expected,
+                })
+            }
+        };
+        let c = self;
+        check(
+            "simulation.cracking_pressure",
+            c.cracking_pressure,
+            c.cracking_pressure >= 0.0,
+            "a pressure >= 0, Pa",
+        )?;
+        check(
+            "simulation.manifold_volume",
+            c.manifold_volume,
+            c.manifold_volume > 0.0,
+            "a volume > 0, m³",
+        )?;
+        check(
+            "simulation.air_fraction",
+            c.air_fraction,
+            (0.0..1.0).contains(&c.air_fraction),
+            "a fraction in [0, 1)",
+        )?;
+        check(
+            "simulation.vapour_pressure",
+            c.vapour_pressure,
+            c.vapour_pressure >= 0.0,
+            "an absolute pressure >= 0, Pa",
+        )?;
+        check(
+            "simulation.atmospheric_pressure",
+            c.atmospheric_pressure,
+            c.atmospheric_pressure > c.vapour_pressure,
+            "an absolute pressure above simulation.vapour_pressure, Pa",
+        )?;
+        check(
+            "simulation.air_polytropic_index",
+            c.air_polytropic_index,
+            (1.0..=1.67).contains(&c.air_polytropic_index),
+            "an index in [1, 1.67]",
+        )
+    }
+
+    /// Compressibility `1/β_e` of the oil with its entrained air at absolute pressure `p`,
+    /// 1/Pa: `1/β + (α/n) a^{1/n} q^{−1−1/n}`, `q = p − p_v`, `a = p_atm − p_v`
+    /// (docs/nonlinear.md, "Cavitation and aeration"); `p` is held above `p_v`.
+    pub fn compressibility(&self, bulk_modulus: f64, p: f64) -> f64 {
+        let n = self.air_polytropic_index;
+        let a = self.atmospheric_pressure - self.vapour_pressure;
+        let q = (p - self.vapour_pressure).max(1e-3 * a);
+        1.0 / bulk_modulus + self.air_fraction / n * a.powf(1.0 / n) * q.powf(-1.0 - 1.0 / n)
+    }
+}
+
+/// What the fixed point iterates on: the statistics of one strut's compression velocity on
+/// the road (the car is left/right symmetric, so both struts share them).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct StrutStatistics {
+    /// Variance of the strut velocity, (m/s)².
+    pub velocity_variance: f64,
+    /// Variance of the strut acceleration (the velocity's derivative), (m/s²)².
+    pub acceleration_variance: f64,
+    /// Correlation coefficient of the left and right strut velocities, –.
+    pub correlation: f64,
+}
+
+impl StrutStatistics {
+    /// From the variances of the in-phase (bounce) and anti-phase (roll) parts of one strut's
+    /// velocity and of its acceleration: `σ² = σ_b² + σ_r²`, `ρ = (σ_b² − σ_r²)/σ²`.
+    pub fn from_modal(velocity: [f64; 2], acceleration: [f64; 2]) -> Self {
+        let total = velocity[0] + velocity[1];
+        let correlation = if total > 0.0 {
+            ((velocity[0] - velocity[1]) / total).clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        StrutStatistics {
+            velocity_variance: total,
+            acceleration_variance: acceleration[0] + acceleration[1],
+            correlation,
+        }
+    }
+
+    /// RMS velocity `σ`, m/s.
+    pub fn velocity_rms(&self) -> f64 {
+        self.velocity_variance.max(0.0).sqrt()
+    }
+
+    /// Rice's mean angular frequency `ω₀ = σ_a/σ_v`, rad/s: the initial decay of the
+    /// velocity's correlation, `ρ(u) ≈ 1 − ω₀² u²/2`.
+    pub fn mean_frequency(&self) -> f64 {
+        (self.acceleration_variance / self.velocity_variance).sqrt()
+    }
+
+    fn validate(&self) -> Result<(), ModelError> {
+        let ok = self.velocity_variance > 0.0
+            && self.acceleration_variance > 0.0
+            && self.mean_frequency().is_finite()
+            && self.correlation.is_finite();
+        if ok {
+            Ok(())
+        } else {
+            Err(ModelError::InvalidParameter {
+                name: "strut velocity statistics",
+                value: self.velocity_variance,
+                expected: "positive, finite velocity and acceleration variances",
+            })
+        }
+    }
+}
+
+/// The mean state the rectification pumps the manifolds to (docs/model.md §10).
+#[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
+pub struct OperatingPoint {
+    /// Mean motor flow of each circuit, `A_s Σ E|v|`, m³/s.
+    pub motor_flow: f64,
+    /// Mean HP and LP manifold pressures, Pa absolute.
+    pub manifold_pressure: [f64; 2],
+    /// Gas compliance of the HP and LP accumulators of one circuit at those pressures, m³/Pa
+    /// (0 for an empty accumulator).
+    pub accumulator_compliance: [f64; 2],
+}
+
+/// The per-chamber path from the chamber to its rectifier's valve: chamber compliance, pipe,
+/// node compliance, open valve.
+#[derive(Debug, Clone, Copy)]
+struct ChamberPath {
+    chamber_compliance: f64,
+    node_compliance: f64,
+    pipe_resistance: f64,
+    pipe_inertance: f64,
+    valve_resistance: f64,
+}
+
+impl ChamberPath {
+    /// The path's transfer matrix from the valve's far side to the chamber, state
+    /// `[pressure; flow towards the valve]`.
+    fn transfer(&self, s: C64) -> Mat2 {
+        let one = C64::new(1.0, 0.0);
+        let zero = C64::new(0.0, 0.0);
+        let valve = Mat2::new(one, C64::new(self.valve_resistance, 0.0), zero, one);
+        let node = Mat2::new(one, zero, s * self.node_compliance, one);
+        let pipe = Mat2::new(
+            one,
+            self.pipe_resistance + s * self.pipe_inertance,
+            zero,
+            one,
+        );
+        let chamber = Mat2::new(one, zero, s * self.chamber_compliance, one);
+        chamber.mul(&pipe.mul(&node.mul(&valve)))
+    }
+
+    /// The chamber's pressure per unit flow out of it, and its part across the path (the
+    /// chamber's pressure less the pressure beyond the valve), with the valve's far side
+    /// loaded by `load` (pressure per unit flow): `(T11 Z + T12)/(T21 Z + T22)` and
+    /// `((T11 − 1) Z + T12)/(T21 Z + T22)`.
+    fn loaded(&self, s: C64, load: C64) -> (C64, C64) {
+        let t = self.transfer(s);
+        let den = t.c * load + t.d;
+        ((t.a * load + t.b) / den, ((t.a - 1.0) * load + t.b) / den)
+    }
+
+    /// The flow through the valve per unit flow out of the chamber, the valve's far side
+    /// loaded by `load`: `1/(T21 Z + T22)`.
+    fn delivered(&self, s: C64, load: C64) -> C64 {
+        let t = self.transfer(s);
+        1.0 / (t.c * load + t.d)
+    }
+}
+
+/// The manifold network of one circuit: HP and LP nodes (fluid and accumulator), the motor
+/// between them.
+#[derive(Debug, Clone, Copy)]
+struct Manifolds {
+    fluid_compliance: [f64; 2],
+    accumulator_compliance: [f64; 2],
+    accumulator_valve: f64,
+    motor_resistance: f64,
+    motor_inertance: f64,
+}
+
+impl Manifolds {
+    fn node_admittance(&self, s: C64, node: usize) -> C64 {
+        let sc = s * self.accumulator_compliance[node];
+        s * self.fluid_compliance[node] + sc / (1.0 + sc * self.accumulator_valve)
+    }
+
+    fn motor_admittance(&self, s: C64) -> C64 {
+        1.0 / (self.motor_resistance + s * self.motor_inertance)
+    }
+
+    /// `D` per unit flow pumped from LP to HP (the rectified flow):
+    /// `1/(Y_M + Y_H Y_L/(Y_H + Y_L))`; the motor's resistance at `s = 0`.
+    fn difference_per_flow(&self, s: C64) -> C64 {
+        if s.norm() == 0.0 {
+            return C64::new(self.motor_resistance, 0.0);
+        }
+        let (yh, yl) = (self.node_admittance(s, 0), self.node_admittance(s, 1));
+        let sum = yh + yl;
+        let series = if sum.norm() == 0.0 {
+            C64::new(0.0, 0.0)
+        } else {
+            yh * yl / sum
+        };
+        1.0 / (self.motor_admittance(s) + series)
+    }
+
+    /// Fraction of the pumped flow's fluctuation that passes the motor, `Y_M D`.
+    fn motor_share(&self, s: C64) -> C64 {
+        self.motor_admittance(s) * self.difference_per_flow(s)
+    }
+
+    /// `S` per unit flow into both manifolds (the rod's volume):
+    /// `(Y_H + Y_L + 4 Y_M) / (2 (Y_H Y_L + Y_M (Y_H + Y_L)))`.
+    fn common_per_flow(&self, s: C64) -> C64 {
+        let (yh, yl, ym) = (
+            self.node_admittance(s, 0),
+            self.node_admittance(s, 1),
+            self.motor_admittance(s),
+        );
+        (yh + yl + 4.0 * ym) / (2.0 * (yh * yl + ym * (yh + yl)))
+    }
+}
+
+/// The equivalent-linear strut pair for given velocity statistics: modal impedances at any
+/// frequency, the chambers' pressure fluctuation and the harvested power.
+#[derive(Debug, Clone)]
+pub struct EquivalentStrut {
+    piston_area: f64,
+    annulus_area: f64,
+    piston_path: ChamberPath,
+    annulus_path: ChamberPath,
+    manifolds: Manifolds,
+    shared_motor: bool,
+    /// Real gain of the Coulomb-like terms on each strut (mean `D`, cracking), N·s/m of the
+    /// pressure-difference side (multiplied by the areas' filter).
+    coulomb: f64,
+    /// `1/τ_β`, the decay rate of the velocity signs' correlation, 1/s.
+    sign_decay: f64,
+    /// Sign correlation of the two struts, `(2/π) asin ρ` (0 with one motor per side).
+    cross_sign: f64,
+    statistics: StrutStatistics,
+    operating_point: OperatingPoint,
+    power_gain: f64,
+}
+
+impl EquivalentStrut {
+    /// The equivalent struts of the HIIRS `h` in the circuit `c` for the velocity statistics
+    /// `stats` (docs/model.md §10).
+    pub fn new(
+        h: &HiirsParams,
+        c: &CircuitParams,
+        stats: &StrutStatistics,
+    ) -> Result<Self, ModelError> {
+        h.validate()?;
+        c.validate()?;
+        stats.validate()?;
+        let (a1, a2) = (h.piston_area(), h.annulus_area());
+        let a_s = 0.5 * (a1 + a2);
+        let sigma = stats.velocity_rms();
+        let omega0 = stats.mean_frequency();
+        let sides = if c.shared_motor { 2.0 } else { 1.0 };
+        let motor = motor_constants(h);
+        let mean_abs = sigma * (2.0 / PI).sqrt();
+        let motor_flow = sides * a_s * mean_abs;
+        let op = operating_point(h, c, sides, motor_flow, motor.0)?;
+        let [p_hp, p_lp] = op.manifold_pressure;
+        let compressibility = 0.5
+            * (c.compressibility(h.bulk_modulus, p_hp) + c.compressibility(h.bulk_modulus, p_lp));
+        let manifolds = Manifolds {
+            fluid_compliance: [
+                c.manifold_volume * c.compressibility(h.bulk_modulus, p_hp),
+                c.manifold_volume * c.compressibility(h.bulk_modulus, p_lp),
+            ],
+            accumulator_compliance: op.accumulator_compliance,
+            accumulator_valve: h.accumulator_valve_resistance / sides,
+            motor_resistance: motor.0,
+            motor_inertance: motor.1,
+        };
+        let path = |area: f64| chamber_path(h, area, compressibility);
+        // Coulomb gains (docs/model.md §10): the α terms of Stein's lemma with the
+        // correlation's decay at 1/τ_α = ω₀, and the cracking pressure at two valves.
+        let rho = if c.shared_motor {
+            stats.correlation.clamp(-1.0, 1.0)
+        } else {
+            0.0
+        };
+        let d0 = manifolds.motor_resistance;
+        let d_alpha = manifolds.difference_per_flow(C64::new(omega0, 0.0)).re;
+        let mut alpha = FRAC_2_PI * (d0 - d_alpha);
+        if c.shared_motor {
+            alpha += FRAC_2_PI * (d0 - (1.0 - (1.0 - rho * rho).sqrt()) * d_alpha);
+        }
+        let coulomb = a_s * alpha + 2.0 * c.cracking_pressure * (2.0 / PI).sqrt() / sigma;
+        Ok(EquivalentStrut {
+            piston_area: a1,
+            annulus_area: a2,
+            piston_path: path(a1),
+            annulus_path: path(a2),
+            manifolds,
+            shared_motor: c.shared_motor,
+            coulomb,
+            sign_decay: 2.0 * omega0 / PI,
+            cross_sign: if c.shared_motor {
+                FRAC_2_PI * rho.asin()
+            } else {
+                0.0
+            },
+            statistics: *stats,
+            operating_point: op,
+            power_gain: h.power_gain(),
+        })
+    }
+
+    /// The statistics the struts were linearised for.
+    pub fn statistics(&self) -> &StrutStatistics {
+        &self.statistics
+    }
+
+    /// The mean manifold pressures and accumulator compliances.
+    pub fn operating_point(&self) -> &OperatingPoint {
+        &self.operating_point
+    }
+
+    /// Modal impedances `[z_b, z_r]` (bounce, roll: the force on each strut per unit of the
+    /// in-phase and anti-phase compression velocity) and the chambers' pressure per unit
+    /// strut velocity `[piston, annulus]` (their fluctuation about the manifold pressures).
+    pub fn response(&self, omega: f64) -> ([C64; 2], [C64; 2]) {
+        let s = C64::new(0.0, omega);
+        let (a1, a2) = (self.piston_area, self.annulus_area);
+        let loads = self.loads(omega);
+        let mut impedance = [C64::new(0.0, 0.0); 2];
+        let mut across = [C64::new(0.0, 0.0); 2];
+        for (m, [load1, load2]) in loads.into_iter().enumerate() {
+            let (z1, d1) = self.piston_path.loaded(s, load1);
+            let (z2, d2) = self.annulus_path.loaded(s, load2);
+            impedance[m] = z1 * (a1 * a1) + z2 * (a2 * a2);
+            if m == 0 {
+                across = [d1 * a1, -(d2 * a2)];
+            }
+        }
+        (impedance, across)
+    }
+
+    /// The flow through the piston chamber's valves per unit flow out of the chamber, in the
+    /// bounce and the roll mode: the share of the stroke the rectifier passes on (the rest
+    /// compresses the oil between chamber and valve).
+    pub fn delivered(&self, omega: f64) -> [C64; 2] {
+        let s = C64::new(0.0, omega);
+        self.loads(omega)
+            .map(|[load1, _]| self.piston_path.delivered(s, load1))
+    }
+
+    /// The pressures beyond the two chambers' valves per unit flow through them, `[chamber 1,
+    /// chamber 2]` in the bounce and the roll mode: chamber 1 sees `S + D/2` and delivers
+    /// `A1 v`, chamber 2 sees `S − D/2` and takes `A2 v` (docs/model.md §10).
+    fn loads(&self, omega: f64) -> [[C64; 2]; 2] {
+        let (a1, a2) = (self.piston_area, self.annulus_area);
+        let a_s = 0.5 * (a1 + a2);
+        // D's fluctuation per unit velocity through the manifolds' memory, weighted by the
+        // decay of the velocity signs' correlation; S per unit velocity from the rod flow.
+        let memory = self
+            .manifolds
+            .difference_per_flow(C64::new(self.sign_decay, omega))
+            * a_s;
+        let common = self.manifolds.common_per_flow(C64::new(0.0, omega)) * (0.5 * (a1 - a2));
+        let modes = if self.shared_motor {
+            [(1.0 + self.cross_sign, 2.0), (1.0 - self.cross_sign, 0.0)]
+        } else {
+            [(1.0, 1.0), (1.0, 1.0)]
+        };
+        modes.map(|(sign_share, rod_share)| {
+            let difference = memory * sign_share + self.coulomb;
+            let common = common * rod_share;
+            [
+                (difference * 0.5 + common) / a1,
+                (difference * 0.5 - common) / a2,
+            ]
+        })
+    }
+
+    /// Mean harvested power `k_P E[Q_M²]`, W, summed over the circuits: the mean motor flow
+    /// squared plus the part of the rectified flow's fluctuation that passes the motor
+    /// (docs/model.md §10).
+    pub fn harvested_power(&self) -> f64 {
+        let a_s = 0.5 * (self.piston_area + self.annulus_area);
+        let var = self.statistics.velocity_variance;
+        let rho = self.statistics.correlation.clamp(-1.0, 1.0);
+        // Var|v| = σ²(1 − 2/π); Cov(|v_l|, |v_r|) = (2σ²/π)(sqrt(1 − ρ²) + ρ asin ρ − 1).
+        let own = var * (1.0 - FRAC_2_PI);
+        let (circuits, fluctuation) = if self.shared_motor {
+            let cov = FRAC_2_PI * var * ((1.0 - rho * rho).sqrt() + rho * rho.asin() - 1.0);
+            (1.0, a_s * a_s * 2.0 * (own + cov))
+        } else {
+            (2.0, a_s * a_s * own)
+        };
+        let mean = self.operating_point.motor_flow;
+        let share = self.motor_share_mean_square(1.0 / self.statistics.mean_frequency());
+        circuits * self.power_gain * (mean * mean + fluctuation * share)
+    }
+
+    /// `∫ |Y_M D|² dΦ` over a Lorentzian spectrum of correlation time `tau`:
+    /// `(2/π) ∫₀^{π/2} |m(j tan θ / τ)|² dθ` by a 32-point midpoint rule.
+    fn motor_share_mean_square(&self, tau: f64) -> f64 {
+        const POINTS: usize = 32;
+        let h = 0.5 * PI / POINTS as f64;
+        let sum: f64 = (0..POINTS)
+            .map(|i| {
+                let theta = (i as f64 + 0.5) * h;
+                let s = C64::new(0.0, theta.tan() / tau);
+                self.manifolds.motor_share(s).norm_sqr()
+            })
+            .sum();
+        FRAC_2_PI * sum * h
+    }
+}
+
+/// `(R_M, L_M)` of the motor–generator, `Z_M = R_M + s L_M` (docs/model.md §4).
+fn motor_constants(h: &HiirsParams) -> (f64, f64) {
+    let two_pi_sq = 4.0 * PI * PI;
+    let gain = h.volumetric_efficiency / (h.motor_displacement.powi(2) * h.mechanical_efficiency);
+    (
+        two_pi_sq * h.emf_constant * h.torque_constant * gain
+            / (h.external_resistance + h.internal_resistance),
+        two_pi_sq * h.rotor_inertia * gain,
+    )
+}
+
+/// The nonlinear model's lumped path of a chamber of piston area `area`: the chamber with half
+/// the pipe's volume, the pipe's inertance and Poiseuille resistance, the other half of the
+/// pipe's volume at the rectifier node, the open check valve.
+fn chamber_path(h: &HiirsParams, area: f64, compressibility: f64) -> ChamberPath {
+    let ap = h.pipe_area();
+    let half_pipe = 0.5 * ap * h.pipe_length;
+    let r = 0.5 * h.pipe_diameter;
+    ChamberPath {
+        chamber_compliance: (area * h.chamber_length + half_pipe) * compressibility,
+        node_compliance: half_pipe * compressibility,
+        pipe_resistance: 8.0 * h.fluid_density * h.kinematic_viscosity * h.pipe_length
+            / (PI * r.powi(4)),
+        pipe_inertance: h.fluid_density * h.pipe_length / ap,
+        valve_resistance: h.check_valve_resistance,
+    }
+}
+
+/// Gas volume of an accumulator of pre-charge `(pp, vp)` at absolute pressure `p`, capped at
+/// `vp` (empty, separator on its stop).
+fn gas_volume(pp: f64, vp: f64, gamma: f64, p: f64) -> f64 {
+    if p <= pp {
+        vp
+    } else {
+        vp * (pp / p).powf(1.0 / gamma)
+    }
+}
+
+/// The mean manifold pressures: `p_H − p_L = R_M Q̄` and the fluid volume conserved, the oil
+/// the LP accumulator and manifold give up being what the HP side takes in (gas laws, the
+/// manifolds' liquid compliance); then the accumulators' compliances there.
+fn operating_point(
+    h: &HiirsParams,
+    c: &CircuitParams,
+    sides: f64,
+    motor_flow: f64,
+    motor_resistance: f64,
+) -> Result<OperatingPoint, ModelError> {
+    let p = h.system_pressure;
+    let gamma = h.polytropic_index;
+    let difference = motor_resistance * motor_flow;
+    let (hp, lp) = (
+        (h.hp_precharge_pressure, sides * h.hp_precharge_volume),
+        (h.lp_precharge_pressure, sides * h.lp_precharge_volume),
+    );
+    let liquid = c.manifold_volume / h.bulk_modulus;
+    // Oil taken in at LP pressure `pl` (positive: the HP side gains more than LP loses).
+    let excess = |pl: f64| {
+        let ph = pl + difference;
+        let hp_in = gas_volume(hp.0, hp.1, gamma, p) - gas_volume(hp.0, hp.1, gamma, ph);
+        let lp_in = gas_volume(lp.0, lp.1, gamma, p) - gas_volume(lp.0, lp.1, gamma, pl);
+        hp_in + lp_in + liquid * (ph - p) + liquid * (pl - p)
+    };
+    // `excess` increases with `pl`; at `pl = p` it is >= 0, at the vapour pressure it is
+    // the most negative it can be.
+    let (mut lo, mut hi) = (c.vapour_pressure, p);
+    if excess(lo) > 0.0 {
+        hi = lo;
+    }
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if excess(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+        if hi - lo <= 1e-9 * p {
+            break;
+        }
+    }
+    let pl = 0.5 * (lo + hi);
+    let ph = pl + difference;
+    if !(pl.is_finite() && ph.is_finite()) {
+        return Err(ModelError::NonFinite {
+            what: "mean manifold pressure",
+            frequency_hz: 0.0,
+        });
+    }
+    let compliance = |(pp, vp): (f64, f64), pressure: f64| {
+        if pressure <= pp {
+            0.0
+        } else {
+            gas_volume(pp, vp, gamma, pressure) / (gamma * pressure)
+        }
+    };
+    Ok(OperatingPoint {
+        motor_flow,
+        manifold_pressure: [ph, pl],
+        accumulator_compliance: [compliance(hp, ph), compliance(lp, pl)],
+    })
+}
