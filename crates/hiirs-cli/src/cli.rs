@@ -35,6 +35,12 @@ pub struct GlobalArgs {
     /// Override one config key, e.g. `--set hiirs.cylinder_bore=0.04` (repeatable).
     #[arg(long = "set", global = true, value_name = "KEY=VALUE")]
     pub overrides: Vec<String>,
+    /// The HIIRS's frequency-domain model for every command that evaluates designs
+    /// (`hiirs.model`): `linear`, the paper's impedance chain, or `equivalent`, the
+    /// equivalent-linear rectified circuit with the shared motor that the nonlinear model
+    /// agrees with (docs/model.md §10). The time-domain simulation is always nonlinear.
+    #[arg(long, global = true, value_name = "MODEL", value_parser = ["linear", "equivalent"])]
+    pub model: Option<String>,
     /// No progress output.
     #[arg(long, short, global = true)]
     pub quiet: bool,

@@ -4,8 +4,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use hiirs_model::{
-    AntiRollBarParams, BarGeometry, HalfCar, HiirsParams, ModelError, Suspension, SuspensionKind,
-    TraditionalParams, VehicleParams,
+    AntiRollBarParams, BarGeometry, HalfCar, HiirsModel, HiirsParams, ModelError, Suspension,
+    SuspensionKind, TraditionalParams, VehicleParams,
 };
 use hiirs_spectra::evaluate::DEFAULT_TOLERANCE;
 use hiirs_spectra::{Band, Evaluator, RoadClass, RoadParams, SpectraError};
@@ -13,7 +13,8 @@ use serde::Serialize;
 
 use crate::error::one_line;
 use crate::keys::{
-    key_spec, keys, suggest, ARB_GEOMETRY_EXPECTED, ARB_GEOMETRY_KEY, ROAD_CLASS_KEY,
+    key_spec, keys, suggest, ARB_GEOMETRY_EXPECTED, ARB_GEOMETRY_KEY, MODEL_EXPECTED, MODEL_KEY,
+    ROAD_CLASS_KEY,
 };
 use crate::ConfigError;
 
@@ -38,6 +39,8 @@ pub struct Config {
     pub tolerance: f64,
     /// The nonlinear time-domain model and its integration (`[simulation]`).
     pub simulation: hiirs_sim::NonlinearParams,
+    /// The frequency-domain model of the HIIRS (`hiirs.model`).
+    pub hiirs_model: HiirsModel,
 }
 
 impl Default for Config {
@@ -52,6 +55,7 @@ impl Default for Config {
             hiirs: HiirsParams::default(),
             tolerance: DEFAULT_TOLERANCE,
             simulation: hiirs_sim::NonlinearParams::default(),
+            hiirs_model: HiirsModel::Linear,
         }
     }
 }
@@ -106,11 +110,13 @@ impl Config {
                 toml::Value::String(s) if key == ARB_GEOMETRY_KEY => {
                     config.set_geometry(s, &prefix)?
                 }
+                toml::Value::String(s) if key == MODEL_KEY => config.set_model(s, &prefix)?,
                 other => {
                     config.check_key(key, &prefix)?;
                     let expected = match key.as_str() {
                         ROAD_CLASS_KEY => "a road class \"A\" to \"H\"",
                         ARB_GEOMETRY_KEY => ARB_GEOMETRY_EXPECTED,
+                        MODEL_KEY => MODEL_EXPECTED,
                         _ => "a number",
                     };
                     return Err(ConfigError::InvalidValue {
@@ -156,6 +162,9 @@ impl Config {
         if key == ARB_GEOMETRY_KEY {
             return self.set_geometry(value, "");
         }
+        if key == MODEL_KEY {
+            return self.set_model(value, "");
+        }
         self.check_key(key, "")?;
         let number: f64 = value.parse().map_err(|_| ConfigError::InvalidValue {
             key: key.into(),
@@ -179,7 +188,7 @@ impl Config {
     }
 
     fn check_key(&self, key: &str, origin: &str) -> Result<(), ConfigError> {
-        if key == ROAD_CLASS_KEY || key == ARB_GEOMETRY_KEY || key_spec(key).is_some() {
+        if [ROAD_CLASS_KEY, ARB_GEOMETRY_KEY, MODEL_KEY].contains(&key) || key_spec(key).is_some() {
             Ok(())
         } else {
             Err(ConfigError::UnknownKey {
@@ -191,11 +200,11 @@ impl Config {
     }
 
     fn set_number(&mut self, key: &str, value: f64, origin: &str) -> Result<(), ConfigError> {
-        if key == ROAD_CLASS_KEY || key == ARB_GEOMETRY_KEY {
-            let expected = if key == ROAD_CLASS_KEY {
-                "a road class \"A\" to \"H\""
-            } else {
-                ARB_GEOMETRY_EXPECTED
+        if [ROAD_CLASS_KEY, ARB_GEOMETRY_KEY, MODEL_KEY].contains(&key) {
+            let expected = match key {
+                ROAD_CLASS_KEY => "a road class \"A\" to \"H\"",
+                ARB_GEOMETRY_KEY => ARB_GEOMETRY_EXPECTED,
+                _ => MODEL_EXPECTED,
             };
             return Err(ConfigError::InvalidValue {
                 key: key.into(),
@@ -242,6 +251,16 @@ impl Config {
                 expected: ARB_GEOMETRY_EXPECTED.into(),
                 origin: origin.into(),
             })?;
+        Ok(())
+    }
+
+    fn set_model(&mut self, value: &str, origin: &str) -> Result<(), ConfigError> {
+        self.hiirs_model = HiirsModel::parse(value).ok_or_else(|| ConfigError::InvalidValue {
+            key: MODEL_KEY.into(),
+            value: value.into(),
+            expected: MODEL_EXPECTED.into(),
+            origin: origin.into(),
+        })?;
         Ok(())
     }
 
@@ -431,6 +450,10 @@ impl Config {
         out.insert(
             ARB_GEOMETRY_KEY.to_string(),
             ParamValue::Text(self.anti_roll_bar.geometry.name().to_string()),
+        );
+        out.insert(
+            MODEL_KEY.to_string(),
+            ParamValue::Text(self.hiirs_model.name().to_string()),
         );
         if let Some(class) = self.road_class {
             out.insert(

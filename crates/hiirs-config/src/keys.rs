@@ -79,6 +79,13 @@ pub const ARB_GEOMETRY_KEY: &str = "anti_roll_bar.geometry";
 /// What `anti_roll_bar.geometry` accepts.
 pub const ARB_GEOMETRY_EXPECTED: &str = "\"paper\" (Eq. 14 as printed) or \"physical\"";
 
+/// The string-valued key choosing the HIIRS's frequency-domain model (docs/model.md §4, §10).
+pub const MODEL_KEY: &str = "hiirs.model";
+
+/// What `hiirs.model` accepts.
+pub const MODEL_EXPECTED: &str =
+    "\"linear\" (the paper's impedance chain) or \"equivalent\" (the equivalent-linear rectified circuit)";
+
 static KEYS: std::sync::OnceLock<Vec<KeySpec>> = std::sync::OnceLock::new();
 
 /// Every numeric key, in the order `hiirs config` prints them. (`road.class` is the one
@@ -516,6 +523,12 @@ pub fn config_toml(config: &Config) -> String {
                 out.push_str(&format!(
                     "geometry = \"{}\"  # – — bar twist: \"paper\" = Eq. 14 as printed (a rigid roll of the whole car twists it), \"physical\" = (x_l − x_r)/l_a from the two strut deflections\n",
                     config.anti_roll_bar.geometry.name()
+                ));
+            }
+            if spec.key == "hiirs.cylinder_bore" {
+                out.push_str(&format!(
+                    "model = \"{}\"  # – — frequency-domain model: \"linear\" = the paper's impedance chain (Table 2), \"equivalent\" = the equivalent-linear rectified circuit with the shared motor (docs/model.md §10)\n",
+                    config.hiirs_model.name()
                 ));
             }
             if spec.key == "road.roughness" {

@@ -29,6 +29,38 @@ use serde::{Deserialize, Serialize};
 use crate::complex2::Mat2;
 use crate::{HiirsParams, ModelError, C64};
 
+/// Which frequency-domain model evaluates the HIIRS (`hiirs.model`): the paper's linear
+/// impedance chain (docs/model.md §4, the default) or the equivalent-linear model of the
+/// rectified, shared-motor circuit (§10). TS and ARB are linear in both.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum HiirsModel {
+    /// The linear impedance chain of Table 2.
+    #[default]
+    Linear,
+    /// The statistically linearised rectified circuit.
+    Equivalent,
+}
+
+impl HiirsModel {
+    /// The name as the config and `--model` write it.
+    pub fn name(&self) -> &'static str {
+        match self {
+            HiirsModel::Linear => "linear",
+            HiirsModel::Equivalent => "equivalent",
+        }
+    }
+
+    /// Parses [`HiirsModel::name`].
+    pub fn parse(text: &str) -> Option<Self> {
+        match text {
+            "linear" => Some(HiirsModel::Linear),
+            "equivalent" => Some(HiirsModel::Equivalent),
+            _ => None,
+        }
+    }
+}
+
 /// The circuit's parameters beyond [`HiirsParams`]: the nonlinear model's `simulation.*` keys
 /// that the equivalent model also uses (docs/nonlinear.md gives their sources).
 #[derive(Debug, Clone, Copy, PartialEq, Serialize, Deserialize)]
@@ -119,11 +151,14 @@ impl CircuitParams {
 
     /// Compressibility `1/β_e` of the oil with its entrained air at absolute pressure `p`,
     /// 1/Pa: `1/β + (α/n) a^{1/n} q^{−1−1/n}`, `q = p − p_v`, `a = p_atm − p_v`
-    /// (docs/nonlinear.md, "Cavitation and aeration"); `p` is held above `p_v`.
+    /// (docs/nonlinear.md, "Cavitation and aeration"), at `p` no lower than atmospheric: a
+    /// mean pressure below it is a cavitating manifold, whose free gas the mean does not
+    /// describe (the nonlinear model's floor at `p_v` is what bounds it), so the equivalent
+    /// model takes the oil's compliance at the onset of cavitation there.
     pub fn compressibility(&self, bulk_modulus: f64, p: f64) -> f64 {
         let n = self.air_polytropic_index;
         let a = self.atmospheric_pressure - self.vapour_pressure;
-        let q = (p - self.vapour_pressure).max(1e-3 * a);
+        let q = p.max(self.atmospheric_pressure) - self.vapour_pressure;
         1.0 / bulk_modulus + self.air_fraction / n * a.powf(1.0 / n) * q.powf(-1.0 - 1.0 / n)
     }
 }
@@ -339,19 +374,27 @@ impl EquivalentStrut {
         let motor = motor_constants(h);
         let mean_abs = sigma * (2.0 / PI).sqrt();
         let motor_flow = sides * a_s * mean_abs;
-        let op = operating_point(h, c, sides, motor_flow, motor.0)?;
-        let [p_hp, p_lp] = op.manifold_pressure;
+        let mean = operating_point(h, c, sides, motor_flow, motor.0)?;
+        let [p_hp, p_lp] = mean.pressure;
         let compressibility = 0.5
             * (c.compressibility(h.bulk_modulus, p_hp) + c.compressibility(h.bulk_modulus, p_lp));
-        let manifolds = Manifolds {
+        let mut manifolds = Manifolds {
             fluid_compliance: [
                 c.manifold_volume * c.compressibility(h.bulk_modulus, p_hp),
                 c.manifold_volume * c.compressibility(h.bulk_modulus, p_lp),
             ],
-            accumulator_compliance: op.accumulator_compliance,
+            accumulator_compliance: mean.gas_compliance,
             accumulator_valve: h.accumulator_valve_resistance / sides,
             motor_resistance: motor.0,
             motor_inertance: motor.1,
+        };
+        let fluctuation = rectified_fluctuation(stats, a_s, c.shared_motor);
+        let accumulator_compliance =
+            filling_compliance(&mut manifolds, &mean, fluctuation, 1.0 / omega0);
+        let op = OperatingPoint {
+            motor_flow,
+            manifold_pressure: mean.pressure,
+            accumulator_compliance,
         };
         let path = |area: f64| chamber_path(h, area, compressibility);
         // Coulomb gains (docs/model.md §10): the α terms of Stein's lemma with the
@@ -460,37 +503,69 @@ impl EquivalentStrut {
     /// (docs/model.md §10).
     pub fn harvested_power(&self) -> f64 {
         let a_s = 0.5 * (self.piston_area + self.annulus_area);
-        let var = self.statistics.velocity_variance;
-        let rho = self.statistics.correlation.clamp(-1.0, 1.0);
-        // Var|v| = σ²(1 − 2/π); Cov(|v_l|, |v_r|) = (2σ²/π)(sqrt(1 − ρ²) + ρ asin ρ − 1).
-        let own = var * (1.0 - FRAC_2_PI);
-        let (circuits, fluctuation) = if self.shared_motor {
-            let cov = FRAC_2_PI * var * ((1.0 - rho * rho).sqrt() + rho * rho.asin() - 1.0);
-            (1.0, a_s * a_s * 2.0 * (own + cov))
-        } else {
-            (2.0, a_s * a_s * own)
-        };
+        let circuits = if self.shared_motor { 1.0 } else { 2.0 };
+        let fluctuation = rectified_fluctuation(&self.statistics, a_s, self.shared_motor);
         let mean = self.operating_point.motor_flow;
-        let share = self.motor_share_mean_square(1.0 / self.statistics.mean_frequency());
+        let tau = 1.0 / self.statistics.mean_frequency();
+        let share = lorentzian_mean_square(tau, |s| self.manifolds.motor_share(s).norm_sqr());
         circuits * self.power_gain * (mean * mean + fluctuation * share)
-    }
-
-    /// `∫ |Y_M D|² dΦ` over a Lorentzian spectrum of correlation time `tau`:
-    /// `(2/π) ∫₀^{π/2} |m(j tan θ / τ)|² dθ` by a 32-point midpoint rule.
-    fn motor_share_mean_square(&self, tau: f64) -> f64 {
-        const POINTS: usize = 32;
-        let h = 0.5 * PI / POINTS as f64;
-        let sum: f64 = (0..POINTS)
-            .map(|i| {
-                let theta = (i as f64 + 0.5) * h;
-                let s = C64::new(0.0, theta.tan() / tau);
-                self.manifolds.motor_share(s).norm_sqr()
-            })
-            .sum();
-        FRAC_2_PI * sum * h
     }
 }
 
+/// Variance of the rectified flow `A_s Σ|v|` of one circuit, m⁶/s²: `Var|v| = σ²(1 − 2/π)`
+/// per strut and, with both struts on one motor, `Cov(|v_l|, |v_r|) = (2σ²/π)(sqrt(1 − ρ²) +
+/// ρ asin ρ − 1)` twice.
+fn rectified_fluctuation(stats: &StrutStatistics, a_s: f64, shared_motor: bool) -> f64 {
+    let var = stats.velocity_variance;
+    let rho = stats.correlation.clamp(-1.0, 1.0);
+    let own = var * (1.0 - FRAC_2_PI);
+    if shared_motor {
+        let cov = FRAC_2_PI * var * ((1.0 - rho * rho).sqrt() + rho * rho.asin() - 1.0);
+        a_s * a_s * 2.0 * (own + cov)
+    } else {
+        a_s * a_s * own
+    }
+}
+
+/// `∫ g(jω) dΦ(ω)` over the one-sided Lorentzian spectrum of correlation time `tau`,
+/// `dΦ = (2/π) τ dω/(1 + ω²τ²)`: with `ω = tan θ / τ`, `(2/π) ∫₀^{π/2} g dθ` by a 32-point
+/// midpoint rule. The rectified flow's fluctuation is given this spectrum, its correlation
+/// time that of the velocity, `1/ω₀` (docs/model.md §10).
+fn lorentzian_mean_square(tau: f64, g: impl Fn(C64) -> f64) -> f64 {
+    const POINTS: usize = 32;
+    let h = 0.5 * PI / POINTS as f64;
+    let sum: f64 = (0..POINTS)
+        .map(|i| g(C64::new(0.0, ((i as f64 + 0.5) * h).tan() / tau)))
+        .sum();
+    FRAC_2_PI * sum * h
+}
+
+/// The accumulators' statistically linearised compliances: the gas law's compliance where
+/// the manifold's pressure is above the pre-charge, none where the accumulator is empty,
+/// weighted by the probability `Φ((p̄ − P_p)/σ_p)` that the pressure, Gaussian about its mean
+/// with the standard deviation `σ_D/2` of half the manifolds' pressure difference, is above
+/// it (`E[dV/dp]`, the equivalent gain of the piecewise gas volume). `σ_D` depends on the
+/// compliances; a short inner iteration settles both. Leaves them in `manifolds`.
+fn filling_compliance(
+    manifolds: &mut Manifolds,
+    mean: &MeanState,
+    fluctuation: f64,
+    tau: f64,
+) -> [f64; 2] {
+    let mut compliance = mean.gas_compliance;
+    for _ in 0..8 {
+        manifolds.accumulator_compliance = compliance;
+        let d_var = fluctuation
+            * lorentzian_mean_square(tau, |s| manifolds.difference_per_flow(s).norm_sqr());
+        let sigma = 0.5 * d_var.sqrt();
+        for k in 0..2 {
+            let z = (mean.pressure[k] - mean.precharge[k]) / sigma.max(1e-12);
+            compliance[k] = mean.gas_compliance[k] * 0.5 * puruspe::erfc(-z / 2f64.sqrt());
+        }
+    }
+    manifolds.accumulator_compliance = compliance;
+    compliance
+}
 /// `(R_M, L_M)` of the motor–generator, `Z_M = R_M + s L_M` (docs/model.md §4).
 fn motor_constants(h: &HiirsParams) -> (f64, f64) {
     let two_pi_sq = 4.0 * PI * PI;
@@ -529,16 +604,28 @@ fn gas_volume(pp: f64, vp: f64, gamma: f64, p: f64) -> f64 {
     }
 }
 
+/// The mean state of one circuit's manifolds.
+#[derive(Debug, Clone, Copy)]
+struct MeanState {
+    /// Mean HP and LP pressures, Pa absolute.
+    pressure: [f64; 2],
+    /// The accumulators' pre-charge pressures, Pa absolute.
+    precharge: [f64; 2],
+    /// The gas law's compliance `V/(γ p)` at the mean pressure or, for an empty accumulator,
+    /// at its pre-charge (where it starts to fill), m³/Pa.
+    gas_compliance: [f64; 2],
+}
+
 /// The mean manifold pressures: `p_H − p_L = R_M Q̄` and the fluid volume conserved, the oil
 /// the LP accumulator and manifold give up being what the HP side takes in (gas laws, the
-/// manifolds' liquid compliance); then the accumulators' compliances there.
+/// manifolds' liquid compliance); then the accumulators' gas compliances there.
 fn operating_point(
     h: &HiirsParams,
     c: &CircuitParams,
     sides: f64,
     motor_flow: f64,
     motor_resistance: f64,
-) -> Result<OperatingPoint, ModelError> {
+) -> Result<MeanState, ModelError> {
     let p = h.system_pressure;
     let gamma = h.polytropic_index;
     let difference = motor_resistance * motor_flow;
@@ -580,15 +667,12 @@ fn operating_point(
         });
     }
     let compliance = |(pp, vp): (f64, f64), pressure: f64| {
-        if pressure <= pp {
-            0.0
-        } else {
-            gas_volume(pp, vp, gamma, pressure) / (gamma * pressure)
-        }
+        let pressure = pressure.max(pp);
+        gas_volume(pp, vp, gamma, pressure) / (gamma * pressure)
     };
-    Ok(OperatingPoint {
-        motor_flow,
-        manifold_pressure: [ph, pl],
-        accumulator_compliance: [compliance(hp, ph), compliance(lp, pl)],
+    Ok(MeanState {
+        pressure: [ph, pl],
+        precharge: [hp.0, lp.0],
+        gas_compliance: [compliance(hp, ph), compliance(lp, pl)],
     })
 }

@@ -28,7 +28,7 @@ pub mod hydraulic;
 pub mod params;
 pub mod passive;
 
-pub use equivalent::{CircuitParams, EquivalentStrut, OperatingPoint, StrutStatistics};
+pub use equivalent::{CircuitParams, EquivalentStrut, HiirsModel, OperatingPoint, StrutStatistics};
 pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, ModalResponse, SolverPath};
 pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};

@@ -67,15 +67,26 @@ pub struct IndicesJson {
     /// The indices.
     #[serde(flatten, with = "hiirs_study::indices_json")]
     pub indices: Indices,
+    /// The model that evaluated them: `linear`, or for the HIIRS `equivalent`
+    /// (`hiirs.model`).
+    pub model: &'static str,
+    /// Fixed-point iterations of the equivalent-linear model (0 for the linear model).
+    pub model_iterations: usize,
 }
 
 impl IndicesJson {
     /// The JSON object of one evaluated design.
     pub fn new(kind: SuspensionKind, indices: &Indices, config: &hiirs_config::Config) -> Self {
+        let model = match kind {
+            SuspensionKind::Hiirs => config.hiirs_model.name(),
+            _ => hiirs_model::HiirsModel::Linear.name(),
+        };
         Self {
             suspension: kind,
             parameters: config.values(),
             indices: *indices,
+            model,
+            model_iterations: indices.model_iterations,
         }
     }
 }
@@ -156,6 +167,7 @@ mod tests {
             chamber_pressure_rms: [0.0; 4],
             pressure_margin: 0.0,
             evaluations: 14,
+            model_iterations: 0,
         };
         let json = serde_json::to_value(i).unwrap();
         for (name, value) in index_column_names().iter().zip(index_values(&i)) {

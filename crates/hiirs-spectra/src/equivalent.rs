@@ -54,6 +54,17 @@ impl Evaluator {
         h: &HiirsParams,
         c: &CircuitParams,
     ) -> Result<EquivalentEvaluation, SpectraError> {
+        Ok(self.equivalent_strut(vehicle, h, c)?.1)
+    }
+
+    /// [`Evaluator::evaluate_equivalent`] with the equivalent struts it ends with (for the
+    /// response of the car with them, [`HalfCar::with_equivalent`]).
+    pub fn equivalent_strut(
+        &self,
+        vehicle: &VehicleParams,
+        h: &HiirsParams,
+        c: &CircuitParams,
+    ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
         if !vehicle.is_symmetric() {
             return Err(SpectraError::InvalidParameter {
                 name: "vehicle",
@@ -65,6 +76,7 @@ impl Evaluator {
         let linear = HalfCar::new(*vehicle, Suspension::Hiirs(*h))?;
         let (mut stats, _, mut spent) = self.strut_statistics(&linear)?;
         let mut change = f64::INFINITY;
+        let mut mixer = Anderson::default();
         for iteration in 1..=MAX_FIXED_POINT_ITERATIONS {
             let strut = EquivalentStrut::new(h, c, &stats)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
@@ -72,16 +84,18 @@ impl Evaluator {
             spent += evaluations;
             change = relative_change(&stats, &next);
             if change <= FIXED_POINT_TOLERANCE {
-                let indices = equivalent_indices(&integrals, spent, &strut, h);
+                let mut indices = equivalent_indices(&integrals, spent, &strut, h);
+                indices.model_iterations = iteration;
                 check_finite(&indices)?;
-                return Ok(EquivalentEvaluation {
+                let evaluation = EquivalentEvaluation {
                     indices,
                     iterations: iteration,
                     statistics: stats,
                     operating_point: *strut.operating_point(),
-                });
+                };
+                return Ok((strut, evaluation));
             }
-            stats = relax(&stats, &next, iteration);
+            stats = mixer.next(&stats, &next);
         }
         Err(SpectraError::FixedPointNotConverged {
             iterations: MAX_FIXED_POINT_ITERATIONS,
@@ -187,15 +201,154 @@ fn relative_change(a: &StrutStatistics, b: &StrutStatistics) -> f64 {
         .max((a.correlation - b.correlation).abs())
 }
 
-/// The next iterate: the new statistics, damped after the first iterations (an iteration that
-/// overshoots alternates about the fixed point; averaging the variances in logarithm halves
-/// the step).
-fn relax(old: &StrutStatistics, new: &StrutStatistics, iteration: usize) -> StrutStatistics {
-    let w = if iteration <= 2 { 1.0 } else { 0.5 };
-    let mix = |x: f64, y: f64| (x.ln() * (1.0 - w) + y.ln() * w).exp();
+/// Anderson acceleration of the fixed point (Anderson 1965; Walker & Ni, "Anderson
+/// acceleration for fixed-point iterations", SIAM J. Numer. Anal. 49, 2011) on the
+/// coordinates `x = [ln σ_v², ln σ_a², ρ]`, with a relaxed plain step as its safeguard: the
+/// next iterate combines the last few so that their residuals `F(x) − x` cancel in the
+/// least-squares sense; where that combination is ill-conditioned or reaches beyond the
+/// plain step, the plain step `x + w (F(x) − x)` is taken instead, its relaxation `w`
+/// halved whenever the residual grows (a map as steep as a nearly locked strut's, whose
+/// plain iteration cycles, then still contracts) and grown back while it shrinks.
+#[derive(Debug)]
+struct Anderson {
+    /// The last iterates and residuals, oldest first.
+    history: Vec<([f64; 3], [f64; 3])>,
+    /// Relaxation of the plain step.
+    relaxation: f64,
+    /// Size of the last residual.
+    last_residual: f64,
+}
+
+impl Default for Anderson {
+    fn default() -> Self {
+        Anderson {
+            history: Vec::new(),
+            relaxation: 1.0,
+            last_residual: f64::INFINITY,
+        }
+    }
+}
+
+/// Iterates Anderson's combination keeps.
+const ANDERSON_DEPTH: usize = 3;
+/// Smallest relaxation of the plain step.
+const MIN_RELAXATION: f64 = 1.0 / 1024.0;
+
+impl Anderson {
+    fn next(&mut self, current: &StrutStatistics, mapped: &StrutStatistics) -> StrutStatistics {
+        let x = coordinates(current);
+        let fx = coordinates(mapped);
+        let g = [fx[0] - x[0], fx[1] - x[1], fx[2] - x[2]];
+        let size = g.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
+        if size > self.last_residual {
+            self.relaxation = (self.relaxation * 0.5).max(MIN_RELAXATION);
+            // The secant model behind the combination no longer holds.
+            self.history.clear();
+        } else {
+            self.relaxation = (self.relaxation * 1.5).min(1.0);
+        }
+        self.last_residual = size;
+        let w = self.relaxation;
+        let g = g.map(|v| v * w);
+        self.history.push((x, g));
+        if self.history.len() > ANDERSON_DEPTH + 1 {
+            self.history.remove(0);
+        }
+        // The combination is trusted only within twice the plain step's reach (and within
+        // a factor e of the variances): beyond that it extrapolates a poor secant model.
+        let reach = 2.0 * size * w;
+        let trusted = |y: &[f64; 3]| {
+            y.iter().all(|v| v.is_finite())
+                && y[2].abs() < 1.0
+                && (0..3).all(|d| (y[d] - x[d]).abs() <= reach.min(1.0))
+        };
+        match self.combination() {
+            Some(y) if trusted(&y) => from_coordinates(y),
+            _ => from_coordinates([x[0] + g[0], x[1] + g[1], x[2] + g[2]]),
+        }
+    }
+
+    /// `x_k + g_k − (ΔX + ΔG) γ`, `γ` minimising `|g_k − ΔG γ|` (normal equations).
+    fn combination(&self) -> Option<[f64; 3]> {
+        let n = self.history.len();
+        if n < 2 {
+            return None;
+        }
+        let (xk, gk) = self.history[n - 1];
+        let diffs: Vec<([f64; 3], [f64; 3])> = self
+            .history
+            .windows(2)
+            .map(|w| {
+                let ((x0, g0), (x1, g1)) = (w[0], w[1]);
+                (
+                    [x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]],
+                    [g1[0] - g0[0], g1[1] - g0[1], g1[2] - g0[2]],
+                )
+            })
+            .collect();
+        let m = diffs.len();
+        let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
+        let a: Vec<Vec<f64>> = (0..m)
+            .map(|i| (0..m).map(|j| dot(&diffs[i].1, &diffs[j].1)).collect())
+            .collect();
+        let b: Vec<f64> = diffs.iter().map(|d| dot(&d.1, &gk)).collect();
+        let gamma = solve_small(a, b)?;
+        let mut y = [0.0; 3];
+        for d in 0..3 {
+            y[d] = xk[d] + gk[d];
+            for (i, (dx, dg)) in diffs.iter().enumerate() {
+                y[d] -= gamma[i] * (dx[d] + dg[d]);
+            }
+        }
+        Some(y)
+    }
+}
+
+/// Gaussian elimination with partial pivoting of a small system; `None` when it is (nearly)
+/// singular.
+fn solve_small(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
+    let n = b.len();
+    let scale = a.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
+    if scale.is_nan() || scale <= 0.0 {
+        return None;
+    }
+    for col in 0..n {
+        let pivot = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
+        if a[pivot][col].abs() <= 1e-12 * scale {
+            return None;
+        }
+        a.swap(col, pivot);
+        b.swap(col, pivot);
+        for row in col + 1..n {
+            let f = a[row][col] / a[col][col];
+            for k in col..n {
+                a[row][k] -= f * a[col][k];
+            }
+            b[row] -= f * b[col];
+        }
+    }
+    let mut x = vec![0.0; n];
+    for row in (0..n).rev() {
+        let sum: f64 = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
+        x[row] = (b[row] - sum) / a[row][row];
+    }
+    Some(x)
+}
+
+/// The fixed point's coordinates of `s`.
+fn coordinates(s: &StrutStatistics) -> [f64; 3] {
+    [
+        s.velocity_variance.ln(),
+        s.acceleration_variance.ln(),
+        s.correlation,
+    ]
+}
+
+/// The statistics at coordinates `x`.
+fn from_coordinates(x: [f64; 3]) -> StrutStatistics {
     StrutStatistics {
-        velocity_variance: mix(old.velocity_variance, new.velocity_variance),
-        acceleration_variance: mix(old.acceleration_variance, new.acceleration_variance),
-        correlation: old.correlation * (1.0 - w) + new.correlation * w,
+        velocity_variance: x[0].exp(),
+        acceleration_variance: x[1].exp(),
+        correlation: x[2].clamp(-1.0, 1.0),
     }
 }

@@ -58,6 +58,10 @@ pub struct Indices {
     pub pressure_margin: f64,
     /// Model evaluations the quadrature spent.
     pub evaluations: usize,
+    /// Fixed-point iterations of the equivalent-linear model (docs/model.md §10); 0 for the
+    /// linear model.
+    #[serde(default)]
+    pub model_iterations: usize,
 }
 
 /// Number of integrated spectral densities.
@@ -370,6 +374,7 @@ pub(crate) fn indices_from_integrals(
         chamber_pressure_rms,
         pressure_margin,
         evaluations,
+        model_iterations: 0,
     }
 }
 

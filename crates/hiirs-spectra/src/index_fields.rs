@@ -197,6 +197,7 @@ mod tests {
             chamber_pressure_rms: [14.0, 15.0, 16.0, 17.0],
             pressure_margin: 18.0,
             evaluations: 99,
+            model_iterations: 0,
         };
         let read: Vec<f64> = INDEX_FIELDS
             .iter()

@@ -6,7 +6,7 @@ use std::borrow::Cow;
 use std::collections::BTreeMap;
 
 use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
+use hiirs_model::{HalfCar, HiirsModel, SuspensionKind};
 use hiirs_spectra::{Evaluator, Indices};
 use rayon::prelude::*;
 use serde::{Deserialize, Serialize};
@@ -105,8 +105,7 @@ impl DesignEvaluator {
 
     /// The indices of a suspension of a config made by [`Self::config_of`].
     pub fn evaluate(&self, config: &Config, kind: SuspensionKind) -> Result<Indices, StudyError> {
-        let car = config.half_car(kind)?;
-        Ok(self.evaluator_for(config)?.evaluate(&car)?)
+        evaluate_on(&*self.evaluator_for(config)?, config, kind)
     }
 
     /// The indices of a design of one suspension; errors name the design.
@@ -124,8 +123,42 @@ impl DesignEvaluator {
 /// Evaluates one suspension of a config on its own road.
 pub fn evaluate(config: &Config, kind: SuspensionKind) -> Result<Indices, StudyError> {
     config.validate()?;
-    let car = config.half_car(kind)?;
-    Ok(config.evaluator()?.evaluate(&car)?)
+    evaluate_on(&config.evaluator()?, config, kind)
+}
+
+/// The indices of one suspension of a validated `config` on the road of `road`: the HIIRS by
+/// the model `hiirs.model` names (the linear impedance chain, docs/model.md §4, or the
+/// equivalent-linear rectified circuit, §10, whose fixed-point iterations the indices carry),
+/// TS and ARB by their linear model.
+pub fn evaluate_on(
+    road: &Evaluator,
+    config: &Config,
+    kind: SuspensionKind,
+) -> Result<Indices, StudyError> {
+    if kind == SuspensionKind::Hiirs && config.hiirs_model == HiirsModel::Equivalent {
+        let circuit = config.simulation.circuit();
+        let e = road.evaluate_equivalent(&config.vehicle, &config.hiirs, &circuit)?;
+        return Ok(e.indices);
+    }
+    Ok(road.evaluate(&config.half_car(kind)?)?)
+}
+
+/// The car of one suspension of a validated `config` by its model: for the HIIRS with
+/// `hiirs.model = "equivalent"`, the equivalent struts at their fixed point on `road`.
+pub fn half_car_on(
+    road: &Evaluator,
+    config: &Config,
+    kind: SuspensionKind,
+) -> Result<HalfCar, StudyError> {
+    if kind == SuspensionKind::Hiirs && config.hiirs_model == HiirsModel::Equivalent {
+        let circuit = config.simulation.circuit();
+        let (strut, _) = road.equivalent_strut(&config.vehicle, &config.hiirs, &circuit)?;
+        return Ok(
+            HalfCar::with_equivalent(config.vehicle, config.hiirs, strut)
+                .map_err(hiirs_spectra::SpectraError::from)?,
+        );
+    }
+    Ok(config.half_car(kind)?)
 }
 
 /// An evaluated design.
@@ -214,7 +247,7 @@ fn batch_row(
     let road = evaluator.evaluator_for(&config)?;
     kinds
         .iter()
-        .map(|&kind| Ok((kind, road.evaluate(&config.half_car(kind)?)?)))
+        .map(|&kind| Ok((kind, evaluate_on(&road, &config, kind)?)))
         .collect()
 }
 

@@ -36,7 +36,7 @@ pub mod variable;
 
 pub use design::{Design, DesignEvaluator, DesignPoint};
 pub use error::{ErrorKind, StudyError};
-pub use hiirs_model::SuspensionKind;
+pub use hiirs_model::{HiirsModel, SuspensionKind};
 pub use index::Index;
 pub use progress::{Progress, ProgressEvent, Silent};
 pub use variable::{DesignVariable, KeyRange, KeyRule};

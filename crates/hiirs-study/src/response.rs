@@ -39,8 +39,8 @@ pub fn run(
         .par_iter()
         .map(|(name, config, kind)| {
             config.validate()?;
-            let car = config.half_car(*kind)?;
             let evaluator = config.evaluator()?;
+            let car = crate::design::half_car_on(&evaluator, config, *kind)?;
             let grid = log_grid(config.band.f_min, config.band.f_max, points);
             let spectra = response_spectra(&car, evaluator.road(), &grid)?;
             check_finite(name, &spectra)?;

@@ -48,6 +48,9 @@ pub fn load_config(global: &GlobalArgs) -> Result<Config, StudyError> {
         None => Config::default(),
     };
     config.apply_overrides(&global.overrides)?;
+    if let Some(model) = &global.model {
+        config.set("hiirs.model", model)?;
+    }
     Ok(config)
 }
 
