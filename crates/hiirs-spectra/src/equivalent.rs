@@ -83,6 +83,9 @@ impl Evaluator {
             let (next, integrals, evaluations) = self.strut_statistics(&car)?;
             spent += evaluations;
             change = relative_change(&stats, &next);
+            if std::env::var_os("HIIRS_FP_DEBUG").is_some() {
+                eprintln!("{iteration} {stats:?} -> {next:?} change {change:e}");
+            }
             if change <= FIXED_POINT_TOLERANCE {
                 let mut indices = equivalent_indices(&integrals, spent, &strut, h);
                 indices.model_iterations = iteration;
@@ -242,29 +245,26 @@ impl Anderson {
         let size = g.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
         if size > self.last_residual {
             self.relaxation = (self.relaxation * 0.5).max(MIN_RELAXATION);
-            // The secant model behind the combination no longer holds.
-            self.history.clear();
         } else {
             self.relaxation = (self.relaxation * 1.5).min(1.0);
         }
         self.last_residual = size;
-        let w = self.relaxation;
-        let g = g.map(|v| v * w);
         self.history.push((x, g));
         if self.history.len() > ANDERSON_DEPTH + 1 {
             self.history.remove(0);
         }
         // The combination is trusted only within twice the plain step's reach (and within
         // a factor e of the variances): beyond that it extrapolates a poor secant model.
-        let reach = 2.0 * size * w;
+        let reach = (2.0 * size).min(1.0);
         let trusted = |y: &[f64; 3]| {
             y.iter().all(|v| v.is_finite())
                 && y[2].abs() < 1.0
-                && (0..3).all(|d| (y[d] - x[d]).abs() <= reach.min(1.0))
+                && (0..3).all(|d| (y[d] - x[d]).abs() <= reach)
         };
+        let w = self.relaxation;
         match self.combination() {
             Some(y) if trusted(&y) => from_coordinates(y),
-            _ => from_coordinates([x[0] + g[0], x[1] + g[1], x[2] + g[2]]),
+            _ => from_coordinates([x[0] + w * g[0], x[1] + w * g[1], x[2] + w * g[2]]),
         }
     }
 
