@@ -1,0 +1,874 @@
+//! The accuracy of the linear and the equivalent-linear HIIRS (docs/model.md §10) against the
+//! nonlinear model, on designs drawn at random over the paper's Table 3 ranges rather than the
+//! designs the models were developed on.
+//!
+//! Each design of a Latin hypercube (uniform in the pressures, log-uniform in the other
+//! ranges, accumulator pre-charges capped at 0.9 P, as `margin_study`) is simulated by the
+//! nonlinear model on `S` seeded class C roads (seeds 2023, 2024, …) of `T` s after the
+//! warm-up, with the default `NonlinearParams`, and evaluated by the linear model
+//! (`Evaluator::evaluate`) and the equivalent-linear one (`Evaluator::evaluate_equivalent`
+//! in the nonlinear model's circuit). Two fixed samples: `development` (40 designs, seed
+//! 2023) and `held-out` (20 designs, seed 8891).
+//!
+//! The nonlinear runs are cached per design in
+//! `target/equivalent-accuracy/<sample>-designs<N>-seeds<S>-duration<T>-warmup<W>.csv`, so a
+//! re-run after a change of the linear or equivalent model simulates nothing.
+//!
+//! `cargo run --release -p hiirs-sim --example equivalent_accuracy -- [--sample
+//! development|held-out] [--designs N] [--seeds S] [--duration T] [--warmup W]`
+//! prints a per-design table, the error summary and the go/no-go table of the pressure
+//! margin (Markdown).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use std::time::Instant;
+
+use hiirs_model::{HalfCar, HiirsParams, Suspension, VehicleParams};
+use hiirs_sim::compare::student_t975;
+use hiirs_sim::{simulate, InputSpec, NonlinearParams, Scenario};
+use hiirs_spectra::{Band, Evaluator, Indices, RoadParams};
+use rand::seq::SliceRandom;
+use rand::{Rng, SeedableRng};
+use rayon::prelude::*;
+
+/// Table 3 of the paper: key, lower, upper (SI units). A copy of
+/// `hiirs_study::paper::TABLE3` (crates/hiirs-study/src/paper.rs), which hiirs-sim cannot
+/// depend on (hiirs-study depends on it).
+const TABLE3: [(&str, f64, f64); 9] = [
+    ("hp_precharge_pressure", 1e5, 3e6),
+    ("hp_precharge_volume", 1e-4, 1e-3),
+    ("lp_precharge_pressure", 1e5, 3e6),
+    ("lp_precharge_volume", 1e-4, 1e-3),
+    ("external_resistance", 0.5, 300.0),
+    ("cylinder_bore", 0.01, 0.07),
+    ("motor_displacement", 5e-6, 1e-4),
+    ("pipe_diameter", 0.01, 0.03),
+    ("system_pressure", 1e5, 3e6),
+];
+
+/// The first road seed (that of `hiirs simulate`).
+const FIRST_ROAD_SEED: u64 = 2023;
+/// Largest number of designs or seeds accepted (sizes are checked before memory is taken).
+const MAX_COUNT: usize = 10_000;
+/// Largest cache file read, bytes.
+const MAX_CACHE_BYTES: u64 = 64 << 20;
+/// A design whose seeds together take longer than this (s) is reported as slow.
+const SLOW_DESIGN_SECONDS: f64 = 300.0;
+/// Names of the five compared indices.
+const INDEX_NAMES: [&str; 5] = ["J1", "J2", "J3", "bounce", "roll"];
+
+/// A fixed Latin-hypercube sample.
+#[derive(Debug, Clone, Copy)]
+struct Sample {
+    name: &'static str,
+    designs: usize,
+    seed: u64,
+}
+
+const SAMPLES: [Sample; 2] = [
+    Sample {
+        name: "development",
+        designs: 40,
+        seed: 2023,
+    },
+    Sample {
+        name: "held-out",
+        designs: 20,
+        seed: 8891,
+    },
+];
+
+/// The command line.
+#[derive(Debug, Clone, Copy)]
+struct Options {
+    sample: Sample,
+    seeds: usize,
+    duration: f64,
+    warmup: f64,
+}
+
+/// One seed's nonlinear run: the five indices and the worst chamber's cavitating share, or
+/// the failure.
+#[derive(Debug, Clone)]
+struct SeedRun {
+    seed: u64,
+    outcome: Result<([f64; 5], f64), String>,
+    seconds: f64,
+}
+
+fn main() {
+    let options = match parse_options(std::env::args().skip(1)) {
+        Ok(o) => o,
+        Err(message) => {
+            eprintln!("error: {message}");
+            std::process::exit(2);
+        }
+    };
+    if let Err((code, message)) = run(&options) {
+        eprintln!("error: {message}");
+        std::process::exit(code);
+    }
+}
+
+fn usage() -> &'static str {
+    "usage: equivalent_accuracy [--sample development|held-out] [--designs N] [--seeds S] \
+     [--duration T] [--warmup W]"
+}
+
+fn parse_options(mut args: impl Iterator<Item = String>) -> Result<Options, String> {
+    let mut sample = SAMPLES[0];
+    let (mut designs, mut seeds) = (None, 8);
+    let mut duration = 60.0;
+    let mut warmup = NonlinearParams::default().warmup;
+    while let Some(flag) = args.next() {
+        if flag == "--help" || flag == "-h" {
+            println!("{}", usage());
+            std::process::exit(0);
+        }
+        let value = args
+            .next()
+            .ok_or_else(|| format!("{flag} needs a value ({})", usage()))?;
+        match flag.as_str() {
+            "--sample" => {
+                sample = *SAMPLES.iter().find(|s| s.name == value).ok_or_else(|| {
+                    format!("--sample: expected development or held-out, got {value:?}")
+                })?
+            }
+            "--designs" => designs = Some(count(&flag, &value, 1)?),
+            "--seeds" => seeds = count(&flag, &value, 2)?,
+            "--duration" => duration = seconds(&flag, &value, f64::MIN_POSITIVE)?,
+            "--warmup" => warmup = seconds(&flag, &value, 0.0)?,
+            _ => return Err(format!("unknown option {flag:?} ({})", usage())),
+        }
+    }
+    sample.designs = designs.unwrap_or(sample.designs);
+    Ok(Options {
+        sample,
+        seeds,
+        duration,
+        warmup,
+    })
+}
+
+fn count(flag: &str, value: &str, least: usize) -> Result<usize, String> {
+    match value.parse::<usize>() {
+        Ok(n) if (least..=MAX_COUNT).contains(&n) => Ok(n),
+        _ => Err(format!(
+            "{flag}: expected a whole number from {least} to {MAX_COUNT}, got {value:?}"
+        )),
+    }
+}
+
+fn seconds(flag: &str, value: &str, least: f64) -> Result<f64, String> {
+    match value.parse::<f64>() {
+        Ok(t) if t.is_finite() && t >= least => Ok(t),
+        _ => Err(format!(
+            "{flag}: expected a finite time in seconds, at least {least}, got {value:?}"
+        )),
+    }
+}
+
+/// The designs of a sample.
+fn designs(sample: &Sample) -> Vec<HiirsParams> {
+    unit_points(sample).iter().map(design).collect()
+}
+
+/// A Latin hypercube in the unit cube of Table 3, in `margin_study`'s draw order: in each
+/// dimension every one of the `n` strata holds one point.
+fn unit_points(sample: &Sample) -> Vec<[f64; 9]> {
+    let n = sample.designs;
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(sample.seed);
+    let mut strata: Vec<Vec<usize>> = (0..9).map(|_| (0..n).collect()).collect();
+    for s in &mut strata {
+        s.shuffle(&mut rng);
+    }
+    (0..n)
+        .map(|k| std::array::from_fn(|d| (strata[d][k] as f64 + rng.random::<f64>()) / n as f64))
+        .collect()
+}
+
+/// The design at the unit-cube point `u`: pressures uniform, the other ranges log-uniform.
+fn design(u: &[f64; 9]) -> HiirsParams {
+    let x: [f64; 9] = std::array::from_fn(|d| {
+        let (key, lo, hi) = TABLE3[d];
+        if key.ends_with("pressure") {
+            lo + u[d] * (hi - lo)
+        } else {
+            (lo.ln() + u[d] * (hi.ln() - lo.ln())).exp()
+        }
+    });
+    HiirsParams {
+        // A gas accumulator is pre-charged below the pressure it works at.
+        hp_precharge_pressure: x[0].min(0.9 * x[8]),
+        hp_precharge_volume: x[1],
+        lp_precharge_pressure: x[2].min(0.9 * x[8]),
+        lp_precharge_volume: x[3],
+        external_resistance: x[4],
+        cylinder_bore: x[5],
+        motor_displacement: x[6],
+        pipe_diameter: x[7],
+        system_pressure: x[8],
+        ..HiirsParams::default()
+    }
+}
+
+/// The nine Table 3 values of a design, in Table 3 order.
+fn table3_values(h: &HiirsParams) -> [f64; 9] {
+    [
+        h.hp_precharge_pressure,
+        h.hp_precharge_volume,
+        h.lp_precharge_pressure,
+        h.lp_precharge_volume,
+        h.external_resistance,
+        h.cylinder_bore,
+        h.motor_displacement,
+        h.pipe_diameter,
+        h.system_pressure,
+    ]
+}
+
+fn scenario(options: &Options, h: &HiirsParams, seed: u64) -> Scenario {
+    let mut s = Scenario::new(
+        VehicleParams::default(),
+        Suspension::Hiirs(*h),
+        InputSpec::Road,
+    );
+    s.seed = seed;
+    s.duration = options.duration;
+    s.nonlinear.warmup = options.warmup;
+    s
+}
+
+fn run(options: &Options) -> Result<(), (i32, String)> {
+    let started = Instant::now();
+    let designs = designs(&options.sample);
+    for h in &designs {
+        let s = scenario(options, h, FIRST_ROAD_SEED);
+        hiirs_sim::budget::check(&s, options.seeds, rayon::current_num_threads())
+            .map_err(|e| (2, e.to_string()))?;
+    }
+    let path = cache_path(options);
+    let mut cache = read_cache(&path, &designs, options);
+    let cached = cache.len();
+    for (k, h) in designs.iter().enumerate() {
+        if cache.contains_key(&k) {
+            continue;
+        }
+        let runs = simulate_design(options, h);
+        let total: f64 = runs.iter().map(|r| r.seconds).sum();
+        eprintln!(
+            "design {} of {}: {} seeds simulated in {total:.1} s{}",
+            k + 1,
+            designs.len(),
+            runs.len(),
+            if total > SLOW_DESIGN_SECONDS {
+                " (slow)"
+            } else {
+                ""
+            }
+        );
+        cache.insert(k, runs);
+        write_cache(&path, &designs, &cache).map_err(|e| (1, e))?;
+    }
+    let evaluator = Evaluator::new(RoadParams::default(), Band::default(), 1e-4)
+        .map_err(|e| (1, e.to_string()))?;
+    let circuit = NonlinearParams::default().circuit();
+    let rows: Vec<DesignRow> = designs
+        .par_iter()
+        .enumerate()
+        .map(|(k, h)| DesignRow::new(k, h, &cache[&k], &evaluator, &circuit))
+        .collect();
+    print_report(options, &rows);
+    println!(
+        "\nNonlinear runs: {cached} of {} designs from the cache {}; wall time {:.1} s.",
+        designs.len(),
+        path.display(),
+        started.elapsed().as_secs_f64()
+    );
+    Ok(())
+}
+
+/// The design's nonlinear runs, seeds in parallel.
+fn simulate_design(options: &Options, h: &HiirsParams) -> Vec<SeedRun> {
+    (0..options.seeds as u64)
+        .into_par_iter()
+        .map(|i| {
+            let seed = FIRST_ROAD_SEED + i;
+            let t = Instant::now();
+            let outcome = simulate(&scenario(options, h, seed), None)
+                .map(|r| {
+                    let i = r.indices;
+                    let figures = [
+                        i.ride_comfort,
+                        i.road_holding,
+                        i.harvested_power,
+                        i.bounce_acceleration,
+                        i.roll_acceleration,
+                    ];
+                    (
+                        figures,
+                        i.cavitation_share.iter().copied().fold(0.0, f64::max),
+                    )
+                })
+                .map_err(|e| one_line(&e.to_string()));
+            SeedRun {
+                seed,
+                outcome,
+                seconds: t.elapsed().as_secs_f64(),
+            }
+        })
+        .collect()
+}
+
+/// Text on one line without the CSV separator.
+fn one_line(text: &str) -> String {
+    text.replace(['\n', '\r'], " ").replace(',', ";")
+}
+
+// ---- The cache of nonlinear runs ------------------------------------------------------
+
+fn cache_path(options: &Options) -> PathBuf {
+    // The workspace's target folder: two levels above this crate's manifest.
+    let workspace = Path::new(env!("CARGO_MANIFEST_DIR")).ancestors().nth(2);
+    workspace
+        .unwrap_or(Path::new("."))
+        .join("target/equivalent-accuracy")
+        .join(format!(
+            "{}-designs{}-seeds{}-duration{}-warmup{}.csv",
+            options.sample.name,
+            options.sample.designs,
+            options.seeds,
+            options.duration,
+            options.warmup
+        ))
+}
+
+const CACHE_HEADER: &str = "design,seed,hp_precharge_pressure,hp_precharge_volume,\
+lp_precharge_pressure,lp_precharge_volume,external_resistance,cylinder_bore,\
+motor_displacement,pipe_diameter,system_pressure,ride_comfort,road_holding,harvested_power,\
+bounce_acceleration,roll_acceleration,cavitation_share_worst_chamber,seconds,failure";
+
+/// The cached runs of the designs whose parameters and seeds match (any other row is
+/// simulated again).
+fn read_cache(
+    path: &Path,
+    designs: &[HiirsParams],
+    options: &Options,
+) -> BTreeMap<usize, Vec<SeedRun>> {
+    let mut cache: BTreeMap<usize, Vec<SeedRun>> = BTreeMap::new();
+    let text = match hiirs_files::read_bounded(path, MAX_CACHE_BYTES, "cache") {
+        Ok(t) => t,
+        Err(_) if !path.exists() => return cache,
+        Err(e) => {
+            eprintln!("warning: {e}; simulating every design");
+            return cache;
+        }
+    };
+    let mut refused = BTreeMap::new();
+    for line in text.lines().skip(1) {
+        match parse_row(line, designs) {
+            Some((k, run)) => cache.entry(k).or_default().push(run),
+            None => {
+                eprintln!(
+                    "warning: {}: row {line:?} does not match its design; simulating it again",
+                    path.display()
+                );
+                if let Some(k) = line.split(',').next().and_then(|k| k.parse::<usize>().ok()) {
+                    refused.insert(k.saturating_sub(1), ());
+                }
+            }
+        }
+    }
+    let expected: Vec<u64> = (0..options.seeds as u64)
+        .map(|i| FIRST_ROAD_SEED + i)
+        .collect();
+    cache.retain(|k, runs| {
+        runs.sort_by_key(|r| r.seed);
+        !refused.contains_key(k) && runs.iter().map(|r| r.seed).eq(expected.iter().copied())
+    });
+    cache
+}
+
+fn parse_row(line: &str, designs: &[HiirsParams]) -> Option<(usize, SeedRun)> {
+    let cells: Vec<&str> = line.split(',').collect();
+    if cells.len() != 19 {
+        return None;
+    }
+    let k = cells[0].parse::<usize>().ok()?.checked_sub(1)?;
+    let h = designs.get(k)?;
+    let number = |i: usize| cells[i].parse::<f64>().ok();
+    for (d, v) in table3_values(h).iter().enumerate() {
+        if number(2 + d)?.to_bits() != v.to_bits() {
+            return None;
+        }
+    }
+    let outcome = if cells[18].is_empty() {
+        let figures: [f64; 5] = [
+            number(11)?,
+            number(12)?,
+            number(13)?,
+            number(14)?,
+            number(15)?,
+        ];
+        Ok((figures, number(16)?))
+    } else {
+        Err(cells[18].to_string())
+    };
+    let run = SeedRun {
+        seed: cells[1].parse().ok()?,
+        outcome,
+        seconds: number(17)?,
+    };
+    Some((k, run))
+}
+
+fn write_cache(
+    path: &Path,
+    designs: &[HiirsParams],
+    cache: &BTreeMap<usize, Vec<SeedRun>>,
+) -> Result<(), String> {
+    let mut text = format!("{CACHE_HEADER}\n");
+    for (k, runs) in cache {
+        let values: Vec<String> = table3_values(&designs[*k])
+            .iter()
+            .map(|v| format!("{v:?}"))
+            .collect();
+        for r in runs {
+            let (figures, failure) = match &r.outcome {
+                Ok((f, cavitation)) => {
+                    let cells: Vec<String> = f
+                        .iter()
+                        .chain([cavitation])
+                        .map(|v| format!("{v:?}"))
+                        .collect();
+                    (cells.join(","), String::new())
+                }
+                Err(e) => ([""; 6].join(","), e.clone()),
+            };
+            text.push_str(&format!(
+                "{},{},{},{figures},{:.3},{failure}\n",
+                k + 1,
+                r.seed,
+                values.join(","),
+                r.seconds
+            ));
+        }
+    }
+    hiirs_files::atomic_write(path, text.as_bytes()).map_err(|e| e.to_string())
+}
+
+// ---- Comparison -----------------------------------------------------------------------
+
+/// The nonlinear mean over the seeds and its confidence interval.
+#[derive(Debug, Clone, Copy)]
+struct NonlinearMean {
+    mean: [f64; 5],
+    /// Half-width of the 95 % Student-t interval of the mean (S − 1 degrees of freedom).
+    half_width: [f64; 5],
+    /// Worst chamber's cavitating share, largest over the seeds.
+    cavitation: f64,
+}
+
+impl NonlinearMean {
+    fn of(runs: &[SeedRun]) -> Result<Self, String> {
+        let mut values = Vec::with_capacity(runs.len());
+        let mut cavitation: f64 = 0.0;
+        for r in runs {
+            let (f, c) = r
+                .outcome
+                .as_ref()
+                .map_err(|e| format!("seed {}: {e}", r.seed))?;
+            values.push(*f);
+            cavitation = cavitation.max(*c);
+        }
+        let n = values.len() as f64;
+        let mean: [f64; 5] = std::array::from_fn(|k| values.iter().map(|v| v[k]).sum::<f64>() / n);
+        let t = student_t975(values.len() - 1);
+        let half_width = std::array::from_fn(|k| {
+            let var = values.iter().map(|v| (v[k] - mean[k]).powi(2)).sum::<f64>() / (n - 1.0);
+            t * (var / n).sqrt()
+        });
+        Ok(NonlinearMean {
+            mean,
+            half_width,
+            cavitation,
+        })
+    }
+}
+
+/// A model's figures of one design.
+#[derive(Debug, Clone, Copy)]
+struct ModelFigures {
+    figures: [f64; 5],
+    margin: f64,
+}
+
+impl ModelFigures {
+    fn of(i: &Indices) -> Self {
+        ModelFigures {
+            figures: [
+                i.ride_comfort,
+                i.road_holding,
+                i.harvested_power,
+                i.bounce_acceleration,
+                i.roll_acceleration,
+            ],
+            margin: i.pressure_margin,
+        }
+    }
+
+    /// `(model − nonlinear) / nonlinear` per index.
+    fn relative_error(&self, nonlinear: &NonlinearMean) -> [f64; 5] {
+        std::array::from_fn(|k| (self.figures[k] - nonlinear.mean[k]) / nonlinear.mean[k])
+    }
+}
+
+/// One design's three models.
+struct DesignRow {
+    number: usize,
+    design: HiirsParams,
+    nonlinear: Result<NonlinearMean, String>,
+    simulated_seconds: f64,
+    linear: Result<ModelFigures, String>,
+    equivalent: Result<(ModelFigures, usize), String>,
+}
+
+impl DesignRow {
+    fn new(
+        k: usize,
+        h: &HiirsParams,
+        runs: &[SeedRun],
+        evaluator: &Evaluator,
+        circuit: &hiirs_model::CircuitParams,
+    ) -> Self {
+        let vehicle = VehicleParams::default();
+        let linear = HalfCar::new(vehicle, Suspension::Hiirs(*h))
+            .map_err(|e| e.to_string())
+            .and_then(|car| evaluator.evaluate(&car).map_err(|e| e.to_string()))
+            .map(|i| ModelFigures::of(&i));
+        let equivalent = evaluator
+            .evaluate_equivalent(&vehicle, h, circuit)
+            .map(|e| (ModelFigures::of(&e.indices), e.iterations))
+            .map_err(|e| one_line(&e.to_string()));
+        DesignRow {
+            number: k + 1,
+            design: *h,
+            nonlinear: NonlinearMean::of(runs),
+            simulated_seconds: runs.iter().map(|r| r.seconds).sum(),
+            linear,
+            equivalent,
+        }
+    }
+
+    /// The nonlinear mean and both models' figures, when all three succeeded.
+    fn compared(&self) -> Option<(&NonlinearMean, &ModelFigures, &ModelFigures)> {
+        match (&self.nonlinear, &self.linear, &self.equivalent) {
+            (Ok(n), Ok(l), Ok((e, _))) => Some((n, l, e)),
+            _ => None,
+        }
+    }
+}
+
+// ---- Report -----------------------------------------------------------------------------
+
+fn print_report(options: &Options, rows: &[DesignRow]) {
+    println!(
+        "## Sample {} ({} designs, Latin-hypercube seed {}): {} seeds × {} s after {} s warm-up\n",
+        options.sample.name,
+        options.sample.designs,
+        options.sample.seed,
+        options.seeds,
+        options.duration,
+        options.warmup
+    );
+    print_design_table(rows);
+    print_failures(rows);
+    println!();
+    print_summary(rows);
+    println!();
+    print_go_no_go(rows);
+}
+
+fn print_design_table(rows: &[DesignRow]) {
+    println!(
+        "Relative errors `(model − nonlinear mean) / nonlinear mean`, %, linear / equivalent; \
+         \"sim., s\": the seeds' simulation times added up.\n"
+    );
+    println!("| # | P, MPa | D_c, mm | q_m, cm³ | R, Ω | d_p, mm | P_ph / P_pl, MPa | J1 nonlin. ± 95 % | J1 err. | J2 nonlin. ± 95 % | J2 err. | J3 nonlin. ± 95 % | J3 err. | bounce err. | roll err. | cavitating (worst), % | margin lin. / eq., MPa | eq. iter. | sim., s |");
+    println!("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|");
+    for r in rows {
+        let h = &r.design;
+        print!(
+            "| {} | {:.3} | {:.1} | {:.2} | {:.1} | {:.1} | {:.2} / {:.2} |",
+            r.number,
+            h.system_pressure / 1e6,
+            h.cylinder_bore * 1e3,
+            h.motor_displacement * 1e6,
+            h.external_resistance,
+            h.pipe_diameter * 1e3,
+            h.hp_precharge_pressure / 1e6,
+            h.lp_precharge_pressure / 1e6
+        );
+        println!("{} {:.0} |", design_cells(r), r.simulated_seconds);
+    }
+}
+
+fn design_cells(r: &DesignRow) -> String {
+    let Ok(n) = &r.nonlinear else {
+        return " nonlinear failed | | | | | | | | | | |".to_string();
+    };
+    let err = |m: &Result<ModelFigures, String>| m.as_ref().ok().map(|m| m.relative_error(n));
+    let lin = err(&r.linear);
+    let eq = err(&r.equivalent.as_ref().map(|e| e.0).map_err(Clone::clone));
+    let pct = |e: Option<[f64; 5]>, k: usize| {
+        e.map_or("failed".into(), |e| format!("{:+.1}", 100.0 * e[k]))
+    };
+    let pair = |k: usize| format!("{} / {}", pct(lin, k), pct(eq, k));
+    let mut cells = String::new();
+    for k in 0..5 {
+        if k < 3 {
+            cells.push_str(&format!(" {:.4} ± {:.4} |", n.mean[k], n.half_width[k]));
+        }
+        cells.push_str(&format!(" {} |", pair(k)));
+    }
+    let margin = |m: Option<f64>| m.map_or("failed".into(), |m| format!("{:+.3}", m / 1e6));
+    let iterations = r
+        .equivalent
+        .as_ref()
+        .map_or("failed".into(), |e| e.1.to_string());
+    cells.push_str(&format!(
+        " {:.2} | {} / {} | {iterations} |",
+        100.0 * n.cavitation,
+        margin(r.linear.as_ref().ok().map(|m| m.margin)),
+        margin(r.equivalent.as_ref().ok().map(|e| e.0.margin))
+    ));
+    cells
+}
+
+fn print_failures(rows: &[DesignRow]) {
+    for r in rows {
+        for (model, failure) in [
+            ("nonlinear", r.nonlinear.as_ref().err()),
+            ("linear", r.linear.as_ref().err()),
+            ("equivalent", r.equivalent.as_ref().err()),
+        ] {
+            if let Some(e) = failure {
+                println!("\nDesign {}: the {model} model failed: {e}", r.number);
+            }
+        }
+    }
+}
+
+/// Signed mean, mean of absolute values, and the signed worst with its design number.
+fn error_statistics(errors: &[(usize, f64)]) -> (f64, f64, f64, usize) {
+    let n = errors.len() as f64;
+    let mean = errors.iter().map(|e| e.1).sum::<f64>() / n;
+    let mean_abs = errors.iter().map(|e| e.1.abs()).sum::<f64>() / n;
+    let worst =
+        errors.iter().copied().fold(
+            (0, 0.0_f64),
+            |w, e| if e.1.abs() > w.1.abs() { e } else { w },
+        );
+    (mean, mean_abs, worst.1, worst.0)
+}
+
+/// A design's nonlinear mean and one model's figures.
+type Pair<'a> = (usize, &'a NonlinearMean, &'a ModelFigures);
+
+fn print_summary(rows: &[DesignRow]) {
+    let compared: Vec<_> = rows
+        .iter()
+        .filter_map(|r| r.compared().map(|c| (r.number, c)))
+        .collect();
+    let failed = |f: fn(&DesignRow) -> bool| -> Vec<String> {
+        rows.iter()
+            .filter(|r| f(r))
+            .map(|r| r.number.to_string())
+            .collect()
+    };
+    println!(
+        "Over the {} of {} designs all three models evaluated (nonlinear failed: [{}]; linear \
+         failed: [{}]; equivalent failed: [{}]). Errors relative to the nonlinear mean over the \
+         seeds, %: mean signed, mean absolute, worst signed (design). CI: half-width of the 95 % \
+         Student-t interval (S − 1 degrees of freedom) of the nonlinear mean, relative, mean and \
+         largest over the designs; \"in CI\": designs whose model value lies inside it.\n",
+        compared.len(),
+        rows.len(),
+        failed(|r| r.nonlinear.is_err()).join(", "),
+        failed(|r| r.nonlinear.is_ok() && r.linear.is_err()).join(", "),
+        failed(|r| r.nonlinear.is_ok() && r.equivalent.is_err()).join(", "),
+    );
+    if compared.is_empty() {
+        println!("No design to compare.");
+        return;
+    }
+    let linear: Vec<Pair> = compared.iter().map(|(d, (n, l, _))| (*d, *n, *l)).collect();
+    let equivalent: Vec<Pair> = compared.iter().map(|(d, (n, _, e))| (*d, *n, *e)).collect();
+    println!("| index | linear: mean | linear: mean abs. | linear: worst (#) | linear: in CI | equivalent: mean | equivalent: mean abs. | equivalent: worst (#) | equivalent: in CI | nonlinear CI: mean / max |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (k, name) in INDEX_NAMES.iter().enumerate() {
+        println!(
+            "| {name} |{}{}{}",
+            model_cells(&linear, k),
+            model_cells(&equivalent, k),
+            ci_cell(&linear, k)
+        );
+    }
+    let every: Vec<Pair> = rows
+        .iter()
+        .filter_map(|r| match (&r.nonlinear, &r.linear) {
+            (Ok(n), Ok(l)) => Some((r.number, n, l)),
+            _ => None,
+        })
+        .collect();
+    println!(
+        "\nThe linear model over the {} designs the nonlinear and linear models evaluated (the \
+         equivalent model's failures included):\n",
+        every.len()
+    );
+    println!("| index | linear: mean | linear: mean abs. | linear: worst (#) | linear: in CI | nonlinear CI: mean / max |");
+    println!("|---|---|---|---|---|---|");
+    for (k, name) in INDEX_NAMES.iter().enumerate() {
+        println!("| {name} |{}{}", model_cells(&every, k), ci_cell(&every, k));
+    }
+}
+
+/// The error statistics of one model for index `k`.
+fn model_cells(pairs: &[Pair], k: usize) -> String {
+    let errors: Vec<(usize, f64)> = pairs
+        .iter()
+        .map(|(d, n, m)| (*d, m.relative_error(n)[k]))
+        .collect();
+    let inside = pairs
+        .iter()
+        .filter(|(_, n, m)| (m.figures[k] - n.mean[k]).abs() <= n.half_width[k])
+        .count();
+    let (mean, mean_abs, worst, at) = error_statistics(&errors);
+    format!(
+        " {:+.1} | {:.1} | {:+.1} (#{at}) | {inside}/{} |",
+        100.0 * mean,
+        100.0 * mean_abs,
+        100.0 * worst,
+        pairs.len()
+    )
+}
+
+/// The nonlinear mean's relative CI half-width for index `k`, mean and largest.
+fn ci_cell(pairs: &[Pair], k: usize) -> String {
+    let ci: Vec<f64> = pairs
+        .iter()
+        .map(|(_, n, _)| n.half_width[k] / n.mean[k].abs())
+        .collect();
+    let mean = ci.iter().sum::<f64>() / ci.len() as f64;
+    let max = ci.iter().copied().fold(0.0, f64::max);
+    format!(" {:.1} / {:.1} |", 100.0 * mean, 100.0 * max)
+}
+
+fn print_go_no_go(rows: &[DesignRow]) {
+    println!("The pressure margin `P − 3 max σ` against the nonlinear model's cavitation: the worst chamber's share of the record below atmospheric pressure, largest over the seeds.\n");
+    println!("| model | margin | designs | cavitating 0 % | (0, 1) % | ≥ 1 % | largest share, % | designs (#) |");
+    println!("|---|---|---|---|---|---|---|---|");
+    for (model, pick) in [("linear", 0), ("equivalent", 1)] {
+        // The margin's sign, or "failed".
+        let class = |r: &DesignRow| {
+            let margin = match pick {
+                0 => r.linear.as_ref().ok().map(|m| m.margin),
+                _ => r.equivalent.as_ref().ok().map(|e| e.0.margin),
+            };
+            margin.map_or("failed", |m| if m >= 0.0 { "≥ 0" } else { "< 0" })
+        };
+        for label in ["≥ 0", "< 0", "failed"] {
+            let members: Vec<(usize, f64)> = rows
+                .iter()
+                .filter(|r| class(r) == label)
+                .filter_map(|r| r.nonlinear.as_ref().ok().map(|n| (r.number, n.cavitation)))
+                .collect();
+            if !members.is_empty() || label != "failed" {
+                print_go_no_go_row(model, label, &members);
+            }
+        }
+    }
+}
+
+fn print_go_no_go_row(model: &str, label: &str, members: &[(usize, f64)]) {
+    let none = members.iter().filter(|m| m.1 == 0.0).count();
+    let small = members.iter().filter(|m| m.1 > 0.0 && m.1 < 0.01).count();
+    let large = members.iter().filter(|m| m.1 >= 0.01).count();
+    let largest = members.iter().map(|m| m.1).fold(0.0, f64::max);
+    let numbers: Vec<String> = members.iter().map(|m| m.0.to_string()).collect();
+    println!(
+        "| {model} | {label} | {} | {none} | {small} | {large} | {:.2} | {} |",
+        members.len(),
+        100.0 * largest,
+        numbers.join(", ")
+    );
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn options(designs: usize) -> Options {
+        Options {
+            sample: Sample {
+                name: "test",
+                designs,
+                seed: 5,
+            },
+            seeds: 2,
+            duration: 1.0,
+            warmup: 0.0,
+        }
+    }
+
+    #[test]
+    fn every_stratum_of_every_range_holds_one_design() {
+        let sample = options(17).sample;
+        let points = unit_points(&sample);
+        for d in 0..9 {
+            let mut strata: Vec<usize> = points.iter().map(|u| (u[d] * 17.0) as usize).collect();
+            strata.sort_unstable();
+            assert_eq!(strata, (0..17).collect::<Vec<_>>(), "range {}", TABLE3[d].0);
+        }
+        for h in designs(&sample) {
+            for ((key, lo, hi), v) in TABLE3.iter().zip(table3_values(&h)) {
+                assert!((*lo..=*hi).contains(&v), "{key} = {v}");
+            }
+            assert!(h.hp_precharge_pressure < h.system_pressure);
+            assert!(h.lp_precharge_pressure < h.system_pressure);
+        }
+    }
+
+    #[test]
+    fn the_cache_returns_its_runs_and_refuses_another_design() {
+        let options = options(3);
+        let mut designs = designs(&options.sample);
+        let run = |seed, outcome| SeedRun {
+            seed,
+            outcome,
+            seconds: 0.25,
+        };
+        let mut cache = BTreeMap::new();
+        cache.insert(
+            0,
+            vec![
+                run(2023, Ok(([1.0 / 3.0, 2e3, 5e-7, 0.1, 0.2], 0.125))),
+                run(2024, Err("the integrator; failed".to_string())),
+            ],
+        );
+        cache.insert(2, vec![run(2023, Ok(([1.0; 5], 0.0)))]);
+        let path = std::env::temp_dir()
+            .join(format!("equivalent-accuracy-{}", std::process::id()))
+            .join("cache.csv");
+        write_cache(&path, &designs, &cache).unwrap();
+        let read = read_cache(&path, &designs, &options);
+        // Design 3 has one of its two seeds: simulated again.
+        assert_eq!(read.keys().copied().collect::<Vec<_>>(), [0]);
+        let runs = &read[&0];
+        assert_eq!(runs[0].outcome, cache[&0][0].outcome);
+        assert_eq!(runs[1].outcome, cache[&0][1].outcome);
+        designs[0].cylinder_bore *= 1.0 + 1e-15;
+        assert!(read_cache(&path, &designs, &options).is_empty());
+        std::fs::remove_dir_all(path.parent().unwrap()).unwrap();
+    }
+}
