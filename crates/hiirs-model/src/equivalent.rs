@@ -230,6 +230,10 @@ pub struct OperatingPoint {
     /// Gas compliance of the HP and LP accumulators of one circuit at those pressures, m³/Pa
     /// (0 for an empty accumulator).
     pub accumulator_compliance: [f64; 2],
+    /// The mean pressure difference reached over the one the motor asks for, in `(0, 1]`:
+    /// below 1 the LP manifold sits at the cavitation floor and the rectified flow and its
+    /// forces are cut in that proportion.
+    pub saturation: f64,
 }
 
 /// The per-chamber path from the chamber to its rectifier's valve: chamber compliance, pipe,
@@ -392,9 +396,10 @@ impl EquivalentStrut {
         let accumulator_compliance =
             filling_compliance(&mut manifolds, &mean, fluctuation, 1.0 / omega0);
         let op = OperatingPoint {
-            motor_flow,
+            motor_flow: motor_flow * mean.saturation,
             manifold_pressure: mean.pressure,
             accumulator_compliance,
+            saturation: mean.saturation,
         };
         let path = |area: f64| chamber_path(h, area, compressibility);
         // Coulomb gains (docs/model.md §10): the α terms of Stein's lemma with the
@@ -410,7 +415,8 @@ impl EquivalentStrut {
         if c.shared_motor {
             alpha += FRAC_2_PI * (d0 - (1.0 - (1.0 - rho * rho).sqrt()) * d_alpha);
         }
-        let coulomb = a_s * alpha + 2.0 * c.cracking_pressure * (2.0 / PI).sqrt() / sigma;
+        let coulomb =
+            mean.saturation * a_s * alpha + 2.0 * c.cracking_pressure * (2.0 / PI).sqrt() / sigma;
         Ok(EquivalentStrut {
             piston_area: a1,
             annulus_area: a2,
@@ -481,7 +487,7 @@ impl EquivalentStrut {
         let memory = self
             .manifolds
             .difference_per_flow(C64::new(self.sign_decay, omega))
-            * a_s;
+            * (a_s * self.operating_point.saturation);
         let common = self.manifolds.common_per_flow(C64::new(0.0, omega)) * (0.5 * (a1 - a2));
         let modes = if self.shared_motor {
             [(1.0 + self.cross_sign, 2.0), (1.0 - self.cross_sign, 0.0)]
@@ -504,7 +510,9 @@ impl EquivalentStrut {
     pub fn harvested_power(&self) -> f64 {
         let a_s = 0.5 * (self.piston_area + self.annulus_area);
         let circuits = if self.shared_motor { 1.0 } else { 2.0 };
-        let fluctuation = rectified_fluctuation(&self.statistics, a_s, self.shared_motor);
+        let saturation = self.operating_point.saturation;
+        let fluctuation = rectified_fluctuation(&self.statistics, a_s, self.shared_motor)
+            * (saturation * saturation);
         let mean = self.operating_point.motor_flow;
         let tau = 1.0 / self.statistics.mean_frequency();
         let share = lorentzian_mean_square(tau, |s| self.manifolds.motor_share(s).norm_sqr());
@@ -614,11 +622,18 @@ struct MeanState {
     /// The gas law's compliance `V/(γ p)` at the mean pressure or, for an empty accumulator,
     /// at its pre-charge (where it starts to fill), m³/Pa.
     gas_compliance: [f64; 2],
+    /// The pressure difference reached over the one the motor's resistance asks for, in
+    /// `(0, 1]`: below 1 the LP manifold sits at the cavitation floor.
+    saturation: f64,
 }
 
 /// The mean manifold pressures: `p_H − p_L = R_M Q̄` and the fluid volume conserved, the oil
 /// the LP accumulator and manifold give up being what the HP side takes in (gas laws, the
-/// manifolds' liquid compliance); then the accumulators' gas compliances there.
+/// manifolds' liquid compliance); then the accumulators' gas compliances there. The LP
+/// manifold's mean cannot fall below the onset of cavitation, the atmospheric pressure (or
+/// the system pressure, if lower): there the suction chambers fill with air instead of oil,
+/// the rectifier pumps less, and the pressure difference saturates at what that floor allows
+/// (`MeanState::saturation`, docs/model.md §10).
 fn operating_point(
     h: &HiirsParams,
     c: &CircuitParams,
@@ -628,37 +643,26 @@ fn operating_point(
 ) -> Result<MeanState, ModelError> {
     let p = h.system_pressure;
     let gamma = h.polytropic_index;
-    let difference = motor_resistance * motor_flow;
+    let wanted = motor_resistance * motor_flow;
     let (hp, lp) = (
         (h.hp_precharge_pressure, sides * h.hp_precharge_volume),
         (h.lp_precharge_pressure, sides * h.lp_precharge_volume),
     );
     let liquid = c.manifold_volume / h.bulk_modulus;
-    // Oil taken in at LP pressure `pl` (positive: the HP side gains more than LP loses).
-    let excess = |pl: f64| {
-        let ph = pl + difference;
+    // Oil taken in at LP pressure `pl` and difference `d` (positive: the HP side gains more
+    // than LP loses); it increases with both.
+    let excess = |pl: f64, d: f64| {
+        let ph = pl + d;
         let hp_in = gas_volume(hp.0, hp.1, gamma, p) - gas_volume(hp.0, hp.1, gamma, ph);
         let lp_in = gas_volume(lp.0, lp.1, gamma, p) - gas_volume(lp.0, lp.1, gamma, pl);
         hp_in + lp_in + liquid * (ph - p) + liquid * (pl - p)
     };
-    // `excess` increases with `pl`; at `pl = p` it is >= 0, at the vapour pressure it is
-    // the most negative it can be.
-    let (mut lo, mut hi) = (c.vapour_pressure, p);
-    if excess(lo) > 0.0 {
-        hi = lo;
-    }
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if excess(mid) > 0.0 {
-            hi = mid;
-        } else {
-            lo = mid;
-        }
-        if hi - lo <= 1e-9 * p {
-            break;
-        }
-    }
-    let pl = 0.5 * (lo + hi);
+    let floor = c.atmospheric_pressure.min(p);
+    let (pl, difference) = if excess(floor, wanted) <= 0.0 {
+        (bisect(|pl| excess(pl, wanted), floor, p), wanted)
+    } else {
+        (floor, bisect(|d| excess(floor, d), 0.0, wanted))
+    };
     let ph = pl + difference;
     if !(pl.is_finite() && ph.is_finite()) {
         return Err(ModelError::NonFinite {
@@ -666,6 +670,11 @@ fn operating_point(
             frequency_hz: 0.0,
         });
     }
+    let saturation = if wanted > 0.0 {
+        (difference / wanted).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
     let compliance = |(pp, vp): (f64, f64), pressure: f64| {
         let pressure = pressure.max(pp);
         gas_volume(pp, vp, gamma, pressure) / (gamma * pressure)
@@ -674,5 +683,24 @@ fn operating_point(
         pressure: [ph, pl],
         precharge: [hp.0, lp.0],
         gas_compliance: [compliance(hp, ph), compliance(lp, pl)],
+        saturation,
     })
+}
+
+/// The root in `[lo, hi]` of an increasing `f` (the end nearer it when there is none), by
+/// bisection to `1e-12` of the interval.
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
+    for _ in 0..200 {
+        if hi - lo <= tolerance {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        if f(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
 }
