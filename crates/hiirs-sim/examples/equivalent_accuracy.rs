@@ -714,6 +714,32 @@ fn print_summary(rows: &[DesignRow]) {
             ci_cell(&linear, k)
         );
     }
+    // The same over the designs that keep their chambers above atmospheric pressure (worst
+    // chamber below 1 % of the time), where the equivalent model claims to hold.
+    let sound: Vec<usize> = compared
+        .iter()
+        .filter(|(_, (n, _, _))| n.cavitation < 0.01)
+        .map(|(d, _)| *d)
+        .collect();
+    let (linear_sound, equivalent_sound) = (
+        keep_designs(&linear, &sound),
+        keep_designs(&equivalent, &sound),
+    );
+    println!(
+        "\nThe {} designs that do not cavitate (worst chamber below atmospheric pressure less than \
+         1 % of the time):\n",
+        sound.len()
+    );
+    println!("| index | linear: mean | linear: mean abs. | linear: worst (#) | linear: in CI | equivalent: mean | equivalent: mean abs. | equivalent: worst (#) | equivalent: in CI | nonlinear CI: mean / max |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (k, name) in INDEX_NAMES.iter().enumerate() {
+        println!(
+            "| {name} |{}{}{}",
+            model_cells(&linear_sound, k),
+            model_cells(&equivalent_sound, k),
+            ci_cell(&linear_sound, k)
+        );
+    }
     let every: Vec<Pair> = rows
         .iter()
         .filter_map(|r| match (&r.nonlinear, &r.linear) {
@@ -731,6 +757,15 @@ fn print_summary(rows: &[DesignRow]) {
     for (k, name) in INDEX_NAMES.iter().enumerate() {
         println!("| {name} |{}{}", model_cells(&every, k), ci_cell(&every, k));
     }
+}
+
+/// The pairs of the designs numbered in `designs`.
+fn keep_designs<'a>(pairs: &[Pair<'a>], designs: &[usize]) -> Vec<Pair<'a>> {
+    pairs
+        .iter()
+        .filter(|(d, _, _)| designs.contains(d))
+        .copied()
+        .collect()
 }
 
 /// The error statistics of one model for index `k`.

@@ -83,9 +83,6 @@ impl Evaluator {
             let (next, integrals, evaluations) = self.strut_statistics(&car)?;
             spent += evaluations;
             change = relative_change(&stats, &next);
-            if std::env::var_os("HIIRS_FP_DEBUG").is_some() {
-                eprintln!("{iteration} {stats:?} -> {next:?} change {change:e}");
-            }
             if change <= FIXED_POINT_TOLERANCE {
                 let mut indices = equivalent_indices(&integrals, spent, &strut, h);
                 indices.model_iterations = iteration;
