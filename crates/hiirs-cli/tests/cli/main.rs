@@ -7,6 +7,7 @@ mod checks;
 mod evaluate;
 mod files;
 mod helpers;
+mod model;
 mod numerical;
 mod optimize;
 mod outputs;
