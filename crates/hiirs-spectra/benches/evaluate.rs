@@ -1,9 +1,11 @@
 //! One full evaluation (all indices, default accuracy) of each suspension, single-threaded,
-//! and a parallel batch of 10,000 HIIRS designs.
+//! the default HIIRS by the linear and the equivalent-linear model (docs/model.md §10) side by
+//! side, and a parallel batch of 10,000 HIIRS designs.
 
 use criterion::{criterion_group, criterion_main, Criterion};
 use hiirs_model::{
-    AntiRollBarParams, HalfCar, HiirsParams, Suspension, TraditionalParams, VehicleParams,
+    AntiRollBarParams, CircuitParams, HalfCar, HiirsParams, Suspension, TraditionalParams,
+    VehicleParams,
 };
 use hiirs_spectra::{evaluate::DEFAULT_TOLERANCE, Band, Evaluator, RoadParams};
 use rayon::prelude::*;
@@ -28,6 +30,20 @@ fn bench(c: &mut Criterion) {
             })
         });
     }
+    group.finish();
+    // The cost of the equivalent model's fixed point over the linear model's one evaluation.
+    let h = HiirsParams::default();
+    let circuit = CircuitParams::default();
+    let mut group = c.benchmark_group("equivalent_vs_linear");
+    group.bench_function("linear/default_hiirs", |b| {
+        b.iter(|| {
+            let car = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
+            e.evaluate(&car).unwrap()
+        })
+    });
+    group.bench_function("equivalent/default_hiirs", |b| {
+        b.iter(|| e.evaluate_equivalent(&v, &h, &circuit).unwrap())
+    });
     group.finish();
     // 10,000 HIIRS designs over the optimisation ranges (R, D_c, q_m), on all cores.
     let designs: Vec<HiirsParams> = (0..10_000)

@@ -198,15 +198,15 @@ fn config_prints_the_model() {
     );
 }
 
-#[test]
-fn response_runs_with_the_equivalent_model() {
+/// The HIIRS's PSD table of `hiirs response` by one model.
+fn response_psd(model: &str) -> String {
     let dir = tempfile::tempdir().unwrap();
     let o = hiirs(&[
         "response",
         "--suspension",
         "hiirs",
         "--model",
-        "equivalent",
+        model,
         "--out",
         dir.path().to_str().unwrap(),
         "--points",
@@ -216,6 +216,12 @@ fn response_runs_with_the_equivalent_model() {
     assert_eq!(o.status.code(), Some(0), "{}", stderr(&o));
     let psd = dir.path().join("psd_hiirs.csv");
     assert_eq!(csv::Reader::from_path(&psd).unwrap().records().count(), 50);
+    std::fs::read_to_string(psd).unwrap()
+}
+
+#[test]
+fn response_runs_with_the_equivalent_model() {
+    assert_ne!(response_psd("equivalent"), response_psd("linear"));
 }
 
 /// `hiirs evaluate --model equivalent --json` of the HIIRS with these config values.
