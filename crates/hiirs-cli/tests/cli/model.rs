@@ -54,6 +54,10 @@ fn the_model_concerns_the_hiirs_only() {
             assert_eq!(linear[&key], equivalent[&key], "{key}");
         }
     }
+    // The parameters differ in the model's key alone.
+    let mut parameters = linear["parameters"].clone();
+    parameters["hiirs.model"] = "equivalent".into();
+    assert_eq!(parameters, equivalent["parameters"]);
     let all = json(&hiirs(&[
         "evaluate",
         "--suspension",
