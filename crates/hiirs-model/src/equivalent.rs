@@ -27,6 +27,7 @@ use std::f64::consts::{FRAC_2_PI, PI};
 use serde::{Deserialize, Serialize};
 
 use crate::complex2::Mat2;
+use crate::gaussian;
 use crate::{HiirsParams, ModelError, C64};
 
 /// Which frequency-domain model evaluates the HIIRS (`hiirs.model`): the paper's linear
@@ -376,8 +377,7 @@ impl EquivalentStrut {
         let omega0 = stats.mean_frequency();
         let sides = if c.shared_motor { 2.0 } else { 1.0 };
         let motor = motor_constants(h);
-        let mean_abs = sigma * (2.0 / PI).sqrt();
-        let motor_flow = sides * a_s * mean_abs;
+        let motor_flow = sides * a_s * gaussian::mean_abs(sigma);
         let mean = operating_point(h, c, sides, motor_flow, motor.0)?;
         let [p_hp, p_lp] = mean.pressure;
         let compressibility = 0.5
@@ -411,12 +411,14 @@ impl EquivalentStrut {
         };
         let d0 = manifolds.motor_resistance;
         let d_alpha = manifolds.difference_per_flow(C64::new(omega0, 0.0)).re;
+        // α_jj(u) from 0 to 2/π; α_lr(u) from (2/π)√(1 − ρ²) to 2/π (equal RMS).
         let mut alpha = FRAC_2_PI * (d0 - d_alpha);
         if c.shared_motor {
-            alpha += FRAC_2_PI * (d0 - (1.0 - (1.0 - rho * rho).sqrt()) * d_alpha);
+            let start = gaussian::signed_abs_gain(1.0, 1.0, rho);
+            alpha += FRAC_2_PI * d0 - (FRAC_2_PI - start) * d_alpha;
         }
-        let coulomb =
-            mean.saturation * a_s * alpha + 2.0 * c.cracking_pressure * (2.0 / PI).sqrt() / sigma;
+        let coulomb = mean.saturation * a_s * alpha
+            + 2.0 * c.cracking_pressure * gaussian::coulomb_gain(sigma);
         Ok(EquivalentStrut {
             piston_area: a1,
             annulus_area: a2,
@@ -427,7 +429,7 @@ impl EquivalentStrut {
             coulomb,
             sign_decay: 2.0 * omega0 / PI,
             cross_sign: if c.shared_motor {
-                FRAC_2_PI * rho.asin()
+                gaussian::sign_correlation(rho)
             } else {
                 0.0
             },
@@ -435,6 +437,11 @@ impl EquivalentStrut {
             operating_point: op,
             power_gain: h.power_gain(),
         })
+    }
+
+    /// Whether both sides' rectifiers feed one motor.
+    pub fn shared_motor(&self) -> bool {
+        self.shared_motor
     }
 
     /// The statistics the struts were linearised for.
@@ -504,6 +511,14 @@ impl EquivalentStrut {
         })
     }
 
+    /// RMS flow `sqrt(E[Q_M²])` through each circuit's motor, m³/s (both sides' when the motor
+    /// is shared): the mean flow and the part of the rectified flow's fluctuation that passes
+    /// the motor.
+    pub fn motor_flow_rms(&self) -> f64 {
+        let circuits = if self.shared_motor { 1.0 } else { 2.0 };
+        (self.harvested_power() / (circuits * self.power_gain)).sqrt()
+    }
+
     /// Mean harvested power `k_P E[Q_M²]`, W, summed over the circuits: the mean motor flow
     /// squared plus the part of the rectified flow's fluctuation that passes the motor
     /// (docs/model.md §10).
@@ -524,11 +539,10 @@ impl EquivalentStrut {
 /// per strut and, with both struts on one motor, `Cov(|v_l|, |v_r|) = (2σ²/π)(sqrt(1 − ρ²) +
 /// ρ asin ρ − 1)` twice.
 fn rectified_fluctuation(stats: &StrutStatistics, a_s: f64, shared_motor: bool) -> f64 {
-    let var = stats.velocity_variance;
-    let rho = stats.correlation.clamp(-1.0, 1.0);
-    let own = var * (1.0 - FRAC_2_PI);
+    let sigma = stats.velocity_rms();
+    let own = gaussian::var_abs(sigma);
     if shared_motor {
-        let cov = FRAC_2_PI * var * ((1.0 - rho * rho).sqrt() + rho * rho.asin() - 1.0);
+        let cov = gaussian::cov_abs(sigma, sigma, stats.correlation);
         a_s * a_s * 2.0 * (own + cov)
     } else {
         a_s * a_s * own

@@ -23,6 +23,7 @@
 pub mod complex2;
 pub mod equivalent;
 pub mod error;
+pub mod gaussian;
 pub mod halfcar;
 pub mod hydraulic;
 pub mod params;

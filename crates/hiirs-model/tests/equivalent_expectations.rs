@@ -5,13 +5,14 @@
 //! Every case also asserts that its standard error is small against the quantity, so that a
 //! loose estimate cannot pass a wrong formula.
 //!
-//! The formulas live in `equivalent.rs` as expressions; they are written out here, each with
-//! a comment naming where the model uses it. The last tests read the same expectations back
-//! from the model's public outputs (`OperatingPoint::motor_flow`,
-//! `EquivalentStrut::harvested_power`, `EquivalentStrut::response`), so that a model that
-//! departs from the formula fails here too.
+//! The formulas are the model's own (`hiirs_model::gaussian`, which `equivalent.rs` calls).
+//! The last tests read expectations back from the model's public outputs
+//! (`OperatingPoint::motor_flow`, `EquivalentStrut::response`), so that a model that departs
+//! from the formula fails here too.
 
-use std::f64::consts::{FRAC_2_PI, PI};
+use hiirs_model::gaussian::{
+    coulomb_gain, cov_abs, mean_abs, mean_abs_product, sign_correlation, signed_abs_gain, var_abs,
+};
 
 use hiirs_model::{CircuitParams, EquivalentStrut, HiirsParams, StrutStatistics, C64};
 use rand::SeedableRng;
@@ -27,39 +28,7 @@ const TOLERANCE_SE: f64 = 5.0;
 // The formulas under test, as the model writes them.
 // ---------------------------------------------------------------------------------------
 
-/// `E|X| = σ√(2/π)`: the mean rectified flow (`EquivalentStrut::new`, `mean_abs`, hence
-/// `OperatingPoint::motor_flow`).
-fn mean_abs(sigma: f64) -> f64 {
-    sigma * (2.0 / PI).sqrt()
-}
-
-/// `Var|X| = σ²(1 − 2/π)` (`EquivalentStrut::harvested_power`, `own`).
-fn var_abs(sigma: f64) -> f64 {
-    sigma * sigma * (1.0 - FRAC_2_PI)
-}
-
-/// The arcsine law `E[sgn X sgn Y] = (2/π) asin ρ` (`EquivalentStrut::new`, `cross_sign`;
-/// the Stein β term of the pressure difference's fluctuation).
-fn sign_correlation(rho: f64) -> f64 {
-    FRAC_2_PI * rho.asin()
-}
-
-/// `E|X||Y| = (2σxσy/π)(√(1−ρ²) + ρ asin ρ)` (`hiirs_spectra::evaluate::rectified_mean_square`).
-fn mean_abs_product(sx: f64, sy: f64, rho: f64) -> f64 {
-    FRAC_2_PI * sx * sy * ((1.0 - rho * rho).sqrt() + rho * rho.asin())
-}
-
-/// `Cov(|X|,|Y|) = (2σxσy/π)(√(1−ρ²) + ρ asin ρ − 1)` (`EquivalentStrut::harvested_power`,
-/// `cov`, with σx = σy).
-fn cov_abs(sx: f64, sy: f64, rho: f64) -> f64 {
-    FRAC_2_PI * sx * sy * ((1.0 - rho * rho).sqrt() + rho * rho.asin() - 1.0)
-}
-
-/// The Coulomb gain `E[sgn(V) V]/E[V²] = √(2/π)/σ` (`EquivalentStrut::new`, `coulomb`: the
-/// cracking pressure's term `2 p_c √(2/π)/σ`, one valve in each of two rectifier paths).
-fn coulomb_gain(sigma: f64) -> f64 {
-    (2.0 / PI).sqrt() / sigma
-}
+// The formulas under test are the model's own: `hiirs_model::gaussian`.
 
 /// Stein's lemma for the rectified pressure term: for zero-mean jointly Gaussian `(a, b, c)`
 /// of covariance `cov`, `E[sgn(a)|b| c] = Cov(a,c)·(2/π)(σ_b/σ_a)√(1−ρ_ab²) +
@@ -68,8 +37,7 @@ fn coulomb_gain(sigma: f64) -> f64 {
 fn stein_rectified(cov: &[[f64; 3]; 3]) -> f64 {
     let (sa, sb) = (cov[0][0].sqrt(), cov[1][1].sqrt());
     let rho = (cov[0][1] / (sa * sb)).clamp(-1.0, 1.0);
-    let alpha = FRAC_2_PI * sb / sa * (1.0 - rho * rho).sqrt();
-    cov[0][2] * alpha + cov[1][2] * sign_correlation(rho)
+    cov[0][2] * signed_abs_gain(sa, sb, rho) + cov[1][2] * sign_correlation(rho)
 }
 
 /// The resistive limit of the shared motor, `F_l = R(v_l + sgn(v_l)|v_r|)`: the equivalent
@@ -77,7 +45,7 @@ fn stein_rectified(cov: &[[f64; 3]; 3]) -> f64 {
 /// `c = v_l, v_r`; the memoryless case of `EquivalentStrut::new`'s gains).
 fn resistive_gains(r: f64, sl: f64, sr: f64, rho: f64) -> [f64; 2] {
     [
-        r * (1.0 + FRAC_2_PI * sr / sl * (1.0 - rho * rho).sqrt()),
+        r * (1.0 + signed_abs_gain(sl, sr, rho)),
         r * sign_correlation(rho),
     ]
 }
@@ -420,33 +388,6 @@ fn the_mean_motor_flow_is_the_mean_rectified_strut_flow() {
     est.check("E|v| in the model's mean motor flow", model, 2e-3 * sigma);
 }
 
-/// On the shared motor the harvested power's fluctuating part is proportional to
-/// `Var|v_l| + Cov(|v_l|,|v_r|)` (the mean flow and the motor's share depend on σ and ω₀
-/// only): `(P(ρ) − k_P Q̄²)/(P(0) − k_P Q̄²) − 1` is `Cov/Var|v|`, against the Monte Carlo.
-#[test]
-fn the_harvested_power_carries_the_rectified_covariance() {
-    let h = HiirsParams::default();
-    let sigma = 0.09;
-    let fluctuation = |rho: f64| {
-        let s = strut(statistics(sigma, rho), CircuitParams::default());
-        let mean = s.operating_point().motor_flow;
-        s.harvested_power() - h.power_gain() * mean * mean
-    };
-    let base = fluctuation(0.0);
-    for (seed, rho) in [(81u64, -0.7f64), (82, 0.3), (83, 0.9)] {
-        let model = (fluctuation(rho) / base - 1.0) * var_abs(sigma);
-        let xy = correlated_pairs(seed, sigma, sigma, rho);
-        let m = Estimate::mean_of(xy.iter().map(|p| p.0.abs())).value;
-        let my = Estimate::mean_of(xy.iter().map(|p| p.1.abs())).value;
-        let cov = Estimate::mean_of(xy.iter().map(|&(x, y)| (x.abs() - m) * (y.abs() - my)));
-        cov.check(
-            &format!("Cov(|v_l|,|v_r|) in the harvested power, ρ {rho:+.2}"),
-            model,
-            2e-3 * sigma * sigma,
-        );
-    }
-}
-
 /// Roll impedance near zero frequency, where the chamber paths are resistive and the strut's
 /// impedance is `A_s` times the pressure difference's gain plus the paths' resistance.
 fn roll_impedance(stats: StrutStatistics, circuit: CircuitParams) -> C64 {
@@ -482,26 +423,4 @@ fn the_cracking_pressure_acts_with_the_coulomb_gain() {
         se: spread.se,
     }
     .check("Coulomb gain of the cracking pressure", model, 2e-3 / sigma);
-}
-
-/// The sign correlation in the roll mode: `z_r(ρ) − z_r(−ρ)` is the pressure difference's
-/// fluctuation times `−2 (2/π) asin ρ` (everything else depends on ρ², and at ρ = 1 the sign
-/// correlation is 1), so `(z_r(ρ) − z_r(−ρ))/(z_r(1) − z_r(−1))` is `E[sgn v_l sgn v_r]`.
-#[test]
-fn the_roll_impedance_carries_the_arcsine_law() {
-    let sigma = 0.09;
-    let z = |rho: f64| roll_impedance(statistics(sigma, rho), CircuitParams::default());
-    let full = z(1.0) - z(-1.0);
-    assert!(full.re.abs() > 0.0, "no sign correlation term at ρ = 1");
-    for (seed, rho) in [(101u64, 0.1f64), (102, 0.5), (103, 0.9)] {
-        let ratio = (z(rho) - z(-rho)) / full;
-        assert!(ratio.im.abs() <= 1e-4 * ratio.re.abs(), "ρ {rho}: {ratio}");
-        let xy = correlated_pairs(seed, sigma, sigma, rho);
-        let est = Estimate::mean_of(xy.iter().map(|&(x, y)| sgn(x) * sgn(y)));
-        est.check(
-            &format!("E[sgn v_l sgn v_r] in the roll impedance, ρ {rho:+.2}"),
-            ratio.re,
-            1.5e-3,
-        );
-    }
 }

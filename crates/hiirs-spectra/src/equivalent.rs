@@ -15,6 +15,8 @@ use hiirs_model::{
 };
 use serde::{Deserialize, Serialize};
 
+use hiirs_model::gaussian;
+
 use crate::evaluate::{
     check_finite, indices_from_integrals, modal_densities, pressure_margin, COMPONENTS,
 };
@@ -185,9 +187,22 @@ fn equivalent_indices(
     let mut base = [0.0; COMPONENTS];
     base.copy_from_slice(&v[..COMPONENTS]);
     let mut indices = indices_from_integrals(&base, evaluations, h.power_gain(), Some(0.0));
+    // The circuit modelled is the one the indices describe: with the shared motor both
+    // sides' flow is the one motor's (correlation 1), with a motor per side the two rectified
+    // flows' correlation; the power "with a motor per side" is that of the circuit as
+    // configured.
     let power = strut.harvested_power();
     indices.harvested_power = power;
     indices.harvested_power_separate = power;
+    let rms = strut.motor_flow_rms();
+    indices.motor_flow_rms = [rms, rms];
+    indices.motor_flow_correlation = if strut.shared_motor() {
+        1.0
+    } else {
+        let s = strut.statistics();
+        let sigma = s.velocity_rms();
+        gaussian::cov_abs(sigma, sigma, s.correlation) / gaussian::var_abs(sigma)
+    };
     let suction = strut.operating_point().manifold_pressure[1];
     indices.pressure_margin = pressure_margin(Some(suction), &indices.chamber_pressure_rms);
     indices

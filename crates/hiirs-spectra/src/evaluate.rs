@@ -395,8 +395,7 @@ pub fn pressure_margin(system_pressure: Option<f64>, chamber_pressure_rms: &[f64
 /// `E[(|X| + |Y|)²]` for zero-mean jointly Gaussian `X, Y`:
 /// `σx² + σy² + 2E|X||Y|`, `E|X||Y| = (2σxσy/π)(sqrt(1 − ρ²) + ρ asin ρ)` (docs/model.md §5).
 pub fn rectified_mean_square(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
-    let rho = rho.clamp(-1.0, 1.0);
-    let abs_product = 2.0 * sigma_x * sigma_y / PI * ((1.0 - rho * rho).sqrt() + rho * rho.asin());
+    let abs_product = hiirs_model::gaussian::mean_abs_product(sigma_x, sigma_y, rho);
     sigma_x * sigma_x + sigma_y * sigma_y + 2.0 * abs_product
 }
 

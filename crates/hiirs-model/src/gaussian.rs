@@ -1,0 +1,45 @@
+//! The Gaussian expectations of rectified and signed variables the equivalent-linear HIIRS
+//! rests on (docs/model.md §10), for zero-mean jointly Gaussian `X, Y` of RMS `σx, σy` and
+//! correlation `ρ`. Each is checked against a seeded Monte Carlo in
+//! `tests/equivalent_expectations.rs`.
+
+use std::f64::consts::{FRAC_2_PI, PI};
+
+/// `E|X| = σ√(2/π)`.
+pub fn mean_abs(sigma: f64) -> f64 {
+    sigma * (2.0 / PI).sqrt()
+}
+
+/// `Var|X| = σ²(1 − 2/π)`.
+pub fn var_abs(sigma: f64) -> f64 {
+    sigma * sigma * (1.0 - FRAC_2_PI)
+}
+
+/// The arcsine law (Van Vleck): `E[sgn X sgn Y] = (2/π) asin ρ`.
+pub fn sign_correlation(rho: f64) -> f64 {
+    FRAC_2_PI * rho.clamp(-1.0, 1.0).asin()
+}
+
+/// `E|X||Y| = (2σxσy/π)(√(1 − ρ²) + ρ asin ρ)`.
+pub fn mean_abs_product(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
+    let rho = rho.clamp(-1.0, 1.0);
+    FRAC_2_PI * sigma_x * sigma_y * ((1.0 - rho * rho).sqrt() + rho * rho.asin())
+}
+
+/// `Cov(|X|, |Y|) = (2σxσy/π)(√(1 − ρ²) + ρ asin ρ − 1)`.
+pub fn cov_abs(sigma_x: f64, sigma_y: f64, rho: f64) -> f64 {
+    mean_abs_product(sigma_x, sigma_y, rho) - mean_abs(sigma_x) * mean_abs(sigma_y)
+}
+
+/// Coulomb friction's equivalent gain, `E[sgn(V) V]/E[V²] = √(2/π)/σ`.
+pub fn coulomb_gain(sigma: f64) -> f64 {
+    (2.0 / PI).sqrt() / sigma
+}
+
+/// The first term of Stein's lemma for `sgn(a)|b|`: `2 f_a(0) E[|b| | a = 0] =
+/// (2/π)(σ_b/σ_a)√(1 − ρ_ab²)`, so that `E[sgn(a)|b| c] = Cov(a, c) ·` this `+ Cov(b, c) ·`
+/// [`sign_correlation`]`(ρ_ab)`.
+pub fn signed_abs_gain(sigma_a: f64, sigma_b: f64, rho: f64) -> f64 {
+    let rho = rho.clamp(-1.0, 1.0);
+    FRAC_2_PI * sigma_b / sigma_a * (1.0 - rho * rho).sqrt()
+}
