@@ -63,6 +63,19 @@ fn apply(config: &mut Config, values: &Bound<'_, PyDict>) -> PyResult<()> {
     Ok(())
 }
 
+/// Names the HIIRS's frequency-domain model (`hiirs.model`, docs/model.md §10) in the result
+/// of a study of the HIIRS, so that its numbers say which model made them.
+pub fn name_model(
+    result: &Bound<'_, PyDict>,
+    config: &Config,
+    kind: SuspensionKind,
+) -> PyResult<()> {
+    if kind == SuspensionKind::Hiirs {
+        result.set_item("model", config.hiirs_model.name())?;
+    }
+    Ok(())
+}
+
 /// A suspension name, as a `ValueError` when unknown.
 pub fn suspension(name: &str) -> PyResult<SuspensionKind> {
     name.parse()

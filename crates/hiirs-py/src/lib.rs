@@ -438,6 +438,7 @@ fn sensitivity<'py>(
     let dict = PyDict::new(py);
     dict.set_item("method", settings.method.name())?;
     dict.set_item("suspension", settings.suspension.name())?;
+    convert::name_model(&dict, &base, settings.suspension)?;
     dict.set_item("seed", settings.seed)?;
     dict.set_item("parameters", to_python(py, &settings.parameters)?)?;
     let names: Vec<&str> = report.objectives.iter().map(|o| o.key()).collect();
@@ -527,6 +528,7 @@ fn optimize<'py>(
     };
     let report = run_long(py, None, |p| run_optimize(&base, &settings, p))?;
     let dict = to_python(py, &report)?.downcast_into::<PyDict>()?;
+    convert::name_model(&dict, &base, kind)?;
     let history = PyDict::new(py);
     let h = &report.history;
     let sign = if objective.maximised() { -1.0 } else { 1.0 };
@@ -579,7 +581,9 @@ fn calibrate<'py>(
     settings.seed = seed;
     settings.generations = generations;
     let report = run_long(py, None, |p| calibrate::run(&base, &targets, &settings, p))?;
-    to_python(py, &report)
+    let dict = to_python(py, &report)?.downcast_into::<PyDict>()?;
+    convert::name_model(&dict, &base, kind)?;
+    Ok(dict.into_any())
 }
 
 /// NSGA-II on the HIIRS over J1, J2 (minimised) and J3 (maximised).
@@ -610,6 +614,7 @@ fn pareto<'py>(
     let report = run_long(py, None, |p| run_pareto(&base, &settings, p))?;
     let dict = PyDict::new(py);
     dict.set_item("seed", report.settings.seed)?;
+    convert::name_model(&dict, &base, kind)?;
     dict.set_item("population", population)?;
     dict.set_item("generations", report.generations)?;
     dict.set_item("evaluations", report.evaluations)?;

@@ -52,6 +52,7 @@ __all__ = [
     "calibrate",
     "PAPER_OBJECTIVES",
     "PAPER_VARIABLES",
+    "MODELS",
 ]
 
 #: The paper's three objectives: J1 ride comfort (m/s², minimised), J2 road holding
@@ -66,6 +67,20 @@ KeyInfo.__doc__ = "A numeric config key: its name, default value, unit and meani
 
 #: A base config: None (the defaults), a dict of dotted keys, or the path of a TOML file.
 Config = Any
+
+#: The frequency-domain models of the HIIRS (the config key ``hiirs.model``, docs/model.md §10).
+MODELS = ("linear", "equivalent")
+
+
+def _with_model(model: Optional[str], extra: Optional[Mapping[str, Any]] = None) -> Optional[Dict[str, Any]]:
+    """The keys set over the base config: ``extra`` and, when a model is chosen, ``hiirs.model``
+    (checked by the config like any text key). None when there are none."""
+    out: Dict[str, Any] = dict(extra or {})
+    if model is not None:
+        if not isinstance(model, str):
+            raise ValueError(f"hiirs.model = {model!r}: expected \"linear\" or \"equivalent\"")
+        out["hiirs.model"] = model
+    return out or None
 
 
 def config_keys() -> List[KeyInfo]:
@@ -151,14 +166,20 @@ def _scalar(result: Dict[str, np.ndarray]) -> Dict[str, Any]:
     return {k: (float(v[0]) if v.ndim == 1 else v[0].copy()) for k, v in result.items()}
 
 
-def evaluate(designs: Any = None, suspension: str = "hiirs", config: Config = None) -> Dict[str, Any]:
+def evaluate(
+    designs: Any = None,
+    suspension: str = "hiirs",
+    config: Config = None,
+    model: Optional[str] = None,
+) -> Dict[str, Any]:
     """The linear (frequency-domain) indices of one design or of many.
 
     ``designs`` is a dict of dotted config keys to numbers (one design), a dict of keys to
     1-D numpy arrays of equal length (one design per row; scalars are shared by all rows),
     or a pandas DataFrame with keys as columns. A text value (``"road.class": "D"``)
     applies to every design. ``suspension`` is "ts", "arb" or "hiirs"; ``config`` the base
-    (None: defaults; a dict of keys; or the path of a TOML file).
+    (None: defaults; a dict of keys; or the path of a TOML file). ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
+    config key ``hiirs.model``; None keeps the config's, by default linear).
 
     Returns the indices of ``hiirs evaluate --json`` as a dict, one entry per quantity of
     :func:`index_fields` (``ride_comfort`` J1 in m/s², ``road_holding`` J2 in N,
@@ -172,9 +193,11 @@ def evaluate(designs: Any = None, suspension: str = "hiirs", config: Config = No
     """
     if type(designs) is dict and all(type(v) is float or type(v) is int for v in designs.values()):
         # One design of plain numbers: no arrays on the way in or out.
-        return _hiirs.evaluate_design(list(designs), list(designs.values()), suspension, config, None)
+        return _hiirs.evaluate_design(
+            list(designs), list(designs.values()), suspension, config, _with_model(model)
+        )
     keys, columns, text, scalar = _columns(designs)
-    result = _hiirs.evaluate_columns(keys, columns, suspension, config, text or None)
+    result = _hiirs.evaluate_columns(keys, columns, suspension, config, _with_model(model, text))
     return _scalar(result) if scalar else result
 
 
@@ -183,6 +206,7 @@ def response(
     suspension: str = "hiirs",
     points: int = 400,
     config: Config = None,
+    model: Optional[str] = None,
 ) -> Dict[str, Any]:
     """PSDs and frequency responses of one design on its road (the data of the paper's
     Figs. 6–8, 11).
@@ -192,10 +216,10 @@ def response(
     ``roll_acceleration``, ``roll_acceleration_weighted`` ((rad/s²)²/Hz),
     ``tire_load_left``, ``tire_load_right`` (N²/Hz), ``motor_flow_left``,
     ``motor_flow_right`` ((m³/s)²/Hz), and ``magnitude`` (4 × 2 × points: ``|H|`` of each
-    degree of freedom in ``dof_names`` to each road input in ``input_names``).
+    degree of freedom in ``dof_names`` to each road input in ``input_names``). ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
+    config key ``hiirs.model``; None keeps the config's, by default linear).
     """
-    extra = _scalar_design(design)
-    return _hiirs.response(suspension, int(points), config, extra or None)
+    return _hiirs.response(suspension, int(points), config, _with_model(model, _scalar_design(design)))
 
 
 def _scalar_design(design: Optional[Mapping]) -> Dict[str, Any]:
@@ -229,7 +253,8 @@ def simulate(
     weighting: str = "paper",
     config: Config = None,
 ) -> Dict[str, Any]:
-    """One run of the nonlinear time-domain model (as ``hiirs simulate``).
+    """One run of the nonlinear time-domain model (as ``hiirs simulate``): the full
+    nonlinear HIIRS always, so it takes no ``model`` (``hiirs.model`` does not apply).
 
     ``input`` is "road" (seeded random two-track road of the config's class and speed),
     "sine" (``frequency`` Hz, ``amplitude`` m), "step" (``height`` m, default 0.02) or
@@ -273,7 +298,8 @@ def simulate_designs(
     threads: Optional[int] = None,
 ) -> Dict[str, Any]:
     """The nonlinear indices of one design or many (``designs`` as for :func:`evaluate`),
-    each the mean over seeded random roads.
+    each the mean over seeded random roads: the full nonlinear HIIRS always, so it takes no
+    ``model`` (``hiirs.model`` does not apply).
 
     ``seeds`` is a number of roads (seeds ``first_seed``, ``first_seed + 1``, …) or the list
     of seeds; ``duration`` the record per road (default ``simulation.duration``, 60 s).
@@ -321,6 +347,7 @@ def sensitivity(
     scale: str = "uniform",
     suspension: str = "hiirs",
     config: Config = None,
+    model: Optional[str] = None,
 ) -> Dict[str, Any]:
     """Morris screening (the paper's §4, Table 4) or Sobol' indices of J1, J2 (and J3 for
     the HIIRS) over a box of config keys (as ``hiirs sensitivity``).
@@ -328,9 +355,11 @@ def sensitivity(
     ``parameters`` default to the nine of Table 3 on their ranges; ``bounds`` is
     ``{key: (lower, upper)}`` (required for keys outside Table 3). Morris: ``trajectories``
     r (100), ``levels`` p (4), ``pool`` (Campolongo's optimisation); Sobol':
-    ``samples`` N (1024). ``scale`` "uniform" or "log".
+    ``samples`` N (1024). ``scale`` "uniform" or "log". ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
+    config key ``hiirs.model``; None keeps the config's, by default linear).
 
-    Returns ``method``, ``parameters``, ``objectives``, ``points`` (n × k design),
+    Returns ``method``, ``suspension``, ``model`` (for the HIIRS: the model used),
+    ``parameters``, ``objectives``, ``points`` (n × k design),
     ``outputs`` (n × objectives) and ``indices[objective]``: for Morris arrays ``mu``,
     ``mu_star``, ``sigma``, ``mu_star_conf``, ``share`` (μ*/Σμ*, the paper's
     "sensitivity"), ``rank``, ``cumulative_share`` (and ``paper_share`` for Table 3's
@@ -338,7 +367,7 @@ def sensitivity(
     """
     return _hiirs.sensitivity(
         method, list(parameters or []), _bounds(bounds), trajectories, samples, levels, pool,
-        int(seed), scale, suspension, config, None,
+        int(seed), scale, suspension, config, _with_model(model),
     )
 
 
@@ -352,22 +381,24 @@ def optimize(
     generations: int = 60,
     seed: int = DEFAULT_SEED,
     config: Config = None,
+    model: Optional[str] = None,
 ) -> Dict[str, Any]:
     """The genetic algorithm on one index of one suspension (the paper's §5.1, Tables 5–7;
     as ``hiirs optimize``).
 
     ``variables`` default to the paper's for the suspension (TS: damping; ARB: damping and
     bar stiffness; HIIRS: R, D_c, q_m) on their ranges; ``bounds`` overrides ranges;
-    ``log_space`` searches ranges spanning decades in ln x.
+    ``log_space`` searches ranges spanning decades in ln x. ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
+    config key ``hiirs.model``; None keeps the config's, by default linear).
 
     Returns the JSON of ``hiirs optimize`` as a dict (``initial`` and ``best`` designs with
     their indices, ``evaluations``, ``paper`` values for the paper's cases, ``feasible`` and
-    ``least_violation``) and ``history``
+    ``least_violation``), ``model`` (for the HIIRS: the model used) and ``history``
     (``generation``, ``evaluations`` and the ``best`` index value per generation, arrays).
     """
     return _hiirs.optimize(
         objective, suspension, list(variables or []), _bounds(bounds), bool(log_space),
-        int(population), int(generations), int(seed), config, None,
+        int(population), int(generations), int(seed), config, _with_model(model),
     )
 
 
@@ -379,9 +410,11 @@ def pareto(
     generations: int = 100,
     seed: int = DEFAULT_SEED,
     config: Config = None,
+    model: Optional[str] = None,
 ) -> Dict[str, Any]:
     """The NSGA-II front of the HIIRS over J1, J2 (minimised) and J3 (maximised), the
-    paper's §5.2 (Table 8; as ``hiirs pareto``).
+    paper's §5.2 (Table 8; as ``hiirs pareto``). ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
+    config key ``hiirs.model``; None keeps the config's, by default linear).
 
     Returns ``front`` (a dict of arrays: the design variables and every index of each
     distinct design of the first front, by ascending J1), ``extremes`` (rows of X1, X2, X3:
@@ -389,11 +422,12 @@ def pareto(
     J2 ∈ [1500, 4500] N, J3 ∈ [0, 400] W), ``hypervolume_history``, ``correlations``
     (Spearman's ρ of J1–J2, J1–J3, J2–J3), ``ts_optima`` (the J1- and J2-optimal
     traditional suspensions), ``generations``, ``evaluations``, ``seed``, ``feasible`` and
-    ``least_violation`` (always true and 0: this search has no constraints).
+    ``least_violation`` (always true and 0: this search has no constraints) and ``model``
+    (the model used).
     """
     return _hiirs.pareto(
         list(variables or []), _bounds(bounds), bool(log_space), int(population),
-        int(generations), int(seed), config, None,
+        int(generations), int(seed), config, _with_model(model),
     )
 
 
@@ -405,17 +439,20 @@ def calibrate(
     seed: int = DEFAULT_SEED,
     generations: int = 30,
     config: Config = None,
+    model: Optional[str] = None,
 ) -> Dict[str, Any]:
     """Fits the model's unmeasured parameters (docs/model.md §6) to measured or published indices
     and tells what the targets cannot determine (as ``hiirs calibrate``).
 
     ``targets`` is the path of a targets TOML file (``[[case]]`` tables with a ``design`` and
     ``measured`` indices; see docs/calibration.md). ``parameters`` default to the
-    identifiable assumptions of the suspension, ``bounds`` overrides their ranges.
+    identifiable assumptions of the suspension, ``bounds`` overrides their ranges. ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
+    config key ``hiirs.model``; None keeps the config's, by default linear).
 
     Returns the JSON of ``hiirs calibrate --json`` as a dict: the fitted ``parameters`` with
     standard errors and identifiability, the residual of every measured index, the weak
-    directions, and ``config_toml``, a configuration ready for ``--config``.
+    directions, ``config_toml``, a configuration ready for ``--config``, and ``model`` (for
+    the HIIRS: the model used).
     """
     path = os.fspath(targets)
     try:
@@ -425,7 +462,7 @@ def calibrate(
         raise ValueError(f"cannot read {path}: {e.strerror}") from None
     return _hiirs.calibrate(
         text, path, suspension, list(parameters or []), _bounds(bounds), int(seed),
-        int(generations), config, None,
+        int(generations), config, _with_model(model),
     )
 
 

@@ -60,7 +60,10 @@ def simulate_many(
     ``designs`` is a dict of 1-D arrays or a DataFrame (one design per row); the rows are
     sent in tasks of ``chunk_size`` designs, each simulated on every seed on
     ``threads_per_task`` threads (1: one design per worker thread; None: all of the
-    worker's cores). Returns a dict of arrays in row order, identical to a serial run.
+    worker's cores). Returns a dict of arrays in row order, identical to a serial run. The
+    simulation is the full nonlinear HIIRS always, so it takes no ``model``; for the
+    frequency-domain models on a cluster, give ``hiirs.pymoo.DesignProblem(model=...)`` an
+    ``elementwise_runner``.
     """
     keys, columns, text, _ = hiirs._columns(designs)
     seed_list = hiirs._seeds(seeds, first_seed)

@@ -58,6 +58,9 @@ class DesignProblem(Problem):
     fidelity:
         ``"linear"`` (frequency domain, ~0.1 ms a design) or ``"nonlinear"`` (the time-domain
         model on ``seeds`` seeded roads of ``duration`` s each, averaged).
+    model:
+        The HIIRS's frequency-domain model of ``fidelity="linear"``, "linear" or "equivalent"
+        (the config key ``hiirs.model``; None keeps the config's, by default linear).
     config:
         The base config (None, a dict of dotted keys, or a TOML path).
     log_space:
@@ -81,10 +84,16 @@ class DesignProblem(Problem):
         first_seed: int = hiirs.DEFAULT_SEED,
         duration: Optional[float] = None,
         threads: Optional[int] = None,
+        model: Optional[str] = None,
         **kwargs: Any,
     ) -> None:
         if fidelity not in ("linear", "nonlinear"):
             raise ValueError(f"fidelity '{fidelity}': expected linear or nonlinear")
+        if model is not None and fidelity != "linear":
+            raise ValueError(
+                f"hiirs.model '{model}': the frequency-domain model applies to fidelity linear; "
+                "fidelity nonlinear simulates the full nonlinear HIIRS"
+            )
         defaults = default_variables(suspension)
         ranges = dict(defaults)
         ranges.update({k: (float(lo), float(hi)) for k, (lo, hi) in (bounds or {}).items()})
@@ -100,6 +109,7 @@ class DesignProblem(Problem):
         self.suspension = suspension
         self.fidelity = fidelity
         self.config = config
+        self.model = model
         self.seeds = hiirs._seeds(seeds, first_seed)
         self.duration = duration
         self.threads = threads
@@ -122,7 +132,8 @@ class DesignProblem(Problem):
         # Built once per process (not pickled: a worker rebuilds it on first use).
         if getattr(self, "_native_problem", None) is None:
             self._native_problem = _hiirs.Problem(
-                self.variables, self.objectives, self.suspension, self.config, None
+                self.variables, self.objectives, self.suspension, self.config,
+                hiirs._with_model(self.model),
             )
         return self._native_problem
 

@@ -68,15 +68,17 @@ def evaluate(
     outputs: Sequence[str] = OUTPUTS,
     suspension: str = "hiirs",
     config: Any = None,
+    model: Optional[str] = None,
 ) -> np.ndarray:
     """The outputs (default J1, J2, J3) of every row of a SALib sample ``X`` (n × num_vars),
-    as an n × len(outputs) array, on all cores."""
+    as an n × len(outputs) array, on all cores. ``model`` is the HIIRS's frequency-domain
+    model, "linear" or "equivalent" (``hiirs.model``; None keeps the config's, by default linear)."""
     X = np.asarray(X, dtype=np.float64)
     names = list(problem["names"])
     if X.ndim != 2 or X.shape[1] != len(names):
         raise ValueError(f"X: expected an n × {len(names)} sample, got shape {X.shape}")
     designs = {name: X[:, j] for j, name in enumerate(names)}
-    indices = hiirs.evaluate(designs, suspension=suspension, config=config)
+    indices = hiirs.evaluate(designs, suspension=suspension, config=config, model=model)
     return np.column_stack([np.asarray(indices[o]) for o in outputs])
 
 
@@ -85,11 +87,13 @@ def model(
     outputs: Sequence[str] = OUTPUTS,
     suspension: str = "hiirs",
     config: Any = None,
+    model: Optional[str] = None,
 ) -> Callable[[Any], np.ndarray]:
-    """The vectorised model ``X -> Y`` of :func:`evaluate` for ``ProblemSpec.evaluate``."""
+    """The vectorised model ``X -> Y`` of :func:`evaluate` for ``ProblemSpec.evaluate``;
+    ``model`` is the HIIRS's frequency-domain model, as for :func:`evaluate`."""
 
     def run(X: Any, *args: Any, **kwargs: Any) -> np.ndarray:
-        Y = evaluate(problem, X, outputs=outputs, suspension=suspension, config=config)
+        Y = evaluate(problem, X, outputs=outputs, suspension=suspension, config=config, model=model)
         return Y[:, 0] if len(outputs) == 1 else Y
 
     return run
