@@ -2,6 +2,7 @@
 config key hiirs.model, docs/model.md §10) chosen per call, the same as choosing it in the
 config, and named in the results of the studies."""
 
+import pathlib
 import pickle
 
 import numpy as np
@@ -133,3 +134,11 @@ def test_studies_run_on_the_model_and_name_it():
     assert screening["model"] == "equivalent"
     # The model is the HIIRS's: a traditional suspension's results name none.
     assert "model" not in hiirs.optimize(suspension="ts", population=4, generations=1)
+
+
+def test_calibration_fits_the_model_and_names_it():
+    targets = pathlib.Path(__file__).resolve().parents[3] / "examples" / "paper-targets.toml"
+    fit = hiirs.calibrate(targets, generations=1, model="equivalent")
+    assert fit["model"] == "equivalent"
+    # The fitted configuration reproduces the fit only with the model it was fitted with.
+    assert 'model = "equivalent"' in fit["config_toml"]
