@@ -72,7 +72,9 @@ Config = Any
 MODELS = ("linear", "equivalent")
 
 
-def _with_model(model: Optional[str], extra: Optional[Mapping[str, Any]] = None) -> Optional[Dict[str, Any]]:
+def _with_model(
+    model: Optional[str], extra: Optional[Mapping[str, Any]] = None
+) -> Optional[Dict[str, Any]]:
     """The keys set over the base config: ``extra`` and, when a model is chosen, ``hiirs.model``
     (checked by the config like any text key). None when there are none."""
     out: Dict[str, Any] = dict(extra or {})
@@ -178,8 +180,9 @@ def evaluate(
     1-D numpy arrays of equal length (one design per row; scalars are shared by all rows),
     or a pandas DataFrame with keys as columns. A text value (``"road.class": "D"``)
     applies to every design. ``suspension`` is "ts", "arb" or "hiirs"; ``config`` the base
-    (None: defaults; a dict of keys; or the path of a TOML file). ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
-    config key ``hiirs.model``; None keeps the config's, by default linear).
+    (None: defaults; a dict of keys; or the path of a TOML file). ``model`` is the HIIRS's
+    frequency-domain model, "linear" or "equivalent" (the config key ``hiirs.model``; None
+    keeps the config's, by default linear).
 
     Returns the indices of ``hiirs evaluate --json`` as a dict, one entry per quantity of
     :func:`index_fields` (``ride_comfort`` J1 in m/s², ``road_holding`` J2 in N,
@@ -216,10 +219,12 @@ def response(
     ``roll_acceleration``, ``roll_acceleration_weighted`` ((rad/s²)²/Hz),
     ``tire_load_left``, ``tire_load_right`` (N²/Hz), ``motor_flow_left``,
     ``motor_flow_right`` ((m³/s)²/Hz), and ``magnitude`` (4 × 2 × points: ``|H|`` of each
-    degree of freedom in ``dof_names`` to each road input in ``input_names``). ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
-    config key ``hiirs.model``; None keeps the config's, by default linear).
+    degree of freedom in ``dof_names`` to each road input in ``input_names``). ``model`` is
+    the HIIRS's frequency-domain model, "linear" or "equivalent" (the config key
+    ``hiirs.model``; None keeps the config's, by default linear).
     """
-    return _hiirs.response(suspension, int(points), config, _with_model(model, _scalar_design(design)))
+    extra = _with_model(model, _scalar_design(design))
+    return _hiirs.response(suspension, int(points), config, extra)
 
 
 def _scalar_design(design: Optional[Mapping]) -> Dict[str, Any]:
@@ -355,8 +360,9 @@ def sensitivity(
     ``parameters`` default to the nine of Table 3 on their ranges; ``bounds`` is
     ``{key: (lower, upper)}`` (required for keys outside Table 3). Morris: ``trajectories``
     r (100), ``levels`` p (4), ``pool`` (Campolongo's optimisation); Sobol':
-    ``samples`` N (1024). ``scale`` "uniform" or "log". ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
-    config key ``hiirs.model``; None keeps the config's, by default linear).
+    ``samples`` N (1024). ``scale`` "uniform" or "log". ``model`` is the HIIRS's
+    frequency-domain model, "linear" or "equivalent" (the config key ``hiirs.model``; None
+    keeps the config's, by default linear).
 
     Returns ``method``, ``suspension``, ``model`` (for the HIIRS: the model used),
     ``parameters``, ``objectives``, ``points`` (n × k design),
@@ -388,8 +394,9 @@ def optimize(
 
     ``variables`` default to the paper's for the suspension (TS: damping; ARB: damping and
     bar stiffness; HIIRS: R, D_c, q_m) on their ranges; ``bounds`` overrides ranges;
-    ``log_space`` searches ranges spanning decades in ln x. ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
-    config key ``hiirs.model``; None keeps the config's, by default linear).
+    ``log_space`` searches ranges spanning decades in ln x. ``model`` is the HIIRS's
+    frequency-domain model, "linear" or "equivalent" (the config key ``hiirs.model``; None
+    keeps the config's, by default linear).
 
     Returns the JSON of ``hiirs optimize`` as a dict (``initial`` and ``best`` designs with
     their indices, ``evaluations``, ``paper`` values for the paper's cases, ``feasible`` and
@@ -413,8 +420,9 @@ def pareto(
     model: Optional[str] = None,
 ) -> Dict[str, Any]:
     """The NSGA-II front of the HIIRS over J1, J2 (minimised) and J3 (maximised), the
-    paper's §5.2 (Table 8; as ``hiirs pareto``). ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
-    config key ``hiirs.model``; None keeps the config's, by default linear).
+    paper's §5.2 (Table 8; as ``hiirs pareto``). ``model`` is the HIIRS's frequency-domain
+    model, "linear" or "equivalent" (the config key ``hiirs.model``; None keeps the
+    config's, by default linear).
 
     Returns ``front`` (a dict of arrays: the design variables and every index of each
     distinct design of the first front, by ascending J1), ``extremes`` (rows of X1, X2, X3:
@@ -446,8 +454,9 @@ def calibrate(
 
     ``targets`` is the path of a targets TOML file (``[[case]]`` tables with a ``design`` and
     ``measured`` indices; see docs/calibration.md). ``parameters`` default to the
-    identifiable assumptions of the suspension, ``bounds`` overrides their ranges. ``model`` is the HIIRS's frequency-domain model, "linear" or "equivalent" (the
-    config key ``hiirs.model``; None keeps the config's, by default linear).
+    identifiable assumptions of the suspension, ``bounds`` overrides their ranges. ``model``
+    is the HIIRS's frequency-domain model, "linear" or "equivalent" (the config key
+    ``hiirs.model``; None keeps the config's, by default linear).
 
     Returns the JSON of ``hiirs calibrate --json`` as a dict: the fitted ``parameters`` with
     standard errors and identifiability, the residual of every measured index, the weak

@@ -72,7 +72,8 @@ def evaluate(
 ) -> np.ndarray:
     """The outputs (default J1, J2, J3) of every row of a SALib sample ``X`` (n × num_vars),
     as an n × len(outputs) array, on all cores. ``model`` is the HIIRS's frequency-domain
-    model, "linear" or "equivalent" (``hiirs.model``; None keeps the config's, by default linear)."""
+    model, "linear" or "equivalent" (``hiirs.model``; None keeps the config's, by default
+    linear)."""
     X = np.asarray(X, dtype=np.float64)
     names = list(problem["names"])
     if X.ndim != 2 or X.shape[1] != len(names):
@@ -93,7 +94,9 @@ def model(
     ``model`` is the HIIRS's frequency-domain model, as for :func:`evaluate`."""
 
     def run(X: Any, *args: Any, **kwargs: Any) -> np.ndarray:
-        Y = evaluate(problem, X, outputs=outputs, suspension=suspension, config=config, model=model)
+        Y = evaluate(
+            problem, X, outputs=outputs, suspension=suspension, config=config, model=model
+        )
         return Y[:, 0] if len(outputs) == 1 else Y
 
     return run
