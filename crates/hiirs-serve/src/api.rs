@@ -216,10 +216,34 @@ struct Setup<'a> {
     indices: Vec<IndexInfo>,
     index_rows: Vec<&'static str>,
     road_classes: [&'static str; 8],
+    models: [ModelInfo; 2],
     base: BaseDesign,
     fronts: Vec<FrontInfo<'a>>,
     limits: Limits,
 }
+
+/// A choice of the HIIRS's model (`hiirs.model`, docs/model.md §4 and §10) as the page
+/// offers it.
+#[derive(Serialize)]
+struct ModelInfo {
+    name: &'static str,
+    label: &'static str,
+    hint: &'static str,
+}
+
+/// The models of the HIIRS, the paper's first.
+const MODELS: [ModelInfo; 2] = [
+    ModelInfo {
+        name: "linear",
+        label: "linear (paper)",
+        hint: "the paper's impedance chain (Table 2): each strut on its own, no rectifier",
+    },
+    ModelInfo {
+        name: "equivalent",
+        label: "equivalent-linear (rectified, shared motor)",
+        hint: "the rectified circuit with one motor for both struts, linearised for the road's statistics",
+    },
+];
 
 #[derive(Serialize)]
 struct SuspensionInfo {
@@ -251,6 +275,8 @@ struct BaseDesign {
     suspension: SuspensionKind,
     values: BTreeMap<&'static str, f64>,
     road_class: Option<String>,
+    /// The HIIRS's model of the base config (`hiirs.model`).
+    model: &'static str,
 }
 
 #[derive(Serialize)]
@@ -292,6 +318,7 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
             .collect(),
         index_rows: INDEX_ROWS.iter().map(|i| i.key()).collect(),
         road_classes: ["A", "B", "C", "D", "E", "F", "G", "H"],
+        models: MODELS,
         base: BaseDesign {
             suspension: SuspensionKind::Hiirs,
             values: state.fields.iter().map(|f| (f.key, f.value)).collect(),
@@ -299,6 +326,7 @@ async fn setup(Extract(state): Extract<Shared>) -> Response {
                 hiirs_config::ParamValue::Text(t) => t.clone(),
                 hiirs_config::ParamValue::Number(n) => n.to_string(),
             }),
+            model: state.base.hiirs_model.name(),
         },
         fronts: state
             .fronts

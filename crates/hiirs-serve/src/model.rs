@@ -1,11 +1,14 @@
 //! A design as the page sends it (a suspension and config values), checked by the config's
 //! own rules (those of `--set`), and what the page draws of it: the indices of the three
-//! suspensions at its parameters, its response spectra and its strut impedance.
+//! suspensions at its parameters, its response spectra and its strut impedance. The HIIRS is
+//! evaluated by the model its config's `hiirs.model` names (the linear impedance chain,
+//! docs/model.md §4, or the equivalent-linear rectified circuit, §10), sent by the page as a
+//! text value like `road.class`.
 
 use std::collections::BTreeMap;
 
 use hiirs_config::Config;
-use hiirs_model::HydraulicChain;
+use hiirs_model::{EquivalentStrut, HiirsModel, HydraulicChain, C64};
 use hiirs_spectra::spectra::log_grid;
 use hiirs_spectra::{Indices, ResponseSpectra};
 use hiirs_study::{design, response, DesignEvaluator, SuspensionKind};
@@ -109,6 +112,15 @@ pub struct Evaluator {
     shared: DesignEvaluator,
 }
 
+/// The model a suspension of a config is evaluated by: `hiirs.model` for the HIIRS, the
+/// linear model for TS and ARB (docs/model.md §10).
+pub fn model_of(config: &Config, kind: SuspensionKind) -> HiirsModel {
+    match kind {
+        SuspensionKind::Hiirs => config.hiirs_model,
+        SuspensionKind::Ts | SuspensionKind::Arb => HiirsModel::Linear,
+    }
+}
+
 impl Evaluator {
     /// The evaluator of a validated base config.
     pub fn new(base: &Config) -> Result<Self, hiirs_study::StudyError> {
@@ -129,6 +141,17 @@ impl Evaluator {
             Ok(design::evaluate(config, kind)?)
         }
     }
+
+    /// The equivalent-linear struts of a config's HIIRS at their fixed point on its road
+    /// (docs/model.md §10).
+    pub fn equivalent_strut(&self, config: &Config) -> Result<EquivalentStrut, ApiError> {
+        let road = self.shared.evaluator_for(config)?;
+        let circuit = config.simulation.circuit();
+        let (strut, _) = road
+            .equivalent_strut(&config.vehicle, &config.hiirs, &circuit)
+            .map_err(hiirs_study::StudyError::from)?;
+        Ok(strut)
+    }
 }
 
 /// The indices of one suspension, as the documented JSON.
@@ -136,8 +159,11 @@ impl Evaluator {
 pub struct IndicesJson(#[serde(with = "hiirs_study::indices_json")] pub Indices);
 
 /// The strut seen from the car: `|z|` of its mechanical impedance F/v and its real part (the
-/// effective damping), N·s/m, per frequency (docs/model.md §4 for the HIIRS; a damper `C_e` for
-/// TS and ARB, whose bar acts on roll only).
+/// effective damping), N·s/m, per frequency (docs/model.md §4 for the linear HIIRS; a damper
+/// `C_e` for TS and ARB, whose bar acts on roll only). The equivalent-linear HIIRS (§10) has
+/// one impedance per mode, its struts sharing the motor: `magnitude` and `damping` are those
+/// of the bounce (in-phase) mode and `roll_magnitude`, `roll_damping` those of the roll
+/// (anti-phase) mode.
 #[derive(Debug, Clone, Serialize)]
 pub struct Impedance {
     /// Frequencies, Hz.
@@ -146,6 +172,12 @@ pub struct Impedance {
     pub magnitude: Vec<f64>,
     /// `Re z`, N·s/m.
     pub damping: Vec<f64>,
+    /// `|z|` of the roll mode when it differs from the bounce mode's, N·s/m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_magnitude: Option<Vec<f64>>,
+    /// `Re z` of the roll mode when it differs from the bounce mode's, N·s/m.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub roll_damping: Option<Vec<f64>>,
 }
 
 /// Everything the page draws of one design.
@@ -153,6 +185,11 @@ pub struct Impedance {
 pub struct DesignResult {
     /// The design's suspension.
     pub suspension: SuspensionKind,
+    /// The model the design's suspension was evaluated by (`linear` for TS and ARB; the
+    /// HIIRS's indices of `indices` are those of `hiirs.model` whatever the suspension).
+    pub model: HiirsModel,
+    /// Fixed-point iterations of the equivalent-linear model (0 for the linear model).
+    pub model_iterations: usize,
     /// The indices of TS, ARB and HIIRS at the design's parameters, by suspension name.
     pub indices: BTreeMap<&'static str, IndicesJson>,
     /// Response spectra of the design's suspension.
@@ -179,9 +216,18 @@ pub fn compute(
         .pop()
         .map(|(_, s)| s)
         .ok_or_else(|| ApiError::with(500, None, "no spectra computed"))?;
-    let impedance = impedance(&design.config, design.kind, &spectra.frequency)?;
+    let model = model_of(&design.config, design.kind);
+    let impedance = match model {
+        HiirsModel::Equivalent => equivalent_impedance(
+            &evaluator.equivalent_strut(&design.config)?,
+            &spectra.frequency,
+        ),
+        HiirsModel::Linear => impedance(&design.config, design.kind, &spectra.frequency)?,
+    };
     Ok(DesignResult {
         suspension: design.kind,
+        model,
+        model_iterations: indices[design.kind.name()].0.model_iterations,
         indices,
         spectra,
         impedance,
@@ -219,7 +265,26 @@ pub fn impedance(
         frequency: frequency.to_vec(),
         magnitude,
         damping,
+        roll_magnitude: None,
+        roll_damping: None,
     })
+}
+
+/// The modal impedances of the equivalent-linear struts on a frequency grid
+/// ([`EquivalentStrut::response`]).
+pub fn equivalent_impedance(strut: &EquivalentStrut, frequency: &[f64]) -> Impedance {
+    let modes: Vec<[C64; 2]> = frequency
+        .iter()
+        .map(|f| strut.response(2.0 * std::f64::consts::PI * f).0)
+        .collect();
+    let part = |m: usize, g: fn(&C64) -> f64| modes.iter().map(|z| g(&z[m])).collect::<Vec<_>>();
+    Impedance {
+        frequency: frequency.to_vec(),
+        magnitude: part(0, |z| z.norm()),
+        damping: part(0, |z| z.re),
+        roll_magnitude: Some(part(1, |z| z.norm())),
+        roll_damping: Some(part(1, |z| z.re)),
+    }
 }
 
 /// The frequency grid of a config (as [`response::run`] makes it), for tests.

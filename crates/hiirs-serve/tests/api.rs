@@ -198,6 +198,114 @@ fn a_larger_bore_changes_j1_on_the_base_road_and_the_road_class_counts() {
     assert!((d / c - 2.0).abs() < 1e-6, "{d} / {c}");
 }
 
+/// The indices of one suspension in an evaluation's answer.
+fn served(r: &Value, role: &str, kind: &str, index: &str) -> f64 {
+    r[role]["indices"][kind][index].as_f64().unwrap()
+}
+
+#[test]
+fn the_hiirs_model_is_chosen_per_design_and_named_in_its_result() {
+    let s = server();
+    let setup = request(s.addr(), "GET", "/api/setup", "").json();
+    assert_eq!(setup["base"]["model"], "linear");
+    let names: Vec<&str> = setup["models"]
+        .as_array()
+        .unwrap()
+        .iter()
+        .map(|m| m["name"].as_str().unwrap())
+        .collect();
+    assert_eq!(names, ["linear", "equivalent"]);
+    // The equivalent design against the pinned linear one.
+    let body = json!({"current": {"values": {"hiirs.model": "equivalent"}},
+                      "pinned": {"values": {"hiirs.model": "linear"}}, "points": 32});
+    let a = evaluate(s.addr(), &body);
+    assert_eq!(a.status, 200, "{}", a.body);
+    let r = a.json();
+    assert_eq!(r["current"]["model"], "equivalent");
+    assert!(r["current"]["model_iterations"].as_u64().unwrap() >= 1);
+    assert_eq!(r["pinned"]["model"], "linear");
+    assert_eq!(r["pinned"]["model_iterations"], 0);
+    let mut config = Config::default();
+    config.set("hiirs.model", "equivalent").unwrap();
+    let direct = design::evaluate(&config, SuspensionKind::Hiirs).unwrap();
+    let (equivalent, linear) = (
+        served(&r, "current", "hiirs", "ride_comfort"),
+        served(&r, "pinned", "hiirs", "ride_comfort"),
+    );
+    assert!(close(equivalent, direct.ride_comfort));
+    assert_eq!(
+        r["current"]["model_iterations"].as_u64(),
+        Some(direct.model_iterations as u64)
+    );
+    // docs/model.md §8, §10: the rectified circuit with its shared motor rides harder than
+    // the linear chain (the nonlinear model's J1 2.39 against the linear 1.98 at the default
+    // HIIRS), and the equivalent model stands for that circuit.
+    assert!(equivalent > linear, "J1 {equivalent} ≤ linear {linear}");
+    // The equivalent struts are passive in both modes (Re z ≥ 0) and, sharing the motor,
+    // differ between bounce and roll.
+    let z = &r["current"]["impedance"];
+    let (bounce, roll) = (
+        z["damping"].as_array().unwrap(),
+        z["roll_damping"].as_array().unwrap(),
+    );
+    assert_eq!(roll.len(), 32);
+    for d in bounce.iter().chain(roll) {
+        assert!(d.as_f64().unwrap() >= 0.0, "Re z = {d}");
+    }
+    assert_ne!(bounce, roll);
+    assert!(r["pinned"]["impedance"].get("roll_damping").is_none());
+    // TS and ARB are linear whatever the HIIRS's model.
+    for kind in ["ts", "arb"] {
+        assert_eq!(
+            served(&r, "current", kind, "ride_comfort"),
+            served(&r, "pinned", kind, "ride_comfort"),
+            "{kind}"
+        );
+    }
+    let ts = |model: &str| {
+        let a = evaluate(
+            s.addr(),
+            &json!({"current": {"suspension": "ts", "values": {"hiirs.model": model}}, "points": 8}),
+        );
+        assert_eq!(a.status, 200, "{}", a.body);
+        a.json()["current"].clone()
+    };
+    let (ts_linear, ts_equivalent) = (ts("linear"), ts("equivalent"));
+    assert_eq!(ts_equivalent["model"], "linear");
+    assert_eq!(ts_equivalent["model_iterations"], 0);
+    assert_eq!(ts_equivalent["indices"]["ts"], ts_linear["indices"]["ts"]);
+    assert_eq!(ts_equivalent["spectra"], ts_linear["spectra"]);
+    assert_eq!(ts_equivalent["impedance"], ts_linear["impedance"]);
+}
+
+#[test]
+fn a_front_job_uses_the_model_of_its_design() {
+    let s = server();
+    let front = |model: &str| {
+        let body = json!({"design": {"values": {"hiirs.model": model}}, "population": 8, "generations": 2});
+        let j = wait_job(
+            s.addr(),
+            start_job(s.addr(), "front", body),
+            Duration::from_secs(120),
+        );
+        assert_eq!(j["state"], "done", "{j}");
+        j["result"]["front"].as_array().unwrap().clone()
+    };
+    let equivalent = front("equivalent");
+    // Each design of the equivalent front has the equivalent model's indices.
+    for p in &equivalent {
+        let mut config = Config::default();
+        config.set("hiirs.model", "equivalent").unwrap();
+        for (key, value) in p["design"].as_object().unwrap() {
+            config.set_value(key, value.as_f64().unwrap()).unwrap();
+        }
+        let direct = design::evaluate(&config, SuspensionKind::Hiirs).unwrap();
+        let j1 = p["indices"]["ride_comfort"].as_f64().unwrap();
+        assert!((j1 - direct.ride_comfort).abs() <= 1e-9 * j1, "{p}");
+    }
+    assert_ne!(equivalent, front("linear"));
+}
+
 #[test]
 fn bad_inputs_get_a_4xx_naming_the_culprit_and_the_server_stays_up() {
     let s = server();
@@ -259,6 +367,20 @@ fn bad_inputs_get_a_4xx_naming_the_culprit_and_the_server_stays_up() {
             design(json!({"road.class": "Z"})).to_string(),
             422,
             "road.class",
+        ),
+        (
+            "bad model",
+            "/api/evaluate",
+            design(json!({"hiirs.model": "quadratic"})).to_string(),
+            422,
+            "hiirs.model",
+        ),
+        (
+            "bad pinned model",
+            "/api/evaluate",
+            json!({"current": {}, "pinned": {"values": {"hiirs.model": 1}}}).to_string(),
+            422,
+            "hiirs.model",
         ),
         (
             "bad suspension",
