@@ -8,6 +8,9 @@ Writes a small front with `hiirs pareto --out` (unless --front is given), starts
 WebDriver HTTP API (the client of scripts/check-report.py, standard library only). Fails
 (exit 1, one message per problem) unless
 * the page loads and draws the indices, six plots and the front;
+* switching the HIIRS model to equivalent-linear changes J1, names the model and its
+  iterations over the indices and draws the struts' roll impedance; switching back restores
+  J1; the choice is greyed for the TS;
 * dragging the bore slider (D_c) changes J1 and the bounce acceleration PSD;
 * a bad value typed into the bore field shows the config's message next to it and leaves
   J1 as it was;
@@ -59,6 +62,9 @@ return {
   pinnedLines: document.querySelectorAll('#plot-bounce path.series[data-series="pinned"]').length,
   frontStatus: document.getElementById('front-status').textContent,
   boreError: err.hidden ? '' : err.textContent,
+  model: (document.querySelector('#current-model') || {textContent: ''}).textContent,
+  modelDisabled: document.getElementById('model').disabled,
+  rollLines: document.querySelectorAll('#plot-impedance path.series[data-series="current r"]').length,
   R: text('hiirs.external_resistance'), Dc: text('hiirs.cylinder_bore'), qm: text('hiirs.motor_displacement'),
   latencies: window.explorer ? window.explorer.latencies.slice() : [],
   height: Math.max(document.documentElement.scrollHeight, document.body.scrollHeight),
@@ -139,6 +145,10 @@ def run_checks(page, url, problems):
     d.call("POST", d.s("/url"), {"url": url})
     s0 = page.wait("the first drawing", lambda s: s["drawn"] >= 1 and s["plots"] >= 5 and s["points"] > 0)
 
+    # 0. The HIIRS model: equivalent-linear changes J1 and says so; linear restores it.
+    check_model_toggle(page, s0, problems)
+    s0 = page.state()
+
     # 1. Drag the bore slider: J1 and the bounce PSD change.
     page.drag('.field[data-key="hiirs.cylinder_bore"] input[type=range]', 25)
     s1 = page.wait("a redraw after the bore slider", lambda s: s["drawn"] > s0["drawn"] and s["Dc"] != s0["Dc"])
@@ -216,6 +226,25 @@ def run_checks(page, url, problems):
     page.wait("the passive limit on the front", lambda s: s["passive"] == 1, timeout=120)
     final = page.state()
     return final, entries_before + entries_after + page.logs()
+
+
+def check_model_toggle(page, s0, problems):
+    page.click('#model input[value="equivalent"]')
+    eq = page.wait("the equivalent-linear HIIRS", lambda s: s["drawn"] > s0["drawn"] and "equivalent" in s["model"])
+    if eq["j1"] == s0["j1"]:
+        problems.append(f"J1 did not change with the equivalent-linear model ({eq['j1']})")
+    if "iterations" not in eq["model"] or eq["rollLines"] != 1:
+        problems.append(f"the equivalent-linear result does not name its iterations or draw the roll impedance: {eq['model']!r}")
+    page.click('#model input[value="linear"]')
+    back = page.wait("the linear HIIRS again", lambda s: s["drawn"] > eq["drawn"] and "equivalent" not in s["model"])
+    if back["j1"] != s0["j1"] or back["rollLines"] != 0:
+        problems.append(f"back on the linear model J1 is {back['j1']}, was {s0['j1']}")
+    page.d.script("const s = document.getElementById('suspension'); s.value = 'ts'; s.dispatchEvent(new Event('change'));")
+    ts = page.wait("the TS design", lambda s: s["drawn"] > back["drawn"])
+    if not ts["modelDisabled"]:
+        problems.append("the HIIRS model stays enabled for the TS")
+    page.d.script("const s = document.getElementById('suspension'); s.value = 'hiirs'; s.dispatchEvent(new Event('change'));")
+    page.wait("the HIIRS design again", lambda s: s["drawn"] > ts["drawn"] and not s["modelDisabled"])
 
 
 def screenshot_full(page, path):

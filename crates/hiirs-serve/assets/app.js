@@ -8,8 +8,9 @@ const state = {
   setup: null,
   suspension: "hiirs",
   roadClass: null,     // "A".."H" or null (roughness of the base config)
+  model: "linear",     // the HIIRS's model: "linear" or "equivalent" (hiirs.model)
   values: {},          // committed (valid) values: key -> number
-  pinned: null,        // {suspension, roadClass, values}
+  pinned: null,        // {suspension, roadClass, model, values}
   seq: 0,              // latest request number
   drawn: 0,            // number of the request last drawn
   controller: null,
@@ -39,6 +40,7 @@ function designToHash() {
   const p = new URLSearchParams();
   p.set("s", state.suspension);
   if (state.roadClass) p.set("class", state.roadClass);
+  if (state.model !== state.setup.base.model) p.set("model", state.model);
   for (const f of state.setup.fields) {
     const v = state.values[f.key];
     if (v !== f.value) p.set(f.key, String(v));
@@ -46,6 +48,7 @@ function designToHash() {
   if (state.pinned) {
     p.set("pin.s", state.pinned.suspension);
     if (state.pinned.roadClass) p.set("pin.class", state.pinned.roadClass);
+    if (state.pinned.model !== state.setup.base.model) p.set("pin.model", state.pinned.model);
     for (const f of state.setup.fields) {
       const v = state.pinned.values[f.key];
       if (v !== f.value) p.set("pin." + f.key, String(v));
@@ -65,14 +68,18 @@ function designFromHash() {
     return values;
   };
   const names = state.setup.suspensions.map((s) => s.name);
+  const models = state.setup.models.map((m) => m.name);
+  const model = (t) => models.includes(t) ? t : state.setup.base.model;
   const s = p.get("s");
   state.suspension = names.includes(s) ? s : "hiirs";
   state.roadClass = p.get("class") || state.setup.base.road_class;
+  state.model = model(p.get("model"));
   state.values = read("");
   if (p.get("pin.s")) {
     state.pinned = {
       suspension: names.includes(p.get("pin.s")) ? p.get("pin.s") : "hiirs",
       roadClass: p.get("pin.class") || state.setup.base.road_class,
+      model: model(p.get("pin.model")),
       values: read("pin."),
     };
   }
@@ -80,10 +87,13 @@ function designFromHash() {
 function request(design) {
   const values = Object.assign({}, design.values);
   if (design.roadClass) values["road.class"] = design.roadClass;
+  // The HIIRS's model travels with every design: the comparison columns and the front's
+  // mark show the HIIRS by it even when the design is a TS or an ARB.
+  values["hiirs.model"] = design.model;
   return { suspension: design.suspension, values };
 }
 function current() {
-  return { suspension: state.suspension, roadClass: state.roadClass, values: state.values };
+  return { suspension: state.suspension, roadClass: state.roadClass, model: state.model, values: state.values };
 }
 
 // ---------- the panel ----------
@@ -144,6 +154,14 @@ function buildPanel() {
   rc.add(new Option("(roughness)", ""));
   for (const c of state.setup.road_classes) rc.add(new Option(c, c));
   rc.addEventListener("change", () => { state.roadClass = rc.value || null; evaluate(performance.now()); });
+  const choices = $("model-choices");
+  for (const m of state.setup.models) {
+    const label = document.createElement("label");
+    label.title = m.hint;
+    label.innerHTML = `<input type="radio" name="model" value="${m.name}"> ${m.label}`;
+    label.querySelector("input").addEventListener("change", () => { state.model = m.name; syncPanel(); evaluate(performance.now()); });
+    choices.appendChild(label);
+  }
 }
 function syncPanel() {
   for (const row of document.querySelectorAll(".field")) {
@@ -156,6 +174,10 @@ function syncPanel() {
   }
   $("suspension").value = state.suspension;
   $("road-class").value = state.roadClass || "";
+  for (const r of document.querySelectorAll('#model input[name="model"]')) r.checked = r.value === state.model;
+  $("model").disabled = state.suspension !== "hiirs";
+  const m = state.setup.models.find((x) => x.name === state.model);
+  $("model-hint").textContent = state.suspension === "hiirs" ? m.hint : "applies to the HIIRS only";
   $("unpin").disabled = !state.pinned;
 }
 function showError(key, message) {
@@ -229,9 +251,10 @@ function drawIndices() {
   const cur = state.last.current;
   const mine = cur.indices[cur.suspension];
   const label = (n) => state.setup.suspensions.find((s) => s.name === n).label;
+  const named = (res) => label(res.suspension) + (res.suspension === "hiirs" ? ", " + modelName(res) : "");
   const cols = [["TS", cur.indices.ts], ["ARB", cur.indices.arb]];
-  if (state.last.pinned) cols.push([`pinned (${label(state.last.pinned.suspension)})`, state.last.pinned.indices[state.last.pinned.suspension]]);
-  let head = `<tr><th>index</th><th>this design (${label(cur.suspension)})</th>`;
+  if (state.last.pinned) cols.push([`pinned (${named(state.last.pinned)})`, state.last.pinned.indices[state.last.pinned.suspension]]);
+  let head = `<tr><th>index</th><th id="current-model">this design (${named(cur)})</th>`;
   for (const [name] of cols) head += `<th>${name}</th><th>Δ vs ${name.split(" ")[0]}</th>`;
   $("indices").tHead.innerHTML = head + "</tr>";
   let rows = "";
@@ -247,6 +270,11 @@ function drawIndices() {
   }
   $("indices").tBodies[0].innerHTML = rows;
   $("pin-note").hidden = !!state.last.pinned;
+}
+
+// The model a HIIRS result was computed by, as the table's headers name it.
+function modelName(res) {
+  return res.model === "equivalent" ? `equivalent-linear, ${res.model_iterations} iterations` : "linear";
 }
 
 // ---------- charts ----------
@@ -341,9 +369,15 @@ const PLOTS = [
 ];
 function drawPlots() {
   const cur = state.last.current, pin = state.last.pinned;
-  for (const [id, title, unit, pick] of PLOTS) {
+  // The equivalent-linear motor sees the rectified flow, which has no linear spectrum (its
+  // rms is in J3): the page says so rather than drawing nothing.
+  const rectified = (res) => res && res.model === "equivalent";
+  for (const [id, title0, unit, pick] of PLOTS) {
     const series = [];
+    const flow = id === "plot-flow";
+    const title = flow && (rectified(cur) || rectified(pin)) ? "motor flow PSD (L, R; equivalent: rectified, none)" : title0;
     const add = (res, name, color, dash) => {
+      if (flow && rectified(res)) return;
       pick(res.spectra).forEach(([side, y], n) => {
         series.push({ x: res.spectra.frequency, y, color, dash: n ? (dash ? "2 3" : "5 2") : dash, name: name + side });
       });
@@ -352,9 +386,17 @@ function drawPlots() {
     if (pin) add(pin, "pinned", "#c0392b", "6 3");
     plotBox(id, lineChart({ title, xlabel: "frequency, Hz", ylabel: unit, series }), id.slice(5));
   }
-  const z = [{ x: cur.impedance.frequency, y: cur.impedance.magnitude, color: "#1f5fbf", name: "current |z|" }];
-  if (pin) z.push({ x: pin.impedance.frequency, y: pin.impedance.magnitude, color: "#c0392b", dash: "6 3", name: "pinned |z|" });
-  plotBox("plot-impedance", lineChart({ title: "strut impedance |F/v|", xlabel: "frequency, Hz", ylabel: "N·s/m", series: z }), "impedance");
+  // The equivalent-linear struts share the motor: one impedance per mode (bounce, roll).
+  const z = [];
+  const addZ = (res, name, color, dash) => {
+    const i = res.impedance, modal = !!i.roll_magnitude;
+    z.push({ x: i.frequency, y: i.magnitude, color, dash, name: name + (modal ? " b" : "") });
+    if (modal) z.push({ x: i.frequency, y: i.roll_magnitude, color, dash: dash ? "2 3" : "5 2", name: name + " r" });
+  };
+  addZ(cur, "current", "#1f5fbf", "");
+  if (pin) addZ(pin, "pinned", "#c0392b", "6 3");
+  const modes = z.length > (pin ? 2 : 1) ? " (b, r: bounce, roll)" : "";
+  plotBox("plot-impedance", lineChart({ title: "strut impedance |F/v|" + modes, xlabel: "frequency, Hz", ylabel: "N·s/m", series: z }), "impedance");
 }
 function draw() {
   drawIndices();
@@ -525,7 +567,7 @@ async function start() {
   $("unpin").onclick = () => { state.pinned = null; evaluate(performance.now()); };
   $("reset").onclick = () => {
     for (const f of state.setup.fields) { state.values[f.key] = f.value; clearError(f.key); }
-    state.roadClass = state.setup.base.road_class; syncPanel(); evaluate(performance.now());
+    state.roadClass = state.setup.base.road_class; state.model = state.setup.base.model; syncPanel(); evaluate(performance.now());
   };
   $("export").onclick = exportToml;
   $("run-front").onclick = runFront;

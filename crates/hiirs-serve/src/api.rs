@@ -236,7 +236,7 @@ const MODELS: [ModelInfo; 2] = [
     ModelInfo {
         name: "linear",
         label: "linear (paper)",
-        hint: "the paper's impedance chain (Table 2): each strut on its own, no rectifier",
+        hint: "the paper's impedance chain (Table 2): linear struts, one motor per side",
     },
     ModelInfo {
         name: "equivalent",
