@@ -20,7 +20,9 @@
 //!   velocities (the arcsine law, `E[sgn a sgn b] = (2/π) asin ρ`), with the memory of the
 //!   manifold network weighted by that correlation's decay;
 //! * the accumulators sit at the mean manifold pressures the rectification pumps them to
-//!   (their gas laws and the fluid volume conserved), empty and rigid below their pre-charge.
+//!   (their gas laws and the fluid volume conserved), their compliance weighted by the chance
+//!   that they hold oil; the suction manifold's mean stays above the onset of cavitation, and
+//!   the rectified pressure difference saturates there.
 
 use std::f64::consts::{FRAC_2_PI, PI};
 
@@ -402,22 +404,12 @@ impl EquivalentStrut {
             saturation: mean.saturation,
         };
         let path = |area: f64| chamber_path(h, area, compressibility);
-        // Coulomb gains (docs/model.md §10): the α terms of Stein's lemma with the
-        // correlation's decay at 1/τ_α = ω₀, and the cracking pressure at two valves.
         let rho = if c.shared_motor {
             stats.correlation.clamp(-1.0, 1.0)
         } else {
             0.0
         };
-        let d0 = manifolds.motor_resistance;
-        let d_alpha = manifolds.difference_per_flow(C64::new(omega0, 0.0)).re;
-        // α_jj(u) from 0 to 2/π; α_lr(u) from (2/π)√(1 − ρ²) to 2/π (equal RMS).
-        let mut alpha = FRAC_2_PI * (d0 - d_alpha);
-        if c.shared_motor {
-            let start = gaussian::signed_abs_gain(1.0, 1.0, rho);
-            alpha += FRAC_2_PI * d0 - (FRAC_2_PI - start) * d_alpha;
-        }
-        let coulomb = mean.saturation * a_s * alpha
+        let coulomb = mean.saturation * a_s * rectified_friction(&manifolds, omega0, rho, c)
             + 2.0 * c.cracking_pressure * gaussian::coulomb_gain(sigma);
         Ok(EquivalentStrut {
             piston_area: a1,
@@ -533,6 +525,21 @@ impl EquivalentStrut {
         let share = lorentzian_mean_square(tau, |s| self.manifolds.motor_share(s).norm_sqr());
         circuits * self.power_gain * (mean * mean + fluctuation * share)
     }
+}
+
+/// The Coulomb-like gain of the mean pressure difference per unit rectified flow
+/// (docs/model.md §10): Stein's α terms `Σ_k ∫ d(u) α_jk(u) du`, the correlations decaying at
+/// `1/τ_α = ω₀`: `α_jj(u)` from 0 to 2/π, and with the shared motor `α_lr(u)` from
+/// `(2/π)√(1 − ρ²)` to 2/π (equal RMS on both sides).
+fn rectified_friction(manifolds: &Manifolds, omega0: f64, rho: f64, c: &CircuitParams) -> f64 {
+    let d0 = manifolds.motor_resistance;
+    let d_alpha = manifolds.difference_per_flow(C64::new(omega0, 0.0)).re;
+    let mut alpha = FRAC_2_PI * (d0 - d_alpha);
+    if c.shared_motor {
+        let start = gaussian::signed_abs_gain(1.0, 1.0, rho);
+        alpha += FRAC_2_PI * d0 - (FRAC_2_PI - start) * d_alpha;
+    }
+    alpha
 }
 
 /// Variance of the rectified flow `A_s Σ|v|` of one circuit, m⁶/s²: `Var|v| = σ²(1 − 2/π)`
