@@ -238,6 +238,16 @@ pub struct ParetoArgs {
     /// Directory for the front, Table 8, the figures and the hypervolume (created if needed).
     #[arg(long, value_name = "DIR")]
     pub out: Option<PathBuf>,
+    /// Simulate the final front with the nonlinear model (`nonlinear`) on seeded roads and
+    /// report the front as it sees it: intervals, non-dominance, hypervolume.
+    #[arg(long, value_name = "MODEL", value_parser = PossibleValuesParser::new(["nonlinear"]))]
+    pub verify: Option<String>,
+    /// Seeded roads per design for --verify, from seed 2023 (≥ 2) [default: 8].
+    #[arg(long, value_name = "N", requires = "verify")]
+    pub seeds: Option<usize>,
+    /// Analysed record per seed for --verify, s (after simulation.warmup) [default: 60].
+    #[arg(long, value_name = "S", requires = "verify")]
+    pub duration: Option<f64>,
     /// Variables (HIIRS keys), bounds, seed, checkpoints and output.
     #[command(flatten)]
     pub search: SearchArgs,

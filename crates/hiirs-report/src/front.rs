@@ -5,6 +5,7 @@ use hiirs_spectra::{index_field, IndexField, ResponseSpectra};
 use hiirs_study::constraint::{constraint_list, total_violation};
 use hiirs_study::design::DesignPoint;
 use hiirs_study::front::{is_paper_case, Extreme, ParetoReport, PAPER_TABLE8};
+use hiirs_study::front_verify::{FrontVerification, VerifiedFront};
 use hiirs_study::{paper, StudyError};
 
 use crate::chart::{scatter3d, BarChart, Chart, Series, SeriesLabelPosition};
@@ -148,7 +149,9 @@ fn shortfall_line(report: &ParetoReport) -> Option<String> {
 /// Writes the results into `dir` and returns the file names:
 /// * `front.csv` (one row per front design: variables, indices, `violation` (its total
 ///   constraint violation, 0 when it meets them), `feasible` (`true`/`false`), seed) and
-///   `front.json` (the report as JSON, with `feasible` and `least_violation`);
+///   `front.json` (the report as JSON, with `feasible` and `least_violation`); with a
+///   `verification`, `front.csv` gains its nonlinear columns
+///   ([`crate::front_verify::csv_header`]) and `front.json` its `verification`;
 /// * `extremes.csv`: Table 8 (X1, X2, X3 with the paper's values);
 /// * `pareto_3d.svg` (Fig. 9), `pareto_j1_j2.svg`, `pareto_j1_j3.svg`, `pareto_j2_j3.svg`
 ///   (Fig. 10a–c);
@@ -161,8 +164,9 @@ pub fn write_outputs(
     out: &mut OutputDir,
     report: &ParetoReport,
     spectra: &[(String, ResponseSpectra)],
+    verification: Option<&FrontVerification>,
 ) -> Result<(), StudyError> {
-    write_front(out, report)?;
+    write_front(out, report, verification)?;
     write_projections(out, report)?;
     // Fig. 11a–c.
     response::write_all(out, spectra)?;
@@ -171,7 +175,11 @@ pub fn write_outputs(
 }
 
 /// `front.csv`, `front.json`, `extremes.csv`.
-fn write_front(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyError> {
+fn write_front(
+    out: &mut OutputDir,
+    report: &ParetoReport,
+    verification: Option<&FrontVerification>,
+) -> Result<(), StudyError> {
     let seed = report.settings.seed.to_string();
     let mut write = |name: &str, bytes: &[u8]| out.write(name, bytes);
     let keys: Vec<String> = report
@@ -184,19 +192,32 @@ fn write_front(out: &mut OutputDir, report: &ParetoReport) -> Result<(), StudyEr
         let mut h = keys.clone();
         h.extend(index_column_names().map(String::from));
         h.extend(["violation", "feasible", "seed"].map(String::from));
+        if verification.is_some() {
+            h.extend(crate::front_verify::csv_header());
+        }
         h
     }];
-    for p in &report.front {
+    for (i, p) in report.front.iter().enumerate() {
         let mut row: Vec<String> = p.design.iter().map(|&(_, v)| data_number(v)).collect();
         row.extend(index_values(&p.indices).map(data_number));
         let violation = total_violation(&report.settings.constraints, &p.indices);
         row.push(data_number(violation));
         row.push((violation <= 0.0).to_string());
         row.push(seed.clone());
+        if let Some(v) = verification {
+            row.extend(crate::front_verify::csv_cells(&v.designs[i]));
+        }
         rows.push(row);
     }
     write("front.csv", csv_rows(&rows)?.as_bytes())?;
-    write("front.json", crate::json_text(report)?.as_bytes())?;
+    let json = match verification {
+        Some(verification) => crate::json_text(&VerifiedFront {
+            report,
+            verification,
+        })?,
+        None => crate::json_text(report)?,
+    };
+    write("front.json", json.as_bytes())?;
     let (header, mut rows) = table8_rows(report);
     rows.insert(0, header);
     write("extremes.csv", csv_rows(&rows)?.as_bytes())?;

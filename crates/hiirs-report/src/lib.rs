@@ -29,6 +29,7 @@ pub mod csv_out;
 pub mod doc;
 pub mod format;
 pub mod front;
+pub mod front_verify;
 pub mod html;
 pub mod indices;
 pub mod markdown;

@@ -20,6 +20,7 @@ pub mod constraint;
 pub mod design;
 pub mod error;
 pub mod front;
+pub mod front_verify;
 pub mod index;
 pub mod indices_json;
 pub mod optimize;

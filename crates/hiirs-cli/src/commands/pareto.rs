@@ -1,8 +1,10 @@
-//! `hiirs pareto`: the NSGA-II front of the HIIRS (Table 8, Figs. 9–11).
+//! `hiirs pareto`: the NSGA-II front of the HIIRS (Table 8, Figs. 9–11); `--verify
+//! nonlinear` simulates the final front with the nonlinear model.
 
 use hiirs_report::output::OutputDir;
 use hiirs_study::constraint::parse_constraints;
 use hiirs_study::front::{self, extreme_spectra, ParetoSettings};
+use hiirs_study::front_verify::{self, VerifiedFront, VerifySettings};
 use hiirs_study::optimize::{check_sizes, variables_from_lists};
 use hiirs_study::SuspensionKind;
 
@@ -29,23 +31,55 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
         resume: s.resume.clone(),
         constraints: parse_constraints(&s.constraints)?,
     };
+    let verify = verify_settings(args);
+    if let Some(v) = &verify {
+        // The settings alone, before the search (the front's size is not known yet).
+        front_verify::check(&config, v, 1)?;
+    }
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
-    let report = {
+    let (report, verification) = {
         let bar = Bar::new(global.quiet);
-        front::run(&config, &settings, &bar)?
+        let report = front::run(&config, &settings, &bar)?;
+        let verification = verify
+            .map(|v| front_verify::verify(&config, &report, &v, &bar))
+            .transpose()?;
+        (report, verification)
     };
     if let Some(out) = &mut out {
         let spectra = extreme_spectra(&config, &report, 400)?;
-        hiirs_report::front::write_outputs(out, &report, &spectra)?;
+        hiirs_report::front::write_outputs(out, &report, &spectra, verification.as_ref())?;
         super::finish_and_list(out, global.quiet)?;
     }
-    if s.json {
-        print_json(&report)?;
-    } else {
-        print(&hiirs_report::front::render_table(&report))?;
+    match (&verification, s.json) {
+        (Some(verification), true) => print_json(&VerifiedFront {
+            report: &report,
+            verification,
+        })?,
+        (None, true) => print_json(&report)?,
+        (v, false) => {
+            let mut text = hiirs_report::front::render_table(&report);
+            if let Some(v) = v {
+                text.push_str(&hiirs_report::front_verify::render_verification(v));
+            }
+            print(&text)?
+        }
+    }
+    if let Some(e) = verification.as_ref().and_then(|v| v.failure()) {
+        return Err(e.into());
     }
     match report.feasibility.shortfall(&settings.constraints) {
         Some(e) => Err(e.into()),
         None => Ok(()),
     }
+}
+
+/// The verification asked for, with the defaults of what was not given.
+fn verify_settings(args: &ParetoArgs) -> Option<VerifySettings> {
+    args.verify.as_ref()?;
+    let defaults = VerifySettings::default();
+    Some(VerifySettings {
+        seeds: args.seeds.unwrap_or(defaults.seeds),
+        first_seed: defaults.first_seed,
+        duration: args.duration.unwrap_or(defaults.duration),
+    })
 }
