@@ -161,6 +161,17 @@ fn minimised(f: &Figures) -> Vec<f64> {
     vec![f.ride_comfort, f.road_holding, -f.harvested_power]
 }
 
+/// Per point, whether no other point dominates it (minimised objectives); `None`, a
+/// design whose simulation failed, is neither dominated nor dominating.
+fn non_dominated(points: &[Option<Vec<f64>>]) -> Vec<bool> {
+    (points.iter())
+        .map(|p| {
+            p.as_ref()
+                .is_some_and(|mine| !points.iter().flatten().any(|other| dominates(other, mine)))
+        })
+        .collect()
+}
+
 /// The hypervolume of `points` (minimised objectives) normalised by [`HYPERVOLUME_BOUNDS`].
 fn normalised_hypervolume(points: &[Vec<f64>]) -> Result<f64, StudyError> {
     Ok(hypervolume(points, &HYPERVOLUME_BOUNDS.reference())? / HYPERVOLUME_BOUNDS.volume())
@@ -282,11 +293,9 @@ pub fn verify(
         .iter()
         .map(|r| r.as_ref().ok().map(|n| minimised(&n.mean)))
         .collect();
-    let designs = (report.front.iter().zip(simulated).enumerate())
-        .map(|(i, (point, result))| {
-            let non_dominated = means[i].as_ref().is_some_and(|mine| {
-                !means.iter().flatten().any(|other| dominates(other, mine))
-            });
+    let flags = non_dominated(&means);
+    let designs = (report.front.iter().zip(simulated).zip(flags))
+        .map(|((point, result), non_dominated)| {
             let (nonlinear, failure) = match result {
                 Ok(n) => (Some(n), None),
                 Err(e) => (None, Some(e)),
@@ -325,4 +334,42 @@ pub struct VerifiedFront<'a> {
     pub report: &'a ParetoReport,
     /// The front as the nonlinear model sees it.
     pub verification: &'a FrontVerification,
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_dominated_or_failed_design_is_not_non_dominated() {
+        let p = |a: f64, b: f64, c: f64| Some(vec![a, b, c]);
+        let points = [
+            p(1.0, 2000.0, -10.0),
+            p(1.1, 2100.0, -9.0),  // worse than the first in all three
+            None,                  // failed
+            p(0.9, 2500.0, -5.0),  // better J1, worse J2 and J3
+            p(1.0, 2000.0, -10.0), // the first again: equal points do not dominate
+        ];
+        assert_eq!(non_dominated(&points), [true, false, false, true, true]);
+    }
+
+    #[test]
+    fn the_budget_names_the_count_further_above_its_default() {
+        let config = Config::default();
+        let s = |seeds, duration| VerifySettings {
+            seeds,
+            first_seed: 1,
+            duration,
+        };
+        assert!(check(&config, &s(8, 60.0), 2).is_ok());
+        let e = check(&config, &s(8, 60.0), 1000).unwrap_err();
+        assert!(
+            e.is_input() && e.to_string().starts_with("--seeds 8: "),
+            "{e}"
+        );
+        let e = check(&config, &s(2, 6000.0), 10).unwrap_err();
+        assert!(e.to_string().starts_with("--duration 6000: "), "{e}");
+        assert!(check(&config, &s(1, 60.0), 1).unwrap_err().is_input());
+        assert!(check(&config, &s(2, 0.1), 1).unwrap_err().is_input());
+    }
 }

@@ -166,7 +166,11 @@ fn check_sine_frequency(config: &Config, frequency: f64) -> Result<(), StudyErro
 
 /// A record must hold its whole input ([`InputSpec::minimum_duration`]); a shorter one
 /// gives indices of nothing.
-pub(crate) fn check_duration(duration: f64, input: &InputSpec, config: &Config) -> Result<(), StudyError> {
+pub(crate) fn check_duration(
+    duration: f64,
+    input: &InputSpec,
+    config: &Config,
+) -> Result<(), StudyError> {
     if !(duration.is_finite() && duration > 0.0) {
         return Err(StudyError::Input(format!(
             "--duration {duration}: expected a finite duration > 0 s"

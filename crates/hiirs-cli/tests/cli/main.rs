@@ -17,3 +17,4 @@ mod sensitivity;
 mod serve;
 mod simulate;
 mod sizes;
+mod verify;
