@@ -14,6 +14,8 @@
 //! reported as failed, with its reason, and takes no part in the non-dominance or the
 //! nonlinear hypervolume.
 
+use std::path::PathBuf;
+
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
 use hiirs_optim::dominance::dominates;
@@ -25,6 +27,7 @@ use serde::Serialize;
 
 use crate::design::{Design, DesignEvaluator};
 use crate::front::{ParetoReport, HYPERVOLUME_BOUNDS, OBJECTIVES};
+use crate::front_verify_store::{design_key, VerificationStore};
 use crate::progress::Progress;
 use crate::StudyError;
 
@@ -41,8 +44,9 @@ pub const CONFIDENCE: f64 = 0.95;
 /// use hiirs_study::front_verify::VerifySettings;
 /// let s = VerifySettings::default();
 /// assert_eq!((s.seeds, s.first_seed, s.duration), (8, 2023, 60.0));
+/// assert!(s.store.is_none());
 /// ```
-#[derive(Debug, Clone, Copy, PartialEq)]
+#[derive(Debug, Clone, PartialEq)]
 pub struct VerifySettings {
     /// Seeded roads per design (≥ 2, for an interval).
     pub seeds: usize,
@@ -50,6 +54,9 @@ pub struct VerifySettings {
     pub first_seed: u64,
     /// Analysed record per seed, s (after the config's `simulation.warmup`).
     pub duration: f64,
+    /// Where the finished designs are kept, so that a verification interrupted resumes
+    /// ([`crate::front_verify_store`]); none by default.
+    pub store: Option<PathBuf>,
 }
 
 impl Default for VerifySettings {
@@ -59,6 +66,7 @@ impl Default for VerifySettings {
             seeds: DEFAULT_SEEDS,
             first_seed: crate::DEFAULT_SEED,
             duration: DEFAULT_DURATION,
+            store: None,
         }
     }
 }
@@ -205,6 +213,9 @@ pub fn check(config: &Config, settings: &VerifySettings, designs: usize) -> Resu
         )));
     }
     crate::simulate::check_duration(settings.duration, &InputSpec::Road, config)?;
+    if let Some(path) = &settings.store {
+        hiirs_files::check_writable(path)?;
+    }
     config.simulation.validate()?;
     let s = scenario(config, settings);
     let runs = designs.max(1) as f64 * settings.seeds as f64;
@@ -230,6 +241,55 @@ pub fn check(config: &Config, settings: &VerifySettings, designs: usize) -> Resu
     Ok(())
 }
 
+/// One design over the seeds, or its stored figures: `Err` (outer) when the store cannot
+/// be written, `Ok(Err)` when its simulation failed, with the reason.
+fn simulate_design(
+    evaluator: &DesignEvaluator,
+    design: &Design,
+    settings: &VerifySettings,
+    store: Option<&VerificationStore>,
+    tick: &(dyn Fn(usize) + Sync),
+) -> Result<Result<NonlinearFigures, String>, StudyError> {
+    let c = match evaluator.config_of(design) {
+        Ok(c) => c,
+        Err(e) => return Ok(Err(e.to_string())),
+    };
+    let key = store.map(|_| design_key(&c, settings));
+    if let Some(found) = store.zip(key.as_deref()).and_then(|(s, k)| s.get(k)) {
+        tick(settings.seeds);
+        return Ok(Ok(found));
+    }
+    let options = CompareOptions {
+        seeds: settings.seeds,
+        first_seed: settings.first_seed,
+        duration: settings.duration,
+        tolerance: c.tolerance,
+    };
+    let suspension = c.suspension(SuspensionKind::Hiirs);
+    let r = match compare_one(
+        &c.vehicle,
+        &suspension,
+        &c.road,
+        &c.band,
+        &c.simulation,
+        &options,
+        Some(tick),
+    ) {
+        Ok(r) => r,
+        Err(e) => return Ok(Err(e.to_string())),
+    };
+    let figures = NonlinearFigures {
+        mean: r.nonlinear,
+        half_width: r.ci,
+        per_seed: r.per_seed,
+        worst_energy_residual: r.worst_energy_residual,
+    };
+    if let Some((s, k)) = store.zip(key.as_deref()) {
+        s.put(k, &figures)?;
+    }
+    Ok(Ok(figures))
+}
+
 /// Simulates every design of `report`'s front on `settings.seeds` seeded roads (designs
 /// and seeds in parallel) and returns the front as the nonlinear model sees it. Bad
 /// settings or a request beyond the budget are refused before any simulation ([`check`]);
@@ -252,43 +312,21 @@ pub fn verify(
 ) -> Result<FrontVerification, StudyError> {
     check(config, settings, report.front.len())?;
     let evaluator = DesignEvaluator::new(config, &[])?;
-    let options = CompareOptions {
-        seeds: settings.seeds,
-        first_seed: settings.first_seed,
-        duration: settings.duration,
-        tolerance: config.tolerance,
-    };
     progress.stage(
         "verifying the front nonlinearly",
         (report.front.len() * settings.seeds) as u64,
     );
     let tick = |n: usize| progress.advance(n as u64);
-    let simulated: Vec<Result<NonlinearFigures, String>> = report
+    let store = settings
+        .store
+        .as_deref()
+        .map(VerificationStore::open)
+        .transpose()?;
+    let simulated = report
         .front
         .par_iter()
-        .map(|point| {
-            let c = evaluator
-                .config_of(&point.design)
-                .map_err(|e| e.to_string())?;
-            let suspension = c.suspension(SuspensionKind::Hiirs);
-            let r = compare_one(
-                &c.vehicle,
-                &suspension,
-                &c.road,
-                &c.band,
-                &c.simulation,
-                &options,
-                Some(&tick),
-            )
-            .map_err(|e| e.to_string())?;
-            Ok(NonlinearFigures {
-                mean: r.nonlinear,
-                half_width: r.ci,
-                per_seed: r.per_seed,
-                worst_energy_residual: r.worst_energy_residual,
-            })
-        })
-        .collect();
+        .map(|point| simulate_design(&evaluator, &point.design, settings, store.as_ref(), &tick))
+        .collect::<Result<Vec<_>, StudyError>>()?;
     let means: Vec<Option<Vec<f64>>> = simulated
         .iter()
         .map(|r| r.as_ref().ok().map(|n| minimised(&n.mean)))
@@ -360,6 +398,7 @@ mod tests {
             seeds,
             first_seed: 1,
             duration,
+            store: None,
         };
         assert!(check(&config, &s(8, 60.0), 2).is_ok());
         let e = check(&config, &s(8, 60.0), 1000).unwrap_err();

@@ -21,6 +21,7 @@ pub mod design;
 pub mod error;
 pub mod front;
 pub mod front_verify;
+pub mod front_verify_store;
 pub mod index;
 pub mod indices_json;
 pub mod optimize;

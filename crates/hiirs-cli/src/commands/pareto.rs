@@ -5,6 +5,7 @@ use hiirs_report::output::OutputDir;
 use hiirs_study::constraint::parse_constraints;
 use hiirs_study::front::{self, extreme_spectra, ParetoSettings};
 use hiirs_study::front_verify::{self, VerifiedFront, VerifySettings};
+use hiirs_study::front_verify_store::store_path;
 use hiirs_study::optimize::{check_sizes, variables_from_lists};
 use hiirs_study::SuspensionKind;
 
@@ -31,7 +32,7 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
         resume: s.resume.clone(),
         constraints: parse_constraints(&s.constraints)?,
     };
-    let verify = verify_settings(args);
+    let verify = verify_settings(args, &settings);
     if let Some(v) = &verify {
         // The settings alone, before the search (the front's size is not known yet).
         front_verify::check(&config, v, 1)?;
@@ -41,7 +42,8 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
         let bar = Bar::new(global.quiet);
         let report = front::run(&config, &settings, &bar)?;
         let verification = verify
-            .map(|v| front_verify::verify(&config, &report, &v, &bar))
+            .as_ref()
+            .map(|v| front_verify::verify(&config, &report, v, &bar))
             .transpose()?;
         (report, verification)
     };
@@ -73,13 +75,17 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
     }
 }
 
-/// The verification asked for, with the defaults of what was not given.
-fn verify_settings(args: &ParetoArgs) -> Option<VerifySettings> {
+/// The verification asked for, with the defaults of what was not given; with a checkpoint,
+/// its finished designs are kept beside it (`FILE.verify.json`).
+fn verify_settings(args: &ParetoArgs, search: &ParetoSettings) -> Option<VerifySettings> {
     args.verify.as_ref()?;
     let defaults = VerifySettings::default();
     Some(VerifySettings {
         seeds: args.seeds.unwrap_or(defaults.seeds),
         first_seed: defaults.first_seed,
         duration: args.duration.unwrap_or(defaults.duration),
+        store: (search.checkpoint.as_ref())
+            .or(search.resume.as_ref())
+            .map(|p| store_path(p)),
     })
 }

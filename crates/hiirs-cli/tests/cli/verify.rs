@@ -171,3 +171,47 @@ fn bad_counts_are_refused_naming_the_option() {
     assert_input_error(&with(&["--duration", "5"]), "--verify");
     assert_input_error(&with(&["--verify", "linear"]), "--verify");
 }
+
+/// With a checkpoint, the finished designs are kept beside it: a resumed run takes them
+/// from there (the store is not rewritten, the verification is the same), other settings
+/// simulate anew (the store grows), and a damaged store is refused naming it.
+#[test]
+fn a_checkpointed_verification_resumes_from_its_store() {
+    let dir = tempfile::tempdir().unwrap();
+    let checkpoint = dir.path().join("front.ckpt");
+    let checkpoint = checkpoint.to_str().unwrap();
+    let store = dir.path().join("front.ckpt.verify.json");
+    let first = json(&tiny(&[], &["--checkpoint", checkpoint], None));
+    let stored = std::fs::read(&store).expect("the store is written");
+    let written = |p: &std::path::Path| std::fs::metadata(p).unwrap().modified().unwrap();
+    let before = written(&store);
+    let entries = |bytes: &[u8]| {
+        let v: serde_json::Value = serde_json::from_slice(bytes).unwrap();
+        v["designs"].as_object().unwrap().len()
+    };
+    let designs = first["verification"]["designs"].as_array().unwrap().len();
+    assert_eq!(entries(&stored), designs);
+    let resumed = json(&tiny(&[], &["--resume", checkpoint], None));
+    assert_eq!(resumed["verification"], first["verification"]);
+    // Every simulated design rewrites the store: the same time means none was simulated.
+    assert_eq!(written(&store), before, "the store was rewritten on resume");
+    // Three seeds are other settings: every design simulated again, and kept.
+    let mut three = TINY.to_vec();
+    three[8] = "3";
+    three.extend(["--duration", "5", "--json", "--resume", checkpoint]);
+    assert_eq!(
+        json(&super::helpers::hiirs(&three))["verification"]["seeds"],
+        3
+    );
+    assert_eq!(entries(&std::fs::read(&store).unwrap()), 2 * designs);
+    // A damaged store.
+    let text = String::from_utf8(std::fs::read(&store).unwrap()).unwrap();
+    std::fs::write(&store, text.replacen("\"mean\":[", "\"mean\":[9", 1)).unwrap();
+    let o = tiny(&[], &["--resume", checkpoint], None);
+    assert_eq!(o.status.code(), Some(2), "{}", stderr(&o));
+    assert!(
+        stderr(&o).contains("front.ckpt.verify.json"),
+        "{}",
+        stderr(&o)
+    );
+}
