@@ -97,6 +97,11 @@ impl Evaluator {
                 };
                 return Ok((strut, evaluation));
             }
+            if iteration == DAMPED_AFTER {
+                // A map this steep (a nearly locked strut's) throws the undamped
+                // combination about: start again from here with a small mixing parameter.
+                mixer = Anderson::damped(DAMPED_MIXING);
+            }
             stats = mixer.next(&stats, &next);
         }
         Err(SpectraError::FixedPointNotConverged {
@@ -228,6 +233,9 @@ fn relative_change(a: &StrutStatistics, b: &StrutStatistics) -> f64 {
 struct Anderson {
     /// The last iterates and residuals, oldest first.
     history: Vec<([f64; 3], [f64; 3])>,
+    /// Anderson's mixing parameter `β`: the combination is `x + βg − (ΔX + βΔG)γ`; also the
+    /// largest relaxation of the plain step.
+    mixing: f64,
     /// Relaxation of the plain step.
     relaxation: f64,
     /// Size of the last residual.
@@ -238,11 +246,17 @@ impl Default for Anderson {
     fn default() -> Self {
         Anderson {
             history: Vec::new(),
+            mixing: 1.0,
             relaxation: 1.0,
             last_residual: f64::INFINITY,
         }
     }
 }
+
+/// Iterations after which the fixed point restarts with a damped combination.
+const DAMPED_AFTER: usize = 40;
+/// The damped combination's mixing parameter.
+const DAMPED_MIXING: f64 = 0.05;
 
 /// Iterates Anderson's combination keeps.
 const ANDERSON_DEPTH: usize = 3;
@@ -250,6 +264,15 @@ const ANDERSON_DEPTH: usize = 3;
 const MIN_RELAXATION: f64 = 1.0 / 1024.0;
 
 impl Anderson {
+    /// A combination with mixing parameter `mixing` that never relaxes further.
+    fn damped(mixing: f64) -> Self {
+        Anderson {
+            mixing,
+            relaxation: mixing,
+            ..Anderson::default()
+        }
+    }
+
     fn next(&mut self, current: &StrutStatistics, mapped: &StrutStatistics) -> StrutStatistics {
         let x = coordinates(current);
         let fx = coordinates(mapped);
@@ -258,7 +281,7 @@ impl Anderson {
         if size > self.last_residual {
             self.relaxation = (self.relaxation * 0.5).max(MIN_RELAXATION);
         } else {
-            self.relaxation = (self.relaxation * 1.5).min(1.0);
+            self.relaxation = (self.relaxation * 1.5).min(self.mixing);
         }
         self.last_residual = size;
         self.history.push((x, g));
@@ -280,7 +303,7 @@ impl Anderson {
         }
     }
 
-    /// `x_k + g_k − (ΔX + ΔG) γ`, `γ` minimising `|g_k − ΔG γ|` (normal equations).
+    /// `x_k + β g_k − (ΔX + β ΔG) γ`, `γ` minimising `|g_k − ΔG γ|` (normal equations).
     fn combination(&self) -> Option<[f64; 3]> {
         let n = self.history.len();
         if n < 2 {
@@ -307,9 +330,9 @@ impl Anderson {
         let gamma = solve_small(a, b)?;
         let mut y = [0.0; 3];
         for d in 0..3 {
-            y[d] = xk[d] + gk[d];
+            y[d] = xk[d] + self.mixing * gk[d];
             for (i, (dx, dg)) in diffs.iter().enumerate() {
-                y[d] -= gamma[i] * (dx[d] + dg[d]);
+                y[d] -= gamma[i] * (dx[d] + self.mixing * dg[d]);
             }
         }
         Some(y)
