@@ -10,12 +10,10 @@
 use std::f64::consts::PI;
 
 use hiirs_model::{
-    CircuitParams, EquivalentStrut, HalfCar, HiirsParams, ModalResponse, OperatingPoint,
+    gaussian, CircuitParams, EquivalentStrut, HalfCar, HiirsParams, ModalResponse, OperatingPoint,
     SolverPath, StrutStatistics, Suspension, VehicleParams, C64,
 };
 use serde::{Deserialize, Serialize};
-
-use hiirs_model::gaussian;
 
 use crate::evaluate::{
     check_finite, indices_from_integrals, modal_densities, pressure_margin, COMPONENTS,
@@ -68,11 +66,7 @@ impl Evaluator {
         c: &CircuitParams,
     ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
         if !vehicle.is_symmetric() {
-            return Err(SpectraError::InvalidParameter {
-                name: "vehicle",
-                value: f64::NAN,
-                expected: "a left/right symmetric car for the equivalent-linear model",
-            });
+            return Err(SpectraError::AsymmetricCar);
         }
         c.validate()?;
         let linear = HalfCar::new(*vehicle, Suspension::Hiirs(*h))?;
@@ -117,11 +111,7 @@ impl Evaluator {
         car: &HalfCar,
     ) -> Result<(StrutStatistics, [f64; EXTENDED], usize), SpectraError> {
         if car.path() != SolverPath::Symmetric {
-            return Err(SpectraError::InvalidParameter {
-                name: "vehicle",
-                value: f64::NAN,
-                expected: "a left/right symmetric car for the equivalent-linear model",
-            });
+            return Err(SpectraError::AsymmetricCar);
         }
         let mut scale = [0; EXTENDED];
         for (i, s) in scale.iter_mut().enumerate() {

@@ -41,6 +41,12 @@ pub enum SpectraError {
         /// Evaluations spent.
         evaluations: usize,
     },
+    /// The equivalent-linear model asked of a car whose two sides differ (docs/model.md §10).
+    #[error(
+        "the equivalent-linear HIIRS model needs a left/right symmetric car: the vehicle.left.* \
+         and vehicle.right.* values differ (use hiirs.model = \"linear\" for this car)"
+    )]
+    AsymmetricCar,
     /// The equivalent-linear model's fixed point did not converge (docs/model.md §10).
     #[error(
         "the equivalent-linear model did not converge: after {iterations} iterations the strut \

@@ -107,9 +107,9 @@ impl StudyError {
 
 fn spectra_kind(e: &SpectraError) -> ErrorKind {
     match e {
-        SpectraError::InvalidParameter { .. } | SpectraError::AboveTyreEnvelope { .. } => {
-            ErrorKind::Input
-        }
+        SpectraError::InvalidParameter { .. }
+        | SpectraError::AboveTyreEnvelope { .. }
+        | SpectraError::AsymmetricCar => ErrorKind::Input,
         _ => ErrorKind::Numerical,
     }
 }

@@ -357,3 +357,24 @@ fn pareto_evaluates_with_the_equivalent_model() {
     }
     assert_ne!(linear["front"], equivalent["front"]);
 }
+
+/// The equivalent model needs a symmetric car: an asymmetric one is refused in one line that
+/// says so and names the way out, while the linear model evaluates it.
+#[test]
+fn an_asymmetric_car_is_refused_by_the_equivalent_model_only() {
+    let asymmetric = "vehicle.left.spring_stiffness=30000";
+    assert_input_error(
+        &[
+            "evaluate",
+            "--suspension",
+            "hiirs",
+            "--model",
+            "equivalent",
+            "--set",
+            asymmetric,
+        ],
+        "vehicle.left.* and vehicle.right.* values differ",
+    );
+    let o = hiirs(&["evaluate", "--suspension", "hiirs", "--set", asymmetric]);
+    assert!(o.status.success(), "{}", stderr(&o));
+}
