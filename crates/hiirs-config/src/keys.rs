@@ -88,8 +88,8 @@ pub const MODEL_EXPECTED: &str =
 
 static KEYS: std::sync::OnceLock<Vec<KeySpec>> = std::sync::OnceLock::new();
 
-/// Every numeric key, in the order `hiirs config` prints them. (`road.class` is the one
-/// text key, an alternative to `road.roughness`.)
+/// Every numeric key, in the order `hiirs config` prints them. (The text keys are beside them:
+/// `road.class`, an alternative to `road.roughness`; `anti_roll_bar.geometry`; `hiirs.model`.)
 pub fn keys() -> &'static [KeySpec] {
     KEYS.get_or_init(|| {
         let mut k = vec![
