@@ -27,24 +27,11 @@ use hiirs_model::{HalfCar, HiirsParams, Suspension, VehicleParams};
 use hiirs_sim::compare::student_t975;
 use hiirs_sim::{simulate, InputSpec, NonlinearParams, Scenario};
 use hiirs_spectra::{Band, Evaluator, Indices, RoadParams};
-use rand::seq::SliceRandom;
-use rand::{Rng, SeedableRng};
 use rayon::prelude::*;
 
-/// Table 3 of the paper: key, lower, upper (SI units). A copy of
-/// `hiirs_study::paper::TABLE3` (crates/hiirs-study/src/paper.rs), which hiirs-sim cannot
-/// depend on (hiirs-study depends on it).
-const TABLE3: [(&str, f64, f64); 9] = [
-    ("hp_precharge_pressure", 1e5, 3e6),
-    ("hp_precharge_volume", 1e-4, 1e-3),
-    ("lp_precharge_pressure", 1e5, 3e6),
-    ("lp_precharge_volume", 1e-4, 1e-3),
-    ("external_resistance", 0.5, 300.0),
-    ("cylinder_bore", 0.01, 0.07),
-    ("motor_displacement", 5e-6, 1e-4),
-    ("pipe_diameter", 0.01, 0.03),
-    ("system_pressure", 1e5, 3e6),
-];
+#[path = "table3/mod.rs"]
+mod table3;
+use table3::{design, unit_points};
 
 /// The first road seed (that of `hiirs simulate`).
 const FIRST_ROAD_SEED: u64 = 2023;
@@ -170,46 +157,10 @@ fn seconds(flag: &str, value: &str, least: f64) -> Result<f64, String> {
 
 /// The designs of a sample.
 fn designs(sample: &Sample) -> Vec<HiirsParams> {
-    unit_points(sample).iter().map(design).collect()
-}
-
-/// A Latin hypercube in the unit cube of Table 3, in `margin_study`'s draw order: in each
-/// dimension every one of the `n` strata holds one point.
-fn unit_points(sample: &Sample) -> Vec<[f64; 9]> {
-    let n = sample.designs;
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(sample.seed);
-    let mut strata: Vec<Vec<usize>> = (0..9).map(|_| (0..n).collect()).collect();
-    for s in &mut strata {
-        s.shuffle(&mut rng);
-    }
-    (0..n)
-        .map(|k| std::array::from_fn(|d| (strata[d][k] as f64 + rng.random::<f64>()) / n as f64))
+    unit_points(sample.designs, sample.seed)
+        .iter()
+        .map(design)
         .collect()
-}
-
-/// The design at the unit-cube point `u`: pressures uniform, the other ranges log-uniform.
-fn design(u: &[f64; 9]) -> HiirsParams {
-    let x: [f64; 9] = std::array::from_fn(|d| {
-        let (key, lo, hi) = TABLE3[d];
-        if key.ends_with("pressure") {
-            lo + u[d] * (hi - lo)
-        } else {
-            (lo.ln() + u[d] * (hi.ln() - lo.ln())).exp()
-        }
-    });
-    HiirsParams {
-        // A gas accumulator is pre-charged below the pressure it works at.
-        hp_precharge_pressure: x[0].min(0.9 * x[8]),
-        hp_precharge_volume: x[1],
-        lp_precharge_pressure: x[2].min(0.9 * x[8]),
-        lp_precharge_volume: x[3],
-        external_resistance: x[4],
-        cylinder_bore: x[5],
-        motor_displacement: x[6],
-        pipe_diameter: x[7],
-        system_pressure: x[8],
-        ..HiirsParams::default()
-    }
 }
 
 /// The nine Table 3 values of a design, in Table 3 order.
@@ -841,6 +792,7 @@ fn print_go_no_go_row(model: &str, label: &str, members: &[(usize, f64)]) {
 
 #[cfg(test)]
 mod tests {
+    use super::table3::TABLE3;
     use super::*;
 
     fn options(designs: usize) -> Options {
@@ -859,7 +811,7 @@ mod tests {
     #[test]
     fn every_stratum_of_every_range_holds_one_design() {
         let sample = options(17).sample;
-        let points = unit_points(&sample);
+        let points = unit_points(sample.designs, sample.seed);
         for d in 0..9 {
             let mut strata: Vec<usize> = points.iter().map(|u| (u[d] * 17.0) as usize).collect();
             strata.sort_unstable();

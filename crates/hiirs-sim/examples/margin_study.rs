@@ -7,71 +7,25 @@
 //! `cargo run --release -p hiirs-sim --example margin_study -- [designs] [seconds] [seed]`
 //! prints a Markdown table (used in `docs/nonlinear.md`).
 
-use hiirs_model::{HalfCar, HiirsParams, Suspension, VehicleParams};
+use hiirs_model::{HalfCar, Suspension, VehicleParams};
 use hiirs_sim::{simulate, InputSpec, Scenario};
 use hiirs_spectra::{Band, Evaluator, RoadParams};
-use rand::seq::SliceRandom;
-use rand::{Rng, SeedableRng};
 
-/// Table 3 of the paper: key, lower, upper.
-const TABLE3: [(&str, f64, f64); 9] = [
-    ("hp_precharge_pressure", 1e5, 3e6),
-    ("hp_precharge_volume", 1e-4, 1e-3),
-    ("lp_precharge_pressure", 1e5, 3e6),
-    ("lp_precharge_volume", 1e-4, 1e-3),
-    ("external_resistance", 0.5, 300.0),
-    ("cylinder_bore", 0.01, 0.07),
-    ("motor_displacement", 5e-6, 1e-4),
-    ("pipe_diameter", 0.01, 0.03),
-    ("system_pressure", 1e5, 3e6),
-];
-
-fn design(u: &[f64; 9]) -> HiirsParams {
-    let x: Vec<f64> = TABLE3
-        .iter()
-        .zip(u)
-        .map(|((key, lo, hi), u)| {
-            if key.ends_with("pressure") {
-                lo + u * (hi - lo)
-            } else {
-                (lo.ln() + u * (hi.ln() - lo.ln())).exp()
-            }
-        })
-        .collect();
-    HiirsParams {
-        // A gas accumulator is pre-charged below the pressure it works at.
-        hp_precharge_pressure: x[0].min(0.9 * x[8]),
-        hp_precharge_volume: x[1],
-        lp_precharge_pressure: x[2].min(0.9 * x[8]),
-        lp_precharge_volume: x[3],
-        external_resistance: x[4],
-        cylinder_bore: x[5],
-        motor_displacement: x[6],
-        pipe_diameter: x[7],
-        system_pressure: x[8],
-        ..HiirsParams::default()
-    }
-}
+#[path = "table3/mod.rs"]
+mod table3;
+use table3::{design, unit_points};
 
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let n: usize = args.first().map_or(15, |a| a.parse().unwrap());
     let seconds: f64 = args.get(1).map_or(20.0, |a| a.parse().unwrap());
     let seed: u64 = args.get(2).map_or(13, |a| a.parse().unwrap());
-    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-    let mut strata: Vec<Vec<usize>> = (0..9).map(|_| (0..n).collect()).collect();
-    for s in &mut strata {
-        s.shuffle(&mut rng);
-    }
+    let points = unit_points(n, seed);
     let evaluator = Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap();
     println!("| # | P, MPa | D_c, mm | q_m, cm³ | R, Ω | d_p, mm | P_ph / P_pl, MPa | σ max (lin.), MPa | margin, MPa | cavitating (nonlin., worst chamber), % | min p (nonlin.), kPa | J1 lin / nonlin |");
     println!("|---|---|---|---|---|---|---|---|---|---|---|---|");
-    for k in 0..n {
-        let mut u = [0.0; 9];
-        for (d, s) in strata.iter().enumerate() {
-            u[d] = (s[k] as f64 + rng.random::<f64>()) / n as f64;
-        }
-        let h = design(&u);
+    for (k, u) in points.iter().enumerate() {
+        let h = design(u);
         let car = HalfCar::new(VehicleParams::default(), Suspension::Hiirs(h)).unwrap();
         let lin = evaluator.evaluate(&car).unwrap();
         let sigma = lin.chamber_pressure_rms.iter().copied().fold(0.0, f64::max);

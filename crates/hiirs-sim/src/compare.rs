@@ -36,7 +36,8 @@ impl Figures {
         }
     }
 
-    fn to_array(self) -> [f64; 5] {
+    /// The five figures `[J1, J2, J3, bounce, roll]`.
+    pub fn to_array(self) -> [f64; 5] {
         [
             self.ride_comfort,
             self.road_holding,
@@ -46,7 +47,8 @@ impl Figures {
         ]
     }
 
-    fn from_array(a: [f64; 5]) -> Self {
+    /// The figures of `[J1, J2, J3, bounce, roll]`.
+    pub fn from_array(a: [f64; 5]) -> Self {
         Figures {
             ride_comfort: a[0],
             road_holding: a[1],

@@ -44,26 +44,6 @@ pub fn store_path(checkpoint: &Path) -> PathBuf {
 /// Figures as the five numbers J1, J2, J3, bounce, roll.
 type Stored = [f64; 5];
 
-fn to_stored(f: &Figures) -> Stored {
-    [
-        f.ride_comfort,
-        f.road_holding,
-        f.harvested_power,
-        f.bounce_acceleration,
-        f.roll_acceleration,
-    ]
-}
-
-fn from_stored(a: &Stored) -> Figures {
-    Figures {
-        ride_comfort: a[0],
-        road_holding: a[1],
-        harvested_power: a[2],
-        bounce_acceleration: a[3],
-        roll_acceleration: a[4],
-    }
-}
-
 /// One design's stored figures.
 #[derive(Debug, Clone, Serialize, Deserialize)]
 struct Entry {
@@ -76,18 +56,23 @@ struct Entry {
 impl Entry {
     fn of(n: &NonlinearFigures) -> Self {
         Entry {
-            mean: to_stored(&n.mean),
-            half_width: to_stored(&n.half_width),
-            per_seed: n.per_seed.iter().map(to_stored).collect(),
+            mean: n.mean.to_array(),
+            half_width: n.half_width.to_array(),
+            per_seed: n.per_seed.iter().map(|f| f.to_array()).collect(),
             worst_energy_residual: n.worst_energy_residual,
         }
     }
 
     fn figures(&self) -> NonlinearFigures {
         NonlinearFigures {
-            mean: from_stored(&self.mean),
-            half_width: from_stored(&self.half_width),
-            per_seed: self.per_seed.iter().map(from_stored).collect(),
+            mean: Figures::from_array(self.mean),
+            half_width: Figures::from_array(self.half_width),
+            per_seed: self
+                .per_seed
+                .iter()
+                .copied()
+                .map(Figures::from_array)
+                .collect(),
             worst_energy_residual: self.worst_energy_residual,
         }
     }
