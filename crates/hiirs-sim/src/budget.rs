@@ -5,8 +5,8 @@
 //! Limits (documented in `docs/nonlinear.md`): [`MAX_MEMORY_BYTES`] of time histories and
 //! road profile held at once, and [`MAX_STEPS`] integrator steps in one request. The
 //! paper's study (60 s records at 512 Hz) needs about 3·10⁵ steps and 30 MB; an hour of
-//! simulation at 512 Hz is estimated at 3·10⁷ steps (at most some 5 minutes on one core)
-//! and 1 GB.
+//! simulation at 512 Hz is estimated at 2.2·10⁷ steps (about a minute on one core) and
+//! 1 GB.
 
 use crate::{InputSpec, Scenario, SimError};
 use hiirs_model::Suspension;
@@ -14,9 +14,10 @@ use std::f64::consts::PI;
 
 /// Largest memory one simulation may hold, bytes (2 GiB).
 pub const MAX_MEMORY_BYTES: f64 = 2.0 * 1024.0 * 1024.0 * 1024.0;
-/// Largest number of integrator steps one request may need (10⁸: some 20 minutes of
-/// computing at the measured 10⁵ attempted steps per second of the BDF on the HIIRS road).
-pub const MAX_STEPS: f64 = 1e8;
+/// Largest number of integrator steps one request may need (4·10⁸: some 20 minutes of one
+/// core at the measured 4·10⁵ attempted steps per second on the HIIRS road, 282,864 steps
+/// of the default 66 s road in 0.7 s; on all cores a request takes a fraction of that).
+pub const MAX_STEPS: f64 = 4e8;
 
 /// Steps per output sample at the defaults, an upper bound. Measured on the 66 s road at
 /// 512 Hz, attempted steps (accepted + rejected): with the explicit method 7.4 per sample
@@ -78,8 +79,10 @@ fn warmup(s: &Scenario) -> f64 {
 pub fn estimate(s: &Scenario) -> Estimate {
     let nl = &s.nonlinear;
     let total_time = warmup(s) + s.duration;
-    let rates = rate_terms(s);
-    let steps = total_time * rates.iter().map(|r| r.1).sum::<f64>();
+    // The step size is set by the most demanding of the resolutions (the records, the
+    // fluid, a fast input), not by their sum: each bound alone bounds the step count.
+    let rate = rate_terms(s).iter().map(|r| r.1).fold(0.0, f64::max);
+    let steps = total_time * rate;
     let road = if matches!(s.input, InputSpec::Road) {
         s.duration * nl.road_rate * ROAD_BYTES_PER_SAMPLE
     } else {
@@ -92,7 +95,8 @@ pub fn estimate(s: &Scenario) -> Estimate {
     }
 }
 
-/// The step rates (steps per simulated second) and the key each comes from.
+/// The step rates (steps per simulated second) each resolution needs, and the key each
+/// comes from.
 fn rate_terms(s: &Scenario) -> [(&'static str, f64); 3] {
     let sine = match s.input {
         InputSpec::Sine { frequency, .. } => frequency,
@@ -156,7 +160,7 @@ pub fn check(s: &Scenario, runs: usize, concurrent: usize) -> Result<Estimate, S
                 "with this {rate_key} the simulation needs about {steps:.1e} integrator \
                  steps{runs_text}"
             ),
-            limit: format!("{MAX_STEPS:.0e} steps (some 20 minutes of computing)"),
+            limit: format!("{MAX_STEPS:.0e} steps (some 20 minutes of one core)"),
         });
     }
     Ok(e)

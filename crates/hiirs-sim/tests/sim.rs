@@ -386,12 +386,14 @@ mod resource_bounds {
         // Above the records' Nyquist frequency, before any step is counted.
         let e = simulate(&hiirs(sine), None).unwrap_err().to_string();
         assert!(e.contains("frequency") && e.contains("Nyquist"), "{e}");
-        let mut s = hiirs(InputSpec::Road);
-        if let Suspension::Hiirs(h) = &mut s.suspension {
-            h.bulk_modulus = 1e15;
+        // A fluid some 3·10⁸ times stiffer than oil (1e15 Pa still integrates, in 10⁶ steps).
+        match simulate(&stiff_hiirs(1e17), None) {
+            Err(e) => {
+                let e = e.to_string();
+                assert!(e.contains("hiirs.bulk_modulus") && !e.contains('\n'), "{e}");
+            }
+            Ok(_) => panic!("an absurdly stiff fluid ran"),
         }
-        let e = simulate(&s, None).unwrap_err().to_string();
-        assert!(e.contains("hiirs.bulk_modulus") && !e.contains('\n'), "{e}");
     }
 
     #[test]
@@ -420,18 +422,40 @@ mod resource_bounds {
     #[test]
     fn the_step_estimate_bounds_the_measured_steps() {
         // An upper bound of the work, within a factor of a few (not a timing test: steps are
-        // counted by the integrator).
-        let mut s = hiirs(InputSpec::Road);
-        s.duration = 2.0;
-        s.nonlinear.warmup = 0.5;
-        let r = simulate(&s, None).unwrap();
-        let e = estimate(&s);
-        let steps = (r.stats.steps + r.stats.rejected) as f64;
-        assert!(
-            e.steps >= steps && e.steps < 5.0 * steps,
-            "{} vs {steps}",
-            e.steps
+        // counted by the integrator), where the records set the step (the default fluid, the
+        // TS) and where the fluid does (a stiff oil, whose mode the estimate takes alone).
+        let ts = Scenario::new(
+            VehicleParams::default(),
+            Suspension::Traditional(TraditionalParams::default()),
+            InputSpec::Road,
         );
+        for (s, within) in [
+            (hiirs(InputSpec::Road), 5.0),
+            (ts, 8.0),
+            (stiff_hiirs(3e10), 5.0),
+            (stiff_hiirs(1e12), 15.0),
+        ] {
+            let mut s = s;
+            s.duration = 2.0;
+            s.nonlinear.warmup = 0.5;
+            let r = simulate(&s, None).unwrap();
+            let e = estimate(&s);
+            let steps = (r.stats.steps + r.stats.rejected) as f64;
+            assert!(
+                e.steps >= steps && e.steps < within * steps,
+                "{:?}: {} vs {steps}",
+                s.suspension,
+                e.steps
+            );
+        }
+    }
+
+    fn stiff_hiirs(bulk_modulus: f64) -> Scenario {
+        let mut s = hiirs(InputSpec::Road);
+        if let Suspension::Hiirs(h) = &mut s.suspension {
+            h.bulk_modulus = bulk_modulus;
+        }
+        s
     }
 }
 

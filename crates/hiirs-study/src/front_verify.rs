@@ -231,7 +231,7 @@ pub fn check(config: &Config, settings: &VerifySettings, designs: usize) -> Resu
         return Err(StudyError::Input(format!(
             "{named}: verifying {designs} front design(s) on {} seed(s) of {} s needs about \
              {steps:.1e} integrator steps, above the limit of {:.0e} steps (some 20 minutes \
-             of computing); lower --seeds or --duration",
+             of one core); lower --seeds or --duration",
             settings.seeds,
             settings.duration,
             hiirs_sim::budget::MAX_STEPS
