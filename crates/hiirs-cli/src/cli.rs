@@ -75,6 +75,18 @@ pub enum Command {
     /// A live design explorer in the browser: sliders, indices, spectra, fronts, sensitivity
     /// (a local web server; loopback only unless --host says otherwise).
     Serve(ServeArgs),
+    /// Export the nonlinear HIIRS as FMI 2.0 co-simulation FMUs for other simulators:
+    /// hiirs-struts (the hydraulics, struts moved by the host) and hiirs-halfcar (the car on
+    /// the host's road), with this configuration's values as start values.
+    Fmu(FmuArgs),
+}
+
+/// `hiirs fmu`.
+#[derive(Debug, Args)]
+pub struct FmuArgs {
+    /// Output directory (created if needed): hiirs-struts.fmu and hiirs-halfcar.fmu.
+    #[arg(long, value_name = "DIR")]
+    pub out: PathBuf,
 }
 
 /// `hiirs serve`.

@@ -4,6 +4,7 @@ pub mod bound;
 pub mod calibrate;
 pub mod config;
 pub mod evaluate;
+pub mod fmu;
 pub mod optimize;
 pub mod pareto;
 pub mod reproduce;
@@ -37,6 +38,7 @@ pub fn dispatch(cli: &Cli) -> Outcome {
         Command::Calibrate(args) => calibrate::run(g, args),
         Command::Serve(args) => serve::run(g, args),
         Command::Bound(args) => bound::run(g, args),
+        Command::Fmu(args) => fmu::run(g, args),
     }
 }
 

@@ -1,0 +1,476 @@
+//! One FMU instance's simulation, free of the C API: parameters as a [`Config`] checked by
+//! its own validation, the inputs, the state of the nonlinear model of hiirs-sim and the
+//! communication step, integrated by hiirs-sim's integrator with the settings `hiirs simulate`
+//! uses.
+//!
+//! Between two communication points each input `u` is extrapolated from the point `t`:
+//! `u(τ) = u + u̇ (τ − t)`, with `u̇` the derivative the host set
+//! (`fmi2SetRealInputDerivatives`, `canInterpolateInputs`); a position whose derivative the
+//! host did not set moves with the velocity input instead (so a host that sends positions and
+//! velocities alone gets a consistent first-order hold), a velocity without one is held.
+//!
+//! How the host's motions enter the model of hiirs-sim without a change to it:
+//! * **struts**: the model's mechanical states are overwritten, at every evaluation, with the
+//!   wheel displacement and velocity that give each strut the host's compression (the
+//!   geometry `g_j·y` of docs/model.md §1 with the body at rest); the mechanical derivatives
+//!   are zeroed. The hydraulics read the struts' strokes only.
+//! * **half-car**: the model is built on a flat road and the host's road is added where the road
+//!   enters the equations, the tire force `k_t(y_w − ξ) + c_t(ẏ_w − ξ̇)` (Eq. 22, linear in
+//!   `ξ`, `ξ̇`): `+(k_t ξ + c_t ξ̇)/m_w` on each wheel's acceleration, `−(k_t ξ + c_t ξ̇)` on
+//!   the tire load.
+
+use hiirs_config::{Config, ConfigError};
+use hiirs_model::Suspension;
+use hiirs_sim::integrate::{integrate, Ode, Settings};
+use hiirs_sim::model::{Aux, HIIRS_STATES, MECHANICAL_STATES};
+use hiirs_sim::simulate::EXPLICIT_STEP_FLOOR;
+use hiirs_sim::{Excitation, System};
+use hiirs_spectra::synthesis::{RoadInput, Tracks};
+
+use crate::variables::{Causality, Input, Model, Output, Role, Variable};
+
+/// Number of inputs (the half-car has no load input; its slot stays unused).
+pub const INPUTS: usize = 5;
+
+/// Largest number of states (one motor per side).
+const MAX_STATES: usize = HIIRS_STATES + 5;
+
+/// One instance's model and values.
+#[derive(Debug, Clone)]
+pub struct Slave {
+    model: Model,
+    config: Config,
+    inputs: [f64; INPUTS],
+    /// The inputs' derivatives, where the host set them.
+    slopes: [Option<f64>; INPUTS],
+    /// The host's relative tolerance (`fmi2SetupExperiment`), if it gave one.
+    tolerance: Option<f64>,
+    time: f64,
+    /// The communication point the inputs hold at (they are extrapolated from it).
+    inputs_time: f64,
+    running: Option<Running>,
+}
+
+/// The model once initialised.
+#[derive(Debug, Clone)]
+struct Running {
+    system: System,
+    /// The load the system was built with (struts).
+    load: f64,
+    state: Vec<f64>,
+    settings: Settings,
+}
+
+/// The host's motions over one step, as the model reads them.
+#[derive(Debug, Clone, Copy)]
+struct Drive {
+    model: Model,
+    t0: f64,
+    position: [f64; 2],
+    position_rate: [f64; 2],
+    velocity: [f64; 2],
+    velocity_rate: [f64; 2],
+    /// Tire stiffness, damping and `1/m_w` of each side (half-car).
+    tire: [[f64; 3]; 2],
+}
+
+impl Drive {
+    /// Position and velocity of both sides at `t`.
+    fn at(&self, t: f64) -> ([f64; 2], [f64; 2]) {
+        let dt = t - self.t0;
+        let mut p = [0.0; 2];
+        let mut v = [0.0; 2];
+        for j in 0..2 {
+            p[j] = self.position[j] + self.position_rate[j] * dt;
+            v[j] = self.velocity[j] + self.velocity_rate[j] * dt;
+        }
+        (p, v)
+    }
+
+    /// The struts' model state: `y` with the wheels at the strokes, the body at rest.
+    fn strut_state(&self, t: f64, y: &[f64], z: &mut [f64]) {
+        let (p, v) = self.at(t);
+        z.copy_from_slice(y);
+        z[..MECHANICAL_STATES].copy_from_slice(&[p[0], p[1], 0.0, 0.0, v[0], v[1], 0.0, 0.0]);
+    }
+
+    /// The tire forces of the road at `t` beyond those of the flat road, N (upwards on the
+    /// wheels).
+    fn road_forces(&self, t: f64) -> [f64; 2] {
+        let (p, v) = self.at(t);
+        [0, 1].map(|j| self.tire[j][0] * p[j] + self.tire[j][1] * v[j])
+    }
+}
+
+/// The system driven by the host's motions.
+struct Driven<'a> {
+    system: &'a System,
+    drive: Drive,
+}
+
+impl Ode for Driven<'_> {
+    fn dim(&self) -> usize {
+        self.system.dim()
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) {
+        match self.drive.model {
+            Model::Struts => {
+                let mut z = [0.0; MAX_STATES];
+                let z = &mut z[..y.len()];
+                self.drive.strut_state(t, y, z);
+                self.system.rhs(t, z, dy);
+                dy[..MECHANICAL_STATES].fill(0.0);
+            }
+            Model::HalfCar => {
+                self.system.rhs(t, y, dy);
+                let f = self.drive.road_forces(t);
+                for j in 0..2 {
+                    dy[4 + j] += f[j] * self.drive.tire[j][2];
+                }
+            }
+        }
+    }
+
+    fn jacobian_pattern(&self) -> Option<Vec<Vec<usize>>> {
+        self.system.jacobian_pattern()
+    }
+}
+
+/// The relative-tolerance range hiirs-sim accepts (`simulation.relative_tolerance`).
+const TOLERANCE_RANGE: (f64, f64) = (1e-10, 1e-1);
+
+impl Slave {
+    /// An instance of `model` with the parameters of `config` and the inputs at their starts.
+    pub fn new(model: Model, config: Config) -> Self {
+        let mut inputs = [0.0; INPUTS];
+        inputs[Input::LoadResistance.index()] = config.hiirs.external_resistance;
+        Slave {
+            model,
+            config,
+            inputs,
+            slopes: [None; INPUTS],
+            tolerance: None,
+            time: 0.0,
+            inputs_time: 0.0,
+            running: None,
+        }
+    }
+
+    /// The model.
+    pub fn model(&self) -> Model {
+        self.model
+    }
+
+    /// The current parameters.
+    pub fn config(&self) -> &Config {
+        &self.config
+    }
+
+    /// The communication time reached, s.
+    pub fn time(&self) -> f64 {
+        self.time
+    }
+
+    /// Whether the model is initialised (built and at its initial state).
+    pub fn is_running(&self) -> bool {
+        self.running.is_some()
+    }
+
+    /// Start time and the host's relative tolerance (`fmi2SetupExperiment`).
+    pub fn setup(&mut self, start: f64, tolerance: Option<f64>) -> Result<(), String> {
+        if !start.is_finite() {
+            return Err(format!(
+                "start time {start} is not a finite number of seconds"
+            ));
+        }
+        if let Some(tol) = tolerance {
+            let (lo, hi) = TOLERANCE_RANGE;
+            if !(lo..=hi).contains(&tol) {
+                return Err(format!(
+                    "tolerance {tol}: expected a relative tolerance in [{lo:e}, {hi}] \
+                     (it takes the place of simulation.relative_tolerance)"
+                ));
+            }
+        }
+        self.time = start;
+        self.inputs_time = start;
+        self.tolerance = tolerance;
+        Ok(())
+    }
+
+    /// Sets a parameter or an input. A parameter is checked by the configuration's
+    /// validation at once when the error is its own (a cross-key condition waits for
+    /// [`Slave::initialize`], so that keys can be set in any order).
+    pub fn set(&mut self, var: &Variable, value: f64) -> Result<(), String> {
+        match var.role {
+            Role::Key(spec) => {
+                if self.running.is_some() {
+                    return Err(format!(
+                        "{} is a fixed parameter: set it before the initialisation ends",
+                        var.name
+                    ));
+                }
+                let mut probe = self.config.clone();
+                probe
+                    .set_value(spec.key, value)
+                    .map_err(|e| e.to_string())?;
+                match probe.validate() {
+                    Err(ConfigError::InvalidValue { key, .. }) if key == spec.key => {
+                        return Err(probe.validate().unwrap_err().to_string());
+                    }
+                    _ => {}
+                }
+                self.config = probe;
+                Ok(())
+            }
+            Role::Input(which) => {
+                if !value.is_finite() {
+                    return Err(format!(
+                        "input {} = {value}: expected a finite number",
+                        var.name
+                    ));
+                }
+                if which == Input::LoadResistance && value <= 0.0 {
+                    return Err(format!(
+                        "input {} = {value}: expected a load resistance > 0 Ω",
+                        var.name
+                    ));
+                }
+                self.inputs[which.index()] = value;
+                self.slopes[which.index()] = None;
+                self.inputs_time = self.time;
+                Ok(())
+            }
+            Role::Output(_) => Err(format!("{} is an output: it cannot be set", var.name)),
+        }
+    }
+
+    /// Sets the first derivative of an input (`fmi2SetRealInputDerivatives`).
+    pub fn set_derivative(&mut self, var: &Variable, value: f64) -> Result<(), String> {
+        match var.role {
+            Role::Input(which) if value.is_finite() => {
+                self.slopes[which.index()] = Some(value);
+                self.inputs_time = self.time;
+                Ok(())
+            }
+            Role::Input(_) => Err(format!(
+                "derivative of input {} = {value}: expected a finite number",
+                var.name
+            )),
+            _ => Err(format!(
+                "{} is not an input: it has no input derivative",
+                var.name
+            )),
+        }
+    }
+
+    /// Builds the model from the parameters (all validated) at the static equilibrium
+    /// (`fmi2ExitInitializationMode`).
+    pub fn initialize(&mut self) -> Result<(), String> {
+        self.config.validate().map_err(|e| e.to_string())?;
+        let load = self.load();
+        let system = self.build(load)?;
+        let mut nonlinear = self.config.simulation;
+        if let Some(tol) = self.tolerance {
+            nonlinear.relative_tolerance = tol;
+        }
+        let rtol = nonlinear.relative_tolerance;
+        let h_max = 1.0 / nonlinear.output_rate;
+        // As `hiirs simulate` integrates (hiirs_sim::simulate::integrate_system).
+        let settings = Settings {
+            rtol,
+            atol: system.scales().iter().map(|s| s * rtol).collect(),
+            h0: 1e-4,
+            h_max,
+            h_min: h_max * 1e-9,
+            explicit_step_floor: EXPLICIT_STEP_FLOOR,
+        };
+        let state = system.equilibrium();
+        self.running = Some(Running {
+            system,
+            load,
+            state,
+            settings,
+        });
+        Ok(())
+    }
+
+    /// The generator's load: the input (struts) or the parameter (half-car), Ω.
+    fn load(&self) -> f64 {
+        match self.model {
+            Model::Struts => self.inputs[Input::LoadResistance.index()],
+            Model::HalfCar => self.config.hiirs.external_resistance,
+        }
+    }
+
+    /// The model of hiirs-sim for these parameters and `load` (a flat road under the
+    /// half-car: the host's road is added by [`Driven`]).
+    fn build(&self, load: f64) -> Result<System, String> {
+        let mut hiirs = self.config.hiirs;
+        hiirs.external_resistance = load;
+        let flat = Excitation::Road(RoadInput::Harmonic {
+            frequency: 1.0,
+            amplitude: 0.0,
+            tracks: Tracks::InPhase,
+        });
+        System::new(
+            &self.config.vehicle,
+            &Suspension::Hiirs(hiirs),
+            &self.config.simulation,
+            flat,
+        )
+        .map_err(|e| match (self.model, e.to_string()) {
+            (Model::Struts, text) if text.contains("external_resistance") => {
+                format!("input load_resistance = {load}: {text}")
+            }
+            (_, text) => text,
+        })
+    }
+
+    /// The host's motions from the communication point the inputs hold at, with the tires
+    /// of the car.
+    fn drive(&self) -> Drive {
+        let (u, s) = (&self.inputs, &self.slopes);
+        let v = &self.config.vehicle;
+        let tire = |side: &hiirs_model::SideParams| {
+            [
+                side.tire_stiffness,
+                side.tire_damping,
+                1.0 / side.unsprung_mass,
+            ]
+        };
+        Drive {
+            model: self.model,
+            t0: self.inputs_time,
+            position: [u[0], u[1]],
+            position_rate: [s[0].unwrap_or(u[2]), s[1].unwrap_or(u[3])],
+            velocity: [u[2], u[3]],
+            velocity_rate: [s[2].unwrap_or(0.0), s[3].unwrap_or(0.0)],
+            tire: [tire(&v.left), tire(&v.right)],
+        }
+    }
+
+    /// Integrates from the communication point `t` over `h` (`fmi2DoStep`).
+    pub fn step(&mut self, t: f64, h: f64) -> Result<(), String> {
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "communication step {h}: expected a finite step > 0 s"
+            ));
+        }
+        let tol = 1e-9 * self.time.abs().max(h).max(1.0);
+        if !t.is_finite() || (t - self.time).abs() > tol {
+            return Err(format!(
+                "communication point {t} s: the instance is at {} s",
+                self.time
+            ));
+        }
+        self.inputs_time = self.time;
+        let load = self.load();
+        let drive = self.drive();
+        let rebuilt = match &self.running {
+            Some(r) if r.load != load => Some(self.build(load)?),
+            Some(_) => None,
+            None => return Err("the model is not initialised".into()),
+        };
+        let running = self.running.as_mut().expect("checked");
+        if let Some(system) = rebuilt {
+            running.system = system;
+            running.load = load;
+        }
+        let ode = Driven {
+            system: &running.system,
+            drive,
+        };
+        let mut settings = running.settings.clone();
+        settings.h0 = settings.h0.min(h);
+        let outcome = integrate(
+            &ode,
+            self.time,
+            &running.state,
+            self.time + h,
+            &settings,
+            None,
+            |_| {},
+        )
+        .map_err(|e| format!("step from {} s over {h} s: {e}", self.time))?;
+        running.state = outcome.y;
+        self.time += h;
+        Ok(())
+    }
+
+    /// The value of a variable: a parameter, an input, or an output of the current state
+    /// (which needs the model initialised: [`Slave::initialize`]).
+    pub fn get(&self, var: &Variable) -> Result<f64, String> {
+        match var.role {
+            Role::Key(spec) => Ok((spec.get)(&self.config)),
+            Role::Input(which) => Ok(self.inputs[which.index()]),
+            Role::Output(which) => {
+                let running = self.running.as_ref().ok_or_else(|| {
+                    format!(
+                        "output {} is computed once the initialisation ends",
+                        var.name
+                    )
+                })?;
+                Ok(self.observe(running, which))
+            }
+        }
+    }
+
+    /// The outputs of every variable of the model, in its order (parameters and inputs too).
+    pub fn values(&self) -> Result<Vec<f64>, String> {
+        self.model.variables().iter().map(|v| self.get(v)).collect()
+    }
+
+    fn observe(&self, running: &Running, which: Output) -> f64 {
+        let drive = self.drive();
+        let t = self.time;
+        let y = &running.state;
+        let system = &running.system;
+        let (aux, road) = match self.model {
+            Model::Struts => {
+                let mut z = vec![0.0; y.len()];
+                drive.strut_state(t, y, &mut z);
+                (system.aux(t, &z), [0.0; 2])
+            }
+            Model::HalfCar => (system.aux(t, y), drive.road_forces(t)),
+        };
+        let pressure = system.system_pressure().unwrap_or(0.0);
+        observed(&aux, y, road, pressure, which)
+    }
+
+    /// The instance's causality check for a set at this stage: parameters only before the
+    /// model runs.
+    pub fn settable(&self, var: &Variable) -> bool {
+        match var.causality {
+            Causality::Parameter => self.running.is_none(),
+            Causality::Input => true,
+            Causality::Output => false,
+        }
+    }
+}
+
+/// An output read off the model's derived quantities (`road`: the road's extra tire forces).
+fn observed(a: &Aux, y: &[f64], road: [f64; 2], pressure: f64, which: Output) -> f64 {
+    match which {
+        Output::StrutForce(j) => a.strut_force[j],
+        Output::Compression(j) => a.compression[j],
+        Output::ChamberPressure(k) => a.chamber_pressure[k] + pressure,
+        Output::ManifoldPressure(k) => a.manifold_pressure[k] + pressure,
+        Output::MotorSpeed => a.motor_speed,
+        Output::Current => a.current,
+        Output::HarvestedPower => a.harvested_power,
+        Output::Bounce => y[2],
+        Output::Roll => y[3],
+        Output::BounceVelocity => y[6],
+        Output::RollVelocity => y[7],
+        Output::BounceAcceleration => a.acceleration[2],
+        Output::RollAcceleration => a.acceleration[3],
+        Output::Wheel(j) => y[j],
+        Output::WheelVelocity(j) => y[4 + j],
+        Output::TireLoad(j) => a.tire_load[j] - road[j],
+    }
+}
+
+#[cfg(test)]
+mod tests;
