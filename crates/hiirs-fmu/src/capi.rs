@@ -86,13 +86,14 @@ fn category(status: Status) -> &'static CStr {
     }
 }
 
-/// Calls the host's logger with `message` as the argument of a `%s` format (so that no
-/// character of it is read as a format directive).
+/// Calls the host's logger with `message` as the format, its `%` doubled: a host that
+/// expands the format (as the standard has it) shows the message as written, and one that
+/// shows the format as it comes (FMPy) shows it whole too.
 fn log_to(callbacks: &CallbackFunctions, name: &CStr, status: Status, message: &str) {
     let Some(logger) = callbacks.logger else {
         return;
     };
-    let text = CString::new(message.replace('\0', " ")).expect("no NUL left");
+    let text = CString::new(message.replace('\0', " ").replace('%', "%%")).expect("no NUL left");
     // SAFETY: the logger is the host's, called with NUL-terminated strings that outlive it.
     unsafe {
         logger(
@@ -100,7 +101,6 @@ fn log_to(callbacks: &CallbackFunctions, name: &CStr, status: Status, message: &
             name.as_ptr(),
             status,
             category(status).as_ptr(),
-            c"%s".as_ptr(),
             text.as_ptr(),
         );
     }

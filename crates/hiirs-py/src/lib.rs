@@ -693,6 +693,37 @@ fn default_variables(suspension_name: &str) -> PyResult<Vec<(String, f64, f64)>>
     )
 }
 
+/// Writes the FMU of `model_name` ("hiirs-struts" or "hiirs-halfcar") to `path` with
+/// `binary` inside and the config's values as start values (`hiirs.fmu.export`).
+#[pyfunction]
+#[pyo3(signature = (path, model_name, binary, config=None, extra=None))]
+fn fmu_export(
+    path: std::path::PathBuf,
+    model_name: &str,
+    binary: std::path::PathBuf,
+    config: Option<&Bound<'_, PyAny>>,
+    extra: Option<&Bound<'_, PyDict>>,
+) -> PyResult<()> {
+    use hiirs_fmu::{Model, PackageError};
+    use pyo3::exceptions::{PyFileNotFoundError, PyOSError, PyValueError};
+    let config = config_from(config, extra)?;
+    let model = Model::ALL
+        .into_iter()
+        .find(|m| m.name() == model_name)
+        .ok_or_else(|| {
+            PyValueError::new_err(format!(
+                "model {model_name}: expected \"hiirs-struts\" or \"hiirs-halfcar\""
+            ))
+        })?;
+    let error = |e: PackageError| match e {
+        PackageError::Input(text) => PyValueError::new_err(text),
+        PackageError::MissingBinary(text) => PyFileNotFoundError::new_err(text),
+        PackageError::Io(text) => PyOSError::new_err(text),
+    };
+    let bytes = hiirs_fmu::read_binary(&binary).map_err(error)?;
+    hiirs_fmu::write_fmu(&path, model, &config, &bytes).map_err(error)
+}
+
 /// The native module.
 #[pymodule]
 fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
@@ -701,6 +732,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add("DEFAULT_SEED", hiirs_study::DEFAULT_SEED)?;
     m.add_class::<Problem>()?;
     m.add_function(wrap_pyfunction!(config_keys, m)?)?;
+    m.add_function(wrap_pyfunction!(fmu_export, m)?)?;
     m.add_function(wrap_pyfunction!(index_fields, m)?)?;
     m.add_function(wrap_pyfunction!(studied_indices, m)?)?;
     m.add_function(wrap_pyfunction!(default_config, m)?)?;
