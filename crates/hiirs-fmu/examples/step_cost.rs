@@ -5,7 +5,8 @@
 //! it, with the road and its rate at each communication point, `sub` points per record
 //! interval.
 //!
-//! `cargo run --release -p hiirs-fmu --example step_cost [-- SECONDS [SUB...]]`
+//! `cargo run --release -p hiirs-fmu --example step_cost [-- SECONDS [RTOL [SUB...]]]`
+//! (defaults: 60 s, `simulation.relative_tolerance` = 1e-4, 1, 4 and 16 points)
 
 use std::time::Instant;
 
@@ -24,6 +25,9 @@ fn var(name: &str) -> &'static Variable {
 fn main() {
     let mut args = std::env::args().skip(1);
     let seconds: f64 = args.next().map_or(60.0, |s| s.parse().expect("seconds"));
+    let rtol: f64 = args
+        .next()
+        .map_or(1e-4, |s| s.parse().expect("relative tolerance"));
     let subs: Vec<usize> = args
         .map(|s| s.parse().expect("points per interval"))
         .collect();
@@ -35,6 +39,7 @@ fn main() {
     let mut config = Config::default();
     config.simulation.warmup = 0.0;
     config.simulation.road_rate = 512.0;
+    config.simulation.relative_tolerance = rtol;
     let mut s = Scenario::new(
         config.vehicle,
         config.suspension(SuspensionKind::Hiirs),
@@ -48,7 +53,7 @@ fn main() {
     let simulate_time = start.elapsed().as_secs_f64();
     let samples = reference.record.time.len();
     println!(
-        "hiirs simulate: {seconds} s road, {samples} records, {simulate_time:.3} s, {:.2} µs per record interval",
+        "hiirs simulate: {seconds} s road, rtol {rtol:e}, {samples} records, {simulate_time:.3} s, {:.2} µs per record interval",
         1e6 * simulate_time / samples as f64
     );
     let setup = hiirs_sim::setup(&s).expect("setup");
@@ -77,6 +82,13 @@ fn main() {
         let h = reference.dt / sub as f64;
         let mut worst = vec![0.0f64; outputs.len()];
         let start = Instant::now();
+        let set_road = |slave: &mut Slave, t: f64| {
+            let (p, v) = road.sample(t);
+            for (var, value) in inputs.iter().zip([p[0], p[1], v[0], v[1]]) {
+                slave.set(var, value).expect("input");
+            }
+        };
+        set_road(&mut slave, 0.0);
         for k in 0..samples {
             for (o, name) in outputs.iter().enumerate() {
                 let got = slave.get(var(name)).expect("output");
@@ -96,12 +108,12 @@ fn main() {
             }
             for i in 0..sub {
                 let t = k as f64 * reference.dt + i as f64 * h;
-                let (p, v) = road.sample(t);
-                for (var, value) in inputs.iter().zip([p[0], p[1], v[0], v[1]]) {
-                    slave.set(var, value).expect("input");
+                if i > 0 {
+                    set_road(&mut slave, t);
                 }
                 slave.step(t, h).expect("step");
             }
+            set_road(&mut slave, (k + 1) as f64 * reference.dt);
         }
         let fmu_time = start.elapsed().as_secs_f64();
         println!(

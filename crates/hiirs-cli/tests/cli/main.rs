@@ -6,6 +6,7 @@ mod calibrate;
 mod checks;
 mod evaluate;
 mod files;
+mod fmu;
 mod helpers;
 mod model;
 mod numerical;
