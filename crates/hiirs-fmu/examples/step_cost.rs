@@ -81,6 +81,7 @@ fn main() {
         slave.initialize().expect("initialise");
         let h = reference.dt / sub as f64;
         let mut worst = vec![0.0f64; outputs.len()];
+        let mut squares = vec![0.0f64; outputs.len()];
         let start = Instant::now();
         let set_road = |slave: &mut Slave, t: f64| {
             let (p, v) = road.sample(t);
@@ -102,6 +103,7 @@ fn main() {
                     _ => rec.motor_speed[k],
                 };
                 worst[o] = worst[o].max((got - want).abs());
+                squares[o] += got * got;
             }
             if k + 1 == samples {
                 break;
@@ -132,11 +134,13 @@ fn main() {
                 _ => &rec.motor_speed,
             };
             let rms = (series.iter().map(|x| x * x).sum::<f64>() / series.len() as f64).sqrt();
+            let fmu_rms = (squares[o] / series.len() as f64).sqrt();
             println!(
-                "  {name}: largest difference {:.4e} ({:.3} % of its RMS {:.4e})",
+                "  {name}: largest difference {:.4e} ({:.3} % of its RMS {:.4e}); the FMU's RMS {:+.3} % off",
                 worst[o],
                 100.0 * worst[o] / rms,
-                rms
+                rms,
+                100.0 * (fmu_rms / rms - 1.0)
             );
         }
     }
