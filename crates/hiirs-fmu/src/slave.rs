@@ -365,7 +365,9 @@ impl Slave {
                 self.time
             ));
         }
-        self.inputs_time = self.time;
+        // The host's time from here on, so that rounding does not pile up over many steps.
+        self.time = t;
+        self.inputs_time = t;
         let load = self.load();
         let drive = self.drive();
         let rebuilt = match &self.running {
