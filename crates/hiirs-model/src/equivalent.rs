@@ -21,8 +21,12 @@
 //!   manifold network weighted by that correlation's decay;
 //! * the accumulators sit at the mean manifold pressures the rectification pumps them to
 //!   (their gas laws and the fluid volume conserved), their compliance weighted by the chance
-//!   that they hold oil; the suction manifold's mean stays above the onset of cavitation, and
-//!   the rectified pressure difference saturates there.
+//!   that they hold oil;
+//! * a suction chamber whose pressure would fall below the vapour pressure stays there and
+//!   draws no more oil than that floor allows, the rest of its stroke going into gas that the
+//!   return stroke recompresses before it delivers: the mean rectified flow is that of the
+//!   chambers' flows clipped at the floor (their suction pressures Gaussian), and the LP
+//!   mean is where the oil balance, the LP manifold's released air included, closes with it.
 
 use std::f64::consts::{FRAC_2_PI, PI};
 
@@ -31,6 +35,12 @@ use serde::{Deserialize, Serialize};
 use crate::complex2::Mat2;
 use crate::gaussian;
 use crate::{HiirsParams, ModelError, C64};
+
+/// Passes that settle the suction chambers' pressure fluctuation against the struts it
+/// shapes ([`EquivalentStrut::new`]).
+const SUCTION_PASSES: usize = 30;
+/// Relative change of the suction chambers' pressure RMS at which those passes stop.
+const SUCTION_TOLERANCE: f64 = 1e-8;
 
 /// Which frequency-domain model evaluates the HIIRS (`hiirs.model`): the paper's linear
 /// impedance chain (docs/model.md §4, the default) or the equivalent-linear model of the
@@ -152,6 +162,17 @@ impl CircuitParams {
         )
     }
 
+    /// Volume a unit volume of oil with its entrained air takes in going from the absolute
+    /// pressure `from` to `to`, `∫ dp/β_e` (docs/nonlinear.md, "Cavitation and aeration"):
+    /// `(to − from)/β + α a^{1/n} (q_from^{−1/n} − q_to^{−1/n})`, `q = p − p_v`; without bound
+    /// as `to` approaches the vapour pressure (the released air pushes the oil out).
+    pub fn volume_change(&self, bulk_modulus: f64, from: f64, to: f64) -> f64 {
+        let m = 1.0 / self.air_polytropic_index;
+        let a = self.atmospheric_pressure - self.vapour_pressure;
+        let gas = |p: f64| (p - self.vapour_pressure).powf(-m);
+        (to - from) / bulk_modulus + self.air_fraction * a.powf(m) * (gas(from) - gas(to))
+    }
+
     /// Compressibility `1/β_e` of the oil with its entrained air at absolute pressure `p`,
     /// 1/Pa: `1/β + (α/n) a^{1/n} q^{−1−1/n}`, `q = p − p_v`, `a = p_atm − p_v`
     /// (docs/nonlinear.md, "Cavitation and aeration"), at `p` no lower than atmospheric: a
@@ -233,9 +254,10 @@ pub struct OperatingPoint {
     /// Gas compliance of the HP and LP accumulators of one circuit at those pressures, m³/Pa
     /// (0 for an empty accumulator).
     pub accumulator_compliance: [f64; 2],
-    /// The mean pressure difference reached over the one the motor asks for, in `(0, 1]`:
-    /// below 1 the LP manifold sits at the cavitation floor and the rectified flow and its
-    /// forces are cut in that proportion.
+    /// The share of the strokes' rectified flow `A_s Σ E|v|` that reaches the motor, in
+    /// `[0, 1]`: below 1 the suction chambers reach the cavitation floor (or, with a pure
+    /// liquid, the LP manifold cannot give up the oil the HP side asks for), and the rectified
+    /// flow and its forces are cut in that proportion.
     pub saturation: f64,
 }
 
@@ -360,11 +382,15 @@ pub struct EquivalentStrut {
     statistics: StrutStatistics,
     operating_point: OperatingPoint,
     power_gain: f64,
+    /// RMS of each manifold's pressure about its mean, `σ_D/2`, Pa.
+    manifold_rms: f64,
 }
 
 impl EquivalentStrut {
     /// The equivalent struts of the HIIRS `h` in the circuit `c` for the velocity statistics
-    /// `stats` (docs/model.md §10).
+    /// `stats` (docs/model.md §10). The suction chambers' pressure fluctuation, which sets how
+    /// often they reach the cavitation floor, depends on the struts: a few passes settle it,
+    /// starting from chambers that never reach it.
     pub fn new(
         h: &HiirsParams,
         c: &CircuitParams,
@@ -373,14 +399,46 @@ impl EquivalentStrut {
         h.validate()?;
         c.validate()?;
         stats.validate()?;
+        let mut strut = Self::linearised(h, c, stats, [0.0; 2])?;
+        if c.air_fraction > 0.0 {
+            // Each pass takes the geometric mean of the last two estimates: the plain
+            // substitution can alternate between a soft strut and a stiff one.
+            let mut rms = strut.suction_pressure_rms();
+            for _ in 0..SUCTION_PASSES {
+                strut = Self::linearised(h, c, stats, rms)?;
+                let next = strut.suction_pressure_rms();
+                let settled =
+                    (0..2).all(|i| (next[i] - rms[i]).abs() <= SUCTION_TOLERANCE * rms[i]);
+                rms = std::array::from_fn(|i| (rms[i] * next[i]).sqrt());
+                if settled {
+                    break;
+                }
+            }
+        }
+        Ok(strut)
+    }
+
+    /// The equivalent struts for suction chambers whose pressure fluctuates with the RMS
+    /// `suction_rms` (`[piston, annulus]`, Pa; 0: they never reach the floor).
+    fn linearised(
+        h: &HiirsParams,
+        c: &CircuitParams,
+        stats: &StrutStatistics,
+        suction_rms: [f64; 2],
+    ) -> Result<Self, ModelError> {
         let (a1, a2) = (h.piston_area(), h.annulus_area());
         let a_s = 0.5 * (a1 + a2);
         let sigma = stats.velocity_rms();
         let omega0 = stats.mean_frequency();
         let sides = if c.shared_motor { 2.0 } else { 1.0 };
         let motor = motor_constants(h);
-        let motor_flow = sides * a_s * gaussian::mean_abs(sigma);
-        let mean = operating_point(h, c, sides, motor_flow, motor.0)?;
+        let suction = Suction {
+            areas: [a1, a2],
+            velocity_rms: sigma,
+            pressure_rms: suction_rms,
+            floor: c.vapour_pressure + c.cracking_pressure,
+        };
+        let mean = operating_point(h, c, sides, &suction, motor.0)?;
         let [p_hp, p_lp] = mean.pressure;
         let compressibility = 0.5
             * (c.compressibility(h.bulk_modulus, p_hp) + c.compressibility(h.bulk_modulus, p_lp));
@@ -395,10 +453,10 @@ impl EquivalentStrut {
             motor_inertance: motor.1,
         };
         let fluctuation = rectified_fluctuation(stats, a_s, c.shared_motor);
-        let accumulator_compliance =
+        let (accumulator_compliance, manifold_rms) =
             filling_compliance(&mut manifolds, &mean, fluctuation, 1.0 / omega0);
         let op = OperatingPoint {
-            motor_flow: motor_flow * mean.saturation,
+            motor_flow: mean.motor_flow,
             manifold_pressure: mean.pressure,
             accumulator_compliance,
             saturation: mean.saturation,
@@ -428,6 +486,29 @@ impl EquivalentStrut {
             statistics: *stats,
             operating_point: op,
             power_gain: h.power_gain(),
+            manifold_rms,
+        })
+    }
+
+    /// RMS of each chamber's pressure about its manifold's mean while it draws from the LP
+    /// manifold, `[piston, annulus]`, Pa: its drop across its path (both modes, over the
+    /// Lorentzian spectrum of correlation time `1/ω₀`) and the LP manifold's own fluctuation
+    /// (half that of `D`), taken independent.
+    fn suction_pressure_rms(&self) -> [f64; 2] {
+        let s = &self.statistics;
+        let rho = s.correlation.clamp(-1.0, 1.0);
+        let modal = [
+            0.5 * s.velocity_variance * (1.0 + rho),
+            0.5 * s.velocity_variance * (1.0 - rho),
+        ];
+        let tau = 1.0 / s.mean_frequency();
+        std::array::from_fn(|i| {
+            let across: f64 = (0..2)
+                .map(|m| {
+                    modal[m] * lorentzian_mean_square(tau, |x| self.across(x.im)[m][i].norm_sqr())
+                })
+                .sum();
+            (across + self.manifold_rms * self.manifold_rms).sqrt()
         })
     }
 
@@ -454,16 +535,24 @@ impl EquivalentStrut {
         let (a1, a2) = (self.piston_area, self.annulus_area);
         let loads = self.loads(omega);
         let mut impedance = [C64::new(0.0, 0.0); 2];
-        let mut across = [C64::new(0.0, 0.0); 2];
         for (m, [load1, load2]) in loads.into_iter().enumerate() {
-            let (z1, d1) = self.piston_path.loaded(s, load1);
-            let (z2, d2) = self.annulus_path.loaded(s, load2);
+            let (z1, _) = self.piston_path.loaded(s, load1);
+            let (z2, _) = self.annulus_path.loaded(s, load2);
             impedance[m] = z1 * (a1 * a1) + z2 * (a2 * a2);
-            if m == 0 {
-                across = [d1 * a1, -(d2 * a2)];
-            }
         }
-        (impedance, across)
+        (impedance, self.across(omega)[0])
+    }
+
+    /// Each chamber's pressure less the pressure beyond its valve, per unit strut velocity,
+    /// `[piston, annulus]` in the bounce and the roll mode.
+    fn across(&self, omega: f64) -> [[C64; 2]; 2] {
+        let s = C64::new(0.0, omega);
+        let (a1, a2) = (self.piston_area, self.annulus_area);
+        self.loads(omega).map(|[load1, load2]| {
+            let (_, d1) = self.piston_path.loaded(s, load1);
+            let (_, d2) = self.annulus_path.loaded(s, load2);
+            [d1 * a1, -(d2 * a2)]
+        })
     }
 
     /// The flow through the piston chamber's valves per unit flow out of the chamber, in the
@@ -572,29 +661,32 @@ fn lorentzian_mean_square(tau: f64, g: impl Fn(C64) -> f64) -> f64 {
 /// The accumulators' statistically linearised compliances: the gas law's compliance where
 /// the manifold's pressure is above the pre-charge, none where the accumulator is empty,
 /// weighted by the probability `Φ((p̄ − P_p)/σ_p)` that the pressure, Gaussian about its mean
-/// with the standard deviation `σ_D/2` of half the manifolds' pressure difference, is above
-/// it (`E[dV/dp]`, the equivalent gain of the piecewise gas volume). `σ_D` depends on the
-/// compliances; a short inner iteration settles both. Leaves them in `manifolds`.
+/// with the standard deviation `σ_p = σ_D/2` of half the manifolds' pressure difference, is
+/// above it (`E[dV/dp]`, the equivalent gain of the piecewise gas volume). `σ_D` depends on
+/// the compliances; a short inner iteration settles both. Leaves them in `manifolds`; returns
+/// them and `σ_p`.
 fn filling_compliance(
     manifolds: &mut Manifolds,
     mean: &MeanState,
     fluctuation: f64,
     tau: f64,
-) -> [f64; 2] {
+) -> ([f64; 2], f64) {
     let mut compliance = mean.gas_compliance;
+    let mut sigma = 0.0;
     for _ in 0..8 {
         manifolds.accumulator_compliance = compliance;
         let d_var = fluctuation
             * lorentzian_mean_square(tau, |s| manifolds.difference_per_flow(s).norm_sqr());
-        let sigma = 0.5 * d_var.sqrt();
+        sigma = 0.5 * d_var.sqrt();
         for k in 0..2 {
             let z = (mean.pressure[k] - mean.precharge[k]) / sigma.max(1e-12);
-            compliance[k] = mean.gas_compliance[k] * 0.5 * puruspe::erfc(-z / 2f64.sqrt());
+            compliance[k] = mean.gas_compliance[k] * gaussian::normal_cdf(z);
         }
     }
     manifolds.accumulator_compliance = compliance;
-    compliance
+    (compliance, sigma)
 }
+
 /// `(R_M, L_M)` of the motor–generator, `Z_M = R_M + s L_M` (docs/model.md §4).
 fn motor_constants(h: &HiirsParams) -> (f64, f64) {
     let two_pi_sq = 4.0 * PI * PI;
@@ -633,6 +725,62 @@ fn gas_volume(pp: f64, vp: f64, gamma: f64, p: f64) -> f64 {
     }
 }
 
+/// The suction chambers of one strut as the cavitation floor sees them (docs/model.md §10):
+/// a chamber drawing from the LP manifold at mean pressure `p̄_L` has the pressure `p̄_L` less
+/// its path's drop, Gaussian of RMS `σ_i`, and that drop grows with the flow it draws. Where
+/// it would fall below the floor `p_v + p_c` (the vapour pressure, where the entrained air's
+/// volume grows without bound, less the open valve's cracking pressure) the chamber's
+/// pressure stays there and the rest of its stroke goes into gas: the flow it draws is
+/// clipped at `z_i σ_q` (`z_i = (p̄_L − p_v − p_c)/σ_i`, `σ_q = A_i σ_v`), and the flow lost,
+/// `σ_q E[(Z − z_i)⁺]`, is not delivered to the HP manifold either (the gas is recompressed
+/// first on the return stroke).
+#[derive(Debug, Clone, Copy)]
+struct Suction {
+    /// `[A1, A2]`, m².
+    areas: [f64; 2],
+    /// RMS strut velocity, m/s.
+    velocity_rms: f64,
+    /// `[σ_1, σ_2]`, Pa (0: the chamber never reaches the floor).
+    pressure_rms: [f64; 2],
+    /// `p_v + p_c`, Pa absolute.
+    floor: f64,
+}
+
+impl Suction {
+    /// Each chamber's distance to the floor in standard deviations of its suction pressure at
+    /// the LP mean `p_l` (infinite for a chamber that never reaches it).
+    fn distance(&self, p_l: f64) -> [f64; 2] {
+        self.pressure_rms.map(|s| {
+            if s > 0.0 {
+                (p_l - self.floor) / s
+            } else {
+                f64::INFINITY
+            }
+        })
+    }
+
+    /// The share of each chamber's mean stroke flow `A_i σ_v/√(2π)` it delivers:
+    /// `1 − E[(Z − z_i)⁺]/φ(0)`.
+    fn delivered_share(&self, p_l: f64) -> [f64; 2] {
+        self.distance(p_l).map(|z| {
+            if z.is_finite() {
+                (1.0 - gaussian::shortfall(z) / gaussian::normal_pdf(0.0)).clamp(0.0, 1.0)
+            } else {
+                1.0
+            }
+        })
+    }
+
+    /// The mean rectified flow of one strut at the LP mean `p_l`,
+    /// `Σ_i A_i r_i σ_v/√(2π)` (`A_s E|v|` when no chamber reaches the floor), m³/s.
+    fn mean_flow(&self, p_l: f64) -> f64 {
+        let r = self.delivered_share(p_l);
+        (self.areas[0] * r[0] + self.areas[1] * r[1])
+            * self.velocity_rms
+            * gaussian::normal_pdf(0.0)
+    }
+}
+
 /// The mean state of one circuit's manifolds.
 #[derive(Debug, Clone, Copy)]
 struct MeanState {
@@ -643,45 +791,56 @@ struct MeanState {
     /// The gas law's compliance `V/(γ p)` at the mean pressure or, for an empty accumulator,
     /// at its pre-charge (where it starts to fill), m³/Pa.
     gas_compliance: [f64; 2],
-    /// The pressure difference reached over the one the motor's resistance asks for, in
-    /// `(0, 1]`: below 1 the LP manifold sits at the cavitation floor.
+    /// Mean motor flow of the circuit, m³/s.
+    motor_flow: f64,
+    /// The mean rectified flow over the one of chambers that never cavitate, times the mean
+    /// pressure difference reached over the one the motor asks for, in `(0, 1]`.
     saturation: f64,
 }
 
 /// The mean manifold pressures: `p_H − p_L = R_M Q̄` and the fluid volume conserved, the oil
 /// the LP accumulator and manifold give up being what the HP side takes in (gas laws, the
-/// manifolds' liquid compliance); then the accumulators' gas compliances there. The LP
-/// manifold's mean cannot fall below the onset of cavitation, the atmospheric pressure (or
-/// the system pressure, if lower): there the suction chambers fill with air instead of oil,
-/// the rectifier pumps less, and the pressure difference saturates at what that floor allows
-/// (`MeanState::saturation`, docs/model.md §10).
+/// manifolds' aerated fluid: the LP manifold's released air gives up oil as its pressure
+/// falls towards the vapour pressure); then the accumulators' gas compliances there. The mean
+/// rectified flow `Q̄` is that of the suction chambers clipped at the cavitation floor
+/// ([`Suction`]), so it falls with `p̄_L`: the LP mean is the root of the volume balance
+/// between `p_v` and `P`. A pure liquid (no entrained air) gives up no oil below the system
+/// pressure but its liquid's; where even `p_v` does not balance it the pressure difference
+/// saturates at what that floor allows (docs/model.md §10).
 fn operating_point(
     h: &HiirsParams,
     c: &CircuitParams,
     sides: f64,
-    motor_flow: f64,
+    suction: &Suction,
     motor_resistance: f64,
 ) -> Result<MeanState, ModelError> {
     let p = h.system_pressure;
     let gamma = h.polytropic_index;
-    let wanted = motor_resistance * motor_flow;
     let (hp, lp) = (
         (h.hp_precharge_pressure, sides * h.hp_precharge_volume),
         (h.lp_precharge_pressure, sides * h.lp_precharge_volume),
     );
-    let liquid = c.manifold_volume / h.bulk_modulus;
+    let volume = c.manifold_volume;
+    let full_flow = sides * suction.mean_flow(f64::INFINITY);
+    let flow = |pl: f64| sides * suction.mean_flow(pl);
     // Oil taken in at LP pressure `pl` and difference `d` (positive: the HP side gains more
     // than LP loses); it increases with both.
     let excess = |pl: f64, d: f64| {
         let ph = pl + d;
         let hp_in = gas_volume(hp.0, hp.1, gamma, p) - gas_volume(hp.0, hp.1, gamma, ph);
         let lp_in = gas_volume(lp.0, lp.1, gamma, p) - gas_volume(lp.0, lp.1, gamma, pl);
-        hp_in + lp_in + liquid * (ph - p) + liquid * (pl - p)
+        hp_in
+            + lp_in
+            + volume * c.volume_change(h.bulk_modulus, p, ph)
+            + volume * c.volume_change(h.bulk_modulus, p, pl)
     };
-    let floor = c.atmospheric_pressure.min(p);
-    let (pl, difference) = if excess(floor, wanted) <= 0.0 {
-        (bisect(|pl| excess(pl, wanted), floor, p), wanted)
+    let floor = c.vapour_pressure + 1e-9 * p;
+    let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
+    let (pl, difference) = if balance(floor) <= 0.0 {
+        let pl = bisect(balance, floor, p);
+        (pl, motor_resistance * flow(pl))
     } else {
+        let wanted = motor_resistance * flow(floor);
         (floor, bisect(|d| excess(floor, d), 0.0, wanted))
     };
     let ph = pl + difference;
@@ -691,8 +850,9 @@ fn operating_point(
             frequency_hz: 0.0,
         });
     }
-    let saturation = if wanted > 0.0 {
-        (difference / wanted).clamp(0.0, 1.0)
+    let motor_flow = difference / motor_resistance;
+    let saturation = if full_flow > 0.0 {
+        (motor_flow / full_flow).clamp(0.0, 1.0)
     } else {
         1.0
     };
@@ -704,6 +864,7 @@ fn operating_point(
         pressure: [ph, pl],
         precharge: [hp.0, lp.0],
         gas_compliance: [compliance(hp, ph), compliance(lp, pl)],
+        motor_flow,
         saturation,
     })
 }
@@ -724,4 +885,105 @@ fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
         }
     }
     0.5 * (lo + hi)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::SeedableRng;
+    use rand_chacha::ChaCha8Rng;
+    use rand_distr::{Distribution, StandardNormal};
+
+    /// The mean flow of a strut whose suction chambers are clipped at the floor, against a
+    /// seeded Monte Carlo of the mechanism it stands for: a Gaussian strut velocity `v`; the
+    /// piston chamber draws `A1|v|` on extension, the annulus `A2 v` on compression, each at
+    /// the pressure `p̄_L − k_i q_i` (`k_i = σ_i/(A_i σ_v)`, so that the drop has the RMS `σ_i`
+    /// on the drawing half); below the floor the chamber draws no more than the floor
+    /// allows, `(p̄_L − floor)/k_i`, and delivers on the return stroke what it drew. Within
+    /// 5 standard errors (10⁶ draws), on both sides of the floor and far from it.
+    #[test]
+    fn clipped_suction_flow_against_monte_carlo() {
+        let (a1, a2, sigma_v) = (1.2e-3, 0.9e-3, 0.15);
+        let suction = Suction {
+            areas: [a1, a2],
+            velocity_rms: sigma_v,
+            pressure_rms: [4e5, 3e5],
+            floor: 3.1e4,
+        };
+        let mut rng = ChaCha8Rng::seed_from_u64(2027);
+        let draws: Vec<f64> = (0..1_000_000)
+            .map(|_| {
+                let z: f64 = StandardNormal.sample(&mut rng);
+                sigma_v * z
+            })
+            .collect();
+        for p_l in [1.5e6, 5e5, 2e5, 4e4, 2e4] {
+            let drawn = |v: f64| {
+                let mut total = 0.0;
+                for (i, q) in [(0, a1 * (-v).max(0.0)), (1, a2 * v.max(0.0))] {
+                    let k = suction.pressure_rms[i] / (suction.areas[i] * sigma_v);
+                    total += q.min(((p_l - suction.floor) / k).max(0.0));
+                }
+                total
+            };
+            let n = draws.len() as f64;
+            let mean = draws.iter().map(|&v| drawn(v)).sum::<f64>() / n;
+            let var = draws
+                .iter()
+                .map(|&v| (drawn(v) - mean).powi(2))
+                .sum::<f64>()
+                / (n - 1.0);
+            let se = (var / n).sqrt();
+            let model = suction.mean_flow(p_l);
+            println!("p_L {p_l}: MC {mean:.4e} ± {se:.1e}, model {model:.4e}");
+            assert!(
+                (model - mean).abs() <= 5.0 * se,
+                "p_L {p_l}: model {model} against the Monte Carlo {mean} ± {se}"
+            );
+            assert!(se < 2e-3 * (a1 + a2) * sigma_v);
+        }
+        // Far above the floor, the rectified flow of §10: A_s E|v|.
+        let full = 0.5 * (a1 + a2) * gaussian::mean_abs(sigma_v);
+        assert!((suction.mean_flow(f64::INFINITY) - full).abs() <= 1e-12 * full);
+    }
+
+    /// The aerated oil's volume change is the integral of its compressibility (without the
+    /// floor `compressibility` puts at atmospheric pressure): Simpson's rule on a fine grid,
+    /// from the system pressure down to just above the vapour pressure and up to 5 MPa.
+    #[test]
+    fn volume_change_is_the_integral_of_the_compressibility() {
+        for n in [1.0, 1.4] {
+            let c = CircuitParams {
+                air_polytropic_index: n,
+                ..CircuitParams::default()
+            };
+            let beta = 1.5e9;
+            let law = |p: f64| {
+                let a = c.atmospheric_pressure - c.vapour_pressure;
+                let q = p - c.vapour_pressure;
+                1.0 / beta + c.air_fraction / n * a.powf(1.0 / n) * q.powf(-1.0 - 1.0 / n)
+            };
+            for to in [5e6, 1.2e6, 1e5, 3e3] {
+                let from = 1.5e6;
+                // Simpson on a logarithmic grid of q = p − p_v.
+                let (qa, qb) = (from - c.vapour_pressure, to - c.vapour_pressure);
+                let steps = 20_000;
+                let h = (qb.ln() - qa.ln()) / steps as f64;
+                let f = |k: usize| {
+                    let q = (qa.ln() + h * k as f64).exp();
+                    law(q + c.vapour_pressure) * q
+                };
+                let mut sum = f(0) + f(steps);
+                for k in 1..steps {
+                    sum += if k % 2 == 1 { 4.0 } else { 2.0 } * f(k);
+                }
+                let quadrature = sum * h / 3.0;
+                let closed = c.volume_change(beta, from, to);
+                assert!(
+                    (closed - quadrature).abs() <= 1e-9 * quadrature.abs(),
+                    "n {n}, to {to}: {closed} against {quadrature}"
+                );
+            }
+        }
+    }
 }

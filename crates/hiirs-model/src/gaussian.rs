@@ -43,3 +43,20 @@ pub fn signed_abs_gain(sigma_a: f64, sigma_b: f64, rho: f64) -> f64 {
     let rho = rho.clamp(-1.0, 1.0);
     FRAC_2_PI * sigma_b / sigma_a * (1.0 - rho * rho).sqrt()
 }
+
+/// The standard normal distribution function `Φ(z) = P(Z ≤ z)`.
+pub fn normal_cdf(z: f64) -> f64 {
+    0.5 * puruspe::erfc(-z / std::f64::consts::SQRT_2)
+}
+
+/// The standard normal density `φ(z)`.
+pub fn normal_pdf(z: f64) -> f64 {
+    (-0.5 * z * z).exp() / (2.0 * PI).sqrt()
+}
+
+/// The shortfall beyond `z` of a standard normal `Z`, `E[(Z − z)⁺] = φ(z) − z(1 − Φ(z))`
+/// (the unit normal loss function): the mean flow a suction chamber cannot draw when its
+/// pressure is clipped at a floor `z` standard deviations below its mean (docs/model.md §10).
+pub fn shortfall(z: f64) -> f64 {
+    (normal_pdf(z) - z * normal_cdf(-z)).max(0.0)
+}

@@ -11,7 +11,8 @@
 //! from the formula fails here too.
 
 use hiirs_model::gaussian::{
-    coulomb_gain, cov_abs, mean_abs, mean_abs_product, sign_correlation, signed_abs_gain, var_abs,
+    coulomb_gain, cov_abs, mean_abs, mean_abs_product, normal_cdf, shortfall, sign_correlation,
+    signed_abs_gain, var_abs,
 };
 
 use hiirs_model::{CircuitParams, EquivalentStrut, HiirsParams, StrutStatistics, C64};
@@ -357,11 +358,41 @@ fn resistive_limit_gains_are_the_least_squares_fit() {
 }
 
 // ---------------------------------------------------------------------------------------
+// 7: the cavitation floor's expectations.
+// ---------------------------------------------------------------------------------------
+
+/// `P(Z ≤ z) = Φ(z)` and the shortfall `E[(Z − z)⁺] = φ(z) − z(1 − Φ(z))` of a standard
+/// normal `Z` (the suction chambers' chance of being at the floor and the flow they lose
+/// there), on both sides of the mean.
+#[test]
+fn normal_distribution_and_shortfall() {
+    for (seed, z) in [(111u64, -1.3), (112, 0.0), (113, 0.7), (114, 2.2)] {
+        let draws = correlated_pairs(seed, 1.0, 1.0, 0.0);
+        let below = Estimate::mean_of(draws.iter().map(|p| f64::from(u8::from(p.0 <= z))));
+        below.check(&format!("P(Z <= {z})"), normal_cdf(z), 1e-3);
+        let excess = Estimate::mean_of(draws.iter().map(|p| (p.0 - z).max(0.0)));
+        excess.check(&format!("E[(Z - {z})+]"), shortfall(z), 2e-3);
+    }
+}
+
+// ---------------------------------------------------------------------------------------
 // The model's outputs carry the same expectations.
 // ---------------------------------------------------------------------------------------
 
+/// The default design at a system pressure (10 MPa, pre-charges 6.7 MPa) whose suction
+/// chambers stay far above the cavitation floor, so that the expectations below are those of
+/// the rectifier alone (the floor's are tested in `hiirs_model::equivalent`'s unit tests).
+fn far_from_the_floor() -> HiirsParams {
+    HiirsParams {
+        system_pressure: 1e7,
+        hp_precharge_pressure: 6.7e6,
+        lp_precharge_pressure: 6.7e6,
+        ..HiirsParams::default()
+    }
+}
+
 fn strut(stats: StrutStatistics, circuit: CircuitParams) -> EquivalentStrut {
-    EquivalentStrut::new(&HiirsParams::default(), &circuit, &stats).unwrap()
+    EquivalentStrut::new(&far_from_the_floor(), &circuit, &stats).unwrap()
 }
 
 fn statistics(sigma: f64, correlation: f64) -> StrutStatistics {
@@ -376,7 +407,7 @@ fn statistics(sigma: f64, correlation: f64) -> StrutStatistics {
 /// Monte Carlo `E|v|` times `2 A_s` within 5 standard errors.
 #[test]
 fn the_mean_motor_flow_is_the_mean_rectified_strut_flow() {
-    let h = HiirsParams::default();
+    let h = far_from_the_floor();
     let a_s = 0.5 * (h.piston_area() + h.annulus_area());
     let sigma = 0.09;
     let model = strut(statistics(sigma, 0.2), CircuitParams::default())
@@ -398,7 +429,7 @@ fn roll_impedance(stats: StrutStatistics, circuit: CircuitParams) -> C64 {
 /// `A_s · 2Δp · g` with `g = E[sgn(v)v]/E[v²]` (two valves per path), against the Monte Carlo.
 #[test]
 fn the_cracking_pressure_acts_with_the_coulomb_gain() {
-    let h = HiirsParams::default();
+    let h = far_from_the_floor();
     let a_s = 0.5 * (h.piston_area() + h.annulus_area());
     let sigma = 0.09;
     let dp = 2e4;
