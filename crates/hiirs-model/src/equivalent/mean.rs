@@ -1,0 +1,179 @@
+//! The mean state the rectification pumps one circuit's manifolds to (docs/model.md §10,
+//! "Mean pressures, accumulators, cavitation"): the suction chambers clipped at the
+//! cavitation floor, the mean rectified flow they deliver, and the oil balance that sets the
+//! mean manifold pressures.
+
+use crate::gaussian;
+use crate::{CircuitParams, HiirsParams, ModelError};
+
+/// Gas volume of an accumulator of pre-charge `(pp, vp)` at absolute pressure `p`, capped at
+/// `vp` (empty, separator on its stop).
+fn gas_volume(pp: f64, vp: f64, gamma: f64, p: f64) -> f64 {
+    if p <= pp {
+        vp
+    } else {
+        vp * (pp / p).powf(1.0 / gamma)
+    }
+}
+
+/// The suction chambers of one strut as the cavitation floor sees them (docs/model.md §10):
+/// a chamber drawing from the LP manifold at mean pressure `p̄_L` has the pressure `p̄_L` less
+/// its path's drop, Gaussian of RMS `σ_i`, and that drop grows with the flow it draws. Where
+/// it would fall below the floor `p_v + p_c` (the vapour pressure, where the entrained air's
+/// volume grows without bound, less the open valve's cracking pressure) the chamber's
+/// pressure stays there and the rest of its stroke goes into gas: the flow it draws is
+/// clipped at `z_i σ_q` (`z_i = (p̄_L − p_v − p_c)/σ_i`, `σ_q = A_i σ_v`), and the flow lost,
+/// `σ_q E[(Z − z_i)⁺]`, is not delivered to the HP manifold either (the gas is recompressed
+/// first on the return stroke).
+#[derive(Debug, Clone, Copy)]
+pub(super) struct Suction {
+    /// `[A1, A2]`, m².
+    pub(super) areas: [f64; 2],
+    /// RMS strut velocity, m/s.
+    pub(super) velocity_rms: f64,
+    /// `[σ_1, σ_2]`, Pa (0: the chamber never reaches the floor).
+    pub(super) pressure_rms: [f64; 2],
+    /// `p_v + p_c`, Pa absolute.
+    pub(super) floor: f64,
+}
+
+impl Suction {
+    /// Each chamber's distance to the floor in standard deviations of its suction pressure at
+    /// the LP mean `p_l` (infinite for a chamber that never reaches it).
+    fn distance(&self, p_l: f64) -> [f64; 2] {
+        self.pressure_rms.map(|s| {
+            if s > 0.0 {
+                (p_l - self.floor) / s
+            } else {
+                f64::INFINITY
+            }
+        })
+    }
+
+    /// The share of each chamber's mean stroke flow `A_i σ_v/√(2π)` it delivers:
+    /// `1 − E[(Z − z_i)⁺]/φ(0)`.
+    fn delivered_share(&self, p_l: f64) -> [f64; 2] {
+        self.distance(p_l).map(|z| {
+            if z.is_finite() {
+                (1.0 - gaussian::shortfall(z) / gaussian::normal_pdf(0.0)).clamp(0.0, 1.0)
+            } else {
+                1.0
+            }
+        })
+    }
+
+    /// The mean rectified flow of one strut at the LP mean `p_l`,
+    /// `Σ_i A_i r_i σ_v/√(2π)` (`A_s E|v|` when no chamber reaches the floor), m³/s.
+    pub(super) fn mean_flow(&self, p_l: f64) -> f64 {
+        let r = self.delivered_share(p_l);
+        (self.areas[0] * r[0] + self.areas[1] * r[1])
+            * self.velocity_rms
+            * gaussian::normal_pdf(0.0)
+    }
+}
+
+/// The mean state of one circuit's manifolds.
+#[derive(Debug, Clone, Copy)]
+pub(super) struct MeanState {
+    /// Mean HP and LP pressures, Pa absolute.
+    pub(super) pressure: [f64; 2],
+    /// The accumulators' pre-charge pressures, Pa absolute.
+    pub(super) precharge: [f64; 2],
+    /// The gas law's compliance `V/(γ p)` at the mean pressure or, for an empty accumulator,
+    /// at its pre-charge (where it starts to fill), m³/Pa.
+    pub(super) gas_compliance: [f64; 2],
+    /// Mean motor flow of the circuit, m³/s.
+    pub(super) motor_flow: f64,
+    /// The mean rectified flow over the one of chambers that never cavitate, times the mean
+    /// pressure difference reached over the one the motor asks for, in `(0, 1]`.
+    pub(super) saturation: f64,
+}
+
+/// The mean manifold pressures: `p_H − p_L = R_M Q̄` and the fluid volume conserved, the oil
+/// the LP accumulator and manifold give up being what the HP side takes in (gas laws, the
+/// manifolds' aerated fluid: the LP manifold's released air gives up oil as its pressure
+/// falls towards the vapour pressure); then the accumulators' gas compliances there. The mean
+/// rectified flow `Q̄` is that of the suction chambers clipped at the cavitation floor
+/// ([`Suction`]), so it falls with `p̄_L`: the LP mean is the root of the volume balance
+/// between `p_v` and `P`. A pure liquid (no entrained air) gives up no oil below the system
+/// pressure but its liquid's; where even `p_v` does not balance it the pressure difference
+/// saturates at what that floor allows (docs/model.md §10).
+pub(super) fn operating_point(
+    h: &HiirsParams,
+    c: &CircuitParams,
+    sides: f64,
+    suction: &Suction,
+    motor_resistance: f64,
+) -> Result<MeanState, ModelError> {
+    let p = h.system_pressure;
+    let gamma = h.polytropic_index;
+    let (hp, lp) = (
+        (h.hp_precharge_pressure, sides * h.hp_precharge_volume),
+        (h.lp_precharge_pressure, sides * h.lp_precharge_volume),
+    );
+    let volume = c.manifold_volume;
+    let full_flow = sides * suction.mean_flow(f64::INFINITY);
+    let flow = |pl: f64| sides * suction.mean_flow(pl);
+    // Oil taken in at LP pressure `pl` and difference `d` (positive: the HP side gains more
+    // than LP loses); it increases with both.
+    let excess = |pl: f64, d: f64| {
+        let ph = pl + d;
+        let hp_in = gas_volume(hp.0, hp.1, gamma, p) - gas_volume(hp.0, hp.1, gamma, ph);
+        let lp_in = gas_volume(lp.0, lp.1, gamma, p) - gas_volume(lp.0, lp.1, gamma, pl);
+        hp_in
+            + lp_in
+            + volume * c.volume_change(h.bulk_modulus, p, ph)
+            + volume * c.volume_change(h.bulk_modulus, p, pl)
+    };
+    let floor = c.vapour_pressure + 1e-9 * p;
+    let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
+    let (pl, difference) = if balance(floor) <= 0.0 {
+        let pl = bisect(balance, floor, p);
+        (pl, motor_resistance * flow(pl))
+    } else {
+        let wanted = motor_resistance * flow(floor);
+        (floor, bisect(|d| excess(floor, d), 0.0, wanted))
+    };
+    let ph = pl + difference;
+    if !(pl.is_finite() && ph.is_finite()) {
+        return Err(ModelError::NonFinite {
+            what: "mean manifold pressure",
+            frequency_hz: 0.0,
+        });
+    }
+    let motor_flow = difference / motor_resistance;
+    let saturation = if full_flow > 0.0 {
+        (motor_flow / full_flow).clamp(0.0, 1.0)
+    } else {
+        1.0
+    };
+    let compliance = |(pp, vp): (f64, f64), pressure: f64| {
+        let pressure = pressure.max(pp);
+        gas_volume(pp, vp, gamma, pressure) / (gamma * pressure)
+    };
+    Ok(MeanState {
+        pressure: [ph, pl],
+        precharge: [hp.0, lp.0],
+        gas_compliance: [compliance(hp, ph), compliance(lp, pl)],
+        motor_flow,
+        saturation,
+    })
+}
+
+/// The root in `[lo, hi]` of an increasing `f` (the end nearer it when there is none), by
+/// bisection to `1e-12` of the interval.
+fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+    let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
+    for _ in 0..200 {
+        if hi - lo <= tolerance {
+            break;
+        }
+        let mid = 0.5 * (lo + hi);
+        if f(mid) > 0.0 {
+            hi = mid;
+        } else {
+            lo = mid;
+        }
+    }
+    0.5 * (lo + hi)
+}
