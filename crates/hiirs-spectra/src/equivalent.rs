@@ -7,6 +7,7 @@
 //! those struts; repeat until the statistics move by less than [`FIXED_POINT_TOLERANCE`]
 //! relative, at most [`MAX_FIXED_POINT_ITERATIONS`] times.
 
+use std::collections::HashSet;
 use std::f64::consts::PI;
 
 use hiirs_model::{
@@ -18,6 +19,7 @@ use serde::{Deserialize, Serialize};
 use crate::evaluate::{
     check_finite, indices_from_integrals, modal_densities, pressure_margin, COMPONENTS,
 };
+use crate::quadrature::{Node, PanelId, PanelWeights, NODES_PER_PANEL};
 use crate::{Evaluator, Indices, SpectraError};
 
 /// Largest relative change of the strut statistics between two iterations at which the fixed
@@ -59,6 +61,14 @@ impl Evaluator {
 
     /// [`Evaluator::evaluate_equivalent`] with the equivalent struts it ends with (for the
     /// response of the car with them, [`HalfCar::with_equivalent`]).
+    ///
+    /// The fixed point is sought on a fixed rule first (Gauss points of the quadrature's
+    /// panels, [`StatisticsRule`]) and confirmed by the full adaptive integration; where the
+    /// two differ, the rule moves to the full integration's panels, corrected by the
+    /// difference there (a defect correction), and the search goes on once more. A car the
+    /// rule does not settle for goes on by the plain iteration of full integrations. Either
+    /// ends where the full integration's statistics move by less than
+    /// [`FIXED_POINT_TOLERANCE`]; the indices are that integration's.
     pub fn equivalent_strut(
         &self,
         vehicle: &VehicleParams,
@@ -70,33 +80,66 @@ impl Evaluator {
         }
         c.validate()?;
         let linear = HalfCar::new(*vehicle, Suspension::Hiirs(*h))?;
-        let (mut stats, _, mut spent) = self.strut_statistics(&linear)?;
-        let mut change = f64::INFINITY;
-        let mut mixer = Anderson::default();
-        for iteration in 1..=MAX_FIXED_POINT_ITERATIONS {
+        let mut rule = StatisticsRule::initial(self);
+        let (mut stats, mut spent) = rule.statistics(&linear)?;
+        let mut iteration = 0;
+        for rule_tolerance in [FIRST_RULE_TOLERANCE, RULE_TOLERANCE] {
+            let mut mixer = Anderson::default();
+            for _ in 0..MAX_RULE_ITERATIONS {
+                iteration += 1;
+                let strut = EquivalentStrut::new(h, c, &stats)?;
+                let car = HalfCar::with_equivalent(*vehicle, *h, strut)?;
+                let (next, evaluations) = rule.statistics(&car)?;
+                spent += evaluations;
+                // A rule too coarse for this car (one that misses a sharp resonance) may
+                // give statistics of no use: the full integration decides, and refines it.
+                if !usable(&next) || relative_change(&stats, &next) <= rule_tolerance {
+                    break;
+                }
+                stats = mixer.next(&stats, &next);
+            }
+            iteration += 1;
             let strut = EquivalentStrut::new(h, c, &stats)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
-            let (next, integrals, evaluations) = self.strut_statistics(&car)?;
-            spent += evaluations;
-            change = relative_change(&stats, &next);
-            if change <= FIXED_POINT_TOLERANCE {
-                let mut indices = equivalent_indices(&integrals, spent, &strut, h);
-                indices.model_iterations = iteration;
-                check_finite(&indices)?;
-                let evaluation = EquivalentEvaluation {
-                    indices,
-                    iterations: iteration,
-                    statistics: stats,
-                    operating_point: *strut.operating_point(),
-                };
-                return Ok((strut, evaluation));
+            let full = self.full_integration(&car)?;
+            spent += full.evaluations;
+            if relative_change(&stats, &full.statistics) <= FIXED_POINT_TOLERANCE {
+                return equivalent_evaluation(strut, &full, stats, spent, iteration, h);
             }
-            if iteration == DAMPED_AFTER {
+            rule = StatisticsRule::refined(self, &full);
+            stats = Anderson::default().next(&stats, &full.statistics);
+        }
+        self.plain_iteration(vehicle, h, c, stats, spent, iteration)
+    }
+
+    /// The plain fixed-point iteration of full integrations from `stats`, after `done`
+    /// iterations and `spent` model evaluations.
+    fn plain_iteration(
+        &self,
+        vehicle: &VehicleParams,
+        h: &HiirsParams,
+        c: &CircuitParams,
+        mut stats: StrutStatistics,
+        mut spent: usize,
+        done: usize,
+    ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
+        let mut change = f64::INFINITY;
+        let mut mixer = Anderson::default();
+        for iteration in done + 1..=MAX_FIXED_POINT_ITERATIONS {
+            let strut = EquivalentStrut::new(h, c, &stats)?;
+            let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
+            let full = self.full_integration(&car)?;
+            spent += full.evaluations;
+            change = relative_change(&stats, &full.statistics);
+            if change <= FIXED_POINT_TOLERANCE {
+                return equivalent_evaluation(strut, &full, stats, spent, iteration, h);
+            }
+            if iteration == done + DAMPED_AFTER {
                 // A map this steep (a nearly locked strut's) throws the undamped
                 // combination about: start again from here with a small mixing parameter.
                 mixer = Anderson::damped(DAMPED_MIXING);
             }
-            stats = mixer.next(&stats, &next);
+            stats = mixer.next(&stats, &full.statistics);
         }
         Err(SpectraError::FixedPointNotConverged {
             iterations: MAX_FIXED_POINT_ITERATIONS,
@@ -104,12 +147,9 @@ impl Evaluator {
         })
     }
 
-    /// The strut statistics of `car` on this road, the extended integrals and the model
-    /// evaluations spent.
-    fn strut_statistics(
-        &self,
-        car: &HalfCar,
-    ) -> Result<(StrutStatistics, [f64; EXTENDED], usize), SpectraError> {
+    /// The full adaptive integration of the extended densities of `car` (symmetric) on this
+    /// road, with the strut statistics' densities at every node it visited.
+    fn full_integration(&self, car: &HalfCar) -> Result<FullIntegration, SpectraError> {
         if car.path() != SolverPath::Symmetric {
             return Err(SpectraError::AsymmetricCar);
         }
@@ -121,19 +161,23 @@ impl Evaluator {
                 i
             };
         }
+        let mut nodes = Vec::with_capacity(4 * self.grid().initial_nodes().len());
+        let mut panel = None;
         let result = self.grid().integrate(
             self.tolerance(),
             self.max_evaluations(),
             &scale,
-            |f, _node| {
-                let (sd, sx) = self.road_at(f);
-                let omega = 2.0 * PI * f;
-                let r = car.modal_response_with(omega, None)?;
-                let delivered = match car.equivalent() {
-                    Some(e) => e.delivered(omega),
-                    None => [C64::new(1.0, 0.0); 2],
-                };
-                Ok::<_, SpectraError>(extended_densities(&r, f, sd, sx, delivered))
+            |f, node| {
+                let road = self.road_at_node(f, node, &mut panel);
+                let d = extended_densities(&response_at(car, f)?, f, road.0, road.1);
+                let mut statistics = [0.0; STATISTICS];
+                statistics.copy_from_slice(&d[COMPONENTS..]);
+                nodes.push(VisitedNode {
+                    node,
+                    road,
+                    statistics,
+                });
+                Ok::<_, SpectraError>(d)
             },
         )?;
         if !result.converged {
@@ -143,30 +187,204 @@ impl Evaluator {
             });
         }
         let v = result.values;
-        let n = COMPONENTS;
-        let stats = StrutStatistics::from_modal([v[n], v[n + 1]], [v[n + 2], v[n + 3]]);
-        Ok((stats, v, result.evaluations))
+        Ok(FullIntegration {
+            statistics: statistics_of(&v[COMPONENTS..]),
+            integrals: v,
+            evaluations: result.evaluations,
+            nodes,
+        })
     }
+}
+
+/// The evaluation at the fixed point `stats`, whose full integration is `full`.
+fn equivalent_evaluation(
+    strut: EquivalentStrut,
+    full: &FullIntegration,
+    stats: StrutStatistics,
+    spent: usize,
+    iterations: usize,
+    h: &HiirsParams,
+) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
+    let mut indices = equivalent_indices(&full.integrals, spent, &strut, h);
+    indices.model_iterations = iterations;
+    check_finite(&indices)?;
+    let evaluation = EquivalentEvaluation {
+        indices,
+        iterations,
+        statistics: stats,
+        operating_point: *strut.operating_point(),
+    };
+    Ok((strut, evaluation))
+}
+
+/// The number of integrals the strut statistics come from ([`extended_densities`]).
+const STATISTICS: usize = EXTENDED - COMPONENTS;
+
+/// Rule tolerance of the first search, on the initial panels' Gauss points: their statistics
+/// are a few per cent off the full integration's, so a closer fixed point of theirs would
+/// not be closer to the full one's.
+const FIRST_RULE_TOLERANCE: f64 = 1e-3;
+/// Rule tolerance of the searches on the corrected rule: below the fixed point's own.
+const RULE_TOLERANCE: f64 = 0.25 * FIXED_POINT_TOLERANCE;
+
+/// Iterations on one rule after which the full integration is consulted whether or not the
+/// rule's fixed point has been reached.
+const MAX_RULE_ITERATIONS: usize = 8;
+
+/// Whether a rule's statistics can be linearised for: finite, positive variances and a
+/// correlation in `[-1, 1]`.
+fn usable(s: &StrutStatistics) -> bool {
+    s.velocity_variance > 0.0
+        && s.acceleration_variance > 0.0
+        && s.velocity_variance.is_finite()
+        && s.acceleration_variance.is_finite()
+        && s.correlation.abs() <= 1.0
+}
+
+/// The statistics from the four integrals of [`extended_densities`]' last components.
+fn statistics_of(v: &[f64]) -> StrutStatistics {
+    StrutStatistics::from_modal([v[0], v[1]], [v[2], v[3]])
+}
+
+/// The modal response of `car` at `f` and the share of the strut velocity its rectifiers
+/// pass on (1 without equivalent struts).
+fn response_at(car: &HalfCar, f: f64) -> Result<(ModalResponse, [C64; 2]), SpectraError> {
+    let omega = 2.0 * PI * f;
+    let r = car.modal_response_with(omega, None)?;
+    let delivered = match car.equivalent() {
+        Some(e) => e.delivered(omega),
+        None => [C64::new(1.0, 0.0); 2],
+    };
+    Ok((r, delivered))
+}
+
+/// A node the full integration visited: where, the road there, the statistics' densities.
+#[derive(Debug, Clone, Copy)]
+struct VisitedNode {
+    node: Node,
+    road: (f64, f64),
+    statistics: [f64; STATISTICS],
+}
+
+/// One full adaptive integration of the extended densities.
+#[derive(Debug)]
+struct FullIntegration {
+    statistics: StrutStatistics,
+    integrals: [f64; EXTENDED],
+    evaluations: usize,
+    nodes: Vec<VisitedNode>,
+}
+
+/// A fixed quadrature rule for the strut statistics' integrals: nodes with their road and
+/// weights, and a correction added to its sums.
+#[derive(Debug)]
+struct StatisticsRule {
+    /// Frequency (Hz), `S₊`, `S₋` and weight of each node.
+    nodes: Vec<(f64, f64, f64, f64)>,
+    correction: [f64; STATISTICS],
+}
+
+impl StatisticsRule {
+    /// The Gauss points of the initial panels, uncorrected.
+    fn initial(e: &Evaluator) -> Self {
+        let mut nodes = Vec::new();
+        for p in 0..e.grid().panels() {
+            let id = PanelId::initial(p);
+            let w = e.grid().panel_weights(id).expect("an initial panel");
+            for k in (0..NODES_PER_PANEL).filter(|&k| w.gauss[k] != 0.0) {
+                let node = Node {
+                    panel: id,
+                    index: k,
+                };
+                let mut cursor = None;
+                let (sd, sx) = e.road_at_node(w.frequencies[k], node, &mut cursor);
+                nodes.push(modal_node(w.frequencies[k], sd, sx, w.gauss[k]));
+            }
+        }
+        StatisticsRule {
+            nodes,
+            correction: [0.0; STATISTICS],
+        }
+    }
+
+    /// The Gauss points of the panels `full` ended with, corrected by the difference of its
+    /// integrals and theirs (at the iterate `full` integrated).
+    fn refined(e: &Evaluator, full: &FullIntegration) -> Self {
+        let visited: HashSet<PanelId> = full.nodes.iter().map(|n| n.node.panel).collect();
+        let mut nodes = Vec::new();
+        let mut correction = [0.0; STATISTICS];
+        correction.copy_from_slice(&full.integrals[COMPONENTS..]);
+        let mut weights: Option<(PanelId, PanelWeights)> = None;
+        for n in &full.nodes {
+            let id = n.node.panel;
+            // Bisected panels are not among the ones it ended with.
+            if visited.contains(&id.half(false)) {
+                continue;
+            }
+            if weights.as_ref().map(|w| w.0) != Some(id) {
+                weights = e.grid().panel_weights(id).map(|w| (id, w));
+            }
+            let Some((_, w)) = &weights else { continue };
+            let (k, f) = (n.node.index, w.frequencies[n.node.index]);
+            if w.gauss[k] == 0.0 {
+                continue;
+            }
+            for i in 0..STATISTICS {
+                correction[i] -= w.gauss[k] * n.statistics[i];
+            }
+            nodes.push(modal_node(f, n.road.0, n.road.1, w.gauss[k]));
+        }
+        StatisticsRule { nodes, correction }
+    }
+
+    /// The strut statistics of `car` by this rule, and the model evaluations spent.
+    fn statistics(&self, car: &HalfCar) -> Result<(StrutStatistics, usize), SpectraError> {
+        if car.path() != SolverPath::Symmetric {
+            return Err(SpectraError::AsymmetricCar);
+        }
+        let mut v = self.correction;
+        for &(f, plus, minus, weight) in &self.nodes {
+            let d = statistics_densities(&response_at(car, f)?, plus, minus);
+            for i in 0..STATISTICS {
+                v[i] += weight * d[i];
+            }
+        }
+        Ok((statistics_of(&v), self.nodes.len()))
+    }
+}
+
+/// A rule's node at `f` of road `(S_D, S_X)` and weight `weight`: `(f, S₊, S₋, weight)`.
+fn modal_node(f: f64, sd: f64, sx: f64, weight: f64) -> (f64, f64, f64, f64) {
+    (f, (sd + sx) * 0.5, (sd - sx) * 0.5, weight)
+}
+
+/// The densities of the strut statistics at a node of modal road densities `S₊`, `S₋`: the
+/// in-phase and anti-phase delivered velocity's and their derivatives'.
+fn statistics_densities(
+    (r, delivered): &(ModalResponse, [C64; 2]),
+    plus: f64,
+    minus: f64,
+) -> [f64; STATISTICS] {
+    let [v_b, v_r] = r.strut_velocity;
+    let (v_b, v_r) = (v_b * delivered[0], v_r * delivered[1]);
+    let (in_phase, anti_phase) = (plus * v_b.norm_sqr(), minus * v_r.norm_sqr());
+    let w2 = r.omega * r.omega;
+    [in_phase, anti_phase, w2 * in_phase, w2 * anti_phase]
 }
 
 /// The fourteen densities and the four of the strut statistics at `f`: those of the velocity
 /// the rectifier passes on, the strut velocity times the share `delivered` in each mode.
 fn extended_densities(
-    r: &ModalResponse,
+    response: &(ModalResponse, [C64; 2]),
     f: f64,
     sd: f64,
     sx: f64,
-    delivered: [C64; 2],
 ) -> [f64; EXTENDED] {
-    let base = modal_densities(r, f, sd, sx);
+    let base = modal_densities(&response.0, f, sd, sx);
     let (plus, minus) = ((sd + sx) * 0.5, (sd - sx) * 0.5);
-    let [v_b, v_r] = r.strut_velocity;
-    let (v_b, v_r) = (v_b * delivered[0], v_r * delivered[1]);
-    let (in_phase, anti_phase) = (plus * v_b.norm_sqr(), minus * v_r.norm_sqr());
-    let w2 = r.omega * r.omega;
     let mut out = [0.0; EXTENDED];
     out[..COMPONENTS].copy_from_slice(&base);
-    out[COMPONENTS..].copy_from_slice(&[in_phase, anti_phase, w2 * in_phase, w2 * anti_phase]);
+    out[COMPONENTS..].copy_from_slice(&statistics_densities(response, plus, minus));
     out
 }
 
@@ -375,5 +593,93 @@ fn from_coordinates(x: [f64; 3]) -> StrutStatistics {
         velocity_variance: x[0].exp(),
         acceleration_variance: x[1].exp(),
         correlation: x[2].clamp(-1.0, 1.0),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Band, RoadParams};
+
+    fn evaluator() -> Evaluator {
+        Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap()
+    }
+
+    /// The corrected rule on a full integration's panels gives, at the iterate that
+    /// integration was made at, that integration's statistics (to rounding), with the Gauss
+    /// points of those panels alone (fewer nodes than the integration spent); uncorrected it
+    /// would not.
+    #[test]
+    fn the_refined_rule_reproduces_its_full_integration() {
+        let e = evaluator();
+        let (v, h, c) = (
+            VehicleParams::default(),
+            HiirsParams::default(),
+            CircuitParams::default(),
+        );
+        let (strut, _) = e.equivalent_strut(&v, &h, &c).unwrap();
+        let car = HalfCar::with_equivalent(v, h, strut).unwrap();
+        let full = e.full_integration(&car).unwrap();
+        let rule = StatisticsRule::refined(&e, &full);
+        let (ruled, nodes) = rule.statistics(&car).unwrap();
+        assert!(
+            nodes < full.evaluations / 2,
+            "{nodes} of {}",
+            full.evaluations
+        );
+        assert!(relative_change(&ruled, &full.statistics) < 1e-12);
+        let uncorrected = StatisticsRule {
+            correction: [0.0; STATISTICS],
+            ..rule
+        };
+        let (plain, _) = uncorrected.statistics(&car).unwrap();
+        assert!(relative_change(&plain, &full.statistics) > 1e-8);
+    }
+
+    /// The search by the rule ends at the fixed point of the plain iteration of full
+    /// integrations (the reference), within what the tolerance allows, on the default HIIRS
+    /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
+    /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
+    /// evaluations.
+    #[test]
+    fn the_rule_search_ends_at_the_plain_iterations_fixed_point() {
+        let e = evaluator();
+        let (v, c) = (VehicleParams::default(), CircuitParams::default());
+        let designs = [
+            HiirsParams::default(),
+            HiirsParams {
+                motor_displacement: 5e-6,
+                external_resistance: 0.5,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                system_pressure: 1e5,
+                cylinder_bore: 0.07,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                cylinder_bore: 0.01,
+                pipe_diameter: 0.03,
+                ..HiirsParams::default()
+            },
+        ];
+        for h in designs {
+            let (_, searched) = e.equivalent_strut(&v, &h, &c).unwrap();
+            let linear = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
+            let start = e.full_integration(&linear).unwrap();
+            let (_, plain) = e
+                .plain_iteration(&v, &h, &c, start.statistics, start.evaluations, 0)
+                .unwrap();
+            let (a, b) = (searched.indices, plain.indices);
+            for (name, x, y) in [
+                ("J1", a.ride_comfort, b.ride_comfort),
+                ("J2", a.road_holding, b.road_holding),
+                ("J3", a.harvested_power, b.harvested_power),
+                ("roll", a.roll_acceleration, b.roll_acceleration),
+            ] {
+                assert!((x - y).abs() <= 1e-4 * y.abs(), "{h:?}: {name} {x} vs {y}");
+            }
+            assert!(a.evaluations < b.evaluations, "{h:?}: {a:?} vs {b:?}");
+        }
     }
 }

@@ -12,7 +12,7 @@ use hiirs_model::{
 use serde::{Deserialize, Serialize};
 
 use crate::index_fields::INDEX_FIELDS;
-use crate::quadrature::{LogGrid, PanelId, NODES_PER_PANEL};
+use crate::quadrature::{LogGrid, Node, PanelId, NODES_PER_PANEL};
 use crate::road::{Band, CoherenceTable, RoadParams, RoadSpectrum};
 use crate::weighting::{bounce_weighting, roll_weighting, BOUNCE_FACTOR, BREAKPOINTS, ROLL_FACTOR};
 use crate::SpectraError;
@@ -122,7 +122,7 @@ impl std::fmt::Debug for RefinedPanels {
 
 /// One refined panel's nodes (Hz), the road `(S_D, S_X)` there and, once a sharing car
 /// asks, the [`SharedAtNodes`] chain's elements there.
-struct RefinedPanel {
+pub(crate) struct RefinedPanel {
     frequencies: [f64; NODES_PER_PANEL],
     road: [(f64, f64); NODES_PER_PANEL],
     elements: OnceLock<Box<[SharedElements; NODES_PER_PANEL]>>,
@@ -229,6 +229,26 @@ impl Evaluator {
             return None;
         }
         Some(panels.entry(id).or_insert(panel).clone())
+    }
+
+    /// The road `(S_D, S_X)` at the quadrature's `node` at `f`, from the caches where they
+    /// hold it: `panel` keeps the refined panel last reached (`None` to start).
+    pub(crate) fn road_at_node(
+        &self,
+        f: f64,
+        node: Node,
+        panel: &mut Option<(PanelId, Arc<RefinedPanel>)>,
+    ) -> (f64, f64) {
+        if let Some(k) = node.initial_index() {
+            return self.cached_road[k];
+        }
+        if panel.as_ref().map(|p| p.0) != Some(node.panel) {
+            *panel = self.refined_panel(node.panel).map(|p| (node.panel, p));
+        }
+        match panel {
+            Some((_, p)) => p.road[node.index],
+            None => self.road_at(f),
+        }
     }
 
     /// The road spectrum.

@@ -87,7 +87,16 @@ impl PanelId {
         63 - self.path.leading_zeros()
     }
 
-    fn half(&self, upper: bool) -> PanelId {
+    /// An initial panel of a grid.
+    pub(crate) fn initial(panel: usize) -> PanelId {
+        PanelId {
+            initial: panel as u32,
+            path: 1,
+        }
+    }
+
+    /// The lower (`upper` false) or upper half of the panel.
+    pub(crate) fn half(&self, upper: bool) -> PanelId {
         let path = if self.path >> 62 != 0 {
             0
         } else {
@@ -168,6 +177,27 @@ impl LogGrid {
     /// The frequencies (Hz) of a panel's nodes, bit for bit those the integration passes with
     /// [`Node`]s of that panel; `None` for an untracked panel or one not of this grid.
     pub fn panel_frequencies(&self, id: PanelId) -> Option<[f64; NODES_PER_PANEL]> {
+        let (lo, hi) = self.panel_bounds(id)?;
+        Some(panel_nodes(lo, hi).map(f64::exp))
+    }
+
+    /// A panel's nodes with the weights of the Gauss rule for `∫ g df`: the rule's value
+    /// over the panel is `Σ weight_k g(f_k)` (the rule's weight, the half-width in `ln f` and
+    /// the Jacobian `f`, as `integrate` sums them); the weights of the Kronrod-only nodes are
+    /// 0.
+    pub(crate) fn panel_weights(&self, id: PanelId) -> Option<PanelWeights> {
+        let (lo, hi) = self.panel_bounds(id)?;
+        let half = 0.5 * (hi - lo);
+        let frequencies = panel_nodes(lo, hi).map(f64::exp);
+        let mut gauss = [0.0; NODES_PER_PANEL];
+        for (k, &f) in frequencies.iter().enumerate() {
+            gauss[k] = node_weights(k).1 * half * f;
+        }
+        Some(PanelWeights { frequencies, gauss })
+    }
+
+    /// The panel's ends in `ln f`, as `integrate` bisects them.
+    fn panel_bounds(&self, id: PanelId) -> Option<(f64, f64)> {
         let p = id.initial as usize;
         if !id.is_tracked() || p + 1 >= self.edges.len() {
             return None;
@@ -182,7 +212,7 @@ impl LogGrid {
                 hi = mid;
             }
         }
-        Some(panel_nodes(lo, hi).map(f64::exp))
+        Some((lo, hi))
     }
 
     /// Integrates `∫ g(f) df` over the band, where `g(f, node)` returns `N` spectral
@@ -254,6 +284,21 @@ impl LogGrid {
     }
 }
 
+/// A panel's nodes (Hz) and the weights of its Gauss rule ([`LogGrid::panel_weights`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct PanelWeights {
+    pub frequencies: [f64; NODES_PER_PANEL],
+    pub gauss: [f64; NODES_PER_PANEL],
+}
+
+/// The Kronrod and Gauss weights of node `k` of a panel (in the order of `panel_nodes`):
+/// node `k` pairs with `XGK[k / 2]`, the Gauss nodes are the odd `XGK` indices and the
+/// centre.
+fn node_weights(k: usize) -> (f64, f64) {
+    let j = if k == 14 { 7 } else { k / 2 };
+    (WGK[j], if j % 2 == 1 { WG[j / 2] } else { 0.0 })
+}
+
 /// The 15 Kronrod nodes of `[lo, hi]` in `x = ln f`, in the order `eval_panel` uses them.
 fn panel_nodes(lo: f64, hi: f64) -> [f64; NODES_PER_PANEL] {
     let centre = 0.5 * (lo + hi);
@@ -291,9 +336,7 @@ fn eval_panel<const N: usize, E>(
                 index: k,
             },
         )?;
-        // Node k pairs with XGK[k / 2]; Gauss nodes are the odd XGK indices and the centre.
-        let j = if k == 14 { 7 } else { k / 2 };
-        let (wk, wg) = (WGK[j], if j % 2 == 1 { WG[j / 2] } else { 0.0 });
+        let (wk, wg) = node_weights(k);
         for i in 0..N {
             // dx-integral of g(e^x) e^x.
             let y = v[i] * f;
