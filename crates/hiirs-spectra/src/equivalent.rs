@@ -223,7 +223,7 @@ const STATISTICS: usize = EXTENDED - COMPONENTS;
 /// Rule tolerance of the first search, on the initial panels' Gauss points: their statistics
 /// are a few per cent off the full integration's, so a closer fixed point of theirs would
 /// not be closer to the full one's.
-const FIRST_RULE_TOLERANCE: f64 = 1e-3;
+const FIRST_RULE_TOLERANCE: f64 = 1e-2;
 /// Rule tolerance of the searches on the corrected rule: below the fixed point's own.
 const RULE_TOLERANCE: f64 = 0.25 * FIXED_POINT_TOLERANCE;
 
@@ -310,29 +310,28 @@ impl StatisticsRule {
     /// The Gauss points of the panels `full` ended with, corrected by the difference of its
     /// integrals and theirs (at the iterate `full` integrated).
     fn refined(e: &Evaluator, full: &FullIntegration) -> Self {
-        let visited: HashSet<PanelId> = full.nodes.iter().map(|n| n.node.panel).collect();
+        // The quadrature evaluates a panel's nodes one after the other, in order.
+        let panels = full.nodes.chunks(NODES_PER_PANEL);
+        let visited: HashSet<PanelId> = panels.clone().map(|p| p[0].node.panel).collect();
         let mut nodes = Vec::new();
         let mut correction = [0.0; STATISTICS];
         correction.copy_from_slice(&full.integrals[COMPONENTS..]);
-        let mut weights: Option<(PanelId, PanelWeights)> = None;
-        for n in &full.nodes {
-            let id = n.node.panel;
+        for panel in panels {
+            let id = panel[0].node.panel;
             // Bisected panels are not among the ones it ended with.
             if visited.contains(&id.half(false)) {
                 continue;
             }
-            if weights.as_ref().map(|w| w.0) != Some(id) {
-                weights = e.grid().panel_weights(id).map(|w| (id, w));
-            }
-            let Some((_, w)) = &weights else { continue };
-            let (k, f) = (n.node.index, w.frequencies[n.node.index]);
-            if w.gauss[k] == 0.0 {
+            let Some(w) = e.grid().panel_weights(id) else {
                 continue;
+            };
+            for n in panel.iter().filter(|n| w.gauss[n.node.index] != 0.0) {
+                let (weight, f) = (w.gauss[n.node.index], w.frequencies[n.node.index]);
+                for i in 0..STATISTICS {
+                    correction[i] -= weight * n.statistics[i];
+                }
+                nodes.push(modal_node(f, n.road.0, n.road.1, weight));
             }
-            for i in 0..STATISTICS {
-                correction[i] -= w.gauss[k] * n.statistics[i];
-            }
-            nodes.push(modal_node(f, n.road.0, n.road.1, w.gauss[k]));
         }
         StatisticsRule { nodes, correction }
     }
