@@ -5,7 +5,9 @@
 //! Start from the linear model's strut velocities; linearise the circuit for their variance,
 //! their mean frequency and the left/right correlation; integrate the response of the car with
 //! those struts; repeat until the statistics move by less than [`FIXED_POINT_TOLERANCE`]
-//! relative, at most [`MAX_FIXED_POINT_ITERATIONS`] times.
+//! relative, at most [`MAX_FIXED_POINT_ITERATIONS`] times. Most iterations integrate only the
+//! four densities of the statistics on a fixed rule, corrected to the full adaptive
+//! integration, which confirms the fixed point ([`Evaluator::equivalent_strut`]).
 
 use std::collections::HashSet;
 use std::f64::consts::PI;
@@ -19,7 +21,7 @@ use serde::{Deserialize, Serialize};
 use crate::evaluate::{
     check_finite, indices_from_integrals, modal_densities, pressure_margin, COMPONENTS,
 };
-use crate::quadrature::{Node, PanelId, PanelWeights, NODES_PER_PANEL};
+use crate::quadrature::{Node, PanelId, NODES_PER_PANEL};
 use crate::{Evaluator, Indices, SpectraError};
 
 /// Largest relative change of the strut statistics between two iterations at which the fixed
@@ -62,13 +64,14 @@ impl Evaluator {
     /// [`Evaluator::evaluate_equivalent`] with the equivalent struts it ends with (for the
     /// response of the car with them, [`HalfCar::with_equivalent`]).
     ///
-    /// The fixed point is sought on a fixed rule first (Gauss points of the quadrature's
-    /// panels, [`StatisticsRule`]) and confirmed by the full adaptive integration; where the
-    /// two differ, the rule moves to the full integration's panels, corrected by the
-    /// difference there (a defect correction), and the search goes on once more. A car the
-    /// rule does not settle for goes on by the plain iteration of full integrations. Either
-    /// ends where the full integration's statistics move by less than
-    /// [`FIXED_POINT_TOLERANCE`]; the indices are that integration's.
+    /// The fixed point is sought on a fixed rule first (the Gauss points of the quadrature's
+    /// initial panels) and confirmed by the full adaptive integration; where the two differ,
+    /// the rule moves to the Gauss points of the panels the full integration ended with,
+    /// corrected by the difference there (a defect correction), and the search goes on once
+    /// more. A car the rule does not settle for goes on by the plain iteration of full
+    /// integrations. Either ends where the full integration's statistics move by less than
+    /// [`FIXED_POINT_TOLERANCE`]; the indices are that integration's (docs/model.md §10,
+    /// "The fixed point").
     pub fn equivalent_strut(
         &self,
         vehicle: &VehicleParams,
