@@ -27,8 +27,12 @@ use crate::{Evaluator, Indices, SpectraError};
 /// Largest relative change of the strut statistics between two iterations at which the fixed
 /// point has converged.
 pub const FIXED_POINT_TOLERANCE: f64 = 1e-5;
-/// Iterations after which a fixed point that has not converged is an error.
-pub const MAX_FIXED_POINT_ITERATIONS: usize = 100;
+/// Iterations after which a fixed point that has not converged is an error: those of the
+/// searches on a rule, and [`MAX_PLAIN_ITERATIONS`] of the plain iteration.
+pub const MAX_FIXED_POINT_ITERATIONS: usize =
+    RULE_TOLERANCES.len() * (MAX_RULE_ITERATIONS + 1) + MAX_PLAIN_ITERATIONS;
+/// Full integrations of the plain iteration after which it is given up.
+pub const MAX_PLAIN_ITERATIONS: usize = 100;
 
 /// Components: the fourteen of [`Evaluator::evaluate`], then the variances of the in-phase
 /// and anti-phase strut velocity and of their derivatives.
@@ -86,8 +90,9 @@ impl Evaluator {
         let mut rule = StatisticsRule::initial(self);
         let (mut stats, mut spent) = rule.statistics(&linear)?;
         let mut iteration = 0;
-        for rule_tolerance in [FIRST_RULE_TOLERANCE, RULE_TOLERANCE] {
+        for (round, tolerance) in RULE_TOLERANCES.into_iter().enumerate() {
             let mut mixer = Anderson::default();
+            let mut settled = false;
             for _ in 0..MAX_RULE_ITERATIONS {
                 iteration += 1;
                 let strut = EquivalentStrut::new(h, c, &stats)?;
@@ -96,10 +101,25 @@ impl Evaluator {
                 spent += evaluations;
                 // A rule too coarse for this car (one that misses a sharp resonance) may
                 // give statistics of no use: the full integration decides, and refines it.
-                if !usable(&next) || relative_change(&stats, &next) <= rule_tolerance {
+                if !usable(&next) {
+                    settled = true;
                     break;
                 }
+                // The full integration is made at the next iterate, nearer the fixed point
+                // than this one.
+                let change = relative_change(&stats, &next);
                 stats = mixer.next(&stats, &next);
+                if change <= tolerance {
+                    settled = true;
+                    break;
+                }
+            }
+            if !settled && round == 0 {
+                // A map the undamped combination does not settle even near (a nearly locked
+                // strut's): the plain iteration from the linear model's statistics.
+                let start = self.full_integration(&linear)?;
+                spent += start.evaluations;
+                return self.plain_iteration(vehicle, h, c, start.statistics, spent, iteration);
             }
             iteration += 1;
             let strut = EquivalentStrut::new(h, c, &stats)?;
@@ -128,7 +148,7 @@ impl Evaluator {
     ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
         let mut change = f64::INFINITY;
         let mut mixer = Anderson::default();
-        for iteration in done + 1..=MAX_FIXED_POINT_ITERATIONS {
+        for iteration in done + 1..=done + MAX_PLAIN_ITERATIONS {
             let strut = EquivalentStrut::new(h, c, &stats)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
             let full = self.full_integration(&car)?;
@@ -145,7 +165,7 @@ impl Evaluator {
             stats = mixer.next(&stats, &full.statistics);
         }
         Err(SpectraError::FixedPointNotConverged {
-            iterations: MAX_FIXED_POINT_ITERATIONS,
+            iterations: done + MAX_PLAIN_ITERATIONS,
             change,
         })
     }
@@ -223,12 +243,13 @@ fn equivalent_evaluation(
 /// The number of integrals the strut statistics come from ([`extended_densities`]).
 const STATISTICS: usize = EXTENDED - COMPONENTS;
 
-/// Rule tolerance of the first search, on the initial panels' Gauss points: their statistics
-/// are a few per cent off the full integration's, so a closer fixed point of theirs would
-/// not be closer to the full one's.
-const FIRST_RULE_TOLERANCE: f64 = 1e-2;
-/// Rule tolerance of the searches on the corrected rule: below the fixed point's own.
-const RULE_TOLERANCE: f64 = 0.25 * FIXED_POINT_TOLERANCE;
+/// The rule tolerances of the searches, the first on the initial panels' Gauss points, the
+/// others on the corrected rule of the last full integration's panels: a search stops where
+/// its rule's statistics move by less than its tolerance. The first rule's statistics are a
+/// few per cent off the full integration's, so it only brings the iterate near; a corrected
+/// rule's step is as good as the full integration's to far below its tolerance, and the full
+/// integration is made after that step.
+const RULE_TOLERANCES: [f64; 3] = [1e-1, 1e-4, 1e-4];
 
 /// Iterations on one rule after which the full integration is consulted whether or not the
 /// rule's fixed point has been reached.
