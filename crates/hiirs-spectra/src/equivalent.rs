@@ -91,30 +91,13 @@ impl Evaluator {
         let (mut stats, mut spent) = rule.statistics(&linear)?;
         let mut iteration = 0;
         for (round, tolerance) in RULE_TOLERANCES.into_iter().enumerate() {
-            let mut mixer = Anderson::default();
-            let mut settled = false;
-            for _ in 0..MAX_RULE_ITERATIONS {
-                iteration += 1;
-                let strut = EquivalentStrut::new(h, c, &stats)?;
-                let car = HalfCar::with_equivalent(*vehicle, *h, strut)?;
-                let (next, evaluations) = rule.statistics(&car)?;
-                spent += evaluations;
-                // A rule too coarse for this car (one that misses a sharp resonance) may
-                // give statistics of no use: the full integration decides, and refines it.
-                if !usable(&next) {
-                    settled = true;
-                    break;
-                }
-                // The full integration is made at the next iterate, nearer the fixed point
-                // than this one.
-                let change = relative_change(&stats, &next);
-                stats = mixer.next(&stats, &next);
-                if change <= tolerance {
-                    settled = true;
-                    break;
-                }
-            }
-            if !settled && round == 0 {
+            let search = search_on_rule(vehicle, h, c, &rule, stats, tolerance)?;
+            (stats, iteration, spent) = (
+                search.next,
+                iteration + search.iterations,
+                spent + search.evaluations,
+            );
+            if !search.settled && round == 0 {
                 // A map the undamped combination does not settle even near (a nearly locked
                 // strut's): the plain iteration from the linear model's statistics.
                 let start = self.full_integration(&linear)?;
@@ -217,6 +200,61 @@ impl Evaluator {
             nodes,
         })
     }
+}
+
+/// How a search on a rule ended.
+#[derive(Debug)]
+struct RuleSearch {
+    /// The iterate after the last one, at which the full integration is made.
+    next: StrutStatistics,
+    /// Whether the rule's statistics moved by less than the tolerance, or were of no use
+    /// (then `next` is the last iterate), before [`MAX_RULE_ITERATIONS`].
+    settled: bool,
+    iterations: usize,
+    evaluations: usize,
+}
+
+/// The fixed point of the HIIRS `h` in the circuit `c` sought on `rule` from `stats`, until
+/// the statistics move by less than `tolerance`, at most [`MAX_RULE_ITERATIONS`] times.
+fn search_on_rule(
+    vehicle: &VehicleParams,
+    h: &HiirsParams,
+    c: &CircuitParams,
+    rule: &StatisticsRule,
+    mut stats: StrutStatistics,
+    tolerance: f64,
+) -> Result<RuleSearch, SpectraError> {
+    let mut mixer = Anderson::default();
+    let mut evaluations = 0;
+    for iteration in 1..=MAX_RULE_ITERATIONS {
+        let strut = EquivalentStrut::new(h, c, &stats)?;
+        let car = HalfCar::with_equivalent(*vehicle, *h, strut)?;
+        let (next, spent) = rule.statistics(&car)?;
+        evaluations += spent;
+        // A rule too coarse for this car (one that misses a sharp resonance) may give
+        // statistics of no use: the full integration decides, and refines it.
+        let usable = usable(&next);
+        let change = relative_change(&stats, &next);
+        if usable {
+            // The full integration is made at the next iterate, nearer the fixed point
+            // than this one.
+            stats = mixer.next(&stats, &next);
+        }
+        if !usable || change <= tolerance {
+            return Ok(RuleSearch {
+                next: stats,
+                settled: true,
+                iterations: iteration,
+                evaluations,
+            });
+        }
+    }
+    Ok(RuleSearch {
+        next: stats,
+        settled: false,
+        iterations: MAX_RULE_ITERATIONS,
+        evaluations,
+    })
 }
 
 /// The evaluation at the fixed point `stats`, whose full integration is `full`.
