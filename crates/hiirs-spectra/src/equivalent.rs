@@ -5,8 +5,11 @@
 //! Start from the linear model's strut velocities; linearise the circuit for their variance,
 //! their mean frequency and the left/right correlation; integrate the response of the car with
 //! those struts; repeat until the statistics move by less than [`FIXED_POINT_TOLERANCE`]
-//! relative, at most [`MAX_FIXED_POINT_ITERATIONS`] times.
+//! relative, at most [`MAX_FIXED_POINT_ITERATIONS`] times. Most iterations integrate only the
+//! four densities of the statistics on a fixed rule, corrected to the full adaptive
+//! integration, which confirms the fixed point ([`Evaluator::equivalent_strut`]).
 
+use std::collections::HashSet;
 use std::f64::consts::PI;
 
 use hiirs_model::{
@@ -18,13 +21,18 @@ use serde::{Deserialize, Serialize};
 use crate::evaluate::{
     check_finite, indices_from_integrals, modal_densities, pressure_margin, COMPONENTS,
 };
+use crate::quadrature::{Node, PanelId, NODES_PER_PANEL};
 use crate::{Evaluator, Indices, SpectraError};
 
 /// Largest relative change of the strut statistics between two iterations at which the fixed
 /// point has converged.
 pub const FIXED_POINT_TOLERANCE: f64 = 1e-5;
-/// Iterations after which a fixed point that has not converged is an error.
-pub const MAX_FIXED_POINT_ITERATIONS: usize = 100;
+/// Iterations after which a fixed point that has not converged is an error: those of the
+/// searches on a rule, and [`MAX_PLAIN_ITERATIONS`] of the plain iteration.
+pub const MAX_FIXED_POINT_ITERATIONS: usize =
+    RULE_TOLERANCES.len() * (MAX_RULE_ITERATIONS + 1) + MAX_PLAIN_ITERATIONS;
+/// Full integrations of the plain iteration after which it is given up.
+pub const MAX_PLAIN_ITERATIONS: usize = 100;
 
 /// Components: the fourteen of [`Evaluator::evaluate`], then the variances of the in-phase
 /// and anti-phase strut velocity and of their derivatives.
@@ -59,6 +67,15 @@ impl Evaluator {
 
     /// [`Evaluator::evaluate_equivalent`] with the equivalent struts it ends with (for the
     /// response of the car with them, [`HalfCar::with_equivalent`]).
+    ///
+    /// The fixed point is sought on a fixed rule first (the Gauss points of the quadrature's
+    /// initial panels) and confirmed by the full adaptive integration; where the two differ,
+    /// the rule moves to the Gauss points of the panels the full integration ended with,
+    /// corrected by the difference there (a defect correction), and the search goes on once
+    /// more. A car the rule does not settle for goes on by the plain iteration of full
+    /// integrations. Either ends where the full integration's statistics move by less than
+    /// [`FIXED_POINT_TOLERANCE`]; the indices are that integration's (docs/model.md §10,
+    /// "The fixed point").
     pub fn equivalent_strut(
         &self,
         vehicle: &VehicleParams,
@@ -70,46 +87,75 @@ impl Evaluator {
         }
         c.validate()?;
         let linear = HalfCar::new(*vehicle, Suspension::Hiirs(*h))?;
-        let (mut stats, _, mut spent) = self.strut_statistics(&linear)?;
-        let mut change = f64::INFINITY;
-        let mut mixer = Anderson::default();
-        for iteration in 1..=MAX_FIXED_POINT_ITERATIONS {
+        let mut rule = StatisticsRule::initial(self);
+        let (mut stats, mut spent) = rule.statistics(&linear)?;
+        let mut iteration = 0;
+        for (round, tolerance) in RULE_TOLERANCES.into_iter().enumerate() {
+            let search = search_on_rule(vehicle, h, c, &rule, stats, tolerance)?;
+            (stats, iteration, spent) = (
+                search.next,
+                iteration + search.iterations,
+                spent + search.evaluations,
+            );
+            if !search.settled && round == 0 {
+                // A map the undamped combination does not settle even near (a nearly locked
+                // strut's): the plain iteration from the linear model's statistics.
+                let start = self.full_integration(&linear)?;
+                spent += start.evaluations;
+                return self.plain_iteration(vehicle, h, c, start.statistics, spent, iteration);
+            }
+            iteration += 1;
             let strut = EquivalentStrut::new(h, c, &stats)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
-            let (next, integrals, evaluations) = self.strut_statistics(&car)?;
-            spent += evaluations;
-            change = relative_change(&stats, &next);
-            if change <= FIXED_POINT_TOLERANCE {
-                let mut indices = equivalent_indices(&integrals, spent, &strut, h);
-                indices.model_iterations = iteration;
-                check_finite(&indices)?;
-                let evaluation = EquivalentEvaluation {
-                    indices,
-                    iterations: iteration,
-                    statistics: stats,
-                    operating_point: *strut.operating_point(),
-                };
-                return Ok((strut, evaluation));
+            let full = self.full_integration(&car)?;
+            spent += full.evaluations;
+            if relative_change(&stats, &full.statistics) <= FIXED_POINT_TOLERANCE {
+                return equivalent_evaluation(strut, &full, stats, spent, iteration, h);
             }
-            if iteration == DAMPED_AFTER {
+            rule = StatisticsRule::refined(self, &full);
+            stats = Anderson::default().next(&stats, &full.statistics);
+        }
+        self.plain_iteration(vehicle, h, c, stats, spent, iteration)
+    }
+
+    /// The plain fixed-point iteration of full integrations from `stats`, after `done`
+    /// iterations and `spent` model evaluations.
+    fn plain_iteration(
+        &self,
+        vehicle: &VehicleParams,
+        h: &HiirsParams,
+        c: &CircuitParams,
+        mut stats: StrutStatistics,
+        mut spent: usize,
+        done: usize,
+    ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
+        let mut change = f64::INFINITY;
+        let mut mixer = Anderson::default();
+        for iteration in done + 1..=done + MAX_PLAIN_ITERATIONS {
+            let strut = EquivalentStrut::new(h, c, &stats)?;
+            let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
+            let full = self.full_integration(&car)?;
+            spent += full.evaluations;
+            change = relative_change(&stats, &full.statistics);
+            if change <= FIXED_POINT_TOLERANCE {
+                return equivalent_evaluation(strut, &full, stats, spent, iteration, h);
+            }
+            if iteration == done + DAMPED_AFTER {
                 // A map this steep (a nearly locked strut's) throws the undamped
                 // combination about: start again from here with a small mixing parameter.
                 mixer = Anderson::damped(DAMPED_MIXING);
             }
-            stats = mixer.next(&stats, &next);
+            stats = mixer.next(&stats, &full.statistics);
         }
         Err(SpectraError::FixedPointNotConverged {
-            iterations: MAX_FIXED_POINT_ITERATIONS,
+            iterations: done + MAX_PLAIN_ITERATIONS,
             change,
         })
     }
 
-    /// The strut statistics of `car` on this road, the extended integrals and the model
-    /// evaluations spent.
-    fn strut_statistics(
-        &self,
-        car: &HalfCar,
-    ) -> Result<(StrutStatistics, [f64; EXTENDED], usize), SpectraError> {
+    /// The full adaptive integration of the extended densities of `car` (symmetric) on this
+    /// road, with the strut statistics' densities at every node it visited.
+    fn full_integration(&self, car: &HalfCar) -> Result<FullIntegration, SpectraError> {
         if car.path() != SolverPath::Symmetric {
             return Err(SpectraError::AsymmetricCar);
         }
@@ -121,19 +167,23 @@ impl Evaluator {
                 i
             };
         }
+        let mut nodes = Vec::with_capacity(4 * self.grid().initial_nodes().len());
+        let mut panel = None;
         let result = self.grid().integrate(
             self.tolerance(),
             self.max_evaluations(),
             &scale,
-            |f, _node| {
-                let (sd, sx) = self.road_at(f);
-                let omega = 2.0 * PI * f;
-                let r = car.modal_response_with(omega, None)?;
-                let delivered = match car.equivalent() {
-                    Some(e) => e.delivered(omega),
-                    None => [C64::new(1.0, 0.0); 2],
-                };
-                Ok::<_, SpectraError>(extended_densities(&r, f, sd, sx, delivered))
+            |f, node| {
+                let road = self.road_at_node(f, node, &mut panel);
+                let d = extended_densities(&response_at(car, f)?, f, road.0, road.1);
+                let mut statistics = [0.0; STATISTICS];
+                statistics.copy_from_slice(&d[COMPONENTS..]);
+                nodes.push(VisitedNode {
+                    node,
+                    road,
+                    statistics,
+                });
+                Ok::<_, SpectraError>(d)
             },
         )?;
         if !result.converged {
@@ -143,30 +193,259 @@ impl Evaluator {
             });
         }
         let v = result.values;
-        let n = COMPONENTS;
-        let stats = StrutStatistics::from_modal([v[n], v[n + 1]], [v[n + 2], v[n + 3]]);
-        Ok((stats, v, result.evaluations))
+        Ok(FullIntegration {
+            statistics: statistics_of(&v[COMPONENTS..]),
+            integrals: v,
+            evaluations: result.evaluations,
+            nodes,
+        })
     }
+}
+
+/// How a search on a rule ended.
+#[derive(Debug)]
+struct RuleSearch {
+    /// The iterate after the last one, at which the full integration is made.
+    next: StrutStatistics,
+    /// Whether the rule's statistics moved by less than the tolerance, or were of no use
+    /// (then `next` is the last iterate), before [`MAX_RULE_ITERATIONS`].
+    settled: bool,
+    iterations: usize,
+    evaluations: usize,
+}
+
+/// The fixed point of the HIIRS `h` in the circuit `c` sought on `rule` from `stats`, until
+/// the statistics move by less than `tolerance`, at most [`MAX_RULE_ITERATIONS`] times.
+fn search_on_rule(
+    vehicle: &VehicleParams,
+    h: &HiirsParams,
+    c: &CircuitParams,
+    rule: &StatisticsRule,
+    mut stats: StrutStatistics,
+    tolerance: f64,
+) -> Result<RuleSearch, SpectraError> {
+    let mut mixer = Anderson::default();
+    let mut evaluations = 0;
+    for iteration in 1..=MAX_RULE_ITERATIONS {
+        let strut = EquivalentStrut::new(h, c, &stats)?;
+        let car = HalfCar::with_equivalent(*vehicle, *h, strut)?;
+        let (next, spent) = rule.statistics(&car)?;
+        evaluations += spent;
+        // A rule too coarse for this car (one that misses a sharp resonance) may give
+        // statistics of no use: the full integration decides, and refines it.
+        let usable = usable(&next);
+        let change = relative_change(&stats, &next);
+        if usable {
+            // The full integration is made at the next iterate, nearer the fixed point
+            // than this one.
+            stats = mixer.next(&stats, &next);
+        }
+        if !usable || change <= tolerance {
+            return Ok(RuleSearch {
+                next: stats,
+                settled: true,
+                iterations: iteration,
+                evaluations,
+            });
+        }
+    }
+    Ok(RuleSearch {
+        next: stats,
+        settled: false,
+        iterations: MAX_RULE_ITERATIONS,
+        evaluations,
+    })
+}
+
+/// The evaluation at the fixed point `stats`, whose full integration is `full`.
+fn equivalent_evaluation(
+    strut: EquivalentStrut,
+    full: &FullIntegration,
+    stats: StrutStatistics,
+    spent: usize,
+    iterations: usize,
+    h: &HiirsParams,
+) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
+    let mut indices = equivalent_indices(&full.integrals, spent, &strut, h);
+    indices.model_iterations = iterations;
+    check_finite(&indices)?;
+    let evaluation = EquivalentEvaluation {
+        indices,
+        iterations,
+        statistics: stats,
+        operating_point: *strut.operating_point(),
+    };
+    Ok((strut, evaluation))
+}
+
+/// The number of integrals the strut statistics come from ([`extended_densities`]).
+const STATISTICS: usize = EXTENDED - COMPONENTS;
+
+/// The rule tolerances of the searches, the first on the initial panels' Gauss points, the
+/// others on the corrected rule of the last full integration's panels: a search stops where
+/// its rule's statistics move by less than its tolerance. The first rule's statistics are a
+/// few per cent off the full integration's, so it only brings the iterate near; a corrected
+/// rule's step is as good as the full integration's to far below its tolerance, and the full
+/// integration is made after that step.
+const RULE_TOLERANCES: [f64; 3] = [1e-1, 1e-4, 1e-4];
+
+/// Iterations on one rule after which the full integration is consulted whether or not the
+/// rule's fixed point has been reached.
+const MAX_RULE_ITERATIONS: usize = 8;
+
+/// Whether a rule's statistics can be linearised for: finite, positive variances and a
+/// correlation in `[-1, 1]`.
+fn usable(s: &StrutStatistics) -> bool {
+    s.velocity_variance > 0.0
+        && s.acceleration_variance > 0.0
+        && s.velocity_variance.is_finite()
+        && s.acceleration_variance.is_finite()
+        && s.correlation.abs() <= 1.0
+}
+
+/// The statistics from the four integrals of [`extended_densities`]' last components.
+fn statistics_of(v: &[f64]) -> StrutStatistics {
+    StrutStatistics::from_modal([v[0], v[1]], [v[2], v[3]])
+}
+
+/// The modal response of `car` at `f` and the share of the strut velocity its rectifiers
+/// pass on (1 without equivalent struts).
+fn response_at(car: &HalfCar, f: f64) -> Result<(ModalResponse, [C64; 2]), SpectraError> {
+    let omega = 2.0 * PI * f;
+    let r = car.modal_response_with(omega, None)?;
+    let delivered = match car.equivalent() {
+        Some(e) => e.delivered(omega),
+        None => [C64::new(1.0, 0.0); 2],
+    };
+    Ok((r, delivered))
+}
+
+/// A node the full integration visited: where, the road there, the statistics' densities.
+#[derive(Debug, Clone, Copy)]
+struct VisitedNode {
+    node: Node,
+    road: (f64, f64),
+    statistics: [f64; STATISTICS],
+}
+
+/// One full adaptive integration of the extended densities.
+#[derive(Debug)]
+struct FullIntegration {
+    statistics: StrutStatistics,
+    integrals: [f64; EXTENDED],
+    evaluations: usize,
+    nodes: Vec<VisitedNode>,
+}
+
+/// A fixed quadrature rule for the strut statistics' integrals: nodes with their road and
+/// weights, and a correction added to its sums.
+#[derive(Debug)]
+struct StatisticsRule {
+    /// Frequency (Hz), `S₊`, `S₋` and weight of each node.
+    nodes: Vec<(f64, f64, f64, f64)>,
+    correction: [f64; STATISTICS],
+}
+
+impl StatisticsRule {
+    /// The Gauss points of the initial panels, uncorrected.
+    fn initial(e: &Evaluator) -> Self {
+        let mut nodes = Vec::new();
+        for p in 0..e.grid().panels() {
+            let id = PanelId::initial(p);
+            let w = e.grid().panel_weights(id).expect("an initial panel");
+            for k in (0..NODES_PER_PANEL).filter(|&k| w.gauss[k] != 0.0) {
+                let node = Node {
+                    panel: id,
+                    index: k,
+                };
+                let mut cursor = None;
+                let (sd, sx) = e.road_at_node(w.frequencies[k], node, &mut cursor);
+                nodes.push(modal_node(w.frequencies[k], sd, sx, w.gauss[k]));
+            }
+        }
+        StatisticsRule {
+            nodes,
+            correction: [0.0; STATISTICS],
+        }
+    }
+
+    /// The Gauss points of the panels `full` ended with, corrected by the difference of its
+    /// integrals and theirs (at the iterate `full` integrated).
+    fn refined(e: &Evaluator, full: &FullIntegration) -> Self {
+        // The quadrature evaluates a panel's nodes one after the other, in order.
+        let panels = full.nodes.chunks(NODES_PER_PANEL);
+        let visited: HashSet<PanelId> = panels.clone().map(|p| p[0].node.panel).collect();
+        let mut nodes = Vec::new();
+        let mut correction = [0.0; STATISTICS];
+        correction.copy_from_slice(&full.integrals[COMPONENTS..]);
+        for panel in panels {
+            let id = panel[0].node.panel;
+            // Bisected panels are not among the ones it ended with.
+            if visited.contains(&id.half(false)) {
+                continue;
+            }
+            let Some(w) = e.grid().panel_weights(id) else {
+                continue;
+            };
+            for n in panel.iter().filter(|n| w.gauss[n.node.index] != 0.0) {
+                let (weight, f) = (w.gauss[n.node.index], w.frequencies[n.node.index]);
+                for i in 0..STATISTICS {
+                    correction[i] -= weight * n.statistics[i];
+                }
+                nodes.push(modal_node(f, n.road.0, n.road.1, weight));
+            }
+        }
+        StatisticsRule { nodes, correction }
+    }
+
+    /// The strut statistics of `car` by this rule, and the model evaluations spent.
+    fn statistics(&self, car: &HalfCar) -> Result<(StrutStatistics, usize), SpectraError> {
+        if car.path() != SolverPath::Symmetric {
+            return Err(SpectraError::AsymmetricCar);
+        }
+        let mut v = self.correction;
+        for &(f, plus, minus, weight) in &self.nodes {
+            let d = statistics_densities(&response_at(car, f)?, plus, minus);
+            for i in 0..STATISTICS {
+                v[i] += weight * d[i];
+            }
+        }
+        Ok((statistics_of(&v), self.nodes.len()))
+    }
+}
+
+/// A rule's node at `f` of road `(S_D, S_X)` and weight `weight`: `(f, S₊, S₋, weight)`.
+fn modal_node(f: f64, sd: f64, sx: f64, weight: f64) -> (f64, f64, f64, f64) {
+    (f, (sd + sx) * 0.5, (sd - sx) * 0.5, weight)
+}
+
+/// The densities of the strut statistics at a node of modal road densities `S₊`, `S₋`: the
+/// in-phase and anti-phase delivered velocity's and their derivatives'.
+fn statistics_densities(
+    (r, delivered): &(ModalResponse, [C64; 2]),
+    plus: f64,
+    minus: f64,
+) -> [f64; STATISTICS] {
+    let [v_b, v_r] = r.strut_velocity;
+    let (v_b, v_r) = (v_b * delivered[0], v_r * delivered[1]);
+    let (in_phase, anti_phase) = (plus * v_b.norm_sqr(), minus * v_r.norm_sqr());
+    let w2 = r.omega * r.omega;
+    [in_phase, anti_phase, w2 * in_phase, w2 * anti_phase]
 }
 
 /// The fourteen densities and the four of the strut statistics at `f`: those of the velocity
 /// the rectifier passes on, the strut velocity times the share `delivered` in each mode.
 fn extended_densities(
-    r: &ModalResponse,
+    response: &(ModalResponse, [C64; 2]),
     f: f64,
     sd: f64,
     sx: f64,
-    delivered: [C64; 2],
 ) -> [f64; EXTENDED] {
-    let base = modal_densities(r, f, sd, sx);
+    let base = modal_densities(&response.0, f, sd, sx);
     let (plus, minus) = ((sd + sx) * 0.5, (sd - sx) * 0.5);
-    let [v_b, v_r] = r.strut_velocity;
-    let (v_b, v_r) = (v_b * delivered[0], v_r * delivered[1]);
-    let (in_phase, anti_phase) = (plus * v_b.norm_sqr(), minus * v_r.norm_sqr());
-    let w2 = r.omega * r.omega;
     let mut out = [0.0; EXTENDED];
     out[..COMPONENTS].copy_from_slice(&base);
-    out[COMPONENTS..].copy_from_slice(&[in_phase, anti_phase, w2 * in_phase, w2 * anti_phase]);
+    out[COMPONENTS..].copy_from_slice(&statistics_densities(response, plus, minus));
     out
 }
 
@@ -375,5 +654,93 @@ fn from_coordinates(x: [f64; 3]) -> StrutStatistics {
         velocity_variance: x[0].exp(),
         acceleration_variance: x[1].exp(),
         correlation: x[2].clamp(-1.0, 1.0),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Band, RoadParams};
+
+    fn evaluator() -> Evaluator {
+        Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap()
+    }
+
+    /// The corrected rule on a full integration's panels gives, at the iterate that
+    /// integration was made at, that integration's statistics (to rounding), with the Gauss
+    /// points of those panels alone (fewer nodes than the integration spent); uncorrected it
+    /// would not.
+    #[test]
+    fn the_refined_rule_reproduces_its_full_integration() {
+        let e = evaluator();
+        let (v, h, c) = (
+            VehicleParams::default(),
+            HiirsParams::default(),
+            CircuitParams::default(),
+        );
+        let (strut, _) = e.equivalent_strut(&v, &h, &c).unwrap();
+        let car = HalfCar::with_equivalent(v, h, strut).unwrap();
+        let full = e.full_integration(&car).unwrap();
+        let rule = StatisticsRule::refined(&e, &full);
+        let (ruled, nodes) = rule.statistics(&car).unwrap();
+        assert!(
+            nodes < full.evaluations / 2,
+            "{nodes} of {}",
+            full.evaluations
+        );
+        assert!(relative_change(&ruled, &full.statistics) < 1e-12);
+        let uncorrected = StatisticsRule {
+            correction: [0.0; STATISTICS],
+            ..rule
+        };
+        let (plain, _) = uncorrected.statistics(&car).unwrap();
+        assert!(relative_change(&plain, &full.statistics) > 1e-8);
+    }
+
+    /// The search by the rule ends at the fixed point of the plain iteration of full
+    /// integrations (the reference), within what the tolerance allows, on the default HIIRS
+    /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
+    /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
+    /// evaluations.
+    #[test]
+    fn the_rule_search_ends_at_the_plain_iterations_fixed_point() {
+        let e = evaluator();
+        let (v, c) = (VehicleParams::default(), CircuitParams::default());
+        let designs = [
+            HiirsParams::default(),
+            HiirsParams {
+                motor_displacement: 5e-6,
+                external_resistance: 0.5,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                system_pressure: 1e5,
+                cylinder_bore: 0.07,
+                ..HiirsParams::default()
+            },
+            HiirsParams {
+                cylinder_bore: 0.01,
+                pipe_diameter: 0.03,
+                ..HiirsParams::default()
+            },
+        ];
+        for h in designs {
+            let (_, searched) = e.equivalent_strut(&v, &h, &c).unwrap();
+            let linear = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
+            let start = e.full_integration(&linear).unwrap();
+            let (_, plain) = e
+                .plain_iteration(&v, &h, &c, start.statistics, start.evaluations, 0)
+                .unwrap();
+            let (a, b) = (searched.indices, plain.indices);
+            for (name, x, y) in [
+                ("J1", a.ride_comfort, b.ride_comfort),
+                ("J2", a.road_holding, b.road_holding),
+                ("J3", a.harvested_power, b.harvested_power),
+                ("roll", a.roll_acceleration, b.roll_acceleration),
+            ] {
+                assert!((x - y).abs() <= 1e-4 * y.abs(), "{h:?}: {name} {x} vs {y}");
+            }
+            assert!(a.evaluations < b.evaluations, "{h:?}: {a:?} vs {b:?}");
+        }
     }
 }
