@@ -13,7 +13,7 @@
 use std::path::PathBuf;
 
 use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
+use hiirs_model::{HiirsModel, SuspensionKind};
 use hiirs_optim::indicators::hypervolume;
 use hiirs_optim::{minimize_scalar, Executor, Nsga2, Nsga2Settings, Termination};
 use serde::{Deserialize, Serialize};
@@ -180,6 +180,11 @@ pub struct ParetoReport {
     /// the designs of least total violation (constrained domination) and this names the
     /// least of them.
     pub feasibility: Feasibility,
+    /// The model that evaluated the HIIRS designs (`hiirs.model`).
+    pub model: HiirsModel,
+    /// Evaluations the model failed on, set aside as infeasible
+    /// ([`run_setting_aside_failures`]; 0 for [`run`], which stops at the first).
+    pub set_aside: usize,
 }
 
 impl ParetoReport {
@@ -299,6 +304,26 @@ pub fn run(
     settings: &ParetoSettings,
     progress: &dyn Progress,
 ) -> Result<ParetoReport, StudyError> {
+    search(config, settings, false, progress)
+}
+
+/// As [`run`], with the designs the model fails on set aside as infeasible instead of
+/// stopping the search ([`DesignProblem::setting_aside_failures`]); the report's
+/// `set_aside` counts them (`hiirs reproduce`'s searches with the equivalent model).
+pub fn run_setting_aside_failures(
+    config: &Config,
+    settings: &ParetoSettings,
+    progress: &dyn Progress,
+) -> Result<ParetoReport, StudyError> {
+    search(config, settings, true, progress)
+}
+
+fn search(
+    config: &Config,
+    settings: &ParetoSettings,
+    set_aside: bool,
+    progress: &dyn Progress,
+) -> Result<ParetoReport, StudyError> {
     check_sizes(settings.population, settings.generations)?;
     search_size(
         settings.population,
@@ -315,6 +340,11 @@ pub fn run(
         OBJECTIVES.to_vec(),
     )?
     .with_constraints(settings.constraints.clone())?;
+    let problem = if set_aside {
+        problem.setting_aside_failures()
+    } else {
+        problem
+    };
     let nsga2 = Nsga2::new(settings.nsga2_settings())?;
     let mut executor = match &settings.resume {
         Some(path) => {
@@ -394,6 +424,8 @@ pub fn run(
     let feasibility = Feasibility::of(&settings.constraints, front.iter().map(|p| &p.indices));
     Ok(ParetoReport {
         feasibility,
+        model: config.hiirs_model,
+        set_aside: problem.set_aside(),
         settings: used,
         front,
         extremes,
@@ -461,6 +493,7 @@ impl Serialize for ParetoReport {
         }
         #[derive(Serialize)]
         struct Json<'a> {
+            model: HiirsModel,
             seed: u64,
             evaluations: usize,
             generations: usize,
@@ -477,9 +510,13 @@ impl Serialize for ParetoReport {
             constraints: &'a [crate::constraint::IndexConstraint],
             feasible: bool,
             least_violation: f64,
+            #[serde(skip_serializing_if = "crate::optimize::is_zero")]
+            set_aside: usize,
         }
         let st = &self.settings;
         Json {
+            set_aside: self.set_aside,
+            model: self.model,
             seed: st.seed,
             evaluations: self.evaluations,
             generations: self.generations,

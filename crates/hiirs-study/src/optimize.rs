@@ -5,7 +5,7 @@
 use std::path::PathBuf;
 
 use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
+use hiirs_model::{HiirsModel, SuspensionKind};
 use hiirs_optim::{Executor, GaSettings, GenerationSummary, GeneticAlgorithm, Termination};
 use serde::{Serialize, Serializer};
 
@@ -256,6 +256,20 @@ pub struct OptimizeReport {
     /// Whether the best design meets the constraints; when none was met, the best design
     /// is the one of least total violation (Deb's rules).
     pub feasibility: Feasibility,
+    /// The model that evaluated the designs ([`model_of`]).
+    pub model: HiirsModel,
+    /// Evaluations the model failed on, set aside as infeasible
+    /// ([`run_setting_aside_failures`]; 0 for [`run`], which stops at the first).
+    pub set_aside: usize,
+}
+
+/// The model that evaluates `kind` under `config`: `hiirs.model` for the HIIRS, the linear
+/// model for TS and ARB (which have no other), as `hiirs_study::design::evaluate_on` decides.
+pub fn model_of(config: &Config, kind: SuspensionKind) -> HiirsModel {
+    match kind {
+        SuspensionKind::Hiirs => config.hiirs_model,
+        _ => HiirsModel::Linear,
+    }
 }
 
 /// Runs the GA on one objective of one suspension; `observer` (e.g. a progress bar) is
@@ -266,6 +280,26 @@ pub fn run(
     settings: &OptimizeSettings,
     progress: &dyn Progress,
 ) -> Result<OptimizeReport, StudyError> {
+    search(config, settings, false, progress)
+}
+
+/// As [`run`], with the designs the model fails on set aside as infeasible instead of
+/// stopping the search ([`DesignProblem::setting_aside_failures`]); the report's
+/// `set_aside` counts them (`hiirs reproduce`'s searches with the equivalent model).
+pub fn run_setting_aside_failures(
+    config: &Config,
+    settings: &OptimizeSettings,
+    progress: &dyn Progress,
+) -> Result<OptimizeReport, StudyError> {
+    search(config, settings, true, progress)
+}
+
+fn search(
+    config: &Config,
+    settings: &OptimizeSettings,
+    set_aside: bool,
+    progress: &dyn Progress,
+) -> Result<OptimizeReport, StudyError> {
     settings.check()?;
     let problem = DesignProblem::new(
         config,
@@ -274,6 +308,11 @@ pub fn run(
         vec![settings.objective],
     )?
     .with_constraints(settings.constraints.clone())?;
+    let problem = if set_aside {
+        problem.setting_aside_failures()
+    } else {
+        problem
+    };
     let initial_design = problem.initial_design();
     let initial = DesignPoint {
         indices: problem
@@ -324,6 +363,8 @@ pub fn run(
     let feasibility = Feasibility::of(&settings.constraints, [&best.indices]);
     Ok(OptimizeReport {
         feasibility,
+        model: model_of(config, settings.suspension),
+        set_aside: problem.set_aside(),
         paper: if settings.is_paper_case() {
             paper_case(settings.suspension, settings.objective)
         } else {
@@ -496,6 +537,7 @@ impl Serialize for OptimizeReport {
         #[derive(Serialize)]
         struct Json<'a> {
             suspension: SuspensionKind,
+            model: HiirsModel,
             objective: Index,
             seed: u64,
             evaluations: usize,
@@ -510,10 +552,14 @@ impl Serialize for OptimizeReport {
             constraints: &'a [crate::constraint::IndexConstraint],
             feasible: bool,
             least_violation: f64,
+            #[serde(skip_serializing_if = "is_zero")]
+            set_aside: usize,
         }
         let st = &self.settings;
         Json {
+            set_aside: self.set_aside,
             suspension: st.suspension,
+            model: self.model,
             objective: st.objective,
             seed: st.seed,
             evaluations: self.evaluations,
@@ -543,4 +589,9 @@ pub fn pairs<S: Serializer>(pairs: &&[(&'static str, f64)], s: S) -> Result<S::O
         map.serialize_entry(k, v)?;
     }
     map.end()
+}
+
+/// Whether a count is zero (a field left out of the JSON).
+pub(crate) fn is_zero(n: &usize) -> bool {
+    *n == 0
 }

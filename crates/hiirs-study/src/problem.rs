@@ -2,6 +2,8 @@
 //! as objectives, on a base config, as a [`hiirs_optim::Problem`].
 
 use std::path::Path;
+use std::sync::atomic::{AtomicUsize, Ordering};
+use std::sync::Arc;
 
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
@@ -24,7 +26,13 @@ pub struct DesignProblem {
     variables: Vec<DesignVariable>,
     objectives: Vec<Index>,
     constraints: Vec<IndexConstraint>,
+    /// When set, designs the model fails on are infeasible, and counted here.
+    set_aside: Option<Arc<AtomicUsize>>,
 }
+
+/// The violation of a design the model cannot evaluate, when such designs are set aside:
+/// above any violation of a constraint on an index (those are relative to their bounds).
+pub const UNEVALUABLE_VIOLATION: f64 = 1e9;
 
 impl DesignProblem {
     /// Binds `variables` and `objectives` of a suspension on a base config. Errors (input) on
@@ -63,7 +71,22 @@ impl DesignProblem {
             variables,
             objectives,
             constraints: Vec::new(),
+            set_aside: None,
         })
+    }
+
+    /// The problem with the designs the model fails on (a numerical failure, such as an
+    /// equivalent-model fixed point that does not converge) set aside as infeasible — one
+    /// more constraint, violated by [`UNEVALUABLE_VIOLATION`] — instead of stopping the
+    /// search; [`Self::set_aside`] counts them.
+    pub fn setting_aside_failures(mut self) -> Self {
+        self.set_aside = Some(Arc::new(AtomicUsize::new(0)));
+        self
+    }
+
+    /// How many evaluations were set aside (0 unless [`Self::setting_aside_failures`]).
+    pub fn set_aside(&self) -> usize {
+        (self.set_aside.as_ref()).map_or(0, |n| n.load(Ordering::Relaxed))
     }
 
     /// The problem with constraints on indices (the GA and NSGA-II prefer feasible designs
@@ -170,17 +193,33 @@ impl Problem for DesignProblem {
     }
 
     fn num_constraints(&self) -> usize {
-        self.constraints.len()
+        self.constraints.len() + usize::from(self.set_aside.is_some())
     }
 
     fn evaluate(&self, x: &[f64]) -> Result<Evaluation, StudyError> {
-        let indices = self.indices(&self.design(x))?;
+        let indices = match (self.indices(&self.design(x)), &self.set_aside) {
+            (Ok(indices), _) => indices,
+            (Err(e), None) => return Err(e),
+            (Err(_), Some(count)) => {
+                count.fetch_add(1, Ordering::Relaxed);
+                let mut constraints = vec![0.0; self.constraints.len()];
+                constraints.push(UNEVALUABLE_VIOLATION);
+                return Ok(Evaluation::constrained(
+                    vec![0.0; self.objectives.len()],
+                    constraints,
+                ));
+            }
+        };
         let objectives = self.objectives.iter().map(|o| o.minimised(&indices));
-        let constraints = self.constraints.iter().map(|c| c.violation(&indices));
-        Ok(Evaluation::constrained(
-            objectives.collect(),
-            constraints.collect(),
-        ))
+        let mut constraints: Vec<f64> = self
+            .constraints
+            .iter()
+            .map(|c| c.violation(&indices))
+            .collect();
+        if self.set_aside.is_some() {
+            constraints.push(0.0);
+        }
+        Ok(Evaluation::constrained(objectives.collect(), constraints))
     }
 }
 

@@ -5,7 +5,7 @@
 use std::collections::BTreeMap;
 
 use hiirs_config::Config;
-use hiirs_model::SuspensionKind;
+use hiirs_model::{HiirsModel, SuspensionKind};
 use hiirs_sensitivity::{
     evaluate, morris, sobol, BootstrapOptions, EvaluationError, Parameter, ParameterSpace, Scale,
     SensitivityError,
@@ -493,6 +493,8 @@ pub struct SensitivityReport {
     pub analysis: Analysis,
     /// How many designs had an empty accumulator (HIIRS runs; `None` for TS and ARB).
     pub empty_accumulators: Option<EmptyAccumulators>,
+    /// The model that evaluated the designs ([`crate::optimize::model_of`]).
+    pub model: HiirsModel,
 }
 
 /// One row of a Morris table: a parameter's indices for one objective.
@@ -637,6 +639,7 @@ pub fn run(
         outputs,
         analysis,
         empty_accumulators,
+        model: crate::optimize::model_of(config, kind),
     })
 }
 

@@ -32,6 +32,9 @@ pub fn run(global: &GlobalArgs, args: &ReproduceArgs) -> Outcome {
         let bar = Bar::new(global.quiet);
         reproduce::run(&config, &budget, args.seed, args.quick, &bar)?
     };
+    if let (Some(m), false) = (&results.models, global.quiet) {
+        note(&models_note(m));
+    }
     let document = build_document(&results)?;
     write_report(&mut out, &results, &document)?;
     let seconds = started.elapsed().as_secs_f64();
@@ -53,4 +56,24 @@ pub fn run(global: &GlobalArgs, args: &ReproduceArgs) -> Outcome {
         ));
     }
     Ok(())
+}
+
+/// The roads the HIIRS of both models were simulated on, as the report states them.
+fn models_note(m: &reproduce::models::ModelComparison) -> String {
+    let seeds = |first: u64, n: usize| format!("{}–{}", first, first + n.max(1) as u64 - 1);
+    let v = m.fronts.first().map(|f| &f.verification);
+    let fronts = v
+        .map(|v| {
+            format!(
+                "; the fronts' designs on seeds {} of {} s",
+                seeds(v.seed_first, v.seeds),
+                v.duration
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        "equivalent model: the HIIRS optima simulated nonlinearly on seeds {} of {} s{fronts}",
+        seeds(m.seeds.first().copied().unwrap_or(0), m.seeds.len()),
+        m.duration
+    )
 }

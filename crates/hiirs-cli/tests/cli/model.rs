@@ -248,9 +248,14 @@ fn design_of(point: &Value) -> Vec<(String, String)> {
         .collect()
 }
 
-// None of `sensitivity`, `optimize` and `pareto` echoes the config in its JSON; that they
-// evaluated with the equivalent model is shown by their designs' indices, which equal
+// `sensitivity`, `optimize` and `pareto` name the model in their JSON (stdout and the files
+// of --out); that they evaluated with it is shown by their designs' indices, which equal
 // `evaluate --model equivalent` of the same design and differ from the linear model's.
+
+/// The JSON of a file written by a command.
+fn json_file(path: &std::path::Path) -> Value {
+    serde_json::from_slice(&std::fs::read(path).unwrap()).unwrap()
+}
 
 #[test]
 fn sensitivity_evaluates_with_the_equivalent_model() {
@@ -268,6 +273,7 @@ fn sensitivity_evaluates_with_the_equivalent_model() {
             dir.path().to_str().unwrap(),
         ]);
         let v = json(&o);
+        assert_eq!(json_file(&dir.path().join("morris.json"))["model"], model);
         let mut reader = csv::Reader::from_path(dir.path().join("samples.csv")).unwrap();
         let header = reader.headers().unwrap().clone();
         let first = reader.records().next().unwrap().unwrap();
@@ -275,6 +281,8 @@ fn sensitivity_evaluates_with_the_equivalent_model() {
     };
     let (linear, _, linear_sample) = run("linear");
     let (equivalent, header, sample) = run("equivalent");
+    assert_eq!(linear["model"], "linear");
+    assert_eq!(equivalent["model"], "equivalent");
     assert_eq!(equivalent["evaluations"], 20);
     assert_ne!(linear["results"], equivalent["results"]);
     let design: Vec<(String, String)> = header
@@ -314,6 +322,8 @@ fn optimize_evaluates_with_the_equivalent_model() {
     };
     let linear = run("linear");
     let equivalent = run("equivalent");
+    assert_eq!(linear["model"], "linear");
+    assert_eq!(equivalent["model"], "equivalent");
     assert_eq!(equivalent["evaluations"], 8 * 4);
     for part in ["initial", "best"] {
         let single = equivalent_at(&design_of(&equivalent[part]));
@@ -332,8 +342,9 @@ fn optimize_evaluates_with_the_equivalent_model() {
 
 #[test]
 fn pareto_evaluates_with_the_equivalent_model() {
+    let dir = tempfile::tempdir().unwrap();
     let run = |model: &str| {
-        json(&hiirs(&[
+        let v = json(&hiirs(&[
             "pareto",
             "--population",
             "8",
@@ -343,10 +354,16 @@ fn pareto_evaluates_with_the_equivalent_model() {
             "--quiet",
             "--model",
             model,
-        ]))
+            "--out",
+            dir.path().to_str().unwrap(),
+        ]));
+        assert_eq!(json_file(&dir.path().join("front.json"))["model"], model);
+        v
     };
     let linear = run("linear");
     let equivalent = run("equivalent");
+    assert_eq!(linear["model"], "linear");
+    assert_eq!(equivalent["model"], "equivalent");
     let front = equivalent["front"].as_array().unwrap();
     assert!(!front.is_empty());
     for point in front {

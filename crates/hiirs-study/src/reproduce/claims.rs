@@ -17,6 +17,7 @@
 //! ```
 
 pub mod figures;
+pub mod models;
 pub mod peaks;
 
 use hiirs_model::SuspensionKind;
@@ -29,6 +30,7 @@ use crate::stats::Correlation;
 use crate::{paper, Index, StudyError};
 
 pub use figures::figure_claims;
+pub use models::model_claims;
 pub use peaks::peaks;
 
 /// The largest relative difference from the paper's value at which a numeric claim still
@@ -94,6 +96,10 @@ pub struct Claims {
     pub conclusions: Vec<Claim>,
     /// Spearman's ρ of J1–J2, J1–J3, J2–J3 over the front (the conflicts table).
     pub correlations: [Correlation; 3],
+    /// The verdicts on the HIIRS optima and front found with each model, judged by the
+    /// nonlinear model ([`model_claims`]; this project's questions, not the paper's).
+    #[serde(default)]
+    pub models: Vec<Claim>,
 }
 
 impl Claims {
@@ -104,6 +110,7 @@ impl Claims {
             tables: table_claims(r),
             conclusions: conclusions(r),
             correlations: Correlation::paper_pairs(&front_indices(r)),
+            models: model_claims(r),
         })
     }
 
@@ -113,6 +120,7 @@ impl Claims {
             .iter()
             .chain(&self.tables)
             .chain(&self.conclusions)
+            .chain(&self.models)
             .find(|c| c.id == id)
             .ok_or_else(|| StudyError::Numerical(format!("the claim '{id}' was not computed")))
     }

@@ -2,14 +2,17 @@
 //! objective optima of TS, ARB and HIIRS for ride comfort and road holding (Tables 5–7,
 //! Figs. 5–8), the roll-acceleration optima (§5.1.1), the three-objective front (Table 8,
 //! Figs. 9–11) and the linear-vs-nonlinear comparison — as plain data ([`Results`]), with the
-//! paper's claims checked against it as data ([`claims`]). Rendering is `hiirs-report`'s.
+//! paper's claims checked against it as data ([`claims`]); beside it, the HIIRS optima and
+//! front found with the equivalent-linear model, judged nonlinearly ([`models`]). Rendering
+//! is `hiirs-report`'s.
 
 pub mod claims;
+pub mod models;
 pub mod physical;
 pub mod search;
 
 use hiirs_config::Config;
-use hiirs_model::{PassiveFamily, SuspensionKind};
+use hiirs_model::{HiirsModel, PassiveFamily, SuspensionKind};
 use hiirs_sim::Comparison;
 use hiirs_spectra::{Indices, ResponseSpectra};
 use serde::Serialize;
@@ -61,6 +64,21 @@ pub struct Budget {
     pub limit_restarts: usize,
     /// Evaluations of each polishing search of the passive limit.
     pub limit_polish_evaluations: usize,
+    /// GA population of the HIIRS optima found with the equivalent model.
+    pub equivalent_population: usize,
+    /// GA generations of the HIIRS optima found with the equivalent model.
+    pub equivalent_generations: usize,
+    /// NSGA-II population of the front found with the equivalent model.
+    pub equivalent_nsga_population: usize,
+    /// NSGA-II generations of the front found with the equivalent model.
+    pub equivalent_nsga_generations: usize,
+    /// Designs of each front verified nonlinearly: X1–X3 and designs evenly spaced along
+    /// the front (0: all).
+    pub front_designs: usize,
+    /// Seeds of the nonlinear verification of each front (0: skipped).
+    pub front_seeds: usize,
+    /// Record length per seed of the fronts' verification, s.
+    pub front_duration: f64,
 }
 
 impl Budget {
@@ -81,6 +99,13 @@ impl Budget {
             limit_generations: LIMIT_DEFAULTS.generations,
             limit_restarts: LIMIT_DEFAULTS.restarts,
             limit_polish_evaluations: LIMIT_DEFAULTS.polish_evaluations,
+            equivalent_population: 20,
+            equivalent_generations: 20,
+            equivalent_nsga_population: 30,
+            equivalent_nsga_generations: 30,
+            front_designs: 8,
+            front_seeds: 3,
+            front_duration: 5.0,
         }
     }
 
@@ -101,6 +126,13 @@ impl Budget {
             limit_generations: 40,
             limit_restarts: 2,
             limit_polish_evaluations: 400,
+            equivalent_population: 8,
+            equivalent_generations: 3,
+            equivalent_nsga_population: 8,
+            equivalent_nsga_generations: 3,
+            front_designs: 6,
+            front_seeds: 2,
+            front_duration: 2.0,
         }
     }
 }
@@ -258,6 +290,9 @@ pub struct Results {
     pub physical: Option<physical::PhysicalChecks>,
     /// The passive limits.
     pub passive: PassiveLimits,
+    /// The HIIRS optima and front under the linear and the equivalent model, judged
+    /// nonlinearly (`None` when the budget skips the simulations or until computed).
+    pub models: Option<models::ModelComparison>,
 }
 
 /// Keys of the ARB search (k_a, c_e).
@@ -288,6 +323,21 @@ fn optimise(
     budget: &Budget,
     seed: u64,
 ) -> Result<EvaluatedDesign, StudyError> {
+    optimise_counting(designs, kind, objective, label, budget, seed).map(|(d, _)| d)
+}
+
+/// [`optimise`], and the GA's evaluations the model failed on: set aside as infeasible
+/// with the equivalent model, whose fixed point may not converge
+/// ([`optimize::run_setting_aside_failures`]), an error with the linear one. The polish
+/// scores a failed design as no improvement.
+fn optimise_counting(
+    designs: &DesignEvaluator,
+    kind: SuspensionKind,
+    objective: Index,
+    label: &str,
+    budget: &Budget,
+    seed: u64,
+) -> Result<(EvaluatedDesign, usize), StudyError> {
     let mut settings = OptimizeSettings::paper(kind, objective);
     for v in &mut settings.variables {
         v.log = v.spans_decades();
@@ -295,7 +345,12 @@ fn optimise(
     settings.population = budget.population;
     settings.generations = budget.generations;
     settings.seed = seed;
-    let ga = optimize::run(designs.base(), &settings, &Silent)?;
+    let ga = match designs.base().hiirs_model {
+        HiirsModel::Linear => optimize::run(designs.base(), &settings, &Silent)?,
+        HiirsModel::Equivalent => {
+            optimize::run_setting_aside_failures(designs.base(), &settings, &Silent)?
+        }
+    };
     let keys: Vec<String> = ga.best.design.iter().map(|(k, _)| k.clone()).collect();
     let x0: Vec<f64> = ga.best.design.iter().map(|(_, v)| *v).collect();
     let vars: Vec<crate::DesignVariable> = settings
@@ -320,7 +375,7 @@ fn optimise(
         x0
     };
     let (config, indices) = design_at(designs, kind, &keys, &x)?;
-    Ok(EvaluatedDesign {
+    let design = EvaluatedDesign {
         label: label.into(),
         kind,
         keys,
@@ -328,7 +383,8 @@ fn optimise(
         config,
         indices,
         evaluations: ga.evaluations + polished.evaluations,
-    })
+    };
+    Ok((design, ga.set_aside))
 }
 
 fn optima(
@@ -395,7 +451,7 @@ fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, StudyError> {
 }
 
 /// The stages of [`run`], in order (one progress step each).
-pub const STAGES: [&str; 10] = [
+pub const STAGES: [&str; 11] = [
     "initial designs",
     "Morris screening",
     "ride comfort optima",
@@ -406,6 +462,7 @@ pub const STAGES: [&str; 10] = [
     "passive limit",
     "spectra",
     "physical checks",
+    "equivalent model",
 ];
 
 /// Runs the whole study; `progress` advances once per stage of [`STAGES`].
@@ -496,8 +553,11 @@ pub fn run(
         spectra,
         passive,
         physical: None,
+        models: None,
     };
     results.physical = Some(physical::compute(config, budget, &results)?);
+    step(10);
+    results.models = models::compute(config, budget, &results)?;
     progress.advance(1);
     Ok(results)
 }
@@ -626,6 +686,8 @@ impl Serialize for Results {
             #[serde(skip_serializing_if = "Option::is_none")]
             physical: Option<&'a physical::PhysicalChecks>,
             passive_limit: &'a PassiveLimits,
+            #[serde(skip_serializing_if = "Option::is_none")]
+            models: Option<&'a models::ModelComparison>,
         }
         Json {
             seed: self.seed,
@@ -648,6 +710,7 @@ impl Serialize for Results {
             },
             physical: self.physical.as_ref(),
             passive_limit: &self.passive,
+            models: self.models.as_ref(),
         }
         .serialize(s)
     }

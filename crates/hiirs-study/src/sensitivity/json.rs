@@ -70,7 +70,7 @@ impl SensitivityReport {
 /// The JSON of a sensitivity run (`hiirs sensitivity --json`, `<method>.json`): `method`,
 /// `seed`, `parameters`, `bounds`, `scale`, `suspension`, `evaluations`, `results` (per
 /// objective; arrays in the order of `parameters`) and the method's settings
-/// (`trajectories`, `levels`, `pool` or `samples`), and for the HIIRS `empty_accumulators`
+/// (`trajectories`, `levels`, `pool` or `samples`), the `model` that evaluated the designs, and for the HIIRS `empty_accumulators`
 /// (designs with an accumulator pre-charged at or above the system pressure).
 impl serde::Serialize for SensitivityReport {
     fn serialize<S: serde::Serializer>(&self, s: S) -> Result<S::Ok, S::Error> {
@@ -82,6 +82,7 @@ impl serde::Serialize for SensitivityReport {
             bounds: Vec<[f64; 2]>,
             scale: &'static str,
             suspension: SuspensionKind,
+            model: hiirs_model::HiirsModel,
             evaluations: usize,
             results: BTreeMap<&'static str, ResultJson<'a>>,
             #[serde(skip_serializing_if = "Option::is_none")]
@@ -104,6 +105,7 @@ impl serde::Serialize for SensitivityReport {
             bounds: st.parameters.iter().map(|p| [p.lower, p.upper]).collect(),
             scale: scale_name(st.scale),
             suspension: st.suspension,
+            model: self.model,
             evaluations: st.evaluations(),
             results: (0..self.objectives.len())
                 .map(|o| (self.objectives[o].key(), self.result_json(o)))

@@ -10,6 +10,7 @@ mod assumptions;
 mod conclusions;
 mod files;
 mod initial;
+mod models;
 mod nonlinear;
 mod optimum;
 mod pareto;
@@ -123,6 +124,7 @@ pub fn document(r: &Results) -> Result<Document, StudyError> {
     ];
     let mut sections = sections;
     sections.extend(physical::section(r)?);
+    sections.extend(models::section(r)?);
     sections.extend([
         conclusions::section(&claims),
         assumptions::section(r),
