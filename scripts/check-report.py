@@ -2,12 +2,16 @@
 """Checks a `hiirs reproduce` report in a real browser (headless Chromium via chromedriver).
 
 Usage: scripts/check-report.py REPORT_DIR [--screenshot PNG] [--min-figures N] [--min-drawn N]
+                                          [--section ID:TABLE,TABLE,...:FIGURE,...]...
 
 Opens REPORT_DIR/index.html through the W3C WebDriver HTTP API (standard library only),
 takes a full-page screenshot, and fails (exit 1, one message per problem) unless
 * the page loaded, with at least --min-figures figures, each holding one inline <svg> with
   a non-zero bounding box and at least --min-drawn drawn elements
   (path, polyline, line, circle, rect);
+* every --section (default: the equivalent-model section of `hiirs reproduce`) is on the
+  page, with its tables, each holding at least one body row whose cells are all non-empty
+  and none of them "NaN" or "inf", and its figures, inside the section;
 * the browser logged no SEVERE entry (console errors, failed loads).
 Exit 2 for bad usage or when Chromium/chromedriver cannot be started.
 
@@ -57,6 +61,68 @@ return {
   width: Math.max(document.documentElement.scrollWidth, document.body.scrollWidth),
 };
 """
+
+
+# The sections of a reproduce report the checks name: section id, its tables, its figures.
+DEFAULT_SECTIONS = [
+    "equivalent-model:equivalent-optima,equivalent-optima-indices,equivalent-ranking,"
+    "equivalent-fronts,equivalent-front-extremes,claims-models:fig-equivalent-optima",
+]
+
+SECTION_SCRIPT = """
+const [id, tables, figures] = arguments;
+const section = document.getElementById(id);
+if (!section || section.tagName !== 'SECTION') return {found: false};
+const out = {found: true, title: (section.querySelector('h2') || {textContent: ''}).textContent,
+             tables: {}, figures: {}};
+for (const t of tables) {
+  const table = section.querySelector('table#' + CSS.escape(t));
+  if (!table) { out.tables[t] = null; continue; }
+  const rows = [...table.querySelectorAll('tbody tr')];
+  out.tables[t] = {
+    rows: rows.length,
+    empty: rows.filter(r => [...r.cells].some(c => c.textContent.trim() === '')).length,
+    nonfinite: rows.filter(r => [...r.cells].some(c => /\\b(NaN|inf)\\b/.test(c.textContent))).length,
+  };
+}
+for (const f of figures) {
+  const fig = section.querySelector('figure#' + CSS.escape(f));
+  out.figures[f] = fig ? fig.querySelectorAll('svg').length : null;
+}
+return out;
+"""
+
+
+def section_problems(driver, spec):
+    """The problems of one --section ID:TABLES:FIGURES on the loaded page."""
+    parts = spec.split(":")
+    if len(parts) != 3 or not parts[0]:
+        return [f"--section {spec}: expected ID:TABLE,TABLE,...:FIGURE,..."]
+    sid, tables, figures = parts[0], [t for t in parts[1].split(",") if t], [
+        f for f in parts[2].split(",") if f
+    ]
+    info = driver.call(
+        "POST", driver.s("/execute/sync"), {"script": SECTION_SCRIPT, "args": [sid, tables, figures]}
+    )
+    if not info["found"]:
+        return [f"section {sid}: not on the page"]
+    problems = []
+    for t, v in info["tables"].items():
+        if v is None:
+            problems.append(f"section {sid}: table {t} missing")
+        elif v["rows"] == 0:
+            problems.append(f"section {sid}: table {t} has no rows")
+        elif v["empty"] or v["nonfinite"]:
+            problems.append(
+                f"section {sid}: table {t}: {v['empty']} row(s) with an empty cell, "
+                f"{v['nonfinite']} with a non-finite number"
+            )
+    for f, svgs in info["figures"].items():
+        if svgs is None:
+            problems.append(f"section {sid}: figure {f} missing")
+        elif svgs != 1:
+            problems.append(f"section {sid}: figure {f}: {svgs} svg elements, expected 1")
+    return problems
 
 
 class WebDriverError(RuntimeError):
@@ -149,7 +215,7 @@ class Driver:
             self.session = None
 
 
-def check(report_dir, screenshot, min_figures, min_drawn):
+def check(report_dir, screenshot, min_figures, min_drawn, sections=()):
     index = (Path(report_dir) / "index.html").resolve()
     if not index.is_file():
         print(f"check-report: {index} does not exist", file=sys.stderr)
@@ -219,6 +285,9 @@ def check(report_dir, screenshot, min_figures, min_drawn):
         if info["width"] > 1200 + 1:
             problems.append(f"page wider than the window: {info['width']} px")
 
+        for spec in sections:
+            problems.extend(section_problems(driver, spec))
+
         entries = driver.call("POST", driver.s("/se/log"), {"type": "browser"}) or []
         for e in entries:
             if e.get("level") == "SEVERE":
@@ -253,9 +322,17 @@ def main():
     parser.add_argument("--screenshot", help="PNG to write (default REPORT_DIR/screenshot.png)")
     parser.add_argument("--min-figures", type=int, default=17)
     parser.add_argument("--min-drawn", type=int, default=10)
+    parser.add_argument(
+        "--section",
+        action="append",
+        metavar="ID:TABLES:FIGURES",
+        help="a section that must be on the page with these tables and figures "
+        "(comma-separated ids; repeatable; default: the equivalent-model section)",
+    )
     args = parser.parse_args()
     screenshot = args.screenshot or str(Path(args.report_dir) / "screenshot.png")
-    sys.exit(check(args.report_dir, screenshot, args.min_figures, args.min_drawn))
+    sections = args.section if args.section is not None else DEFAULT_SECTIONS
+    sys.exit(check(args.report_dir, screenshot, args.min_figures, args.min_drawn, sections))
 
 
 if __name__ == "__main__":

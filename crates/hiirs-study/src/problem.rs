@@ -286,3 +286,41 @@ pub fn check_resume<P: Problem>(problem: &P, path: &Path) -> Result<(), StudyErr
     }
     Ok(())
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// A problem over `road.f_min` in [1, 160] Hz: above the band's upper edge (80 Hz) the
+    /// config does not validate, so the design cannot be evaluated.
+    fn band_problem() -> DesignProblem {
+        let variables = vec![DesignVariable::scaled("road.f_min", 1.0, 160.0)];
+        DesignProblem::new(
+            &Config::default(),
+            SuspensionKind::Ts,
+            variables,
+            vec![Index::RideComfort],
+        )
+        .unwrap()
+    }
+
+    #[test]
+    fn a_design_the_model_fails_on_stops_the_search_unless_set_aside() {
+        let plain = band_problem();
+        let bad = plain.bounds().upper()[0];
+        let good = plain.bounds().lower()[0];
+        assert_eq!(plain.num_constraints(), 0);
+        assert!(plain.evaluate(&[bad]).is_err());
+        let tolerant = band_problem().setting_aside_failures();
+        assert_eq!(tolerant.num_constraints(), 1);
+        let e = tolerant.evaluate(&[bad]).unwrap();
+        assert_eq!(e.constraints, [UNEVALUABLE_VIOLATION]);
+        let ok = tolerant.evaluate(&[good]).unwrap();
+        assert_eq!(ok.constraints, [0.0]);
+        assert_eq!(ok.objectives, plain.evaluate(&[good]).unwrap().objectives);
+        assert_eq!((plain.set_aside(), tolerant.set_aside()), (0, 1));
+        // Clones share the count: the searches evaluate through clones.
+        let _ = tolerant.clone().evaluate(&[bad]).unwrap();
+        assert_eq!(tolerant.set_aside(), 2);
+    }
+}

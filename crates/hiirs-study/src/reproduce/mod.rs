@@ -68,6 +68,8 @@ pub struct Budget {
     pub equivalent_population: usize,
     /// GA generations of the HIIRS optima found with the equivalent model.
     pub equivalent_generations: usize,
+    /// Final step of the compass-search polish of those optima, in unit coordinates.
+    pub equivalent_tolerance: f64,
     /// NSGA-II population of the front found with the equivalent model.
     pub equivalent_nsga_population: usize,
     /// NSGA-II generations of the front found with the equivalent model.
@@ -101,8 +103,9 @@ impl Budget {
             limit_polish_evaluations: LIMIT_DEFAULTS.polish_evaluations,
             equivalent_population: 20,
             equivalent_generations: 20,
-            equivalent_nsga_population: 30,
-            equivalent_nsga_generations: 30,
+            equivalent_tolerance: 1e-3,
+            equivalent_nsga_population: 40,
+            equivalent_nsga_generations: 40,
             front_designs: 8,
             front_seeds: 3,
             front_duration: 5.0,
@@ -128,6 +131,7 @@ impl Budget {
             limit_polish_evaluations: 400,
             equivalent_population: 8,
             equivalent_generations: 3,
+            equivalent_tolerance: 2e-3,
             equivalent_nsga_population: 8,
             equivalent_nsga_generations: 3,
             front_designs: 6,

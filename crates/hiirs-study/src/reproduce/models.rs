@@ -201,6 +201,7 @@ fn find_optimum(
         HiirsModel::Equivalent => Budget {
             population: budget.equivalent_population,
             generations: budget.equivalent_generations,
+            tolerance: budget.equivalent_tolerance,
             ..budget.clone()
         },
     };

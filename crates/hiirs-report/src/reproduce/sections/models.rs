@@ -53,7 +53,7 @@ fn seed_range(first: u64, count: usize) -> String {
 fn intro(r: &Results, c: &ModelComparison) -> String {
     let b = &r.budget;
     format!(
-        "The HIIRS optimised again with the equivalent-linear model (hiirs.model = \"equivalent\", docs/model.md §10: the rectifiers, the shared motor, the mean manifold pressures and the cracking pressure statistically linearised) beside the optima of the linear model above and the paper's. Each optimum is simulated by the nonlinear model on {} seeded roads (seeds {}) of {} s after the {} s warm-up, the roads of the physical checks; an optimum holds when its model's prediction of the objective lies inside the 95 % Student-t interval of the nonlinear mean. The equivalent optima are found by the same GA and compass polish as the linear ones with a smaller GA ({} × {}; the linear: {} × {}), since one equivalent evaluation costs about 80 linear ones. The equivalent model's known errors against the nonlinear model (docs/nonlinear.md, \"The equivalent-linear model against the nonlinear model\"): 5–10 % high in J1 and 15–20 % high in J3 on sound designs, far more where the chambers cavitate. TS and ARB have one model; their optima are the study's.",
+        "The HIIRS optimised again with the equivalent-linear model (hiirs.model = \"equivalent\", docs/model.md §10: the rectifiers, the shared motor, the mean manifold pressures and the cracking pressure statistically linearised) beside the optima of the linear model above and the paper's. Each optimum is simulated by the nonlinear model on {} seeded roads (seeds {}) of {} s after the {} s warm-up, the roads of the physical checks; an optimum holds when its model's prediction of the objective lies inside the 95 % Student-t interval of the nonlinear mean. The equivalent optima are found by the same GA and compass polish as the linear ones with a smaller GA ({} × {}; the linear: {} × {}) and a coarser polish (final step {} against {} of the unit range), since one equivalent evaluation costs about 80 linear ones. The equivalent model's known errors against the nonlinear model (docs/nonlinear.md, \"The equivalent-linear model against the nonlinear model\"): 5–10 % high in J1 and 15–20 % high in J3 on sound designs, far more where the chambers cavitate. TS and ARB have one model; their optima are the study's.",
         c.seeds.len(),
         seed_range(r.seed, c.seeds.len()),
         num(c.duration),
@@ -62,6 +62,8 @@ fn intro(r: &Results, c: &ModelComparison) -> String {
         b.equivalent_generations,
         b.population,
         b.generations,
+        b.equivalent_tolerance,
+        b.tolerance,
     )
 }
 
@@ -107,8 +109,8 @@ fn label(o: &ModelOptimum) -> String {
 fn optima_table(c: &ModelComparison) -> Table {
     let mut t = Table::new(
         "equivalent-optima",
-        "The HIIRS optima of J1, J2 and J3 (maximised) found with each model: the objective as the model predicts it against the nonlinear mean ± 95 % interval; ⚠: outside the interval",
-        &["optimum", "R (Ω)", "D_c (m)", "q_m (m³/rev)", "objective", "predicted", "nonlinear", "gap"],
+        "The HIIRS optima of J1, J2 and J3 (maximised) found with each model: the objective as the model predicts it against the nonlinear mean ± 95 % interval; it holds when the prediction lies inside the interval (⚠: it does not)",
+        &["optimum", "R (Ω)", "D_c (m)", "q_m (m³/rev)", "objective", "predicted", "nonlinear", "gap", "holds"],
     );
     for o in &c.optima {
         let mut row = vec![Cell::new(label(o))];
@@ -120,17 +122,19 @@ fn optima_table(c: &ModelComparison) -> Table {
             Some(n) => {
                 let mean = figure(&n.mean, o.objective);
                 row.push(Cell::new(pm(mean, figure(&n.half_width, o.objective))));
-                let gap = crate::format::percent((mean - predicted) / predicted);
+                row.push(Cell::new(crate::format::percent(
+                    (mean - predicted) / predicted,
+                )));
                 row.push(if holds(o) == Some(true) {
-                    Cell::new(gap)
+                    Cell::new("yes")
                 } else {
-                    Cell::flagged(format!("{gap} ⚠"))
+                    Cell::flagged("no ⚠")
                 });
             }
             None => {
                 let why = o.failure.clone().unwrap_or_default();
                 row.push(Cell::flagged(format!("failed: {why}")));
-                row.push(Cell::new("–"));
+                row.extend([Cell::new("–"), Cell::new("–")]);
             }
         }
         t.rows.push(row);
@@ -151,7 +155,16 @@ fn optima_table(c: &ModelComparison) -> Table {
     ] {
         let mut row = vec![Cell::new(name)];
         row.extend(params.map(|v| Cell::new(num(v))));
-        row.extend([heading(objective), num(value), "–".into(), "–".into()].map(Cell::new));
+        row.extend(
+            [
+                heading(objective),
+                num(value),
+                "–".into(),
+                "–".into(),
+                "–".into(),
+            ]
+            .map(Cell::new),
+        );
         t.rows.push(row);
     }
     t
@@ -263,7 +276,7 @@ fn front_text(r: &Results, c: &ModelComparison) -> String {
     let b = &r.budget;
     let v = &c.fronts[0].verification;
     format!(
-        "The three-objective front found with each model: the linear one is the study's (NSGA-II {} × {}); the equivalent one is found by NSGA-II {} × {} with the same seed and variables. Of each front, {} designs are simulated (X1, X2, X3 and designs evenly spaced along the front's J1 order; 0 means all) on {} seeded roads (seeds {}) of {} s after the warm-up, fewer and shorter than the optima's roads to fit the run's time; the hypervolumes of those designs under their model and under the nonlinear means are normalised alike (the bounds of hiirs pareto --verify nonlinear).",
+        "The three-objective front found with each model: the linear one is the study's (NSGA-II {} × {}); the equivalent one is found by NSGA-II {} × {} with the same seed and variables, a smaller search for the costlier model, so its front is the less converged of the two (compare the hypervolumes of each whole front by its own model). Of each front, {} designs are simulated (X1, X2, X3 and designs evenly spaced along the front's J1 order; 0 means all) on {} seeded roads (seeds {}) of {} s after the warm-up, fewer and shorter than the optima's roads to fit the run's time; the hypervolumes of those designs under their model and under the nonlinear means are normalised alike (the bounds of hiirs pareto --verify nonlinear).",
         b.nsga_population,
         b.nsga_generations,
         b.equivalent_nsga_population,
