@@ -291,13 +291,21 @@ pub fn check_resume<P: Problem>(problem: &P, path: &Path) -> Result<(), StudyErr
 mod tests {
     use super::*;
 
-    /// A problem over `road.f_min` in [1, 160] Hz: above the band's upper edge (80 Hz) the
-    /// config does not validate, so the design cannot be evaluated.
-    fn band_problem() -> DesignProblem {
-        let variables = vec![DesignVariable::scaled("road.f_min", 1.0, 160.0)];
+    /// The HIIRS by the equivalent model over the left spring's stiffness from the right's
+    /// up to twice it: the equivalent model refuses a car whose sides differ, so only the
+    /// lower bound (a symmetric car) can be evaluated.
+    fn spring_problem() -> DesignProblem {
+        let mut config = Config::default();
+        config.hiirs_model = hiirs_model::HiirsModel::Equivalent;
+        let k = config.get("vehicle.right.spring_stiffness").unwrap();
+        let variables = vec![DesignVariable::scaled(
+            "vehicle.left.spring_stiffness",
+            k,
+            2.0 * k,
+        )];
         DesignProblem::new(
-            &Config::default(),
-            SuspensionKind::Ts,
+            &config,
+            SuspensionKind::Hiirs,
             variables,
             vec![Index::RideComfort],
         )
@@ -306,12 +314,12 @@ mod tests {
 
     #[test]
     fn a_design_the_model_fails_on_stops_the_search_unless_set_aside() {
-        let plain = band_problem();
+        let plain = spring_problem();
         let bad = plain.bounds().upper()[0];
         let good = plain.bounds().lower()[0];
         assert_eq!(plain.num_constraints(), 0);
         assert!(plain.evaluate(&[bad]).is_err());
-        let tolerant = band_problem().setting_aside_failures();
+        let tolerant = spring_problem().setting_aside_failures();
         assert_eq!(tolerant.num_constraints(), 1);
         let e = tolerant.evaluate(&[bad]).unwrap();
         assert_eq!(e.constraints, [UNEVALUABLE_VIOLATION]);

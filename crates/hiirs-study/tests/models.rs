@@ -179,18 +179,20 @@ fn the_equivalent_optimum_beats_the_linear_one_by_the_paired_difference() {
         position(c, HiirsModel::Equivalent),
     );
     let seeds = c.optima[l].nonlinear.as_ref().unwrap().per_seed.clone();
+    // The same roads, each 1 N better: a difference of exactly −1 N, its interval 0.
     let mut better = seeds.clone();
     for s in &mut better {
         s.road_holding -= 1.0;
     }
     c.optima[e].nonlinear.as_mut().unwrap().per_seed = better;
     assert!(verdict(&r, "equivalent-j2-optimum-beats-linear"));
+    // Better on average, but by less than the scatter of the difference: not shown.
     let c = r.models.as_mut().unwrap();
-    let mut worse = seeds;
-    for s in &mut worse {
-        s.road_holding += 1.0;
+    let mut mixed = seeds;
+    for (k, s) in mixed.iter_mut().enumerate() {
+        s.road_holding += if k == 0 { -30.0 } else { 10.0 };
     }
-    c.optima[e].nonlinear.as_mut().unwrap().per_seed = worse;
+    c.optima[e].nonlinear.as_mut().unwrap().per_seed = mixed;
     assert!(!verdict(&r, "equivalent-j2-optimum-beats-linear"));
 }
 

@@ -364,8 +364,8 @@ fn model_front(
 }
 
 /// The front reduced to at most `count` designs (all when `count` is 0 or the front is no
-/// larger): X1, X2, X3 and the finest even spacing along the front's J1 order that fits,
-/// in the front's order.
+/// larger; X1, X2 and X3 always): X1–X3 and the finest even spacing along the front's J1
+/// order that fits, in the front's order.
 ///
 /// ```
 /// use hiirs_study::front::{self, ParetoSettings};

@@ -1,7 +1,7 @@
 //! Verdicts on the HIIRS found with each model ([`super::super::models`]), judged by the
 //! nonlinear model: whether each optimum's prediction lies within the 95 % interval of its
 //! nonlinear mean, whether the equivalent model's J1 and J2 optima beat the linear model's
-//! (paired over the same seeded roads), whether the HIIRS still beats the optimised TS and
+//! (paired over the same seeded roads, by more than the difference's interval), whether the HIIRS still beats the optimised TS and
 //! ARB, and which front covers more hypervolume nonlinearly. These are this project's
 //! questions, not the paper's: `claims.json` keeps them apart (`models`).
 
@@ -107,10 +107,10 @@ fn beats_claim(c: &ModelComparison, objective: Index) -> Option<Claim> {
     Some(claim(
         &format!("equivalent-{}-optimum-beats-linear", j.to_lowercase()),
         &format!(
-            "Judged by the nonlinear model, the HIIRS {j} optimum found with the equivalent model has a lower {j} than the one found with the linear model."
+            "Judged by the nonlinear model, the HIIRS {j} optimum found with the equivalent model has a lower {j} than the one found with the linear model (their difference over the same roads below zero by more than its 95 % interval)."
         ),
         ours,
-        d < 0.0,
+        d + hd < 0.0,
     ))
 }
 
