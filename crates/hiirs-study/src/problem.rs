@@ -295,8 +295,10 @@ mod tests {
     /// up to twice it: the equivalent model refuses a car whose sides differ, so only the
     /// lower bound (a symmetric car) can be evaluated.
     fn spring_problem() -> DesignProblem {
-        let mut config = Config::default();
-        config.hiirs_model = hiirs_model::HiirsModel::Equivalent;
+        let config = Config {
+            hiirs_model: hiirs_model::HiirsModel::Equivalent,
+            ..Config::default()
+        };
         let k = config.get("vehicle.right.spring_stiffness").unwrap();
         let variables = vec![DesignVariable::scaled(
             "vehicle.left.spring_stiffness",
