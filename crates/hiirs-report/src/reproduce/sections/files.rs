@@ -13,7 +13,7 @@ pub(super) fn section() -> Section {
             "designs.csv — every initial and optimised design with its indices; pareto_front.csv — the front, X1–X3 marked.".into(),
             "sensitivity/ — Morris design points and outputs (samples.csv, design.json), indices (morris.csv, morris.json), charts.".into(),
             "spectra/ — PSD and |H| tables of every design in the figures.".into(),
-            "results.json — the results in one file; run.json — seed, wall time and the list of files.".into(),
+            "results.json — the results in one file (the HIIRS under both models, with every simulation's seeds and per-seed figures, under models); claims.json — every claim and its verdict (the equivalent model's under models); run.json — seed, wall time and the list of files.".into(),
         ])],
     }
 }

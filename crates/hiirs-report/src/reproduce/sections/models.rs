@@ -205,7 +205,9 @@ fn indices_table(c: &ModelComparison) -> Table {
 }
 
 fn optima_figure(c: &ModelComparison) -> Result<Figure, StudyError> {
-    let names: Vec<String> = c.optima.iter().map(label).collect();
+    let names: Vec<String> = (c.optima.iter())
+        .map(|o| format!("{}, {}", o.objective.symbol(), o.model.name()))
+        .collect();
     let of = |f: &dyn Fn(&ModelOptimum) -> Option<&Figures>| -> Vec<f64> {
         (c.optima.iter())
             .map(|o| f(o).map(|x| x.ride_comfort).unwrap_or(f64::NAN))
@@ -233,7 +235,7 @@ fn optima_figure(c: &ModelComparison) -> Result<Figure, StudyError> {
     )?;
     Ok(Figure {
         id: "fig-equivalent-optima".into(),
-        caption: "J1 of the HIIRS optima found with each model, as the linear, the equivalent and the nonlinear model see them.".into(),
+        caption: "J1 of the HIIRS optima found with each model (below each group: the objective optimised, the model it was found with), as the linear, the equivalent and the nonlinear model see them.".into(),
         svg,
     })
 }
