@@ -278,7 +278,7 @@ fn front_text(r: &Results, c: &ModelComparison) -> String {
     let b = &r.budget;
     let v = &c.fronts[0].verification;
     format!(
-        "The three-objective front found with each model: the linear one is the study's (NSGA-II {} × {}); the equivalent one is found by NSGA-II {} × {} with the same seed and variables, a smaller search for the costlier model, so its front is the less converged of the two (compare the hypervolumes of each whole front by its own model). Of each front, {} designs are simulated (X1, X2, X3 and designs evenly spaced along the front's J1 order; 0 means all) on {} seeded roads (seeds {}) of {} s after the warm-up, fewer and shorter than the optima's roads to fit the run's time; the hypervolumes of those designs under their model and under the nonlinear means are normalised alike (the bounds of hiirs pareto --verify nonlinear).",
+        "The three-objective front found with each model: the linear one is the study's (NSGA-II {} × {}); the equivalent one is found by NSGA-II {} × {} with the same seed and variables, a smaller search for the costlier model, so its front is the less converged of the two (compare the hypervolumes of each whole front by its own model). Of each front, up to {} designs are simulated (X1, X2, X3 and designs evenly spaced along the front's J1 order; 0 means all) on {} seeded roads (seeds {}) of {} s after the warm-up, fewer and shorter than the optima's roads to fit the run's time; the hypervolumes of those designs under their model and under the nonlinear means are normalised alike (the bounds of hiirs pareto --verify nonlinear).",
         b.nsga_population,
         b.nsga_generations,
         b.equivalent_nsga_population,
