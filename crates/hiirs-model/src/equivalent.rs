@@ -335,12 +335,13 @@ impl Manifolds {
     /// `D` per unit flow pumped from LP to HP (the rectified flow):
     /// `1/(Y_M + Y_H Y_L/(Y_H + Y_L))`; the motor's resistance at `s = 0`.
     fn difference_per_flow(&self, s: C64) -> C64 {
-        if s.norm() == 0.0 {
+        // Exact zero tests on the parts, not `norm()`: its `hypot` is a tenth of the cost.
+        if s.re == 0.0 && s.im == 0.0 {
             return C64::new(self.motor_resistance, 0.0);
         }
         let (yh, yl) = (self.node_admittance(s, 0), self.node_admittance(s, 1));
         let sum = yh + yl;
-        let series = if sum.norm() == 0.0 {
+        let series = if sum.re == 0.0 && sum.im == 0.0 {
             C64::new(0.0, 0.0)
         } else {
             yh * yl / sum
@@ -387,6 +388,9 @@ pub struct EquivalentStrut {
     power_gain: f64,
     /// RMS of each manifold's pressure about its mean, `σ_D/2`, Pa.
     manifold_rms: f64,
+    /// The suction chambers' pressure RMS the struts are linearised for, `[piston,
+    /// annulus]`, Pa.
+    suction_rms: [f64; 2],
 }
 
 impl EquivalentStrut {
@@ -399,24 +403,49 @@ impl EquivalentStrut {
         c: &CircuitParams,
         stats: &StrutStatistics,
     ) -> Result<Self, ModelError> {
+        Self::near(h, c, stats, None)
+    }
+
+    /// [`EquivalentStrut::new`] with the passes started from the suction pressure RMS of
+    /// `previous` (the struts of a nearby iterate of the fixed point, where a few passes
+    /// settle it) rather than from chambers that never reach the floor.
+    pub fn near(
+        h: &HiirsParams,
+        c: &CircuitParams,
+        stats: &StrutStatistics,
+        previous: Option<&EquivalentStrut>,
+    ) -> Result<Self, ModelError> {
         h.validate()?;
         c.validate()?;
         stats.validate()?;
-        let mut strut = Self::linearised(h, c, stats, [0.0; 2])?;
-        if c.air_fraction > 0.0 {
-            // Each pass takes the geometric mean of the last two estimates: the plain
-            // substitution can alternate between a soft strut and a stiff one.
-            let mut rms = strut.suction_pressure_rms();
-            for _ in 0..SUCTION_PASSES {
-                strut = Self::linearised(h, c, stats, rms)?;
-                let next = strut.suction_pressure_rms();
-                let settled =
-                    (0..2).all(|i| (next[i] - rms[i]).abs() <= SUCTION_TOLERANCE * rms[i]);
-                rms = std::array::from_fn(|i| (rms[i] * next[i]).sqrt());
-                if settled {
-                    break;
-                }
+        if c.air_fraction <= 0.0 {
+            return Self::linearised(h, c, stats, [0.0; 2]);
+        }
+        let start = previous
+            .map(|p| p.suction_rms)
+            .filter(|r| r.iter().all(|x| x.is_finite() && *x > 0.0));
+        let mut rms = match start {
+            Some(r) => r,
+            None => Self::linearised(h, c, stats, [0.0; 2])?.suction_pressure_rms(),
+        };
+        let mut strut = Self::linearised(h, c, stats, rms)?;
+        // Each pass takes the geometric mean of the last two estimates (the plain
+        // substitution can alternate between a soft strut and a stiff one), and every third
+        // is Aitken's extrapolation of the two before it.
+        let mut steps: Vec<[f64; 2]> = vec![rms.map(f64::ln)];
+        for _ in 0..SUCTION_PASSES {
+            let next = strut.suction_pressure_rms();
+            let settled = (0..2).all(|i| (next[i] - rms[i]).abs() <= SUCTION_TOLERANCE * rms[i]);
+            if settled {
+                break;
             }
+            steps.push(std::array::from_fn(|i| 0.5 * (rms[i] * next[i]).ln()));
+            if steps.len() == 3 {
+                let extrapolated = aitken(&steps);
+                steps = vec![extrapolated];
+            }
+            rms = steps[steps.len() - 1].map(f64::exp);
+            strut = Self::linearised(h, c, stats, rms)?;
         }
         Ok(strut)
     }
@@ -490,6 +519,7 @@ impl EquivalentStrut {
             operating_point: op,
             power_gain: h.power_gain(),
             manifold_rms,
+            suction_rms,
         })
     }
 
@@ -507,11 +537,10 @@ impl EquivalentStrut {
         let tau = 1.0 / s.mean_frequency();
         // Both chambers' drops in both modes from one pass over the spectrum (the midpoint
         // rule of `lorentzian_mean_square`, inlined so that each frequency is solved once).
-        const POINTS: usize = 32;
-        let h = 0.5 * PI / POINTS as f64;
+        let h = LORENTZIAN_STEP;
         let mut variance = [0.0; 2];
-        for k in 0..POINTS {
-            let omega = ((k as f64 + 0.5) * h).tan() / tau;
+        for node in lorentzian_nodes() {
+            let omega = node / tau;
             let across = self.across(omega);
             for (i, v) in variance.iter_mut().enumerate() {
                 *v += FRAC_2_PI
@@ -655,17 +684,43 @@ fn rectified_fluctuation(stats: &StrutStatistics, a_s: f64, shared_motor: bool) 
     }
 }
 
+/// Aitken's Δ² extrapolation of three successive iterates of a linearly converging
+/// iteration, per component: `x₂ − (x₂ − x₁)²/(x₂ − 2x₁ + x₀)`, or `x₂` where the
+/// differences do not shrink like a contraction's (then the extrapolation would run off).
+fn aitken(x: &[[f64; 2]]) -> [f64; 2] {
+    std::array::from_fn(|i| {
+        let (d1, d2) = (x[1][i] - x[0][i], x[2][i] - x[1][i]);
+        let curvature = d2 - d1;
+        if d1 != 0.0 && (d2 / d1).abs() < 0.95 && curvature != 0.0 {
+            x[2][i] - d2 * d2 / curvature
+        } else {
+            x[2][i]
+        }
+    })
+}
+
 /// `∫ g(jω) dΦ(ω)` over the one-sided Lorentzian spectrum of correlation time `tau`,
 /// `dΦ = (2/π) τ dω/(1 + ω²τ²)`: with `ω = tan θ / τ`, `(2/π) ∫₀^{π/2} g dθ` by a 32-point
 /// midpoint rule. The rectified flow's fluctuation is given this spectrum, its correlation
 /// time that of the velocity, `1/ω₀` (docs/model.md §10).
 fn lorentzian_mean_square(tau: f64, g: impl Fn(C64) -> f64) -> f64 {
-    const POINTS: usize = 32;
-    let h = 0.5 * PI / POINTS as f64;
-    let sum: f64 = (0..POINTS)
-        .map(|i| g(C64::new(0.0, ((i as f64 + 0.5) * h).tan() / tau)))
+    let sum: f64 = lorentzian_nodes()
+        .iter()
+        .map(|node| g(C64::new(0.0, node / tau)))
         .sum();
-    FRAC_2_PI * sum * h
+    FRAC_2_PI * sum * LORENTZIAN_STEP
+}
+
+/// Points of the midpoint rule over `θ ∈ [0, π/2]` of the Lorentzian averages.
+const LORENTZIAN_POINTS: usize = 32;
+/// Its step, `π/(2·LORENTZIAN_POINTS)`.
+const LORENTZIAN_STEP: f64 = 0.5 * PI / LORENTZIAN_POINTS as f64;
+
+/// The rule's nodes `tan((i + ½)h)`, computed once: every strut evaluates them, and `tan`
+/// is a twentieth of the equivalent model's cost.
+fn lorentzian_nodes() -> &'static [f64; LORENTZIAN_POINTS] {
+    static NODES: std::sync::OnceLock<[f64; LORENTZIAN_POINTS]> = std::sync::OnceLock::new();
+    NODES.get_or_init(|| std::array::from_fn(|i| ((i as f64 + 0.5) * LORENTZIAN_STEP).tan()))
 }
 
 /// The accumulators' statistically linearised compliances: the gas law's compliance where
@@ -683,11 +738,17 @@ fn filling_compliance(
 ) -> ([f64; 2], f64) {
     let mut compliance = mean.gas_compliance;
     let mut sigma = 0.0;
+    // At most 8 passes, fewer once σ_D no longer moves (an accumulator well above or below
+    // its pre-charge has its compliance settled at the first).
     for _ in 0..8 {
         manifolds.accumulator_compliance = compliance;
         let d_var = fluctuation
             * lorentzian_mean_square(tau, |s| manifolds.difference_per_flow(s).norm_sqr());
+        let last = sigma;
         sigma = 0.5 * d_var.sqrt();
+        if (sigma - last).abs() <= 1e-10 * sigma {
+            break;
+        }
         for k in 0..2 {
             let z = (mean.pressure[k] - mean.precharge[k]) / sigma.max(1e-12);
             compliance[k] = mean.gas_compliance[k] * gaussian::normal_cdf(z);

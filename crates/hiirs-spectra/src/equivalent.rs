@@ -28,9 +28,10 @@ use crate::{Evaluator, Indices, SpectraError};
 /// point has converged.
 pub const FIXED_POINT_TOLERANCE: f64 = 1e-5;
 /// Iterations after which a fixed point that has not converged is an error: those of the
-/// searches on a rule, and [`MAX_PLAIN_ITERATIONS`] of the plain iteration.
+/// searches on a rule, and [`MAX_PLAIN_ITERATIONS`] of the plain iteration from where they
+/// end and as many again from the linear model's statistics.
 pub const MAX_FIXED_POINT_ITERATIONS: usize =
-    RULE_TOLERANCES.len() * (MAX_RULE_ITERATIONS + 1) + MAX_PLAIN_ITERATIONS;
+    RULE_TOLERANCES.len() * (MAX_RULE_ITERATIONS + 1) + 2 * MAX_PLAIN_ITERATIONS;
 /// Full integrations of the plain iteration after which it is given up.
 pub const MAX_PLAIN_ITERATIONS: usize = 100;
 
@@ -86,12 +87,13 @@ impl Evaluator {
             return Err(SpectraError::AsymmetricCar);
         }
         c.validate()?;
+        let struts = Struts::new(h, c);
         let linear = HalfCar::new(*vehicle, Suspension::Hiirs(*h))?;
         let mut rule = StatisticsRule::initial(self);
         let (mut stats, mut spent) = rule.statistics(&linear)?;
         let mut iteration = 0;
         for (round, tolerance) in RULE_TOLERANCES.into_iter().enumerate() {
-            let search = search_on_rule(vehicle, h, c, &rule, stats, tolerance)?;
+            let search = search_on_rule(vehicle, &struts, &rule, stats, tolerance)?;
             (stats, iteration, spent) = (
                 search.next,
                 iteration + search.iterations,
@@ -102,10 +104,16 @@ impl Evaluator {
                 // strut's): the plain iteration from the linear model's statistics.
                 let start = self.full_integration(&linear)?;
                 spent += start.evaluations;
-                return self.plain_iteration(vehicle, h, c, start.statistics, spent, iteration);
+                return self.plain_iteration(
+                    vehicle,
+                    &struts,
+                    start.statistics,
+                    &mut spent,
+                    iteration,
+                );
             }
             iteration += 1;
-            let strut = EquivalentStrut::new(h, c, &stats)?;
+            let strut = struts.at(&stats)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
             let full = self.full_integration(&car)?;
             spent += full.evaluations;
@@ -115,30 +123,41 @@ impl Evaluator {
             rule = StatisticsRule::refined(self, &full);
             stats = Anderson::default().next(&stats, &full.statistics);
         }
-        self.plain_iteration(vehicle, h, c, stats, spent, iteration)
+        match self.plain_iteration(vehicle, &struts, stats, &mut spent, iteration) {
+            Err(SpectraError::FixedPointNotConverged { .. }) => {
+                // The map cycles from where the rule left it (seen on a nearly locked strut
+                // at the atmospheric system pressure): from the linear model's statistics,
+                // as for a first search that does not settle.
+                let start = self.full_integration(&linear)?;
+                spent += start.evaluations;
+                let done = iteration + MAX_PLAIN_ITERATIONS;
+                self.plain_iteration(vehicle, &struts, start.statistics, &mut spent, done)
+            }
+            other => other,
+        }
     }
 
     /// The plain fixed-point iteration of full integrations from `stats`, after `done`
-    /// iterations and `spent` model evaluations.
+    /// iterations; `spent` counts the model evaluations, those of a failed iteration too.
     fn plain_iteration(
         &self,
         vehicle: &VehicleParams,
-        h: &HiirsParams,
-        c: &CircuitParams,
+        struts: &Struts,
         mut stats: StrutStatistics,
-        mut spent: usize,
+        spent: &mut usize,
         done: usize,
     ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
         let mut change = f64::INFINITY;
         let mut mixer = Anderson::default();
+        let h = struts.h;
         for iteration in done + 1..=done + MAX_PLAIN_ITERATIONS {
-            let strut = EquivalentStrut::new(h, c, &stats)?;
+            let strut = struts.at(&stats)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
             let full = self.full_integration(&car)?;
-            spent += full.evaluations;
+            *spent += full.evaluations;
             change = relative_change(&stats, &full.statistics);
             if change <= FIXED_POINT_TOLERANCE {
-                return equivalent_evaluation(strut, &full, stats, spent, iteration, h);
+                return equivalent_evaluation(strut, &full, stats, *spent, iteration, h);
             }
             if iteration == done + DAMPED_AFTER {
                 // A map this steep (a nearly locked strut's) throws the undamped
@@ -202,6 +221,32 @@ impl Evaluator {
     }
 }
 
+/// The equivalent struts of the fixed point's successive iterates, each built from the
+/// suction chambers' pressure RMS the last one settled at (its passes then take a step or
+/// two instead of a dozen, [`EquivalentStrut::near`]). One per evaluation: not shared.
+struct Struts<'a> {
+    h: &'a HiirsParams,
+    c: &'a CircuitParams,
+    last: std::cell::RefCell<Option<EquivalentStrut>>,
+}
+
+impl<'a> Struts<'a> {
+    fn new(h: &'a HiirsParams, c: &'a CircuitParams) -> Self {
+        Self {
+            h,
+            c,
+            last: std::cell::RefCell::new(None),
+        }
+    }
+
+    /// The struts for `stats`.
+    fn at(&self, stats: &StrutStatistics) -> Result<EquivalentStrut, SpectraError> {
+        let strut = EquivalentStrut::near(self.h, self.c, stats, self.last.borrow().as_ref())?;
+        *self.last.borrow_mut() = Some(strut.clone());
+        Ok(strut)
+    }
+}
+
 /// How a search on a rule ended.
 #[derive(Debug)]
 struct RuleSearch {
@@ -214,12 +259,11 @@ struct RuleSearch {
     evaluations: usize,
 }
 
-/// The fixed point of the HIIRS `h` in the circuit `c` sought on `rule` from `stats`, until
+/// The fixed point of the HIIRS of `struts` sought on `rule` from `stats`, until
 /// the statistics move by less than `tolerance`, at most [`MAX_RULE_ITERATIONS`] times.
 fn search_on_rule(
     vehicle: &VehicleParams,
-    h: &HiirsParams,
-    c: &CircuitParams,
+    struts: &Struts,
     rule: &StatisticsRule,
     mut stats: StrutStatistics,
     tolerance: f64,
@@ -227,8 +271,8 @@ fn search_on_rule(
     let mut mixer = Anderson::default();
     let mut evaluations = 0;
     for iteration in 1..=MAX_RULE_ITERATIONS {
-        let strut = EquivalentStrut::new(h, c, &stats)?;
-        let car = HalfCar::with_equivalent(*vehicle, *h, strut)?;
+        let strut = struts.at(&stats)?;
+        let car = HalfCar::with_equivalent(*vehicle, *struts.h, strut)?;
         let (next, spent) = rule.statistics(&car)?;
         evaluations += spent;
         // A rule too coarse for this car (one that misses a sharp resonance) may give
@@ -728,8 +772,9 @@ mod tests {
             let (_, searched) = e.equivalent_strut(&v, &h, &c).unwrap();
             let linear = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
             let start = e.full_integration(&linear).unwrap();
+            let mut spent = start.evaluations;
             let (_, plain) = e
-                .plain_iteration(&v, &h, &c, start.statistics, start.evaluations, 0)
+                .plain_iteration(&v, &Struts::new(&h, &c), start.statistics, &mut spent, 0)
                 .unwrap();
             let (a, b) = (searched.indices, plain.indices);
             for (name, x, y) in [

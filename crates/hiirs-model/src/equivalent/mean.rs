@@ -128,11 +128,11 @@ pub(super) fn operating_point(
     let floor = c.vapour_pressure + 1e-9 * p;
     let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
     let (pl, difference) = if balance(floor) <= 0.0 {
-        let pl = bisect(balance, floor, p);
+        let pl = root_increasing(balance, floor, p);
         (pl, motor_resistance * flow(pl))
     } else {
         let wanted = motor_resistance * flow(floor);
-        (floor, bisect(|d| excess(floor, d), 0.0, wanted))
+        (floor, root_increasing(|d| excess(floor, d), 0.0, wanted))
     };
     let ph = pl + difference;
     if !(pl.is_finite() && ph.is_finite()) {
@@ -160,20 +160,76 @@ pub(super) fn operating_point(
     })
 }
 
-/// The root in `[lo, hi]` of an increasing `f` (the end nearer it when there is none), by
-/// bisection to `1e-12` of the interval.
-fn bisect(f: impl Fn(f64) -> f64, mut lo: f64, mut hi: f64) -> f64 {
+/// The root in `[lo, hi]` of an increasing `f` (the end nearer it when there is none), to
+/// `1e-12` of the interval, by the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11,
+/// 1971): the bracket is kept as bisection keeps it, and an end retained twice has its value
+/// halved, which makes the convergence superlinear (order 1.44) where bisection needs some 40
+/// evaluations of the oil balance, the bulk of the equivalent strut's cost.
+fn root_increasing(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
     let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
+    let (mut a, mut b) = (lo, hi);
+    let (mut fa, mut fb) = (f(a), f(b));
+    if fa > 0.0 {
+        return a;
+    }
+    if fb <= 0.0 {
+        return b;
+    }
+    // Which end the last step moved: -1 the lower, 1 the upper.
+    let mut moved = 0;
     for _ in 0..200 {
-        if hi - lo <= tolerance {
+        if b - a <= tolerance {
             break;
         }
-        let mid = 0.5 * (lo + hi);
-        if f(mid) > 0.0 {
-            hi = mid;
+        let mut c = (a * fb - b * fa) / (fb - fa);
+        if !(c > a && c < b) {
+            c = 0.5 * (a + b);
+        }
+        let fc = f(c);
+        if fc > 0.0 {
+            (b, fb) = (c, fc);
+            if moved == 1 {
+                fa *= 0.5;
+            }
+            moved = 1;
         } else {
-            lo = mid;
+            (a, fa) = (c, fc);
+            if moved == -1 {
+                fb *= 0.5;
+            }
+            moved = -1;
         }
     }
-    0.5 * (lo + hi)
+    0.5 * (a + b)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::root_increasing;
+
+    #[test]
+    fn the_root_finder_brackets_smooth_kinked_and_rootless_functions() {
+        // A smooth root, a kink at the root's side (a gas law's cap), a root at an end, and no
+        // root: the end nearer it.
+        let cube = root_increasing(|x| x * x * x - 2.0, 0.0, 2.0);
+        assert!((cube - 2f64.cbrt()).abs() < 1e-11, "{cube}");
+        let kinked = root_increasing(
+            |x| {
+                if x < 0.3 {
+                    x - 0.3
+                } else {
+                    50.0 * (x - 0.3) - 0.1
+                }
+            },
+            0.0,
+            1.0,
+        );
+        assert!((kinked - 0.302).abs() < 1e-11, "{kinked}");
+        assert!(root_increasing(|x| x, 0.0, 1.0).abs() < 1e-11);
+        assert_eq!(root_increasing(|x| x + 1.0, 0.0, 1.0), 0.0);
+        assert_eq!(root_increasing(|x| x - 5.0, 0.0, 1.0), 1.0);
+        // A steep exponential, where plain regula falsi keeps one end for ever.
+        let steep = root_increasing(|x| (40.0 * x).exp() - 2.0, 0.0, 1.0);
+        assert!((steep - 2f64.ln() / 40.0).abs() < 1e-11, "{steep}");
+    }
 }
