@@ -132,8 +132,9 @@ def test_studies_run_on_the_model_and_name_it():
 
     screening = hiirs.sensitivity(trajectories=4, model="equivalent")
     assert screening["model"] == "equivalent"
-    # The model is the HIIRS's: a traditional suspension's results name none.
-    assert "model" not in hiirs.optimize(suspension="ts", population=4, generations=1)
+    # The model is the HIIRS's: a traditional suspension is evaluated by the linear one.
+    ts = hiirs.optimize(suspension="ts", population=4, generations=1, model="equivalent")
+    assert ts["model"] == "linear"
 
 
 def test_calibration_fits_the_model_and_names_it():

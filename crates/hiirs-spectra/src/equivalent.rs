@@ -222,8 +222,8 @@ impl Evaluator {
 }
 
 /// The equivalent struts of the fixed point's successive iterates, each built from the
-/// suction chambers' pressure RMS the last one settled at (its passes then take a step or
-/// two instead of a dozen, [`EquivalentStrut::near`]). One per evaluation: not shared.
+/// suction chambers' pressure RMS the last one settled at (its passes then take a few
+/// instead of a dozen, [`EquivalentStrut::near`]). One per evaluation: not shared.
 struct Struts<'a> {
     h: &'a HiirsParams,
     c: &'a CircuitParams,

@@ -153,7 +153,7 @@ impl FrontVerification {
 }
 
 /// The figures of an index set, as the nonlinear comparison names them.
-fn model_figures(i: &hiirs_spectra::Indices) -> Figures {
+pub(crate) fn model_figures(i: &hiirs_spectra::Indices) -> Figures {
     Figures {
         ride_comfort: i.ride_comfort,
         road_holding: i.road_holding,

@@ -364,8 +364,8 @@ def sensitivity(
     frequency-domain model, "linear" or "equivalent" (the config key ``hiirs.model``; None
     keeps the config's, by default linear).
 
-    Returns ``method``, ``suspension``, ``model`` (for the HIIRS: the model used),
-    ``parameters``, ``objectives``, ``points`` (n × k design),
+    Returns ``method``, ``suspension``, ``model`` (the model used: ``hiirs.model`` for the
+    HIIRS, ``"linear"`` for TS and ARB), ``parameters``, ``objectives``, ``points`` (n × k design),
     ``outputs`` (n × objectives) and ``indices[objective]``: for Morris arrays ``mu``,
     ``mu_star``, ``sigma``, ``mu_star_conf``, ``share`` (μ*/Σμ*, the paper's
     "sensitivity"), ``rank``, ``cumulative_share`` (and ``paper_share`` for Table 3's
@@ -400,7 +400,8 @@ def optimize(
 
     Returns the JSON of ``hiirs optimize`` as a dict (``initial`` and ``best`` designs with
     their indices, ``evaluations``, ``paper`` values for the paper's cases, ``feasible`` and
-    ``least_violation``), ``model`` (for the HIIRS: the model used) and ``history``
+    ``least_violation``), ``model`` (the model used: ``hiirs.model`` for the HIIRS,
+    ``"linear"`` for TS and ARB) and ``history``
     (``generation``, ``evaluations`` and the ``best`` index value per generation, arrays).
     """
     return _hiirs.optimize(

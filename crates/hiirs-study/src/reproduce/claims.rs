@@ -400,13 +400,7 @@ fn front_claims(r: &Results) -> Vec<Claim> {
 
 /// The nonlinear mean of one judged design's index (`None` when it was not simulated).
 fn nonlinear_of(r: &Results, label: &str, index: Index) -> Option<f64> {
-    let judged = r
-        .physical
-        .as_ref()?
-        .nonlinear
-        .iter()
-        .find(|j| j.label == label)?;
-    let f = &judged.comparison.nonlinear;
+    let f = super::models::judged_figures(r, label)?.mean;
     Some(match index {
         Index::RideComfort => f.ride_comfort,
         Index::RoadHolding => f.road_holding,

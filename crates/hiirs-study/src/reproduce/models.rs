@@ -58,7 +58,7 @@ pub struct ModelOptimum {
 impl ModelOptimum {
     /// The figures of the model it was found with.
     pub fn prediction(&self) -> Figures {
-        figures_of(&self.design.indices)
+        crate::front_verify::model_figures(&self.design.indices)
     }
 }
 
@@ -150,17 +150,6 @@ pub fn figure(f: &Figures, index: Index) -> f64 {
     }
 }
 
-/// The figures of an index set, as the nonlinear comparison names them.
-fn figures_of(i: &hiirs_spectra::Indices) -> Figures {
-    Figures {
-        ride_comfort: i.ride_comfort,
-        road_holding: i.road_holding,
-        harvested_power: i.harvested_power,
-        bounce_acceleration: i.bounce_acceleration,
-        roll_acceleration: i.roll_acceleration,
-    }
-}
-
 /// `config` with the HIIRS evaluated by `model`.
 fn with_model(config: &Config, model: HiirsModel) -> Config {
     let mut c = config.clone();
@@ -222,12 +211,12 @@ fn predictions(d: &EvaluatedDesign) -> [Option<Figures>; 2] {
         let c = with_model(&d.config, model);
         crate::design::evaluate(&c, SuspensionKind::Hiirs)
             .ok()
-            .map(|i| figures_of(&i))
+            .map(|i| crate::front_verify::model_figures(&i))
     })
 }
 
 /// The nonlinear figures of the physical checks' simulation of the design `label`.
-fn judged_figures(r: &Results, label: &str) -> Option<NonlinearFigures> {
+pub(super) fn judged_figures(r: &Results, label: &str) -> Option<NonlinearFigures> {
     let judged = r
         .physical
         .as_ref()?
