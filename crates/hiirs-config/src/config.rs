@@ -182,9 +182,16 @@ impl Config {
     }
 
     /// Reads a numeric key.
+    /// A text key (`road.class`, `anti_roll_bar.geometry`, `hiirs.model`) has no number:
+    /// asking for one is an error naming it, as an unknown key is.
     pub fn get(&self, key: &str) -> Result<f64, ConfigError> {
         self.check_key(key, "")?;
-        Ok((key_spec(key).expect("checked").get)(self))
+        match key_spec(key) {
+            Some(spec) => Ok((spec.get)(self)),
+            None => Err(ConfigError::Other(format!(
+                "{key} is a text key: it has no numeric value"
+            ))),
+        }
     }
 
     fn check_key(&self, key: &str, origin: &str) -> Result<(), ConfigError> {

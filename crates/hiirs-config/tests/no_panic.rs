@@ -74,3 +74,21 @@ proptest! {
         }
     }
 }
+
+/// Every key, text keys too, answers a request for its number with a number or a one-line
+/// error naming it (a batch's header is checked this way), never a panic.
+#[test]
+fn every_key_answers_a_numeric_read() {
+    let config = Config::default();
+    for key in [
+        hiirs_config::ROAD_CLASS_KEY,
+        hiirs_config::ARB_GEOMETRY_KEY,
+        hiirs_config::MODEL_KEY,
+    ] {
+        let e = config.get(key).unwrap_err().to_string();
+        assert!(e.contains(key) && !e.contains('\n'), "{e}");
+    }
+    for spec in hiirs_config::keys() {
+        assert!(config.get(spec.key).unwrap().is_finite(), "{}", spec.key);
+    }
+}

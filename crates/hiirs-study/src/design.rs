@@ -277,12 +277,14 @@ pub fn check_columns(base: &Config, keys: &[String]) -> Result<(), StudyError> {
 
 /// A valid value for a column's key, used to check the header before reading rows.
 fn probe_value(base: &Config, key: &str) -> String {
-    if key == "road.class" {
-        "C".into()
-    } else {
-        base.get(key)
+    match key {
+        hiirs_config::ROAD_CLASS_KEY => "C".into(),
+        hiirs_config::ARB_GEOMETRY_KEY => "physical".into(),
+        hiirs_config::MODEL_KEY => "linear".into(),
+        _ => base
+            .get(key)
             .map(|v| v.to_string())
-            .unwrap_or_else(|_| "0".into())
+            .unwrap_or_else(|_| "0".into()),
     }
 }
 

@@ -174,6 +174,40 @@ fn batch_rows_equal_single_evaluations_of_the_equivalent_model() {
     assert_ne!(first, linear_first["ride_comfort"].as_f64().unwrap());
 }
 
+/// A batch may choose the model row by row: the column is a text key, whose header is
+/// checked without a number to read (the short fuzzing run found that read panicking).
+#[test]
+fn a_batch_column_chooses_the_model_per_row() {
+    let dir = tempfile::tempdir().unwrap();
+    let input = write(
+        dir.path(),
+        "designs.csv",
+        "hiirs.model\nlinear\nequivalent\n",
+    );
+    let out = dir.path().join("results.csv");
+    let o = hiirs(&[
+        "evaluate",
+        "--suspension",
+        "hiirs",
+        "--batch",
+        &input,
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let mut reader = csv::Reader::from_path(&out).unwrap();
+    let header = reader.headers().unwrap().clone();
+    let column = header.iter().position(|h| h == "ride_comfort").unwrap();
+    let rows: Vec<f64> = reader
+        .records()
+        .map(|r| r.unwrap()[column].parse().unwrap())
+        .collect();
+    for (row, model) in rows.iter().zip(["linear", "equivalent"]) {
+        let single = evaluate("hiirs", &["--model", model]);
+        assert_eq!(*row, single["ride_comfort"].as_f64().unwrap(), "{model}");
+    }
+}
+
 /// The `model = ...` assignment of the `[hiirs]` table of `hiirs config`, its comment cut.
 fn hiirs_table_model_line(args: &[&str]) -> String {
     let o = hiirs(args);
