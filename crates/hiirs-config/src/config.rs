@@ -4,8 +4,8 @@ use std::collections::BTreeMap;
 use std::path::Path;
 
 use hiirs_model::{
-    AntiRollBarParams, BarGeometry, HalfCar, HiirsModel, HiirsParams, ModelError, Suspension,
-    SuspensionKind, TraditionalParams, VehicleParams,
+    AntiRollBarParams, BarGeometry, CorneringParams, HalfCar, HiirsModel, HiirsParams, ModelError,
+    Suspension, SuspensionKind, TraditionalParams, VehicleParams,
 };
 use hiirs_spectra::evaluate::DEFAULT_TOLERANCE;
 use hiirs_spectra::{Band, Evaluator, RoadClass, RoadParams, SpectraError};
@@ -41,6 +41,8 @@ pub struct Config {
     pub simulation: hiirs_sim::NonlinearParams,
     /// The frequency-domain model of the HIIRS (`hiirs.model`).
     pub hiirs_model: HiirsModel,
+    /// The cornering manoeuvre (`[cornering]`, docs/model.md §11).
+    pub cornering: CorneringParams,
 }
 
 impl Default for Config {
@@ -56,6 +58,7 @@ impl Default for Config {
             tolerance: DEFAULT_TOLERANCE,
             simulation: hiirs_sim::NonlinearParams::default(),
             hiirs_model: HiirsModel::Linear,
+            cornering: CorneringParams::default(),
         }
     }
 }
@@ -289,6 +292,7 @@ impl Config {
         for kind in SuspensionKind::ALL {
             self.suspension(kind).validate().map_err(model)?;
         }
+        self.cornering.validate().map_err(model)?;
         self.road
             .validate()
             .map_err(|e| self.spectra_error(e, origin))?;

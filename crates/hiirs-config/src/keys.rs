@@ -133,6 +133,18 @@ pub fn keys() -> &'static [KeySpec] {
         ));
         k.extend([
             key!(
+                "vehicle.roll_centre_height",
+                "m",
+                "height of the roll axis above the ground: the lateral load transfer through the suspension links (docs/model.md §11)",
+                vehicle.roll_centre_height
+            ),
+            key!(
+                "vehicle.cg_height_above_roll_axis",
+                "m",
+                "height h of the sprung mass's centre of gravity above the roll axis: the arm of the roll moment in a corner (docs/model.md §11)",
+                vehicle.cg_height_above_roll_axis
+            ),
+            key!(
                 "road.roughness",
                 "m³·m^(-2w)",
                 "roughness c of S_q(n) = c n^(-2w) (Eq. 15); class C is 2.56e-6; or set road.class",
@@ -408,6 +420,30 @@ pub fn keys() -> &'static [KeySpec] {
                 "–",
                 "polytropic index of the entrained air (1: isothermal, Simscape default)",
                 simulation.air_polytropic_index
+            ),
+            key!(
+                "cornering.lateral_acceleration",
+                "m/s²",
+                "steady lateral acceleration of the step steer (ISO 7401: 4)",
+                cornering.lateral_acceleration
+            ),
+            key!(
+                "cornering.rise_time",
+                "s",
+                "rise time of the lateral acceleration to its steady value (ISO 7401: at most 0.15)",
+                cornering.rise_time
+            ),
+            key!(
+                "cornering.duration",
+                "s",
+                "length of the step steer's record from the start of the step",
+                cornering.duration
+            ),
+            key!(
+                "cornering.settling_band",
+                "–",
+                "band around the steady roll angle, as a fraction of it, inside which the roll has settled",
+                cornering.settling_band
             ),
         ]);
         k

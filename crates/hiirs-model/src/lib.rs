@@ -21,6 +21,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod complex2;
+pub mod cornering;
 pub mod equivalent;
 pub mod error;
 pub mod gaussian;
@@ -29,6 +30,9 @@ pub mod hydraulic;
 pub mod params;
 pub mod passive;
 
+pub use cornering::{
+    CorneringParams, StepSteerHistory, StepSteerIndices, GRADIENT_LEVELS_G, STANDARD_GRAVITY,
+};
 pub use equivalent::{CircuitParams, EquivalentStrut, HiirsModel, OperatingPoint, StrutStatistics};
 pub use error::ModelError;
 pub use halfcar::{FrequencyResponse, HalfCar, ModalResponse, SolverPath};

@@ -47,6 +47,24 @@ pub struct VehicleParams {
     pub left: SideParams,
     /// Right side.
     pub right: SideParams,
+    /// Height of the roll axis (the roll centre of the roll plane) above the ground, m: the
+    /// sprung mass's lateral force acts on the wheels through it without rolling the body
+    /// (docs/model.md §11; assumed 0.1 m, inside the 0–0.15 m of production cars' roll centres).
+    #[serde(default = "default_roll_centre_height")]
+    pub roll_centre_height: f64,
+    /// Height `h` of the sprung mass's centre of gravity above the roll axis, m: the arm of
+    /// the roll moment `M a_y h` in a corner (docs/model.md §11; assumed 0.45 m, a centre of
+    /// gravity 0.55 m above the ground).
+    #[serde(default = "default_roll_arm")]
+    pub cg_height_above_roll_axis: f64,
+}
+
+fn default_roll_centre_height() -> f64 {
+    0.1
+}
+
+fn default_roll_arm() -> f64 {
+    0.45
 }
 
 impl Default for VehicleParams {
@@ -56,6 +74,8 @@ impl Default for VehicleParams {
             roll_inertia: 523.0,
             left: SideParams::default(),
             right: SideParams::default(),
+            roll_centre_height: default_roll_centre_height(),
+            cg_height_above_roll_axis: default_roll_arm(),
         }
     }
 }
@@ -71,6 +91,11 @@ impl VehicleParams {
     pub fn validate(&self) -> Result<(), ModelError> {
         positive("vehicle.sprung_mass", self.sprung_mass)?;
         positive("vehicle.roll_inertia", self.roll_inertia)?;
+        non_negative("vehicle.roll_centre_height", self.roll_centre_height)?;
+        non_negative(
+            "vehicle.cg_height_above_roll_axis",
+            self.cg_height_above_roll_axis,
+        )?;
         for (side, p) in [("left", &self.left), ("right", &self.right)] {
             let names: [&'static str; 5] = if side == "left" {
                 [

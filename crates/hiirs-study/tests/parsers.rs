@@ -82,3 +82,26 @@ fn duplicate_batch_columns_are_refused() {
     let e = check_columns(&Config::default(), &keys).unwrap_err();
     assert!(e.to_string().contains("twice"), "{e}");
 }
+
+/// User text a targets error echoes (a case name, a quoted key, a value) keeps the message
+/// on one short line, however many lines or characters it holds.
+#[test]
+fn targets_errors_echo_user_text_on_one_short_line() {
+    let long = "x".repeat(5000);
+    let texts = [
+        "[[case]]\nname = '''two\nlines'''\nmeasured = { ride_comfort = 1 }\n".to_string(),
+        format!("[[case]]\nname = \"{long}\"\nmeasured = {{ ride_comfort = 1 }}\n"),
+        "[[case]]\nname = \"a\"\n\"bad\\nkey\" = 1\nmeasured = { ride_comfort = 1 }\n".to_string(),
+        format!("[[case]]\nname = \"a\"\nmeasured = {{ \"{long}\" = 1 }}\n"),
+        format!("[[case]]\nname = \"a\"\nmeasured = {{ ride_comfort = \"{long}\\n\" }}\n"),
+        format!("[[case]]\nname = \"a\"\ndesign = {{ \"k\\n{long}\" = 1 }}\nmeasured = {{ ride_comfort = 1 }}\n"),
+        format!("\"top\\n{long}\" = 1\n"),
+    ];
+    for text in &texts {
+        let e = Targets::from_toml_str(text, "t.toml").expect_err(&text[..40.min(text.len())]);
+        let message = e.to_string();
+        assert!(e.is_input(), "{message}");
+        assert!(!message.contains('\n'), "multi-line error: {message}");
+        assert!(message.len() < 400, "long error of {} bytes", message.len());
+    }
+}

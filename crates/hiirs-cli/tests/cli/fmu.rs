@@ -63,11 +63,25 @@ fn fmu_beside_the_executable_is_found_or_named() {
     // A copy of the executable in a folder without the FMU binary.
     let exe = dir.path().join("hiirs");
     std::fs::copy(env!("CARGO_BIN_EXE_hiirs"), &exe).unwrap();
-    let o = Command::new(&exe)
-        .args(["fmu", "--out", dir.path().join("out").to_str().unwrap()])
-        .env_remove("HIIRS_FMU_BINARY")
-        .output()
-        .unwrap();
+    let run = || {
+        Command::new(&exe)
+            .args(["fmu", "--out", dir.path().join("out").to_str().unwrap()])
+            .env_remove("HIIRS_FMU_BINARY")
+            .output()
+    };
+    // Another test thread's fork may still hold the copy open for writing for a moment
+    // (ETXTBSY): the executable is run once that descriptor is gone.
+    let mut o = run();
+    for _ in 0..50 {
+        match &o {
+            Err(e) if e.kind() == std::io::ErrorKind::ExecutableFileBusy => {
+                std::thread::sleep(std::time::Duration::from_millis(100));
+                o = run();
+            }
+            _ => break,
+        }
+    }
+    let o = o.unwrap();
     assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
     let err = stderr(&o);
     assert!(

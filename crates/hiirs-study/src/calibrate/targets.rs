@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use hiirs_config::{flatten_toml, nearest, one_line, Config};
+use hiirs_config::{escape_controls, flatten_toml, nearest, one_line, shorten, Config};
 use serde::{Deserialize, Serialize};
 
 use crate::{Index, StudyError};
@@ -91,7 +91,8 @@ impl Targets {
 
     /// Parses and validates targets from TOML text (`origin` names it in errors).
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Targets, StudyError> {
-        Self::parse(text, origin).map_err(|m| StudyError::Input(format!("{origin}: {m}")))
+        Self::parse(text, origin)
+            .map_err(|m| StudyError::Input(format!("{}: {m}", escape_controls(origin))))
     }
 
     fn parse(text: &str, origin: &str) -> Result<Targets, String> {
@@ -100,7 +101,8 @@ impl Targets {
         for key in table.keys() {
             if !TOP_KEYS.contains(&key.as_str()) {
                 return Err(format!(
-                    "unknown top-level key '{key}'{} (expected [[case]], [defaults] or description)",
+                    "unknown top-level key '{}'{} (expected [[case]], [defaults] or description)",
+                    shorten(key),
                     hint(key, &TOP_KEYS)
                 ));
             }
@@ -108,7 +110,7 @@ impl Targets {
         let description = match table.get("description") {
             None => None,
             Some(toml::Value::String(s)) => Some(s.clone()),
-            Some(other) => return Err(format!("description = {other}: expected a string")),
+            Some(other) => return Err(format!("description = {}: expected a string", echo(other))),
         };
         let defaults = parse_defaults(table.get("defaults"))?;
         let cases = match table.get("case") {
@@ -156,7 +158,8 @@ fn parse_defaults(defaults: Option<&toml::Value>) -> Result<(f64, f64), String> 
             "weight" => weight = positive_number(v, "defaults.weight")?,
             other => {
                 return Err(format!(
-                    "unknown key 'defaults.{other}'{} (expected uncertainty or weight)",
+                    "unknown key 'defaults.{}'{} (expected uncertainty or weight)",
+                    shorten(other),
                     hint(other, &["uncertainty", "weight"])
                 ))
             }
@@ -171,15 +174,21 @@ fn parse_case(k: usize, case: &toml::Value, defaults: (f64, f64)) -> Result<Targ
         .as_table()
         .ok_or_else(|| format!("case {}: expected a table", k + 1))?;
     let name = match t.get("name") {
-        Some(toml::Value::String(s)) if !s.trim().is_empty() => s.trim().to_string(),
-        Some(_) => return Err(format!("case {}: name must be a non-empty string", k + 1)),
+        Some(toml::Value::String(s)) if is_case_name(s.trim()) => s.trim().to_string(),
+        Some(_) => {
+            return Err(format!(
+                "case {}: name must be one line of 1 to {MAX_NAME_CHARS} characters",
+                k + 1
+            ))
+        }
         None => return Err(format!("case {}: missing name", k + 1)),
     };
     let at = |m: String| format!("case '{name}': {m}");
     for key in t.keys() {
         if !CASE_KEYS.contains(&key.as_str()) {
             return Err(at(format!(
-                "unknown key '{key}'{} (expected {})",
+                "unknown key '{}'{} (expected {})",
+                shorten(key),
                 hint(key, &CASE_KEYS),
                 CASE_KEYS.join(", ")
             )));
@@ -203,6 +212,20 @@ fn parse_case(k: usize, case: &toml::Value, defaults: (f64, f64)) -> Result<Targ
     })
 }
 
+/// Longest case name, characters: a name labels the case in tables and messages.
+const MAX_NAME_CHARS: usize = 80;
+
+/// A case name is one line, with no control character, of 1 to [`MAX_NAME_CHARS`] characters.
+fn is_case_name(name: &str) -> bool {
+    let chars = name.chars().count();
+    (1..=MAX_NAME_CHARS).contains(&chars) && !name.chars().any(char::is_control)
+}
+
+/// A TOML value as an error echoes it: one line, cut short ([`shorten`]).
+fn echo(value: &toml::Value) -> String {
+    shorten(&value.to_string())
+}
+
 /// A case's design: nested or dotted keys, flattened, each checked on the default config.
 fn parse_design(d: &toml::Value) -> Result<Vec<(String, String)>, String> {
     let d = d.as_table().ok_or("design must be a table")?;
@@ -215,7 +238,13 @@ fn parse_design(d: &toml::Value) -> Result<Vec<(String, String)>, String> {
             toml::Value::Integer(i) => format!("{i}"),
             toml::Value::Float(x) => format!("{x:?}"),
             toml::Value::String(s) if key == "road.class" => s.clone(),
-            other => return Err(format!("design {key} = {other}: expected a number")),
+            other => {
+                return Err(format!(
+                    "design {} = {}: expected a number",
+                    shorten(&key),
+                    echo(other)
+                ))
+            }
         };
         probe.set(&key, &text).map_err(|e| format!("design: {e}"))?;
         design.push((key, text));
@@ -245,7 +274,7 @@ fn parse_measured(
         .map(|(key, value)| {
             Ok(Measurement {
                 index: parse_index(key).map_err(|m| format!("measured: {m}"))?,
-                value: positive_number(value, &format!("measured.{key}"))?,
+                value: positive_number(value, &format!("measured.{}", shorten(key)))?,
                 uncertainty: sigma,
                 weight,
             })
@@ -271,6 +300,7 @@ fn assign_per_index(
         toml::Value::Table(per) => {
             for (key, v) in per {
                 let index = parse_index(key).map_err(|m| format!("{field}: {m}"))?;
+                let key = shorten(key);
                 let v = positive_number(v, &format!("{field}.{key}"))?;
                 let m = measured
                     .iter_mut()
@@ -291,7 +321,12 @@ fn positive_number(v: &toml::Value, what: &str) -> Result<f64, String> {
     let x = match v {
         toml::Value::Integer(i) => *i as f64,
         toml::Value::Float(x) => *x,
-        other => return Err(format!("{what} = {other}: expected a positive number")),
+        other => {
+            return Err(format!(
+                "{what} = {}: expected a positive number",
+                echo(other)
+            ))
+        }
     };
     if x.is_finite() && x > 0.0 {
         Ok(x)
@@ -308,7 +343,8 @@ fn parse_index(name: &str) -> Result<Index, String> {
         .ok_or_else(|| {
             let names: Vec<&str> = MEASUREMENT_ORDER.iter().map(|i| i.key()).collect();
             format!(
-                "unknown index '{name}'{} (valid: {})",
+                "unknown index '{}'{} (valid: {})",
+                shorten(name),
                 hint(name, &names),
                 names.join(", ")
             )
