@@ -618,6 +618,7 @@ fn pareto<'py>(
     dict.set_item("population", population)?;
     dict.set_item("generations", report.generations)?;
     dict.set_item("evaluations", report.evaluations)?;
+    dict.set_item("set_aside", report.set_aside)?;
     dict.set_item("variables", to_python(py, &report.settings.variables)?)?;
     let front = PyDict::new(py);
     for (k, v) in report.settings.variables.iter().enumerate() {

@@ -254,6 +254,23 @@ pub fn data_number(v: f64) -> String {
     v.to_string()
 }
 
+/// The line of a search's text report that counts the designs the model could not
+/// evaluate and the search set aside as infeasible (none: no line).
+///
+/// ```
+/// assert_eq!(hiirs_report::format::set_aside_line(0, 100), None);
+/// assert!(hiirs_report::format::set_aside_line(3, 100).unwrap().starts_with("3 of 100"));
+/// ```
+pub fn set_aside_line(set_aside: usize, evaluations: usize) -> Option<String> {
+    (set_aside > 0).then(|| {
+        format!(
+            "{set_aside} of {evaluations} evaluated designs were set aside as infeasible: the \
+             model could not evaluate them (the equivalent-linear model's fixed point does not \
+             converge on some nearly locked struts, docs/model.md §10)\n"
+        )
+    })
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -94,6 +94,9 @@ pub fn render_table(report: &ParetoReport) -> String {
     if let Some(line) = shortfall_line(report) {
         out.push_str(&line);
     }
+    if let Some(line) = crate::format::set_aside_line(report.set_aside, report.evaluations) {
+        out.push_str(&line);
+    }
     let (header, rows) = table8_rows(report);
     let header: Vec<&str> = header.iter().map(String::as_str).collect();
     out.push_str(&text_table(&header, &rows));

@@ -70,6 +70,9 @@ pub fn render_table(report: &OptimizeReport) -> String {
     if let Some(line) = shortfall_line(report) {
         out.push_str(&line);
     }
+    if let Some(line) = crate::format::set_aside_line(report.set_aside, report.evaluations) {
+        out.push_str(&line);
+    }
     if let Some(p) = paper {
         out.push_str(&format!(
             "paper: Guo et al. 2023, {}; docs/model.md §7 lists the expected gaps (the paper's \

@@ -20,9 +20,9 @@ use serde::{Deserialize, Serialize};
 
 use crate::constraint::Feasibility;
 use crate::design::DesignPoint;
-use crate::optimize::{check_sizes, default_variables, search_size};
+use crate::optimize::{check_sizes, default_variables, model_of, search_size};
 use crate::paper;
-use crate::problem::{check_resume, DesignProblem};
+use crate::problem::{check_resume, DesignProblem, Failures};
 use crate::progress::{GenerationProgress, Progress};
 use crate::stats::Correlation;
 use crate::variable::{same_ranges, DesignVariable};
@@ -102,6 +102,9 @@ pub struct ParetoSettings {
     pub resume: Option<PathBuf>,
     /// Constraints on indices (`pressure_margin>=2e5`); none by default.
     pub constraints: Vec<crate::constraint::IndexConstraint>,
+    /// What to do with a design the model cannot evaluate (by default: set aside with the
+    /// equivalent model, stop with the linear one).
+    pub failures: Failures,
 }
 
 impl Default for ParetoSettings {
@@ -115,6 +118,7 @@ impl Default for ParetoSettings {
             checkpoint: None,
             resume: None,
             constraints: Vec::new(),
+            failures: Failures::ByModel,
         }
     }
 }
@@ -183,7 +187,7 @@ pub struct ParetoReport {
     /// The model that evaluated the HIIRS designs (`hiirs.model`).
     pub model: HiirsModel,
     /// Evaluations the model failed on, set aside as infeasible
-    /// ([`run_setting_aside_failures`]; 0 for [`run`], which stops at the first).
+    /// (`settings.failures`; 0 when it stops at the first).
     pub set_aside: usize,
 }
 
@@ -304,24 +308,12 @@ pub fn run(
     settings: &ParetoSettings,
     progress: &dyn Progress,
 ) -> Result<ParetoReport, StudyError> {
-    search(config, settings, false, progress)
-}
-
-/// As [`run`], with the designs the model fails on set aside as infeasible instead of
-/// stopping the search ([`DesignProblem::setting_aside_failures`]); the report's
-/// `set_aside` counts them (`hiirs reproduce`'s searches with the equivalent model).
-pub fn run_setting_aside_failures(
-    config: &Config,
-    settings: &ParetoSettings,
-    progress: &dyn Progress,
-) -> Result<ParetoReport, StudyError> {
-    search(config, settings, true, progress)
+    search(config, settings, progress)
 }
 
 fn search(
     config: &Config,
     settings: &ParetoSettings,
-    set_aside: bool,
     progress: &dyn Progress,
 ) -> Result<ParetoReport, StudyError> {
     check_sizes(settings.population, settings.generations)?;
@@ -340,7 +332,10 @@ fn search(
         OBJECTIVES.to_vec(),
     )?
     .with_constraints(settings.constraints.clone())?;
-    let problem = if set_aside {
+    let problem = if settings
+        .failures
+        .set_aside_under(model_of(config, SuspensionKind::Hiirs))
+    {
         problem.setting_aside_failures()
     } else {
         problem
@@ -386,9 +381,7 @@ fn search(
         .iter()
         .map(|ind| {
             let design = problem.design(&ind.x);
-            let indices = problem
-                .indices(&design)
-                .map_err(|e| StudyError::Numerical(e.to_string()))?;
+            let indices = problem.returned_indices(&design, result.evaluations)?;
             Ok(DesignPoint { design, indices })
         })
         .collect::<Result<_, StudyError>>()?;

@@ -13,7 +13,7 @@ use crate::budget::{SearchSize, SizeOption};
 use crate::constraint::Feasibility;
 use crate::design::DesignPoint;
 use crate::paper;
-use crate::problem::{check_resume, DesignProblem};
+use crate::problem::{check_resume, DesignProblem, Failures};
 use crate::progress::{GenerationProgress, Progress};
 use crate::variable::{same_ranges, DesignVariable, KeyRange, KeyRule};
 use crate::{Index, StudyError};
@@ -128,6 +128,9 @@ pub struct OptimizeSettings {
     pub resume: Option<PathBuf>,
     /// Constraints on indices (`pressure_margin>=2e5`); none by default.
     pub constraints: Vec<crate::constraint::IndexConstraint>,
+    /// What to do with a design the model cannot evaluate (by default: set aside with the
+    /// equivalent model, stop with the linear one).
+    pub failures: Failures,
 }
 
 impl OptimizeSettings {
@@ -144,6 +147,7 @@ impl OptimizeSettings {
             checkpoint: None,
             resume: None,
             constraints: Vec::new(),
+            failures: Failures::ByModel,
         }
     }
 
@@ -259,7 +263,7 @@ pub struct OptimizeReport {
     /// The model that evaluated the designs ([`model_of`]).
     pub model: HiirsModel,
     /// Evaluations the model failed on, set aside as infeasible
-    /// ([`run_setting_aside_failures`]; 0 for [`run`], which stops at the first).
+    /// (`settings.failures`; 0 when it stops at the first).
     pub set_aside: usize,
 }
 
@@ -280,24 +284,12 @@ pub fn run(
     settings: &OptimizeSettings,
     progress: &dyn Progress,
 ) -> Result<OptimizeReport, StudyError> {
-    search(config, settings, false, progress)
-}
-
-/// As [`run`], with the designs the model fails on set aside as infeasible instead of
-/// stopping the search ([`DesignProblem::setting_aside_failures`]); the report's
-/// `set_aside` counts them (`hiirs reproduce`'s searches with the equivalent model).
-pub fn run_setting_aside_failures(
-    config: &Config,
-    settings: &OptimizeSettings,
-    progress: &dyn Progress,
-) -> Result<OptimizeReport, StudyError> {
-    search(config, settings, true, progress)
+    search(config, settings, progress)
 }
 
 fn search(
     config: &Config,
     settings: &OptimizeSettings,
-    set_aside: bool,
     progress: &dyn Progress,
 ) -> Result<OptimizeReport, StudyError> {
     settings.check()?;
@@ -308,7 +300,10 @@ fn search(
         vec![settings.objective],
     )?
     .with_constraints(settings.constraints.clone())?;
-    let problem = if set_aside {
+    let problem = if settings
+        .failures
+        .set_aside_under(model_of(config, settings.suspension))
+    {
         problem.setting_aside_failures()
     } else {
         problem
@@ -353,9 +348,7 @@ fn search(
         .ok_or_else(|| StudyError::Numerical("the GA returned no solution".into()))?;
     let best_design = problem.design(&best.x);
     let best = DesignPoint {
-        indices: problem
-            .indices(&best_design)
-            .map_err(|e| StudyError::Numerical(e.to_string()))?,
+        indices: problem.returned_indices(&best_design, result.evaluations)?,
         design: best_design,
     };
     let mut used = settings.clone();

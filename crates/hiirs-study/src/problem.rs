@@ -30,6 +30,31 @@ pub struct DesignProblem {
     set_aside: Option<Arc<AtomicUsize>>,
 }
 
+/// What a search does with a design the model cannot evaluate (a numerical failure).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Default)]
+pub enum Failures {
+    /// Set it aside with the equivalent model, whose fixed point may not converge on a
+    /// nearly locked strut (docs/model.md §10); stop with the linear model, where a
+    /// failure is a fault of the design or of the model.
+    #[default]
+    ByModel,
+    /// Stop the search with the failure's error.
+    Stop,
+    /// Set it aside as infeasible and go on; the report counts such designs.
+    SetAside,
+}
+
+impl Failures {
+    /// Whether a search under `model` sets failing designs aside.
+    pub fn set_aside_under(self, model: hiirs_model::HiirsModel) -> bool {
+        match self {
+            Failures::ByModel => model == hiirs_model::HiirsModel::Equivalent,
+            Failures::Stop => false,
+            Failures::SetAside => true,
+        }
+    }
+}
+
 /// The violation of a design the model cannot evaluate, when such designs are set aside:
 /// above any violation of a constraint on an index (those are relative to their bounds).
 pub const UNEVALUABLE_VIOLATION: f64 = 1e9;
@@ -168,6 +193,25 @@ impl DesignProblem {
         self.evaluator
             .evaluate(&config, self.kind)
             .map_err(|e| self.design_error(design, e))
+    }
+
+    /// The indices of a design a search returned, after `evaluations` evaluations. With
+    /// failures set aside, a search returns a design the model cannot evaluate only when it
+    /// found no other (any evaluable design, feasible or not, violates less): the error says
+    /// so.
+    pub fn returned_indices(
+        &self,
+        design: &Design,
+        evaluations: usize,
+    ) -> Result<Indices, StudyError> {
+        self.indices(design).map_err(|e| match &self.set_aside {
+            Some(_) => StudyError::Numerical(format!(
+                "the model could evaluate none of the {evaluations} designs the search tried \
+                 ({} set aside as infeasible), for example: {e}",
+                self.set_aside()
+            )),
+            None => StudyError::Numerical(e.to_string()),
+        })
     }
 
     fn design_error(&self, design: &Design, e: StudyError) -> StudyError {

@@ -2,6 +2,7 @@
 
 use hiirs_study::constraint::parse_constraints;
 use hiirs_study::optimize::{self, variables_from_lists, OptimizeSettings};
+use hiirs_study::problem::Failures;
 
 use crate::cli::{GlobalArgs, OptimizeArgs};
 use crate::progress::Bar;
@@ -26,6 +27,7 @@ pub fn run(global: &GlobalArgs, args: &OptimizeArgs) -> Outcome {
         checkpoint: s.checkpoint.clone(),
         resume: s.resume.clone(),
         constraints: parse_constraints(&s.constraints)?,
+        failures: Failures::ByModel,
     };
     settings.check()?;
     let report = {

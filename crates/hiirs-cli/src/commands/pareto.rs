@@ -7,6 +7,7 @@ use hiirs_study::front::{self, extreme_spectra, ParetoSettings};
 use hiirs_study::front_verify::{self, VerifiedFront, VerifySettings};
 use hiirs_study::front_verify_store::store_path;
 use hiirs_study::optimize::{check_sizes, variables_from_lists};
+use hiirs_study::problem::Failures;
 use hiirs_study::SuspensionKind;
 
 use crate::cli::{GlobalArgs, ParetoArgs};
@@ -31,6 +32,7 @@ pub fn run(global: &GlobalArgs, args: &ParetoArgs) -> Outcome {
         checkpoint: s.checkpoint.clone(),
         resume: s.resume.clone(),
         constraints: parse_constraints(&s.constraints)?,
+        failures: Failures::ByModel,
     };
     let verify = verify_settings(args, &settings);
     if let Some(v) = &verify {

@@ -429,3 +429,42 @@ fn an_asymmetric_car_is_refused_by_the_equivalent_model_only() {
     let o = hiirs(&["evaluate", "--suspension", "hiirs", "--set", asymmetric]);
     assert!(o.status.success(), "{}", stderr(&o));
 }
+
+/// A design the equivalent model cannot evaluate (here: every car whose left spring differs
+/// from the right, which it refuses) is set aside as infeasible and counted, and the search
+/// goes on; when it finds no design the model can evaluate, it says so in one line (exit 1),
+/// while the linear model evaluates them all.
+#[test]
+fn optimize_sets_aside_the_designs_the_equivalent_model_cannot_evaluate() {
+    let run = |model: &str| {
+        hiirs(&[
+            "optimize",
+            "--suspension",
+            "hiirs",
+            "--objective",
+            "ride_comfort",
+            "--variables",
+            "vehicle.left.spring_stiffness",
+            "--bounds",
+            "vehicle.left.spring_stiffness=112001:224000",
+            "--population",
+            "8",
+            "--generations",
+            "2",
+            "--json",
+            "--model",
+            model,
+        ])
+    };
+    let o = run("equivalent");
+    assert_eq!(o.status.code(), Some(1), "{}", stderr(&o));
+    let err = stderr(&o);
+    assert!(
+        err.contains("could evaluate none of the 24 designs")
+            && err.contains("24 set aside as infeasible"),
+        "{err}"
+    );
+    assert_eq!(err.trim_end().lines().count(), 1, "{err}");
+    let linear = json(&run("linear"));
+    assert!(linear.get("set_aside").is_none(), "{linear}");
+}

@@ -12,7 +12,7 @@ pub mod physical;
 pub mod search;
 
 use hiirs_config::Config;
-use hiirs_model::{HiirsModel, PassiveFamily, SuspensionKind};
+use hiirs_model::{PassiveFamily, SuspensionKind};
 use hiirs_sim::Comparison;
 use hiirs_spectra::{Indices, ResponseSpectra};
 use serde::Serialize;
@@ -331,9 +331,9 @@ fn optimise(
 }
 
 /// [`optimise`], and the GA's evaluations the model failed on: set aside as infeasible
-/// with the equivalent model, whose fixed point may not converge
-/// ([`optimize::run_setting_aside_failures`]), an error with the linear one. The polish
-/// scores a failed design as no improvement.
+/// with the equivalent model, whose fixed point may not converge (the settings' default
+/// [`crate::problem::Failures::ByModel`]), an error with the linear one. The polish scores a
+/// failed design as no improvement.
 fn optimise_counting(
     designs: &DesignEvaluator,
     kind: SuspensionKind,
@@ -349,12 +349,7 @@ fn optimise_counting(
     settings.population = budget.population;
     settings.generations = budget.generations;
     settings.seed = seed;
-    let ga = match designs.base().hiirs_model {
-        HiirsModel::Linear => optimize::run(designs.base(), &settings, &Silent)?,
-        HiirsModel::Equivalent => {
-            optimize::run_setting_aside_failures(designs.base(), &settings, &Silent)?
-        }
-    };
+    let ga = optimize::run(designs.base(), &settings, &Silent)?;
     let keys: Vec<String> = ga.best.design.iter().map(|(k, _)| k.clone()).collect();
     let x0: Vec<f64> = ga.best.design.iter().map(|(_, v)| *v).collect();
     let vars: Vec<crate::DesignVariable> = settings

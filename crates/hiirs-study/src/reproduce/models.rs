@@ -330,7 +330,7 @@ fn model_front(
             for v in &mut settings.variables {
                 v.log = v.spans_decades();
             }
-            front::run_setting_aside_failures(&with_model(config, model), &settings, &Silent)?
+            front::run(&with_model(config, model), &settings, &Silent)?
         }
     };
     let settings = VerifySettings {
