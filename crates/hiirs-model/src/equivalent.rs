@@ -28,7 +28,9 @@
 //!   chambers' flows clipped at the floor (their suction pressures Gaussian), and the LP
 //!   mean is where the oil balance, the LP manifold's released air included, closes with it.
 
+use std::cell::Cell;
 use std::f64::consts::{FRAC_2_PI, PI};
+use std::sync::atomic::{AtomicU64, Ordering};
 
 use serde::{Deserialize, Serialize};
 
@@ -170,10 +172,18 @@ impl CircuitParams {
     /// `(to − from)/β + α a^{1/n} (q_from^{−1/n} − q_to^{−1/n})`, `q = p − p_v`; without bound
     /// as `to` approaches the vapour pressure (the released air pushes the oil out).
     pub fn volume_change(&self, bulk_modulus: f64, from: f64, to: f64) -> f64 {
+        self.volume_change_from(bulk_modulus, from)(to)
+    }
+
+    /// [`CircuitParams::volume_change`] from `from` as a function of `to`, its terms in
+    /// `from` computed once.
+    pub(crate) fn volume_change_from(&self, bulk_modulus: f64, from: f64) -> impl Fn(f64) -> f64 {
         let m = 1.0 / self.air_polytropic_index;
         let a = self.atmospheric_pressure - self.vapour_pressure;
-        let gas = |p: f64| (p - self.vapour_pressure).powf(-m);
-        (to - from) / bulk_modulus + self.air_fraction * a.powf(m) * (gas(from) - gas(to))
+        let vapour = self.vapour_pressure;
+        let gas = move |p: f64| (p - vapour).powf(-m);
+        let (gas_from, air) = (gas(from), self.air_fraction * a.powf(m));
+        move |to| (to - from) / bulk_modulus + air * (gas_from - gas(to))
     }
 
     /// Compressibility `1/β_e` of the oil with its entrained air at absolute pressure `p`,
@@ -277,37 +287,45 @@ struct ChamberPath {
 
 impl ChamberPath {
     /// The path's transfer matrix from the valve's far side to the chamber, state
-    /// `[pressure; flow towards the valve]`.
+    /// `[pressure; flow towards the valve]`: the product `chamber · pipe · node · valve` of
+    /// `[[1, 0], [s C_c, 1]]`, `[[1, R_p + s L_p], [0, 1]]`, `[[1, 0], [s C_n, 1]]` and
+    /// `[[1, R_v], [0, 1]]`, multiplied out (the products by their ones and zeros are exact,
+    /// so this is the full product's value).
+    #[inline]
     fn transfer(&self, s: C64) -> Mat2 {
-        let one = C64::new(1.0, 0.0);
-        let zero = C64::new(0.0, 0.0);
-        let valve = Mat2::new(one, C64::new(self.valve_resistance, 0.0), zero, one);
-        let node = Mat2::new(one, zero, s * self.node_compliance, one);
-        let pipe = Mat2::new(
-            one,
-            self.pipe_resistance + s * self.pipe_inertance,
-            zero,
-            one,
-        );
-        let chamber = Mat2::new(one, zero, s * self.chamber_compliance, one);
-        chamber.mul(&pipe.mul(&node.mul(&valve)))
+        let node = s * self.node_compliance;
+        let chamber = s * self.chamber_compliance;
+        let pipe = self.pipe_resistance + s * self.pipe_inertance;
+        let rv = self.valve_resistance;
+        // node · valve = [[1, R_v], [s C_n, s C_n R_v + 1]]; pipe · that:
+        let outlet = node * rv + 1.0;
+        let a = 1.0 + pipe * node;
+        let b = rv + pipe * outlet;
+        Mat2::new(a, b, chamber * a + node, chamber * b + outlet)
     }
+}
 
-    /// The chamber's pressure per unit flow out of it, and its part across the path (the
-    /// chamber's pressure less the pressure beyond the valve), with the valve's far side
-    /// loaded by `load` (pressure per unit flow): `(T11 Z + T12)/(T21 Z + T22)` and
-    /// `((T11 − 1) Z + T12)/(T21 Z + T22)`.
-    fn loaded(&self, s: C64, load: C64) -> (C64, C64) {
-        let t = self.transfer(s);
+/// A chamber path at one frequency with its valve's far side loaded by `Z` (pressure per
+/// unit flow), from the path's transfer matrix `T`: the chamber's pressure per unit flow out
+/// of it, `(T11 Z + T12)/(T21 Z + T22)`; its part across the path (the chamber's pressure
+/// less the pressure beyond the valve), `((T11 − 1) Z + T12)/(T21 Z + T22)`; and the flow
+/// through the valve per unit flow out of the chamber, `1/(T21 Z + T22)`.
+#[derive(Debug, Clone, Copy)]
+struct LoadedPath {
+    pressure: C64,
+    across: C64,
+    delivered: C64,
+}
+
+impl LoadedPath {
+    #[inline(always)]
+    fn new(t: &Mat2, load: C64) -> Self {
         let den = t.c * load + t.d;
-        ((t.a * load + t.b) / den, ((t.a - 1.0) * load + t.b) / den)
-    }
-
-    /// The flow through the valve per unit flow out of the chamber, the valve's far side
-    /// loaded by `load`: `1/(T21 Z + T22)`.
-    fn delivered(&self, s: C64, load: C64) -> C64 {
-        let t = self.transfer(s);
-        1.0 / (t.c * load + t.d)
+        LoadedPath {
+            pressure: (t.a * load + t.b) / den,
+            across: ((t.a - 1.0) * load + t.b) / den,
+            delivered: 1.0 / den,
+        }
     }
 }
 
@@ -391,6 +409,19 @@ pub struct EquivalentStrut {
     /// The suction chambers' pressure RMS the struts are linearised for, `[piston,
     /// annulus]`, Pa.
     suction_rms: [f64; 2],
+    /// Distinguishes these struts from every other built in this process (a clone, equal in
+    /// every field, shares it): the key of [`LAST_DELIVERED`].
+    identity: u64,
+}
+
+/// The identity of the next struts built.
+static NEXT_IDENTITY: AtomicU64 = AtomicU64::new(1);
+
+thread_local! {
+    /// The delivered shares of this thread's last [`EquivalentStrut::response`]: the struts'
+    /// identity (0: none yet), the bits of `omega`, the shares.
+    static LAST_DELIVERED: Cell<(u64, u64, [C64; 2])> =
+        const { Cell::new((0, 0, [C64::new(0.0, 0.0); 2])) };
 }
 
 impl EquivalentStrut {
@@ -520,6 +551,7 @@ impl EquivalentStrut {
             power_gain: h.power_gain(),
             manifold_rms,
             suction_rms,
+            identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
         })
     }
 
@@ -569,38 +601,62 @@ impl EquivalentStrut {
     /// Modal impedances `[z_b, z_r]` (bounce, roll: the force on each strut per unit of the
     /// in-phase and anti-phase compression velocity) and the chambers' pressure per unit
     /// strut velocity `[piston, annulus]` (their fluctuation about the manifold pressures).
+    ///
+    /// The shares [`EquivalentStrut::delivered`] gives at this `omega` come from the same
+    /// solution of the chamber paths: a call of it for these struts at this `omega` that
+    /// follows on the same thread returns them without solving the paths again.
     pub fn response(&self, omega: f64) -> ([C64; 2], [C64; 2]) {
-        let s = C64::new(0.0, omega);
         let (a1, a2) = (self.piston_area, self.annulus_area);
-        let loads = self.loads(omega);
-        let mut impedance = [C64::new(0.0, 0.0); 2];
-        for (m, [load1, load2]) in loads.into_iter().enumerate() {
-            let (z1, _) = self.piston_path.loaded(s, load1);
-            let (z2, _) = self.annulus_path.loaded(s, load2);
-            impedance[m] = z1 * (a1 * a1) + z2 * (a2 * a2);
-        }
-        (impedance, self.across(omega)[0])
+        let paths = self.paths(omega);
+        let impedance = paths.map(|[p1, p2]| p1.pressure * (a1 * a1) + p2.pressure * (a2 * a2));
+        let delivered = paths.map(|[p1, _]| p1.delivered);
+        LAST_DELIVERED.set((self.identity, omega.to_bits(), delivered));
+        (impedance, self.across_of(&paths)[0])
     }
 
     /// Each chamber's pressure less the pressure beyond its valve, per unit strut velocity,
     /// `[piston, annulus]` in the bounce and the roll mode.
     fn across(&self, omega: f64) -> [[C64; 2]; 2] {
-        let s = C64::new(0.0, omega);
+        self.across_of(&self.paths(omega))
+    }
+
+    /// [`EquivalentStrut::across`] from the loaded paths of [`EquivalentStrut::paths`].
+    fn across_of(&self, paths: &[[LoadedPath; 2]; 2]) -> [[C64; 2]; 2] {
         let (a1, a2) = (self.piston_area, self.annulus_area);
-        self.loads(omega).map(|[load1, load2]| {
-            let (_, d1) = self.piston_path.loaded(s, load1);
-            let (_, d2) = self.annulus_path.loaded(s, load2);
-            [d1 * a1, -(d2 * a2)]
-        })
+        paths.map(|[p1, p2]| [p1.across * a1, -(p2.across * a2)])
     }
 
     /// The flow through the piston chamber's valves per unit flow out of the chamber, in the
     /// bounce and the roll mode: the share of the stroke the rectifier passes on (the rest
-    /// compresses the oil between chamber and valve).
+    /// compresses the oil between chamber and valve). Taken from the last
+    /// [`EquivalentStrut::response`] of these struts on this thread where that was at this
+    /// `omega` (the quadrature asks for both at each frequency), else solved.
     pub fn delivered(&self, omega: f64) -> [C64; 2] {
+        let (identity, bits, delivered) = LAST_DELIVERED.get();
+        if identity == self.identity && bits == omega.to_bits() {
+            return delivered;
+        }
+        self.solved_delivered(omega)
+    }
+
+    /// [`EquivalentStrut::delivered`] solved from the chamber paths.
+    fn solved_delivered(&self, omega: f64) -> [C64; 2] {
+        self.paths(omega).map(|[p1, _]| p1.delivered)
+    }
+
+    /// The piston and the annulus chamber's paths `[[piston, annulus]; mode]` at `omega`, in
+    /// the bounce and the roll mode, each loaded by [`EquivalentStrut::loads`]: one transfer
+    /// matrix a chamber, one set of loads, for every quantity at this frequency. Inlined, so
+    /// that a caller that needs only some of the quantities is spared the others' divisions.
+    #[inline(always)]
+    fn paths(&self, omega: f64) -> [[LoadedPath; 2]; 2] {
         let s = C64::new(0.0, omega);
-        self.loads(omega)
-            .map(|[load1, _]| self.piston_path.delivered(s, load1))
+        let (t1, t2) = (self.piston_path.transfer(s), self.annulus_path.transfer(s));
+        let [[bounce1, bounce2], [roll1, roll2]] = self.loads(omega);
+        [
+            [LoadedPath::new(&t1, bounce1), LoadedPath::new(&t2, bounce2)],
+            [LoadedPath::new(&t1, roll1), LoadedPath::new(&t2, roll2)],
+        ]
     }
 
     /// The pressures beyond the two chambers' valves per unit flow through them, `[chamber 1,
@@ -845,6 +901,74 @@ mod tests {
         // Far above the floor, the rectified flow of §10: A_s E|v|.
         let full = 0.5 * (a1 + a2) * gaussian::mean_abs(sigma_v);
         assert!((suction.mean_flow(f64::INFINITY) - full).abs() <= 1e-12 * full);
+    }
+
+    /// The chamber path's transfer matrix multiplied out is the product of its four
+    /// elements' matrices, to the last bit, across the band and on the chamber paths of
+    /// small and large bores and pipes.
+    #[test]
+    fn the_transfer_matrix_is_the_product_of_the_elements() {
+        for (bore, pipe) in [(0.05, 0.02), (0.01, 0.03), (0.07, 0.01)] {
+            let h = HiirsParams {
+                cylinder_bore: bore,
+                pipe_diameter: pipe,
+                ..HiirsParams::default()
+            };
+            let path = chamber_path(&h, h.piston_area(), 1.0 / h.bulk_modulus);
+            for f in [0.05, 0.7, 3.0, 11.0, 40.0, 95.0, 1e3] {
+                let s = C64::new(0.0, 2.0 * PI * f);
+                let (one, zero) = (C64::new(1.0, 0.0), C64::new(0.0, 0.0));
+                let valve = Mat2::new(one, C64::new(path.valve_resistance, 0.0), zero, one);
+                let node = Mat2::new(one, zero, s * path.node_compliance, one);
+                let pipe = path.pipe_resistance + s * path.pipe_inertance;
+                let pipe = Mat2::new(one, pipe, zero, one);
+                let chamber = Mat2::new(one, zero, s * path.chamber_compliance, one);
+                let product = chamber.mul(&pipe.mul(&node.mul(&valve)));
+                assert_eq!(
+                    path.transfer(s),
+                    product,
+                    "bore {bore}, pipe {pipe:?}, {f} Hz"
+                );
+            }
+        }
+    }
+
+    /// The delivered shares the response leaves for its frequency are bit for bit those solved
+    /// afresh, on two struts linearised for different statistics and across the band; and
+    /// they are the shares of the struts and the frequency asked for, not of the last
+    /// response on the thread (a response of other struts, or at another frequency, in
+    /// between).
+    #[test]
+    fn delivered_after_the_response_is_the_solved_share() {
+        let (h, c) = (HiirsParams::default(), CircuitParams::default());
+        let stats = |variance: f64, correlation: f64| StrutStatistics {
+            velocity_variance: variance,
+            acceleration_variance: 400.0 * variance,
+            correlation,
+        };
+        let one = EquivalentStrut::new(&h, &c, &stats(0.01, 0.3)).unwrap();
+        let other = EquivalentStrut::new(&h, &c, &stats(0.04, -0.5)).unwrap();
+        for f in [0.1, 1.3, 9.7, 41.0, 220.0] {
+            let omega = 2.0 * PI * f;
+            let solved = [one.solved_delivered(omega), other.solved_delivered(omega)];
+            assert_ne!(solved[0], solved[1], "{f} Hz");
+            for (strut, own) in [(&one, solved[0]), (&other, solved[1])] {
+                strut.response(omega);
+                assert_eq!(strut.delivered(omega), own, "{f} Hz");
+            }
+            // The last response is `other`'s at `omega`.
+            assert_eq!(one.delivered(omega), solved[0], "{f} Hz");
+            assert_eq!(one.clone().delivered(omega), solved[0], "{f} Hz");
+            let next = omega * 1.01;
+            assert_eq!(
+                other.delivered(next),
+                other.solved_delivered(next),
+                "{f} Hz"
+            );
+            // Another thread has no response of its own yet.
+            let elsewhere = std::thread::scope(|t| t.spawn(|| other.delivered(omega)).join());
+            assert_eq!(elsewhere.unwrap(), solved[1], "{f} Hz");
+        }
     }
 
     /// The aerated oil's volume change is the integral of its compressibility (without the

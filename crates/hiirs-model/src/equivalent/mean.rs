@@ -116,14 +116,17 @@ pub(super) fn operating_point(
     let flow = |pl: f64| sides * suction.mean_flow(pl);
     // Oil taken in at LP pressure `pl` and difference `d` (positive: the HP side gains more
     // than LP loses); it increases with both.
+    // The terms at the system pressure, computed once for the root's evaluations.
+    let (hp_full, lp_full) = (
+        gas_volume(hp.0, hp.1, gamma, p),
+        gas_volume(lp.0, lp.1, gamma, p),
+    );
+    let fluid_change = c.volume_change_from(h.bulk_modulus, p);
     let excess = |pl: f64, d: f64| {
         let ph = pl + d;
-        let hp_in = gas_volume(hp.0, hp.1, gamma, p) - gas_volume(hp.0, hp.1, gamma, ph);
-        let lp_in = gas_volume(lp.0, lp.1, gamma, p) - gas_volume(lp.0, lp.1, gamma, pl);
-        hp_in
-            + lp_in
-            + volume * c.volume_change(h.bulk_modulus, p, ph)
-            + volume * c.volume_change(h.bulk_modulus, p, pl)
+        let hp_in = hp_full - gas_volume(hp.0, hp.1, gamma, ph);
+        let lp_in = lp_full - gas_volume(lp.0, lp.1, gamma, pl);
+        hp_in + lp_in + volume * fluid_change(ph) + volume * fluid_change(pl)
     };
     let floor = c.vapour_pressure + 1e-9 * p;
     let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
