@@ -449,19 +449,17 @@ impl EquivalentStrut {
         h.validate()?;
         c.validate()?;
         stats.validate()?;
-        // The oil balance's root is sought first near the LP mean of the last struts.
-        let previous_lp = previous.map(EquivalentStrut::lp_mean);
         if c.air_fraction <= 0.0 {
-            return Self::linearised(h, c, stats, [0.0; 2], previous_lp);
+            return Self::linearised(h, c, stats, [0.0; 2]);
         }
         let start = previous
             .map(|p| p.suction_rms)
             .filter(|r| r.iter().all(|x| x.is_finite() && *x > 0.0));
         let mut rms = match start {
             Some(r) => r,
-            None => Self::linearised(h, c, stats, [0.0; 2], previous_lp)?.suction_pressure_rms(),
+            None => Self::linearised(h, c, stats, [0.0; 2])?.suction_pressure_rms(),
         };
-        let mut strut = Self::linearised(h, c, stats, rms, previous_lp)?;
+        let mut strut = Self::linearised(h, c, stats, rms)?;
         // Each pass takes the geometric mean of the last two estimates (the plain
         // substitution can alternate between a soft strut and a stiff one), and every third
         // is Aitken's extrapolation of the two before it.
@@ -478,20 +476,18 @@ impl EquivalentStrut {
                 steps = vec![extrapolated];
             }
             rms = steps[steps.len() - 1].map(f64::exp);
-            strut = Self::linearised(h, c, stats, rms, Some(strut.lp_mean()))?;
+            strut = Self::linearised(h, c, stats, rms)?;
         }
         Ok(strut)
     }
 
     /// The equivalent struts for suction chambers whose pressure fluctuates with the RMS
-    /// `suction_rms` (`[piston, annulus]`, Pa; 0: they never reach the floor), the oil
-    /// balance's root sought first near `lp_guess` (Pa absolute).
+    /// `suction_rms` (`[piston, annulus]`, Pa; 0: they never reach the floor).
     fn linearised(
         h: &HiirsParams,
         c: &CircuitParams,
         stats: &StrutStatistics,
         suction_rms: [f64; 2],
-        lp_guess: Option<f64>,
     ) -> Result<Self, ModelError> {
         let (a1, a2) = (h.piston_area(), h.annulus_area());
         let a_s = 0.5 * (a1 + a2);
@@ -505,7 +501,7 @@ impl EquivalentStrut {
             pressure_rms: suction_rms,
             floor: c.vapour_pressure + c.cracking_pressure,
         };
-        let mean = operating_point(h, c, sides, &suction, motor.0, lp_guess)?;
+        let mean = operating_point(h, c, sides, &suction, motor.0)?;
         let [p_hp, p_lp] = mean.pressure;
         let compressibility = 0.5
             * (c.compressibility(h.bulk_modulus, p_hp) + c.compressibility(h.bulk_modulus, p_lp));
@@ -585,12 +581,6 @@ impl EquivalentStrut {
             }
         }
         variance.map(|v| (v + self.manifold_rms * self.manifold_rms).sqrt())
-    }
-
-    /// The mean LP manifold pressure, Pa absolute, as a guess for the oil balance of nearby
-    /// struts.
-    fn lp_mean(&self) -> f64 {
-        self.operating_point.manifold_pressure[1]
     }
 
     /// Whether both sides' rectifiers feed one motor.

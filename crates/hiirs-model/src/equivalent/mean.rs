@@ -104,7 +104,6 @@ pub(super) fn operating_point(
     sides: f64,
     suction: &Suction,
     motor_resistance: f64,
-    lp_guess: Option<f64>,
 ) -> Result<MeanState, ModelError> {
     let p = h.system_pressure;
     let gamma = h.polytropic_index;
@@ -132,7 +131,7 @@ pub(super) fn operating_point(
     let floor = c.vapour_pressure + 1e-9 * p;
     let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
     let (pl, difference) = if balance(floor) <= 0.0 {
-        let pl = root_increasing_near(balance, floor, p, lp_guess);
+        let pl = root_increasing(balance, floor, p);
         (pl, motor_resistance * flow(pl))
     } else {
         let wanted = motor_resistance * flow(floor);
@@ -171,45 +170,14 @@ pub(super) fn operating_point(
 /// evaluations of the oil balance, the bulk of the equivalent strut's cost.
 fn root_increasing(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
     let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
-    let (fa, fb) = (f(lo), f(hi));
+    let (mut a, mut b) = (lo, hi);
+    let (mut fa, mut fb) = (f(a), f(b));
     if fa > 0.0 {
-        return lo;
+        return a;
     }
     if fb <= 0.0 {
-        return hi;
+        return b;
     }
-    illinois(f, (lo, fa), (hi, fb), tolerance)
-}
-
-/// Half the width of the bracket about a guess of the oil balance's root, relative to the
-/// whole interval: the struts of successive passes and iterates move the LP mean by far less.
-const NEAR_BRACKET: f64 = 1e-3;
-
-/// [`root_increasing`] sought first in the bracket of half-width [`NEAR_BRACKET`]`·(hi − lo)`
-/// about `guess` (a nearby state's root), to the same tolerance, where `f` changes sign
-/// there; else over `[lo, hi]`. An increasing `f` has one root, which either search finds to
-/// the tolerance, in some 8 evaluations of `f` from the guess instead of some 27.
-fn root_increasing_near(f: impl Fn(f64) -> f64, lo: f64, hi: f64, guess: Option<f64>) -> f64 {
-    if let Some(g) = guess.filter(|g| *g > lo && *g < hi) {
-        let width = NEAR_BRACKET * (hi - lo);
-        let (a, b) = ((g - width).max(lo), (g + width).min(hi));
-        let (fa, fb) = (f(a), f(b));
-        if fa <= 0.0 && fb > 0.0 {
-            let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
-            return illinois(f, (a, fa), (b, fb), tolerance);
-        }
-    }
-    root_increasing(f, lo, hi)
-}
-
-/// The Illinois iteration of [`root_increasing`] on the bracket `a < b` with
-/// `f(a) <= 0 < f(b)`, until it is narrower than `tolerance`.
-fn illinois(
-    f: impl Fn(f64) -> f64,
-    (mut a, mut fa): (f64, f64),
-    (mut b, mut fb): (f64, f64),
-    tolerance: f64,
-) -> f64 {
     // Which end the last step moved: -1 the lower, 1 the upper.
     let mut moved = 0;
     for _ in 0..200 {
