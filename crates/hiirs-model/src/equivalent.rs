@@ -358,13 +358,20 @@ impl Manifolds {
             return C64::new(self.motor_resistance, 0.0);
         }
         let (yh, yl) = (self.node_admittance(s, 0), self.node_admittance(s, 1));
+        Self::difference_from(yh, yl, self.motor_admittance(s))
+    }
+
+    /// [`Manifolds::difference_per_flow`] at an `s ≠ 0` from the HP and LP nodes' and the
+    /// motor's admittances there.
+    #[inline]
+    fn difference_from(yh: C64, yl: C64, ym: C64) -> C64 {
         let sum = yh + yl;
         let series = if sum.re == 0.0 && sum.im == 0.0 {
             C64::new(0.0, 0.0)
         } else {
             yh * yl / sum
         };
-        1.0 / (self.motor_admittance(s) + series)
+        1.0 / (ym + series)
     }
 
     /// Fraction of the pumped flow's fluctuation that passes the motor, `Y_M D`.
@@ -760,10 +767,16 @@ fn aitken(x: &[[f64; 2]]) -> [f64; 2] {
 /// midpoint rule. The rectified flow's fluctuation is given this spectrum, its correlation
 /// time that of the velocity, `1/ω₀` (docs/model.md §10).
 fn lorentzian_mean_square(tau: f64, g: impl Fn(C64) -> f64) -> f64 {
-    let sum: f64 = lorentzian_nodes()
-        .iter()
-        .map(|node| g(C64::new(0.0, node / tau)))
-        .sum();
+    lorentzian_sum(
+        lorentzian_nodes()
+            .iter()
+            .map(|node| g(C64::new(0.0, node / tau))),
+    )
+}
+
+/// The midpoint rule of [`lorentzian_mean_square`] from the values at its nodes, in order.
+fn lorentzian_sum(values: impl Iterator<Item = f64>) -> f64 {
+    let sum: f64 = values.sum();
     FRAC_2_PI * sum * LORENTZIAN_STEP
 }
 
@@ -794,12 +807,33 @@ fn filling_compliance(
 ) -> ([f64; 2], f64) {
     let mut compliance = mean.gas_compliance;
     let mut sigma = 0.0;
+    // The rule's frequencies, the motor's admittance there, and each node's admittance for
+    // the compliance it was last computed at (a compliance the passes leave as it was keeps
+    // it): the passes change only the accumulators' compliances.
+    let zero = C64::new(0.0, 0.0);
+    let (mut nodes, mut motor) = ([zero; LORENTZIAN_POINTS], [zero; LORENTZIAN_POINTS]);
+    for (i, node) in lorentzian_nodes().iter().enumerate() {
+        nodes[i] = C64::new(0.0, node / tau);
+        motor[i] = manifolds.motor_admittance(nodes[i]);
+    }
+    let mut admittance = [[zero; LORENTZIAN_POINTS]; 2];
+    let mut admittance_at = [f64::NAN; 2];
     // At most 8 passes, fewer once σ_D no longer moves (an accumulator well above or below
     // its pre-charge has its compliance settled at the first).
     for _ in 0..8 {
         manifolds.accumulator_compliance = compliance;
+        for k in 0..2 {
+            if compliance[k].to_bits() != admittance_at[k].to_bits() {
+                for (y, s) in admittance[k].iter_mut().zip(&nodes) {
+                    *y = manifolds.node_admittance(*s, k);
+                }
+                admittance_at[k] = compliance[k];
+            }
+        }
         let d_var = fluctuation
-            * lorentzian_mean_square(tau, |s| manifolds.difference_per_flow(s).norm_sqr());
+            * lorentzian_sum((0..LORENTZIAN_POINTS).map(|i| {
+                Manifolds::difference_from(admittance[0][i], admittance[1][i], motor[i]).norm_sqr()
+            }));
         let last = sigma;
         sigma = 0.5 * d_var.sqrt();
         if (sigma - last).abs() <= 1e-10 * sigma {

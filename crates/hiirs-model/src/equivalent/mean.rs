@@ -130,8 +130,9 @@ pub(super) fn operating_point(
     };
     let floor = c.vapour_pressure + 1e-9 * p;
     let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
-    let (pl, difference) = if balance(floor) <= 0.0 {
-        let pl = root_increasing(balance, floor, p);
+    let at_floor = balance(floor);
+    let (pl, difference) = if at_floor <= 0.0 {
+        let pl = root_increasing_from(balance, (floor, at_floor), p);
         (pl, motor_resistance * flow(pl))
     } else {
         let wanted = motor_resistance * flow(floor);
@@ -169,9 +170,15 @@ pub(super) fn operating_point(
 /// halved, which makes the convergence superlinear (order 1.44) where bisection needs some 40
 /// evaluations of the oil balance, the bulk of the equivalent strut's cost.
 fn root_increasing(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+    let f_lo = f(lo);
+    root_increasing_from(f, (lo, f_lo), hi)
+}
+
+/// [`root_increasing`] with `f(lo)` known.
+fn root_increasing_from(f: impl Fn(f64) -> f64, (lo, f_lo): (f64, f64), hi: f64) -> f64 {
     let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
     let (mut a, mut b) = (lo, hi);
-    let (mut fa, mut fb) = (f(a), f(b));
+    let (mut fa, mut fb) = (f_lo, f(b));
     if fa > 0.0 {
         return a;
     }
