@@ -78,11 +78,15 @@ fn main() {
         );
     }
     times.sort_by(f64::total_cmp);
+    let per_design = |t: f64| 1e3 * t / corners as f64;
     eprintln!(
-        "{corners} designs, {passes} passes: min {:.3} s, median {:.3} s ({:.3} ms a design at the minimum)",
+        "{corners} designs, {passes} passes: a design {:.3} ms at the fastest pass, {:.3} ms at \
+         the median ({:.3} s, {:.3} s a pass), load {}",
+        per_design(times[0]),
+        per_design(times[times.len() / 2]),
         times[0],
         times[times.len() / 2],
-        1e3 * times[0] / corners as f64
+        load_average()
     );
     for (k, outcome) in outcomes.iter().enumerate() {
         match outcome {
