@@ -116,19 +116,23 @@ pub(super) fn operating_point(
     let flow = |pl: f64| sides * suction.mean_flow(pl);
     // Oil taken in at LP pressure `pl` and difference `d` (positive: the HP side gains more
     // than LP loses); it increases with both.
+    // The terms at the system pressure, computed once for the root's evaluations.
+    let (hp_full, lp_full) = (
+        gas_volume(hp.0, hp.1, gamma, p),
+        gas_volume(lp.0, lp.1, gamma, p),
+    );
+    let fluid_change = c.volume_change_from(h.bulk_modulus, p);
     let excess = |pl: f64, d: f64| {
         let ph = pl + d;
-        let hp_in = gas_volume(hp.0, hp.1, gamma, p) - gas_volume(hp.0, hp.1, gamma, ph);
-        let lp_in = gas_volume(lp.0, lp.1, gamma, p) - gas_volume(lp.0, lp.1, gamma, pl);
-        hp_in
-            + lp_in
-            + volume * c.volume_change(h.bulk_modulus, p, ph)
-            + volume * c.volume_change(h.bulk_modulus, p, pl)
+        let hp_in = hp_full - gas_volume(hp.0, hp.1, gamma, ph);
+        let lp_in = lp_full - gas_volume(lp.0, lp.1, gamma, pl);
+        hp_in + lp_in + volume * fluid_change(ph) + volume * fluid_change(pl)
     };
     let floor = c.vapour_pressure + 1e-9 * p;
     let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
-    let (pl, difference) = if balance(floor) <= 0.0 {
-        let pl = root_increasing(balance, floor, p);
+    let at_floor = balance(floor);
+    let (pl, difference) = if at_floor <= 0.0 {
+        let pl = root_increasing_from(balance, (floor, at_floor), p);
         (pl, motor_resistance * flow(pl))
     } else {
         let wanted = motor_resistance * flow(floor);
@@ -166,9 +170,15 @@ pub(super) fn operating_point(
 /// halved, which makes the convergence superlinear (order 1.44) where bisection needs some 40
 /// evaluations of the oil balance, the bulk of the equivalent strut's cost.
 fn root_increasing(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+    let f_lo = f(lo);
+    root_increasing_from(f, (lo, f_lo), hi)
+}
+
+/// [`root_increasing`] with `f(lo)` known.
+fn root_increasing_from(f: impl Fn(f64) -> f64, (lo, f_lo): (f64, f64), hi: f64) -> f64 {
     let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
     let (mut a, mut b) = (lo, hi);
-    let (mut fa, mut fb) = (f(a), f(b));
+    let (mut fa, mut fb) = (f_lo, f(b));
     if fa > 0.0 {
         return a;
     }
