@@ -32,9 +32,10 @@ const STEPS_PER_HYDRAULIC_PERIOD: f64 = 60.0;
 /// Steps per period of a harmonic input faster than the output rate (the error control
 /// resolves it like any smooth oscillation).
 const STEPS_PER_INPUT_PERIOD: f64 = 40.0;
-/// Recorded channels (time, 2×4 wheel channels, 4 body channels, 4 chamber and 2 manifold
+/// Recorded channels (time, 2×4 wheel channels, 5 body channels, the lateral acceleration
+/// and load transfer, 4 chamber and 2 manifold
 /// pressures, motor speed and power) × 8 bytes × 2 for the growth of a vector.
-const RECORD_BYTES_PER_SAMPLE: f64 = 21.0 * 8.0 * 2.0;
+const RECORD_BYTES_PER_SAMPLE: f64 = 24.0 * 8.0 * 2.0;
 /// Road synthesis: two complex spectra (16 bytes each), the FFT's scratch and two real
 /// tracks, per road sample.
 const ROAD_BYTES_PER_SAMPLE: f64 = 80.0;

@@ -4,7 +4,7 @@
 //! chamber compressibility with stroke-dependent volumes, lumped pipes, two rectifier
 //! bridges of check valves with a cracking pressure, gas accumulators with a polytropic law
 //! and one shared motor–generator — driven by a synthesised two-track road (docs/model.md §2) or
-//! deterministic inputs, integrated by an explicit Runge–Kutta pair held inside its
+//! deterministic inputs or a lateral acceleration in a corner (docs/model.md §11), integrated by an explicit Runge–Kutta pair held inside its
 //! stability region, and by diffsol's adaptive variable-order BDF where that proves stiff
 //! ([`integrate`]), with an energy balance, and the indices of docs/model.md §3 computed from the
 //! simulated records.
@@ -33,6 +33,8 @@ pub mod budget;
 #[cfg(feature = "integrator")]
 pub mod compare;
 #[cfg(feature = "integrator")]
+pub mod cornering;
+#[cfg(feature = "integrator")]
 mod gas;
 #[cfg(feature = "integrator")]
 pub mod integrate;
@@ -41,14 +43,18 @@ pub mod jacobian;
 #[cfg(feature = "integrator")]
 pub mod model;
 #[cfg(feature = "integrator")]
+pub mod record;
+#[cfg(feature = "integrator")]
 pub mod simulate;
 
 #[cfg(feature = "integrator")]
 pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
+#[cfg(feature = "integrator")]
+pub use cornering::{roll_gradient, roll_gradients, RollGradient};
 pub use error::SimError;
 pub use fluid::{Fluid, FluidParams};
 #[cfg(feature = "integrator")]
-pub use model::{Excitation, System};
+pub use model::{Excitation, LateralAcceleration, LateralLoad, System};
 pub use params::NonlinearParams;
 #[cfg(feature = "integrator")]
 pub use simulate::{

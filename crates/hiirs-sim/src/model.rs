@@ -30,8 +30,10 @@ use crate::integrate::Ode;
 use crate::{NonlinearParams, SimError};
 
 use hydraulics::Hydraulics;
+pub use lateral::{LateralAcceleration, LateralLoad};
 
 mod hydraulics;
+mod lateral;
 
 /// Number of mechanical states.
 pub const MECHANICAL_STATES: usize = 8;
@@ -97,8 +99,15 @@ pub struct Aux {
     pub road: [f64; 2],
     /// Road velocity, m/s.
     pub road_velocity: [f64; 2],
-    /// Dynamic tire load `k_t(y_w − ξ) + c_t(ẏ_w − ξ̇)` (Eq. 22), N.
+    /// Dynamic tire load `k_t(y_w − ξ) + c_t(ẏ_w − ξ̇)` (Eq. 22), N, less the geometric load
+    /// transfer through the roll axis in a corner (docs/model.md §11): positive unloads the
+    /// tire.
     pub tire_load: [f64; 2],
+    /// Lateral load transfer `ΔN = (N_l − N_r)/2`, N, with `N_j` minus [`Aux::tire_load`]
+    /// (docs/model.md §11; zero on a straight road when the two tires load alike).
+    pub load_transfer: f64,
+    /// Lateral acceleration `a_y`, m/s² (docs/model.md §11; zero without one).
+    pub lateral_acceleration: f64,
     /// Strut compression `g·y` (or the prescribed one on the rig), m.
     pub compression: [f64; 2],
     /// Strut compression velocity, m/s.
@@ -141,6 +150,7 @@ pub struct System {
     geometry: [[f64; 4]; 2],
     hyd: Option<Hydraulics>,
     excitation: Excitation,
+    lateral: Option<LateralLoad>,
 }
 
 impl System {
@@ -213,7 +223,30 @@ impl System {
             geometry,
             hyd,
             excitation,
+            lateral: None,
         })
+    }
+
+    /// The same car cornering: `lateral` acts on the body's roll and on the tire loads
+    /// (docs/model.md §11). Not on the rig, whose mechanics are prescribed.
+    pub fn with_lateral(mut self, lateral: LateralLoad) -> Self {
+        self.lateral = Some(lateral);
+        self
+    }
+
+    /// The lateral load, when cornering.
+    pub fn lateral(&self) -> Option<&LateralLoad> {
+        self.lateral.as_ref()
+    }
+
+    /// Sets a held lateral acceleration, m/s² (a co-simulation's input; the car corners
+    /// from then on).
+    pub fn set_lateral_acceleration(&mut self, vehicle: &VehicleParams, a_y: f64) {
+        let held = LateralAcceleration::Held(a_y);
+        match &mut self.lateral {
+            Some(l) => l.acceleration = held,
+            None => self.lateral = Some(LateralLoad::new(vehicle, held)),
+        }
     }
 
     /// Which suspension.
@@ -360,11 +393,15 @@ impl System {
             }
             [self.damper * comp_v[0], self.damper * comp_v[1]]
         };
-        let tire = self.mechanics(y, &k, strut, dy, detail, a);
+        let a_y = self.lateral.map_or(0.0, |l| l.at(t));
+        let tire = self.mechanics(y, &k, strut, a_y, dy, detail, a);
         if detail == Detail::All {
             a.road = k.road;
             a.road_velocity = k.road_v;
-            a.tire_load = tire;
+            let geometric = self.lateral.map_or(0.0, |l| l.geometric_transfer(a_y));
+            a.tire_load = [tire[0] - geometric, tire[1] + geometric];
+            a.load_transfer = -0.5 * (a.tire_load[0] - a.tire_load[1]);
+            a.lateral_acceleration = a_y;
             a.compression = k.comp;
             a.compression_velocity = k.comp_v;
             a.strut_force = strut;
@@ -402,13 +439,16 @@ impl System {
         k
     }
 
-    /// The mechanical derivatives (zero on the rig) from the strut forces, the tire loads, and
-    /// (as `detail` asks) the power put in and the mechanical dissipation and storage.
+    /// The mechanical derivatives (zero on the rig) from the strut forces, the tire loads and
+    /// the lateral acceleration `a_y`, and (as `detail` asks) the power put in and the
+    /// mechanical dissipation and storage.
+    #[allow(clippy::too_many_arguments)]
     fn mechanics(
         &self,
         y: &[f64],
         k: &Kinematics,
         strut: [f64; 2],
+        a_y: f64,
         dy: &mut [f64],
         detail: Detail,
         a: &mut Aux,
@@ -438,6 +478,9 @@ impl System {
             if i < 2 {
                 f -= tire[i];
             }
+            if let (3, Some(l)) = (i, &self.lateral) {
+                f += l.roll_moment(a_y, x[3]);
+            }
             dy[i] = v[i];
             dy[4 + i] = f * self.inv_mass[i];
         }
@@ -449,6 +492,9 @@ impl System {
                 let slip = v[j] - road_v[j];
                 a.dissipated_power += self.tire_c[j] * slip * slip;
             }
+            if let Some(l) = &self.lateral {
+                a.input_power += l.input_power(a_y, v[3]);
+            }
         }
         if detail == Detail::All {
             for j in 0..2 {
@@ -459,6 +505,9 @@ impl System {
                 for k in 0..4 {
                     a.stored_energy += 0.5 * x[i] * self.stiffness[i][k] * x[k];
                 }
+            }
+            if let Some(l) = &self.lateral {
+                a.stored_energy += l.potential_energy(x[3]);
             }
         }
         tire

@@ -189,6 +189,10 @@ pub(crate) fn check_duration(
                 "the bump, which starts at 0.1 s and is driven over at road.speed = {} km/h",
                 config.road.speed_kmh
             ),
+            InputSpec::Cornering(step) => format!(
+                "the lateral acceleration's rise, cornering.rise_time = {} s",
+                step.rise_time
+            ),
         };
         return Err(StudyError::Input(format!(
             "--duration {duration}: expected at least {} s, {what}",
