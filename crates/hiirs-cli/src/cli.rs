@@ -271,10 +271,13 @@ pub struct SimulateArgs {
     /// Suspension to simulate: ts, arb or hiirs.
     #[arg(long, default_value = "hiirs", value_parser = suspension())]
     pub suspension: SuspensionKind,
-    /// Input: road (seeded random two-track road), sine, step or bump.
-    #[arg(long, default_value = "road", value_parser = choice::<InputKind>(&["road", "sine", "step", "bump"]))]
+    /// Input: road (seeded random two-track road), sine, step, bump or cornering (the step
+    /// steer of the cornering.* keys on a flat road, with the roll gradients at 0.3 g and
+    /// 0.6 g).
+    #[arg(long, default_value = "road", value_parser = choice::<InputKind>(&["road", "sine", "step", "bump", "cornering"]))]
     pub input: InputKind,
-    /// Analysed duration, s (default: simulation.duration for the road, 5 s otherwise).
+    /// Analysed duration, s (default: simulation.duration for the road, cornering.duration
+    /// for cornering, 5 s otherwise).
     #[arg(long, value_name = "S")]
     pub duration: Option<f64>,
     /// Seed of the road synthesis (the first seed with --compare).

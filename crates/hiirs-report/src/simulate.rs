@@ -2,7 +2,7 @@
 
 use hiirs_model::{Suspension, SuspensionKind};
 use hiirs_sim::{Comparison, Scenario, SimResult};
-use hiirs_study::simulate::SimulationSummary;
+use hiirs_study::simulate::{CorneringSummary, SimulationSummary};
 use hiirs_study::StudyError;
 
 use crate::chart::distribution::window_and_distribution;
@@ -10,9 +10,52 @@ use crate::chart::{format_tick, Chart, Series};
 use crate::output::OutputDir;
 use crate::table::text_table;
 
-/// The readable summary of one simulation.
+/// The readable summary of one simulation (in a corner, where the road's indices mean
+/// nothing, its pressures and energy balance; [`cornering_text`] has the step steer).
 pub fn summary_text(r: &SimResult) -> String {
     let i = &r.indices;
+    let mut rows = road_rows(r);
+    hiirs_rows(r, &mut rows);
+    let e = &r.energy;
+    rows.push(vec![
+        "energy in / dissipated / harvested / Δstored".into(),
+        format!(
+            "{:.1} / {:.1} / {:.1} / {:.1}",
+            e.input, e.dissipated, e.harvested, e.stored_change
+        ),
+        "J".into(),
+    ]);
+    rows.push(vec![
+        "energy balance residual".into(),
+        format!("{:.2e}", e.relative_residual),
+        "of input".into(),
+    ]);
+    let what = if r.step_steer.is_some() {
+        "step steer".to_string()
+    } else {
+        format!("simulation, seed {}", r.seed)
+    };
+    let mut out = format!(
+        "{} nonlinear {what}, {:.1} s analysed after {:.1} s warm-up, dt {:.4} s, {} steps\n",
+        r.suspension.label(),
+        r.duration,
+        r.warmup,
+        r.dt,
+        r.stats.steps
+    );
+    out.push_str(&text_table(&["quantity", "value", "unit"], &rows));
+    if r.suspension == SuspensionKind::Hiirs && i.min_pressure < 0.0 {
+        out.push_str("note: absolute pressure below zero: with no entrained air (simulation.air_fraction = 0) the model has no cavitation floor\n");
+    }
+    out
+}
+
+/// The rows of the road's indices (none in a corner).
+fn road_rows(r: &SimResult) -> Vec<Vec<String>> {
+    let i = &r.indices;
+    if r.step_steer.is_some() {
+        return Vec::new();
+    }
     let mut rows = vec![
         vec![
             "J1 ride comfort".into(),
@@ -46,6 +89,14 @@ pub fn summary_text(r: &SimResult) -> String {
             format!("{:.2}", i.harvested_power),
             "W".into(),
         ]);
+    }
+    rows
+}
+
+/// The HIIRS's motor, pressure and cavitation rows.
+fn hiirs_rows(r: &SimResult, rows: &mut Vec<Vec<String>>) {
+    let i = &r.indices;
+    if r.suspension == SuspensionKind::Hiirs {
         rows.push(vec![
             "motor speed mean / RMS".into(),
             format!("{:.1} / {:.1}", i.motor_speed_mean, i.motor_speed_rms),
@@ -72,34 +123,63 @@ pub fn summary_text(r: &SimResult) -> String {
             "%".into(),
         ]);
     }
-    let e = &r.energy;
-    rows.push(vec![
-        "energy in / dissipated / harvested / Δstored".into(),
-        format!(
-            "{:.1} / {:.1} / {:.1} / {:.1}",
-            e.input, e.dissipated, e.harvested, e.stored_change
+}
+
+/// The step steer's figures and the roll gradients of a cornering run (docs/model.md §11).
+pub fn cornering_text(c: &CorneringSummary) -> String {
+    let i = &c.step_steer.indices;
+    let row = |name: &str, value: String, unit: &str| vec![name.to_string(), value, unit.into()];
+    let mut rows = vec![
+        row("steady roll", format!("{:.3}", i.steady_roll), "deg"),
+        row("peak roll", format!("{:.3}", i.peak_roll), "deg"),
+        row("overshoot", format!("{:.1}", 100.0 * i.overshoot), "%"),
+        row("settling time", format!("{:.3}", i.settling_time), "s"),
+        row(
+            "peak roll rate",
+            format!("{:.2}", i.peak_roll_rate),
+            "deg/s",
         ),
-        "J".into(),
-    ]);
-    rows.push(vec![
-        "energy balance residual".into(),
-        format!("{:.2e}", e.relative_residual),
-        "of input".into(),
-    ]);
-    let mut out = format!(
-        "{} nonlinear simulation, seed {}, {:.1} s analysed after {:.1} s warm-up, dt {:.4} s, {} steps\n",
-        r.suspension.label(),
-        r.seed,
-        r.duration,
-        r.warmup,
-        r.dt,
-        r.stats.steps
-    );
-    out.push_str(&text_table(&["quantity", "value", "unit"], &rows));
-    if r.suspension == SuspensionKind::Hiirs && i.min_pressure < 0.0 {
-        out.push_str("note: absolute pressure below zero: with no entrained air (simulation.air_fraction = 0) the model has no cavitation floor\n");
+        row(
+            "peak load transfer",
+            format!("{:.0}", i.peak_load_transfer),
+            "N",
+        ),
+        row(
+            "load transfer ratio",
+            format!("{:.3}", i.load_transfer_ratio),
+            "of the wheel load",
+        ),
+        row(
+            "roll settled in the record",
+            settled_text(c.step_steer.settled, c.step_steer.drift),
+            "",
+        ),
+    ];
+    for g in &c.roll_gradients {
+        let value = if g.settled {
+            format!("{:.3}", g.gradient)
+        } else {
+            format!(
+                "{:.3}, not settled after {:.0} s ({})",
+                g.gradient,
+                g.hold,
+                settled_text(false, g.drift)
+            )
+        };
+        rows.push(row(
+            &format!("roll gradient at {} g", g.level),
+            value,
+            "deg/g",
+        ));
     }
+    let mut out = "step steer (docs/model.md §11)\n".to_string();
+    out.push_str(&text_table(&["quantity", "value", "unit"], &rows));
     out
+}
+
+fn settled_text(settled: bool, drift: f64) -> String {
+    let verdict = if settled { "yes" } else { "no" };
+    format!("{verdict}, drift {:.1e} of the steady roll", drift)
 }
 
 /// Writes `timeseries.csv`, `summary.json` and the plots of one simulation of `scenario`
@@ -162,6 +242,14 @@ fn timeseries_csv(r: &SimResult) -> String {
         "strut_force_left_N",
         "strut_force_right_N",
     ];
+    let cornering = !rec.load_transfer.is_empty();
+    if cornering {
+        header.extend([
+            "roll_rate_rad_s",
+            "lateral_acceleration_m_s2",
+            "load_transfer_N",
+        ]);
+    }
     if hiirs {
         header.extend([
             "p_chamber1_left_Pa",
@@ -193,6 +281,11 @@ fn timeseries_csv(r: &SimResult) -> String {
             rec.strut_force[0][k],
             rec.strut_force[1][k],
         ];
+        if cornering {
+            row.push(rec.roll_rate[k]);
+            row.push(rec.lateral_acceleration[k]);
+            row.push(rec.load_transfer[k]);
+        }
         if hiirs {
             for p in &rec.chamber_pressure {
                 row.push(p[k]);
@@ -240,13 +333,17 @@ fn write_plots(
                 .with(Series::new("left", t, &rec.tire_load[0]))
                 .with(Series::new("right", t, &rec.tire_load[1])),
         ),
-        (
+    ];
+    if rec.load_transfer.is_empty() {
+        charts.push((
             "road.svg",
             Chart::lines(&title("road input"), "time, s", "elevation, m")
                 .with(Series::new("left", t, &rec.road[0]))
                 .with(Series::new("right", t, &rec.road[1])),
-        ),
-    ];
+        ));
+    } else {
+        charts.extend(cornering_charts(r));
+    }
     if !rec.motor_speed.is_empty() {
         charts.push((
             "pressures.svg",
@@ -263,6 +360,40 @@ fn write_plots(
         out.write(name, window_and_distribution(&chart, span)?.as_bytes())?;
     }
     Ok(())
+}
+
+/// The step steer's roll and its lateral acceleration and load transfer.
+fn cornering_charts(r: &SimResult) -> [(&'static str, Chart); 2] {
+    let rec = &r.record;
+    let t = &rec.time;
+    let label = r.suspension.label();
+    let degrees: Vec<f64> = rec.roll.iter().map(|x| x.to_degrees()).collect();
+    let g: Vec<f64> = rec
+        .lateral_acceleration
+        .iter()
+        .map(|a| a / hiirs_model::STANDARD_GRAVITY)
+        .collect();
+    [
+        (
+            "roll.svg",
+            Chart::lines(
+                &format!("{label} step steer: body roll"),
+                "time, s",
+                "roll, deg; lateral acceleration, g",
+            )
+            .with(Series::new("roll", t, &degrees))
+            .with(Series::new("lateral acceleration", t, &g)),
+        ),
+        (
+            "load_transfer.svg",
+            Chart::lines(
+                &format!("{label} step steer: lateral load transfer"),
+                "time, s",
+                "load transfer (N_l − N_r)/2, N",
+            )
+            .with(Series::new("load transfer", t, &rec.load_transfer)),
+        ),
+    ]
 }
 
 /// The chamber and manifold pressures in MPa, with the reference levels.

@@ -5,6 +5,7 @@
 
 use hiirs_config::Config;
 use hiirs_model::SuspensionKind;
+use hiirs_sim::cornering::{roll_gradients, RollGradient, StepSteer};
 use hiirs_sim::{compare, CompareOptions, Comparison, InputSpec, Scenario, SimResult, Weighting};
 use hiirs_spectra::synthesis::Tracks;
 use serde::{Deserialize, Serialize};
@@ -24,6 +25,8 @@ pub enum InputKind {
     Step,
     /// Half-cosine bump (height, length, tracks; default left side only).
     Bump,
+    /// The step steer of `[cornering]` on a flat road (docs/model.md §11).
+    Cornering,
 }
 
 impl std::str::FromStr for InputKind {
@@ -35,8 +38,9 @@ impl std::str::FromStr for InputKind {
             "sine" => Ok(InputKind::Sine),
             "step" => Ok(InputKind::Step),
             "bump" => Ok(InputKind::Bump),
+            "cornering" => Ok(InputKind::Cornering),
             other => Err(format!(
-                "unknown input '{other}' (expected road, sine, step or bump)"
+                "unknown input '{other}' (expected road, sine, step, bump or cornering)"
             )),
         }
     }
@@ -87,7 +91,8 @@ pub struct SimulationRequest {
     pub suspension: SuspensionKind,
     /// Input.
     pub input: InputKind,
-    /// Analysed duration, s (default: `simulation.duration` for the road, 5 s otherwise).
+    /// Analysed duration, s (default: `simulation.duration` for the road,
+    /// `cornering.duration` for cornering, 5 s otherwise).
     pub duration: Option<f64>,
     /// Seed of the road synthesis.
     pub seed: u64,
@@ -219,7 +224,7 @@ pub fn scenario(config: &Config, args: &SimulationRequest) -> Result<Scenario, S
     if let Some(h) = args.height {
         check_finite("height", h, false)?;
     }
-    let input = match args.input {
+    let mut input = match args.input {
         InputKind::Road => InputSpec::Road,
         InputKind::Sine => InputSpec::Sine {
             frequency: args.frequency,
@@ -235,6 +240,7 @@ pub fn scenario(config: &Config, args: &SimulationRequest) -> Result<Scenario, S
             length: args.length,
             tracks: tracks(Tracks::Left),
         },
+        InputKind::Cornering => InputSpec::Cornering(config.cornering),
     };
     if args.input == InputKind::Sine {
         check_sine_frequency(config, args.frequency)?;
@@ -242,8 +248,13 @@ pub fn scenario(config: &Config, args: &SimulationRequest) -> Result<Scenario, S
     let duration = match (args.duration, args.input) {
         (Some(d), _) => d,
         (None, InputKind::Road) => config.simulation.duration,
+        (None, InputKind::Cornering) => config.cornering.duration,
         (None, _) => 5.0,
     };
+    if let InputSpec::Cornering(step) = &mut input {
+        // The record is the step's: its length is the step's duration.
+        step.duration = duration;
+    }
     check_duration(duration, &input, config)?;
     Ok(Scenario {
         vehicle: config.vehicle,
@@ -326,6 +337,9 @@ pub struct SimulationSummary<'a> {
     pub energy: &'a hiirs_sim::EnergyBalance,
     /// Integrator statistics.
     pub stats: serde_json::Value,
+    /// The step steer's figures and the roll gradients, for the cornering input.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub cornering: Option<&'a CorneringSummary>,
     /// Every config value of the run.
     pub parameters: std::collections::BTreeMap<String, hiirs_config::ParamValue>,
 }
@@ -344,6 +358,7 @@ impl<'a> SimulationSummary<'a> {
             indices: &r.indices,
             energy: &r.energy,
             stats: serde_json::to_value(r.stats).unwrap_or_default(),
+            cornering: None,
             parameters: config.values(),
         }
     }
@@ -388,4 +403,56 @@ impl<'a> ComparisonSummary<'a> {
             parameters: config.values(),
         }
     }
+}
+
+/// The nonlinear model in a corner (docs/model.md §11): the step steer's figures and the roll
+/// gradients at 0.3 g and 0.6 g (`hiirs simulate --input cornering`).
+#[derive(Debug, Clone, Serialize)]
+pub struct CorneringSummary {
+    /// The step steer's figures (steady_roll, peak_roll, overshoot, settling_time,
+    /// peak_roll_rate, peak_load_transfer, load_transfer_ratio) and whether it settled.
+    #[serde(flatten)]
+    pub step_steer: StepSteer,
+    /// Roll gradient at 0.3 g, deg/g; `None` (JSON null) when the roll did not settle
+    /// ([`Self::roll_gradients`] has the figure and its drift).
+    pub roll_gradient_0_3g: Option<f64>,
+    /// Roll gradient at 0.6 g, deg/g; `None` when the roll did not settle.
+    pub roll_gradient_0_6g: Option<f64>,
+    /// Both gradients with their steady roll, drift and hold.
+    pub roll_gradients: Vec<RollGradient>,
+}
+
+/// The cornering figures of a cornering run `r` of `scenario` (the roll gradients from two
+/// more runs, each a step held until the roll settles); `None` for the other inputs.
+///
+/// ```
+/// use hiirs_study::simulate::{self, cornering_summary, scenario, InputKind, SimulationRequest};
+/// let config = hiirs_config::Config::default();
+/// let request = SimulationRequest {
+///     suspension: hiirs_study::SuspensionKind::Ts,
+///     input: InputKind::Cornering,
+///     ..Default::default()
+/// };
+/// let s = scenario(&config, &request).unwrap();
+/// let r = simulate::run(&s, &hiirs_study::Silent).unwrap();
+/// let c = cornering_summary(&s, &r).unwrap().unwrap();
+/// assert!(c.step_steer.settled && c.step_steer.indices.steady_roll > 0.0);
+/// let g = c.roll_gradient_0_3g.unwrap();
+/// assert!((g / c.roll_gradient_0_6g.unwrap() - 1.0).abs() < 1e-3); // the TS is linear
+/// ```
+pub fn cornering_summary(
+    scenario: &Scenario,
+    r: &SimResult,
+) -> Result<Option<CorneringSummary>, StudyError> {
+    let (InputSpec::Cornering(step), Some(step_steer)) = (scenario.input, r.step_steer) else {
+        return Ok(None);
+    };
+    let gradients = roll_gradients(scenario, &step)?;
+    let settled = |k: usize| gradients[k].settled.then_some(gradients[k].gradient);
+    Ok(Some(CorneringSummary {
+        step_steer,
+        roll_gradient_0_3g: settled(0),
+        roll_gradient_0_6g: settled(1),
+        roll_gradients: gradients,
+    }))
 }

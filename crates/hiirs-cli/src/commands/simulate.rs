@@ -3,7 +3,8 @@
 use hiirs_config::Config;
 use hiirs_report::output::OutputDir;
 use hiirs_study::simulate::{
-    self, compare_config, scenario, ComparisonSummary, SimulationRequest, SimulationSummary,
+    self, compare_config, cornering_summary, scenario, ComparisonSummary, SimulationRequest,
+    SimulationSummary,
 };
 
 use crate::cli::{GlobalArgs, SimulateArgs};
@@ -23,7 +24,9 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
         let bar = Bar::new(global.quiet);
         simulate::run(&scenario, &bar)?
     };
-    let summary = SimulationSummary::new(&result, &scenario, &config);
+    let cornering = cornering_summary(&scenario, &result)?;
+    let mut summary = SimulationSummary::new(&result, &scenario, &config);
+    summary.cornering = cornering.as_ref();
     if let Some(out) = &mut out {
         hiirs_report::simulate::write_outputs(out, &result, &summary, &scenario, window)?;
         out.finish()?;
@@ -31,7 +34,11 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
     if args.json {
         print_json(&summary)
     } else {
-        print(&hiirs_report::simulate::summary_text(&result))
+        let mut text = hiirs_report::simulate::summary_text(&result);
+        if let Some(c) = &cornering {
+            text.push_str(&hiirs_report::simulate::cornering_text(c));
+        }
+        print(&text)
     }
 }
 

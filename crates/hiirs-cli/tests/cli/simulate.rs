@@ -278,3 +278,97 @@ fn simulate_plots_a_window_beside_the_distributions() {
             .unwrap_or_else(|e| panic!("{f}: {e}"));
     }
 }
+
+#[test]
+fn bad_cornering_values_are_a_one_line_exit_2_naming_the_key() {
+    for (set, key) in [
+        (
+            "cornering.lateral_acceleration=-1",
+            "cornering.lateral_acceleration",
+        ),
+        (
+            "cornering.lateral_acceleration=nan",
+            "cornering.lateral_acceleration",
+        ),
+        ("cornering.rise_time=9", "cornering.rise_time"),
+        ("cornering.settling_band=1.5", "cornering.settling_band"),
+        ("cornering.duration=0", "cornering.duration"),
+        (
+            "vehicle.cg_height_above_roll_axis=-0.1",
+            "vehicle.cg_height_above_roll_axis",
+        ),
+    ] {
+        assert_input_error(&["simulate", "--input", "cornering", "--set", set], key);
+    }
+    // A record shorter than the lateral acceleration's rise.
+    assert_input_error(
+        &["simulate", "--input", "cornering", "--duration", "0.1"],
+        "--duration",
+    );
+}
+
+/// The TS's step steer: the JSON's figures under their names, the steady roll and both
+/// roll gradients the hand formula's `M h / (K_φ − M g h)` (docs/model.md §11), and the
+/// outputs of a simulation with the roll and load-transfer plots and columns.
+#[test]
+fn simulate_cornering_gives_the_step_steer_and_the_roll_gradients() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("corner");
+    let o = hiirs(&[
+        "simulate",
+        "--input",
+        "cornering",
+        "--suspension",
+        "ts",
+        "--json",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let v: serde_json::Value = serde_json::from_slice(&o.stdout).unwrap();
+    let c = &v["cornering"];
+    for key in [
+        "steady_roll",
+        "peak_roll",
+        "overshoot",
+        "settling_time",
+        "peak_roll_rate",
+        "peak_load_transfer",
+        "load_transfer_ratio",
+        "roll_gradient_0_3g",
+        "roll_gradient_0_6g",
+    ] {
+        assert!(c[key].is_number(), "{key}: {c}");
+    }
+    assert_eq!(c["settled"], true);
+    // Table 1's car: K_φ = 2 b² k_s k_t/(k_s + k_t), M h = 1400 × 0.45.
+    let (ks, kt, b): (f64, f64, f64) = (112e3, 1200e3, 0.825);
+    let k_phi = 2.0 * b * b * ks * kt / (ks + kt);
+    let mh: f64 = 1400.0 * 0.45;
+    let per_g = (mh * 9.80665 / (k_phi - mh * 9.80665)).to_degrees();
+    let steady = c["steady_roll"].as_f64().unwrap();
+    assert!((steady / (per_g * 4.0 / 9.80665) - 1.0).abs() < 1e-3, "{c}");
+    for key in ["roll_gradient_0_3g", "roll_gradient_0_6g"] {
+        let g = c[key].as_f64().unwrap();
+        assert!((g / per_g - 1.0).abs() < 1e-3, "{key} {g} vs {per_g}");
+    }
+    assert_eq!(v["input"]["kind"], "cornering");
+    for f in [
+        "timeseries.csv",
+        "summary.json",
+        "roll.svg",
+        "load_transfer.svg",
+    ] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let csv = std::fs::read_to_string(out.join("timeseries.csv")).unwrap();
+    assert!(csv.lines().nth(1).unwrap().contains("load_transfer_N"));
+    // The text output names the figures.
+    let o = hiirs(&["simulate", "--input", "cornering", "--suspension", "ts"]);
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        text.contains("steady roll") && text.contains("roll gradient at 0.6 g"),
+        "{text}"
+    );
+}
