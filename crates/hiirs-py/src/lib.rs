@@ -366,13 +366,23 @@ fn simulate<'py>(
         weighting: parse_weighting(weighting).map_err(input)?,
     };
     let scenario = scenario(&base, &request).map_err(to_py)?;
-    let result = run_long(py, Some(1), |p| hiirs_study::simulate::run(&scenario, p))?;
+    let (result, cornering) = run_long(py, Some(1), |p| {
+        let result = hiirs_study::simulate::run(&scenario, p)?;
+        let cornering = hiirs_study::simulate::cornering_summary(&scenario, &result)?;
+        Ok((result, cornering))
+    })?;
     let dict = to_python(py, &result)?.downcast_into::<PyDict>()?;
+    if let Some(c) = &cornering {
+        dict.set_item("cornering", to_python(py, c)?)?;
+    }
     let r = &result.record;
     let series = [
         ("time", &r.time),
         ("bounce", &r.bounce),
         ("roll", &r.roll),
+        ("roll_rate", &r.roll_rate),
+        ("lateral_acceleration", &r.lateral_acceleration),
+        ("load_transfer", &r.load_transfer),
         ("bounce_acceleration", &r.bounce_acceleration),
         ("roll_acceleration", &r.roll_acceleration),
         ("motor_speed", &r.motor_speed),

@@ -53,3 +53,37 @@ def test_simulate_designs_mean_over_seeds():
     b = hiirs.simulate_designs({}, seeds=[4], duration=2.0)
     assert both["ride_comfort"] == pytest.approx(0.5 * (a["ride_comfort"] + b["ride_comfort"]), rel=1e-14)
     assert a["ride_comfort"] != b["ride_comfort"]
+
+
+def test_simulate_cornering_step_steer_and_roll_gradients():
+    # Table 1's TS car: the steady roll is the hand formula θ/a_y = M h / (K_φ − M g h),
+    # K_φ = 2 b² k_s k_t / (k_s + k_t) (docs/model.md §11), and both gradients equal it.
+    g = 9.80665
+    k_phi = 2 * 0.825**2 * 112e3 * 1200e3 / (112e3 + 1200e3)
+    mh = 1400 * 0.45
+    per_g = np.degrees(mh * g / (k_phi - mh * g))
+    s = hiirs.simulate(suspension="ts", input="cornering")
+    c = s["cornering"]
+    assert c["settled"]
+    assert c["steady_roll"] == pytest.approx(per_g * 4.0 / g, rel=1e-3)
+    assert c["roll_gradient_0_3g"] == pytest.approx(per_g, rel=1e-3)
+    assert c["roll_gradient_0_6g"] == pytest.approx(per_g, rel=1e-3)
+    assert c["peak_roll"] > c["steady_roll"] and c["overshoot"] > 0
+    rec = s["record"]
+    n = rec["time"].shape[0]
+    assert rec["lateral_acceleration"].shape == (n,) and rec["load_transfer"].shape == (n,)
+    assert rec["lateral_acceleration"][-1] == pytest.approx(4.0)
+    assert np.degrees(rec["roll"][-1]) == pytest.approx(c["steady_roll"], rel=1e-4)
+    # The HIIRS reports whether each gradient settled, with its figure.
+    h = hiirs.simulate(input="cornering", duration=2.0)["cornering"]
+    assert [r["level"] for r in h["roll_gradients"]] == [0.3, 0.6]
+    for r, key in zip(h["roll_gradients"], ["roll_gradient_0_3g", "roll_gradient_0_6g"]):
+        assert (h[key] is None) == (not r["settled"])
+        assert 0 < r["gradient"] < 1.1 * per_g
+
+
+def test_simulate_cornering_bad_values_name_the_key():
+    with pytest.raises(ValueError, match=r"cornering\.rise_time"):
+        hiirs.simulate(input="cornering", design={"cornering.rise_time": 10.0})
+    with pytest.raises(ValueError, match=r"cornering\.lateral_acceleration"):
+        hiirs.simulate(input="cornering", design={"cornering.lateral_acceleration": -1.0})

@@ -223,7 +223,7 @@ fn the_ts_roll_gradient_is_the_hand_formulas_and_an_unsettled_roll_says_so() {
 }
 
 /// The HIIRS holds no static roll moment across its motor (a motor at rest passes no
-/// pressure difference, and the rod volumes' gas is some 10³ times softer than the springs),
+/// pressure difference, and the rod volumes' gas is some 500 times softer than the springs),
 /// but its check valves stay shut until the pressure across them reaches the cracking
 /// pressure `p_c`: each strut keeps up to about `p_c (A1 + A2)` of force after the roll has
 /// stopped, a constant resisting moment `M_c`, not a stiffness. So, with either motor

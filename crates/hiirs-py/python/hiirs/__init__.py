@@ -262,17 +262,24 @@ def simulate(
     nonlinear HIIRS always, so it takes no ``model`` (``hiirs.model`` does not apply).
 
     ``input`` is "road" (seeded random two-track road of the config's class and speed),
-    "sine" (``frequency`` Hz, ``amplitude`` m), "step" (``height`` m, default 0.02) or
-    "bump" (``height`` default 0.05 m, ``length`` m); ``tracks`` "in-phase", "anti-phase" or
-    "left"; ``duration`` the analysed record (default: ``simulation.duration`` for the road,
-    5 s otherwise); ``weighting`` "paper" or "iso" for J1.
+    "sine" (``frequency`` Hz, ``amplitude`` m), "step" (``height`` m, default 0.02),
+    "bump" (``height`` default 0.05 m, ``length`` m) or "cornering" (the step steer of the
+    ``cornering.*`` keys on a flat road, docs/model.md §11); ``tracks`` "in-phase",
+    "anti-phase" or "left"; ``duration`` the analysed record (default:
+    ``simulation.duration`` for the road, ``cornering.duration`` for cornering, 5 s
+    otherwise); ``weighting`` "paper" or "iso" for J1.
 
     Returns ``indices`` (ride_comfort, road_holding, harvested_power, …), ``energy`` (the
     energy balance), ``stats`` (integrator work), ``seed``, ``duration``, ``warmup``, ``dt``
     and ``record``: numpy time histories ``time``, ``bounce``, ``roll``,
     ``bounce_acceleration``, ``roll_acceleration``, ``motor_speed``, ``harvested_power`` and
     the two-row ``road``, ``tire_load``, ``compression``, ``strut_force``,
-    ``manifold_pressure`` (HP, LP) and four-row ``chamber_pressure``.
+    ``manifold_pressure`` (HP, LP) and four-row ``chamber_pressure``; ``roll_rate`` always,
+    and in a corner ``lateral_acceleration`` and ``load_transfer``. A cornering run also
+    returns ``cornering``: the step steer's ``steady_roll``, ``peak_roll`` (deg),
+    ``overshoot``, ``settling_time`` (s), ``peak_roll_rate`` (deg/s), ``peak_load_transfer``
+    (N), ``load_transfer_ratio``, ``settled``, and ``roll_gradient_0_3g``,
+    ``roll_gradient_0_6g`` (deg/g, None when the roll did not settle) with ``roll_gradients``.
     """
     extra = _scalar_design(design)
     return _hiirs.simulate(
