@@ -17,7 +17,11 @@
 //! * **half-car**: the model is built on a flat road and the host's road is added where the road
 //!   enters the equations, the tire force `k_t(y_w − ξ) + c_t(ẏ_w − ξ̇)` (Eq. 22, linear in
 //!   `ξ`, `ξ̇`): `+(k_t ξ + c_t ξ̇)/m_w` on each wheel's acceleration, `−(k_t ξ + c_t ξ̇)` on
-//!   the tire load.
+//!   the tire load. A lateral acceleration (`lateral_acceleration`) acts through hiirs-sim's
+//!   own cornering model (`hiirs_sim::LateralLoad`: the roll moment, gravity on the rolled
+//!   body and the geometric load transfer, docs/model.md §11), held over each communication
+//!   step; the car corners, gravity's roll moment included, from the first step at which the
+//!   input is not zero (before it, the road model of the paper, without gravity's term).
 
 use hiirs_config::{Config, ConfigError};
 use hiirs_model::Suspension;
@@ -29,8 +33,9 @@ use hiirs_spectra::synthesis::{RoadInput, Tracks};
 
 use crate::variables::{Causality, Input, Model, Output, Role, Variable};
 
-/// Number of inputs (the half-car has no load input; its slot stays unused).
-pub const INPUTS: usize = 5;
+/// Number of inputs (the half-car has no load input, the struts no lateral acceleration;
+/// their slots stay unused).
+pub const INPUTS: usize = 6;
 
 /// Largest number of states (one motor per side).
 const MAX_STATES: usize = HIIRS_STATES + 5;
@@ -375,10 +380,16 @@ impl Slave {
             Some(_) => None,
             None => return Err("the model is not initialised".into()),
         };
+        let lateral = self.inputs[Input::LateralAcceleration.index()];
         let running = self.running.as_mut().expect("checked");
         if let Some(system) = rebuilt {
             running.system = system;
             running.load = load;
+        }
+        if self.model == Model::HalfCar && (lateral != 0.0 || running.system.lateral().is_some()) {
+            running
+                .system
+                .set_lateral_acceleration(&self.config.vehicle, lateral);
         }
         let ode = Driven {
             system: &running.system,

@@ -101,7 +101,7 @@ impl Causality {
 }
 
 /// What the host moves: `[left, right]` positions, then their velocities, then (the struts)
-/// the generator's load.
+/// the generator's load, then (the half-car) the lateral acceleration.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Input {
     /// Position of side `j`: strut compression (struts) or road elevation (half-car), m.
@@ -110,6 +110,8 @@ pub enum Input {
     Velocity(usize),
     /// The generator's external load resistance, Ω (struts).
     LoadResistance,
+    /// The car's lateral acceleration, m/s² (half-car; docs/model.md §11).
+    LateralAcceleration,
 }
 
 impl Input {
@@ -119,6 +121,7 @@ impl Input {
             Input::Position(j) => j,
             Input::Velocity(j) => 2 + j,
             Input::LoadResistance => 4,
+            Input::LateralAcceleration => 5,
         }
     }
 }
@@ -280,6 +283,15 @@ fn variables_of(model: Model) -> Vec<Variable> {
         ));
     }
     if model == Model::HalfCar {
+        let text = "lateral acceleration of the car, positive towards the right (the body \
+                    rolls towards the left, docs/model.md §11); held over each communication \
+                    step";
+        v.push(input(
+            "lateral_acceleration".into(),
+            "m/s2",
+            text.into(),
+            Input::LateralAcceleration,
+        ));
         v.extend(car_outputs());
     }
     v.extend(hydraulic_outputs());

@@ -168,3 +168,52 @@ fn bad_values_are_refused_naming_the_variable() {
         .unwrap_err()
         .contains("communication point"));
 }
+
+/// The half-car's lateral acceleration is hiirs-sim's cornering model: a step to 4 m/s² held
+/// over 4 s of communication steps rolls the body as `hiirs simulate --input cornering` does
+/// with an instantaneous step (the same model, integrated step by step), to the integrator's
+/// tolerance; the outside (left) tire takes the load transfer.
+#[test]
+fn lateral_acceleration_rolls_the_half_car_as_the_cornering_simulation() {
+    use hiirs_model::CorneringParams;
+    use hiirs_sim::{simulate, InputSpec, Scenario};
+    let config = Config::default();
+    let mut slave = Slave::new(Model::HalfCar, config.clone());
+    slave.initialize().unwrap();
+    slave
+        .set(var(Model::HalfCar, "lateral_acceleration"), 4.0)
+        .unwrap();
+    let h = 0.01;
+    for k in 0..400 {
+        slave.step(k as f64 * h, h).unwrap();
+    }
+    let roll = slave.get(var(Model::HalfCar, "roll")).unwrap();
+    let step = CorneringParams {
+        lateral_acceleration: 4.0,
+        rise_time: 0.0,
+        ..CorneringParams::default()
+    };
+    let mut s = Scenario::new(
+        config.vehicle,
+        Suspension::Hiirs(config.hiirs),
+        InputSpec::Cornering(step),
+    );
+    s.nonlinear = config.simulation;
+    s.duration = 4.0;
+    let r = simulate(&s, None).unwrap();
+    let reference = *r.record.roll.last().unwrap();
+    println!("FMU roll {roll:.6e} rad, simulate {reference:.6e} rad");
+    assert!(roll > 0.01, "{roll}");
+    assert!(
+        (roll / reference - 1.0).abs() < 2e-3,
+        "{roll} vs {reference}"
+    );
+    let left = slave.get(var(Model::HalfCar, "tire_load_left")).unwrap();
+    let right = slave.get(var(Model::HalfCar, "tire_load_right")).unwrap();
+    let transfer = -0.5 * (left - right);
+    let recorded = *r.record.load_transfer.last().unwrap();
+    assert!(
+        (transfer / recorded - 1.0).abs() < 2e-3,
+        "{transfer} vs {recorded}"
+    );
+}

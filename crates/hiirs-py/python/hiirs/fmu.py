@@ -2,7 +2,8 @@
 importer (FMPy, Simulink, Dymola/OpenModelica, …): ``hiirs-struts`` (the hydraulics, both
 struts moved by the host; inputs ``compression_left/right``, ``compression_velocity_left/right``,
 ``load_resistance``) and ``hiirs-halfcar`` (the roll-plane car of :func:`hiirs.simulate` on the
-host's road; inputs ``road_left/right``, ``road_velocity_left/right``). Their parameters are
+host's road; inputs ``road_left/right``, ``road_velocity_left/right``,
+``lateral_acceleration``). Their parameters are
 the config keys (:func:`hiirs.config_keys`), starting at the values of ``config``.
 
 The FMU's binary is the shared library of the ``hiirs-fmu`` crate (``libhiirs_fmu.so``,
