@@ -87,7 +87,8 @@ pub struct RollGradient {
 /// How far `roll` still moves at the end of its record, relative to its steady value `m₁₀`
 /// (the mean of the last tenth): the larger of the last tenth's largest departure from
 /// `m₁₀` (an oscillation not yet died out) and the change of the mean from the tenth before,
-/// `|m₁₀ − m₉|` (a slow creep). Infinite for a record too short to have two tenths.
+/// `|m₁₀ − m₉|` (a slow creep). Zero for a roll that does not move at all, infinite for a
+/// record too short to have two tenths.
 pub fn drift(roll: &[f64]) -> f64 {
     let n = roll.len();
     let tail = n / 10;
@@ -100,7 +101,12 @@ pub fn drift(roll: &[f64]) -> f64 {
     let swing = roll[n - tail..]
         .iter()
         .fold(0.0f64, |m, r| m.max((r - last).abs()));
-    swing.max((last - before).abs()) / last.abs()
+    let moved = swing.max((last - before).abs());
+    if moved == 0.0 {
+        // At rest (no roll moment: the centre of gravity on the roll axis).
+        return 0.0;
+    }
+    moved / last.abs()
 }
 
 /// The roll gradient of `base`'s car at `level_g` (g): the step of `step` to that lateral
