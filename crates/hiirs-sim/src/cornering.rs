@@ -22,6 +22,9 @@ pub const SETTLED_DRIFT: f64 = 1e-3;
 /// drifting is reported unsettled (4 s → 64 s at the defaults).
 pub const HOLD_DOUBLINGS: u32 = 4;
 
+/// The longest hold, s: the longest step-steer record `cornering.duration` admits.
+pub const LONGEST_HOLD: f64 = 600.0;
+
 /// The step steer's history in a record sampled at `dt` from the start of the step.
 pub fn history(rec: &Record, dt: f64) -> StepSteerHistory {
     StepSteerHistory {
@@ -110,8 +113,8 @@ pub fn drift(roll: &[f64]) -> f64 {
 }
 
 /// The roll gradient of `base`'s car at `level_g` (g): the step of `step` to that lateral
-/// acceleration held for `base.duration`, doubled up to [`HOLD_DOUBLINGS`] times while the
-/// roll still drifts; a roll that drifts after the longest hold is returned with
+/// acceleration held for `base.duration`, doubled up to [`HOLD_DOUBLINGS`] times (and to at
+/// most [`LONGEST_HOLD`]) while the roll still drifts; a roll that drifts after the longest hold is returned with
 /// `settled: false`, never as a settled number.
 pub fn roll_gradient(
     base: &Scenario,
@@ -143,6 +146,9 @@ pub fn roll_gradient(
             return Ok(g);
         }
         last = Some(g);
+        if 2.0 * s.duration > LONGEST_HOLD {
+            break;
+        }
         s.duration *= 2.0;
     }
     Ok(last.expect("at least one hold"))

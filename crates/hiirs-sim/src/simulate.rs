@@ -287,11 +287,24 @@ fn check_input(s: &Scenario) -> Result<(), SimError> {
                 return Err(bad("length", length, "a finite length > 0 m"));
             }
         }
+        // The step's keys are the user's input: a bad one is an invalid parameter.
         InputSpec::Cornering(step) => CorneringParams {
             duration: s.duration,
             ..step
         }
-        .validate()?,
+        .validate()
+        .map_err(|e| match e {
+            hiirs_model::ModelError::InvalidParameter {
+                name,
+                value,
+                expected,
+            } => SimError::InvalidParameter {
+                name,
+                value,
+                expected,
+            },
+            other => SimError::Model(other),
+        })?,
     }
     if s.duration < s.input.minimum_duration(&s.road, &s.band) {
         return Err(bad(

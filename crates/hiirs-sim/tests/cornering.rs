@@ -266,3 +266,27 @@ fn the_hiirs_roll_is_the_springs_less_the_valves_cracking_band() {
         );
     }
 }
+
+/// A bad step is an invalid parameter naming its key (bad input, not a numerical failure),
+/// and a long hold is not doubled beyond the longest record the step admits.
+#[test]
+fn bad_steps_name_their_key_and_holds_stay_admissible() {
+    use hiirs_sim::SimError;
+    let mut s = cornering(ts(), 4.0);
+    s.input = InputSpec::Cornering(CorneringParams {
+        settling_band: 2.0,
+        ..CorneringParams::default()
+    });
+    match simulate(&s, None) {
+        Err(SimError::InvalidParameter { name, .. }) => assert_eq!(name, "cornering.settling_band"),
+        other => panic!("{other:?}"),
+    }
+    let mut ringing = cornering(
+        Suspension::Traditional(TraditionalParams { damping: 1.0 }),
+        4.0,
+    );
+    ringing.duration = 400.0;
+    ringing.nonlinear.output_rate = 64.0;
+    let g = roll_gradient(&ringing, &CorneringParams::default(), 0.3).unwrap();
+    assert_eq!(g.hold, 400.0, "{g:?}");
+}

@@ -254,6 +254,13 @@ pub fn scenario(config: &Config, args: &SimulationRequest) -> Result<Scenario, S
     if let InputSpec::Cornering(step) = &mut input {
         // The record is the step's: its length is the step's duration.
         step.duration = duration;
+        if let (Some(d), Err(_)) = (args.duration, step.validate()) {
+            return Err(StudyError::Input(format!(
+                "--duration {d}: expected a step steer's record in (0, 600] s, longer than \
+                 cornering.rise_time = {} s",
+                step.rise_time
+            )));
+        }
     }
     check_duration(duration, &input, config)?;
     Ok(Scenario {

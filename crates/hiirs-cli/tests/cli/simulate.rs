@@ -300,9 +300,13 @@ fn bad_cornering_values_are_a_one_line_exit_2_naming_the_key() {
     ] {
         assert_input_error(&["simulate", "--input", "cornering", "--set", set], key);
     }
-    // A record shorter than the lateral acceleration's rise.
+    // A record shorter than the lateral acceleration's rise, or beyond the step's longest.
     assert_input_error(
         &["simulate", "--input", "cornering", "--duration", "0.1"],
+        "--duration",
+    );
+    assert_input_error(
+        &["simulate", "--input", "cornering", "--duration", "700"],
         "--duration",
     );
 }
