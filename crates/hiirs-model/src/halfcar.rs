@@ -20,6 +20,9 @@ use crate::params::{HiirsParams, SideParams, Suspension, TraditionalParams, Vehi
 use crate::passive::PassiveStrut;
 use crate::{ModelError, C64};
 
+mod cornering;
+pub use cornering::LateralResponse;
+
 /// Which linear-algebra path solves the equations of motion.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum SolverPath {

@@ -35,7 +35,7 @@ pub use cornering::{
 };
 pub use equivalent::{CircuitParams, EquivalentStrut, HiirsModel, OperatingPoint, StrutStatistics};
 pub use error::ModelError;
-pub use halfcar::{FrequencyResponse, HalfCar, ModalResponse, SolverPath};
+pub use halfcar::{FrequencyResponse, HalfCar, LateralResponse, ModalResponse, SolverPath};
 pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};
 pub use params::{
     AntiRollBarParams, BarGeometry, HiirsParams, SideParams, Suspension, SuspensionKind,
