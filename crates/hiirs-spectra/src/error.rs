@@ -58,6 +58,16 @@ pub enum SpectraError {
         /// Relative change of the last iteration.
         change: f64,
     },
+    /// A step steer's transient had not died out within the longest window the linear
+    /// model's transform takes (docs/model.md §11).
+    #[error(
+        "the step steer's roll has not settled within {window} s: the car's roll mode is too \
+         slow or not damped"
+    )]
+    StepNotSettled {
+        /// The longest window, s.
+        window: f64,
+    },
     /// An index came out non-finite.
     #[error("the index {what} is not finite")]
     NonFinite {

@@ -16,6 +16,7 @@
 #![warn(missing_docs)]
 #![allow(clippy::needless_range_loop)]
 
+pub mod cornering;
 pub mod equivalent;
 pub mod error;
 pub mod evaluate;
@@ -26,6 +27,7 @@ pub mod spectra;
 pub mod synthesis;
 pub mod weighting;
 
+pub use cornering::{sine_steer, step_steer, SineSteer, SineSteerGrid, StepSteer};
 pub use equivalent::EquivalentEvaluation;
 pub use error::SpectraError;
 pub use evaluate::{Evaluator, Indices};
