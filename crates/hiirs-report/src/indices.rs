@@ -166,6 +166,7 @@ mod tests {
             strut_dissipated_power: 13.0,
             chamber_pressure_rms: [0.0; 4],
             pressure_margin: 0.0,
+            roll_gradient: 0.0,
             evaluations: 14,
             model_iterations: 0,
         };

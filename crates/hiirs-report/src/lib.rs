@@ -25,6 +25,7 @@
 pub mod bound;
 pub mod calibrate;
 pub mod chart;
+pub mod cornering;
 pub mod csv_out;
 pub mod doc;
 pub mod format;

@@ -16,7 +16,8 @@
 use std::f64::consts::PI;
 
 use hiirs_model::{
-    CorneringParams, HalfCar, LateralResponse, StepSteerHistory, StepSteerIndices, STANDARD_GRAVITY,
+    CorneringParams, HalfCar, LateralResponse, ModelError, StepSteerHistory, StepSteerIndices,
+    STANDARD_GRAVITY,
 };
 use realfft::RealFftPlanner;
 use serde::{Deserialize, Serialize};
@@ -209,6 +210,21 @@ pub fn step_steer(car: &HalfCar, params: &CorneringParams) -> Result<StepSteer, 
     }
     let indices = StepSteerIndices::of(&history, params, inner_wheel_load(car));
     Ok(StepSteer { history, indices })
+}
+
+/// The roll gradient of `car` as an index, deg/g ([`HalfCar::roll_gradient`]): the largest
+/// finite number (`f64::MAX`, like the pressure margin of a car without fluid) when the
+/// car's roll stiffness does not hold its centre of gravity's weight, so that it serialises
+/// and breaks any `roll_gradient<=VALUE` constraint; other failures are errors.
+pub fn roll_gradient_index(car: &HalfCar) -> Result<f64, SpectraError> {
+    match car.roll_gradient() {
+        Ok(g) => Ok(g),
+        Err(ModelError::InvalidParameter {
+            name: "vehicle.cg_height_above_roll_axis",
+            ..
+        }) => Ok(f64::MAX),
+        Err(e) => Err(e.into()),
+    }
 }
 
 /// The static load of the inner (right) wheel, N: its share of the sprung mass by the lever

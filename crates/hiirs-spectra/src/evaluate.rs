@@ -56,6 +56,14 @@ pub struct Indices {
     /// satisfies any `pressure_margin >= x` constraint).
     #[serde(default)]
     pub pressure_margin: f64,
+    /// Roll gradient, the steady roll angle per lateral acceleration with the gravity term
+    /// (docs/model.md §11), deg/g: a static solve beside the road's integrals
+    /// ([`crate::cornering::roll_gradient_index`]); the largest finite number (`f64::MAX`) for
+    /// a car whose roll stiffness does not hold its weight. The equivalent model's road
+    /// evaluation ([`Evaluator::evaluate_equivalent`]) leaves it 0: its struts are known only
+    /// at the end, where the study evaluates it.
+    #[serde(default)]
+    pub roll_gradient: f64,
     /// Model evaluations the quadrature spent.
     pub evaluations: usize,
     /// Fixed-point iterations of the equivalent-linear model (docs/model.md §10); 0 for the
@@ -350,12 +358,13 @@ impl Evaluator {
             Suspension::Hiirs(h) => (h.power_gain(), Some(h.system_pressure)),
             _ => (0.0, None),
         };
-        let indices = indices_from_integrals(
+        let mut indices = indices_from_integrals(
             &result.values,
             result.evaluations,
             power_gain,
             system_pressure,
         );
+        indices.roll_gradient = crate::cornering::roll_gradient_index(car)?;
         check_finite(&indices)?;
         Ok(indices)
     }
@@ -393,6 +402,7 @@ pub(crate) fn indices_from_integrals(
         strut_dissipated_power: v[9],
         chamber_pressure_rms,
         pressure_margin,
+        roll_gradient: 0.0,
         evaluations,
         model_iterations: 0,
     }

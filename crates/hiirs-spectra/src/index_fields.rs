@@ -143,6 +143,12 @@ pub const INDEX_FIELDS: &[IndexField] = &[
         "system pressure less three RMS fluctuations of the worst chamber, absolute; the largest f64 for TS and ARB",
         optional
     ),
+    number!(
+        roll_gradient,
+        "deg/g",
+        "steady roll angle per lateral acceleration, with the gravity term (docs/model.md §11); the largest f64 for a car whose roll stiffness does not hold its weight",
+        optional
+    ),
 ];
 
 /// The quantity named `key`; a `const fn`, so a table built on a misspelt key fails to
@@ -196,6 +202,7 @@ mod tests {
             strut_dissipated_power: 13.0,
             chamber_pressure_rms: [14.0, 15.0, 16.0, 17.0],
             pressure_margin: 18.0,
+            roll_gradient: 19.0,
             evaluations: 99,
             model_iterations: 0,
         };
@@ -203,7 +210,7 @@ mod tests {
             .iter()
             .flat_map(|f| (f.values)(&i).to_vec())
             .collect();
-        assert_eq!(read, (1..=18).map(f64::from).collect::<Vec<_>>());
+        assert_eq!(read, (1..=19).map(f64::from).collect::<Vec<_>>());
         let mut written = i;
         for field in INDEX_FIELDS {
             let len = (field.values)(&i).len();

@@ -218,9 +218,10 @@ impl NonlinearSettings {
     }
 }
 
-/// The value of an index in nonlinear indices.
-pub fn sim_value(index: Index, i: &SimIndices) -> f64 {
-    match index {
+/// The value of an index in nonlinear indices; `None` for the roll gradient, which a road's
+/// record does not hold (the nonlinear model reads it from a step steer, docs/model.md §11).
+pub fn sim_value(index: Index, i: &SimIndices) -> Option<f64> {
+    Some(match index {
         Index::RideComfort => i.ride_comfort,
         Index::RoadHolding => i.road_holding,
         Index::HarvestedPower => i.harvested_power,
@@ -232,7 +233,8 @@ pub fn sim_value(index: Index, i: &SimIndices) -> f64 {
             .iter()
             .copied()
             .fold(f64::INFINITY, f64::min),
-    }
+        Index::RollGradient => return None,
+    })
 }
 
 /// The mean of nonlinear indices over roads: every field averaged, except the pressure

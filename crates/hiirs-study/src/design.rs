@@ -137,8 +137,13 @@ pub fn evaluate_on(
 ) -> Result<Indices, StudyError> {
     if kind == SuspensionKind::Hiirs && config.hiirs_model == HiirsModel::Equivalent {
         let circuit = config.simulation.circuit();
-        let e = road.evaluate_equivalent(&config.vehicle, &config.hiirs, &circuit)?;
-        return Ok(e.indices);
+        let (strut, e) = road.equivalent_strut(&config.vehicle, &config.hiirs, &circuit)?;
+        // The roll gradient of the struts at their fixed point (docs/model.md §11).
+        let car = HalfCar::with_equivalent(config.vehicle, config.hiirs, strut)
+            .map_err(hiirs_spectra::SpectraError::from)?;
+        let mut indices = e.indices;
+        indices.roll_gradient = hiirs_spectra::cornering::roll_gradient_index(&car)?;
+        return Ok(indices);
     }
     Ok(road.evaluate(&config.half_car(kind)?)?)
 }

@@ -26,17 +26,21 @@ pub enum Index {
     /// The smallest chamber's system pressure less three RMS pressure fluctuations (the
     /// linear model's guard against cavitation), Pa; maximised (HIIRS only).
     PressureMargin,
+    /// Roll gradient, the steady roll angle per lateral acceleration (docs/model.md §11),
+    /// deg/g; minimised (a static solve beside the road's integrals).
+    RollGradient,
 }
 
 impl Index {
     /// Every index, in the order of the reports.
-    pub const ALL: [Index; 6] = [
+    pub const ALL: [Index; 7] = [
         Index::RideComfort,
         Index::RoadHolding,
         Index::HarvestedPower,
         Index::RollAcceleration,
         Index::BounceAcceleration,
         Index::PressureMargin,
+        Index::RollGradient,
     ];
 
     /// The paper's three objectives J1, J2, J3.
@@ -148,13 +152,14 @@ struct Studied {
 
 /// Each index's [`Studied`], in the order of [`Index::ALL`] (the enum's order).
 #[rustfmt::skip]
-static STUDIED: [Studied; 6] = [
+static STUDIED: [Studied; 7] = [
     studied("ride_comfort", Some("J1"), "ride comfort", MINIMISED, ALL_SUSPENSIONS),
     studied("road_holding", Some("J2"), "road holding", MINIMISED, ALL_SUSPENSIONS),
     studied("harvested_power", Some("J3"), "harvested power", MAXIMISED, HIIRS_ONLY),
     studied("roll_acceleration", None, "roll acceleration", MINIMISED, ALL_SUSPENSIONS),
     studied("bounce_acceleration", None, "bounce acceleration", MINIMISED, ALL_SUSPENSIONS),
     studied("pressure_margin", None, "pressure margin", MAXIMISED, HIIRS_ONLY),
+    studied("roll_gradient", None, "roll gradient", MINIMISED, ALL_SUSPENSIONS),
 ];
 
 const MAXIMISED: bool = true;
@@ -222,6 +227,7 @@ mod tests {
                 "roll acceleration rad/s²",
                 "bounce acceleration m/s²",
                 "pressure margin Pa",
+                "roll gradient deg/g",
             ]
         );
         let symbols: Vec<&str> = Index::ALL.iter().map(|i| i.symbol()).collect();
@@ -233,7 +239,8 @@ mod tests {
                 "J3",
                 "roll_acceleration",
                 "bounce_acceleration",
-                "pressure_margin"
+                "pressure_margin",
+                "roll_gradient"
             ]
         );
     }

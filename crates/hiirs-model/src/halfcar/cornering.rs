@@ -16,10 +16,12 @@ use crate::{ModelError, C64};
 /// by which it is lowered until the reading settles.
 const STATIC_LIMIT_START_HZ: f64 = 1e-2;
 const STATIC_LIMIT_STEP: f64 = 10.0;
-/// Lowest frequency tried, Hz: `jω z(jω)` of the rational impedances here is
-/// `k₀ + O(ω²)`, so a limit that has not settled by then is not a limit.
-const STATIC_LIMIT_FLOOR_HZ: f64 = 1e-7;
-/// Relative change (against the car's spring stiffness) at which the reading has settled.
+/// Lowest frequency tried, Hz: far below the slowest hydraulic time constant of any design
+/// in the paper's ranges (a motor resistance of 1e12 Pa·s/m³ across an accumulator of
+/// 1e-8 m³/Pa, 1e4 s); a limit that has not settled by then is not a limit.
+const STATIC_LIMIT_FLOOR_HZ: f64 = 1e-12;
+/// Change between two extrapolated readings (against the car's spring stiffness) at which
+/// the limit has settled.
 const STATIC_LIMIT_TOLERANCE: f64 = 1e-10;
 
 /// Response of the half-car at one angular frequency to a unit lateral acceleration
@@ -43,25 +45,42 @@ pub struct LateralResponse {
 impl HalfCar {
     /// The struts' static stiffness `[k_b, k_r]`, N/m per strut, met by the in-phase and the
     /// anti-phase strut compressions: `lim_{ω→0} jω z(jω)` of each modal impedance
-    /// (docs/model.md §11). Zero for the TS and ARB dampers; for the HIIRS chain the
-    /// accumulators' gas and the oil seen through the rod volumes; for a modal passive network
-    /// its roll spring. Read at frequencies lowered tenfold from 0.01 Hz until two readings
-    /// agree to 1e-10 of the car's spring stiffness; an error if they never do.
+    /// (docs/model.md §11). Zero for the TS and ARB dampers; for a passive network its roll
+    /// spring (every other branch has a damper or an inerter in series); for the HIIRS chain
+    /// (the accumulators' gas and the oil seen through the rod volumes) and the equivalent
+    /// struts the limit is read at frequencies lowered tenfold from 0.01 Hz: the impedances
+    /// are analytic in `s`, so `Re jω z = k₀ + k₂ ω² + O(ω⁴)` and each pair of readings is
+    /// extrapolated to `ω = 0` (Richardson); the limit is the first extrapolation that agrees
+    /// with the one before to 1e-10 of the car's spring stiffness, an error if none does
+    /// above 1e-12 Hz.
     pub fn static_strut_stiffness(&self) -> Result<[f64; 2], ModelError> {
+        if let Some(p) = &self.passive {
+            return Ok([0.0, p.roll_stiffness]);
+        }
+        if self.chain.is_none() && self.equivalent.is_none() {
+            return Ok([0.0; 2]);
+        }
         let scale = self.vehicle.left.spring_stiffness + self.vehicle.right.spring_stiffness;
+        let ratio = STATIC_LIMIT_STEP * STATIC_LIMIT_STEP;
         let mut f = STATIC_LIMIT_START_HZ;
-        let mut last = self.strut_stiffness_at(2.0 * std::f64::consts::PI * f)?;
+        let mut reading = self.strut_stiffness_at(2.0 * std::f64::consts::PI * f)?;
+        let mut estimate: Option<[f64; 2]> = None;
         while f > STATIC_LIMIT_FLOOR_HZ {
             f /= STATIC_LIMIT_STEP;
             let next = self.strut_stiffness_at(2.0 * std::f64::consts::PI * f)?;
-            let settled = next
-                .iter()
-                .zip(&last)
-                .all(|(a, b)| (a - b).abs() <= STATIC_LIMIT_TOLERANCE * scale);
-            last = next;
-            if settled {
-                return Ok(last);
+            let extrapolated: [f64; 2] =
+                std::array::from_fn(|m| next[m] + (next[m] - reading[m]) / (ratio - 1.0));
+            if let Some(before) = estimate {
+                let settled = extrapolated
+                    .iter()
+                    .zip(&before)
+                    .all(|(a, b)| (a - b).abs() <= STATIC_LIMIT_TOLERANCE * scale);
+                if settled {
+                    return Ok(extrapolated);
+                }
             }
+            reading = next;
+            estimate = Some(extrapolated);
         }
         Err(ModelError::NonFinite {
             what: "static strut stiffness (its low-frequency limit does not settle)",

@@ -180,7 +180,17 @@ fn lateral_response_at_low_frequency_tends_to_the_roll_gradient() {
 /// force `(A1 − A2) P`, so `k = (A1 − A2)(η_v A1 − A2) / (η_v C_up + C_down)`.
 #[test]
 fn hiirs_static_stiffness_is_the_closed_form_of_its_chain() {
-    for h in [HiirsParams::default(), empty_accumulators()] {
+    // The slowest corner of the paper's ranges: a small motor on a small load resistance
+    // (Z_M about 1e12 Pa·s/m³) across accumulators full at a low pressure.
+    let slow = HiirsParams {
+        external_resistance: 0.5,
+        motor_displacement: 5e-6,
+        system_pressure: 1e5,
+        hp_precharge_pressure: 1e5,
+        lp_precharge_pressure: 1e5,
+        ..HiirsParams::default()
+    };
+    for h in [HiirsParams::default(), empty_accumulators(), slow] {
         let car = HalfCar::new(VehicleParams::default(), Suspension::Hiirs(h)).unwrap();
         let [k_b, k_r] = car.static_strut_stiffness().unwrap();
         let (a1, a2, a_p) = (h.piston_area(), h.annulus_area(), h.pipe_area());
