@@ -115,12 +115,28 @@ pub struct EvaluateArgs {
     /// Print JSON: one object per suspension (an array for `all`).
     #[arg(long, conflicts_with = "batch")]
     pub json: bool,
+    /// What the design is judged on: road (the random road's indices) or cornering (the
+    /// roll gradient, the step steer of [cornering] and the sine steer's peak).
+    #[arg(long, default_value = "road", value_parser = PossibleValuesParser::new(["road", "cornering"]).map(|s| if s == "cornering" { EvaluateInput::Cornering } else { EvaluateInput::Road }))]
+    pub input: EvaluateInput,
+    /// With --input cornering: print CSV (a header, one row per suspension).
+    #[arg(long, conflicts_with_all = ["json", "batch"])]
+    pub csv: bool,
     /// CSV of designs, one per row; the header names config keys.
     #[arg(long, value_name = "CSV")]
     pub batch: Option<PathBuf>,
     /// Where to write the batch results (CSV; default standard output).
     #[arg(long, value_name = "CSV", requires = "batch")]
     pub out: Option<PathBuf>,
+}
+
+/// What `hiirs evaluate` judges a design on.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum EvaluateInput {
+    /// The random road's indices (J1, J2, J3 and the others).
+    Road,
+    /// The roll gradient, the step steer and the sine steer (docs/model.md §11).
+    Cornering,
 }
 
 /// `hiirs response`.

@@ -3,10 +3,11 @@
 use std::path::Path;
 
 use hiirs_config::Config;
+use hiirs_report::cornering::{cornering_csv, cornering_table, CorneringJson};
 use hiirs_report::indices::{batch_csv_header, batch_csv_rows, indices_table, IndicesJson};
-use hiirs_study::{design, Progress, StudyError, SuspensionKind};
+use hiirs_study::{cornering, design, Progress, StudyError, SuspensionKind};
 
-use crate::cli::{EvaluateArgs, GlobalArgs};
+use crate::cli::{EvaluateArgs, EvaluateInput, GlobalArgs};
 use crate::csv_in::{DesignRows, Row};
 use crate::progress::Bar;
 use crate::stdout::{note, print, print_bytes, print_json, Outcome};
@@ -15,6 +16,17 @@ use crate::stdout::{note, print, print_bytes, print_json, Outcome};
 pub fn run(global: &GlobalArgs, args: &EvaluateArgs) -> Outcome {
     let config = super::load_config(global)?;
     let kinds = &args.suspension.0;
+    if args.input == EvaluateInput::Cornering {
+        return run_cornering(&config, kinds, args);
+    }
+    if args.csv {
+        return Err(StudyError::Input(
+            "--csv prints the cornering figures: give it with --input cornering (a batch \
+             writes CSV already)"
+                .into(),
+        )
+        .into());
+    }
     if let Some(batch) = &args.batch {
         return run_batch(&config, kinds, batch, args.out.as_deref(), global.quiet);
     }
@@ -29,6 +41,37 @@ pub fn run(global: &GlobalArgs, args: &EvaluateArgs) -> Outcome {
     let objects: Vec<IndicesJson> = results
         .iter()
         .map(|(k, i)| IndicesJson::new(*k, i, &config))
+        .collect();
+    match objects.as_slice() {
+        [one] => print_json(one),
+        many => print_json(&many),
+    }
+}
+
+/// `--input cornering`: the cornering figures of each suspension (docs/model.md §11) as a
+/// table, JSON or CSV.
+fn run_cornering(config: &Config, kinds: &[SuspensionKind], args: &EvaluateArgs) -> Outcome {
+    if args.batch.is_some() {
+        return Err(StudyError::Input(
+            "--input cornering evaluates the one design of the config; --batch evaluates the \
+             road indices of many"
+                .into(),
+        )
+        .into());
+    }
+    let mut results = Vec::new();
+    for &kind in kinds {
+        results.push((kind, cornering::evaluate_cornering(config, kind)?));
+    }
+    if args.csv {
+        return print_bytes(&cornering_csv(&results)?);
+    }
+    if !args.json {
+        return print(&cornering_table(&results));
+    }
+    let objects: Vec<CorneringJson> = results
+        .iter()
+        .map(|(k, c)| CorneringJson::new(*k, *c, config))
         .collect();
     match objects.as_slice() {
         [one] => print_json(one),

@@ -5,6 +5,7 @@
 mod calibrate;
 mod checks;
 mod evaluate;
+mod evaluate_cornering;
 mod files;
 mod fmu;
 mod helpers;
