@@ -333,6 +333,56 @@ fn response<'py>(
     Ok(dict)
 }
 
+/// The cornering of one design (docs/model.md §11): its figures, the step steer's history
+/// (deg, deg/s, N) and the sine steer's curve.
+#[pyfunction]
+#[pyo3(signature = (suspension_name, config=None, extra=None))]
+fn cornering<'py>(
+    py: Python<'py>,
+    suspension_name: &str,
+    config: Option<&Bound<'py, PyAny>>,
+    extra: Option<&Bound<'py, PyDict>>,
+) -> PyResult<Bound<'py, PyDict>> {
+    let base = config_from(config, extra)?;
+    let kind = suspension(suspension_name)?;
+    let record = run_short(py, |_| {
+        hiirs_study::cornering::cornering_record(&base, kind)
+    })?;
+    let dict = PyDict::new(py);
+    let (c, step) = (&record.indices, &record.indices.step);
+    let figures = [
+        ("roll_gradient", c.roll_gradient),
+        ("steady_roll", step.steady_roll),
+        ("peak_roll", step.peak_roll),
+        ("overshoot", step.overshoot),
+        ("settling_time", step.settling_time),
+        ("peak_roll_rate", step.peak_roll_rate),
+        ("peak_load_transfer", step.peak_load_transfer),
+        ("load_transfer_ratio", step.load_transfer_ratio),
+        ("sine_peak_gain", c.sine_peak_gain),
+        ("sine_peak_frequency", c.sine_peak_frequency),
+    ];
+    for (name, value) in figures {
+        dict.set_item(name, value)?;
+    }
+    let h = &record.step.history;
+    let degrees = |x: &[f64]| x.iter().map(|v| v.to_degrees()).collect::<Vec<f64>>();
+    let time: Vec<f64> = (0..h.roll.len()).map(|k| k as f64 * h.interval).collect();
+    let series = [
+        ("time", time),
+        ("roll", degrees(&h.roll)),
+        ("roll_rate", degrees(&h.roll_rate)),
+        ("load_transfer", h.load_transfer.clone()),
+        ("sine_frequency", record.sine.frequency.clone()),
+        ("sine_gain", record.sine.gain.clone()),
+        ("sine_phase", record.sine.phase.clone()),
+    ];
+    for (name, values) in series {
+        dict.set_item(name, numpy::PyArray1::from_vec(py, values))?;
+    }
+    Ok(dict)
+}
+
 /// One nonlinear simulation: time histories and indices.
 #[pyfunction]
 #[pyo3(signature = (suspension_name, input_kind, duration, seed, frequency, amplitude, height, length, tracks, weighting, config=None, extra=None))]
@@ -741,6 +791,7 @@ fn _hiirs(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(_engine_seconds_per_design, m)?)?;
     m.add_function(wrap_pyfunction!(simulate_columns, m)?)?;
     m.add_function(wrap_pyfunction!(response, m)?)?;
+    m.add_function(wrap_pyfunction!(cornering, m)?)?;
     m.add_function(wrap_pyfunction!(simulate, m)?)?;
     m.add_function(wrap_pyfunction!(sensitivity, m)?)?;
     m.add_function(wrap_pyfunction!(optimize, m)?)?;

@@ -11,6 +11,7 @@ FIELDS = [
     "harvested_power_separate", "bounce_acceleration", "roll_acceleration",
     "bounce_acceleration_unweighted", "roll_acceleration_unweighted", "motor_flow_rms",
     "motor_flow_correlation", "strut_dissipated_power", "chamber_pressure_rms", "pressure_margin",
+    "roll_gradient",
 ]
 
 

@@ -6,6 +6,7 @@ suspension "hiirs") as Python functions on dicts and numpy arrays:
 
 * :func:`evaluate` — the linear (frequency-domain) indices of one design or of many
   (a dict of 1-D arrays or a pandas DataFrame), on all cores;
+* :func:`cornering` — the roll gradient, the step steer and the sine steer of one design;
 * :func:`response` — PSDs and frequency responses; :func:`simulate` — one nonlinear
   time-domain run; :func:`simulate_designs` — nonlinear indices of many designs averaged
   over seeded roads;
@@ -44,6 +45,7 @@ __all__ = [
     "default_config",
     "evaluate",
     "response",
+    "cornering",
     "simulate",
     "simulate_designs",
     "sensitivity",
@@ -225,6 +227,29 @@ def response(
     """
     extra = _with_model(model, _scalar_design(design))
     return _hiirs.response(suspension, int(points), config, extra)
+
+
+def cornering(
+    design: Optional[Mapping] = None,
+    suspension: str = "hiirs",
+    config: Config = None,
+    model: Optional[str] = None,
+) -> Dict[str, Any]:
+    """The cornering of one design (as ``hiirs evaluate --input cornering``): the roll plane
+    under a lateral acceleration on a flat road (docs/model.md §11).
+
+    Returns the figures of ``hiirs evaluate --input cornering --json`` as floats:
+    ``roll_gradient`` (deg/g), the step steer's ``steady_roll``, ``peak_roll`` (deg),
+    ``overshoot`` (–), ``settling_time`` (s), ``peak_roll_rate`` (deg/s),
+    ``peak_load_transfer`` (N), ``load_transfer_ratio`` (–), and the sine steer's
+    ``sine_peak_gain`` (deg/g) at ``sine_peak_frequency`` (Hz); and as numpy arrays the step
+    steer's history ``time`` (s), ``roll`` (deg), ``roll_rate`` (deg/s), ``load_transfer``
+    (N) and the sine steer's ``sine_frequency`` (Hz), ``sine_gain`` (deg/g), ``sine_phase``
+    (deg). The step is the config's ``cornering.*`` keys. ``model`` is the HIIRS's model,
+    "linear" or "equivalent" (``hiirs.model``; None keeps the config's).
+    """
+    extra = _with_model(model, _scalar_design(design))
+    return _hiirs.cornering(suspension, config, extra)
 
 
 def _scalar_design(design: Optional[Mapping]) -> Dict[str, Any]:

@@ -51,6 +51,11 @@ def response(
     config: ConfigArg = None,
     extra: Optional[Mapping[str, Any]] = None,
 ) -> Dict[str, Any]: ...
+def cornering(
+    suspension_name: str,
+    config: ConfigArg = None,
+    extra: Optional[Mapping[str, Any]] = None,
+) -> Dict[str, Any]: ...
 def simulate(
     suspension_name: str,
     input_kind: str,
