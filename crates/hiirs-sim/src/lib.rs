@@ -24,6 +24,7 @@
 // Always built: the `[simulation]` parameters, the fluid law and the error type, which
 // hiirs-config needs. The model, the integrator and what runs it need the `integrator`
 // feature (diffsol), on by default and enabled by every crate that simulates.
+pub mod control;
 pub mod error;
 pub mod fluid;
 pub mod params;
@@ -45,6 +46,9 @@ pub mod simulate;
 
 #[cfg(feature = "integrator")]
 pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
+pub use control::ControlParams;
+#[cfg(feature = "integrator")]
+pub use control::{simulate_controlled, Controller};
 pub use error::SimError;
 pub use fluid::{Fluid, FluidParams};
 #[cfg(feature = "integrator")]

@@ -32,6 +32,7 @@ use crate::{NonlinearParams, SimError};
 use hydraulics::Hydraulics;
 
 mod hydraulics;
+mod load;
 
 /// Number of mechanical states.
 pub const MECHANICAL_STATES: usize = 8;

@@ -110,12 +110,17 @@ pub(super) struct Hydraulics {
     pub(super) lp: Accumulator,
     inertia: f64,
     kt: f64,
-    load: f64,
+    /// Each circuit's generator load `R`, Ω (`f64::INFINITY`: the open circuit), as set by
+    /// [`Hydraulics::set_load`] (`crate::control`); `hiirs.external_resistance` unless set.
+    load: [f64; 2],
+    emf: f64,
+    internal_resistance: f64,
     /// Products and quotients of the parameters the circuit's equations use, precomputed:
     /// `q_m/(2π η_v)` (motor flow per rotor speed), `k_e/(R + R_in)` (current per speed),
-    /// `η_m q_m/(2π)` (shaft torque per pressure difference), `1/J`.
+    /// `η_m q_m/(2π)` (shaft torque per pressure difference), `1/J`; the current per speed
+    /// of each circuit.
     flow_per_speed: f64,
-    current_per_speed: f64,
+    current_per_speed: [f64; 2],
     torque_per_pressure: f64,
     inv_inertia: f64,
     pub(super) circuits: usize,
@@ -188,13 +193,25 @@ impl Hydraulics {
             lp: acc(h.lp_precharge_pressure, h.lp_precharge_volume),
             inertia: h.rotor_inertia,
             kt: h.torque_constant,
-            load: h.external_resistance,
+            load: [h.external_resistance; 2],
+            emf: h.emf_constant,
+            internal_resistance: h.internal_resistance,
             flow_per_speed: h.motor_displacement / (2.0 * PI * h.volumetric_efficiency),
-            current_per_speed: h.emf_constant / (h.external_resistance + h.internal_resistance),
+            current_per_speed: [h.emf_constant / (h.external_resistance + h.internal_resistance);
+                2],
             torque_per_pressure: h.mechanical_efficiency * h.motor_displacement / (2.0 * PI),
             inv_inertia: 1.0 / h.rotor_inertia,
             circuits,
         })
+    }
+
+    /// Sets circuit `c`'s generator load to `resistance` Ω, in `[0, ∞]` (0: the short
+    /// circuit, `I = k_e ω/R_in`; `f64::INFINITY`: the open circuit, no current): the current
+    /// per speed `k_e/(R + R_in)` as [`Hydraulics::new`] computes it from
+    /// `hiirs.external_resistance`, so that setting that value changes nothing.
+    pub(super) fn set_load(&mut self, c: usize, resistance: f64) {
+        self.load[c] = resistance;
+        self.current_per_speed[c] = self.emf / (resistance + self.internal_resistance);
     }
 
     /// Gas energy relative to the static state, `pV/(γ−1) + P V` (up to a constant).
@@ -351,7 +368,7 @@ impl Hydraulics {
             dy[GAS_HP] = -q_ah;
             dy[GAS_LP] = -q_al;
             let dp = pm[0] - pm[1];
-            let current = h.current_per_speed * omega;
+            let current = h.current_per_speed[c] * omega;
             let shaft = h.torque_per_pressure * dp;
             dy[OMEGA] = (shaft - h.kt * current) * h.inv_inertia;
             if detail == Detail::All && c == 0 {
@@ -361,7 +378,13 @@ impl Hydraulics {
                 a.current = current;
             }
             if detail >= Detail::Powers {
-                let harvested = current * current * h.load;
+                // No current, nothing harvested (also in the open circuit, where `R` is
+                // infinite).
+                let harvested = if current == 0.0 {
+                    0.0
+                } else {
+                    current * current * h.load[c]
+                };
                 a.harvested_power += harvested;
                 a.dissipated_power += q_ah * (pm[0] + h.system_pressure - pg_h)
                     + q_al * (pm[1] + h.system_pressure - pg_l)

@@ -1,0 +1,229 @@
+//! Tests of the generator's load as a control input (`hiirs_sim::control`).
+
+use hiirs_model::{HiirsParams, Suspension, VehicleParams};
+use hiirs_sim::control::groundhook::Groundhook;
+use hiirs_sim::control::skyhook::Skyhook;
+use hiirs_sim::control::{controller, ControlParams, Controller, Generator, Measurement};
+use hiirs_sim::{simulate, simulate_controlled, InputSpec, Scenario};
+
+fn road(duration: f64, shared: bool) -> Scenario {
+    let mut s = Scenario::new(
+        VehicleParams::default(),
+        Suspension::Hiirs(HiirsParams::default()),
+        InputSpec::Road,
+    );
+    s.duration = duration;
+    s.nonlinear.warmup = 0.5;
+    s.seed = 7;
+    if !shared {
+        s.nonlinear.shared_motor = 0.0;
+    }
+    s
+}
+
+/// The constant controller is today's HIIRS: the same records, indices, energy balance and
+/// integrator work as `simulate`, to the last bit, with the shared motor and with one per
+/// side.
+#[test]
+fn the_constant_load_reproduces_simulate_bit_for_bit() {
+    for shared in [true, false] {
+        let s = road(2.0, shared);
+        let reference = simulate(&s, None).unwrap();
+        let mut c = controller("constant", &ControlParams::default()).unwrap();
+        let r = simulate_controlled(&s, &ControlParams::default(), c.as_mut(), None).unwrap();
+        assert_eq!(r.simulation, reference);
+        assert_eq!(r.control.updates, 0);
+        assert_eq!(r.control.load_range, [10.0, 10.0]);
+        assert_eq!(r.control.short_circuit_share, 0.0);
+        assert_eq!(r.control.open_circuit_share, 0.0);
+        let net = 0.9 * reference.indices.harvested_power - 2.0;
+        assert_eq!(r.control.net_power, net);
+        assert_eq!(r.control.self_powered, net >= 0.0);
+    }
+}
+
+/// The load per strut damping wished: the model `c = c_s R_in/(R + R_in)` inverted, the short
+/// circuit at and above `c_s`, the open circuit at and below 0; `c_s` by hand at the
+/// defaults: A1 = π 0.05²/4, `A1² (2π)² 0.9·0.71·0.71 / (0.9 (2e-5)² 0.28)`.
+#[test]
+fn the_generator_model_inverts_and_clips() {
+    let g = Generator::of(&HiirsParams::default(), 1);
+    let a1 = std::f64::consts::PI * 0.05 * 0.05 / 4.0;
+    let c_s = a1 * a1 * 4.0 * std::f64::consts::PI.powi(2) * 0.71 * 0.71 / (4e-10 * 0.28);
+    assert!((g.short_circuit_damping / c_s - 1.0).abs() < 1e-12);
+    assert_eq!(g.resistance_for(0.0), f64::INFINITY);
+    assert_eq!(g.resistance_for(-5.0), f64::INFINITY);
+    assert_eq!(g.resistance_for(c_s * 2.0), 0.0);
+    let c = 2000.0;
+    let r = g.resistance_for(c);
+    assert!((c_s * 0.28 / (r + 0.28) / c - 1.0).abs() < 1e-12);
+}
+
+/// The damping the controller's model gives at load `r`, N·s/m.
+fn damping_of(g: &Generator, r: f64) -> f64 {
+    g.short_circuit_damping * g.internal_resistance / (r + g.internal_resistance)
+}
+
+/// Skyhook's force law on a prescribed motion, `v_b = 0.1 sin ωt`, `v_w = 0.3 sin(ωt + 1)`
+/// at each strut (one motor per side): wherever the skyhook force `−c_sky v_b` dissipates
+/// (`v_b v_c < 0`) the strut force `c(R) v_c` the load gives is exactly it, unless that asks
+/// more than the short circuit (then the short circuit); elsewhere the open circuit. A
+/// point checked by hand: `v_b = 0.1`, `v_c = −0.2` asks `c = 3000 · 0.1/0.2 = 1500 N·s/m`.
+#[test]
+fn skyhook_gives_the_sky_force_where_it_can() {
+    let g = Generator::of(&HiirsParams::default(), 2);
+    assert_eq!(Skyhook::wished_damping(3000.0, 0.1, -0.2), 1500.0);
+    assert_eq!(Skyhook::wished_damping(3000.0, 0.1, 0.2), 0.0);
+    let c_sky = 3000.0;
+    let mut sky = Skyhook::continuous(c_sky);
+    let (mut inside, mut open) = (0, 0);
+    for k in 0..1000 {
+        let t = k as f64 * 1e-3;
+        let w = 2.0 * std::f64::consts::PI * 1.5;
+        let v_b = 0.1 * (w * t).sin();
+        let v_w = 0.3 * (w * t + 1.0).sin();
+        let v_c = v_w - v_b;
+        let m = Measurement {
+            time: t,
+            body_velocity: [v_b, -v_b],
+            wheel_velocity: [v_w, -v_w],
+            strut_velocity: [v_c, -v_c],
+            ..Measurement::default()
+        };
+        let loads = sky.command(&m, &g);
+        for (j, &r) in loads.iter().enumerate() {
+            assert!((0.0..=f64::INFINITY).contains(&r));
+            let (vb, vc) = (m.body_velocity[j], m.strut_velocity[j]);
+            let force = damping_of(&g, r) * vc;
+            if vb * vc < 0.0 {
+                inside += 1;
+                let wished = -c_sky * vb;
+                if wished.abs() < g.short_circuit_damping * vc.abs() {
+                    assert!(
+                        (force - wished).abs() <= 1e-9 * wished.abs(),
+                        "{force} {wished}"
+                    );
+                } else {
+                    assert_eq!(r, 0.0);
+                }
+            } else {
+                open += 1;
+                assert_eq!(r, f64::INFINITY);
+            }
+        }
+    }
+    assert!(inside > 200 && open > 200, "{inside} {open}");
+    // The shared motor takes the mean wish of the two struts.
+    let shared = Generator::of(&HiirsParams::default(), 1);
+    let m = Measurement {
+        body_velocity: [0.1, 0.1],
+        strut_velocity: [-0.2, 0.2],
+        ..Measurement::default()
+    };
+    let loads = Skyhook::continuous(c_sky).command(&m, &shared);
+    assert!((damping_of(&shared, loads[0]) / 750.0 - 1.0).abs() < 1e-12);
+}
+
+/// Groundhook by hand: `v_w = 0.2`, `v_c = 0.4` asks `c = 1500 · 0.2/0.4 = 750 N·s/m`; with
+/// `v_c` of the other sign the open circuit.
+#[test]
+fn groundhook_force_law_by_hand() {
+    assert_eq!(Groundhook::wished_damping(1500.0, 0.2, 0.4), 750.0);
+    assert_eq!(Groundhook::wished_damping(1500.0, 0.2, -0.4), 0.0);
+    let g = Generator::of(&HiirsParams::default(), 2);
+    let m = Measurement {
+        wheel_velocity: [0.2, 0.2],
+        strut_velocity: [0.4, -0.4],
+        ..Measurement::default()
+    };
+    let loads = Groundhook::new(1500.0).command(&m, &g);
+    assert!((damping_of(&g, loads[0]) / 750.0 - 1.0).abs() < 1e-12);
+    assert_eq!(loads[1], f64::INFINITY);
+}
+
+/// Under switching controllers on the road (with the shared motor and one per side, with
+/// sensor noise): the loads stay within `[0, ∞]`, the open circuit is used (the on–off law
+/// uses nothing else but the short circuit, where nothing is harvested), there is one update
+/// per control period, and the energy balance closes as tightly as the passive run's
+/// (`tests/sim.rs`, 0.1 %): each period's integration starts from the last one's state, the
+/// load constant over every step.
+#[test]
+fn switching_loads_stay_in_limits_and_keep_the_energy_balance() {
+    let mut params = ControlParams {
+        velocity_noise: 0.002,
+        ..ControlParams::default()
+    };
+    for (name, shared) in [
+        ("skyhook-on-off", true),
+        ("skyhook", false),
+        ("groundhook", true),
+    ] {
+        let s = road(2.0, shared);
+        params.sensor_delay = if shared { 1e-3 } else { 0.0 };
+        let mut c = controller(name, &params).unwrap();
+        let r = simulate_controlled(&s, &params, c.as_mut(), None).unwrap();
+        let e = r.simulation.energy;
+        let k = &r.control;
+        println!(
+            "{name} shared={shared}: {k:?}\n{e:?}\n{:?}",
+            r.simulation.stats
+        );
+        let periods = ((r.simulation.duration + r.simulation.warmup) * params.rate).round();
+        assert_eq!(k.updates as f64, periods);
+        assert!(k.load_range[0] >= 0.0 && k.load_range[1] <= f64::INFINITY);
+        assert!(k.open_circuit_share > 0.0 && k.open_circuit_share < 1.0);
+        if name == "skyhook-on-off" {
+            // Only the two limits, and neither harvests anything.
+            assert!((k.short_circuit_share + k.open_circuit_share - 1.0).abs() < 1e-9);
+            assert!(k.short_circuit_share > 0.0);
+            assert_eq!(e.harvested, 0.0);
+            assert!(!k.self_powered);
+        } else {
+            assert!(e.harvested > 0.0);
+        }
+        assert!(e.input > 0.0);
+        assert!(e.relative_residual.abs() < 1e-3, "{e:?}");
+        assert_eq!(r.simulation.record.time.len(), 1024);
+    }
+}
+
+/// The noise is seeded: the same run twice is the same to the last bit, and the noise
+/// changes it.
+#[test]
+fn sensor_noise_is_seeded() {
+    let s = road(2.0, true);
+    let run = |noise: f64| {
+        let p = ControlParams {
+            velocity_noise: noise,
+            ..ControlParams::default()
+        };
+        let mut c = controller("skyhook", &p).unwrap();
+        simulate_controlled(&s, &p, c.as_mut(), None).unwrap()
+    };
+    let (a, b) = (run(0.01), run(0.01));
+    assert_eq!(a, b);
+    assert_ne!(a.simulation.indices, run(0.0).simulation.indices);
+}
+
+/// An unknown controller and a bad control parameter are errors naming them; the controlled
+/// load needs the HIIRS.
+#[test]
+fn bad_control_input_is_named() {
+    let e = controller("skyhock", &ControlParams::default())
+        .err()
+        .unwrap();
+    assert!(e.to_string().contains("controller"), "{e}");
+    let p = ControlParams {
+        converter_efficiency: 1.5,
+        ..ControlParams::default()
+    };
+    let e = p.validate().unwrap_err().to_string();
+    assert!(e.contains("control.converter_efficiency"), "{e}");
+    let mut s = road(2.0, true);
+    s.suspension = Suspension::Traditional(Default::default());
+    let mut c = controller("skyhook", &ControlParams::default()).unwrap();
+    let e = simulate_controlled(&s, &ControlParams::default(), c.as_mut(), None)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("HIIRS"), "{e}");
+}
