@@ -39,6 +39,8 @@ pub struct Config {
     pub tolerance: f64,
     /// The nonlinear time-domain model and its integration (`[simulation]`).
     pub simulation: hiirs_sim::NonlinearParams,
+    /// The controlled generator load of the nonlinear model (`[control]`).
+    pub control: hiirs_sim::ControlParams,
     /// The frequency-domain model of the HIIRS (`hiirs.model`).
     pub hiirs_model: HiirsModel,
     /// The cornering manoeuvre (`[cornering]`, docs/model.md §11).
@@ -57,6 +59,7 @@ impl Default for Config {
             hiirs: HiirsParams::default(),
             tolerance: DEFAULT_TOLERANCE,
             simulation: hiirs_sim::NonlinearParams::default(),
+            control: hiirs_sim::ControlParams::default(),
             hiirs_model: HiirsModel::Linear,
             cornering: CorneringParams::default(),
         }
@@ -321,7 +324,10 @@ impl Config {
             name,
             value,
             expected,
-        }) = self.simulation.validate()
+        }) = self
+            .simulation
+            .validate()
+            .and_then(|()| self.control.validate())
         {
             return Err(ConfigError::InvalidValue {
                 key: name.into(),

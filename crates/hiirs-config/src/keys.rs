@@ -422,6 +422,60 @@ pub fn keys() -> &'static [KeySpec] {
                 simulation.air_polytropic_index
             ),
             key!(
+                "control.rate",
+                "Hz",
+                "rate at which a controller sets the generator's load, held between updates (issue 26: 1000)",
+                control.rate
+            ),
+            key!(
+                "control.converter_efficiency",
+                "–",
+                "efficiency of the converter from the generator's terminals to storage (assumed: 0.85–0.95 for DC–DC converters)",
+                control.converter_efficiency
+            ),
+            key!(
+                "control.controller_power",
+                "W",
+                "the controller's own consumption (sensors, electronics), subtracted from the stored power (assumed)",
+                control.controller_power
+            ),
+            key!(
+                "control.sensor_delay",
+                "s",
+                "delay of the controller's measurements, rounded to whole control periods (assumed)",
+                control.sensor_delay
+            ),
+            key!(
+                "control.velocity_noise",
+                "m/s",
+                "standard deviation of the white noise on each measured velocity (seeded from the road's seed)",
+                control.velocity_noise
+            ),
+            key!(
+                "control.acceleration_noise",
+                "m/s²",
+                "standard deviation of the white noise on each measured acceleration",
+                control.acceleration_noise
+            ),
+            key!(
+                "control.skyhook_damping",
+                "N·s/m",
+                "skyhook gain c_sky: the force −c_sky v_b asked on the body at each strut (assumed)",
+                control.skyhook_damping
+            ),
+            key!(
+                "control.groundhook_damping",
+                "N·s/m",
+                "groundhook gain c_gnd: the force −c_gnd v_w asked on each wheel (assumed)",
+                control.groundhook_damping
+            ),
+            key!(
+                "control.on_resistance",
+                "Ω",
+                "generator load of the on–off skyhook when on (0: the short circuit)",
+                control.on_resistance
+            ),
+            key!(
                 "cornering.lateral_acceleration",
                 "m/s²",
                 "steady lateral acceleration of the step steer (ISO 7401: 4)",

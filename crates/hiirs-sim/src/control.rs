@@ -100,6 +100,7 @@ impl Generator {
 }
 
 /// A law of the generator's load.
+#[cfg(feature = "integrator")]
 pub trait Controller {
     /// The controller's name (one of [`CONTROLLERS`]).
     fn name(&self) -> &'static str;
@@ -117,6 +118,7 @@ pub trait Controller {
 
 /// The controller called `name` with the gains of `params`; an unknown name is an error
 /// naming it.
+#[cfg(feature = "integrator")]
 pub fn controller(name: &str, params: &ControlParams) -> Result<Box<dyn Controller>, SimError> {
     Ok(match name {
         "constant" => Box::new(constant::Constant),

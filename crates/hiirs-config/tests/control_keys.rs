@@ -1,0 +1,53 @@
+//! The `[control]` keys of the controlled generator load: defaults, parsing, and bad values
+//! as one-line errors naming the key.
+
+use hiirs_config::Config;
+
+#[test]
+fn control_keys_parse_from_toml_and_set() {
+    let c = Config::default();
+    assert_eq!(c.control, hiirs_sim::ControlParams::default());
+    let t = Config::from_toml_str(
+        "[control]\nrate = 500\nskyhook_damping = 4000\nconverter_efficiency = 0.8\n",
+        "c.toml",
+    )
+    .unwrap();
+    assert_eq!(t.control.rate, 500.0);
+    assert_eq!(t.control.skyhook_damping, 4000.0);
+    assert_eq!(t.control.converter_efficiency, 0.8);
+    let mut s = Config::default();
+    s.apply_override("control.groundhook_damping=900").unwrap();
+    assert_eq!(s.control.groundhook_damping, 900.0);
+}
+
+#[test]
+fn bad_control_keys_are_one_line_errors_naming_the_key() {
+    let cases = [
+        ("control.rate=0", "control.rate"),
+        ("control.rate=1e9", "control.rate"),
+        (
+            "control.converter_efficiency=1.2",
+            "control.converter_efficiency",
+        ),
+        (
+            "control.converter_efficiency=0",
+            "control.converter_efficiency",
+        ),
+        ("control.controller_power=-1", "control.controller_power"),
+        ("control.sensor_delay=nan", "control.sensor_delay"),
+        ("control.velocity_noise=-0.1", "control.velocity_noise"),
+        ("control.skyhook_damping=inf", "control.skyhook_damping"),
+        ("control.on_resistance=-2", "control.on_resistance"),
+        ("control.skyhok_damping=1", "control.skyhook_damping"),
+    ];
+    for (assignment, key) in cases {
+        let mut c = Config::default();
+        let e = c.apply_override(assignment).unwrap_err().to_string();
+        assert!(e.contains(key), "{assignment}: {e}");
+        assert!(!e.contains('\n'), "{e}");
+    }
+    let e = Config::from_toml_str("[control]\nrate = -5\n", "c.toml")
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains("control.rate") && !e.contains('\n'), "{e}");
+}
