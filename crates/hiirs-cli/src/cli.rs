@@ -65,6 +65,10 @@ pub enum Command {
     /// Nonlinear time-domain simulation (check valves, accumulators, shared motor) on a
     /// random road or a deterministic input; `--compare` against the linear indices.
     Simulate(SimulateArgs),
+    /// The HIIRS with its generator's load set by a controller (constant, skyhook,
+    /// skyhook-on-off, groundhook) in the nonlinear model: J1, J2, J3, the net electrical
+    /// power and whether the controller powers itself; gains by --set control.*.
+    Control(ControlArgs),
     /// Run the paper's whole study and write a self-contained HTML/Markdown report.
     Reproduce(ReproduceArgs),
     /// Fit the model's unmeasured parameters to measured indices; flag what the targets cannot determine.
@@ -317,6 +321,26 @@ pub struct SimulateArgs {
     /// Number of seeds for --compare.
     #[arg(long, default_value_t = 8, value_parser = clap::value_parser!(u32).range(2..=1000))]
     pub seeds: u32,
+}
+
+/// `hiirs control`.
+#[derive(Debug, Args)]
+pub struct ControlArgs {
+    /// The controller of the generator's load.
+    #[arg(long, default_value = "constant", value_parser = PossibleValuesParser::new(hiirs_sim::control::CONTROLLERS))]
+    pub controller: String,
+    /// Input: road (seeded random two-track road), sine, step or bump.
+    #[arg(long, default_value = "road", value_parser = choice::<InputKind>(&["road", "sine", "step", "bump"]))]
+    pub input: InputKind,
+    /// Analysed duration, s (default: simulation.duration for the road, 5 s otherwise).
+    #[arg(long, value_name = "S")]
+    pub duration: Option<f64>,
+    /// Seed of the road synthesis (and of the sensors' noise).
+    #[arg(long, default_value_t = DEFAULT_SEED)]
+    pub seed: u64,
+    /// Print JSON instead of a table.
+    #[arg(long)]
+    pub json: bool,
 }
 
 /// `hiirs reproduce`.

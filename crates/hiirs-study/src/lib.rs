@@ -17,6 +17,7 @@ pub mod batch;
 pub mod budget;
 pub mod calibrate;
 pub mod constraint;
+pub mod control;
 pub mod design;
 pub mod error;
 pub mod front;

@@ -3,6 +3,7 @@
 pub mod bound;
 pub mod calibrate;
 pub mod config;
+pub mod control;
 pub mod evaluate;
 pub mod fmu;
 pub mod optimize;
@@ -34,6 +35,7 @@ pub fn dispatch(cli: &Cli) -> Outcome {
         Command::Optimize(args) => optimize::run(g, args),
         Command::Pareto(args) => pareto::run(g, args),
         Command::Simulate(args) => simulate::run(g, args),
+        Command::Control(args) => control::run(g, args),
         Command::Reproduce(args) => reproduce::run(g, args),
         Command::Calibrate(args) => calibrate::run(g, args),
         Command::Serve(args) => serve::run(g, args),

@@ -4,6 +4,7 @@
 
 mod calibrate;
 mod checks;
+mod control;
 mod evaluate;
 mod files;
 mod fmu;

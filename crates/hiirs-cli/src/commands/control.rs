@@ -1,0 +1,61 @@
+//! `hiirs control`: the HIIRS with its generator's load set by a controller.
+
+use hiirs_study::simulate::SimulationRequest;
+
+use crate::cli::{ControlArgs, GlobalArgs};
+use crate::progress::Bar;
+use crate::stdout::{print, print_json, Outcome};
+
+/// Runs the command.
+pub fn run(global: &GlobalArgs, args: &ControlArgs) -> Outcome {
+    let config = super::load_config(global)?;
+    let request = SimulationRequest {
+        input: args.input,
+        duration: args.duration,
+        seed: args.seed,
+        ..SimulationRequest::default()
+    };
+    let (result, scenario) = {
+        let bar = Bar::new(global.quiet);
+        hiirs_study::control::run(&config, &args.controller, &request, &bar)?
+    };
+    if args.json {
+        let summary = hiirs_study::control::ControlRunSummary::new(&result, &scenario, &config);
+        return print_json(&summary);
+    }
+    let k = &result.control;
+    let load = |r: f64| {
+        if r == f64::INFINITY {
+            "open circuit".to_string()
+        } else {
+            format!("{r:.3} Ω")
+        }
+    };
+    let mut text = hiirs_report::simulate::summary_text(&result.simulation);
+    text.push_str(&format!(
+        "\ncontroller {} at {} Hz ({} load updates)\n\
+         stored power (converter {:.0} %)  {:.2} W\n\
+         controller consumption        {:.2} W\n\
+         net electrical power          {:.2} W ({})\n\
+         time at the short circuit     {:.1} %\n\
+         time at the open circuit      {:.1} %\n\
+         load commanded                {} to {}\n",
+        k.controller,
+        k.rate,
+        k.updates,
+        100.0 * config.control.converter_efficiency,
+        k.stored_power,
+        k.controller_power,
+        k.net_power,
+        if k.self_powered {
+            "self-powered"
+        } else {
+            "not self-powered"
+        },
+        100.0 * k.short_circuit_share,
+        100.0 * k.open_circuit_share,
+        load(k.load_range[0]),
+        load(k.load_range[1]),
+    ));
+    print(&text)
+}
