@@ -25,6 +25,7 @@ fn bad_control_keys_are_one_line_errors_naming_the_key() {
     let cases = [
         ("control.rate=0", "control.rate"),
         ("control.rate=1e9", "control.rate"),
+        ("control.rate=2e4", "control.rate"),
         (
             "control.converter_efficiency=1.2",
             "control.converter_efficiency",

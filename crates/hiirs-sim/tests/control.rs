@@ -227,3 +227,27 @@ fn bad_control_input_is_named() {
         .to_string();
     assert!(e.contains("HIIRS"), "{e}");
 }
+
+/// The sensors lag by the delay in whole control periods (2.4 ms at 1 kHz: 2 periods),
+/// giving the first sample until there is an older one; without noise they pass the signals
+/// unchanged.
+#[test]
+fn sensors_lag_by_whole_control_periods() {
+    let p = ControlParams {
+        sensor_delay: 2.4e-3,
+        ..ControlParams::default()
+    };
+    assert_eq!(p.delay_periods(), 2);
+    let mut sensors = hiirs_sim::control::Sensors::new(&p, 1);
+    for k in 0..10 {
+        let truth = Measurement {
+            time: k as f64,
+            strut_velocity: [k as f64, -(k as f64)],
+            ..Measurement::default()
+        };
+        let seen = sensors.sample(truth);
+        let lagged = k.max(2) - 2;
+        assert_eq!(seen.time, lagged as f64);
+        assert_eq!(seen.strut_velocity, [lagged as f64, -(lagged as f64)]);
+    }
+}

@@ -75,8 +75,8 @@ impl ControlParams {
         check(
             "control.rate",
             self.rate,
-            self.rate > 0.0 && self.rate <= 1e5,
-            "a finite control rate in (0, 100000] Hz",
+            self.rate > 0.0 && self.rate <= 1e4,
+            "a finite control rate in (0, 10000] Hz (each update restarts the integrator)",
         )?;
         check(
             "control.converter_efficiency",

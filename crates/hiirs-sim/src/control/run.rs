@@ -37,7 +37,7 @@ pub struct ControlSummary {
     pub short_circuit_share: f64,
     /// Share of the record's time at the open circuit (`R = ∞`), averaged over the motors.
     pub open_circuit_share: f64,
-    /// Lowest and highest load commanded, Ω (`∞` is the open circuit).
+    /// Lowest and highest load commanded, Ω (`∞`, in JSON `null`, is the open circuit).
     pub load_range: [f64; 2],
 }
 
