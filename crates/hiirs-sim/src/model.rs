@@ -34,6 +34,7 @@ pub use lateral::{LateralAcceleration, LateralLoad};
 
 mod hydraulics;
 mod lateral;
+mod load;
 
 /// Number of mechanical states.
 pub const MECHANICAL_STATES: usize = 8;
