@@ -120,7 +120,7 @@ pub struct EvaluateArgs {
     #[arg(long, conflicts_with = "batch")]
     pub json: bool,
     /// What the design is judged on: road (the random road's indices) or cornering (the
-    /// roll gradient, the step steer of [cornering] and the sine steer's peak).
+    /// roll gradient, the step steer of `[cornering]` and the sine steer's peak).
     #[arg(long, default_value = "road", value_parser = PossibleValuesParser::new(["road", "cornering"]).map(|s| if s == "cornering" { EvaluateInput::Cornering } else { EvaluateInput::Road }))]
     pub input: EvaluateInput,
     /// With --input cornering: print CSV (a header, one row per suspension).

@@ -152,3 +152,38 @@ fn the_front_claims_follow_the_rank_correlations() {
     }
     assert!(!verdict(&r, "j1-j2-conflict"));
 }
+
+/// The optima in a corner: the TS optimum's roll gradient is the hand formula's (each
+/// side's spring and tire in series, `θ/a_y = M h/(K_φ − M g h)`, its damper irrelevant at
+/// steady state), the nonlinear TS settles where the linear one does, and the held HIIRS
+/// optimum's verdict follows its roll gradient against the bound.
+#[test]
+fn the_cornering_comparison_follows_the_roll_stiffness() {
+    let r = base();
+    let c = r.cornering.as_ref().expect("computed");
+    assert_eq!(c.rows.len(), 5);
+    let v = &r.config.vehicle;
+    let side = |s: &hiirs_model::SideParams| {
+        s.strut_distance.powi(2) * s.spring_stiffness * s.tire_stiffness
+            / (s.spring_stiffness + s.tire_stiffness)
+    };
+    let k_phi = side(&v.left) + side(&v.right);
+    let (m, h, g) = (v.sprung_mass, v.cg_height_above_roll_axis, 9.80665);
+    let hand = (m * h / (k_phi - m * g * h) * g).to_degrees();
+    let ts = &c.rows[0];
+    assert!(
+        (ts.linear.roll_gradient / hand - 1.0).abs() < 1e-9,
+        "{ts:?}"
+    );
+    let nonlinear = ts.nonlinear.as_ref().expect("simulated").as_ref().unwrap();
+    let steady = nonlinear.step_steer.indices.steady_roll;
+    assert!(
+        (steady / ts.linear.step.steady_roll - 1.0).abs() < 0.01,
+        "{nonlinear:?}"
+    );
+    // The bars stiffen the roll: both ARB rows lie below the TS.
+    assert!(c.rows[1].linear.roll_gradient < hand && c.rows[2].linear.roll_gradient < hand);
+    assert_eq!(c.bound, c.rows[1].linear.roll_gradient);
+    let held = &c.rows[4];
+    assert_eq!(c.held_feasible, held.linear.roll_gradient <= c.bound);
+}

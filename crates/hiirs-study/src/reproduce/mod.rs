@@ -7,6 +7,7 @@
 //! is `hiirs-report`'s.
 
 pub mod claims;
+pub mod cornering;
 pub mod models;
 pub mod physical;
 pub mod search;
@@ -297,6 +298,8 @@ pub struct Results {
     /// The HIIRS optima and front under the linear and the equivalent model, judged
     /// nonlinearly (`None` when the budget skips the simulations or until computed).
     pub models: Option<models::ModelComparison>,
+    /// The ride-comfort optima in a corner (`None` until computed).
+    pub cornering: Option<cornering::CorneringComparison>,
 }
 
 /// Keys of the ARB search (k_a, c_e).
@@ -342,7 +345,22 @@ fn optimise_counting(
     budget: &Budget,
     seed: u64,
 ) -> Result<(EvaluatedDesign, usize), StudyError> {
+    optimise_constrained(designs, kind, objective, label, budget, seed, &[])
+}
+
+/// [`optimise_counting`] held to `constraints`: the GA prefers the designs that meet them
+/// (Deb's rules) and the polish accepts only designs that do.
+fn optimise_constrained(
+    designs: &DesignEvaluator,
+    kind: SuspensionKind,
+    objective: Index,
+    label: &str,
+    budget: &Budget,
+    seed: u64,
+    constraints: &[crate::constraint::IndexConstraint],
+) -> Result<(EvaluatedDesign, usize), StudyError> {
     let mut settings = OptimizeSettings::paper(kind, objective);
+    settings.constraints = constraints.to_vec();
     for v in &mut settings.variables {
         v.log = v.spans_decades();
     }
@@ -361,14 +379,20 @@ fn optimise_counting(
         &vars,
         |x| {
             design_at(designs, kind, &keys, x)
-                .map(|(_, i)| objective.minimised(&i))
-                .unwrap_or(f64::INFINITY)
+                .ok()
+                .filter(|(_, i)| crate::constraint::total_violation(constraints, i) == 0.0)
+                .map_or(f64::INFINITY, |(_, i)| objective.minimised(&i))
         },
         &x0,
         budget.polish_step,
         budget.tolerance,
     );
-    let x = if polished.value < objective.minimised(&ga.best.indices) {
+    let ga_value = if crate::constraint::total_violation(constraints, &ga.best.indices) == 0.0 {
+        objective.minimised(&ga.best.indices)
+    } else {
+        f64::INFINITY
+    };
+    let x = if polished.value < ga_value {
         polished.x
     } else {
         x0
@@ -450,7 +474,7 @@ fn hiirs_config(base: &Config, params: [f64; 3]) -> Result<Config, StudyError> {
 }
 
 /// The stages of [`run`], in order (one progress step each).
-pub const STAGES: [&str; 11] = [
+pub const STAGES: [&str; 12] = [
     "initial designs",
     "Morris screening",
     "ride comfort optima",
@@ -462,6 +486,7 @@ pub const STAGES: [&str; 11] = [
     "spectra",
     "physical checks",
     "equivalent model",
+    "cornering",
 ];
 
 /// Runs the whole study; `progress` advances once per stage of [`STAGES`].
@@ -553,10 +578,13 @@ pub fn run(
         passive,
         physical: None,
         models: None,
+        cornering: None,
     };
     results.physical = Some(physical::compute(config, budget, &results)?);
     step(10);
     results.models = models::compute(config, budget, &results)?;
+    step(11);
+    results.cornering = Some(cornering::compute(config, budget, &results)?);
     progress.advance(1);
     Ok(results)
 }

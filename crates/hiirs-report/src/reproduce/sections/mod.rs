@@ -8,6 +8,7 @@
 
 mod assumptions;
 mod conclusions;
+mod cornering;
 mod files;
 mod initial;
 mod models;
@@ -125,6 +126,7 @@ pub fn document(r: &Results) -> Result<Document, StudyError> {
     let mut sections = sections;
     sections.extend(physical::section(r)?);
     sections.extend(models::section(r)?);
+    sections.extend(cornering::section(r));
     sections.extend([
         conclusions::section(&claims),
         assumptions::section(r),
