@@ -65,6 +65,8 @@ return {
   model: (document.querySelector('#current-model') || {textContent: ''}).textContent,
   modelDisabled: document.getElementById('model').disabled,
   rollLines: document.querySelectorAll('#plot-impedance path.series[data-series="current r"]').length,
+  cornering: document.querySelectorAll('#cornering-plots .plot svg path.series[data-series="current"]').length,
+  corneringText: (document.getElementById('cornering-figures') || {textContent: ''}).textContent,
   R: text('hiirs.external_resistance'), Dc: text('hiirs.cylinder_bore'), qm: text('hiirs.motor_displacement'),
   latencies: window.explorer ? window.explorer.latencies.slice() : [],
   height: Math.max(document.documentElement.scrollHeight, document.body.scrollHeight),
@@ -144,6 +146,10 @@ def run_checks(page, url, problems):
     d = page.d
     d.call("POST", d.s("/url"), {"url": url})
     s0 = page.wait("the first drawing", lambda s: s["drawn"] >= 1 and s["plots"] >= 5 and s["points"] > 0)
+
+    # The cornering panel draws the step steer and the sine steer with their figures.
+    if s0["cornering"] != 2 or "roll gradient" not in s0["corneringText"]:
+        problems.append(f"the cornering panel is not drawn ({s0['cornering']} curves, {s0['corneringText']!r})")
 
     # 0. The HIIRS model: equivalent-linear changes J1 and says so; linear restores it.
     check_model_toggle(page, s0, problems)

@@ -398,9 +398,39 @@ function drawPlots() {
   const modes = z.length > (pin ? 2 : 1) ? " (b, r: bounce, roll)" : "";
   plotBox("plot-impedance", lineChart({ title: "strut impedance |F/v|" + modes, xlabel: "frequency, Hz", ylabel: "N·s/m", series: z }), "impedance");
 }
+// ---------- cornering ----------
+function corneringBox(id, svg, name) {
+  let box = document.getElementById(id);
+  if (!box) {
+    box = document.createElement("div");
+    box.className = "plot";
+    box.id = id;
+    $("cornering-plots").appendChild(box);
+  }
+  box.innerHTML = svg + `<button class="download" type="button">SVG</button>`;
+  box.querySelector(".download").onclick = () => download(name + ".svg", box.querySelector("svg").outerHTML, "image/svg+xml");
+}
+function drawCornering() {
+  const cur = state.last.current, pin = state.last.pinned;
+  const f = cur.cornering.figures;
+  $("cornering-figures").textContent =
+    `roll gradient ${fmt(f.roll_gradient)} deg/g · steady roll ${fmt(f.steady_roll)}° · peak ${fmt(f.peak_roll)}° ` +
+    `(overshoot ${fmt(100 * f.overshoot)} %) · settles in ${fmt(f.settling_time)} s · peak roll rate ${fmt(f.peak_roll_rate)} °/s · ` +
+    `load transfer ratio ${fmt(f.load_transfer_ratio)} · sine steer peak ${fmt(f.sine_peak_gain)} deg/g at ${fmt(f.sine_peak_frequency)} Hz`;
+  const step = [], sine = [];
+  const add = (res, name, color, dash) => {
+    step.push({ x: res.cornering.time, y: res.cornering.roll, color, dash, name });
+    sine.push({ x: res.cornering.frequency, y: res.cornering.gain, color, dash, name });
+  };
+  add(cur, "current", "#1f5fbf", "");
+  if (pin) add(pin, "pinned", "#c0392b", "6 3");
+  corneringBox("plot-step-steer", lineChart({ title: "step steer: roll angle", xlabel: "time from the step, s", ylabel: "deg", logx: false, logy: false, series: step }), "step-steer");
+  corneringBox("plot-sine-steer", lineChart({ title: "sine steer: roll per lateral acceleration", xlabel: "frequency, Hz", ylabel: "deg/g", logy: false, series: sine }), "sine-steer");
+}
 function draw() {
   drawIndices();
   drawPlots();
+  drawCornering();
   if (state.front) drawFront();
 }
 

@@ -11,6 +11,7 @@ use hiirs_config::Config;
 use hiirs_model::{EquivalentStrut, HiirsModel, HydraulicChain, C64};
 use hiirs_spectra::spectra::log_grid;
 use hiirs_spectra::{Indices, ResponseSpectra};
+use hiirs_study::cornering::CorneringIndices;
 use hiirs_study::{design, response, DesignEvaluator, SuspensionKind};
 use serde::{Deserialize, Serialize};
 
@@ -196,6 +197,48 @@ pub struct DesignResult {
     pub spectra: ResponseSpectra,
     /// Its strut impedance.
     pub impedance: Impedance,
+    /// Its step steer and sine steer (docs/model.md §11).
+    pub cornering: CorneringCurves,
+}
+
+/// What the cornering panel draws: the figures, the step steer's roll over time and the
+/// sine steer's roll gain over frequency.
+#[derive(Debug, Clone, Serialize)]
+pub struct CorneringCurves {
+    /// Roll gradient, the step steer's figures and the sine steer's peak.
+    pub figures: CorneringIndices,
+    /// Time from the start of the step, s (at most [`CORNERING_POINTS`] samples).
+    pub time: Vec<f64>,
+    /// Roll angle, deg.
+    pub roll: Vec<f64>,
+    /// Sine steer frequencies, Hz.
+    pub frequency: Vec<f64>,
+    /// Roll angle per lateral acceleration, deg/g.
+    pub gain: Vec<f64>,
+}
+
+/// Most samples of the step steer's roll sent to the page.
+pub const CORNERING_POINTS: usize = 400;
+
+/// The cornering curves of a design's suspension under its model.
+pub fn cornering(design: &Design) -> Result<CorneringCurves, ApiError> {
+    let record = hiirs_study::cornering::cornering_record(&design.config, design.kind)?;
+    let h = &record.step.history;
+    let every = h.roll.len().div_ceil(CORNERING_POINTS).max(1);
+    let (time, roll) = h
+        .roll
+        .iter()
+        .enumerate()
+        .step_by(every)
+        .map(|(k, r)| (k as f64 * h.interval, r.to_degrees()))
+        .unzip();
+    Ok(CorneringCurves {
+        figures: record.indices,
+        time,
+        roll,
+        frequency: record.sine.frequency,
+        gain: record.sine.gain,
+    })
 }
 
 /// Computes what the page draws of a design over `points` frequencies of its band.
@@ -231,6 +274,7 @@ pub fn compute(
         indices,
         spectra,
         impedance,
+        cornering: cornering(design)?,
     })
 }
 

@@ -706,3 +706,32 @@ fn the_passive_limit_is_a_non_dominated_front_of_networks_harvesting_nothing() {
         (422, json!("generations"))
     );
 }
+
+/// The cornering panel's figures are the study's: the roll gradient equals the indices'
+/// (TS: springs and tires alone, so the step's final roll is the gradient times 4 m/s²), and
+/// the step's roll settles at the steady roll.
+#[test]
+fn evaluate_gives_the_cornering_panel_the_study_figures() {
+    let s = server();
+    let a = evaluate(
+        s.addr(),
+        &json!({"current": {"suspension": "ts", "values": {}}, "points": 8}),
+    );
+    assert_eq!(a.status, 200, "{}", a.body);
+    let v = &a.json()["current"];
+    let c = &v["cornering"];
+    let gradient = c["figures"]["roll_gradient"].as_f64().unwrap();
+    assert!(close(
+        gradient,
+        v["indices"]["ts"]["roll_gradient"].as_f64().unwrap()
+    ));
+    let roll = c["roll"].as_array().unwrap();
+    assert!(roll.len() <= 400 && roll.len() == c["time"].as_array().unwrap().len());
+    let last = roll.last().unwrap().as_f64().unwrap();
+    let steady = gradient * 4.0 / 9.80665;
+    assert!((last / steady - 1.0).abs() < 0.01, "{last} vs {steady}");
+    assert_eq!(
+        c["frequency"].as_array().unwrap().len(),
+        c["gain"].as_array().unwrap().len()
+    );
+}
