@@ -424,7 +424,7 @@ pub fn keys() -> &'static [KeySpec] {
             key!(
                 "control.rate",
                 "Hz",
-                "rate at which a controller sets the generator's load, held between updates (issue 26: 1000)",
+                "rate at which a controller sets the generator's load, held between updates (default 1000, a common rate of semi-active damper controllers)",
                 control.rate
             ),
             key!(

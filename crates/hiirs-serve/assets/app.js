@@ -350,13 +350,13 @@ function lineChart(spec) {
     `<text x="${(L + W - R) / 2}" y="${H - 6}" text-anchor="middle">${spec.xlabel}</text>` +
     `<text transform="translate(12 ${(T + H - B) / 2}) rotate(-90)" text-anchor="middle">${spec.ylabel}</text></svg>`;
 }
-function plotBox(id, svg, name) {
+function plotBox(id, svg, name, container = "plots") {
   let box = document.getElementById(id);
   if (!box) {
     box = document.createElement("div");
     box.className = "plot";
     box.id = id;
-    $("plots").appendChild(box);
+    $(container).appendChild(box);
   }
   box.innerHTML = svg + `<button class="download" type="button">SVG</button>`;
   box.querySelector(".download").onclick = () => download(name + ".svg", box.querySelector("svg").outerHTML, "image/svg+xml");
@@ -399,17 +399,6 @@ function drawPlots() {
   plotBox("plot-impedance", lineChart({ title: "strut impedance |F/v|" + modes, xlabel: "frequency, Hz", ylabel: "N·s/m", series: z }), "impedance");
 }
 // ---------- cornering ----------
-function corneringBox(id, svg, name) {
-  let box = document.getElementById(id);
-  if (!box) {
-    box = document.createElement("div");
-    box.className = "plot";
-    box.id = id;
-    $("cornering-plots").appendChild(box);
-  }
-  box.innerHTML = svg + `<button class="download" type="button">SVG</button>`;
-  box.querySelector(".download").onclick = () => download(name + ".svg", box.querySelector("svg").outerHTML, "image/svg+xml");
-}
 function drawCornering() {
   const cur = state.last.current, pin = state.last.pinned;
   const f = cur.cornering.figures;
@@ -424,8 +413,8 @@ function drawCornering() {
   };
   add(cur, "current", "#1f5fbf", "");
   if (pin) add(pin, "pinned", "#c0392b", "6 3");
-  corneringBox("plot-step-steer", lineChart({ title: "step steer: roll angle", xlabel: "time from the step, s", ylabel: "deg", logx: false, logy: false, series: step }), "step-steer");
-  corneringBox("plot-sine-steer", lineChart({ title: "sine steer: roll per lateral acceleration", xlabel: "frequency, Hz", ylabel: "deg/g", logy: false, series: sine }), "sine-steer");
+  plotBox("plot-step-steer", lineChart({ title: "step steer: roll angle", xlabel: "time from the step, s", ylabel: "deg", logx: false, logy: false, series: step }), "step-steer", "cornering-plots");
+  plotBox("plot-sine-steer", lineChart({ title: "sine steer: roll per lateral acceleration", xlabel: "frequency, Hz", ylabel: "deg/g", logy: false, series: sine }), "sine-steer", "cornering-plots");
 }
 function draw() {
   drawIndices();

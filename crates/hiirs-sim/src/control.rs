@@ -1,5 +1,5 @@
 //! The generator's load as a control input (`docs/nonlinear.md`, "The generator's load as a
-//! control input"; issue 26). Each motor–generator's load resistance is set at the control
+//! control input"). Each motor–generator's load resistance is set at the control
 //! rate and held between updates, within its physical limits: the short circuit (`R = 0`,
 //! the largest damping, nothing harvested) and the open circuit (`R = ∞`, no current, the
 //! residual hydraulic damping only). A [`Controller`] maps the [`Measurement`]s a car has to

@@ -11,8 +11,7 @@ use crate::SimError;
 #[serde(default)]
 pub struct ControlParams {
     /// Control rate, Hz: the load is updated this often and held between updates (zero-order
-    /// hold; default 1000, issue 26's figure, a common rate of semi-active damper
-    /// controllers).
+    /// hold; default 1000, assumed: a common rate of semi-active damper controllers).
     pub rate: f64,
     /// Efficiency of the converter between the generator's terminals and the storage, – in
     /// `(0, 1]` (default 0.9, assumed: synchronous DC–DC converters of this power class are
