@@ -557,7 +557,40 @@ pub fn comparison_table(c: &Comparison) -> String {
         ],
         &rows,
     ));
+    for k in [&c.ts, &c.hiirs] {
+        if let Some(note) = record_resolution_note(&k.record_resolution) {
+            out.push_str(&format!("{}: {note}", k.suspension.label()));
+        }
+    }
     out
+}
+
+/// A note, when a random road's record is too short to measure its car's stationary indices
+/// (`hiirs_spectra::record`): how far off the record is expected to read, and the record
+/// that would resolve the car. `None` when the record resolves it.
+pub fn record_resolution_note(r: &hiirs_spectra::RecordResolution) -> Option<String> {
+    if r.resolved() {
+        return None;
+    }
+    let pct = |x: f64| format!("{:+.0} %", 100.0 * x);
+    let longer = match r.resolving_period {
+        Some(t) => format!(
+            "a record of {t:.0} s (--duration {t:.0}) is within {:.0} %",
+            100.0 * hiirs_spectra::record::RESOLVED_WITHIN
+        ),
+        None => "no record up to 64 times as long resolves it".to_string(),
+    };
+    Some(format!(
+        "note: a {:.0} s record is too short for this car's lightly damped modes: its road's lines, \
+         {:.3} Hz apart, miss or hit their peaks, so in expectation over the seeds the record reads \
+         J1 {}, J2 {}, bounce {}, roll {} against the stationary values of the linear model; {longer}\n",
+        r.period,
+        1.0 / r.period,
+        pct(r.ride_comfort),
+        pct(r.road_holding),
+        pct(r.bounce_acceleration),
+        pct(r.roll_acceleration),
+    ))
 }
 
 /// The plotted window of a record by default, s: long enough for a few body periods

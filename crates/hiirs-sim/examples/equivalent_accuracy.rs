@@ -225,10 +225,11 @@ fn run(options: &Options) -> Result<(), (i32, String)> {
     let evaluator = Evaluator::new(RoadParams::default(), Band::default(), 1e-4)
         .map_err(|e| (1, e.to_string()))?;
     let circuit = NonlinearParams::default().circuit();
+    let period = hiirs_sim::road_period(options.duration, &NonlinearParams::default());
     let rows: Vec<DesignRow> = designs
         .par_iter()
         .enumerate()
-        .map(|(k, h)| DesignRow::new(k, h, &cache[&k], &evaluator, &circuit))
+        .map(|(k, h)| DesignRow::new(k, h, &cache[&k], &evaluator, &circuit, period))
         .collect();
     print_report(options, &rows);
     println!(
@@ -351,6 +352,10 @@ struct DesignRow {
     simulated_seconds: f64,
     linear: Result<ModelFigures, String>,
     equivalent: Result<(ModelFigures, usize), String>,
+    /// The equivalent model's figures as the simulated records measure them in expectation:
+    /// J1, J2 and the accelerations summed over the road's lines (`hiirs_spectra::record`),
+    /// J3 and the margin as the model's.
+    equivalent_on_record: Result<ModelFigures, String>,
 }
 
 impl DesignRow {
@@ -360,16 +365,38 @@ impl DesignRow {
         runs: &[SeedRun],
         evaluator: &Evaluator,
         circuit: &hiirs_model::CircuitParams,
+        period: f64,
     ) -> Self {
         let vehicle = VehicleParams::default();
         let linear = HalfCar::new(vehicle, Suspension::Hiirs(*h))
             .map_err(|e| e.to_string())
             .and_then(|car| evaluator.evaluate(&car).map_err(|e| e.to_string()))
             .map(|i| ModelFigures::of(&i));
-        let equivalent = evaluator
-            .evaluate_equivalent(&vehicle, h, circuit)
-            .map(|e| (ModelFigures::of(&e.indices), e.iterations))
+        let solved = evaluator
+            .equivalent_strut(&vehicle, h, circuit)
             .map_err(|e| one_line(&e.to_string()));
+        let equivalent = solved
+            .as_ref()
+            .map(|(_, e)| (ModelFigures::of(&e.indices), e.iterations))
+            .map_err(Clone::clone);
+        let equivalent_on_record = solved.and_then(|(strut, e)| {
+            let car = HalfCar::with_equivalent(vehicle, *h, strut).map_err(|e| e.to_string())?;
+            let r = evaluator
+                .record_resolution(&car, period)
+                .map_err(|e| e.to_string())?;
+            let mut m = ModelFigures::of(&e.indices);
+            let scale = [
+                r.ride_comfort,
+                r.road_holding,
+                0.0,
+                r.bounce_acceleration,
+                r.roll_acceleration,
+            ];
+            for (f, s) in m.figures.iter_mut().zip(scale) {
+                *f *= 1.0 + s;
+            }
+            Ok(m)
+        });
         DesignRow {
             number: k + 1,
             design: *h,
@@ -377,6 +404,7 @@ impl DesignRow {
             simulated_seconds: runs.iter().map(|r| r.seconds).sum(),
             linear,
             equivalent,
+            equivalent_on_record,
         }
     }
 
@@ -405,6 +433,8 @@ fn print_report(options: &Options, rows: &[DesignRow]) {
     print_failures(rows);
     println!();
     print_summary(rows);
+    println!();
+    print_record_summary(rows);
     println!();
     print_go_no_go(rows);
 }
@@ -576,6 +606,49 @@ fn print_summary(rows: &[DesignRow]) {
     println!("|---|---|---|---|---|---|");
     for (k, name) in INDEX_NAMES.iter().enumerate() {
         println!("| {name} |{}{}", model_cells(&every, k), ci_cell(&every, k));
+    }
+}
+
+/// The equivalent model against the nonlinear mean as the model's stationary indices and as
+/// the records measure them (the sums over the road's lines), over all designs and the ones
+/// that do not cavitate: where the two differ, the records are too short for the design.
+fn print_record_summary(rows: &[DesignRow]) {
+    let pairs: Vec<(usize, &NonlinearMean, &ModelFigures, &ModelFigures)> = rows
+        .iter()
+        .filter_map(
+            |r| match (&r.nonlinear, &r.equivalent, &r.equivalent_on_record) {
+                (Ok(n), Ok((e, _)), Ok(o)) => Some((r.number, n, e, o)),
+                _ => None,
+            },
+        )
+        .collect();
+    let sound: Vec<_> = pairs
+        .iter()
+        .filter(|p| p.1.cavitation < 0.01)
+        .copied()
+        .collect();
+    println!(
+        "The equivalent model's stationary indices and the same on the records' road lines \
+         (J1, J2, bounce and roll summed over the lines 1/T apart; J3 the model's), against the \
+         nonlinear mean: {} designs, of which {} do not cavitate.\n",
+        pairs.len(),
+        sound.len()
+    );
+    println!("| designs | index | stationary: mean | stationary: mean abs. | stationary: worst (#) | stationary: in CI | on the lines: mean | on the lines: mean abs. | on the lines: worst (#) | on the lines: in CI |");
+    println!("|---|---|---|---|---|---|---|---|---|---|");
+    for (label, set) in [("all", &pairs), ("not cavitating", &sound)] {
+        if set.is_empty() {
+            continue;
+        }
+        let stationary: Vec<Pair> = set.iter().map(|(d, n, e, _)| (*d, *n, *e)).collect();
+        let lines: Vec<Pair> = set.iter().map(|(d, n, _, o)| (*d, *n, *o)).collect();
+        for (k, name) in INDEX_NAMES.iter().enumerate().filter(|(k, _)| *k != 2) {
+            println!(
+                "| {label} | {name} |{}{}",
+                model_cells(&stationary, k),
+                model_cells(&lines, k)
+            );
+        }
     }
 }
 

@@ -3,7 +3,7 @@
 //! `docs/nonlinear.md`).
 
 use hiirs_model::{HalfCar, Suspension, SuspensionKind, VehicleParams};
-use hiirs_spectra::{Band, Evaluator, RoadParams};
+use hiirs_spectra::{Band, Evaluator, RecordResolution, RoadParams};
 use rayon::prelude::*;
 use serde::Serialize;
 
@@ -79,6 +79,9 @@ pub struct KindComparison {
     pub per_seed: Vec<Figures>,
     /// Worst relative energy-balance residual over the seeds.
     pub worst_energy_residual: f64,
+    /// How far each record can measure the linear model's stationary indices
+    /// (`hiirs_spectra::record`): where it does not, the gap is partly the record's.
+    pub record_resolution: RecordResolution,
 }
 
 /// The comparison of TS and HIIRS.
@@ -172,6 +175,8 @@ pub fn compare_one(
     let evaluator = Evaluator::new(*road, *band, options.tolerance)?;
     let car = HalfCar::new(*vehicle, *suspension)?;
     let lin = evaluator.evaluate(&car)?;
+    let record_resolution =
+        evaluator.record_resolution(&car, road_period(options.duration, nonlinear))?;
     let linear = Figures {
         ride_comfort: lin.ride_comfort,
         road_holding: lin.road_holding,
@@ -223,7 +228,32 @@ pub fn compare_one(
         linear_within_ci: within,
         per_seed: runs.iter().map(|(f, _)| *f).collect(),
         worst_energy_residual: runs.iter().map(|(_, e)| e.abs()).fold(0.0, f64::max),
+        record_resolution,
     })
+}
+
+/// The period of the road a random-road record of `duration` s synthesises: the duration in
+/// whole road samples (`simulation.road_rate`), s. Its lines `k/period` carry the road's power.
+pub fn road_period(duration: f64, nonlinear: &NonlinearParams) -> f64 {
+    (duration * nonlinear.road_rate).round() / nonlinear.road_rate
+}
+
+/// How far the random-road record of `s` can measure its car's stationary indices, by the
+/// linear frequency-domain model of the car (`hiirs_spectra::record`); `None` for the other
+/// inputs. Quadrature to `tolerance`.
+pub fn record_resolution(
+    s: &Scenario,
+    tolerance: f64,
+) -> Result<Option<RecordResolution>, SimError> {
+    if s.input != InputSpec::Road {
+        return Ok(None);
+    }
+    let evaluator = Evaluator::new(s.road, s.band, tolerance)?;
+    let car = HalfCar::new(s.vehicle, s.suspension)?;
+    Ok(Some(evaluator.record_resolution(
+        &car,
+        road_period(s.duration, &s.nonlinear),
+    )?))
 }
 
 /// Compares TS and HIIRS (the `hiirs simulate --compare` report, callable without the CLI).

@@ -49,7 +49,10 @@ pub mod record;
 pub mod simulate;
 
 #[cfg(feature = "integrator")]
-pub use compare::{compare, compare_one, CompareOptions, Comparison, Figures, KindComparison};
+pub use compare::{
+    compare, compare_one, record_resolution, road_period, CompareOptions, Comparison, Figures,
+    KindComparison,
+};
 pub use control::ControlParams;
 #[cfg(feature = "integrator")]
 pub use control::{simulate_controlled, Controller};

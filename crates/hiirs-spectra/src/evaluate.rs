@@ -459,7 +459,13 @@ pub fn cross_psd_re(a: [C64; 2], b: [C64; 2], sd: f64, sx: f64) -> f64 {
 /// The integrated spectral densities at `f`. With `mirrored`, the right side's responses
 /// are the left side's with the inputs swapped, and their densities are not recomputed.
 #[inline]
-fn densities(r: &FrequencyResponse, f: f64, sd: f64, sx: f64, mirrored: bool) -> [f64; COMPONENTS] {
+pub(crate) fn densities(
+    r: &FrequencyResponse,
+    f: f64,
+    sd: f64,
+    sx: f64,
+    mirrored: bool,
+) -> [f64; COMPONENTS] {
     let w2 = r.omega * r.omega;
     let bounce = output_psd(r.displacement[2], sd, sx) * w2 * w2;
     let roll = output_psd(r.displacement[3], sd, sx) * w2 * w2;

@@ -142,6 +142,16 @@ pub fn run(scenario: &Scenario, progress: &dyn Progress) -> Result<SimResult, St
     Ok(hiirs_sim::simulate(scenario, Some(&report))?)
 }
 
+/// How far the random-road record of `scenario` can measure its car's stationary indices, by
+/// the linear frequency-domain model at `config`'s quadrature tolerance
+/// (`hiirs_spectra::record`); `None` for a deterministic input.
+pub fn record_resolution(
+    scenario: &Scenario,
+    config: &Config,
+) -> Result<Option<hiirs_spectra::RecordResolution>, StudyError> {
+    Ok(hiirs_sim::record_resolution(scenario, config.tolerance)?)
+}
+
 fn check_finite(name: &str, v: f64, positive: bool) -> Result<(), StudyError> {
     if !v.is_finite() || (positive && v <= 0.0) {
         let what = if positive {
@@ -347,6 +357,10 @@ pub struct SimulationSummary<'a> {
     /// The step steer's figures and the roll gradients, for the cornering input.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub cornering: Option<&'a CorneringSummary>,
+    /// How far the random road's record can measure the car's stationary indices
+    /// ([`record_resolution`]), for the road input.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub record_resolution: Option<hiirs_spectra::RecordResolution>,
     /// Every config value of the run.
     pub parameters: std::collections::BTreeMap<String, hiirs_config::ParamValue>,
 }
@@ -366,6 +380,7 @@ impl<'a> SimulationSummary<'a> {
             energy: &r.energy,
             stats: serde_json::to_value(r.stats).unwrap_or_default(),
             cornering: None,
+            record_resolution: None,
             parameters: config.values(),
         }
     }

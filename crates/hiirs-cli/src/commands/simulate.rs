@@ -27,6 +27,7 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
     let cornering = cornering_summary(&scenario, &result)?;
     let mut summary = SimulationSummary::new(&result, &scenario, &config);
     summary.cornering = cornering.as_ref();
+    summary.record_resolution = simulate::record_resolution(&scenario, &config)?;
     if let Some(out) = &mut out {
         hiirs_report::simulate::write_outputs(out, &result, &summary, &scenario, window)?;
         out.finish()?;
@@ -37,6 +38,12 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
         let mut text = hiirs_report::simulate::summary_text(&result);
         if let Some(c) = &cornering {
             text.push_str(&hiirs_report::simulate::cornering_text(c));
+        }
+        if let Some(note) = summary
+            .record_resolution
+            .and_then(|r| hiirs_report::simulate::record_resolution_note(&r))
+        {
+            text.push_str(&note);
         }
         print(&text)
     }

@@ -376,3 +376,23 @@ fn simulate_cornering_gives_the_step_steer_and_the_roll_gradients() {
         "{text}"
     );
 }
+
+/// A record too short for a lightly damped car says so, with the record that would resolve
+/// it, in the table and the JSON; a well-damped car's record says nothing.
+#[test]
+fn a_record_too_short_for_its_car_says_so() {
+    let loose = ["--suspension", "ts", "--set", "traditional.damping=30"];
+    let o = hiirs(&[&["simulate", "-q", "--duration", "60"][..], &loose].concat());
+    assert!(o.status.success(), "{}", stderr(&o));
+    let text = String::from_utf8_lossy(&o.stdout);
+    assert!(text.contains("note: a 60 s record is too short"), "{text}");
+    assert!(text.contains("--duration 240"), "{text}");
+    let v = simulate_json(&[&["--duration", "60"][..], &loose].concat());
+    let r = &v["record_resolution"];
+    assert!(r["bounce_acceleration"].as_f64().unwrap() < -0.2, "{r}");
+    assert_eq!(r["resolving_period"].as_f64(), Some(240.0), "{r}");
+    let o = hiirs(&["simulate", "-q", "--suspension", "ts", "--duration", "60"]);
+    assert!(!String::from_utf8_lossy(&o.stdout).contains("too short"));
+    let v = simulate_json(&["--suspension", "ts", "--duration", "60"]);
+    assert!(v["record_resolution"]["resolving_period"].is_null());
+}
