@@ -18,10 +18,17 @@
 //! It is smooth (C^∞) for `p > p_v`; with `α = 0` it is the constant-`β` liquid of the
 //! linear model exactly.
 //!
-//! A node of volume `V` (changing at `V̇`) with net inflow `ΣQ` obeys the energy-consistent
-//! law `π̇ = [ΣQ − V̇ (1 + e(π)/π)] β_e / V` (`π = p − P` gauge), whose stored energy is
-//! exactly `V e(π)`, `e(π) = ∫₀^π s/β_e ds`: for `α = 0` it is the pure liquid's
-//! `π̇ = (β/V)(ΣQ − V̇) − πV̇/(2V)`, the energy-consistent form of the linear compliance.
+//! A node of volume `V` (changing at `V̇`) with net inflow `ΣQ` obeys the oil-conserving law
+//! `π̇ = [ΣQ − V̇ (1 + C(π))] β_e / V` (`π = p − P` gauge), `C(π) = ∫₀^π ds/β_e` the oil's
+//! relative density change from `P`: the model's flows are volume flows, and with this law
+//! each node's oil `V (1 + C(π))` changes by exactly its net inflow, so the circuit's oil is
+//! conserved. For `α = 0` it is the pure liquid's `π̇ = (β/V)(ΣQ − V̇) − πV̇/V`. Its stored
+//! energy `V e(π)`, `e(π) = ∫₀^π s/β_e ds`, changes by `π(ΣQ − V̇) − V̇ (π C(π) − e(π))`: the
+//! last term, the compression energy the volume flows carry, is second order in `π/β_e` and
+//! is booked with the dissipation ([`Fluid::carried_energy`]). (The law `[ΣQ − V̇ (1 +
+//! e(π)/π)] β_e / V`, whose stored energy is exact, loses `V̇ (C(π) − e(π)/π)` of oil: a
+//! pumping chamber's pressure and volume rate have opposite signs on both strokes, so the
+//! loss never reverses and drains the circuit over minutes, docs/nonlinear.md.)
 
 use serde::{Deserialize, Serialize};
 
@@ -146,7 +153,7 @@ impl Fluid {
         self.compliance_and_energy(pi).1
     }
 
-    /// `(1/β_e(π), e(π)/π)` at once, for the chambers, whose volume changes and which need
+    /// `(1/β_e(π), e(π)/π)` at once, for the chambers' stored and carried energy, which need
     /// both at every evaluation: for isothermal air (`n = 1`, the default) from one division
     /// and, for `x < −1/2` or `x > 1` only, one logarithm (`isothermal_energy`); else from
     /// one logarithm and one exponential. With `x = π/Q0` and
@@ -192,14 +199,43 @@ impl Fluid {
         pi * self.energy_over_pressure(pi)
     }
 
+    /// `C(π) = ∫₀^π ds/β_e`, the relative change of the oil's density from `P` to `P + π`
+    /// (NaN at or below the vapour pressure when there is air): the liquid's `π/β` and the
+    /// gas's `c0 Q0 (1 − (1+x)^{−1/n})·n`, `x = π/Q0` (isothermal air: `c0 Q0 x/(1+x)`).
+    #[inline]
+    pub fn density_change(&self, pi: f64) -> f64 {
+        if self.gas == 0.0 {
+            return pi * self.liquid;
+        }
+        let x = pi * self.inv_q0;
+        if x <= -1.0 {
+            return f64::NAN;
+        }
+        let gas = if self.m == 1.0 {
+            x / (1.0 + x)
+        } else {
+            // `1 − (1+x)^{−1/n}` without the cancellation near `x = 0`.
+            -(-self.m * x.ln_1p()).exp_m1() / self.m
+        };
+        pi * self.liquid + self.c0 * self.q0 * gas
+    }
+
+    /// The compression energy per unit volume change that the volume flows carry out of a
+    /// node at `π`, `π C(π) − e(π)`, J/m³ (module docs): `V̇` times it is booked with the
+    /// dissipation, so that the energy balance closes.
+    #[inline]
+    pub fn carried_energy(&self, pi: f64) -> f64 {
+        pi * self.density_change(pi) - self.energy_density(pi)
+    }
+
     /// `dπ/dt` of a node of volume `volume` changing at `volume_rate` with net inflow
-    /// `inflow` (energy-consistent: `d(V e)/dt = π (ΣQ − V̇)` exactly).
+    /// `inflow` (oil-conserving: `d(V (1 + C(π)))/dt = ΣQ` exactly).
     #[inline]
     pub fn pressure_rate(&self, pi: f64, volume: f64, volume_rate: f64, inflow: f64) -> f64 {
         if self.gas == 0.0 {
             // The pure liquid: constant `β`, no floor (the law written without the gas term,
             // so that `α = 0` is that law bit for bit).
-            return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / (2.0 * volume);
+            return self.beta / volume * (inflow - volume_rate) - pi * volume_rate / volume;
         }
         // Fixed volumes (nodes, manifolds) skip the volume-change term; with isothermal air
         // `1/β_e = 1/β + c0/u²`, so `ΣQ/(V/β_e) = ΣQ u²/(V (u²/β + c0))` with one division.
@@ -211,44 +247,11 @@ impl Fluid {
             let u2 = (1.0 + x) * (1.0 + x);
             return inflow * u2 / (volume * (u2 * self.liquid + self.c0));
         }
-        let (compliance, energy) = self.compliance_and_energy(pi);
-        (inflow - volume_rate * (1.0 + energy)) / (volume * compliance)
+        let content = 1.0 + self.density_change(pi);
+        (inflow - volume_rate * content) / (volume * self.compliance(pi))
     }
 
-    /// A changing volume's `dπ/dt` for isothermal air down the `atanh` series of
-    /// `isothermal_energy` (the operations of `compliance_and_energy` and `pressure_rate` in
-    /// their order), and `z`: valid where `|z| ≤ 1/3` (which also excludes `x ≤ −1`).
-    /// Also `x` and `r = 1/(1+x)`, for `isothermal_rate_from` where the series does not hold.
-    #[inline(always)]
-    fn isothermal_rate<T: Lanes>(&self, pi: T, volume: T, volume_rate: T, inflow: T) -> [T; 4] {
-        let x = pi * T::from(self.inv_q0);
-        let (r, h, z) = isothermal_parts(x);
-        let f = series_energy(r, h, z);
-        let rate = self.isothermal_rate_from(pi, volume, volume_rate, inflow, r, f);
-        [rate, z, x, r]
-    }
-
-    /// The changing volume's `dπ/dt` from isothermal air's `r = 1/(1+x)` and energy `f(x)`.
-    #[inline(always)]
-    fn isothermal_rate_from<T: Lanes>(
-        &self,
-        pi: T,
-        volume: T,
-        volume_rate: T,
-        inflow: T,
-        r: T,
-        f: T,
-    ) -> T {
-        let compliance = T::from(self.liquid) + T::from(self.c0) * (r * r);
-        let energy = pi * T::from(0.5 * self.liquid) + T::from(self.c0 * self.q0) * f;
-        (inflow - volume_rate * (T::from(1.0) + energy)) / (volume * compliance)
-    }
-
-    /// [`Fluid::pressure_rate`] of `K` nodes of changing volume (the chambers), bit for bit:
-    /// for isothermal air every node is first taken down the common path — the `atanh`
-    /// series of `isothermal_energy`, written without branches so that the nodes are
-    /// computed side by side — and the nodes off it (`|z| > 1/3`, a volume at rest, the
-    /// vapour floor, a pure liquid or polytropic air) are then recomputed one by one.
+    /// [`Fluid::pressure_rate`] of `K` nodes of changing volume (the chambers).
     #[inline]
     pub fn pressure_rates<const K: usize>(
         &self,
@@ -257,39 +260,7 @@ impl Fluid {
         volume_rate: [f64; K],
         inflow: [f64; K],
     ) -> [f64; K] {
-        let mut out = [0.0; K];
-        // Per node: 0 the series, 1 the logarithm (from the same `x` and `r`), 2 apart.
-        let mut path = [2u8; K];
-        let (mut xs, mut rs) = ([0.0; K], [0.0; K]);
-        if self.gas != 0.0 && self.m == 1.0 {
-            for i in (0..K - K % 2).step_by(2) {
-                let two = |a: &[f64; K]| F2([a[i], a[i + 1]]);
-                let [rate, z, x, r] =
-                    self.isothermal_rate(two(&pi), two(&volume), two(&volume_rate), two(&inflow));
-                for l in 0..2 {
-                    let n = i + l;
-                    (out[n], xs[n], rs[n]) = (rate.0[l], x.0[l], r.0[l]);
-                    // Negated comparisons: a NaN goes apart (the node law answers it).
-                    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-                    let apart = volume_rate[n] == 0.0 || !(x.0[l] > -1.0);
-                    #[allow(clippy::neg_cmp_op_on_partial_ord)]
-                    let beyond = !(z.0[l].abs() <= ATANH_LIMIT);
-                    path[n] = if apart { 2 } else { u8::from(beyond) };
-                }
-            }
-        }
-        for n in 0..K {
-            match path[n] {
-                0 => {}
-                1 => {
-                    let f = logarithmic_energy(xs[n], rs[n]);
-                    let (p, v, vr, q) = (pi[n], volume[n], volume_rate[n], inflow[n]);
-                    out[n] = self.isothermal_rate_from(p, v, vr, q, rs[n], f);
-                }
-                _ => out[n] = self.pressure_rate(pi[n], volume[n], volume_rate[n], inflow[n]),
-            }
-        }
-        out
+        std::array::from_fn(|n| self.pressure_rate(pi[n], volume[n], volume_rate[n], inflow[n]))
     }
 
     /// [`Fluid::pressure_rate`] of `K` nodes of the fixed volume `volume` (rectifier nodes,
@@ -340,18 +311,17 @@ fn isothermal_energy(x: f64) -> (f64, f64) {
 
 /// `r = 1/(1+x)`, `h = 1/(2+x)` and `z = x/(2+x)` of `isothermal_energy`, from one division.
 #[inline(always)]
-fn isothermal_parts<T: Lanes>(x: T) -> (T, T, T) {
-    let one = T::from(1.0);
-    let (u, v) = (one + x, T::from(2.0) + x);
-    let d = one / (u * v);
+fn isothermal_parts(x: f64) -> (f64, f64, f64) {
+    let (u, v) = (1.0 + x, 2.0 + x);
+    let d = 1.0 / (u * v);
     let (r, h) = (v * d, u * d);
     (r, h, x * h)
 }
 
 /// `f(x)` of `isothermal_energy` down the `atanh` series, `|z| ≤ 1/3`.
 #[inline(always)]
-fn series_energy<T: Lanes>(r: T, h: T, z: T) -> T {
-    h * z * (T::from(1.0) + r + T::from(2.0) * z * atanh_series(z * z))
+fn series_energy(r: f64, h: f64, z: f64) -> f64 {
+    h * z * (1.0 + r + 2.0 * z * atanh_series(z * z))
 }
 
 /// `f(x)` of `isothermal_energy` beyond the series (`r = 1/(1+x)` as computed there): the
@@ -366,8 +336,8 @@ fn logarithmic_energy(x: f64, r: f64) -> f64 {
 /// `S(w) = Σ_{k=1}^{16} w^{k−1}/(2k+1)` by Estrin's scheme (four independent pairs, then
 /// their combinations in `w²`, `w⁴`, `w⁸`).
 #[inline]
-fn atanh_series<T: Lanes>(w: T) -> T {
-    let c = ATANH_SERIES.map(T::from);
+fn atanh_series(w: f64) -> f64 {
+    let c = ATANH_SERIES;
     let w2 = w * w;
     let w4 = w2 * w2;
     let w8 = w4 * w4;
@@ -376,50 +346,6 @@ fn atanh_series<T: Lanes>(w: T) -> T {
     let o = |i: usize| q(i) + w4 * q(i + 4);
     o(0) + w8 * o(8)
 }
-
-/// What the side-by-side kernels compute with: `f64`, or [`F2`].
-trait Lanes:
-    Copy
-    + From<f64>
-    + std::ops::Add<Output = Self>
-    + std::ops::Sub<Output = Self>
-    + std::ops::Mul<Output = Self>
-    + std::ops::Div<Output = Self>
-{
-}
-
-impl Lanes for f64 {}
-
-/// Two `f64` side by side: element-wise IEEE arithmetic (on x86-64 SSE2's packed
-/// instructions), so each lane is bit for bit its scalar computation.
-#[derive(Debug, Clone, Copy, PartialEq)]
-#[repr(align(16))]
-struct F2([f64; 2]);
-
-impl From<f64> for F2 {
-    #[inline(always)]
-    fn from(v: f64) -> Self {
-        F2([v, v])
-    }
-}
-
-macro_rules! lane_op {
-    ($tr:ident, $f:ident, $op:tt) => {
-        impl std::ops::$tr for F2 {
-            type Output = F2;
-            #[inline(always)]
-            fn $f(self, o: F2) -> F2 {
-                F2([self.0[0] $op o.0[0], self.0[1] $op o.0[1]])
-            }
-        }
-    };
-}
-lane_op!(Add, add, +);
-lane_op!(Sub, sub, -);
-lane_op!(Mul, mul, *);
-lane_op!(Div, div, /);
-
-impl Lanes for F2 {}
 
 #[cfg(test)]
 mod tests {
@@ -471,14 +397,54 @@ mod tests {
         assert_eq!(liquid.energy_density(1e6), 1e12 / 6e8);
     }
 
-    /// Without air the node law is the pure liquid's `(β/V)(ΣQ − V̇) − πV̇/(2V)`, bit for bit.
+    /// Without air the node law is the pure liquid's `(β/V)(ΣQ − V̇) − πV̇/V`, bit for bit.
     #[test]
-    fn pure_liquid_is_the_earlier_law() {
+    fn pure_liquid_is_the_linear_law() {
         let f = air(0.0, 1.0);
         let (beta, v, dv, q) = (3e8, 7.3e-4, -2e-5, 1e-4);
         for pi in [-2e6, 0.0, 3e5] {
-            let old = beta / v * (q - dv) - pi * dv / (2.0 * v);
-            assert_eq!(f.pressure_rate(pi, v, dv, q), old);
+            let law = beta / v * (q - dv) - pi * dv / v;
+            assert_eq!(f.pressure_rate(pi, v, dv, q), law);
+        }
+    }
+
+    /// The node law conserves the oil: `d(V (1 + C(π)))/dt = V̇ (1 + C) + V C'(π) π̇` is the
+    /// net inflow, with `C' = 1/β_e` (checked by central differences of `C`) — for the pure
+    /// liquid, isothermal and polytropic air, in suction and above `P`.
+    #[test]
+    fn the_node_law_conserves_the_oil() {
+        for f in [air(0.0, 1.0), air(0.005, 1.0), air(0.005, 1.4)] {
+            for pi in [-1.49e6f64, -1.2e6, -8e4, 0.0, 7.6e4, 2e6] {
+                let (v, dv, q) = (7.3e-4, -2e-5, 1e-4);
+                let h = 1e-6 * (1.0 + pi.abs());
+                let dc = (f.density_change(pi + h) - f.density_change(pi - h)) / (2.0 * h);
+                assert!(
+                    (dc * f.compliance(pi).recip() - 1.0).abs() < 1e-6,
+                    "C' at {pi}: {dc} vs {}",
+                    f.compliance(pi)
+                );
+                let rate = f.pressure_rate(pi, v, dv, q);
+                let d_oil = dv * (1.0 + f.density_change(pi)) + v * f.compliance(pi) * rate;
+                assert!((d_oil - q).abs() < 1e-12 * q, "π {pi}: {d_oil} vs {q}");
+            }
+        }
+    }
+
+    /// The stored energy changes by `π(ΣQ − V̇)` less the carried compression energy
+    /// `V̇ (π C − e)` ([`Fluid::carried_energy`]): the energy balance's bookkeeping.
+    #[test]
+    fn the_stored_energy_changes_by_the_work_less_the_carried_energy() {
+        for f in [air(0.0, 1.0), air(0.005, 1.0), air(0.005, 1.4)] {
+            for pi in [-1.2e6f64, -8e4, 7.6e4, 2e6] {
+                let (v, dv, q) = (7.3e-4, -2e-5, 1e-4);
+                let rate = f.pressure_rate(pi, v, dv, q);
+                let de = dv * f.energy_density(pi) + v * pi * f.compliance(pi) * rate;
+                let want = pi * (q - dv) - dv * f.carried_energy(pi);
+                assert!(
+                    (de - want).abs() < 1e-9 * (pi * q).abs(),
+                    "π {pi}: {de} vs {want}"
+                );
+            }
         }
     }
 

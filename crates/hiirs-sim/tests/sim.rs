@@ -312,8 +312,8 @@ fn cavitation_floors_the_pressure_and_keeps_the_energy_balance() {
         .chamber_min_pressure
         .iter()
         .any(|&p| p < i.cavitation_threshold));
-    // Measured 2.1e-5; dropping the volume-change term `e/π` of the energy-consistent law
-    // gives −5.0e-4, so this bound is tighter than the 1e-3 of the other cases.
+    // Dropping the carried compression energy from the balance (crate::fluid) gives a
+    // residual beyond this bound, which is tighter than the 1e-3 of the other cases.
     assert!(r.energy.relative_residual.abs() < 1.5e-4, "{:?}", r.energy);
 }
 
@@ -543,6 +543,45 @@ fn declared_jacobian_pattern_holds_every_coupling() {
             grouped.compute(system, t, &y, &f0, &mut jac);
             for (g, d) in jac.iter().zip(&dense) {
                 assert!((g - d).abs() <= 1e-9 * d.abs().max(1e-300), "{g} vs {d}");
+            }
+        }
+    }
+}
+
+/// The circuit is sealed, so its oil stays in it: over four minutes of road the mean
+/// manifold pressures, which the accumulators' oil sets, hold still minute by minute — the
+/// high-pressure one within 1 % of the first minute's, the low-pressure one, which the road's
+/// minutes scatter by about 1.5 %, within 3 % — for the aerated oil and the pure liquid.
+/// Measured: −0.5 % and −1.7 % at most; the integrator's tolerance accounts for the first
+/// (−0.15 % at 1e-5). A chamber law that loses oil on every stroke, the
+/// stored-energy-exact `−πV̇/(2V)` of the pure liquid, empties the high-pressure accumulator
+/// by 7 % and the low-pressure manifold by 20 % a minute.
+#[test]
+fn the_sealed_circuit_keeps_its_oil() {
+    for air_fraction in [0.005, 0.0] {
+        let mut s = road_scenario(HiirsParams::default(), air_fraction, 240.0);
+        s.nonlinear.warmup = 6.0;
+        let r = simulate(&s, None).unwrap();
+        let rec = &r.record;
+        let minute = |k: usize, side: usize| {
+            let window: Vec<f64> = rec
+                .time
+                .iter()
+                .zip(&rec.manifold_pressure[side])
+                .filter(|(t, _)| (**t / 60.0).floor() as usize == k)
+                .map(|(_, p)| *p)
+                .collect();
+            window.iter().sum::<f64>() / window.len() as f64
+        };
+        for (side, bound) in [(0, 1e-2), (1, 3e-2)] {
+            let first = minute(0, side);
+            for k in 1..4 {
+                let drift = (minute(k, side) - first) / first;
+                println!("air {air_fraction} manifold {side} minute {k}: {drift:+.4}");
+                assert!(
+                    drift.abs() < bound,
+                    "air {air_fraction}, manifold {side}, minute {k}: {drift}"
+                );
             }
         }
     }

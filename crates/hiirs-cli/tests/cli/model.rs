@@ -115,7 +115,7 @@ fn a_bad_model_is_a_one_line_input_error() {
 
 /// The rectified circuit with the shared motor is harder than the paper's linear chain
 /// (docs/nonlinear.md, "HIIRS: the gap and why"): the nonlinear model's J1 of the default
-/// HIIRS is 2.365 ± 0.027 m/s² (8 seeds × 60 s), the linear model's about 1.98.
+/// HIIRS is 2.430 ± 0.057 m/s² (8 seeds × 60 s), the linear model's about 1.98.
 #[test]
 fn the_equivalent_default_hiirs_is_harder_than_the_linear_one() {
     let linear = evaluate("hiirs", &[])["ride_comfort"].as_f64().unwrap();

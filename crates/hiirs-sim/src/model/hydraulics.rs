@@ -18,8 +18,9 @@
 //! Every fluid node (chambers, rectifier nodes, manifolds) is liquid with entrained air whose
 //! bulk modulus falls with pressure and vanishes at the vapour pressure ([`crate::fluid`]):
 //! compliance of a node of volume `V` (chambers: changing with stroke) in its
-//! energy-consistent form `π̇ = [ΣQ − V̇(1 + e/π)] β_e/V`, whose stored energy is exactly
-//! `V e(π)` ([`crate::fluid`]).
+//! oil-conserving form `π̇ = [ΣQ − V̇(1 + C(π))] β_e/V`, `C(π) = ∫₀^π ds/β_e`, under which the
+//! circuit's oil is conserved; the compression energy the volume flows carry,
+//! `V̇ (π C − e)`, is booked with the dissipation ([`crate::fluid`]).
 
 use std::f64::consts::PI;
 
@@ -276,6 +277,13 @@ impl Hydraulics {
             }
         }
         let rates = fl.pressure_rates(chamber[0], chamber[1], chamber[2], chamber[3]);
+        if detail >= Detail::Powers {
+            // The compression energy the volume flows carry out of the chambers, booked with
+            // the dissipation so that the energy balance closes (crate::fluid).
+            for i in 0..4 {
+                a.dissipated_power += chamber[2][i] * fl.carried_energy(chamber[0][i]);
+            }
+        }
         // Valves of node c of side j: into HP, out of LP.
         let mut valves = [[0.0; 2]; 4];
         let mut node = [[0.0; 4]; 2];
