@@ -20,6 +20,8 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
     let scenario = scenario(&config, &request(args))?;
     let window = hiirs_report::simulate::plot_window(args.window, scenario.duration)?;
     let mut out = args.out.as_deref().map(OutputDir::create).transpose()?;
+    // Before the simulation: the frequency-domain check is cheap and fails fast.
+    let resolution = simulate::record_resolution(&scenario, &config)?;
     let result = {
         let bar = Bar::new(global.quiet);
         simulate::run(&scenario, &bar)?
@@ -27,7 +29,7 @@ pub fn run(global: &GlobalArgs, args: &SimulateArgs) -> Outcome {
     let cornering = cornering_summary(&scenario, &result)?;
     let mut summary = SimulationSummary::new(&result, &scenario, &config);
     summary.cornering = cornering.as_ref();
-    summary.record_resolution = simulate::record_resolution(&scenario, &config)?;
+    summary.record_resolution = resolution;
     if let Some(out) = &mut out {
         hiirs_report::simulate::write_outputs(out, &result, &summary, &scenario, window)?;
         out.finish()?;
