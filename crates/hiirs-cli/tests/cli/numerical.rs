@@ -56,7 +56,22 @@ fn every_command_exits_1_when_the_model_fails_numerically() {
         ],
         "not finite",
     );
-    check(&["simulate", "--duration", "3", "-q"], "integrator failed");
+    // A random road's record is first checked against the linear model, which fails first.
+    check(&["simulate", "--duration", "3", "-q"], "did not converge");
+    // A deterministic input is not: a sine of 1 km drives the integrator below its step floor.
+    check(
+        &[
+            "simulate",
+            "--input",
+            "sine",
+            "--amplitude",
+            "1e3",
+            "--duration",
+            "1",
+            "-q",
+        ],
+        "integrator failed",
+    );
     check(
         &[
             "simulate",
