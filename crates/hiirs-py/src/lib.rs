@@ -411,6 +411,7 @@ fn simulate<'py>(
         )?
     };
     let scenario = scenario(&base, &request).map_err(to_py)?;
+    let resolution = hiirs_study::simulate::record_resolution(&scenario, &base).map_err(to_py)?;
     let (result, cornering) = run_long(py, Some(1), |p| {
         let result = hiirs_study::simulate::run(&scenario, p)?;
         let cornering = hiirs_study::simulate::cornering_summary(&scenario, &result)?;
@@ -419,6 +420,9 @@ fn simulate<'py>(
     let dict = to_python(py, &result)?.downcast_into::<PyDict>()?;
     if let Some(c) = &cornering {
         dict.set_item("cornering", to_python(py, c)?)?;
+    }
+    if let Some(r) = &resolution {
+        dict.set_item("record_resolution", to_python(py, r)?)?;
     }
     dict.set_item("record", record_dict(py, &result.record)?)?;
     Ok(dict)

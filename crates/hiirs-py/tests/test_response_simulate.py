@@ -39,6 +39,17 @@ def test_simulate_record_and_energy():
     assert abs(s["energy"]["relative_residual"]) < 0.05
 
 
+def test_simulate_says_how_far_its_record_reads_the_car():
+    # A nearly undamped body bounce: a minute's road lines miss its peak, four minutes do not.
+    loose = hiirs.simulate({"traditional.damping": 30.0}, suspension="ts", duration=60.0)
+    r = loose["record_resolution"]
+    assert r["period"] == 60.0 and r["bounce_acceleration"] < -0.2
+    assert r["resolving_period"] == 240.0
+    damped = hiirs.simulate(suspension="ts", duration=60.0)["record_resolution"]
+    assert abs(damped["ride_comfort"]) < 0.02 and damped["resolving_period"] is None
+    assert "record_resolution" not in hiirs.simulate(input="sine", duration=1.0)
+
+
 def test_simulate_designs_equals_simulate_per_seed():
     # One design, one seed: the batch path and the single run agree to the last bit.
     many = hiirs.simulate_designs({"hiirs.cylinder_bore": [0.04]}, seeds=[5], duration=2.0)

@@ -382,7 +382,7 @@ impl DesignRow {
         let equivalent_on_record = solved.and_then(|(strut, e)| {
             let car = HalfCar::with_equivalent(vehicle, *h, strut).map_err(|e| e.to_string())?;
             let r = evaluator
-                .record_resolution(&car, period)
+                .record_resolution_of(&car, period, &e.indices)
                 .map_err(|e| e.to_string())?;
             let mut m = ModelFigures::of(&e.indices);
             let scale = [

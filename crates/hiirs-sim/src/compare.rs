@@ -176,7 +176,7 @@ pub fn compare_one(
     let car = HalfCar::new(*vehicle, *suspension)?;
     let lin = evaluator.evaluate(&car)?;
     let record_resolution =
-        evaluator.record_resolution(&car, road_period(options.duration, nonlinear))?;
+        evaluator.record_resolution_of(&car, road_period(options.duration, nonlinear), &lin)?;
     let linear = Figures {
         ride_comfort: lin.ride_comfort,
         road_holding: lin.road_holding,

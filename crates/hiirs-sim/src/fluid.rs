@@ -153,8 +153,8 @@ impl Fluid {
         self.compliance_and_energy(pi).1
     }
 
-    /// `(1/β_e(π), e(π)/π)` at once, for the chambers' stored and carried energy, which need
-    /// both at every evaluation: for isothermal air (`n = 1`, the default) from one division
+    /// `(1/β_e(π), e(π)/π)` at once (the stored energy, and the energy the chambers' volume
+    /// flows carry): for isothermal air (`n = 1`, the default) from one division
     /// and, for `x < −1/2` or `x > 1` only, one logarithm (`isothermal_energy`); else from
     /// one logarithm and one exponential. With `x = π/Q0` and
     /// `r = (1+x)^{−1/n}` the gas compliance is `r/(1+x)` relative to its value at `π = 0`,

@@ -127,18 +127,25 @@ impl Evaluator {
         car: &HalfCar,
         period: f64,
     ) -> Result<RecordResolution, SpectraError> {
-        let stationary = self.evaluate(car)?;
-        let mut resolution = self.resolution_against(car, period, &stationary)?;
+        self.record_resolution_of(car, period, &self.evaluate(car)?)
+    }
+
+    /// [`Evaluator::record_resolution`] against `car`'s `stationary` indices, as
+    /// [`Evaluator::evaluate`] gave them (or the equivalent-linear evaluation, for that car).
+    pub fn record_resolution_of(
+        &self,
+        car: &HalfCar,
+        period: f64,
+        stationary: &Indices,
+    ) -> Result<RecordResolution, SpectraError> {
+        let mut resolution = self.resolution_against(car, period, stationary)?;
         if !resolution.resolved() {
             for k in 1..=MAX_DOUBLINGS {
                 let longer = period * f64::from(1u32 << k);
                 if longer * (self.band().f_max - self.band().f_min) > MAX_RECORD_LINES {
                     break;
                 }
-                if self
-                    .resolution_against(car, longer, &stationary)?
-                    .resolved()
-                {
+                if self.resolution_against(car, longer, stationary)?.resolved() {
                     resolution.resolving_period = Some(longer);
                     break;
                 }

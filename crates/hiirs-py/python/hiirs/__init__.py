@@ -307,6 +307,11 @@ def simulate(
     ``overshoot``, ``settling_time`` (s), ``peak_roll_rate`` (deg/s), ``peak_load_transfer``
     (N), ``load_transfer_ratio``, ``settled``, and ``roll_gradient_0_3g``,
     ``roll_gradient_0_6g`` (deg/g, None when the roll did not settle) with ``roll_gradients``.
+    A road run also returns ``record_resolution``: how far a record of this length reads
+    the car's stationary J1, J2 and accelerations in expectation, by the linear model
+    (``ride_comfort``, ``road_holding``, ``bounce_acceleration``, ``roll_acceleration`` as
+    relative errors; ``period`` s, ``lines``, and ``resolving_period``, the doubled record
+    within 2 %, when this one is not).
     """
     extra = _scalar_design(design)
     return _hiirs.simulate(
