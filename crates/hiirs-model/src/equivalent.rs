@@ -224,16 +224,16 @@ impl EquivalentStrut {
         c.validate()?;
         stats.validate()?;
         if c.air_fraction <= 0.0 {
-            return Self::linearised(h, c, stats, [0.0; 2]);
+            return Self::linearised(h, c, stats, [0.0; 2], previous);
         }
         let start = previous
             .map(|p| p.suction_rms)
             .filter(|r| r.iter().all(|x| x.is_finite() && *x > 0.0));
         let mut rms = match start {
             Some(r) => r,
-            None => Self::linearised(h, c, stats, [0.0; 2])?.suction_pressure_rms(),
+            None => Self::linearised(h, c, stats, [0.0; 2], previous)?.suction_pressure_rms(),
         };
-        let mut strut = Self::linearised(h, c, stats, rms)?;
+        let mut strut = Self::linearised(h, c, stats, rms, previous)?;
         // Each pass takes the geometric mean of the last two estimates (the plain
         // substitution can alternate between a soft strut and a stiff one), and every third
         // is Aitken's extrapolation of the two before it.
@@ -250,18 +250,21 @@ impl EquivalentStrut {
                 steps = vec![extrapolated];
             }
             rms = steps[steps.len() - 1].map(f64::exp);
-            strut = Self::linearised(h, c, stats, rms)?;
+            strut = Self::linearised(h, c, stats, rms, Some(&strut))?;
         }
         Ok(strut)
     }
 
     /// The equivalent struts for suction chambers whose pressure fluctuates with the RMS
-    /// `suction_rms` (`[piston, annulus]`, Pa; 0: they never reach the floor).
+    /// `suction_rms` (`[piston, annulus]`, Pa; 0: they never reach the floor). The mean state
+    /// and the manifolds' fluctuation are sought from those of `near` (a nearby strut's): the
+    /// same roots, to the same tolerances, in fewer evaluations.
     fn linearised(
         h: &HiirsParams,
         c: &CircuitParams,
         stats: &StrutStatistics,
         suction_rms: [f64; 2],
+        near: Option<&EquivalentStrut>,
     ) -> Result<Self, ModelError> {
         let (a1, a2) = (h.piston_area(), h.annulus_area());
         let a_s = 0.5 * (a1 + a2);
@@ -275,7 +278,8 @@ impl EquivalentStrut {
             pressure_rms: suction_rms,
             floor: c.vapour_pressure + c.cracking_pressure,
         };
-        let mean = operating_point(h, c, sides, &suction, motor.0)?;
+        let near_mean = near.map(|n| n.operating_point.manifold_pressure[1]);
+        let mean = operating_point(h, c, sides, &suction, motor.0, near_mean)?;
         let [p_hp, p_lp] = mean.pressure;
         let compressibility = 0.5
             * (c.compressibility(h.bulk_modulus, p_hp) + c.compressibility(h.bulk_modulus, p_lp));
@@ -290,8 +294,13 @@ impl EquivalentStrut {
             motor_inertance: motor.1,
         };
         let fluctuation = rectified_fluctuation(stats, a_s, c.shared_motor);
-        let (accumulator_compliance, manifold_rms) =
-            filling_compliance(&mut manifolds, &mean, fluctuation, 1.0 / omega0);
+        let (accumulator_compliance, manifold_rms) = filling_compliance(
+            &mut manifolds,
+            &mean,
+            fluctuation,
+            1.0 / omega0,
+            near.map(|n| n.manifold_rms),
+        );
         let op = OperatingPoint {
             motor_flow: mean.motor_flow,
             manifold_pressure: mean.pressure,

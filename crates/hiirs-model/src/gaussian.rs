@@ -44,9 +44,11 @@ pub fn signed_abs_gain(sigma_a: f64, sigma_b: f64, rho: f64) -> f64 {
     FRAC_2_PI * sigma_b / sigma_a * (1.0 - rho * rho).sqrt()
 }
 
-/// The standard normal distribution function `Φ(z) = P(Z ≤ z)`.
+/// The standard normal distribution function `Φ(z) = P(Z ≤ z)`, by the complementary error
+/// function (musl's, through the `libm` crate: rational approximations and one exponential,
+/// within an ulp; the equivalent model's oil balance evaluates it at every step of its root).
 pub fn normal_cdf(z: f64) -> f64 {
-    0.5 * puruspe::erfc(-z / std::f64::consts::SQRT_2)
+    0.5 * libm::erfc(-z / std::f64::consts::SQRT_2)
 }
 
 /// The standard normal density `φ(z)`.
@@ -59,4 +61,28 @@ pub fn normal_pdf(z: f64) -> f64 {
 /// pressure is clipped at a floor `z` standard deviations below its mean (docs/model.md §10).
 pub fn shortfall(z: f64) -> f64 {
     (normal_pdf(z) - z * normal_cdf(-z)).max(0.0)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `Φ` against an independent implementation of the complementary error function
+    /// (puruspe's Chebyshev expansion) from the far lower tail to the upper, within 1e-13
+    /// relative: the tails are where the shortfall and the accumulators' filling share are
+    /// read. At `z = 0` it is exactly 1/2, and `Φ(z) + Φ(−z) = 1`.
+    #[test]
+    fn the_normal_distribution_function_agrees_with_an_independent_erfc() {
+        for k in -300..=300 {
+            let z = f64::from(k) * 0.05;
+            let reference = 0.5 * puruspe::erfc(-z / std::f64::consts::SQRT_2);
+            let ours = normal_cdf(z);
+            assert!(
+                (ours - reference).abs() <= 1e-13 * reference,
+                "Phi({z}) = {ours}, reference {reference}"
+            );
+            assert!((ours + normal_cdf(-z) - 1.0).abs() <= 2e-16, "z = {z}");
+        }
+        assert_eq!(normal_cdf(0.0), 0.5);
+    }
 }

@@ -125,9 +125,10 @@ impl Evaluator {
         }
         match self.plain_iteration(vehicle, &struts, stats, &mut spent, iteration) {
             Err(SpectraError::FixedPointNotConverged { .. }) => {
-                // The map cycles from where the rule left it (seen on a nearly locked strut
-                // at the atmospheric system pressure): from the linear model's statistics,
-                // as for a first search that does not settle.
+                // A map that cycles from where the rule left it (a safeguard: a nearly locked
+                // strut at the atmospheric system pressure is the kind that could; none of
+                // Table 3's corners does): from the linear model's statistics, as for a first
+                // search that does not settle.
                 let start = self.full_integration(&linear)?;
                 spent += start.evaluations;
                 let done = iteration + MAX_PLAIN_ITERATIONS;

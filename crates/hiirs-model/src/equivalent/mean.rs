@@ -97,13 +97,16 @@ pub(super) struct MeanState {
 /// ([`Suction`]), so it falls with `p̄_L`: the LP mean is the root of the volume balance
 /// between `p_v` and `P`. A pure liquid (no entrained air) gives up no oil below the system
 /// pressure but its liquid's; where even `p_v` does not balance it the pressure difference
-/// saturates at what that floor allows (docs/model.md §10).
+/// saturates at what that floor allows (docs/model.md §10). `near`, the LP mean of a nearby
+/// strut's operating point, only narrows the root's first bracket (the same root to the same
+/// tolerance, in a few evaluations of the balance instead of some thirty).
 pub(super) fn operating_point(
     h: &HiirsParams,
     c: &CircuitParams,
     sides: f64,
     suction: &Suction,
     motor_resistance: f64,
+    near: Option<f64>,
 ) -> Result<MeanState, ModelError> {
     let p = h.system_pressure;
     let gamma = h.polytropic_index;
@@ -130,13 +133,17 @@ pub(super) fn operating_point(
     };
     let floor = c.vapour_pressure + 1e-9 * p;
     let balance = |pl: f64| excess(pl, motor_resistance * flow(pl));
-    let at_floor = balance(floor);
-    let (pl, difference) = if at_floor <= 0.0 {
-        let pl = root_increasing_from(balance, (floor, at_floor), p);
-        (pl, motor_resistance * flow(pl))
-    } else {
-        let wanted = motor_resistance * flow(floor);
-        (floor, root_increasing(|d| excess(floor, d), 0.0, wanted))
+    let tolerance = ROOT_TOLERANCE * (p - floor);
+    let (pl, difference) = match bracket_increasing(balance, floor, p, near) {
+        Bracket::Root(a, b) => {
+            let pl = root_within(balance, a, b, tolerance);
+            (pl, motor_resistance * flow(pl))
+        }
+        Bracket::AtUpper => (p, motor_resistance * flow(p)),
+        Bracket::AboveLower => {
+            let wanted = motor_resistance * flow(floor);
+            (floor, root_increasing(|d| excess(floor, d), 0.0, wanted))
+        }
     };
     let ph = pl + difference;
     if !(pl.is_finite() && ph.is_finite()) {
@@ -164,27 +171,102 @@ pub(super) fn operating_point(
     })
 }
 
-/// The root in `[lo, hi]` of an increasing `f` (the end nearer it when there is none), to
-/// `1e-12` of the interval, by the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11,
-/// 1971): the bracket is kept as bisection keeps it, and an end retained twice has its value
-/// halved, which makes the convergence superlinear (order 1.44) where bisection needs some 40
-/// evaluations of the oil balance, the bulk of the equivalent strut's cost.
-fn root_increasing(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
-    let f_lo = f(lo);
-    root_increasing_from(f, (lo, f_lo), hi)
+/// Relative tolerance (of the whole interval) of the roots of the oil balance.
+const ROOT_TOLERANCE: f64 = 1e-12;
+
+/// Where an increasing `f` changes sign in `[lo, hi]`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(super) enum Bracket {
+    /// Between these two points with their values, `f(a) ≤ 0 < f(b)`.
+    Root((f64, f64), (f64, f64)),
+    /// Nowhere: `f(lo) > 0`.
+    AboveLower,
+    /// Nowhere: `f(hi) ≤ 0`.
+    AtUpper,
 }
 
-/// [`root_increasing`] with `f(lo)` known.
-fn root_increasing_from(f: impl Fn(f64) -> f64, (lo, f_lo): (f64, f64), hi: f64) -> f64 {
-    let tolerance = 1e-12 * (hi - lo).abs().max(f64::MIN_POSITIVE);
-    let (mut a, mut b) = (lo, hi);
-    let (mut fa, mut fb) = (f_lo, f(b));
-    if fa > 0.0 {
-        return a;
+/// The sign change of an increasing `f` in `[lo, hi]`: from the ends, or, given a point
+/// `near` it inside, from there outwards by steps growing fourfold from a thousandth of the
+/// interval (a root that moved little since `near` is bracketed in two or three evaluations).
+pub(super) fn bracket_increasing(
+    mut f: impl FnMut(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    near: Option<f64>,
+) -> Bracket {
+    let Some(x) = near.filter(|x| *x > lo && *x < hi) else {
+        let f_lo = f(lo);
+        if f_lo > 0.0 {
+            return Bracket::AboveLower;
+        }
+        let f_hi = f(hi);
+        if f_hi <= 0.0 {
+            return Bracket::AtUpper;
+        }
+        return Bracket::Root((lo, f_lo), (hi, f_hi));
+    };
+    let start = (x, f(x));
+    bracket_outwards(f, lo, hi, start, 1e-3 * (hi - lo))
+}
+
+/// The sign change of an increasing `f` in `[lo, hi]` outwards from `start = (x, f(x))`
+/// (`x` inside), by steps growing fourfold from `step`.
+pub(super) fn bracket_outwards(
+    mut f: impl FnMut(f64) -> f64,
+    lo: f64,
+    hi: f64,
+    start: (f64, f64),
+    mut step: f64,
+) -> Bracket {
+    let mut inner = start;
+    loop {
+        if inner.1 > 0.0 {
+            let y = (inner.0 - step).max(lo);
+            let outer = (y, f(y));
+            if outer.1 <= 0.0 {
+                return Bracket::Root(outer, inner);
+            }
+            if y == lo {
+                return Bracket::AboveLower;
+            }
+            inner = outer;
+        } else {
+            let y = (inner.0 + step).min(hi);
+            let outer = (y, f(y));
+            if outer.1 > 0.0 {
+                return Bracket::Root(inner, outer);
+            }
+            if y == hi {
+                return Bracket::AtUpper;
+            }
+            inner = outer;
+        }
+        step *= 4.0;
     }
-    if fb <= 0.0 {
-        return b;
+}
+
+/// The root in `[lo, hi]` of an increasing `f` (the end nearer it when there is none), to
+/// [`ROOT_TOLERANCE`] of the interval.
+fn root_increasing(f: impl Fn(f64) -> f64, lo: f64, hi: f64) -> f64 {
+    let tolerance = ROOT_TOLERANCE * (hi - lo).abs().max(f64::MIN_POSITIVE);
+    match bracket_increasing(&f, lo, hi, None) {
+        Bracket::Root(a, b) => root_within(f, a, b, tolerance),
+        Bracket::AboveLower => lo,
+        Bracket::AtUpper => hi,
     }
+}
+
+/// The root of an increasing `f` between `a` and `b` (`f(a) ≤ 0 < f(b)`, values given) to
+/// `tolerance`, by the Illinois variant of regula falsi (Dowell & Jarratt, BIT 11, 1971): the
+/// bracket is kept as bisection keeps it, and an end retained twice has its value halved,
+/// which makes the convergence superlinear (order 1.44): about 30 evaluations of the oil
+/// balance across `[p_v, P]` where bisection needs 40.
+pub(super) fn root_within(
+    mut f: impl FnMut(f64) -> f64,
+    (mut a, mut fa): (f64, f64),
+    (mut b, mut fb): (f64, f64),
+    tolerance: f64,
+) -> f64 {
     // Which end the last step moved: -1 the lower, 1 the upper.
     let mut moved = 0;
     for _ in 0..200 {
@@ -215,7 +297,7 @@ fn root_increasing_from(f: impl Fn(f64) -> f64, (lo, f_lo): (f64, f64), hi: f64)
 
 #[cfg(test)]
 mod tests {
-    use super::{root_increasing, Suction};
+    use super::{bracket_increasing, root_increasing, root_within, Bracket, Suction};
     use crate::gaussian;
     use rand::SeedableRng;
     use rand_chacha::ChaCha8Rng;
@@ -245,6 +327,49 @@ mod tests {
         // A steep exponential, where plain regula falsi keeps one end for ever.
         let steep = root_increasing(|x| (40.0 * x).exp() - 2.0, 0.0, 1.0);
         assert!((steep - 2f64.ln() / 40.0).abs() < 1e-11, "{steep}");
+    }
+
+    /// A root sought from a point near it is the root sought from the ends, to the same
+    /// tolerance, in fewer evaluations when the point is near; from any point inside, on
+    /// either side; and with no root, the same end.
+    #[test]
+    fn a_root_sought_near_a_point_is_the_root_from_the_ends() {
+        let (lo, hi) = (1e3, 1.5e6);
+        let root_at = 6.1e5;
+        let count = std::cell::Cell::new(0);
+        let f = |x: f64| {
+            count.set(count.get() + 1);
+            (x / root_at).ln() + 1e-7 * (x - root_at)
+        };
+        let tolerance = 1e-12 * (hi - lo);
+        let solve = |near: Option<f64>| {
+            count.set(0);
+            let x = match bracket_increasing(f, lo, hi, near) {
+                Bracket::Root(a, b) => root_within(f, a, b, tolerance),
+                other => panic!("no bracket: {other:?}"),
+            };
+            (x, count.get())
+        };
+        let (from_ends, spent) = solve(None);
+        assert!((from_ends - root_at).abs() <= tolerance, "{from_ends}");
+        for near in [6.0e5, 6.2e5, 6.1e5 * (1.0 + 1e-6), 2e3, 1.4e6] {
+            let (x, evaluations) = solve(Some(near));
+            assert!(
+                (x - from_ends).abs() <= tolerance,
+                "from {near}: {x} against {from_ends}"
+            );
+            if (near - root_at).abs() < 2e4 {
+                assert!(
+                    evaluations < spent,
+                    "from {near}: {evaluations} against {spent}"
+                );
+            }
+        }
+        for (shift, end) in [(-1e7, Bracket::AboveLower), (1e7, Bracket::AtUpper)] {
+            let g = |x: f64| x - shift;
+            assert_eq!(bracket_increasing(g, lo, hi, None), end);
+            assert_eq!(bracket_increasing(g, lo, hi, Some(7e5)), end);
+        }
     }
 
     /// The mean flow of a strut whose suction chambers are clipped at the floor, against a

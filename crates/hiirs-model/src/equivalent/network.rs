@@ -6,7 +6,7 @@
 
 use std::f64::consts::{FRAC_2_PI, PI};
 
-use super::mean::MeanState;
+use super::mean::{bracket_outwards, root_within, Bracket, MeanState};
 use crate::complex2::Mat2;
 use crate::gaussian;
 use crate::{HiirsParams, C64};
@@ -163,55 +163,115 @@ pub(super) fn lorentzian_nodes() -> &'static [f64; LORENTZIAN_POINTS] {
 /// weighted by the probability `Φ((p̄ − P_p)/σ_p)` that the pressure, Gaussian about its mean
 /// with the standard deviation `σ_p = σ_D/2` of half the manifolds' pressure difference, is
 /// above it (`E[dV/dp]`, the equivalent gain of the piecewise gas volume). `σ_D` depends on
-/// the compliances; a short inner iteration settles both. Leaves them in `manifolds`; returns
-/// them and `σ_p`.
+/// the compliances: `σ_p` is the fixed point of [`FillingRule::sigma_after`], the root of
+/// `ln σ − ln G(σ)`, bracketed outwards from `near` (the `σ_p` of a nearby strut) or else from
+/// the accumulators always holding oil, and closed to [`FILLING_TOLERANCE`] by the Illinois
+/// method. (The plain iteration contracts by only about 0.6 a pass at the defaults, and where
+/// an accumulator is empty its map is steep enough to cycle for ever between a stiff and a
+/// soft circuit.) Leaves the compliances in `manifolds`; returns them and `σ_p`.
 pub(super) fn filling_compliance(
     manifolds: &mut Manifolds,
     mean: &MeanState,
     fluctuation: f64,
     tau: f64,
+    near: Option<f64>,
 ) -> ([f64; 2], f64) {
-    let mut compliance = mean.gas_compliance;
-    let mut sigma = 0.0;
-    // The rule's frequencies, the motor's admittance there, and each node's admittance for
-    // the compliance it was last computed at (a compliance the passes leave as it was keeps
-    // it): the passes change only the accumulators' compliances.
-    let zero = C64::new(0.0, 0.0);
-    let (mut nodes, mut motor) = ([zero; LORENTZIAN_POINTS], [zero; LORENTZIAN_POINTS]);
-    for (i, node) in lorentzian_nodes().iter().enumerate() {
-        nodes[i] = C64::new(0.0, node / tau);
-        motor[i] = manifolds.motor_admittance(nodes[i]);
+    let mut rule = FillingRule::new(manifolds, mean, fluctuation, tau);
+    let start = match near.filter(|s| s.is_finite() && *s > 0.0) {
+        Some(s) => s,
+        None => rule.sigma_at(manifolds, mean.gas_compliance),
+    };
+    if !(start.is_finite() && start > 0.0) {
+        // No fluctuation: the accumulators take what they hold at their mean pressures.
+        manifolds.accumulator_compliance = mean.gas_compliance;
+        return (mean.gas_compliance, 0.0);
     }
-    let mut admittance = [[zero; LORENTZIAN_POINTS]; 2];
-    let mut admittance_at = [f64::NAN; 2];
-    // At most 8 passes, fewer once σ_D no longer moves (an accumulator well above or below
-    // its pre-charge has its compliance settled at the first).
-    for _ in 0..8 {
-        manifolds.accumulator_compliance = compliance;
-        for k in 0..2 {
-            if compliance[k].to_bits() != admittance_at[k].to_bits() {
-                for (y, s) in admittance[k].iter_mut().zip(&nodes) {
-                    *y = manifolds.node_admittance(*s, k);
-                }
-                admittance_at[k] = compliance[k];
-            }
-        }
-        let d_var = fluctuation
-            * lorentzian_sum((0..LORENTZIAN_POINTS).map(|i| {
-                Manifolds::difference_from(admittance[0][i], admittance[1][i], motor[i]).norm_sqr()
-            }));
-        let last = sigma;
-        sigma = 0.5 * d_var.sqrt();
-        if (sigma - last).abs() <= 1e-10 * sigma {
-            break;
-        }
-        for k in 0..2 {
-            let z = (mean.pressure[k] - mean.precharge[k]) / sigma.max(1e-12);
-            compliance[k] = mean.gas_compliance[k] * gaussian::normal_cdf(z);
-        }
-    }
+    let mut residual = |u: f64| u - rule.sigma_after(manifolds, u.exp()).ln();
+    let u0 = start.ln();
+    let (lo, hi) = (u0 - FILLING_RANGE, u0 + FILLING_RANGE);
+    // The plain step's length sets the first: where `G` falls or rises gently the root lies
+    // within one and a half of it.
+    let r0 = residual(u0);
+    let step = (1.5 * r0.abs()).max(FILLING_TOLERANCE);
+    let u = match bracket_outwards(&mut residual, lo, hi, (u0, r0), step) {
+        Bracket::Root(a, b) => root_within(&mut residual, a, b, FILLING_TOLERANCE),
+        Bracket::AboveLower => lo,
+        Bracket::AtUpper => hi,
+    };
+    let sigma = u.exp();
+    let compliance = rule.compliance(sigma);
     manifolds.accumulator_compliance = compliance;
     (compliance, sigma)
+}
+
+/// Tolerance of `ln σ_p` at which the accumulators' filling compliances are settled.
+const FILLING_TOLERANCE: f64 = 1e-10;
+/// The search for `σ_p` spans this many e-folds either side of its start.
+const FILLING_RANGE: f64 = 30.0;
+
+/// `σ_D` over the Lorentzian rule for given accumulator compliances: the rule's frequencies,
+/// the motor's admittance there, and each node's admittance for the compliance it was last
+/// computed at (only the accumulators' compliances change between evaluations).
+struct FillingRule {
+    nodes: [C64; LORENTZIAN_POINTS],
+    motor: [C64; LORENTZIAN_POINTS],
+    admittance: [[C64; LORENTZIAN_POINTS]; 2],
+    admittance_at: [f64; 2],
+    fluctuation: f64,
+    gas_compliance: [f64; 2],
+    distance: [f64; 2],
+}
+
+impl FillingRule {
+    fn new(manifolds: &Manifolds, mean: &MeanState, fluctuation: f64, tau: f64) -> Self {
+        let zero = C64::new(0.0, 0.0);
+        let (mut nodes, mut motor) = ([zero; LORENTZIAN_POINTS], [zero; LORENTZIAN_POINTS]);
+        for (i, node) in lorentzian_nodes().iter().enumerate() {
+            nodes[i] = C64::new(0.0, node / tau);
+            motor[i] = manifolds.motor_admittance(nodes[i]);
+        }
+        FillingRule {
+            nodes,
+            motor,
+            admittance: [[zero; LORENTZIAN_POINTS]; 2],
+            admittance_at: [f64::NAN; 2],
+            fluctuation,
+            gas_compliance: mean.gas_compliance,
+            distance: [0, 1].map(|k| mean.pressure[k] - mean.precharge[k]),
+        }
+    }
+
+    /// The compliances `gas · Φ((p̄ − P_p)/σ_p)` for `σ_p = sigma`.
+    fn compliance(&self, sigma: f64) -> [f64; 2] {
+        [0, 1].map(|k| {
+            self.gas_compliance[k] * gaussian::normal_cdf(self.distance[k] / sigma.max(1e-12))
+        })
+    }
+
+    /// `σ_p` that the compliances for `σ_p = sigma` give.
+    fn sigma_after(&mut self, manifolds: &mut Manifolds, sigma: f64) -> f64 {
+        self.sigma_at(manifolds, self.compliance(sigma))
+    }
+
+    /// `σ_p = σ_D/2` with the accumulators' compliances `compliance`.
+    fn sigma_at(&mut self, manifolds: &mut Manifolds, compliance: [f64; 2]) -> f64 {
+        manifolds.accumulator_compliance = compliance;
+        for k in 0..2 {
+            if compliance[k].to_bits() != self.admittance_at[k].to_bits() {
+                for (y, s) in self.admittance[k].iter_mut().zip(&self.nodes) {
+                    *y = manifolds.node_admittance(*s, k);
+                }
+                self.admittance_at[k] = compliance[k];
+            }
+        }
+        let (a, m) = (&self.admittance, &self.motor);
+        let d_var = self.fluctuation
+            * lorentzian_sum(
+                (0..LORENTZIAN_POINTS)
+                    .map(|i| Manifolds::difference_from(a[0][i], a[1][i], m[i]).norm_sqr()),
+            );
+        0.5 * d_var.sqrt()
+    }
 }
 
 /// `(R_M, L_M)` of the motor–generator, `Z_M = R_M + s L_M` (docs/model.md §4).
@@ -245,6 +305,59 @@ pub(super) fn chamber_path(h: &HiirsParams, area: f64, compressibility: f64) -> 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The accumulators' filling fixed point: `σ_p = G(σ_p)` within 1e-9, the same from the
+    /// start without a hint and from hints a factor 100 either side, in an atmospheric circuit
+    /// whose HP accumulator is empty (pre-charge 3 MPa, mean 0.43 MPa) and whose LP one sits
+    /// half a pre-charge below it, where the plain iteration cycles for ever between a stiff
+    /// and a soft circuit (asserted), and with both accumulators above their pre-charges.
+    #[test]
+    fn the_filling_compliance_is_the_fixed_point_from_any_start() {
+        let manifolds = Manifolds {
+            fluid_compliance: [3.06e-13, 2.66e-12],
+            accumulator_compliance: [0.0; 2],
+            accumulator_valve: 1.7e9,
+            motor_resistance: 1.02e12,
+            motor_inertance: 3.95e7,
+        };
+        let empty = MeanState {
+            pressure: [4.25e5, 5.18e4],
+            precharge: [3e6, 1e5],
+            gas_compliance: [4.76e-10, 1.43e-8],
+            motor_flow: 0.0,
+            saturation: 1.0,
+        };
+        let holding = MeanState {
+            precharge: [3e5, 1e4],
+            ..empty
+        };
+        let (fluctuation, tau) = (9.19e-8, 1.0 / 60.0);
+        for (case, mean) in [("empty", empty), ("holding", holding)] {
+            let mut m = manifolds;
+            let (_, sigma) = filling_compliance(&mut m, &mean, fluctuation, tau, None);
+            let mut rule = FillingRule::new(&m, &mean, fluctuation, tau);
+            let again = rule.sigma_after(&mut m, sigma);
+            assert!(
+                (again - sigma).abs() <= 1e-9 * sigma,
+                "{case}: {sigma} -> {again}"
+            );
+            for hint in [0.01 * sigma, 100.0 * sigma] {
+                let (_, from) = filling_compliance(&mut m, &mean, fluctuation, tau, Some(hint));
+                assert!(
+                    (from - sigma).abs() <= 1e-9 * sigma,
+                    "{case}: {from} against {sigma}"
+                );
+            }
+            let mut plain = rule.sigma_at(&mut m, mean.gas_compliance);
+            for _ in 0..40 {
+                plain = rule.sigma_after(&mut m, plain);
+            }
+            let step = (rule.sigma_after(&mut m, plain) - plain).abs() / plain;
+            if case == "empty" {
+                assert!(step > 0.5, "the plain iteration settles after all: {step}");
+            }
+        }
+    }
 
     /// The chamber path's transfer matrix multiplied out is the product of its four
     /// elements' matrices, to the last bit, across the band and on the chamber paths of

@@ -1,0 +1,137 @@
+//! The motor's mean flow, the equivalent-linear model against the nonlinear one, and what the
+//! chambers' lost motion would leave of it (docs/nonlinear.md, "The equivalent-linear model
+//! against the nonlinear model": J3 on the sound designs).
+//!
+//! `cargo run --release -p hiirs-sim --example motor_flow -- [variant] [seeds] [seconds]`,
+//! variant `default` or `high` (the system pressure 10 MPa, pre-charges 6.7 MPa, where no
+//! chamber comes near the cavitation floor), optionally with `,nocrack` (no cracking
+//! pressure) and `,separate` (one motor per side); defaults `high,nocrack 4 240`, after a 30 s
+//! warm-up.
+//!
+//! For the nonlinear runs: the mean motor flow and its variance, the strokes' rectified flow
+//! `Σ A_i E|v|` (every stroke delivered whole), and the flow an ideal rectifier would deliver
+//! if each chamber had to be compressed from the LP manifold's recorded pressure to the HP
+//! manifold's before it delivered, and expanded back before it drew (the play operator on the
+//! chamber's volume, of width the compliance of the chamber and its pipe times the pressure
+//! difference). For the equivalent model: its mean motor flow `A_s Σ E|v|` of the delivered
+//! velocity, and the mean flow's share of J3.
+
+use hiirs_model::{HiirsParams, Suspension, VehicleParams};
+use hiirs_sim::{simulate, InputSpec, NonlinearParams, Record, Scenario};
+use hiirs_spectra::{Band, Evaluator, RoadParams};
+
+fn mean(x: &[f64]) -> f64 {
+    x.iter().sum::<f64>() / x.len() as f64
+}
+
+fn variance(x: &[f64]) -> f64 {
+    let m = mean(x);
+    x.iter().map(|a| (a - m) * (a - m)).sum::<f64>() / x.len() as f64
+}
+
+/// The design and circuit of a variant name.
+fn variant(name: &str) -> Result<(HiirsParams, NonlinearParams), String> {
+    let mut h = HiirsParams::default();
+    let mut nl = NonlinearParams::default();
+    for part in name.split(',') {
+        match part {
+            "default" => {}
+            "high" => {
+                h.system_pressure = 1e7;
+                h.hp_precharge_pressure = 6.7e6;
+                h.lp_precharge_pressure = 6.7e6;
+            }
+            "nocrack" => nl.cracking_pressure = 0.0,
+            "separate" => nl.shared_motor = 0.0,
+            other => return Err(format!("unknown variant part {other:?}")),
+        }
+    }
+    nl.warmup = 30.0;
+    Ok((h, nl))
+}
+
+/// The mean flow into the HP manifold of ideal check valves behind chambers that must be
+/// compressed to the HP pressure before they deliver and expanded to the LP pressure before
+/// they draw: per chamber the play operator on its volume `A_i x` between `−C p_H` and
+/// `−C p_L` (`C` its own and its pipe's compliance at the manifolds' mean pressure), half its
+/// output's total variation a unit of time, summed over the chambers.
+fn lost_motion_flow(record: &Record, h: &HiirsParams, nl: &NonlinearParams) -> f64 {
+    let [hp, lp] = &record.manifold_pressure;
+    let compressibility = nl
+        .circuit()
+        .compressibility(h.bulk_modulus, 0.5 * (mean(hp) + mean(lp)));
+    let pipe = h.pipe_area() * h.pipe_length;
+    let mut variation = 0.0;
+    for x in &record.compression {
+        for area in [h.piston_area(), h.annulus_area()] {
+            let compliance = (area * h.chamber_length + pipe) * compressibility;
+            let mut delivered = area * x[0] - compliance * lp[0];
+            for i in 1..x.len() {
+                let volume = area * x[i];
+                let next = delivered
+                    .max(volume - compliance * hp[i])
+                    .min(volume - compliance * lp[i]);
+                variation += (next - delivered).abs();
+                delivered = next;
+            }
+        }
+    }
+    let span = record.time[record.time.len() - 1] - record.time[0];
+    0.5 * variation / span
+}
+
+fn main() {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let name = args.first().map_or("high,nocrack", String::as_str);
+    let parse = |i: usize, default: f64| args.get(i).map_or(Ok(default), |a| a.parse::<f64>());
+    let (Ok(seeds), Ok(seconds)) = (parse(1, 4.0), parse(2, 240.0)) else {
+        eprintln!("usage: motor_flow [variant] [seeds] [seconds]");
+        std::process::exit(2);
+    };
+    let (h, nl) = variant(name).unwrap_or_else(|e| {
+        eprintln!("motor_flow: {e}");
+        std::process::exit(2);
+    });
+    let vehicle = VehicleParams::default();
+    let evaluator = Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap();
+    let eq = evaluator
+        .evaluate_equivalent(&vehicle, &h, &nl.circuit())
+        .unwrap();
+    let circuits = if nl.shared_motor > 0.5 { 1.0 } else { 2.0 };
+    let q_eq = eq.operating_point.motor_flow;
+    println!(
+        "{name}, equivalent: mean motor flow {q_eq:.4e} m³/s a circuit, J3 {:.2} W of which the \
+         mean flow {:.2} W",
+        eq.indices.harvested_power,
+        circuits * h.power_gain() * q_eq * q_eq
+    );
+    let flow_per_speed =
+        h.motor_displacement / (2.0 * std::f64::consts::PI * h.volumetric_efficiency);
+    let a_s = 0.5 * (h.piston_area() + h.annulus_area());
+    for seed in 2023..2023 + seeds as u64 {
+        let mut s = Scenario::new(vehicle, Suspension::Hiirs(h), InputSpec::Road);
+        (s.seed, s.duration, s.nonlinear) = (seed, seconds, nl);
+        let run = simulate(&s, None).unwrap();
+        let record = &run.record;
+        let flow: Vec<f64> = record
+            .motor_speed
+            .iter()
+            .map(|w| w * flow_per_speed)
+            .collect();
+        let dt = record.time[1] - record.time[0];
+        let strokes: f64 = record
+            .compression
+            .iter()
+            .map(|x| a_s * x.windows(2).map(|w| (w[1] - w[0]).abs()).sum::<f64>() / dt)
+            .sum::<f64>()
+            / (record.time.len() - 1) as f64;
+        println!(
+            "seed {seed}: J3 {:.2} W, mean motor flow {:.4e} m³/s (variance {:.3e}), strokes \
+             {strokes:.4e}, lost motion {:.4e}",
+            run.indices.harvested_power,
+            mean(&flow),
+            variance(&flow),
+            lost_motion_flow(record, &h, &nl)
+        );
+    }
+}
