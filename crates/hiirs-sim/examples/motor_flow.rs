@@ -5,16 +5,17 @@
 //! `cargo run --release -p hiirs-sim --example motor_flow -- [variant] [seeds] [seconds]`,
 //! variant `default` or `high` (the system pressure 10 MPa, pre-charges 6.7 MPa, where no
 //! chamber comes near the cavitation floor), optionally with `,nocrack` (no cracking
-//! pressure) and `,separate` (one motor per side); defaults `high,nocrack 4 240`, after a 30 s
-//! warm-up.
+//! pressure), `,separate` (one motor per side) and `,shortpipe` (0.5 m pipes instead of
+//! 3.7 m); defaults `high,nocrack 4 240`, after a 30 s warm-up.
 //!
 //! For the nonlinear runs: the mean motor flow and its variance, the strokes' rectified flow
 //! `Σ A_i E|v|` (every stroke delivered whole), and the flow an ideal rectifier would deliver
 //! if each chamber had to be compressed from the LP manifold's recorded pressure to the HP
 //! manifold's before it delivered, and expanded back before it drew (the play operator on the
 //! chamber's volume, of width the compliance of the chamber and its pipe times the pressure
-//! difference). For the equivalent model: its mean motor flow `A_s Σ E|v|` of the delivered
-//! velocity, and the mean flow's share of J3.
+//! difference), and the same from the strokes' spectral moments by Dirlik's rainflow ranges.
+//! For the equivalent model: its mean motor flow `A_s Σ E|v|` of the delivered velocity, and
+//! the mean flow's share of J3.
 
 use hiirs_model::{HiirsParams, Suspension, VehicleParams};
 use hiirs_sim::{simulate, InputSpec, NonlinearParams, Record, Scenario};
@@ -42,6 +43,7 @@ fn variant(name: &str) -> Result<(HiirsParams, NonlinearParams), String> {
                 h.lp_precharge_pressure = 6.7e6;
             }
             "nocrack" => nl.cracking_pressure = 0.0,
+            "shortpipe" => h.pipe_length = 0.5,
             "separate" => nl.shared_motor = 0.0,
             other => return Err(format!("unknown variant part {other:?}")),
         }
@@ -78,6 +80,69 @@ fn lost_motion_flow(record: &Record, h: &HiirsParams, nl: &NonlinearParams) -> f
     }
     let span = record.time[record.time.len() - 1] - record.time[0];
     0.5 * variation / span
+}
+
+/// The share `E[(S − b)⁺]/E[S]` of a Gaussian process's rainflow ranges `S` left after each
+/// loses `b`, from Dirlik's range density (T. Dirlik, *Application of computers in fatigue
+/// analysis*, PhD thesis, University of Warwick, 1985) of the spectral moments
+/// `m = [m0, m1, m2, m4]`: a play operator of width `b` passes that share of its input's
+/// variation, each closed cycle of range `S` becoming one of `(S − b)⁺`.
+fn ranges_share(m: [f64; 4], b: f64) -> f64 {
+    use hiirs_model::gaussian::normal_cdf;
+    use std::f64::consts::PI;
+    let [m0, m1, m2, m4] = m;
+    let xm = m1 / m0 * (m2 / m4).sqrt();
+    let g = m2 / (m0 * m4).sqrt();
+    let d1 = 2.0 * (xm - g * g) / (1.0 + g * g);
+    let r = (g - xm - d1 * d1) / (1.0 - g - d1 + d1 * d1);
+    let d2 = (1.0 - g - d1 + d1 * d1) / (1.0 - r);
+    let d3 = 1.0 - d1 - d2;
+    let q = 1.25 * (g - d3 - d2 * r) / d1;
+    // Ranges in units of 2√m0: an exponential of mean Q, Rayleighs of scales R and 1, whose
+    // excesses over β are Q e^{−β/Q} and σ√(2π)(1 − Φ(β/σ)).
+    let beta = b / (2.0 * m0.sqrt());
+    let excess = d1 * q * (-beta / q).exp()
+        + (2.0 * PI).sqrt() * (d2 * r * normal_cdf(-beta / r) + d3 * normal_cdf(-beta));
+    let whole = d1 * q + (d2 * r + d3) * (0.5 * PI).sqrt();
+    excess / whole
+}
+
+/// Spectral moments `m0, m1, m2, m4` (angular frequency) of `x` sampled at `fs`, mean removed.
+fn moments(x: &[f64], fs: f64) -> [f64; 4] {
+    let centred: Vec<f64> = x.iter().map(|v| v - mean(x)).collect();
+    let (freq, psd) = hiirs_spectra::synthesis::periodogram(&centred, fs);
+    let df = fs / x.len() as f64;
+    let mut m = [0.0; 4];
+    for (f, g) in freq.iter().zip(&psd) {
+        let w = 2.0 * std::f64::consts::PI * f;
+        for (k, power) in [0, 1, 2, 4].into_iter().enumerate() {
+            m[k] += w.powi(power) * g * df;
+        }
+    }
+    m
+}
+
+/// [`lost_motion_flow`] from the strokes' spectra alone: each chamber's mean delivered flow
+/// `A_i E|v|/2` times the share of its rainflow ranges left after the lost motion
+/// `C ΔP/A_i` of the mean pressure difference ([`ranges_share`]), as a frequency-domain
+/// model could compute it from Gaussian strut displacements.
+fn ranges_flow(record: &Record, h: &HiirsParams, nl: &NonlinearParams) -> f64 {
+    let [hp, lp] = &record.manifold_pressure;
+    let compressibility = nl
+        .circuit()
+        .compressibility(h.bulk_modulus, 0.5 * (mean(hp) + mean(lp)));
+    let (difference, pipe) = (mean(hp) - mean(lp), h.pipe_area() * h.pipe_length);
+    let rate = 1.0 / (record.time[1] - record.time[0]);
+    let mut flow = 0.0;
+    for x in &record.compression {
+        let m = moments(x, rate);
+        let mean_abs_velocity = (2.0 * m[2] / std::f64::consts::PI).sqrt();
+        for area in [h.piston_area(), h.annulus_area()] {
+            let lost = (area * h.chamber_length + pipe) * compressibility * difference / area;
+            flow += 0.5 * area * mean_abs_velocity * ranges_share(m, lost);
+        }
+    }
+    flow
 }
 
 fn main() {
@@ -127,11 +192,12 @@ fn main() {
             / (record.time.len() - 1) as f64;
         println!(
             "seed {seed}: J3 {:.2} W, mean motor flow {:.4e} m³/s (variance {:.3e}), strokes \
-             {strokes:.4e}, lost motion {:.4e}",
+             {strokes:.4e}, lost motion {:.4e}, by Dirlik's ranges {:.4e}",
             run.indices.harvested_power,
             mean(&flow),
             variance(&flow),
-            lost_motion_flow(record, &h, &nl)
+            lost_motion_flow(record, &h, &nl),
+            ranges_flow(record, &h, &nl)
         );
     }
 }
