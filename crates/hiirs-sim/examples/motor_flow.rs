@@ -109,7 +109,8 @@ fn ranges_share(m: [f64; 4], b: f64) -> f64 {
 
 /// Spectral moments `m0, m1, m2, m4` (angular frequency) of `x` sampled at `fs`, mean removed.
 fn moments(x: &[f64], fs: f64) -> [f64; 4] {
-    let centred: Vec<f64> = x.iter().map(|v| v - mean(x)).collect();
+    let average = mean(x);
+    let centred: Vec<f64> = x.iter().map(|v| v - average).collect();
     let (freq, psd) = hiirs_spectra::synthesis::periodogram(&centred, fs);
     let df = fs / x.len() as f64;
     let mut m = [0.0; 4];
