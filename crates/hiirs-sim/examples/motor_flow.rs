@@ -52,6 +52,21 @@ fn variant(name: &str) -> Result<(HiirsParams, NonlinearParams), String> {
     Ok((h, nl))
 }
 
+/// The compliance of a chamber of piston area `area` with its whole pipe, m³/Pa, at the mean
+/// of the record's manifold pressures.
+fn chamber_compliance(
+    record: &Record,
+    h: &HiirsParams,
+    nl: &NonlinearParams,
+) -> impl Fn(f64) -> f64 {
+    let [hp, lp] = &record.manifold_pressure;
+    let compressibility = nl
+        .circuit()
+        .compressibility(h.bulk_modulus, 0.5 * (mean(hp) + mean(lp)));
+    let (chamber_length, pipe) = (h.chamber_length, h.pipe_area() * h.pipe_length);
+    move |area| (area * chamber_length + pipe) * compressibility
+}
+
 /// The mean flow into the HP manifold of ideal check valves behind chambers that must be
 /// compressed to the HP pressure before they deliver and expanded to the LP pressure before
 /// they draw: per chamber the play operator on its volume `A_i x` between `−C p_H` and
@@ -59,14 +74,11 @@ fn variant(name: &str) -> Result<(HiirsParams, NonlinearParams), String> {
 /// output's total variation a unit of time, summed over the chambers.
 fn lost_motion_flow(record: &Record, h: &HiirsParams, nl: &NonlinearParams) -> f64 {
     let [hp, lp] = &record.manifold_pressure;
-    let compressibility = nl
-        .circuit()
-        .compressibility(h.bulk_modulus, 0.5 * (mean(hp) + mean(lp)));
-    let pipe = h.pipe_area() * h.pipe_length;
+    let compliance_of = chamber_compliance(record, h, nl);
     let mut variation = 0.0;
     for x in &record.compression {
         for area in [h.piston_area(), h.annulus_area()] {
-            let compliance = (area * h.chamber_length + pipe) * compressibility;
+            let compliance = compliance_of(area);
             let mut delivered = area * x[0] - compliance * lp[0];
             for i in 1..x.len() {
                 let volume = area * x[i];
@@ -129,17 +141,14 @@ fn moments(x: &[f64], fs: f64) -> [f64; 4] {
 /// model could compute it from Gaussian strut displacements.
 fn ranges_flow(record: &Record, h: &HiirsParams, nl: &NonlinearParams) -> f64 {
     let [hp, lp] = &record.manifold_pressure;
-    let compressibility = nl
-        .circuit()
-        .compressibility(h.bulk_modulus, 0.5 * (mean(hp) + mean(lp)));
-    let (difference, pipe) = (mean(hp) - mean(lp), h.pipe_area() * h.pipe_length);
+    let (compliance_of, difference) = (chamber_compliance(record, h, nl), mean(hp) - mean(lp));
     let rate = 1.0 / (record.time[1] - record.time[0]);
     let mut flow = 0.0;
     for x in &record.compression {
         let m = moments(x, rate);
         let mean_abs_velocity = (2.0 * m[2] / std::f64::consts::PI).sqrt();
         for area in [h.piston_area(), h.annulus_area()] {
-            let lost = (area * h.chamber_length + pipe) * compressibility * difference / area;
+            let lost = compliance_of(area) * difference / area;
             flow += 0.5 * area * mean_abs_velocity * ranges_share(m, lost);
         }
     }
