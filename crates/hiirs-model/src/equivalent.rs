@@ -183,6 +183,8 @@ pub struct EquivalentStrut {
     /// The suction chambers' pressure RMS the struts are linearised for, `[piston,
     /// annulus]`, Pa.
     suction_rms: [f64; 2],
+    /// A pure liquid's circuit, whose chambers have no cavitation floor.
+    floorless: bool,
     /// Distinguishes these struts from every other built in this process (a clone, equal in
     /// every field, shares it): the key of [`LAST_DELIVERED`].
     identity: u64,
@@ -253,6 +255,54 @@ impl EquivalentStrut {
             strut = Self::linearised(h, c, stats, rms, Some(&strut))?;
         }
         Ok(strut)
+    }
+
+    /// The equivalent struts for suction chambers whose pressure fluctuates with the RMS
+    /// `suction_rms` given (`[piston, annulus]`, Pa; 0: they never reach the floor; ignored
+    /// in a pure liquid, which has no floor), not settled against the struts: one
+    /// linearisation, for a fixed point that carries the suction RMS in its own state and
+    /// moves it by [`EquivalentStrut::implied_suction_rms`]. `near` (a nearby strut's) only
+    /// starts the searches for the mean state and the manifolds' fluctuation.
+    pub fn with_suction_rms(
+        h: &HiirsParams,
+        c: &CircuitParams,
+        stats: &StrutStatistics,
+        suction_rms: [f64; 2],
+        near: Option<&EquivalentStrut>,
+    ) -> Result<Self, ModelError> {
+        h.validate()?;
+        c.validate()?;
+        stats.validate()?;
+        if suction_rms.iter().any(|r| !r.is_finite() || *r < 0.0) {
+            return Err(ModelError::InvalidParameter {
+                name: "suction chambers' pressure RMS",
+                value: suction_rms[0].min(suction_rms[1]),
+                expected: "finite and >= 0",
+            });
+        }
+        let rms = if c.air_fraction <= 0.0 {
+            [0.0; 2]
+        } else {
+            suction_rms
+        };
+        Self::linearised(h, c, stats, rms, near)
+    }
+
+    /// The suction chambers' pressure RMS these struts imply, `[piston, annulus]`, Pa: the
+    /// map whose fixed point [`EquivalentStrut::new`] settles (0 in a pure liquid, which has
+    /// no floor).
+    pub fn implied_suction_rms(&self) -> [f64; 2] {
+        if self.floorless {
+            [0.0; 2]
+        } else {
+            self.suction_pressure_rms()
+        }
+    }
+
+    /// The suction chambers' pressure RMS these struts were linearised for, `[piston,
+    /// annulus]`, Pa.
+    pub fn suction_rms(&self) -> [f64; 2] {
+        self.suction_rms
     }
 
     /// The equivalent struts for suction chambers whose pressure fluctuates with the RMS
@@ -334,6 +384,7 @@ impl EquivalentStrut {
             power_gain: h.power_gain(),
             manifold_rms,
             suction_rms,
+            floorless: c.air_fraction <= 0.0,
             identity: NEXT_IDENTITY.fetch_add(1, Ordering::Relaxed),
         })
     }
@@ -541,6 +592,60 @@ fn aitken(x: &[[f64; 2]]) -> [f64; 2] {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The suction RMS the settled struts were linearised for is the one they imply (the
+    /// fixed point of [`EquivalentStrut::implied_suction_rms`]), and struts linearised once
+    /// for it are those struts: on the default design, near the floor (a 0.5 MPa system
+    /// pressure) and in a pure liquid, which has no floor. A negative RMS is refused.
+    #[test]
+    fn the_settled_suction_rms_is_the_one_the_struts_imply() {
+        let stats = StrutStatistics {
+            velocity_variance: 0.02,
+            acceleration_variance: 8.0,
+            correlation: 0.4,
+        };
+        let low = HiirsParams {
+            system_pressure: 5e5,
+            ..HiirsParams::default()
+        };
+        let liquid = CircuitParams {
+            air_fraction: 0.0,
+            ..CircuitParams::default()
+        };
+        let cases = [
+            (HiirsParams::default(), CircuitParams::default()),
+            (low, CircuitParams::default()),
+            (HiirsParams::default(), liquid),
+        ];
+        for (h, c) in cases {
+            let settled = EquivalentStrut::new(&h, &c, &stats).unwrap();
+            let (own, implied) = (settled.suction_rms(), settled.implied_suction_rms());
+            for i in 0..2 {
+                assert!(
+                    (own[i] - implied[i]).abs() <= 1e-6 * own[i],
+                    "{h:?}: {own:?} vs {implied:?}"
+                );
+            }
+            assert_eq!(
+                own.iter().all(|r| *r > 0.0),
+                c.air_fraction > 0.0,
+                "{own:?}"
+            );
+            let once = EquivalentStrut::with_suction_rms(&h, &c, &stats, own, None).unwrap();
+            let rel = |a: f64, b: f64| (a - b).abs() / b.abs();
+            assert!(rel(once.harvested_power(), settled.harvested_power()) < 1e-9);
+            for f in [0.7, 3.1, 12.0] {
+                let (z_once, _) = once.response(2.0 * PI * f);
+                let (z_settled, _) = settled.response(2.0 * PI * f);
+                for m in 0..2 {
+                    assert!((z_once[m] - z_settled[m]).norm() <= 1e-9 * z_settled[m].norm());
+                }
+            }
+        }
+        let (h, c) = (HiirsParams::default(), CircuitParams::default());
+        let refused = EquivalentStrut::with_suction_rms(&h, &c, &stats, [-1.0, 1e5], None);
+        assert!(refused.is_err());
+    }
 
     /// The delivered shares the response leaves for its frequency are bit for bit those solved
     /// afresh, on two struts linearised for different statistics and across the band; and

@@ -5,8 +5,10 @@
 //! `cargo run --release -p hiirs-sim --example motor_flow -- [variant] [seeds] [seconds]`,
 //! variant `default` or `high` (the system pressure 10 MPa, pre-charges 6.7 MPa, where no
 //! chamber comes near the cavitation floor), optionally with `,nocrack` (no cracking
-//! pressure), `,separate` (one motor per side) and `,shortpipe` (0.5 m pipes instead of
-//! 3.7 m); defaults `high,nocrack 4 240`, after a 30 s warm-up.
+//! pressure), `,separate` (one motor per side), `,shortpipe` (0.5 m pipes instead of 3.7 m),
+//! `,pipeinchamber` (0.5 m pipes, the rest of their volume added to the chambers) and
+//! `,viscous` (an oil 30 times as viscous, which damps the pipes' ringing); defaults
+//! `high,nocrack 4 240`, after a 30 s warm-up.
 //!
 //! For the nonlinear runs: the mean motor flow and its variance, the strokes' rectified flow
 //! `Σ A_i E|v|` (every stroke delivered whole), and the flow an ideal rectifier would deliver
@@ -14,12 +16,13 @@
 //! manifold's before it delivered, and expanded back before it drew (the play operator on the
 //! chamber's volume, of width the compliance of the chamber and its pipe times the pressure
 //! difference), and the same from the strokes' spectral moments by Dirlik's rainflow ranges.
-//! For the equivalent model: its mean motor flow `A_s Σ E|v|` of the delivered velocity, and
+//! For the equivalent model: its strokes (its strut velocities integrated over the band,
+//! Gaussian), its mean motor flow `A_s Σ E|v|` of the delivered velocity and their ratio, and
 //! the mean flow's share of J3.
 
-use hiirs_model::{HiirsParams, Suspension, VehicleParams};
+use hiirs_model::{EquivalentStrut, HalfCar, HiirsParams, Suspension, VehicleParams};
 use hiirs_sim::{simulate, InputSpec, NonlinearParams, Record, Scenario};
-use hiirs_spectra::{Band, Evaluator, RoadParams};
+use hiirs_spectra::{Band, Evaluator, RoadParams, RoadSpectrum};
 
 fn mean(x: &[f64]) -> f64 {
     x.iter().sum::<f64>() / x.len() as f64
@@ -45,6 +48,11 @@ fn variant(name: &str) -> Result<(HiirsParams, NonlinearParams), String> {
             "nocrack" => nl.cracking_pressure = 0.0,
             "shortpipe" => h.pipe_length = 0.5,
             "separate" => nl.shared_motor = 0.0,
+            "viscous" => h.kinematic_viscosity *= 30.0,
+            "pipeinchamber" => {
+                h.chamber_length += h.pipe_area() * (h.pipe_length - 0.5) / h.piston_area();
+                h.pipe_length = 0.5;
+            }
             other => return Err(format!("unknown variant part {other:?}")),
         }
     }
@@ -155,6 +163,40 @@ fn ranges_flow(record: &Record, h: &HiirsParams, nl: &NonlinearParams) -> f64 {
     flow
 }
 
+/// The equivalent car's strokes `A_s Σ E|v|` (its struts' whole velocity, Gaussian) and the
+/// same of the delivered velocity, m³/s, by a trapezoidal rule on 20,000 log-spaced
+/// frequencies across the band.
+fn equivalent_strokes(
+    vehicle: &VehicleParams,
+    h: &HiirsParams,
+    strut: EquivalentStrut,
+) -> [f64; 2] {
+    let road = RoadSpectrum::new(RoadParams::default()).unwrap();
+    let band = Band::default();
+    let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone()).unwrap();
+    let n = 20_000;
+    let ratio = (band.f_max / band.f_min).ln() / (n - 1) as f64;
+    let (mut whole, mut delivered, mut last) = (0.0, 0.0, None::<(f64, f64, f64)>);
+    for k in 0..n {
+        let f = band.f_min * (ratio * k as f64).exp();
+        let omega = 2.0 * std::f64::consts::PI * f;
+        let (sd, sx) = road.psd(f);
+        let (plus, minus) = ((sd + sx) * 0.5, (sd - sx) * 0.5);
+        let [v_b, v_r] = car.modal_response_with(omega, None).unwrap().strut_velocity;
+        let [d_b, d_r] = strut.delivered(omega);
+        let a = plus * v_b.norm_sqr() + minus * v_r.norm_sqr();
+        let b = plus * (v_b * d_b).norm_sqr() + minus * (v_r * d_r).norm_sqr();
+        if let Some((f0, a0, b0)) = last {
+            whole += 0.5 * (a + a0) * (f - f0);
+            delivered += 0.5 * (b + b0) * (f - f0);
+        }
+        last = Some((f, a, b));
+    }
+    let a_s = 0.5 * (h.piston_area() + h.annulus_area());
+    let mean_abs = |variance: f64| (2.0 * variance / std::f64::consts::PI).sqrt();
+    [2.0 * a_s * mean_abs(whole), 2.0 * a_s * mean_abs(delivered)]
+}
+
 fn main() {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let name = args.first().map_or("high,nocrack", String::as_str);
@@ -169,9 +211,14 @@ fn main() {
     });
     let vehicle = VehicleParams::default();
     let evaluator = Evaluator::new(RoadParams::default(), Band::default(), 1e-4).unwrap();
-    let eq = evaluator
-        .evaluate_equivalent(&vehicle, &h, &nl.circuit())
+    let (strut, eq) = evaluator
+        .equivalent_strut(&vehicle, &h, &nl.circuit())
         .unwrap();
+    let [whole, delivered] = equivalent_strokes(&vehicle, &h, strut);
+    println!(
+        "{name}, equivalent: strokes {whole:.4e} m³/s, delivered {delivered:.4e} (share {:.3})",
+        delivered / whole
+    );
     let circuits = if nl.shared_motor > 0.5 { 1.0 } else { 2.0 };
     let q_eq = eq.operating_point.motor_flow;
     println!(

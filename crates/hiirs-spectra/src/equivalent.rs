@@ -3,9 +3,10 @@
 //! ([`hiirs_model::EquivalentStrut`]).
 //!
 //! Start from the linear model's strut velocities; linearise the circuit for their variance,
-//! their mean frequency and the left/right correlation; integrate the response of the car with
-//! those struts; repeat until the statistics move by less than [`FIXED_POINT_TOLERANCE`]
-//! relative, at most [`MAX_FIXED_POINT_ITERATIONS`] times. Most iterations integrate only the
+//! their mean frequency and the left/right correlation, and for the suction chambers'
+//! pressure RMS; integrate the response of the car with those struts, and take the suction RMS
+//! they imply; repeat until both move by less than [`FIXED_POINT_TOLERANCE`] relative, at most
+//! [`MAX_FIXED_POINT_ITERATIONS`] times. Most iterations integrate only the
 //! four densities of the statistics on a fixed rule, corrected to the full adaptive
 //! integration, which confirms the fixed point ([`Evaluator::equivalent_strut`]).
 
@@ -24,8 +25,11 @@ use crate::evaluate::{
 use crate::quadrature::{Node, PanelId, NODES_PER_PANEL};
 use crate::{Evaluator, Indices, SpectraError};
 
-/// Largest relative change of the strut statistics between two iterations at which the fixed
-/// point has converged.
+mod iterate;
+use iterate::{Anderson, Iterate, DAMPED_AFTER, DAMPED_MIXING};
+
+/// Largest relative change of the strut statistics and the suction chambers' pressure RMS
+/// between two iterations at which the fixed point has converged.
 pub const FIXED_POINT_TOLERANCE: f64 = 1e-5;
 /// Iterations after which a fixed point that has not converged is an error: those of the
 /// searches on a rule, and [`MAX_PLAIN_ITERATIONS`] of the plain iteration from where they
@@ -74,9 +78,9 @@ impl Evaluator {
     /// the rule moves to the Gauss points of the panels the full integration ended with,
     /// corrected by the difference there (a defect correction), and the search goes on once
     /// more. A car the rule does not settle for goes on by the plain iteration of full
-    /// integrations. Either ends where the full integration's statistics move by less than
-    /// [`FIXED_POINT_TOLERANCE`]; the indices are that integration's (docs/model.md §10,
-    /// "The fixed point").
+    /// integrations. Either ends where the full integration's statistics and the suction RMS the
+    /// struts imply move by less than [`FIXED_POINT_TOLERANCE`]; the indices are that
+    /// integration's (docs/model.md §10, "The fixed point").
     pub fn equivalent_strut(
         &self,
         vehicle: &VehicleParams,
@@ -90,11 +94,12 @@ impl Evaluator {
         let struts = Struts::new(h, c);
         let linear = HalfCar::new(*vehicle, Suspension::Hiirs(*h))?;
         let mut rule = StatisticsRule::initial(self);
-        let (mut stats, mut spent) = rule.statistics(&linear)?;
+        let (stats, mut spent) = rule.statistics(&linear)?;
+        let mut iterate = struts.start(stats)?;
         let mut iteration = 0;
         for (round, tolerance) in RULE_TOLERANCES.into_iter().enumerate() {
-            let search = search_on_rule(vehicle, &struts, &rule, stats, tolerance)?;
-            (stats, iteration, spent) = (
+            let search = search_on_rule(vehicle, &struts, &rule, iterate, tolerance)?;
+            (iterate, iteration, spent) = (
                 search.next,
                 iteration + search.iterations,
                 spent + search.evaluations,
@@ -104,26 +109,22 @@ impl Evaluator {
                 // strut's): the plain iteration from the linear model's statistics.
                 let start = self.full_integration(&linear)?;
                 spent += start.evaluations;
-                return self.plain_iteration(
-                    vehicle,
-                    &struts,
-                    start.statistics,
-                    &mut spent,
-                    iteration,
-                );
+                let start = struts.start(start.statistics)?;
+                return self.plain_iteration(vehicle, &struts, start, &mut spent, iteration);
             }
             iteration += 1;
-            let strut = struts.at(&stats)?;
+            let strut = struts.at(&iterate)?;
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
             let full = self.full_integration(&car)?;
             spent += full.evaluations;
-            if relative_change(&stats, &full.statistics) <= FIXED_POINT_TOLERANCE {
-                return equivalent_evaluation(strut, &full, stats, spent, iteration, h);
+            let mapped = iterate.mapped(full.statistics, &strut);
+            if iterate.change(&mapped) <= FIXED_POINT_TOLERANCE {
+                return equivalent_evaluation(strut, &full, iterate.stats, spent, iteration, h);
             }
             rule = StatisticsRule::refined(self, &full);
-            stats = Anderson::default().next(&stats, &full.statistics);
+            iterate = Anderson::default().next(&iterate, &mapped);
         }
-        match self.plain_iteration(vehicle, &struts, stats, &mut spent, iteration) {
+        match self.plain_iteration(vehicle, &struts, iterate, &mut spent, iteration) {
             Err(SpectraError::FixedPointNotConverged { .. }) => {
                 // A map that cycles from where the rule left it (a safeguard: a nearly locked
                 // strut at the atmospheric system pressure is the kind that could; none of
@@ -131,20 +132,21 @@ impl Evaluator {
                 // search that does not settle.
                 let start = self.full_integration(&linear)?;
                 spent += start.evaluations;
+                let start = struts.start(start.statistics)?;
                 let done = iteration + MAX_PLAIN_ITERATIONS;
-                self.plain_iteration(vehicle, &struts, start.statistics, &mut spent, done)
+                self.plain_iteration(vehicle, &struts, start, &mut spent, done)
             }
             other => other,
         }
     }
 
-    /// The plain fixed-point iteration of full integrations from `stats`, after `done`
+    /// The plain fixed-point iteration of full integrations from `iterate`, after `done`
     /// iterations; `spent` counts the model evaluations, those of a failed iteration too.
     fn plain_iteration(
         &self,
         vehicle: &VehicleParams,
         struts: &Struts,
-        mut stats: StrutStatistics,
+        mut iterate: Iterate,
         spent: &mut usize,
         done: usize,
     ) -> Result<(EquivalentStrut, EquivalentEvaluation), SpectraError> {
@@ -152,20 +154,23 @@ impl Evaluator {
         let mut mixer = Anderson::default();
         let h = struts.h;
         for iteration in done + 1..=done + MAX_PLAIN_ITERATIONS {
-            let strut = struts.at(&stats)?;
+            // The robust path: each iterate's suction RMS settled against its struts.
+            let strut = struts.settled(&iterate.stats)?;
+            iterate = iterate.with_implied(iterate.stats, strut.suction_rms());
             let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone())?;
             let full = self.full_integration(&car)?;
             *spent += full.evaluations;
-            change = relative_change(&stats, &full.statistics);
+            let mapped = iterate.mapped(full.statistics, &strut);
+            change = iterate.change(&mapped);
             if change <= FIXED_POINT_TOLERANCE {
-                return equivalent_evaluation(strut, &full, stats, *spent, iteration, h);
+                return equivalent_evaluation(strut, &full, iterate.stats, *spent, iteration, h);
             }
             if iteration == done + DAMPED_AFTER {
                 // A map this steep (a nearly locked strut's) throws the undamped
                 // combination about: start again from here with a small mixing parameter.
                 mixer = Anderson::damped(DAMPED_MIXING);
             }
-            stats = mixer.next(&stats, &full.statistics);
+            iterate = mixer.next(&iterate, &mapped);
         }
         Err(SpectraError::FixedPointNotConverged {
             iterations: done + MAX_PLAIN_ITERATIONS,
@@ -222,9 +227,10 @@ impl Evaluator {
     }
 }
 
-/// The equivalent struts of the fixed point's successive iterates, each built from the
-/// suction chambers' pressure RMS the last one settled at (its passes then take a few
-/// instead of a dozen, [`EquivalentStrut::near`]). One per evaluation: not shared.
+/// The equivalent struts of the fixed point's successive iterates, each linearised once for
+/// the iterate's suction chambers' pressure RMS, its mean state and the manifolds'
+/// fluctuation sought from the last one's ([`EquivalentStrut::with_suction_rms`]). One per
+/// evaluation: not shared.
 struct Struts<'a> {
     h: &'a HiirsParams,
     c: &'a CircuitParams,
@@ -240,11 +246,36 @@ impl<'a> Struts<'a> {
         }
     }
 
-    /// The struts for `stats`.
-    fn at(&self, stats: &StrutStatistics) -> Result<EquivalentStrut, SpectraError> {
-        let strut = EquivalentStrut::near(self.h, self.c, stats, self.last.borrow().as_ref())?;
+    /// The struts of `iterate`.
+    fn at(&self, iterate: &Iterate) -> Result<EquivalentStrut, SpectraError> {
+        let suction = iterate.suction.unwrap_or([0.0; 2]);
+        let last = self.last.borrow().clone();
+        let strut = EquivalentStrut::with_suction_rms(
+            self.h,
+            self.c,
+            &iterate.stats,
+            suction,
+            last.as_ref(),
+        )?;
         *self.last.borrow_mut() = Some(strut.clone());
         Ok(strut)
+    }
+
+    /// The struts for `stats` with the suction pressure RMS settled against them
+    /// ([`EquivalentStrut::near`], started from the last struts').
+    fn settled(&self, stats: &StrutStatistics) -> Result<EquivalentStrut, SpectraError> {
+        let last = self.last.borrow().clone();
+        let strut = EquivalentStrut::near(self.h, self.c, stats, last.as_ref())?;
+        *self.last.borrow_mut() = Some(strut.clone());
+        Ok(strut)
+    }
+
+    /// The iterate of the statistics `stats` with the suction pressure RMS that struts whose
+    /// chambers never reach the floor imply (none in a pure liquid).
+    fn start(&self, stats: StrutStatistics) -> Result<Iterate, SpectraError> {
+        let strut = EquivalentStrut::with_suction_rms(self.h, self.c, &stats, [0.0; 2], None)?;
+        let suction = (self.c.air_fraction > 0.0).then(|| strut.implied_suction_rms());
+        Ok(Iterate { stats, suction })
     }
 }
 
@@ -252,7 +283,7 @@ impl<'a> Struts<'a> {
 #[derive(Debug)]
 struct RuleSearch {
     /// The iterate after the last one, at which the full integration is made.
-    next: StrutStatistics,
+    next: Iterate,
     /// Whether the rule's statistics moved by less than the tolerance, or were of no use
     /// (then `next` is the last iterate), before [`MAX_RULE_ITERATIONS`].
     settled: bool,
@@ -266,28 +297,30 @@ fn search_on_rule(
     vehicle: &VehicleParams,
     struts: &Struts,
     rule: &StatisticsRule,
-    mut stats: StrutStatistics,
+    mut iterate: Iterate,
     tolerance: f64,
 ) -> Result<RuleSearch, SpectraError> {
     let mut mixer = Anderson::default();
     let mut evaluations = 0;
     for iteration in 1..=MAX_RULE_ITERATIONS {
-        let strut = struts.at(&stats)?;
+        let strut = struts.at(&iterate)?;
+        let implied = strut.implied_suction_rms();
         let car = HalfCar::with_equivalent(*vehicle, *struts.h, strut)?;
         let (next, spent) = rule.statistics(&car)?;
         evaluations += spent;
         // A rule too coarse for this car (one that misses a sharp resonance) may give
         // statistics of no use: the full integration decides, and refines it.
         let usable = usable(&next);
-        let change = relative_change(&stats, &next);
+        let mapped = iterate.with_implied(next, implied);
+        let change = iterate.change(&mapped);
         if usable {
             // The full integration is made at the next iterate, nearer the fixed point
             // than this one.
-            stats = mixer.next(&stats, &next);
+            iterate = mixer.next(&iterate, &mapped);
         }
         if !usable || change <= tolerance {
             return Ok(RuleSearch {
-                next: stats,
+                next: iterate,
                 settled: true,
                 iterations: iteration,
                 evaluations,
@@ -295,7 +328,7 @@ fn search_on_rule(
         }
     }
     Ok(RuleSearch {
-        next: stats,
+        next: iterate,
         settled: false,
         iterations: MAX_RULE_ITERATIONS,
         evaluations,
@@ -527,183 +560,9 @@ fn equivalent_indices(
     indices
 }
 
-/// Largest relative change of the three statistics.
-fn relative_change(a: &StrutStatistics, b: &StrutStatistics) -> f64 {
-    let rel = |x: f64, y: f64| (x - y).abs() / x.abs().max(y.abs()).max(f64::MIN_POSITIVE);
-    rel(a.velocity_variance, b.velocity_variance)
-        .max(rel(a.acceleration_variance, b.acceleration_variance))
-        .max((a.correlation - b.correlation).abs())
-}
-
-/// Anderson acceleration of the fixed point (Anderson 1965; Walker & Ni, "Anderson
-/// acceleration for fixed-point iterations", SIAM J. Numer. Anal. 49, 2011) on the
-/// coordinates `x = [ln σ_v², ln σ_a², ρ]`, with a relaxed plain step as its safeguard: the
-/// next iterate combines the last few so that their residuals `F(x) − x` cancel in the
-/// least-squares sense; where that combination is ill-conditioned or reaches beyond the
-/// plain step, the plain step `x + w (F(x) − x)` is taken instead, its relaxation `w`
-/// halved whenever the residual grows (a map as steep as a nearly locked strut's, whose
-/// plain iteration cycles, then still contracts) and grown back while it shrinks.
-#[derive(Debug)]
-struct Anderson {
-    /// The last iterates and residuals, oldest first.
-    history: Vec<([f64; 3], [f64; 3])>,
-    /// Anderson's mixing parameter `β`: the combination is `x + βg − (ΔX + βΔG)γ`; also the
-    /// largest relaxation of the plain step.
-    mixing: f64,
-    /// Relaxation of the plain step.
-    relaxation: f64,
-    /// Size of the last residual.
-    last_residual: f64,
-}
-
-impl Default for Anderson {
-    fn default() -> Self {
-        Anderson {
-            history: Vec::new(),
-            mixing: 1.0,
-            relaxation: 1.0,
-            last_residual: f64::INFINITY,
-        }
-    }
-}
-
-/// Iterations after which the fixed point restarts with a damped combination.
-const DAMPED_AFTER: usize = 40;
-/// The damped combination's mixing parameter.
-const DAMPED_MIXING: f64 = 0.05;
-
-/// Iterates Anderson's combination keeps.
-const ANDERSON_DEPTH: usize = 3;
-/// Smallest relaxation of the plain step.
-const MIN_RELAXATION: f64 = 1.0 / 1024.0;
-
-impl Anderson {
-    /// A combination with mixing parameter `mixing` that never relaxes further.
-    fn damped(mixing: f64) -> Self {
-        Anderson {
-            mixing,
-            relaxation: mixing,
-            ..Anderson::default()
-        }
-    }
-
-    fn next(&mut self, current: &StrutStatistics, mapped: &StrutStatistics) -> StrutStatistics {
-        let x = coordinates(current);
-        let fx = coordinates(mapped);
-        let g = [fx[0] - x[0], fx[1] - x[1], fx[2] - x[2]];
-        let size = g.iter().fold(0.0_f64, |m, v| m.max(v.abs()));
-        if size > self.last_residual {
-            self.relaxation = (self.relaxation * 0.5).max(MIN_RELAXATION);
-        } else {
-            self.relaxation = (self.relaxation * 1.5).min(self.mixing);
-        }
-        self.last_residual = size;
-        self.history.push((x, g));
-        if self.history.len() > ANDERSON_DEPTH + 1 {
-            self.history.remove(0);
-        }
-        // The combination is trusted only within twice the plain step's reach (and within
-        // a factor e of the variances): beyond that it extrapolates a poor secant model.
-        let reach = (2.0 * size).min(1.0);
-        let trusted = |y: &[f64; 3]| {
-            y.iter().all(|v| v.is_finite())
-                && y[2].abs() < 1.0
-                && (0..3).all(|d| (y[d] - x[d]).abs() <= reach)
-        };
-        let w = self.relaxation;
-        match self.combination() {
-            Some(y) if trusted(&y) => from_coordinates(y),
-            _ => from_coordinates([x[0] + w * g[0], x[1] + w * g[1], x[2] + w * g[2]]),
-        }
-    }
-
-    /// `x_k + β g_k − (ΔX + β ΔG) γ`, `γ` minimising `|g_k − ΔG γ|` (normal equations).
-    fn combination(&self) -> Option<[f64; 3]> {
-        let n = self.history.len();
-        if n < 2 {
-            return None;
-        }
-        let (xk, gk) = self.history[n - 1];
-        let diffs: Vec<([f64; 3], [f64; 3])> = self
-            .history
-            .windows(2)
-            .map(|w| {
-                let ((x0, g0), (x1, g1)) = (w[0], w[1]);
-                (
-                    [x1[0] - x0[0], x1[1] - x0[1], x1[2] - x0[2]],
-                    [g1[0] - g0[0], g1[1] - g0[1], g1[2] - g0[2]],
-                )
-            })
-            .collect();
-        let m = diffs.len();
-        let dot = |a: &[f64; 3], b: &[f64; 3]| a[0] * b[0] + a[1] * b[1] + a[2] * b[2];
-        let a: Vec<Vec<f64>> = (0..m)
-            .map(|i| (0..m).map(|j| dot(&diffs[i].1, &diffs[j].1)).collect())
-            .collect();
-        let b: Vec<f64> = diffs.iter().map(|d| dot(&d.1, &gk)).collect();
-        let gamma = solve_small(a, b)?;
-        let mut y = [0.0; 3];
-        for d in 0..3 {
-            y[d] = xk[d] + self.mixing * gk[d];
-            for (i, (dx, dg)) in diffs.iter().enumerate() {
-                y[d] -= gamma[i] * (dx[d] + self.mixing * dg[d]);
-            }
-        }
-        Some(y)
-    }
-}
-
-/// Gaussian elimination with partial pivoting of a small system; `None` when it is (nearly)
-/// singular.
-fn solve_small(mut a: Vec<Vec<f64>>, mut b: Vec<f64>) -> Option<Vec<f64>> {
-    let n = b.len();
-    let scale = a.iter().flatten().fold(0.0_f64, |m, v| m.max(v.abs()));
-    if scale.is_nan() || scale <= 0.0 {
-        return None;
-    }
-    for col in 0..n {
-        let pivot = (col..n).max_by(|&i, &j| a[i][col].abs().total_cmp(&a[j][col].abs()))?;
-        if a[pivot][col].abs() <= 1e-12 * scale {
-            return None;
-        }
-        a.swap(col, pivot);
-        b.swap(col, pivot);
-        for row in col + 1..n {
-            let f = a[row][col] / a[col][col];
-            for k in col..n {
-                a[row][k] -= f * a[col][k];
-            }
-            b[row] -= f * b[col];
-        }
-    }
-    let mut x = vec![0.0; n];
-    for row in (0..n).rev() {
-        let sum: f64 = (row + 1..n).map(|k| a[row][k] * x[k]).sum();
-        x[row] = (b[row] - sum) / a[row][row];
-    }
-    Some(x)
-}
-
-/// The fixed point's coordinates of `s`.
-fn coordinates(s: &StrutStatistics) -> [f64; 3] {
-    [
-        s.velocity_variance.ln(),
-        s.acceleration_variance.ln(),
-        s.correlation,
-    ]
-}
-
-/// The statistics at coordinates `x`.
-fn from_coordinates(x: [f64; 3]) -> StrutStatistics {
-    StrutStatistics {
-        velocity_variance: x[0].exp(),
-        acceleration_variance: x[1].exp(),
-        correlation: x[2].clamp(-1.0, 1.0),
-    }
-}
-
 #[cfg(test)]
 mod tests {
+    use super::iterate::{relative, relative_change};
     use super::*;
     use crate::{Band, RoadParams};
 
@@ -742,16 +601,30 @@ mod tests {
         assert!(relative_change(&plain, &full.statistics) > 1e-8);
     }
 
-    /// The search by the rule ends at the fixed point of the plain iteration of full
-    /// integrations (the reference), within what the tolerance allows, on the default HIIRS
-    /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
-    /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
-    /// evaluations.
+    /// The fixed point settles the suction chambers' pressure RMS with the statistics: the
+    /// struts it ends with imply the suction RMS they were linearised for, to the fixed
+    /// point's tolerance, on the designs of the search test below.
     #[test]
-    fn the_rule_search_ends_at_the_plain_iterations_fixed_point() {
+    fn the_fixed_point_settles_the_suction_rms_with_the_statistics() {
         let e = evaluator();
         let (v, c) = (VehicleParams::default(), CircuitParams::default());
-        let designs = [
+        for h in rule_search_designs() {
+            let (strut, _) = e.equivalent_strut(&v, &h, &c).unwrap();
+            let (own, implied) = (strut.suction_rms(), strut.implied_suction_rms());
+            for i in 0..2 {
+                let change = relative(own[i], implied[i]);
+                assert!(
+                    own[i] > 0.0 && change <= FIXED_POINT_TOLERANCE,
+                    "{h:?}: {own:?} vs {implied:?}"
+                );
+            }
+        }
+    }
+
+    /// Designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a 0.5 Ω
+    /// load, a 0.1 MPa system pressure) or quickly, and the default.
+    fn rule_search_designs() -> [HiirsParams; 4] {
+        [
             HiirsParams::default(),
             HiirsParams {
                 motor_displacement: 5e-6,
@@ -768,14 +641,28 @@ mod tests {
                 pipe_diameter: 0.03,
                 ..HiirsParams::default()
             },
-        ];
+        ]
+    }
+
+    /// The search by the rule ends at the fixed point of the plain iteration of full
+    /// integrations (the reference), within what the tolerance allows, on the default HIIRS
+    /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
+    /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
+    /// evaluations.
+    #[test]
+    fn the_rule_search_ends_at_the_plain_iterations_fixed_point() {
+        let e = evaluator();
+        let (v, c) = (VehicleParams::default(), CircuitParams::default());
+        let designs = rule_search_designs();
         for h in designs {
             let (_, searched) = e.equivalent_strut(&v, &h, &c).unwrap();
             let linear = HalfCar::new(v, Suspension::Hiirs(h)).unwrap();
             let start = e.full_integration(&linear).unwrap();
             let mut spent = start.evaluations;
+            let struts = Struts::new(&h, &c);
+            let start = struts.start(start.statistics).unwrap();
             let (_, plain) = e
-                .plain_iteration(&v, &Struts::new(&h, &c), start.statistics, &mut spent, 0)
+                .plain_iteration(&v, &struts, start, &mut spent, 0)
                 .unwrap();
             let (a, b) = (searched.indices, plain.indices);
             for (name, x, y) in [
