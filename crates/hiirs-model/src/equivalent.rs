@@ -273,10 +273,10 @@ impl EquivalentStrut {
         h.validate()?;
         c.validate()?;
         stats.validate()?;
-        if suction_rms.iter().any(|r| !r.is_finite() || *r < 0.0) {
+        if let Some(&bad) = suction_rms.iter().find(|r| !(r.is_finite() && **r >= 0.0)) {
             return Err(ModelError::InvalidParameter {
                 name: "suction chambers' pressure RMS",
-                value: suction_rms[0].min(suction_rms[1]),
+                value: bad,
                 expected: "finite and >= 0",
             });
         }
@@ -643,8 +643,10 @@ mod tests {
             }
         }
         let (h, c) = (HiirsParams::default(), CircuitParams::default());
-        let refused = EquivalentStrut::with_suction_rms(&h, &c, &stats, [-1.0, 1e5], None);
-        assert!(refused.is_err());
+        for bad in [[-1.0, 1e5], [1e5, f64::NAN]] {
+            let refused = EquivalentStrut::with_suction_rms(&h, &c, &stats, bad, None);
+            assert!(refused.is_err(), "{bad:?}");
+        }
     }
 
     /// The delivered shares the response leaves for its frequency are bit for bit those solved

@@ -249,14 +249,10 @@ impl<'a> Struts<'a> {
     /// The struts of `iterate`.
     fn at(&self, iterate: &Iterate) -> Result<EquivalentStrut, SpectraError> {
         let suction = iterate.suction.unwrap_or([0.0; 2]);
-        let last = self.last.borrow().clone();
-        let strut = EquivalentStrut::with_suction_rms(
-            self.h,
-            self.c,
-            &iterate.stats,
-            suction,
-            last.as_ref(),
-        )?;
+        let (h, c, stats) = (self.h, self.c, &iterate.stats);
+        let last = self.last.borrow();
+        let strut = EquivalentStrut::with_suction_rms(h, c, stats, suction, last.as_ref())?;
+        drop(last);
         *self.last.borrow_mut() = Some(strut.clone());
         Ok(strut)
     }
@@ -264,8 +260,7 @@ impl<'a> Struts<'a> {
     /// The struts for `stats` with the suction pressure RMS settled against them
     /// ([`EquivalentStrut::near`], started from the last struts').
     fn settled(&self, stats: &StrutStatistics) -> Result<EquivalentStrut, SpectraError> {
-        let last = self.last.borrow().clone();
-        let strut = EquivalentStrut::near(self.h, self.c, stats, last.as_ref())?;
+        let strut = EquivalentStrut::near(self.h, self.c, stats, self.last.borrow().as_ref())?;
         *self.last.borrow_mut() = Some(strut.clone());
         Ok(strut)
     }
