@@ -173,7 +173,8 @@ fn equivalent_strokes(
 ) -> [f64; 2] {
     let road = RoadSpectrum::new(RoadParams::default()).unwrap();
     let band = Band::default();
-    let car = HalfCar::with_equivalent(*vehicle, *h, strut.clone()).unwrap();
+    let car = HalfCar::with_equivalent(*vehicle, *h, strut).unwrap();
+    let strut = car.equivalent().expect("the car's equivalent struts");
     let n = 20_000;
     let ratio = (band.f_max / band.f_min).ln() / (n - 1) as f64;
     let (mut whole, mut delivered, mut last) = (0.0, 0.0, None::<(f64, f64, f64)>);
