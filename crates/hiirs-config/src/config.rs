@@ -221,7 +221,7 @@ impl Config {
             };
             return Err(ConfigError::InvalidValue {
                 key: key.into(),
-                value: value.to_string(),
+                value: crate::echo_number(value),
                 expected: expected.into(),
                 origin: origin.into(),
             });
@@ -230,7 +230,7 @@ impl Config {
         if !value.is_finite() {
             return Err(ConfigError::InvalidValue {
                 key: key.into(),
-                value: value.to_string(),
+                value: crate::echo_number(value),
                 expected: "a finite number".into(),
                 origin: origin.into(),
             });
@@ -306,7 +306,8 @@ impl Config {
             // Either key may be the wrong one: name both.
             return Err(ConfigError::Other(format!(
                 "{origin}road.f_min = {} must be below road.f_max = {}",
-                self.band.f_min, self.band.f_max
+                crate::echo_number(self.band.f_min),
+                crate::echo_number(self.band.f_max)
             )));
         }
         self.band
@@ -315,7 +316,7 @@ impl Config {
         if !(self.tolerance > 1e-14 && self.tolerance <= 1e-2) {
             return Err(ConfigError::InvalidValue {
                 key: "integration.tolerance".into(),
-                value: self.tolerance.to_string(),
+                value: crate::echo_number(self.tolerance),
                 expected: "a relative tolerance in (1e-14, 1e-2]".into(),
                 origin: origin.into(),
             });
@@ -331,7 +332,7 @@ impl Config {
         {
             return Err(ConfigError::InvalidValue {
                 key: name.into(),
-                value: value.to_string(),
+                value: crate::echo_number(value),
                 expected: expected.into(),
                 origin: origin.into(),
             });
@@ -350,8 +351,10 @@ impl Config {
         self.check_key(key, "")?;
         if !(lower.is_finite() && upper.is_finite() && lower < upper) {
             return Err(ConfigError::Other(format!(
-                "bounds of {}: [{lower}, {upper}] must be finite with lower < upper",
-                crate::shorten(key)
+                "bounds of {}: [{}, {}] must be finite with lower < upper",
+                crate::shorten(key),
+                crate::echo_number(lower),
+                crate::echo_number(upper)
             )));
         }
         for end in [lower, upper] {
@@ -359,7 +362,9 @@ impl Config {
             probe.set_number(key, end, "")?;
             probe.validate().map_err(|e| {
                 ConfigError::Other(format!(
-                    "bounds of {key}: [{lower}, {upper}] leave the admissible values ({e})"
+                    "bounds of {key}: [{}, {}] leave the admissible values ({e})",
+                    crate::echo_number(lower),
+                    crate::echo_number(upper)
                 ))
             })?;
         }
@@ -380,7 +385,7 @@ impl Config {
                 };
                 ConfigError::InvalidValue {
                     key,
-                    value: value.to_string(),
+                    value: crate::echo_number(value),
                     expected: expected.into(),
                     origin: origin.into(),
                 }
@@ -397,7 +402,7 @@ impl Config {
                 expected,
             } => ConfigError::InvalidValue {
                 key: name.into(),
-                value: value.to_string(),
+                value: crate::echo_number(value),
                 expected: expected.into(),
                 origin: origin.into(),
             },
@@ -407,12 +412,13 @@ impl Config {
                 speed_kmh,
             } => ConfigError::InvalidValue {
                 key: "road.f_max".into(),
-                value: f_max.to_string(),
+                value: crate::echo_number(f_max),
                 expected: format!(
                     "at most {} Hz: a tyre envelopes road wavelengths below 0.1 m, so the band \
-                     ends at 10 cycles/m (ISO 8608:2016) times road.speed = {speed_kmh} km/h; \
+                     ends at 10 cycles/m (ISO 8608:2016) times road.speed = {} km/h; \
                      lower road.f_max or raise road.speed",
-                    rounded(limit)
+                    rounded(limit),
+                    crate::echo_number(speed_kmh)
                 ),
                 origin: origin.into(),
             },

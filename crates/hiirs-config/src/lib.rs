@@ -20,6 +20,7 @@ mod keys;
 
 pub use config::{flatten_toml, Config, ParamValue, MAX_CONFIG_BYTES};
 pub use error::{escape_controls, one_line, shorten, ConfigError};
+pub use hiirs_model::echo_number;
 pub use keys::{
     config_toml, default_toml, format_value, key_spec, keys, nearest, suggest, values_toml,
     KeySpec, ARB_GEOMETRY_KEY, MODEL_KEY, ROAD_CLASS_KEY,

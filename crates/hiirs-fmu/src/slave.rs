@@ -205,15 +205,17 @@ impl Slave {
     pub fn setup(&mut self, start: f64, tolerance: Option<f64>) -> Result<(), String> {
         if !start.is_finite() {
             return Err(format!(
-                "start time {start} is not a finite number of seconds"
+                "start time {} is not a finite number of seconds",
+                hiirs_config::echo_number(start)
             ));
         }
         if let Some(tol) = tolerance {
             let (lo, hi) = TOLERANCE_RANGE;
             if !(lo..=hi).contains(&tol) {
                 return Err(format!(
-                    "tolerance {tol}: expected a relative tolerance in [{lo:e}, {hi}] \
-                     (it takes the place of simulation.relative_tolerance)"
+                    "tolerance {}: expected a relative tolerance in [{lo:e}, {hi}] \
+                     (it takes the place of simulation.relative_tolerance)",
+                    hiirs_config::echo_number(tol)
                 ));
             }
         }
@@ -251,14 +253,16 @@ impl Slave {
             Role::Input(which) => {
                 if !value.is_finite() {
                     return Err(format!(
-                        "input {} = {value}: expected a finite number",
-                        var.name
+                        "input {} = {}: expected a finite number",
+                        var.name,
+                        hiirs_config::echo_number(value)
                     ));
                 }
                 if which == Input::LoadResistance && value <= 0.0 {
                     return Err(format!(
-                        "input {} = {value}: expected a load resistance > 0 Ω",
-                        var.name
+                        "input {} = {}: expected a load resistance > 0 Ω",
+                        var.name,
+                        hiirs_config::echo_number(value)
                     ));
                 }
                 self.inputs[which.index()] = value;
@@ -279,8 +283,9 @@ impl Slave {
                 Ok(())
             }
             Role::Input(_) => Err(format!(
-                "derivative of input {} = {value}: expected a finite number",
-                var.name
+                "derivative of input {} = {}: expected a finite number",
+                var.name,
+                hiirs_config::echo_number(value)
             )),
             _ => Err(format!(
                 "{} is not an input: it has no input derivative",

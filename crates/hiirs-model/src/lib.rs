@@ -36,7 +36,7 @@ pub use cornering::{
     CorneringParams, StepSteerHistory, StepSteerIndices, GRADIENT_LEVELS_G, STANDARD_GRAVITY,
 };
 pub use equivalent::{CircuitParams, EquivalentStrut, HiirsModel, OperatingPoint, StrutStatistics};
-pub use error::ModelError;
+pub use error::{approximate, echo_number, ModelError};
 pub use halfcar::{FrequencyResponse, HalfCar, LateralResponse, ModalResponse, SolverPath};
 pub use hydraulic::{HydraulicChain, SharedElements, StrutResponse};
 pub use params::{

@@ -605,7 +605,9 @@ pub fn plot_window(window: Option<f64>, duration: f64) -> Result<f64, StudyError
         None => Ok(DEFAULT_PLOT_WINDOW.min(duration)),
         Some(w) if w.is_finite() && w > 0.0 && w <= duration => Ok(w),
         Some(w) => Err(StudyError::Input(format!(
-            "--window {w}: expected a window > 0 s and at most the record's {duration} s"
+            "--window {}: expected a window > 0 s and at most the record's {} s",
+            hiirs_config::echo_number(w),
+            hiirs_config::echo_number(duration)
         ))),
     }
 }

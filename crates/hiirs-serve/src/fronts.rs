@@ -72,7 +72,8 @@ pub fn load(path: &Path) -> Result<Front, StudyError> {
             }
             if !value.is_finite() {
                 return Err(input(format!(
-                    "design {i}: {key} = {value}: expected a finite number"
+                    "design {i}: {key} = {}: expected a finite number",
+                    hiirs_config::echo_number(*value)
                 )));
             }
         }

@@ -1,6 +1,7 @@
 //! Errors of the time-domain simulation.
 
 use hiirs_model::ModelError;
+use hiirs_model::{approximate, echo_number};
 use hiirs_spectra::SpectraError;
 use thiserror::Error;
 
@@ -8,7 +9,7 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SimError {
     /// A parameter is outside its range.
-    #[error("parameter {name} = {value} is invalid: expected {expected}")]
+    #[error("parameter {name} = {} is invalid: expected {expected}", echo_number(*value))]
     InvalidParameter {
         /// Config key or option name.
         name: &'static str,
@@ -19,7 +20,7 @@ pub enum SimError {
     },
     /// The simulation asked for would not fit in memory or would take far too long
     /// (estimated before anything is allocated; see [`crate::budget`]).
-    #[error("{name} = {value}: {estimate}, above the limit of {limit}")]
+    #[error("{name} = {}: {estimate}, above the limit of {limit}", echo_number(*value))]
     TooLarge {
         /// The key or option that makes it too large.
         name: &'static str,
@@ -37,7 +38,7 @@ pub enum SimError {
     #[error(transparent)]
     Spectra(#[from] SpectraError),
     /// The integrator could not take a step of at least the minimum size.
-    #[error("the integrator failed at t = {time} s: step size fell below {step:e} s")]
+    #[error("the integrator failed at t = {} s: step size fell below {step:e} s", approximate(*time))]
     StepTooSmall {
         /// Simulated time, s.
         time: f64,
@@ -46,7 +47,7 @@ pub enum SimError {
     },
     /// The integrator could not continue for another reason: the implicit solve of a step
     /// kept failing, or every shorter step failed the error test.
-    #[error("the integrator failed at t = {time} s: {reason}")]
+    #[error("the integrator failed at t = {} s: {reason}", approximate(*time))]
     NoConvergence {
         /// Simulated time, s.
         time: f64,
@@ -54,7 +55,7 @@ pub enum SimError {
         reason: String,
     },
     /// The state became non-finite.
-    #[error("the state became non-finite at t = {time} s")]
+    #[error("the state became non-finite at t = {} s", approximate(*time))]
     NonFinite {
         /// Simulated time, s.
         time: f64,

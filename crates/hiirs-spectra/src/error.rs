@@ -1,5 +1,6 @@
 //! Errors of the road, spectra and indices.
 
+use hiirs_model::echo_number;
 use hiirs_model::ModelError;
 use thiserror::Error;
 
@@ -7,7 +8,7 @@ use thiserror::Error;
 #[derive(Debug, Error, Clone, PartialEq)]
 pub enum SpectraError {
     /// A road or band parameter is outside its range.
-    #[error("parameter {name} = {value} is invalid: expected {expected}")]
+    #[error("parameter {name} = {} is invalid: expected {expected}", echo_number(*value))]
     InvalidParameter {
         /// Config key.
         name: &'static str,
@@ -19,8 +20,10 @@ pub enum SpectraError {
     /// The band reaches road wavelengths shorter than a tyre passes on to the car
     /// ([`crate::road::TYRE_ENVELOPE_SPATIAL_FREQUENCY`], docs/model.md §2).
     #[error(
-        "road.f_max = {f_max} Hz is above {limit} Hz, the tyre's envelope limit of 10 cycles/m \
-         (ISO 8608:2016) at road.speed = {speed_kmh} km/h"
+        "road.f_max = {} Hz is above {limit:.3} Hz, the tyre's envelope limit of 10 cycles/m \
+         (ISO 8608:2016) at road.speed = {} km/h",
+        echo_number(*f_max),
+        echo_number(*speed_kmh)
     )]
     AboveTyreEnvelope {
         /// The band's upper limit, Hz.

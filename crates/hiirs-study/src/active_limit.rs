@@ -82,21 +82,25 @@ impl ActiveLimitSettings {
         if !(lo.is_finite() && hi.is_finite() && lo > 0.0 && hi > lo) {
             return Err(invalid(
                 "road_holding_weights",
-                &format!("[{lo}, {hi}]"),
+                &format!(
+                    "[{}, {}]",
+                    hiirs_config::echo_number(lo),
+                    hiirs_config::echo_number(hi)
+                ),
                 "two finite weights 0 < low < high per kg²",
             ));
         }
         if !(self.force_weight.is_finite() && self.force_weight > 0.0) {
             return Err(invalid(
                 "force_weight",
-                &self.force_weight.to_string(),
+                &hiirs_config::echo_number(self.force_weight),
                 "a finite weight > 0 per kg²",
             ));
         }
         if !(self.check_damping.is_finite() && self.check_damping > 0.0) {
             return Err(invalid(
                 "check_damping",
-                &self.check_damping.to_string(),
+                &hiirs_config::echo_number(self.check_damping),
                 "a finite damping > 0 N·s/m",
             ));
         }

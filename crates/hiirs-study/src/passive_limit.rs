@@ -126,7 +126,7 @@ impl PassiveLimitSettings {
             if let Some(c) = caps.iter().find(|c| !(c.is_finite() && **c > 0.0)) {
                 return Err(invalid(
                     "road_holding_caps",
-                    &c.to_string(),
+                    &hiirs_config::echo_number(*c),
                     "finite road-holding caps > 0 N",
                 ));
             }

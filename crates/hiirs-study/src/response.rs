@@ -69,7 +69,8 @@ fn check_finite(name: &str, s: &ResponseSpectra) -> Result<(), StudyError> {
         .find(|(v, _)| !v.is_finite());
     match bad {
         Some((_, f)) => Err(StudyError::Numerical(format!(
-            "{name}: the response is not finite at {f} Hz"
+            "{name}: the response is not finite at {} Hz",
+            hiirs_model::approximate(*f)
         ))),
         None => Ok(()),
     }

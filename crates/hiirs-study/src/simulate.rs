@@ -159,7 +159,10 @@ fn check_finite(name: &str, v: f64, positive: bool) -> Result<(), StudyError> {
         } else {
             "a finite value"
         };
-        return Err(StudyError::Input(format!("--{name} {v}: expected {what}")));
+        return Err(StudyError::Input(format!(
+            "--{name} {}: expected {what}",
+            hiirs_config::echo_number(v)
+        )));
     }
     Ok(())
 }
@@ -188,7 +191,8 @@ pub(crate) fn check_duration(
 ) -> Result<(), StudyError> {
     if !(duration.is_finite() && duration > 0.0) {
         return Err(StudyError::Input(format!(
-            "--duration {duration}: expected a finite duration > 0 s"
+            "--duration {}: expected a finite duration > 0 s",
+            hiirs_config::echo_number(duration)
         )));
     }
     let minimum = input.minimum_duration(&config.road, &config.band);
@@ -198,7 +202,10 @@ pub(crate) fn check_duration(
                 "one period of the band's lowest frequency, road.f_min = {} Hz",
                 config.band.f_min
             ),
-            InputSpec::Sine { frequency, .. } => format!("one period of the {frequency} Hz sine"),
+            InputSpec::Sine { frequency, .. } => format!(
+                "one period of the {} Hz sine",
+                hiirs_config::echo_number(*frequency)
+            ),
             InputSpec::Step { .. } => "the step, which starts at 0.1 s and rises over 10 ms".into(),
             InputSpec::Bump { .. } => format!(
                 "the bump, which starts at 0.1 s and is driven over at road.speed = {} km/h",
@@ -210,7 +217,8 @@ pub(crate) fn check_duration(
             ),
         };
         return Err(StudyError::Input(format!(
-            "--duration {duration}: expected at least {} s, {what}",
+            "--duration {}: expected at least {} s, {what}",
+            hiirs_config::echo_number(duration),
             rounded(minimum)
         )));
     }

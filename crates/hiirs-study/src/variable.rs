@@ -135,7 +135,9 @@ impl KeyRule {
         let KeyRange { lower, upper, .. } = *range;
         if lower >= upper {
             return Err(StudyError::Input(format!(
-                "--bounds {range}: the lower bound {lower} must be less than the upper bound {upper}"
+                "--bounds {range}: the lower bound {} must be less than the upper bound {}",
+                hiirs_config::echo_number(lower),
+                hiirs_config::echo_number(upper)
             )));
         }
         Ok(())
@@ -178,7 +180,13 @@ impl KeyRange {
 /// `KEY=LO:HI`, the form of the command line's `--bounds` (shortest round-trip digits).
 impl std::fmt::Display for KeyRange {
     fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        write!(f, "{}={}:{}", self.key, self.lower, self.upper)
+        write!(
+            f,
+            "{}={}:{}",
+            self.key,
+            hiirs_config::echo_number(self.lower),
+            hiirs_config::echo_number(self.upper)
+        )
     }
 }
 
@@ -186,7 +194,9 @@ impl std::fmt::Display for KeyRange {
 pub fn check_range(key: &str, lower: f64, upper: f64) -> Result<(), StudyError> {
     if !(lower.is_finite() && upper.is_finite() && lower < upper) {
         return Err(StudyError::Input(format!(
-            "bounds of {key}: [{lower}, {upper}] must be finite with lower < upper"
+            "bounds of {key}: [{}, {}] must be finite with lower < upper",
+            hiirs_config::echo_number(lower),
+            hiirs_config::echo_number(upper)
         )));
     }
     Ok(())
@@ -197,7 +207,8 @@ pub fn check_range(key: &str, lower: f64, upper: f64) -> Result<(), StudyError> 
 pub fn check_log_range(key: &str, lower: f64, what: &str) -> Result<(), StudyError> {
     if lower <= 0.0 {
         return Err(StudyError::Input(format!(
-            "{key}: {what} needs a positive lower bound (got {lower})"
+            "{key}: {what} needs a positive lower bound (got {})",
+            hiirs_config::echo_number(lower)
         )));
     }
     Ok(())
@@ -309,8 +320,12 @@ impl DesignVariable {
             probe.set_value(&self.key, end)?;
             if let Err(e) = probe.validate() {
                 return Err(StudyError::Input(format!(
-                    "range [{}, {}] of {} is not valid at {end}: {e}; {advice} {}=LO:HI",
-                    self.lower, self.upper, self.key, self.key
+                    "range [{}, {}] of {} is not valid at {}: {e}; {advice} {}=LO:HI",
+                    hiirs_config::echo_number(self.lower),
+                    hiirs_config::echo_number(self.upper),
+                    self.key,
+                    hiirs_config::echo_number(end),
+                    self.key
                 )));
             }
         }

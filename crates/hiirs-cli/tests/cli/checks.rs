@@ -1,7 +1,8 @@
 //! Nonsense physics refused with the rule it breaks, and messages that stay one line: the
 //! road band under the tyre's envelope limit, the paper's waviness, a sine below the
 //! records' Nyquist frequency, a record long enough for its input, one range a key, control
-//! characters in echoed text escaped, and a full standard output said on standard error.
+//! characters in echoed text escaped, numbers echoed so that they read back, and a full
+//! standard output said on standard error.
 
 use std::fs::OpenOptions;
 use std::os::unix::fs::FileTypeExt;
@@ -208,6 +209,48 @@ fn newlines_and_control_characters_in_echoed_text_are_escaped() {
         &["evaluate", "--batch", &column],
         "a quoted cell is not closed",
     );
+}
+
+#[test]
+fn numbers_are_echoed_so_that_they_read_back() {
+    // An extreme value in plain decimal is hundreds of digits, cut to an ellipsis that no
+    // longer says what was given; ordinary values stay as written.
+    for (args, echoed) in [
+        (
+            &["evaluate", "--set", "simulation.output_rate=1e-300"][..],
+            "simulation.output_rate = 1e-300: ",
+        ),
+        (
+            &["evaluate", "--set", "road.f_max=2.5e300"],
+            "road.f_max = 2.5e300: ",
+        ),
+        (
+            &["evaluate", "--set", "road.f_max=101"],
+            "road.f_max = 101: ",
+        ),
+        (
+            &["simulate", "--suspension", "ts", "--duration", "1e-300"],
+            "--duration 1e-300: ",
+        ),
+        (
+            &[
+                "optimize",
+                "--suspension",
+                "hiirs",
+                "--objective",
+                "ride_comfort",
+                "--variables",
+                "hiirs.cylinder_bore",
+                "--bounds",
+                "hiirs.cylinder_bore=1e300:1e-300",
+            ],
+            "the lower bound 1e300 must be less than the upper bound 1e-300",
+        ),
+    ] {
+        assert_input_error(args, echoed);
+        let err = stderr(&hiirs(args));
+        assert!(err.len() < 300, "{args:?}: {} characters: {err}", err.len());
+    }
 }
 
 #[test]

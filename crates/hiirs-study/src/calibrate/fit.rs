@@ -69,9 +69,10 @@ impl FitModel<'_> {
                 let model = m.index.value(i);
                 if !(model > 0.0 && model.is_finite()) {
                     return Err(StudyError::Numerical(format!(
-                        "case '{}': model {} = {model} is not positive, so its log error is undefined",
+                        "case '{}': model {} = {} is not positive, so its log error is undefined",
                         case.name,
-                        m.index.key()
+                        m.index.key(),
+                        hiirs_config::echo_number(model)
                     )));
                 }
                 r.push((model / m.value).ln() * m.scale());

@@ -110,7 +110,8 @@ fn listed_parameters(base: &Config, keys: &[String]) -> Result<Vec<DesignVariabl
         let v = base.get(&key)?;
         if v.is_nan() || v <= 0.0 {
             return Err(StudyError::Input(format!(
-                "{key} = {v} has no default range: give --bounds {key}=LO:HI"
+                "{key} = {} has no default range: give --bounds {key}=LO:HI",
+                hiirs_config::echo_number(v)
             )));
         }
         let p = DesignVariable::scaled(key, v / 10.0, v * 10.0);

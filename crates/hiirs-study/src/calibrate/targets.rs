@@ -331,7 +331,10 @@ fn positive_number(v: &toml::Value, what: &str) -> Result<f64, String> {
     if x.is_finite() && x > 0.0 {
         Ok(x)
     } else {
-        Err(format!("{what} = {x}: expected a positive number"))
+        Err(format!(
+            "{what} = {}: expected a positive number",
+            hiirs_config::echo_number(x)
+        ))
     }
 }
 
