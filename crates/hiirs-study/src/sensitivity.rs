@@ -670,7 +670,7 @@ fn evaluation_error(
             output,
             value,
         }) => StudyError::Numerical(format!(
-            "{} failed: objective #{output} is not finite ({value:?})",
+            "{} failed: objective #{output} is not finite ({value})",
             design(index)
         )),
         EvaluationError::Output(other) => {
