@@ -250,6 +250,7 @@ impl<'a> Struts<'a> {
     fn at(&self, iterate: &Iterate) -> Result<EquivalentStrut, SpectraError> {
         let suction = iterate.suction.unwrap_or([0.0; 2]);
         let (h, c, stats) = (self.h, self.c, &iterate.stats);
+        linearisable(stats, suction)?;
         let last = self.last.borrow();
         let strut = EquivalentStrut::with_suction_rms(h, c, stats, suction, last.as_ref())?;
         drop(last);
@@ -260,6 +261,7 @@ impl<'a> Struts<'a> {
     /// The struts for `stats` with the suction pressure RMS settled against them
     /// ([`EquivalentStrut::near`], started from the last struts').
     fn settled(&self, stats: &StrutStatistics) -> Result<EquivalentStrut, SpectraError> {
+        linearisable(stats, [0.0; 2])?;
         let strut = EquivalentStrut::near(self.h, self.c, stats, self.last.borrow().as_ref())?;
         *self.last.borrow_mut() = Some(strut.clone());
         Ok(strut)
@@ -268,9 +270,33 @@ impl<'a> Struts<'a> {
     /// The iterate of the statistics `stats` with the suction pressure RMS that struts whose
     /// chambers never reach the floor imply (none in a pure liquid).
     fn start(&self, stats: StrutStatistics) -> Result<Iterate, SpectraError> {
+        linearisable(&stats, [0.0; 2])?;
         let strut = EquivalentStrut::with_suction_rms(self.h, self.c, &stats, [0.0; 2], None)?;
         let suction = (self.c.air_fraction > 0.0).then(|| strut.implied_suction_rms());
         Ok(Iterate { stats, suction })
+    }
+}
+
+/// Checks an iterate's statistics and suction chambers' pressure RMS before the struts are
+/// linearised for them. Values the linearisation cannot take come from the fixed point itself
+/// (the parameters were checked before it started), so they are the model's breakdown on
+/// this design, [`SpectraError::NotLinearisable`], not the invalid parameters the struts'
+/// constructor would call them.
+fn linearisable(stats: &StrutStatistics, suction: [f64; 2]) -> Result<(), SpectraError> {
+    let positive = |x: f64| x.is_finite() && x > 0.0;
+    let bad = if !positive(stats.velocity_variance) {
+        Some(("strut velocity variance", stats.velocity_variance))
+    } else if !positive(stats.acceleration_variance) || !stats.mean_frequency().is_finite() {
+        Some(("strut acceleration variance", stats.acceleration_variance))
+    } else if !stats.correlation.is_finite() {
+        Some(("left/right strut velocity correlation", stats.correlation))
+    } else {
+        let bad_suction = suction.into_iter().find(|r| !(r.is_finite() && *r >= 0.0));
+        bad_suction.map(|r| ("suction chambers' pressure RMS", r))
+    };
+    match bad {
+        Some((quantity, value)) => Err(SpectraError::NotLinearisable { quantity, value }),
+        None => Ok(()),
     }
 }
 
@@ -644,6 +670,37 @@ mod tests {
     /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
     /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
     /// evaluations.
+    /// A design whose fixed point reaches values the struts cannot be linearised for is the
+    /// model's numerical breakdown, named as such, never an "invalid parameter" (the values
+    /// are the model's own, not the user's) and never a number. A motor of 1e300 m³/rev
+    /// gives a NaN suction RMS; a road without roughness, zero variances.
+    #[test]
+    fn a_design_beyond_the_linearisation_is_a_breakdown_not_bad_input() {
+        let (v, c) = (VehicleParams::default(), CircuitParams::default());
+        let huge_motor = HiirsParams {
+            motor_displacement: 1e300,
+            ..HiirsParams::default()
+        };
+        let smooth = RoadParams {
+            roughness: 1e-300,
+            ..RoadParams::default()
+        };
+        let smooth = Evaluator::new(smooth, Band::default(), 1e-4).unwrap();
+        for (e, h, quantity) in [
+            (evaluator(), huge_motor, "suction chambers' pressure RMS"),
+            (smooth, HiirsParams::default(), "strut velocity variance"),
+        ] {
+            match e.evaluate_equivalent(&v, &h, &c) {
+                Err(err @ SpectraError::NotLinearisable { .. }) => {
+                    let text = err.to_string();
+                    assert!(text.contains(quantity), "{text}");
+                    assert!(!text.contains("parameter"), "{text}");
+                }
+                other => panic!("{quantity}: {other:?}"),
+            }
+        }
+    }
+
     #[test]
     fn the_rule_search_ends_at_the_plain_iterations_fixed_point() {
         let e = evaluator();

@@ -65,6 +65,19 @@ pub enum SpectraError {
         /// Relative change of the last iteration.
         change: f64,
     },
+    /// The equivalent-linear model's fixed point reached statistics it cannot linearise for
+    /// (docs/model.md §10): the model's breakdown on this design, not bad input.
+    #[error(
+        "the equivalent-linear model cannot linearise this design: its {quantity} came out {} \
+         (the linear model, hiirs.model = \"linear\", needs no linearisation)",
+        echo_number(*value)
+    )]
+    NotLinearisable {
+        /// What came out unusable.
+        quantity: &'static str,
+        /// Its value.
+        value: f64,
+    },
     /// A step steer's transient had not died out within the longest window the linear
     /// model's transform takes (docs/model.md §11).
     #[error(

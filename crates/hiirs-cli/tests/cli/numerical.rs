@@ -1,6 +1,7 @@
 //! Exit code 1 for a numerical failure, for each command that can fail numerically. A road
 //! of roughness 1e300 m³ is valid input (a positive number), but its response spectra
-//! overflow f64: the model cannot produce a number, and no command may print one.
+//! overflow f64: the model cannot produce a number, and no command may print one. The
+//! equivalent-linear model's breakdown on a design beyond it is such a failure too.
 
 use super::helpers::{assert_numerical_error, hiirs, stderr};
 
@@ -108,4 +109,25 @@ fn every_command_exits_1_when_the_model_fails_numerically() {
     // And the same commands succeed on the default road (the failure is the road's).
     let o = hiirs(&["evaluate", "--suspension", "all"]);
     assert!(o.status.success(), "{}", stderr(&o));
+}
+
+/// The equivalent-linear model's breakdown on a design beyond it (a motor of 1e300 m³/rev
+/// passes no pressure, and its fixed point reaches a NaN suction RMS) is a numerical failure
+/// that says so, not an "invalid parameter" the user never gave.
+#[test]
+fn the_equivalent_models_breakdown_is_a_numerical_failure_naming_the_model() {
+    let args = [
+        "evaluate",
+        "--suspension",
+        "hiirs",
+        "--model",
+        "equivalent",
+        "--set",
+        "hiirs.motor_displacement=1e300",
+    ];
+    assert_numerical_error(
+        &args,
+        "the equivalent-linear model cannot linearise this design",
+    );
+    assert!(!stderr(&hiirs(&args)).contains("parameter"));
 }
