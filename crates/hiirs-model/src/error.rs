@@ -61,8 +61,9 @@ pub fn echo_number(x: f64) -> String {
     }
 }
 
-/// Longest plain decimal text [`echo_number`] keeps: a shortest round-trip value has at most
-/// 17 significant digits, so this keeps every ordinary value as it was written.
+/// Longest plain decimal text [`echo_number`] keeps: room for the 17 significant digits of
+/// any shortest round-trip value with its sign and point, so ordinary values keep the plain
+/// form.
 const MAX_PLAIN_NUMBER: usize = 20;
 
 /// A computed number (a time, a frequency) as a message gives it: four significant digits,

@@ -1,7 +1,6 @@
 //! Errors of the time-domain simulation.
 
-use hiirs_model::ModelError;
-use hiirs_model::{approximate, echo_number};
+use hiirs_model::{approximate, echo_number, ModelError};
 use hiirs_spectra::SpectraError;
 use thiserror::Error;
 

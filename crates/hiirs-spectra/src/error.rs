@@ -1,7 +1,6 @@
 //! Errors of the road, spectra and indices.
 
-use hiirs_model::echo_number;
-use hiirs_model::ModelError;
+use hiirs_model::{approximate, echo_number, ModelError};
 use thiserror::Error;
 
 /// A road, band or evaluation could not be set up or did not succeed.
@@ -20,9 +19,10 @@ pub enum SpectraError {
     /// The band reaches road wavelengths shorter than a tyre passes on to the car
     /// ([`crate::road::TYRE_ENVELOPE_SPATIAL_FREQUENCY`], docs/model.md §2).
     #[error(
-        "road.f_max = {} Hz is above {limit:.3} Hz, the tyre's envelope limit of 10 cycles/m \
+        "road.f_max = {} Hz is above {} Hz, the tyre's envelope limit of 10 cycles/m \
          (ISO 8608:2016) at road.speed = {} km/h",
         echo_number(*f_max),
+        approximate(*limit),
         echo_number(*speed_kmh)
     )]
     AboveTyreEnvelope {
