@@ -665,11 +665,6 @@ mod tests {
         ]
     }
 
-    /// The search by the rule ends at the fixed point of the plain iteration of full
-    /// integrations (the reference), within what the tolerance allows, on the default HIIRS
-    /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
-    /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
-    /// evaluations.
     /// A design whose fixed point reaches values the struts cannot be linearised for is the
     /// model's numerical breakdown, named as such, never an "invalid parameter" (the values
     /// are the model's own, not the user's) and never a number. A motor of 1e300 m³/rev
@@ -701,6 +696,11 @@ mod tests {
         }
     }
 
+    /// The search by the rule ends at the fixed point of the plain iteration of full
+    /// integrations (the reference), within what the tolerance allows, on the default HIIRS
+    /// and on designs of the Table 3 corners whose maps contract slowly (a 5 cm³ motor, a
+    /// 0.5 Ω load, a 0.1 MPa system pressure) or quickly; and it spends fewer model
+    /// evaluations.
     #[test]
     fn the_rule_search_ends_at_the_plain_iterations_fixed_point() {
         let e = evaluator();
